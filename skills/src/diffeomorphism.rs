@@ -1,0 +1,1 @@
+//! The diffeomorphic dynamical system of Perrin & Schlehuber-Caissier 2016 (being built).

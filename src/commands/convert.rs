@@ -1,0 +1,18 @@
+//! `planner convert` (being built; see the issue that owns it).
+
+use std::path::PathBuf;
+
+use crate::exit::{CommandResult, Failure};
+
+#[derive(Debug, clap::Args)]
+pub struct ConvertArgs {
+    /// Input file.
+    pub input: PathBuf,
+}
+
+pub fn run(args: ConvertArgs) -> CommandResult {
+    Err(Failure::new(
+        crate::exit::Exit::Unsupported,
+        miette::miette!("`planner convert` is not built yet (input {})", args.input.display()),
+    ))
+}

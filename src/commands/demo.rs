@@ -1,0 +1,18 @@
+//! `planner demo` (being built; see the issue that owns it).
+
+use std::path::PathBuf;
+
+use crate::exit::{CommandResult, Failure};
+
+#[derive(Debug, clap::Args)]
+pub struct DemoArgs {
+    /// Input file.
+    pub input: PathBuf,
+}
+
+pub fn run(args: DemoArgs) -> CommandResult {
+    Err(Failure::new(
+        crate::exit::Exit::Unsupported,
+        miette::miette!("`planner demo` is not built yet (input {})", args.input.display()),
+    ))
+}

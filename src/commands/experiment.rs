@@ -1,0 +1,18 @@
+//! `planner experiment` (being built; see the issue that owns it).
+
+use std::path::PathBuf;
+
+use crate::exit::{CommandResult, Failure};
+
+#[derive(Debug, clap::Args)]
+pub struct ExperimentArgs {
+    /// Input file.
+    pub input: PathBuf,
+}
+
+pub fn run(args: ExperimentArgs) -> CommandResult {
+    Err(Failure::new(
+        crate::exit::Exit::Unsupported,
+        miette::miette!("`planner experiment` is not built yet (input {})", args.input.display()),
+    ))
+}

@@ -1,0 +1,18 @@
+//! `planner run` (being built; see the issue that owns it).
+
+use std::path::PathBuf;
+
+use crate::exit::{CommandResult, Failure};
+
+#[derive(Debug, clap::Args)]
+pub struct RunArgs {
+    /// Input file.
+    pub input: PathBuf,
+}
+
+pub fn run(args: RunArgs) -> CommandResult {
+    Err(Failure::new(
+        crate::exit::Exit::Unsupported,
+        miette::miette!("`planner run` is not built yet (input {})", args.input.display()),
+    ))
+}

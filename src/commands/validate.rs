@@ -1,0 +1,18 @@
+//! `planner validate` (being built; see the issue that owns it).
+
+use std::path::PathBuf;
+
+use crate::exit::{CommandResult, Failure};
+
+#[derive(Debug, clap::Args)]
+pub struct ValidateArgs {
+    /// Input file.
+    pub input: PathBuf,
+}
+
+pub fn run(args: ValidateArgs) -> CommandResult {
+    Err(Failure::new(
+        crate::exit::Exit::Unsupported,
+        miette::miette!("`planner validate` is not built yet (input {})", args.input.display()),
+    ))
+}
