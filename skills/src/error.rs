@@ -1,0 +1,94 @@
+//! The one error type of the `skills` crate. Every variant names where the problem is (file and
+//! record, CSV line, demonstration and sample) and what was expected.
+
+use std::path::PathBuf;
+
+/// Everything that can go wrong reading demonstrations, learning, saving or loading a skill.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// A file could not be read or written.
+    #[error("{}: {source}", path.display())]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+
+    /// The file is not a readable MCAP file (bad magic, truncated, corrupt record or chunk).
+    #[error("{}: not a valid MCAP file: {reason}", path.display())]
+    Mcap { path: PathBuf, reason: String },
+
+    /// One message of an MCAP demonstration is wrong (bad JSON, wrong fields, misaligned time).
+    #[error("{}: message {index} on channel `{channel}`: {reason}", path.display())]
+    McapMessage { path: PathBuf, channel: String, index: usize, reason: String },
+
+    /// A channel (or the metadata record) a demonstration needs is absent from the MCAP file.
+    #[error("{}: missing {what}", path.display())]
+    McapMissing { path: PathBuf, what: String },
+
+    /// A CSV demonstration has a malformed header or row.
+    #[error("{}:{line}: {reason}", path.display())]
+    Csv { path: PathBuf, line: usize, reason: String },
+
+    /// A demonstration has fewer than two samples.
+    #[error("demonstration {origin}: {count} sample(s); at least 2 are needed")]
+    TooFewSamples { origin: String, count: usize },
+
+    /// A sample holds a NaN or infinite value, a negative time or a time before its predecessor.
+    #[error("demonstration {origin}: sample {index}: {reason}")]
+    InvalidSample { origin: String, index: usize, reason: String },
+
+    /// An object (the skill's reference object, or one named in the first sample) is absent.
+    #[error("demonstration {origin}: sample {index} has no position for object `{object}`")]
+    MissingObject { origin: String, index: usize, object: String },
+
+    /// A high-level state the skill is conditioned on is absent from a sample.
+    #[error("demonstration {origin}: sample {index} has no value for high-level state `{state}`")]
+    MissingState { origin: String, index: usize, state: String },
+
+    /// A parameter of a [`SkillConfig`](crate::SkillConfig) or rollout is out of range.
+    #[error("invalid configuration: {reason}")]
+    Config { reason: String },
+
+    /// A skill file cannot be parsed or is inconsistent.
+    #[error("{}: {reason}", path.display())]
+    SkillFile { path: PathBuf, reason: String },
+
+    /// A skill file was written in another format version.
+    #[error("{}: skill file format version {found}, this build reads version {expected}", path.display())]
+    SkillVersion { path: PathBuf, found: u32, expected: u32 },
+
+    /// A skill's recorded demonstration hashes do not match the demonstrations it is checked
+    /// against.
+    #[error(
+        "skill was learned from demonstrations {expected:?}, but the given ones hash to {found:?}"
+    )]
+    DemoHashMismatch { expected: Vec<String>, found: Vec<String> },
+
+    /// The vector field could not be fitted to a demonstration's end-effector path.
+    #[error("demonstration {origin}: fitting the vector field failed: {reason}")]
+    FieldFit { origin: String, reason: String },
+
+    /// A diffeomorphism fit was given fewer than two distinct points (zero spread).
+    #[error(
+        "diffeomorphism fit: {distinct} distinct point(s) among {points}; at least 2 are needed"
+    )]
+    DiffeomorphismTooFewPoints { points: usize, distinct: usize },
+
+    /// A point or time stamp given to a diffeomorphism fit is NaN or infinite.
+    #[error("diffeomorphism fit: {what} {index} is not finite")]
+    DiffeomorphismNotFinite { what: &'static str, index: usize },
+
+    /// The time stamps given to a diffeomorphism fit do not match its points or go backwards.
+    #[error("diffeomorphism fit: time stamp {index}: {reason}")]
+    DiffeomorphismTimes { index: usize, reason: String },
+
+    /// The demonstration starts at its goal, so the straight-line source has zero length.
+    #[error("diffeomorphism fit: the demonstration ({points} points) starts at its goal")]
+    DiffeomorphismStartAtGoal { points: usize },
+
+    /// A parameter of a diffeomorphism fit or field rollout is out of range.
+    #[error("diffeomorphism: `{name}` = {value}, expected {expected}")]
+    DiffeomorphismParameter { name: &'static str, value: f64, expected: &'static str },
+}
