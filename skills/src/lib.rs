@@ -2,21 +2,39 @@
 //! with a diffeomorphism-based vector field, inferring the next end-effector movement in a closed
 //! loop.
 //!
-//! Data flow: [`Demonstration`]s (MCAP or CSV) -> augmented, discretised blocks -> the CPDs of a
-//! coarse and a fine network -> a [`Skill`] that answers `next_movement` for an observation.
+//! Data flow: [`Demonstration`]s (MCAP or CSV) -> augmented, discretised blocks (waypoints,
+//! vicinities, the diffeomorphic field's directions) -> the CPDs of a coarse and a fine network
+//! -> a [`Skill`] whose [`Skill::next_movement`] answers an [`Observation`] with a [`Movement`]
+//! or a [`Stall`]. [`rollout`] runs a skill in a closed loop over a free-space point model.
 
+mod augmentation;
+mod config;
 mod demonstration;
 mod demonstration_csv;
 mod demonstration_mcap;
 mod diffeomorphism;
+mod discretisation;
 mod error;
+mod network;
+mod rollout;
+mod skill;
+mod skill_file;
+mod structure;
 mod translation;
 
+pub use augmentation::{GRIPPER_STATE, OPEN_THRESHOLD};
+pub use config::{SkillConfig, SkillConfigBuilder, VicinityConfig};
 pub use demonstration::{Demonstration, Sample};
 pub use demonstration_mcap::{
     BASE_FRAME, DEMO_FORMAT_VERSION, END_EFFECTOR_TOPIC, GRIPPER_TOPIC, METADATA_NAME,
     OBJECT_TOPIC_PREFIX, STATES_TOPIC,
 };
 pub use diffeomorphism::{Diffeomorphism, FitConfig, FitReport, Rollout, SourceTiming};
+pub use discretisation::{Bins, Spherical};
 pub use error::Error;
+pub use network::{CHILD_NAMES, Network, NetworkKind, Variable};
+pub use rollout::{Perturbation, RolloutConfig, RolloutEnd, RolloutReport, rollout};
+pub use skill::{DemoSummary, Movement, Observation, Skill, Stall};
+pub use skill_file::{SKILL_FORMAT, SKILL_FORMAT_VERSION};
+pub use structure::{Score, Structure};
 pub use translation::{LocalTranslation, VALIDITY_BOUND, rho_max};

@@ -1,0 +1,313 @@
+//! The skill file: versioned, inspectable JSON with the parameters, the bins, the SHA-256 of every
+//! source demonstration, the structure and the CPD counts (sparse: only parent configurations
+//! with data). The format is documented in the crate's README.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use crate::discretisation::Bins;
+use crate::network::{CHILD_NAMES, Cpd, Network, NetworkKind, Variable};
+use crate::skill::{DemoSummary, end_relations, variables};
+use crate::{Error, Skill, SkillConfig};
+
+/// The `format` field of every skill file.
+pub const SKILL_FORMAT: &str = "is2l-skill";
+/// The skill file format version this build writes and reads.
+pub const SKILL_FORMAT_VERSION: u32 = 1;
+
+#[derive(Debug, Serialize, Deserialize)]
+struct Header {
+    format: String,
+    format_version: u32,
+}
+
+#[derive(Debug, Serialize, Deserialize)]
+struct SkillFile {
+    format: String,
+    format_version: u32,
+    config: SkillConfig,
+    effects: Vec<String>,
+    states: Vec<Variable>,
+    demos: Vec<DemoSummary>,
+    /// The (effect, states) combinations some demonstration showed.
+    contexts: Vec<ContextFile>,
+    networks: BTreeMap<NetworkKind, NetworkFile>,
+}
+
+#[derive(Debug, Serialize, Deserialize)]
+struct ContextFile {
+    effect: String,
+    states: BTreeMap<String, String>,
+}
+
+#[derive(Debug, Serialize, Deserialize)]
+struct NetworkFile {
+    bins: Bins,
+    blocks: usize,
+    parents: Vec<Variable>,
+    children: Vec<Variable>,
+    cpds: Vec<CpdFile>,
+}
+
+#[derive(Debug, Serialize, Deserialize)]
+struct CpdFile {
+    child: String,
+    parents: Vec<String>,
+    /// One row per parent configuration with data: its parent values (in `parents` order) and
+    /// the count of each child value.
+    rows: Vec<RowFile>,
+}
+
+#[derive(Debug, Serialize, Deserialize)]
+struct RowFile {
+    parents: Vec<u16>,
+    counts: Vec<u32>,
+}
+
+impl Skill {
+    /// The skill file's JSON text (deterministic: the same skill gives the same bytes).
+    pub fn to_json(&self) -> String {
+        let states = self
+            .config
+            .states
+            .iter()
+            .zip(&self.vocabulary)
+            .map(|(name, values)| Variable { name: name.clone(), values: values.clone() })
+            .collect();
+        let mut networks = BTreeMap::new();
+        for network in [&self.coarse, &self.fine] {
+            networks.insert(network.kind, network_file(network));
+        }
+        let file = SkillFile {
+            format: SKILL_FORMAT.to_owned(),
+            format_version: SKILL_FORMAT_VERSION,
+            config: self.config.clone(),
+            effects: self.effects.clone(),
+            states,
+            demos: self.demos.clone(),
+            contexts: self.context_files(),
+            networks,
+        };
+        // Plain data of strings, numbers, vectors and BTreeMaps always serialises.
+        serde_json::to_string_pretty(&file).unwrap_or_default()
+    }
+
+    fn context_files(&self) -> Vec<ContextFile> {
+        let product: usize = self.vocabulary.iter().map(Vec::len).product();
+        let mut out = Vec::new();
+        for (index, _) in self.contexts.iter().enumerate().filter(|(_, seen)| **seen) {
+            let effect = self.effects[index / product.max(1)].clone();
+            let mut rest = index % product.max(1);
+            let mut states = BTreeMap::new();
+            for (name, values) in self.config.states.iter().zip(&self.vocabulary).rev() {
+                states.insert(name.clone(), values[rest % values.len()].clone());
+                rest /= values.len();
+            }
+            out.push(ContextFile { effect, states });
+        }
+        out
+    }
+
+    /// Writes the skill file.
+    pub fn save(&self, path: impl AsRef<Path>) -> Result<(), Error> {
+        let path = path.as_ref();
+        std::fs::write(path, self.to_json())
+            .map_err(|source| Error::Io { path: path.to_owned(), source })
+    }
+
+    /// Reads a skill file written by [`Skill::save`] of the same format version.
+    pub fn load(path: impl AsRef<Path>) -> Result<Skill, Error> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path)
+            .map_err(|source| Error::Io { path: path.to_owned(), source })?;
+        Self::from_json(&text, path)
+    }
+
+    /// Parses a skill file's text; `path` names it in errors.
+    pub fn from_json(text: &str, path: &Path) -> Result<Skill, Error> {
+        let bad = |reason: String| Error::SkillFile { path: path.to_owned(), reason };
+        let header: Header = serde_json::from_str(text).map_err(|e| {
+            bad(format!("not a skill file (expected `format` and `format_version`): {e}"))
+        })?;
+        if header.format != SKILL_FORMAT {
+            return Err(bad(format!("format `{}`, expected `{SKILL_FORMAT}`", header.format)));
+        }
+        if header.format_version != SKILL_FORMAT_VERSION {
+            return Err(Error::SkillVersion {
+                path: path.to_owned(),
+                found: header.format_version,
+                expected: SKILL_FORMAT_VERSION,
+            });
+        }
+        let file: SkillFile = serde_json::from_str(text).map_err(|e| bad(e.to_string()))?;
+        file.config.validate().map_err(|e| bad(format!("config: {e}")))?;
+        let config = file.config;
+        if file.states.len() != config.states.len()
+            || file.states.iter().zip(&config.states).any(|(v, name)| v.name != *name)
+        {
+            return Err(bad("`states` does not list the config's states in order".to_owned()));
+        }
+        let vocabulary: Vec<Vec<String>> = file.states.into_iter().map(|v| v.values).collect();
+        if vocabulary.iter().any(Vec::is_empty) || file.effects.is_empty() {
+            return Err(bad("an effect list or a state's value list is empty".to_owned()));
+        }
+        let product: usize = vocabulary.iter().map(Vec::len).product();
+        let mut contexts = vec![false; file.effects.len() * product];
+        for (k, c) in file.contexts.iter().enumerate() {
+            let effect = file
+                .effects
+                .iter()
+                .position(|e| *e == c.effect)
+                .ok_or_else(|| bad(format!("contexts[{k}]: unknown effect `{}`", c.effect)))?;
+            let mut index = effect;
+            for (name, values) in config.states.iter().zip(&vocabulary) {
+                let value = c
+                    .states
+                    .get(name)
+                    .ok_or_else(|| bad(format!("contexts[{k}]: no value for state `{name}`")))?;
+                let v = values.iter().position(|x| x == value).ok_or_else(|| {
+                    bad(format!("contexts[{k}]: unknown value `{value}` of state `{name}`"))
+                })?;
+                index = index * values.len() + v;
+            }
+            contexts[index] = true;
+        }
+        let mut networks = file.networks;
+        let mut take = |kind: NetworkKind| {
+            let vicinity = match kind {
+                NetworkKind::Coarse => config.coarse,
+                NetworkKind::Fine => config.fine,
+            };
+            let expected_bins = Bins::new(
+                vicinity.positions,
+                vicinity.side,
+                config.max_distance,
+                config.orientation_bins,
+                config.inclination_bins,
+                config.move_distance_bins,
+            );
+            let network =
+                networks.remove(&kind).ok_or_else(|| bad(format!("no `{kind}` network")))?;
+            load_network(kind, network, expected_bins, &file.effects, &config, &vocabulary)
+                .map_err(|reason| bad(format!("{kind} network: {reason}")))
+        };
+        let coarse = take(NetworkKind::Coarse)?;
+        let fine = take(NetworkKind::Fine)?;
+        let ends = end_relations(&file.effects, &file.demos);
+        Ok(Skill {
+            config,
+            effects: file.effects,
+            vocabulary,
+            demos: file.demos,
+            contexts,
+            coarse,
+            fine,
+            ends,
+        })
+    }
+}
+
+fn network_file(network: &Network) -> NetworkFile {
+    let cards: Vec<usize> = network.parents.iter().map(Variable::card).collect();
+    let cpds = network
+        .cpds
+        .iter()
+        .enumerate()
+        .map(|(c, cpd)| CpdFile {
+            child: CHILD_NAMES[c].to_owned(),
+            parents: cpd.parents.iter().map(|&p| network.parents[p].name.clone()).collect(),
+            rows: (0..cpd.configs())
+                .filter(|&config| cpd.row(config).iter().any(|&n| n > 0))
+                .map(|config| RowFile {
+                    parents: cpd.decode_config(config, &cards),
+                    counts: cpd.row(config).to_vec(),
+                })
+                .collect(),
+        })
+        .collect();
+    NetworkFile {
+        bins: network.bins.clone(),
+        blocks: network.blocks,
+        parents: network.parents.clone(),
+        children: network.children.to_vec(),
+        cpds,
+    }
+}
+
+fn load_network(
+    kind: NetworkKind,
+    file: NetworkFile,
+    expected_bins: Bins,
+    effects: &[String],
+    config: &SkillConfig,
+    vocabulary: &[Vec<String>],
+) -> Result<Network, String> {
+    if file.bins != expected_bins {
+        return Err(format!(
+            "bins {:?} do not follow from the config ({expected_bins:?})",
+            file.bins
+        ));
+    }
+    let (parents, children) = variables(&file.bins, effects, &config.states, vocabulary);
+    if file.parents != parents || file.children != children.to_vec() {
+        return Err("the variables do not follow from the config, effects and states".to_owned());
+    }
+    if file.cpds.len() != 4 {
+        return Err(format!("{} CPDs, expected 4", file.cpds.len()));
+    }
+    let cards: Vec<usize> = parents.iter().map(Variable::card).collect();
+    let mut cpds = Vec::with_capacity(4);
+    for (c, cpd_file) in file.cpds.into_iter().enumerate() {
+        if cpd_file.child != CHILD_NAMES[c] {
+            return Err(format!(
+                "CPD {c} is for `{}`, expected `{}`",
+                cpd_file.child, CHILD_NAMES[c]
+            ));
+        }
+        let mut indices = Vec::with_capacity(cpd_file.parents.len());
+        for name in &cpd_file.parents {
+            let p = parents
+                .iter()
+                .position(|v| v.name == *name)
+                .ok_or_else(|| format!("CPD `{}`: unknown parent `{name}`", cpd_file.child))?;
+            indices.push(p);
+        }
+        if indices.windows(2).any(|w| w[0] >= w[1]) || !indices.starts_with(&[0]) {
+            return Err(format!(
+                "CPD `{}`: parents must start with effect and follow the variables' order",
+                cpd_file.child
+            ));
+        }
+        let card = children[c].card();
+        let mut cpd = Cpd::new(indices, &cards, card);
+        let mut assignment = vec![0u16; parents.len()];
+        for (r, row) in cpd_file.rows.iter().enumerate() {
+            if row.parents.len() != cpd.parents.len() || row.counts.len() != card {
+                return Err(format!(
+                    "CPD `{}` row {r}: {} parent values and {} counts, expected {} and {card}",
+                    cpd_file.child,
+                    row.parents.len(),
+                    row.counts.len(),
+                    cpd.parents.len()
+                ));
+            }
+            for (&p, &v) in cpd.parents.iter().zip(&row.parents) {
+                if usize::from(v) >= cards[p] {
+                    return Err(format!(
+                        "CPD `{}` row {r}: value {v} of `{}` out of range",
+                        cpd_file.child, parents[p].name
+                    ));
+                }
+                assignment[p] = v;
+            }
+            let config_index = cpd.config(&assignment);
+            cpd.counts[config_index * card..(config_index + 1) * card].copy_from_slice(&row.counts);
+        }
+        cpd.refresh();
+        cpds.push(cpd);
+    }
+    let cpds: [Cpd; 4] = cpds.try_into().map_err(|_| "4 CPDs expected".to_owned())?;
+    Ok(Network { kind, bins: file.bins, parents, children, cpds, blocks: file.blocks })
+}

@@ -1,0 +1,212 @@
+//! Skills learned from synthetic minimum-jerk demonstrations: closed-loop reproduction, robustness
+//! to perturbed starts and a moved object, stalls, save/load, learned structure.
+
+mod common;
+
+use common::*;
+use nalgebra::Vector3;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use skills::{RolloutConfig, Skill, SkillConfig, rollout};
+
+fn reach_skill() -> (Skill, Vec<skills::Demonstration>) {
+    let demos = reach_demos(5, 7, "reached");
+    let config = SkillConfig::builder("croissant").states(["grasped"]).build().expect("config");
+    (Skill::learn(&demos, &config).expect("learn"), demos)
+}
+
+fn states() -> std::collections::BTreeMap<String, String> {
+    [("grasped".to_owned(), "false".to_owned())].into_iter().collect()
+}
+
+#[test]
+fn closed_loop_reproduces_the_demonstration() {
+    let (skill, demos) = reach_skill();
+    let config = RolloutConfig { states: states(), ..RolloutConfig::default() };
+    let report = rollout(&skill, START, OBJECT, "reached", &config).expect("rollout");
+    let demo_path = demos[0].end_effector_path();
+    let rmse = rmse_to_polyline(&report.path, &demo_path);
+    assert!(report.succeeded(), "{:?}", report.end);
+    assert!(report.final_error <= 0.01);
+    let fine_bin = skill.network(skills::NetworkKind::Fine).bins().distance_bin;
+    assert!(rmse <= fine_bin, "rmse {rmse} > {fine_bin}");
+}
+
+#[test]
+fn succeeds_from_perturbed_starts() {
+    let (skill, _) = reach_skill();
+    let config = RolloutConfig { states: states(), ..RolloutConfig::default() };
+    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    let mut failures = Vec::new();
+    for _ in 0..100 {
+        let offset = Vector3::new(
+            rng.random_range(-0.1..0.1),
+            rng.random_range(-0.1..0.1),
+            rng.random_range(-0.1..0.1),
+        );
+        let report = rollout(&skill, START + offset, OBJECT, "reached", &config).expect("rollout");
+        if !report.succeeded() {
+            failures.push((offset, report.end.clone(), report.final_error));
+        }
+    }
+    assert!(failures.len() <= 1, "{} failures: {:?}", failures.len(), failures);
+}
+
+#[test]
+fn adapts_when_the_object_moves_mid_run() {
+    let (skill, _) = reach_skill();
+    let by = Vector3::new(0.06, -0.05, 0.0);
+    let config = RolloutConfig {
+        states: states(),
+        perturbations: vec![skills::Perturbation::MoveReference { at: 4, by }],
+        ..RolloutConfig::default()
+    };
+    let report = rollout(&skill, START, OBJECT, "reached", &config).expect("rollout");
+    assert!(report.succeeded(), "{:?}", report.end);
+    let end = report.path.last().copied().expect("path");
+    // It ends at the object's new place, not the old one.
+    assert!((end - (OBJECT + by + END)).norm() <= 0.01);
+    assert!((end - (OBJECT + END)).norm() > 0.05);
+}
+
+#[test]
+fn recovers_from_a_displaced_or_held_end_effector() {
+    let (skill, _) = reach_skill();
+    for perturbation in [
+        skills::Perturbation::DisplaceEndEffector { at: 3, by: Vector3::new(0.0, 0.08, -0.05) },
+        skills::Perturbation::Hold { at: 2, steps: 5 },
+    ] {
+        let config = RolloutConfig {
+            states: states(),
+            perturbations: vec![perturbation],
+            ..RolloutConfig::default()
+        };
+        let report = rollout(&skill, START, OBJECT, "reached", &config).expect("rollout");
+        assert!(report.succeeded(), "{perturbation:?}: {:?}", report.end);
+    }
+}
+
+#[test]
+fn an_unseen_high_level_state_stalls_with_its_reason() {
+    let (skill, _) = reach_skill();
+    let mut observation = skills::Observation {
+        end_effector: START,
+        reference: OBJECT,
+        openness: 100.0,
+        states: [("grasped".to_owned(), "true".to_owned())].into_iter().collect(),
+    };
+    let stall = skill.next_movement(&observation, "reached").expect_err("grasped=true unseen");
+    assert_eq!(
+        stall,
+        skills::Stall::UnseenState { state: "grasped".to_owned(), value: "true".to_owned() }
+    );
+    assert!(stall.to_string().contains("`grasped` = `true`"), "{stall}");
+    observation.states.clear();
+    let stall = skill.next_movement(&observation, "reached").expect_err("no state");
+    assert_eq!(stall, skills::Stall::MissingState { state: "grasped".to_owned() });
+    observation.states = states();
+    let stall = skill.next_movement(&observation, "pushed").expect_err("unknown effect");
+    assert!(matches!(stall, skills::Stall::UnknownEffect { .. }));
+    // Far beyond anything demonstrated there is nothing to pool from.
+    observation.end_effector = OBJECT + Vector3::new(0.3, 0.3, -0.3);
+    let stall = skill.next_movement(&observation, "reached").expect_err("far away");
+    assert!(matches!(stall, skills::Stall::UnseenRelation { .. }), "{stall:?}");
+}
+
+#[test]
+fn no_data_for_a_combination_of_states_stalls() {
+    // Two effects, each demonstrated with a different value of `grasped`.
+    let mut demos = reach_demos(2, 3, "reached");
+    let mut held = reach_demos(2, 4, "carried");
+    for demo in &mut held {
+        for s in &mut demo.samples {
+            s.states.insert("grasped".to_owned(), "true".to_owned());
+        }
+    }
+    demos.extend(held);
+    let config = SkillConfig::builder("croissant").states(["grasped"]).build().expect("config");
+    let skill = Skill::learn(&demos, &config).expect("learn");
+    assert_eq!(skill.effects(), ["carried", "reached"]);
+    let observation = skills::Observation {
+        end_effector: START,
+        reference: OBJECT,
+        openness: 100.0,
+        states: [("grasped".to_owned(), "true".to_owned())].into_iter().collect(),
+    };
+    assert!(skill.next_movement(&observation, "carried").is_ok());
+    let stall = skill.next_movement(&observation, "reached").expect_err("never reached grasped");
+    assert!(matches!(stall, skills::Stall::NoDataForStates { .. }), "{stall:?}");
+    assert!(stall.to_string().contains("grasped=true"), "{stall}");
+}
+
+#[test]
+fn save_load_gives_identical_inference() {
+    let (skill, demos) = reach_skill();
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = dir.path().join("reach.skill.json");
+    skill.save(&path).expect("save");
+    let loaded = Skill::load(&path).expect("load");
+    assert_eq!(loaded.to_json(), skill.to_json(), "same file after a round trip");
+    loaded.check_demos(&demos).expect("same demos");
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    for _ in 0..500 {
+        let p = OBJECT
+            + Vector3::new(
+                rng.random_range(-0.4..0.1),
+                rng.random_range(-0.3..0.3),
+                rng.random_range(-0.1..0.3),
+            );
+        let observation = skills::Observation {
+            end_effector: p,
+            reference: OBJECT,
+            openness: 100.0,
+            states: states(),
+        };
+        assert_eq!(
+            skill.next_movement(&observation, "reached"),
+            loaded.next_movement(&observation, "reached")
+        );
+    }
+    // Learning is deterministic: the same demos give the same file.
+    let (again, _) = reach_skill();
+    assert_eq!(again.to_json(), skill.to_json());
+}
+
+#[test]
+fn skill_file_errors_are_clear() {
+    let (skill, demos) = reach_skill();
+    let dir = tempfile::tempdir().expect("tempdir");
+    let json = skill.to_json();
+    let path = dir.path().join("v2.json");
+    std::fs::write(&path, json.replacen("\"format_version\": 1", "\"format_version\": 2", 1))
+        .expect("write");
+    let err = Skill::load(&path).expect_err("version 2");
+    assert!(matches!(err, skills::Error::SkillVersion { found: 2, expected: 1, .. }), "{err}");
+    assert!(err.to_string().contains("v2.json"), "{err}");
+
+    let path = dir.path().join("cut.json");
+    std::fs::write(&path, &json[..json.len() / 2]).expect("write");
+    let err = Skill::load(&path).expect_err("truncated");
+    assert!(matches!(err, skills::Error::SkillFile { .. }), "{err}");
+    assert!(err.to_string().contains("line"), "{err}");
+
+    let mut other = demos.clone();
+    other[0].samples[3].end_effector.x += 0.001;
+    let err = skill.check_demos(&other).expect_err("hash mismatch");
+    assert!(matches!(err, skills::Error::DemoHashMismatch { .. }), "{err}");
+    assert!(skill.check_demos(&demos[..4]).is_err());
+}
+
+#[test]
+fn learning_refuses_a_demo_without_the_reference_object() {
+    let demos = reach_demos(2, 1, "reached");
+    let config = SkillConfig::builder("pan").build().expect("config");
+    let err = Skill::learn(&demos, &config).expect_err("no pan");
+    assert!(matches!(err, skills::Error::MissingObject { .. }), "{err}");
+    assert!(err.to_string().contains("`pan`"), "{err}");
+    let config = SkillConfig::builder("croissant").states(["temperature"]).build().expect("config");
+    let err = Skill::learn(&demos, &config).expect_err("no temperature");
+    assert!(err.to_string().contains("`temperature`"), "{err}");
+    assert!(SkillConfig::builder("croissant").coarse(1, 0.4).build().is_err());
+    assert!(Skill::learn(&[], &SkillConfig::builder("croissant").build().expect("c")).is_err());
+}
