@@ -1,0 +1,546 @@
+//! Perturbations (paper experiment 2): external changes to the world during a run — an object
+//! moved, the end-effector pushed away or held still, a stove switched, the sensor noise changed —
+//! and schedules that say when they happen.
+//!
+//! A [`Schedule`] is a sequence: each entry's trigger is watched only once the entry before it has
+//! fired, and each fires once. Triggers: a time, an action (phase, see [`crate::World::set_phase`])
+//! having run for some seconds, or the end-effector coming within a distance of an object's
+//! centre (optionally only during a phase). Every perturbation applied is reported as
+//! [`crate::Event::Perturbed`].
+//!
+//! Schedule files (YAML):
+//!
+//! ```yaml
+//! perturbations:
+//!   - when: { phase: grasp, after: 1.0 }          # or { at: 2.5 } or { near: croissant, within: 0.1, phase: grasp }
+//!     do: { move: { object: croissant, onto: stove2 } }     # or at: [x, y]
+//!   - when: { at: 3.0 }
+//!     do: { displace_end_effector: [0.10, 0.0, 0.05] }
+//!   - when: { at: 4.0 }
+//!     do: { hold_end_effector: 1.5 }                  # seconds
+//!   - when: { at: 6.0 }
+//!     do: { switch_stove: { stove: stove4, lit: false } }
+//!   - when: { at: 7.0 }
+//!     do: { set_noise: 0.005 }                        # metres
+//! ```
+
+use std::path::Path;
+
+use nalgebra::{Vector2, Vector3};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+use crate::error::Error;
+use crate::event::Event;
+use crate::object::{Kind, Object, ObjectId};
+use crate::rules::reach::clip_to_reach;
+use crate::scene::Scene;
+use crate::world::World;
+
+/// Where a moved object is put.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Placement {
+    /// At this point of the table plane [x, y], resting on what lies there (else the table).
+    At(Vector2<f64>),
+    /// Centred on this object, resting on the topmost thing there (onto a stove that carries a
+    /// pan means into the pan).
+    Onto(ObjectId),
+}
+
+/// One external change to the world.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Perturbation {
+    /// Move an object (with what rests on it); a held object is taken out of the gripper.
+    MoveObject { object: ObjectId, to: Placement },
+    /// Push the end-effector by a vector (clipped to the reach and the table), held object along.
+    DisplaceEndEffector { by: Vector3<f64> },
+    /// Hold the end-effector and gripper still for this many seconds (the temporal perturbation).
+    HoldEndEffector { seconds: f64 },
+    /// Switch a stove on or off.
+    SwitchStove { stove: ObjectId, lit: bool },
+    /// Set the standard deviation of the position noise, metres.
+    SetNoise { sigma: f64 },
+}
+
+impl Perturbation {
+    /// A one-line description with object names.
+    pub fn describe(&self, objects: &[Object]) -> String {
+        let name = |id: &ObjectId| objects.get(id.index()).map_or("?", |o| o.name());
+        match self {
+            Perturbation::MoveObject { object, to: Placement::Onto(target) } => {
+                format!("moved {} onto {}", name(object), name(target))
+            }
+            Perturbation::MoveObject { object, to: Placement::At(xy) } => {
+                format!("moved {} to ({:.3}, {:.3})", name(object), xy.x, xy.y)
+            }
+            Perturbation::DisplaceEndEffector { by } => {
+                format!("displaced the end-effector by ({:.3}, {:.3}, {:.3})", by.x, by.y, by.z)
+            }
+            Perturbation::HoldEndEffector { seconds } => {
+                format!("held the end-effector still for {seconds:.2} s")
+            }
+            Perturbation::SwitchStove { stove, lit } => {
+                format!("switched {} {}", name(stove), if *lit { "on" } else { "off" })
+            }
+            Perturbation::SetNoise { sigma } => format!("set the position noise to {sigma:.4} m"),
+        }
+    }
+}
+
+/// When a scheduled perturbation fires.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Trigger {
+    /// At this time (seconds since the world started).
+    At { time: f64 },
+    /// When the phase (action) `phase` has run for `seconds`.
+    PhaseFor { phase: String, seconds: f64 },
+    /// When the end-effector is within `within` metres of the object's centre (during `phase`
+    /// only, when given).
+    Near { object: ObjectId, within: f64, phase: Option<String> },
+}
+
+/// A perturbation and its trigger.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Scheduled {
+    pub trigger: Trigger,
+    pub perturbation: Perturbation,
+}
+
+/// A sequence of scheduled perturbations (see the module documentation).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct Schedule {
+    entries: Vec<Scheduled>,
+}
+
+/// The named schedules of the paper's experiment 2 (kitchen scene).
+pub const SCHEDULE_NAMES: [&str; 2] = ["croissant-and-pan-moved", "displaced-and-moved-twice"];
+
+/// Parameters of [`Schedule::random`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct RandomPerturbations {
+    /// How many perturbations.
+    pub count: usize,
+    /// They fire at times drawn uniformly in [`start`, `end`] seconds (of the phase, if given).
+    pub start: f64,
+    pub end: f64,
+    /// Measure times from the start of this phase instead of the world's start.
+    pub phase: Option<String>,
+    /// Largest end-effector displacement, metres.
+    pub max_displacement: f64,
+}
+
+impl Default for RandomPerturbations {
+    fn default() -> Self {
+        Self { count: 3, start: 0.5, end: 5.0, phase: None, max_displacement: 0.15 }
+    }
+}
+
+impl Schedule {
+    /// An empty schedule.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Appends an entry (it is watched once the previous ones have fired).
+    pub fn push(&mut self, trigger: Trigger, perturbation: Perturbation) -> &mut Self {
+        self.entries.push(Scheduled { trigger, perturbation });
+        self
+    }
+
+    pub fn entries(&self) -> &[Scheduled] {
+        &self.entries
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.entries.is_empty()
+    }
+
+    /// One of [`SCHEDULE_NAMES`], for a scene with the kitchen's objects.
+    ///
+    /// - `croissant-and-pan-moved` (Figure 9a): during `grasp`, when the end-effector comes within
+    ///   10 cm of the croissant, the croissant is moved onto stove 2; during `release`, when the
+    ///   end-effector comes within 15 cm of the pan, the pan is moved onto stove 3.
+    /// - `displaced-and-moved-twice` (Figure 9b), all during `grasp`: within 12 cm of the croissant
+    ///   it is moved onto stove 3; within 15 cm the end-effector is pushed 15 cm away (and 5 cm
+    ///   up); within 12 cm the croissant is moved into the pan (stove 4); within 15 cm the
+    ///   end-effector is pushed 25 cm to the left; within 15 cm it is pushed back 8 cm and up 8 cm.
+    pub fn named(name: &str, scene: &Scene) -> Result<Schedule, Error> {
+        let id = |n: &str| scene.require(n, &format!("schedule `{name}`"), 0);
+        let near = |object, within, phase: &str| Trigger::Near {
+            object,
+            within,
+            phase: Some(phase.to_owned()),
+        };
+        let mut s = Schedule::new();
+        match name {
+            "croissant-and-pan-moved" => {
+                let (croissant, pan) = (id("croissant")?, id("pan")?);
+                s.push(
+                    near(croissant, 0.10, "grasp"),
+                    Perturbation::MoveObject {
+                        object: croissant,
+                        to: Placement::Onto(id("stove2")?),
+                    },
+                );
+                s.push(
+                    near(pan, 0.15, "release"),
+                    Perturbation::MoveObject { object: pan, to: Placement::Onto(id("stove3")?) },
+                );
+            }
+            "displaced-and-moved-twice" => {
+                let croissant = id("croissant")?;
+                let displace =
+                    |x, y, z| Perturbation::DisplaceEndEffector { by: Vector3::new(x, y, z) };
+                s.push(
+                    near(croissant, 0.12, "grasp"),
+                    Perturbation::MoveObject {
+                        object: croissant,
+                        to: Placement::Onto(id("stove3")?),
+                    },
+                );
+                s.push(near(croissant, 0.15, "grasp"), displace(0.15, 0.0, 0.05));
+                s.push(
+                    near(croissant, 0.12, "grasp"),
+                    Perturbation::MoveObject { object: croissant, to: Placement::Onto(id("pan")?) },
+                );
+                s.push(near(croissant, 0.15, "grasp"), displace(0.0, 0.25, 0.0));
+                s.push(near(croissant, 0.15, "grasp"), displace(-0.08, 0.0, 0.08));
+            }
+            _ => {
+                return Err(Error::UnknownName {
+                    what: "perturbation schedule",
+                    name: name.to_owned(),
+                    known: SCHEDULE_NAMES.join(", "),
+                });
+            }
+        }
+        Ok(s)
+    }
+
+    /// A schedule drawn from `seed`: `count` perturbations at sorted random times, each one of
+    /// moving a food or container onto a random stove, displacing the end-effector (up to
+    /// `max_displacement`), holding it still (0.5–2 s), switching a random stove, or setting the
+    /// noise (0–5 mm). Kinds the scene has no objects for are not drawn.
+    pub fn random(scene: &Scene, seed: u64, spec: &RandomPerturbations) -> Schedule {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let ids = |kinds: &[Kind]| -> Vec<ObjectId> {
+            scene
+                .objects()
+                .iter()
+                .enumerate()
+                .filter(|(_, o)| kinds.contains(&o.kind()))
+                .map(|(i, _)| ObjectId(i as u16))
+                .collect()
+        };
+        let movable = ids(&[Kind::Food, Kind::Container, Kind::Block]);
+        let stoves = ids(&[Kind::Stove]);
+        let region = scene.start_region();
+        let mut times: Vec<f64> = (0..spec.count)
+            .map(|_| rng.random_range(spec.start..=spec.end.max(spec.start)))
+            .collect();
+        times.sort_by(f64::total_cmp);
+        let mut s = Schedule::new();
+        for time in times {
+            let perturbation = loop {
+                match rng.random_range(0..5) {
+                    0 if !movable.is_empty() => {
+                        let object = movable[rng.random_range(0..movable.len())];
+                        let to = if !stoves.is_empty() && rng.random_bool(0.5) {
+                            Placement::Onto(stoves[rng.random_range(0..stoves.len())])
+                        } else {
+                            Placement::At(Vector2::new(
+                                rng.random_range(region.min[0]..=region.max[0]),
+                                rng.random_range(region.min[1]..=region.max[1]),
+                            ))
+                        };
+                        break Perturbation::MoveObject { object, to };
+                    }
+                    1 => {
+                        let length = rng.random_range(0.3..=1.0) * spec.max_displacement;
+                        let v = Vector3::new(
+                            crate::noise::standard_normal(&mut rng),
+                            crate::noise::standard_normal(&mut rng),
+                            crate::noise::standard_normal(&mut rng),
+                        );
+                        let by =
+                            if v.norm() > 0.0 { v / v.norm() * length } else { Vector3::zeros() };
+                        break Perturbation::DisplaceEndEffector { by };
+                    }
+                    2 => {
+                        break Perturbation::HoldEndEffector {
+                            seconds: rng.random_range(0.5..=2.0),
+                        };
+                    }
+                    3 if !stoves.is_empty() => {
+                        let stove = stoves[rng.random_range(0..stoves.len())];
+                        break Perturbation::SwitchStove { stove, lit: rng.random_bool(0.5) };
+                    }
+                    4 => break Perturbation::SetNoise { sigma: rng.random_range(0.0..=0.005) },
+                    _ => {}
+                }
+            };
+            let trigger = match &spec.phase {
+                Some(phase) => Trigger::PhaseFor { phase: phase.clone(), seconds: time },
+                None => Trigger::At { time },
+            };
+            s.push(trigger, perturbation);
+        }
+        s
+    }
+
+    /// Reads a schedule file, resolving object names in `scene`.
+    pub fn from_yaml_file(path: impl AsRef<Path>, scene: &Scene) -> Result<Schedule, Error> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path)
+            .map_err(|source| Error::Io { path: path.to_owned(), source })?;
+        Schedule::from_yaml_str(&text, &path.display().to_string(), scene)
+    }
+
+    /// Parses a schedule from YAML text (`origin` names it in errors).
+    pub fn from_yaml_str(text: &str, origin: &str, scene: &Scene) -> Result<Schedule, Error> {
+        let file: ScheduleFile = serde_yaml::from_str(text).map_err(|e| Error::yaml(origin, &e))?;
+        let entry_lines: Vec<usize> = text
+            .lines()
+            .enumerate()
+            .filter(|(_, l)| {
+                let t = l.trim_start();
+                t.starts_with("- when:") || t.starts_with("- do:")
+            })
+            .map(|(i, _)| i + 1)
+            .collect();
+        let mut s = Schedule::new();
+        for (n, entry) in file.perturbations.iter().enumerate() {
+            let line = entry_lines.get(n).copied().unwrap_or(0);
+            let referrer = format!("perturbation {}", n + 1);
+            let bad = |message: String| Error::InvalidValue {
+                origin: origin.to_owned(),
+                line,
+                object: String::new(),
+                message: format!("{referrer}: {message}"),
+            };
+            let lookup = |name: &str| {
+                scene.require(name, &referrer, line).map_err(|e| match e {
+                    Error::UnknownObject { line, referrer, name, known, .. } => {
+                        Error::UnknownObject {
+                            origin: origin.to_owned(),
+                            line,
+                            referrer,
+                            name,
+                            known,
+                        }
+                    }
+                    other => other,
+                })
+            };
+            let w = &entry.when;
+            let non_negative = |what: &str, v: f64| {
+                if v.is_finite() && v >= 0.0 {
+                    Ok(v)
+                } else {
+                    Err(bad(format!("{what} must be ≥ 0, not {v}")))
+                }
+            };
+            let trigger = match (w.at, &w.phase, w.after, &w.near, w.within) {
+                (Some(time), None, None, None, None) => {
+                    Trigger::At { time: non_negative("at", time)? }
+                }
+                (None, Some(phase), Some(after), None, None) => Trigger::PhaseFor {
+                    phase: phase.clone(),
+                    seconds: non_negative("after", after)?,
+                },
+                (None, phase, None, Some(near), Some(within)) => Trigger::Near {
+                    object: lookup(near)?,
+                    within: non_negative("within", within)?,
+                    phase: phase.clone(),
+                },
+                _ => {
+                    return Err(bad(
+                        "`when` takes `{ at: SECONDS }`, `{ phase: ACTION, after: SECONDS }` or \
+                         `{ near: OBJECT, within: METRES }` (optionally with `phase`)"
+                            .to_owned(),
+                    ));
+                }
+            };
+            let perturbation = match &entry.action {
+                Action::Move { object, onto, at } => {
+                    let object = lookup(object)?;
+                    let to = match (onto, at) {
+                        (Some(target), None) => Placement::Onto(lookup(target)?),
+                        (None, Some([x, y])) if x.is_finite() && y.is_finite() => {
+                            Placement::At(Vector2::new(*x, *y))
+                        }
+                        _ => {
+                            return Err(bad(
+                                "`move` takes `onto: OBJECT` or `at: [x, y]`".to_owned()
+                            ));
+                        }
+                    };
+                    Perturbation::MoveObject { object, to }
+                }
+                Action::DisplaceEndEffector(v) => {
+                    if v.iter().any(|c| !c.is_finite()) {
+                        return Err(bad("displacement must be finite".to_owned()));
+                    }
+                    Perturbation::DisplaceEndEffector { by: Vector3::from(*v) }
+                }
+                Action::HoldEndEffector(seconds) => Perturbation::HoldEndEffector {
+                    seconds: non_negative("hold_end_effector", *seconds)?,
+                },
+                Action::SwitchStove { stove, lit } => {
+                    let id = lookup(stove)?;
+                    if scene.objects()[id.index()].kind() != Kind::Stove {
+                        return Err(bad(format!("`{stove}` is not a stove")));
+                    }
+                    Perturbation::SwitchStove { stove: id, lit: *lit }
+                }
+                Action::SetNoise(sigma) => {
+                    Perturbation::SetNoise { sigma: non_negative("set_noise", *sigma)? }
+                }
+            };
+            s.push(trigger, perturbation);
+        }
+        Ok(s)
+    }
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ScheduleFile {
+    perturbations: Vec<Entry>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Entry {
+    when: When,
+    #[serde(rename = "do", with = "serde_yaml::with::singleton_map")]
+    action: Action,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct When {
+    at: Option<f64>,
+    phase: Option<String>,
+    after: Option<f64>,
+    near: Option<String>,
+    within: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+enum Action {
+    Move {
+        object: String,
+        #[serde(default)]
+        onto: Option<String>,
+        #[serde(default)]
+        at: Option<[f64; 2]>,
+    },
+    DisplaceEndEffector([f64; 3]),
+    HoldEndEffector(f64),
+    SwitchStove {
+        stove: String,
+        lit: bool,
+    },
+    SetNoise(f64),
+}
+
+/// A schedule installed in a world: which entry is next, and whether the running phase is the one
+/// it waits for (computed when the phase changes, so that steps compare no strings).
+#[derive(Debug, Clone, Default)]
+pub(crate) struct ArmedSchedule {
+    entries: Vec<Scheduled>,
+    next: usize,
+    phase_matches: bool,
+}
+
+impl ArmedSchedule {
+    pub(crate) fn new(schedule: Schedule, phase: Option<&str>) -> Self {
+        let mut armed = Self { entries: schedule.entries, next: 0, phase_matches: false };
+        armed.set_phase(phase);
+        armed
+    }
+
+    pub(crate) fn set_phase(&mut self, phase: Option<&str>) {
+        self.phase_matches = match self.entries.get(self.next).map(|e| &e.trigger) {
+            Some(Trigger::PhaseFor { phase: wanted, .. })
+            | Some(Trigger::Near { phase: Some(wanted), .. }) => phase == Some(wanted.as_str()),
+            _ => false,
+        };
+    }
+
+    /// How many entries have fired.
+    pub(crate) fn fired(&self) -> usize {
+        self.next
+    }
+}
+
+impl World {
+    /// Fires the schedule's next entries while their triggers hold.
+    pub(crate) fn fire_due_perturbations(&mut self) {
+        let now = self.time();
+        let slack = self.time_step / 2.0;
+        while let Some(entry) = self.schedule.entries.get(self.schedule.next) {
+            let due = match &entry.trigger {
+                Trigger::At { time } => now >= time - slack,
+                Trigger::PhaseFor { seconds, .. } => {
+                    self.schedule.phase_matches && now - self.phase_started >= seconds - slack
+                }
+                Trigger::Near { object, within, phase } => {
+                    (phase.is_none() || self.schedule.phase_matches)
+                        && (self.objects[object.index()].centre() - self.ee.position).norm()
+                            <= *within
+                }
+            };
+            if !due {
+                break;
+            }
+            let perturbation = entry.perturbation;
+            self.schedule.next += 1;
+            let phase = self.phase.take();
+            self.schedule.set_phase(phase.as_deref());
+            self.phase = phase;
+            self.apply_perturbation(&perturbation);
+        }
+    }
+
+    /// How many entries of the installed schedule have fired.
+    pub fn perturbations_fired(&self) -> usize {
+        self.schedule.fired()
+    }
+
+    pub(crate) fn apply_perturbation(&mut self, perturbation: &Perturbation) {
+        self.events.push(Event::Perturbed { perturbation: *perturbation });
+        match *perturbation {
+            Perturbation::MoveObject { object, to } => {
+                if self.ee.attached == Some(object) {
+                    self.ee.attached = None;
+                }
+                let xy = match to {
+                    Placement::At(xy) => xy,
+                    Placement::Onto(target) => self.objects[target.index()].xy(),
+                };
+                self.settle_at(object, xy);
+            }
+            Perturbation::DisplaceEndEffector { by } => {
+                let mut p = clip_to_reach(self.ee.position + by, &self.robot);
+                p.z = p.z.max(self.table.top + self.robot.radius);
+                self.ee.position = p;
+                self.carry_attached();
+            }
+            Perturbation::HoldEndEffector { seconds } => {
+                self.ee.held_until = self.time() + seconds;
+            }
+            Perturbation::SwitchStove { stove, lit } => {
+                self.objects[stove.index()].lit = lit;
+                self.events.push(Event::StoveSwitched { stove, lit });
+            }
+            Perturbation::SetNoise { sigma } => self.noise.sigma = sigma,
+        }
+    }
+}
