@@ -266,7 +266,7 @@ pub struct PredicateDecl {
     /// The predicate's name.
     pub name: String,
     /// Its typed parameters (names may repeat, as some IPC files do: `(in ?obj ?obj)`).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub parameters: Vec<TypedName>,
     /// Where it is declared.
     #[serde(skip)]
@@ -281,7 +281,7 @@ pub struct FunctionDecl {
     /// The function's name.
     pub name: String,
     /// Its typed parameters.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub parameters: Vec<TypedName>,
     /// Where it is declared.
     #[serde(skip)]
@@ -550,13 +550,13 @@ pub struct Action {
     /// The action's name.
     pub name: String,
     /// Its typed parameters.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub parameters: Vec<TypedName>,
     /// What must hold to apply it ([`Condition::True`] when absent).
     #[serde(default = "condition_true")]
     pub precondition: Condition,
     /// What applying it changes.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub effect: Vec<Effect>,
     /// Where it is declared (its name).
     #[serde(skip)]
@@ -574,19 +574,19 @@ pub struct Domain {
     /// The domain's name.
     pub name: String,
     /// Its declared requirements (possibly fewer or more than it uses; planner infers from use).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub requirements: Vec<Requirement>,
     /// Its types, each with its parents. `object` is implicit and never listed.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub types: Vec<TypeDecl>,
     /// Its constants, usable in actions and in every problem.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub constants: Vec<TypedName>,
     /// Its predicates.
     #[serde(default)]
     pub predicates: Vec<PredicateDecl>,
     /// Its numeric functions (action costs only).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub functions: Vec<FunctionDecl>,
     /// Its action schemas.
     #[serde(default)]

@@ -3,8 +3,23 @@
 //! Front end (parsing, AST, YAML, semantic checks) and back end (grounding, heuristics, search,
 //! validation) live in separate files; this file only declares modules and re-exports the public API.
 
+// Front end: AST, PDDL and YAML readers and writers, semantic checks, loading.
 mod ast;
+mod check;
+mod error;
+mod load;
+mod parse;
+mod write;
+mod yaml;
 
+pub use check::{check_domain, check_problem};
+pub use error::{Error, Location, NameKind, Snippet, Source, locate};
+pub use load::{
+    Format, domain_candidates, load, load_document, load_domain, parse_document, read_source,
+};
+pub use parse::{MAX_NESTING, parse_pddl};
+pub use write::{write_document, write_domain, write_problem};
+pub use yaml::{parse_yaml, to_yaml};
 pub use ast::{
     Action, Atom, Condition, CostExpr, Document, Domain, Effect, FunctionDecl, FunctionTerm,
     InitFact, Metric, PredicateDecl, Problem, Requirement, Span, TOTAL_COST, Term, TypeDecl,

@@ -1,0 +1,576 @@
+//! Semantic checks before planning: every name declared once and defined where used, arities,
+//! types, the type hierarchy acyclic, functions used as action costs only, the problem posed in
+//! the domain loaded. The first error found is returned, located in its source.
+//!
+//! As Fast Downward, the checks do not enforce `:requirements` (requirements are inferred from
+//! use) and do not type-check variables against predicate parameters (an ill-typed atom is merely
+//! never true); they do type-check constants and objects, whose types are known.
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use crate::ast::{
+    Atom, Condition, CostExpr, Domain, Effect, FunctionTerm, InitFact, Problem, Span, TOTAL_COST,
+    Term, TypeRef, TypedName,
+};
+use crate::error::{Error, NameKind, Source};
+
+/// Checks a domain on its own.
+pub fn check_domain(domain: &Domain, source: &Source) -> Result<(), Error> {
+    let checker = Checker::new(domain, source, &[])?;
+    checker.domain()
+}
+
+/// Checks a problem against its domain (which should have passed [`check_domain`]).
+/// `source` is the problem's source.
+pub fn check_problem(domain: &Domain, problem: &Problem, source: &Source) -> Result<(), Error> {
+    let ctx = Locator { source };
+    if problem.domain != domain.name {
+        let (src, span) = source.at(problem.domain_span, &problem.domain);
+        return Err(Error::DomainMismatch {
+            problem_domain: problem.domain.clone(),
+            domain: domain.name.clone(),
+            src,
+            span,
+        });
+    }
+    // Objects: valid names, defined types, no duplicates among themselves. An object repeating
+    // a domain constant with the same type is accepted (IPC files do this); with another type it
+    // is a duplicate.
+    let mut seen: BTreeMap<&str, &TypedName> = BTreeMap::new();
+    for constant in &domain.constants {
+        seen.insert(&constant.name, constant);
+    }
+    let constants: BTreeSet<&str> = domain.constants.iter().map(|c| c.name.as_str()).collect();
+    let mut objects: Vec<TypedName> = domain.constants.clone();
+    for object in &problem.objects {
+        ctx.name(&object.name, object.span, false)?;
+        let checker = Checker::new(domain, source, &[])?;
+        checker.type_ref(&object.ty, object.span)?;
+        if let Some(first) = seen.get(object.name.as_str()) {
+            if !(constants.contains(object.name.as_str()) && first.ty == object.ty) {
+                return Err(ctx.duplicate(NameKind::Object, &object.name, object.span, first.span));
+            }
+            continue;
+        }
+        seen.insert(&object.name, object);
+        objects.push(object.clone());
+    }
+    let mut checker = Checker::new(domain, source, &objects)?;
+    checker.object_kind = NameKind::Object;
+    for fact in &problem.init {
+        match fact {
+            InitFact::Atom(atom) => checker.atom(atom, &[])?,
+            InitFact::Value { function, .. } => {
+                if function.function == TOTAL_COST && !function.terms.is_empty() {
+                    return Err(ctx.misuse(
+                        function.span,
+                        &function.function,
+                        format!(
+                            "`{TOTAL_COST}` takes no arguments, found {}",
+                            function.terms.len()
+                        ),
+                    ));
+                }
+                checker.function_term(function, &[])?;
+            }
+        }
+    }
+    checker.condition(&problem.goal, &[])?;
+    if problem.metric.is_some() && !domain.functions.iter().any(|f| f.name == TOTAL_COST) {
+        return Err(ctx.misuse(
+            problem.span,
+            &problem.name,
+            format!(
+                "the metric minimizes `{TOTAL_COST}`, which the domain does not declare; expected `(:functions ({TOTAL_COST}) - number)` in the domain"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Builds located errors.
+struct Locator<'s> {
+    source: &'s Source,
+}
+
+impl Locator<'_> {
+    fn first_span(&self, span: Span) -> Option<miette::SourceSpan> {
+        span.is_known().then(|| (span.start, span.end - span.start).into())
+    }
+
+    fn duplicate(&self, kind: NameKind, name: &str, span: Span, first: Span) -> Error {
+        let (src, here) = self.source.at(span, name);
+        Error::Duplicate {
+            kind,
+            name: name.to_owned(),
+            src,
+            span: here,
+            first: self.first_span(first),
+        }
+    }
+
+    fn undefined(&self, kind: NameKind, name: &str, span: Span, expected: String) -> Error {
+        let (src, span) = self.source.at(span, name);
+        Error::Undefined { kind, name: name.to_owned(), expected, src, span }
+    }
+
+    fn misuse(&self, span: Span, hint: &str, message: String) -> Error {
+        let (src, span) = self.source.at(span, hint);
+        Error::FunctionMisuse { message, src, span }
+    }
+
+    /// A PDDL name (or `?name` for a variable): what the grammar accepts, checked for YAML.
+    fn name(&self, name: &str, span: Span, variable: bool) -> Result<(), Error> {
+        let bare = if variable { name.strip_prefix('?') } else { Some(name) };
+        let valid = bare.is_some_and(|bare| {
+            let mut chars = bare.chars();
+            chars.next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+                && chars.all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
+        });
+        if valid {
+            return Ok(());
+        }
+        let (src, span) = self.source.at(span, name);
+        let expected = if variable {
+            format!(
+                "a variable: `?` then a letter, then letters, digits, `-` or `_`; found `{name}`"
+            )
+        } else {
+            format!("a name: a letter, then letters, digits, `-` or `_`; found `{name}`")
+        };
+        Err(Error::Syntax { expected, src, span })
+    }
+}
+
+/// Lists names for an `expected ...` message, a few at most.
+fn one_of<'a>(names: impl IntoIterator<Item = &'a str>, none: &str) -> String {
+    let names: Vec<&str> = names.into_iter().collect();
+    match names.len() {
+        0 => none.to_owned(),
+        1..=12 => format!("one of: {}", names.join(", ")),
+        n => format!("one of: {}, ... ({n} in all)", names[..12].join(", ")),
+    }
+}
+
+struct Checker<'a> {
+    domain: &'a Domain,
+    at: Locator<'a>,
+    types: BTreeSet<&'a str>,
+    objects: BTreeMap<String, TypeRef>,
+    /// `constant` in a domain, `object` in a problem, for messages.
+    object_kind: NameKind,
+}
+
+impl<'a> Checker<'a> {
+    fn new(domain: &'a Domain, source: &'a Source, objects: &[TypedName]) -> Result<Self, Error> {
+        let mut types: BTreeSet<&str> = domain.types.iter().map(|t| t.name.as_str()).collect();
+        types.insert(TypeRef::OBJECT);
+        let objects = if objects.is_empty() { &domain.constants[..] } else { objects };
+        Ok(Self {
+            domain,
+            at: Locator { source },
+            types,
+            objects: objects.iter().map(|o| (o.name.clone(), o.ty.clone())).collect(),
+            object_kind: NameKind::Constant,
+        })
+    }
+
+    fn domain(&self) -> Result<(), Error> {
+        let domain = self.domain;
+        self.at.name(&domain.name, domain.span, false)?;
+        self.types()?;
+        let mut constants: BTreeMap<&str, Span> = BTreeMap::new();
+        for constant in &domain.constants {
+            self.at.name(&constant.name, constant.span, false)?;
+            if let Some(&first) = constants.get(constant.name.as_str()) {
+                return Err(self.at.duplicate(
+                    NameKind::Constant,
+                    &constant.name,
+                    constant.span,
+                    first,
+                ));
+            }
+            constants.insert(&constant.name, constant.span);
+            self.type_ref(&constant.ty, constant.span)?;
+        }
+        let mut predicates: BTreeMap<&str, Span> = BTreeMap::new();
+        for predicate in &domain.predicates {
+            self.at.name(&predicate.name, predicate.span, false)?;
+            if let Some(&first) = predicates.get(predicate.name.as_str()) {
+                return Err(self.at.duplicate(
+                    NameKind::Predicate,
+                    &predicate.name,
+                    predicate.span,
+                    first,
+                ));
+            }
+            predicates.insert(&predicate.name, predicate.span);
+            // Repeated variables are accepted here, as in IPC files: `(in ?obj ?obj)`.
+            self.parameters(&predicate.parameters, false)?;
+        }
+        let mut functions: BTreeMap<&str, Span> = BTreeMap::new();
+        for function in &domain.functions {
+            self.at.name(&function.name, function.span, false)?;
+            if let Some(&first) = functions.get(function.name.as_str()) {
+                return Err(self.at.duplicate(
+                    NameKind::Function,
+                    &function.name,
+                    function.span,
+                    first,
+                ));
+            }
+            if let Some(&first) = predicates.get(function.name.as_str()) {
+                return Err(self.at.duplicate(
+                    NameKind::Function,
+                    &function.name,
+                    function.span,
+                    first,
+                ));
+            }
+            functions.insert(&function.name, function.span);
+            if function.name == TOTAL_COST && !function.parameters.is_empty() {
+                return Err(self.at.misuse(
+                    function.span,
+                    &function.name,
+                    format!("`{TOTAL_COST}` is the plan's cost and takes no parameters; expected `({TOTAL_COST})`"),
+                ));
+            }
+            self.parameters(&function.parameters, false)?;
+        }
+        let mut actions: BTreeMap<&str, Span> = BTreeMap::new();
+        for action in &domain.actions {
+            self.at.name(&action.name, action.span, false)?;
+            if let Some(&first) = actions.get(action.name.as_str()) {
+                return Err(self.at.duplicate(NameKind::Action, &action.name, action.span, first));
+            }
+            actions.insert(&action.name, action.span);
+            self.parameters(&action.parameters, true)?;
+            let scope: Vec<&TypedName> = action.parameters.iter().collect();
+            self.condition(&action.precondition, &scope)?;
+            for effect in &action.effect {
+                self.effect(effect, &scope)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Types: valid unique names, defined parents, no cycle.
+    fn types(&self) -> Result<(), Error> {
+        let mut seen: BTreeMap<&str, Span> = BTreeMap::new();
+        for decl in &self.domain.types {
+            self.at.name(&decl.name, decl.span, false)?;
+            if let Some(&first) = seen.get(decl.name.as_str()) {
+                return Err(self.at.duplicate(NameKind::Type, &decl.name, decl.span, first));
+            }
+            seen.insert(&decl.name, decl.span);
+            if decl.name == TypeRef::OBJECT && !decl.parents.is_empty() {
+                let (src, span) = self.at.source.at(decl.span, &decl.name);
+                return Err(Error::TypeCycle {
+                    cycle: format!("object - {}", decl.parents.join(", ")),
+                    src,
+                    span,
+                });
+            }
+            for parent in &decl.parents {
+                if !self.types.contains(parent.as_str()) {
+                    return Err(self.at.undefined(
+                        NameKind::Type,
+                        parent,
+                        decl.span,
+                        one_of(self.types.iter().copied(), "a declared type"),
+                    ));
+                }
+            }
+        }
+        // A cycle: depth-first search over parent edges, colouring nodes.
+        let parents: BTreeMap<&str, &[String]> =
+            self.domain.types.iter().map(|t| (t.name.as_str(), t.parents.as_slice())).collect();
+        let mut done: BTreeSet<&str> = BTreeSet::new();
+        for decl in &self.domain.types {
+            let mut path: Vec<&str> = Vec::new();
+            if let Some(cycle) = find_cycle(&decl.name, &parents, &mut path, &mut done) {
+                let first = self.domain.types.iter().find(|t| t.name == cycle[0]);
+                let span = first.map_or(Span::UNKNOWN, |t| t.span);
+                let (src, span) = self.at.source.at(span, cycle[0]);
+                return Err(Error::TypeCycle { cycle: cycle.join(" - "), src, span });
+            }
+        }
+        Ok(())
+    }
+
+    fn type_ref(&self, ty: &TypeRef, span: Span) -> Result<(), Error> {
+        for name in ty.names() {
+            if !self.types.contains(name.as_str()) {
+                return Err(self.at.undefined(
+                    NameKind::Type,
+                    name,
+                    span,
+                    one_of(self.types.iter().copied(), "a declared type"),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Parameter lists: variable names, defined types, and (for actions and quantifiers) no name
+    /// twice.
+    fn parameters(&self, parameters: &[TypedName], unique: bool) -> Result<(), Error> {
+        let mut seen: BTreeMap<&str, Span> = BTreeMap::new();
+        for parameter in parameters {
+            self.at.name(&parameter.name, parameter.span, true)?;
+            if unique {
+                if let Some(&first) = seen.get(parameter.name.as_str()) {
+                    return Err(self.at.duplicate(
+                        NameKind::Parameter,
+                        &parameter.name,
+                        parameter.span,
+                        first,
+                    ));
+                }
+                seen.insert(&parameter.name, parameter.span);
+            }
+            self.type_ref(&parameter.ty, parameter.span)?;
+        }
+        Ok(())
+    }
+
+    fn term(
+        &self,
+        term: &Term,
+        scope: &[&TypedName],
+        span: Span,
+    ) -> Result<Option<TypeRef>, Error> {
+        match term {
+            Term::Variable(name) => {
+                self.at.name(name, span, true)?;
+                match scope.iter().rev().find(|p| p.name == *name) {
+                    Some(p) => Ok(Some(p.ty.clone())),
+                    None => Err(self.at.undefined(
+                        NameKind::Variable,
+                        name,
+                        span,
+                        one_of(
+                            scope.iter().map(|p| p.name.as_str()),
+                            "no variable here (none is bound: a ground atom)",
+                        ),
+                    )),
+                }
+            }
+            Term::Constant(name) => {
+                self.at.name(name, span, false)?;
+                match self.objects.get(name) {
+                    Some(ty) => Ok(Some(ty.clone())),
+                    None => Err(self.at.undefined(
+                        self.object_kind,
+                        name,
+                        span,
+                        one_of(
+                            self.objects.keys().map(String::as_str),
+                            "a declared constant or object (none are declared)",
+                        ),
+                    )),
+                }
+            }
+        }
+    }
+
+    fn atom(&self, atom: &Atom, scope: &[&TypedName]) -> Result<(), Error> {
+        let Some(predicate) = self.domain.predicate(&atom.predicate) else {
+            if self.domain.functions.iter().any(|f| f.name == atom.predicate) {
+                return Err(self.at.misuse(
+                    atom.span,
+                    &atom.predicate,
+                    format!("`{}` is a numeric function, used here as a predicate; expected a predicate", atom.predicate),
+                ));
+            }
+            return Err(self.at.undefined(
+                NameKind::Predicate,
+                &atom.predicate,
+                atom.span,
+                one_of(
+                    self.domain.predicates.iter().map(|p| p.name.as_str()),
+                    "a declared predicate (none are declared)",
+                ),
+            ));
+        };
+        if predicate.parameters.len() != atom.terms.len() {
+            let (src, span) = self.at.source.at(atom.span, &atom.predicate);
+            return Err(Error::Arity {
+                kind: NameKind::Predicate,
+                name: atom.predicate.clone(),
+                expected: predicate.parameters.len(),
+                found: atom.terms.len(),
+                src,
+                span,
+            });
+        }
+        for (i, (term, parameter)) in atom.terms.iter().zip(&predicate.parameters).enumerate() {
+            let ty = self.term(term, scope, atom.span)?;
+            if let (Term::Constant(name), Some(ty)) = (term, ty) {
+                self.fits(name, &ty, &parameter.ty, atom.span, || {
+                    format!("argument {} of predicate `{}`", i + 1, atom.predicate)
+                })?;
+            }
+        }
+        Ok(())
+    }
+
+    /// A constant of type `ty` passed where `expected` is wanted.
+    fn fits(
+        &self,
+        name: &str,
+        ty: &TypeRef,
+        expected: &TypeRef,
+        span: Span,
+        context: impl Fn() -> String,
+    ) -> Result<(), Error> {
+        let fits = ty
+            .names()
+            .iter()
+            .all(|t| expected.names().iter().any(|e| self.domain.is_subtype(t, e)));
+        if fits {
+            return Ok(());
+        }
+        let (src, span) = self.at.source.at(span, name);
+        Err(Error::WrongType {
+            name: name.to_owned(),
+            found: ty.to_string(),
+            expected: expected.to_string(),
+            context: context(),
+            src,
+            span,
+        })
+    }
+
+    fn function_term(&self, term: &FunctionTerm, scope: &[&TypedName]) -> Result<(), Error> {
+        let Some(function) = self.domain.functions.iter().find(|f| f.name == term.function) else {
+            if self.domain.predicate(&term.function).is_some() {
+                return Err(self.at.misuse(
+                    term.span,
+                    &term.function,
+                    format!("`{}` is a predicate, used here as a numeric function; expected a function declared in (:functions ...)", term.function),
+                ));
+            }
+            return Err(self.at.undefined(
+                NameKind::Function,
+                &term.function,
+                term.span,
+                one_of(
+                    self.domain.functions.iter().map(|f| f.name.as_str()),
+                    "a function declared in (:functions ...) (none are declared)",
+                ),
+            ));
+        };
+        if function.parameters.len() != term.terms.len() {
+            let (src, span) = self.at.source.at(term.span, &term.function);
+            return Err(Error::Arity {
+                kind: NameKind::Function,
+                name: term.function.clone(),
+                expected: function.parameters.len(),
+                found: term.terms.len(),
+                src,
+                span,
+            });
+        }
+        for (i, (t, parameter)) in term.terms.iter().zip(&function.parameters).enumerate() {
+            let ty = self.term(t, scope, term.span)?;
+            if let (Term::Constant(name), Some(ty)) = (t, ty) {
+                self.fits(name, &ty, &parameter.ty, term.span, || {
+                    format!("argument {} of function `{}`", i + 1, term.function)
+                })?;
+            }
+        }
+        Ok(())
+    }
+
+    fn condition(&self, condition: &Condition, scope: &[&TypedName]) -> Result<(), Error> {
+        match condition {
+            Condition::True => Ok(()),
+            Condition::And(parts) | Condition::Or(parts) => {
+                parts.iter().try_for_each(|c| self.condition(c, scope))
+            }
+            Condition::Not(inner) => self.condition(inner, scope),
+            Condition::Imply(a, b) => {
+                self.condition(a, scope)?;
+                self.condition(b, scope)
+            }
+            Condition::Exists { variables, condition }
+            | Condition::Forall { variables, condition } => {
+                self.parameters(variables, true)?;
+                let mut inner: Vec<&TypedName> = scope.to_vec();
+                inner.extend(variables.iter());
+                self.condition(condition, &inner)
+            }
+            Condition::Atom(atom) => self.atom(atom, scope),
+            Condition::Equals { left, right, span } => {
+                self.term(left, scope, *span)?;
+                self.term(right, scope, *span)?;
+                Ok(())
+            }
+        }
+    }
+
+    fn effect(&self, effect: &Effect, scope: &[&TypedName]) -> Result<(), Error> {
+        match effect {
+            Effect::Add(atom) | Effect::Delete(atom) => self.atom(atom, scope),
+            Effect::Forall { variables, effects } => {
+                self.parameters(variables, true)?;
+                let mut inner: Vec<&TypedName> = scope.to_vec();
+                inner.extend(variables.iter());
+                effects.iter().try_for_each(|e| self.effect(e, &inner))
+            }
+            Effect::When { condition, effects } => {
+                self.condition(condition, scope)?;
+                effects.iter().try_for_each(|e| self.effect(e, scope))
+            }
+            Effect::IncreaseTotalCost(amount) => {
+                if !self.domain.functions.iter().any(|f| f.name == TOTAL_COST) {
+                    let span = match amount {
+                        CostExpr::Function(term) => term.span,
+                        CostExpr::Number(_) => Span::UNKNOWN,
+                    };
+                    return Err(self.at.misuse(
+                        span,
+                        "increase",
+                        format!("`(increase ({TOTAL_COST}) ...)` in a domain that does not declare `{TOTAL_COST}`; expected `(:functions ({TOTAL_COST}) - number)`"),
+                    ));
+                }
+                match amount {
+                    CostExpr::Number(_) => Ok(()),
+                    CostExpr::Function(term) if term.function == TOTAL_COST => Err(self.at.misuse(
+                        term.span,
+                        &term.function,
+                        format!("an action cost cannot be `{TOTAL_COST}` itself; expected a number or a static function such as `(road-length ?from ?to)`"),
+                    )),
+                    CostExpr::Function(term) => self.function_term(term, scope),
+                }
+            }
+        }
+    }
+}
+
+/// A cycle through `name` in the parent graph, as the list of its types, first repeated last.
+fn find_cycle<'t>(
+    name: &'t str,
+    parents: &BTreeMap<&'t str, &'t [String]>,
+    path: &mut Vec<&'t str>,
+    done: &mut BTreeSet<&'t str>,
+) -> Option<Vec<&'t str>> {
+    if let Some(i) = path.iter().position(|p| *p == name) {
+        let mut cycle = path[i..].to_vec();
+        cycle.push(name);
+        return Some(cycle);
+    }
+    if done.contains(name) {
+        return None;
+    }
+    path.push(name);
+    for parent in parents.get(name).copied().unwrap_or_default() {
+        if let Some(cycle) = find_cycle(parent, parents, path, done) {
+            return Some(cycle);
+        }
+    }
+    path.pop();
+    done.insert(name);
+    None
+}

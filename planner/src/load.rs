@@ -1,0 +1,159 @@
+//! Loading domains and problems from files: the format from the extension (or the content), the
+//! domain found beside the problem as Fast Downward's driver finds it, and the semantic checks.
+
+use std::path::{Path, PathBuf};
+
+use crate::ast::{Document, Domain, Problem};
+use crate::check::{check_domain, check_problem};
+use crate::error::{Error, Source};
+use crate::parse::parse_pddl;
+use crate::yaml::parse_yaml;
+
+/// The two file formats of domains and problems.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Format {
+    /// PDDL, IPC syntax (`.pddl`).
+    Pddl,
+    /// The YAML form of the same AST (`.yaml`, `.yml`).
+    Yaml,
+}
+
+impl Format {
+    /// The format a path's extension names, if it names one.
+    pub fn from_extension(path: &Path) -> Option<Format> {
+        match path.extension()?.to_str()?.to_ascii_lowercase().as_str() {
+            "pddl" => Some(Format::Pddl),
+            "yaml" | "yml" => Some(Format::Yaml),
+            _ => None,
+        }
+    }
+
+    /// The format of `path`: its extension, or else its content (PDDL starts with `(` once
+    /// comments are skipped).
+    pub fn detect(path: &Path, text: &str) -> Format {
+        Format::from_extension(path).unwrap_or_else(|| {
+            let first = text
+                .lines()
+                .map(str::trim_start)
+                .find(|l| !l.is_empty() && !l.starts_with(';') && !l.starts_with('#'));
+            if first.is_some_and(|l| l.starts_with('(')) { Format::Pddl } else { Format::Yaml }
+        })
+    }
+}
+
+/// Reads a file as text, refusing binary data.
+pub fn read_source(path: &Path) -> Result<Source, Error> {
+    let bytes =
+        std::fs::read(path).map_err(|source| Error::Io { path: path.to_owned(), source })?;
+    let name = path.display().to_string();
+    match String::from_utf8(bytes) {
+        Ok(text) => Ok(Source::new(name, text)),
+        Err(error) => Err(Error::NotText { file: name, offset: error.utf8_error().valid_up_to() }),
+    }
+}
+
+/// Parses a source in the given format.
+pub fn parse_document(source: &Source, format: Format) -> Result<Document, Error> {
+    match format {
+        Format::Pddl => parse_pddl(source),
+        Format::Yaml => parse_yaml(source),
+    }
+}
+
+/// Reads and parses one file (no semantic checks): its document and its source.
+pub fn load_document(path: &Path) -> Result<(Document, Source), Error> {
+    let source = read_source(path)?;
+    let document = parse_document(&source, Format::detect(path, source.text()))?;
+    Ok((document, source))
+}
+
+/// Loads and checks a domain file (a file holding a domain and a problem is accepted).
+pub fn load_domain(path: &Path) -> Result<Domain, Error> {
+    let (document, source) = load_document(path)?;
+    let domain = document.domain.ok_or_else(|| Error::Definition {
+        file: source.name().to_owned(),
+        message: "the file holds no domain; expected `(define (domain ...))` or a YAML `domain:`"
+            .to_owned(),
+    })?;
+    check_domain(&domain, &source)?;
+    Ok(domain)
+}
+
+/// The domain files Fast Downward's driver looks for beside a problem, in order, for the
+/// problem's own format first and then the other.
+pub fn domain_candidates(problem_path: &Path) -> Vec<PathBuf> {
+    let dir = problem_path.parent().unwrap_or(Path::new(""));
+    let file = problem_path.file_name().and_then(|f| f.to_str()).unwrap_or_default();
+    let stem = problem_path.file_stem().and_then(|f| f.to_str()).unwrap_or_default();
+    let prefix: String = stem.chars().take(3).collect();
+    let family = |ext: &str| {
+        vec![
+            format!("domain.{ext}"),
+            format!("{stem}-domain.{ext}"),
+            format!("{prefix}-domain.{ext}"),
+            format!("domain_{stem}.{ext}"),
+        ]
+    };
+    let mut names = match Format::from_extension(problem_path) {
+        Some(Format::Yaml) => [family("yaml"), family("yml"), family("pddl")].concat(),
+        _ => [family("pddl"), family("yaml"), family("yml")].concat(),
+    };
+    // `domain_<file>` as Fast Downward writes it, when the problem has another extension.
+    names.push(format!("domain_{file}"));
+    let mut out: Vec<PathBuf> = Vec::new();
+    for name in names {
+        let path = dir.join(name);
+        if path != problem_path && !out.contains(&path) {
+            out.push(path);
+        }
+    }
+    out
+}
+
+/// Loads a problem and its domain, and checks both.
+///
+/// The domain is `domain_path` when given; else the domain in the problem's own file, if it
+/// holds one; else the first of [`domain_candidates`] that exists.
+pub fn load(problem_path: &Path, domain_path: Option<&Path>) -> Result<(Domain, Problem), Error> {
+    let (document, problem_source) = load_document(problem_path)?;
+    let Some(problem) = document.problem else {
+        return Err(Error::Definition {
+            file: problem_source.name().to_owned(),
+            message: if document.domain.is_some() {
+                "the file holds a domain but no problem; expected a problem file (`(define (problem ...))` or a YAML `problem:`)".to_owned()
+            } else {
+                "the file holds no problem; expected `(define (problem ...))` or a YAML `problem:`"
+                    .to_owned()
+            },
+        });
+    };
+    let (domain, domain_source) = match (domain_path, document.domain) {
+        (Some(path), _) => domain_from(path)?,
+        (None, Some(domain)) => (domain, problem_source.clone()),
+        (None, None) => {
+            let tried = domain_candidates(problem_path);
+            match tried.iter().find(|p| p.is_file()) {
+                Some(path) => domain_from(path)?,
+                None => {
+                    return Err(Error::DomainNotFound { problem: problem_path.to_owned(), tried });
+                }
+            }
+        }
+    };
+    check_domain(&domain, &domain_source)?;
+    check_problem(&domain, &problem, &problem_source)?;
+    Ok((domain, problem))
+}
+
+fn domain_from(path: &Path) -> Result<(Domain, Source), Error> {
+    let (document, source) = load_document(path)?;
+    match document.domain {
+        Some(domain) => Ok((domain, source)),
+        None => Err(Error::Definition {
+            file: source.name().to_owned(),
+            message:
+                "the file holds no domain; expected `(define (domain ...))` or a YAML `domain:`"
+                    .to_owned(),
+        }),
+    }
+}
