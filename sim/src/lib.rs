@@ -37,6 +37,7 @@
 //! ```
 
 mod command;
+mod demonstrator;
 mod end_effector;
 mod error;
 mod event;
@@ -50,6 +51,7 @@ mod shape;
 mod world;
 
 pub use command::Command;
+pub use demonstrator::{DEMO_SKILLS, DemoSkill, Direction, Recording, TARGET, Vessel, demonstrate};
 pub use end_effector::{EndEffector, OPEN_THRESHOLD};
 pub use error::Error;
 pub use event::Event;

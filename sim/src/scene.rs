@@ -124,28 +124,25 @@ pub struct StartRegion {
     pub max: [f64; 3],
 }
 
-/// A square grid laid over a maze: which cell a position falls in. Cell `(row, column)` has its
-/// centre at `origin + (row × cell, column × cell)`: rows count along x (away from the robot),
-/// columns along y (to the left).
+/// A square grid laid over a maze (`domains/maze/README.md`): rows count along +x (row 0 nearest
+/// the robot), columns along +y (column 0 the rightmost seen from the robot); cell `(r, c)` is
+/// named `c<r>_<c>` and spans `corner + (r, c) × cell` to `corner + (r + 1, c + 1) × cell`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Grid {
-    /// Centre of cell (0, 0), [x, y], metres.
-    pub origin: [f64; 2],
+    /// The grid's corner with the smallest x and y, [x, y], metres.
+    pub corner: [f64; 2],
     /// Side of a cell, metres.
     pub cell: f64,
     pub rows: usize,
     pub columns: usize,
-    /// Optional cell names, `names[row][column]` (e.g. the PDDL objects `c0_0`...).
-    #[serde(default)]
-    pub names: Vec<Vec<String>>,
 }
 
 impl Grid {
     /// The (row, column) of the cell a position lies in, or `None` off the grid.
     pub fn cell_of(&self, position: Vector3<f64>) -> Option<(usize, usize)> {
-        let row = ((position.x - self.origin[0]) / self.cell).round();
-        let column = ((position.y - self.origin[1]) / self.cell).round();
+        let row = ((position.x - self.corner[0]) / self.cell).floor();
+        let column = ((position.y - self.corner[1]) / self.cell).floor();
         let inside = |v: f64, n: usize| v >= 0.0 && v < n as f64;
         (inside(row, self.rows) && inside(column, self.columns))
             .then_some((row as usize, column as usize))
@@ -154,9 +151,21 @@ impl Grid {
     /// The centre of a cell, [x, y].
     pub fn centre(&self, row: usize, column: usize) -> Vector2<f64> {
         Vector2::new(
-            self.origin[0] + row as f64 * self.cell,
-            self.origin[1] + column as f64 * self.cell,
+            self.corner[0] + (row as f64 + 0.5) * self.cell,
+            self.corner[1] + (column as f64 + 0.5) * self.cell,
         )
+    }
+
+    /// The cell's name, `c<row>_<column>`.
+    pub fn cell_name(row: usize, column: usize) -> String {
+        format!("c{row}_{column}")
+    }
+
+    /// The (row, column) of a cell name `c<row>_<column>` on this grid.
+    pub fn parse_cell(&self, name: &str) -> Option<(usize, usize)> {
+        let (r, c) = name.strip_prefix('c')?.split_once('_')?;
+        let (r, c) = (r.parse().ok()?, c.parse().ok()?);
+        (r < self.rows && c < self.columns).then_some((r, c))
     }
 }
 
@@ -467,11 +476,6 @@ fn check_scene_values(file: &SceneFile) -> Result<(), String> {
         positive("grid.cell", grid.cell)?;
         if grid.rows == 0 || grid.columns == 0 {
             return Err("grid needs at least one row and one column".to_owned());
-        }
-        if !grid.names.is_empty()
-            && (grid.names.len() != grid.rows || grid.names.iter().any(|r| r.len() != grid.columns))
-        {
-            return Err(format!("grid.names must be {} rows of {} names", grid.rows, grid.columns));
         }
     }
     Ok(())

@@ -1,4 +1,5 @@
-//! Rule push: the end-effector (a sphere of the robot's `radius`) and the object it holds push
+//! Rule push: the end-effector (a square gripper of half-side `radius` seen from above, spanning
+//! `radius` below and above its point) and the object it holds push
 //! the movable objects they touch — blocks, and containers by their rim — just far enough that
 //! they no longer overlap: objects are not penetrated. A pushed object is stopped by fixed objects
 //! (walls, stoves, buttons) and by other movable objects, and then it stops the pusher in turn.
@@ -14,13 +15,23 @@ use crate::object::{Kind, Object, ObjectId, Support};
 use crate::shape::{Footprint, Shape, direction};
 use crate::world::World;
 
-/// A body that pushes: a disk on the table plane spanning a height interval.
+/// A body that pushes: a footprint on the table plane spanning a height interval.
 #[derive(Debug, Clone, Copy)]
 struct Pusher {
     xy: Vector2<f64>,
+    footprint: Footprint,
+    /// The radius of the circle around the footprint (what hits a container's rim).
     radius: f64,
     bottom: f64,
     top: f64,
+}
+
+/// The end-effector's outline on the table plane: the gripper seen from above, a square of side
+/// 2 × radius aligned with the base frame. A flat face pushes an object straight along the push
+/// as long as the object's centre lies within the face's width, as a person's push does; a disk
+/// would deflect it sideways.
+pub(crate) fn end_effector_footprint(radius: f64) -> Footprint {
+    Footprint::Rect(Vector2::new(radius, radius))
 }
 
 pub(crate) fn resolve_contacts(world: &mut World) {
@@ -31,7 +42,13 @@ pub(crate) fn resolve_contacts(world: &mut World) {
             continue;
         }
         let p = world.ee.position;
-        let ee = Pusher { xy: p.xy(), radius: r, bottom: p.z - r, top: p.z + r };
+        let ee = Pusher {
+            xy: p.xy(),
+            footprint: end_effector_footprint(r),
+            radius: r,
+            bottom: p.z - r,
+            top: p.z + r,
+        };
         push_one(world, i, ee);
         if let Some(h) = world.ee.attached {
             if world.is_above_in_chain(ObjectId(i as u16), h) {
@@ -39,9 +56,11 @@ pub(crate) fn resolve_contacts(world: &mut World) {
             }
             let held = &world.objects[h.index()];
             let offset = world.ee.attached_offset;
+            let radius = held.shape.bounding_radius();
             let pusher = Pusher {
                 xy: world.ee.position.xy() + offset.xy(),
-                radius: held.shape.bounding_radius(),
+                footprint: Footprint::Circle(radius),
+                radius,
                 bottom: held.position.z,
                 top: held.top(),
             };
@@ -89,7 +108,7 @@ fn contact(o: &Object, pusher: &Pusher) -> Option<Vector2<f64>> {
                 direction(d) * (dist - (inner - pusher.radius))
             })
         }
-        _ => o.shape.footprint().separation(o.xy(), &Footprint::Circle(pusher.radius), pusher.xy),
+        _ => o.shape.footprint().separation(o.xy(), &pusher.footprint, pusher.xy),
     }
 }
 

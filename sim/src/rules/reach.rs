@@ -38,7 +38,14 @@ pub(crate) fn move_end_effector(world: &mut World, displacement: Vector3<f64>) {
         p += slide_out(&world.objects, fp, p.xy() + offset.xy(), bottom, top, Some(h.index()));
     }
     // Sideways: the end-effector slides along fixed objects.
-    p += slide_out(&world.objects, Footprint::Circle(r), p.xy(), p.z - r, p.z + r, None);
+    p += slide_out(
+        &world.objects,
+        crate::rules::push::end_effector_footprint(r),
+        p.xy(),
+        p.z - r,
+        p.z + r,
+        None,
+    );
     let mut p = clip_to_reach(p, &robot);
     p.z = p.z.max(world.table.top + r);
     world.ee.position = p;
