@@ -15,11 +15,13 @@ mod demonstration_mcap;
 mod diffeomorphism;
 mod discretisation;
 mod error;
+mod evaluation;
 mod network;
 mod rollout;
 mod skill;
 mod skill_file;
 mod structure;
+pub mod synthetic;
 mod translation;
 
 pub use augmentation::{GRIPPER_STATE, OPEN_THRESHOLD};
@@ -32,6 +34,7 @@ pub use demonstration_mcap::{
 pub use diffeomorphism::{Diffeomorphism, FitConfig, FitReport, Rollout, SourceTiming};
 pub use discretisation::{Bins, Spherical};
 pub use error::Error;
+pub use evaluation::{EvalConfig, EvalReport, Summary, evaluate, rmse_to_polyline};
 pub use network::{CHILD_NAMES, Network, NetworkKind, Variable};
 pub use rollout::{Perturbation, RolloutConfig, RolloutEnd, RolloutReport, rollout};
 pub use skill::{DemoSummary, Movement, Observation, Skill, Stall};

@@ -27,6 +27,10 @@ pub struct DemoSummary {
     pub relation_path: Vec<Vector3<f64>>,
     /// The end-effector path length, metres.
     pub path_length: f64,
+    /// The conditioning states at the first sample.
+    pub start_states: BTreeMap<String, String>,
+    /// The gripper openness at the first sample.
+    pub start_openness: f64,
 }
 
 impl DemoSummary {
@@ -220,7 +224,7 @@ impl Skill {
                 }
                 contexts[effect * states_product + index] = true;
             }
-            summaries.push(summarise(demo, &config.reference));
+            summaries.push(summarise(demo, &config.reference, &config.states));
             progress(k + 1, demos.len());
         }
         let make = |kind, bins: Bins, blocks: Blocks| {
@@ -404,7 +408,7 @@ pub(crate) fn end_relations(effects: &[String], demos: &[DemoSummary]) -> Vec<Ve
         .collect()
 }
 
-fn summarise(demo: &Demonstration, reference: &str) -> DemoSummary {
+fn summarise(demo: &Demonstration, reference: &str, states: &[String]) -> DemoSummary {
     let n = demo.samples.len();
     let keep = n.min(200);
     let relation_path = (0..keep)
@@ -421,6 +425,14 @@ fn summarise(demo: &Demonstration, reference: &str) -> DemoSummary {
         origin: demo.origin().to_owned(),
         relation_path,
         path_length: path.windows(2).map(|w| (w[1] - w[0]).norm()).sum(),
+        start_states: states
+            .iter()
+            .filter_map(|name| {
+                augmentation::state_value(&demo.samples[0], name)
+                    .map(|v| (name.clone(), v.into_owned()))
+            })
+            .collect(),
+        start_openness: demo.samples[0].openness,
     }
 }
 

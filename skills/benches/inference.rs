@@ -1,0 +1,92 @@
+//! Speed of one inferred movement (`Skill::next_movement`): the coarse network, the fine one, and
+//! the neighbour fallback (target median < 1 µs each). The peer figures (pyAgrum, pgmpy on the
+//! same CPDs) come from `bench/skills/peer.sh`, which runs this bench in the same session.
+//!
+//! `cargo bench -p skills --bench inference`
+
+use std::hint::black_box;
+use std::sync::LazyLock;
+
+use nalgebra::Vector3;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use skills::synthetic::{OBJECT, START, reach_demos};
+use skills::{NetworkKind, Observation, Skill, SkillConfig};
+
+fn main() {
+    divan::main();
+}
+
+struct Fixture {
+    skill: Skill,
+    coarse: Vec<Observation>,
+    fine: Vec<Observation>,
+    fallback: Vec<Observation>,
+}
+
+/// A skill learned from 5 synthetic reaches, and observations sorted by how they are answered.
+static FIXTURE: LazyLock<Fixture> = LazyLock::new(|| {
+    let demos = reach_demos(5, 7, "reached");
+    let config = SkillConfig::builder("croissant").states(["grasped"]).build().expect("config");
+    let skill = Skill::learn(&demos, &config).expect("learn");
+    let states: std::collections::BTreeMap<String, String> =
+        [("grasped".to_owned(), "false".to_owned())].into_iter().collect();
+    let mut rng = ChaCha8Rng::seed_from_u64(1);
+    let (mut coarse, mut fine, mut fallback) = (Vec::new(), Vec::new(), Vec::new());
+    while coarse.len() < 256 || fine.len() < 256 || fallback.len() < 256 {
+        // Around the demonstrated path, from the start to the object.
+        let s: f64 = rng.random_range(0.0..1.0);
+        let jitter = Vector3::new(
+            rng.random_range(-0.15..0.15),
+            rng.random_range(-0.15..0.15),
+            rng.random_range(-0.15..0.15),
+        );
+        let observation = Observation {
+            end_effector: START + (OBJECT - START) * s + jitter,
+            reference: OBJECT,
+            openness: 100.0,
+            states: states.clone(),
+        };
+        let Ok(m) = skill.next_movement(&observation, "reached") else { continue };
+        let bucket = if m.fallback.is_some() || m.switched {
+            &mut fallback
+        } else if m.network == NetworkKind::Fine {
+            &mut fine
+        } else {
+            &mut coarse
+        };
+        if bucket.len() < 256 {
+            bucket.push(observation);
+        }
+    }
+    Fixture { skill, coarse, fine, fallback }
+});
+
+fn run(bencher: divan::Bencher, pick: fn(&Fixture) -> &[Observation]) {
+    let fixture = &*FIXTURE;
+    let observations = pick(fixture);
+    let mut k = 0usize;
+    bencher.bench_local(|| {
+        k = (k + 1) % observations.len();
+        black_box(fixture.skill.next_movement(black_box(&observations[k]), black_box("reached")))
+    });
+}
+
+/// Far from the object: the coarse network, parent configuration seen.
+#[divan::bench]
+fn coarse(bencher: divan::Bencher) {
+    run(bencher, |f| &f.coarse);
+}
+
+/// Within 10 cm of the object: the fine network, parent configuration seen.
+#[divan::bench]
+fn fine(bencher: divan::Bencher) {
+    run(bencher, |f| &f.fine);
+}
+
+/// Unseen parent configurations answered by pooling neighbouring relation bins (or the other
+/// network).
+#[divan::bench]
+fn fallback(bencher: divan::Bencher) {
+    run(bencher, |f| &f.fallback);
+}

@@ -1,0 +1,169 @@
+//! Evaluation of a skill under perturbed starts (`planner skill eval`): closed-loop rollouts over
+//! the free-space point model from starts spread around each demonstrated start.
+
+use std::collections::BTreeMap;
+
+use nalgebra::Vector3;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::Serialize;
+
+use crate::{Error, RolloutConfig, RolloutEnd, Skill, rollout};
+
+/// Parameters of an evaluation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EvalConfig {
+    /// Rollouts per effect.
+    pub starts: usize,
+    /// Seed of the start perturbations.
+    pub seed: u64,
+    /// Each start is a demonstrated start displaced uniformly within ±spread on each axis, m.
+    pub spread: f64,
+    /// Tolerance and move limit of each rollout (its states and openness come from the demo).
+    pub rollout: RolloutConfig,
+}
+
+impl Default for EvalConfig {
+    fn default() -> Self {
+        Self { starts: 100, seed: 0, spread: 0.10, rollout: RolloutConfig::default() }
+    }
+}
+
+/// Mean, median and largest of a sample.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Summary {
+    pub mean: f64,
+    pub median: f64,
+    pub max: f64,
+}
+
+impl Summary {
+    fn of(values: &[f64]) -> Self {
+        if values.is_empty() {
+            return Self { mean: f64::NAN, median: f64::NAN, max: f64::NAN };
+        }
+        let mut sorted = values.to_vec();
+        sorted.sort_by(f64::total_cmp);
+        let n = sorted.len();
+        let median =
+            if n % 2 == 1 { sorted[n / 2] } else { 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]) };
+        Self { mean: values.iter().sum::<f64>() / n as f64, median, max: sorted[n - 1] }
+    }
+}
+
+/// The outcome of the rollouts of one effect.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EvalReport {
+    pub effect: String,
+    pub starts: usize,
+    pub successes: usize,
+    pub success_rate: f64,
+    /// ‖Δ − Δ_end‖ at the end of each rollout, m.
+    pub final_error: Summary,
+    /// Rollout path length / demonstrated path length.
+    pub path_length_ratio: Summary,
+    /// RMSE from the rollout's relation path to the demonstrated one, m (successful rollouts).
+    pub path_rmse: Summary,
+    pub moves: Summary,
+    /// Rollouts that ended in a stall, by reason.
+    pub stalls: BTreeMap<String, usize>,
+    /// Rollouts that hit the move limit.
+    pub move_limit: usize,
+    /// Moves answered by the neighbour fallback or the other network, over all rollouts.
+    pub fallback_moves: usize,
+}
+
+/// Root mean square distance from each point of `path` to the polyline `reference`.
+pub fn rmse_to_polyline(path: &[Vector3<f64>], reference: &[Vector3<f64>]) -> f64 {
+    let distance = |p: &Vector3<f64>| {
+        if reference.len() == 1 {
+            return (p - reference[0]).norm();
+        }
+        reference
+            .windows(2)
+            .map(|w| {
+                let (a, ab) = (w[0], w[1] - w[0]);
+                let t = if ab.norm_squared() > 0.0 {
+                    ((p - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                (p - (a + ab * t)).norm()
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    if path.is_empty() || reference.is_empty() {
+        return 0.0;
+    }
+    (path.iter().map(|p| distance(p).powi(2)).sum::<f64>() / path.len() as f64).sqrt()
+}
+
+/// Runs `config.starts` rollouts for each effect of the skill, each from a demonstrated start
+/// (taken in turn) displaced within ±spread, the reference object at the origin.
+pub fn evaluate(skill: &Skill, config: &EvalConfig) -> Result<Vec<EvalReport>, Error> {
+    if !(config.spread >= 0.0 && config.spread.is_finite()) {
+        return Err(Error::Config {
+            reason: format!("spread {} m, expected a finite length ≥ 0", config.spread),
+        });
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(config.seed);
+    let mut reports = Vec::new();
+    for effect in skill.effects() {
+        let demos: Vec<_> = skill.demos().iter().filter(|d| d.effect == *effect).collect();
+        let (mut errors, mut ratios, mut rmses, mut moves) = (vec![], vec![], vec![], vec![]);
+        let mut stalls = BTreeMap::new();
+        let (mut successes, mut move_limit, mut fallback_moves) = (0, 0, 0);
+        for k in 0..config.starts {
+            let demo = demos[k % demos.len()];
+            let s = config.spread;
+            let offset = if s > 0.0 {
+                Vector3::new(
+                    rng.random_range(-s..=s),
+                    rng.random_range(-s..=s),
+                    rng.random_range(-s..=s),
+                )
+            } else {
+                Vector3::zeros()
+            };
+            let start = demo.relation_path.first().copied().unwrap_or_else(Vector3::zeros) + offset;
+            let rollout_config = RolloutConfig {
+                states: demo.start_states.clone(),
+                openness: demo.start_openness,
+                ..config.rollout.clone()
+            };
+            let report = rollout(skill, start, Vector3::zeros(), effect, &rollout_config)?;
+            errors.push(report.final_error);
+            moves.push(report.moves.len() as f64);
+            fallback_moves += report.fallback_moves();
+            match &report.end {
+                RolloutEnd::Reached => {
+                    successes += 1;
+                    if demo.path_length > 0.0 {
+                        ratios.push(report.path_length() / demo.path_length);
+                    }
+                    rmses.push(rmse_to_polyline(&report.relation_path(), &demo.relation_path));
+                }
+                RolloutEnd::MoveLimit => move_limit += 1,
+                RolloutEnd::Stalled(stall) => *stalls.entry(stall.to_string()).or_insert(0) += 1,
+            }
+        }
+        reports.push(EvalReport {
+            effect: effect.clone(),
+            starts: config.starts,
+            successes,
+            success_rate: if config.starts > 0 {
+                successes as f64 / config.starts as f64
+            } else {
+                0.0
+            },
+            final_error: Summary::of(&errors),
+            path_length_ratio: Summary::of(&ratios),
+            path_rmse: Summary::of(&rmses),
+            moves: Summary::of(&moves),
+            stalls,
+            move_limit,
+            fallback_moves,
+        });
+    }
+    Ok(reports)
+}

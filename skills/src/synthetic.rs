@@ -1,0 +1,156 @@
+//! Synthetic demonstrations: seeded minimum-jerk reaches, grasps and pushes of a `croissant`, for
+//! tests, benchmarks and trying the CLI without a simulator. Every function takes a seed; the same
+//! seed gives the same demonstrations.
+
+use std::collections::BTreeMap;
+
+use nalgebra::Vector3;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use crate::{Demonstration, Sample};
+
+/// Where the synthetic object sits.
+pub const OBJECT: Vector3<f64> = Vector3::new(0.60, 0.10, 0.05);
+/// The demonstrated final relation (end-effector − object): just above the object.
+pub const END: Vector3<f64> = Vector3::new(0.0, 0.0, 0.01);
+/// The nominal start of the end-effector.
+pub const START: Vector3<f64> = Vector3::new(0.30, -0.15, 0.30);
+
+fn min_jerk(tau: f64) -> f64 {
+    tau * tau * tau * (10.0 - 15.0 * tau + 6.0 * tau * tau)
+}
+
+/// A minimum-jerk reach from `start` to `object + END`, bowed upwards by 5 cm, with 1 mm noise.
+/// The points of one reach (60 samples).
+pub fn reach(start: Vector3<f64>, object: Vector3<f64>, rng: &mut ChaCha8Rng) -> Vec<Vector3<f64>> {
+    let goal = object + END;
+    let n = 60;
+    (0..n)
+        .map(|k| {
+            let tau = k as f64 / (n - 1) as f64;
+            let s = min_jerk(tau);
+            let bow = Vector3::new(0.0, 0.0, 0.05 * (std::f64::consts::PI * s).sin());
+            let noise = if k == 0 || k == n - 1 {
+                Vector3::zeros()
+            } else {
+                Vector3::new(
+                    rng.random_range(-0.001..0.001),
+                    rng.random_range(-0.001..0.001),
+                    rng.random_range(-0.001..0.001),
+                )
+            };
+            start + (goal - start) * s + bow + noise
+        })
+        .collect()
+}
+
+fn sample(t: f64, ee: Vector3<f64>, openness: f64, object: Vector3<f64>, grasped: bool) -> Sample {
+    let mut objects = BTreeMap::new();
+    objects.insert("croissant".to_owned(), object);
+    let mut states = BTreeMap::new();
+    states.insert("grasped".to_owned(), grasped.to_string());
+    Sample { t, end_effector: ee, openness, objects, states }
+}
+
+/// `count` reach demonstrations from starts within ±5 cm of [`START`] (seeded).
+pub fn reach_demos(count: usize, seed: u64, effect: &str) -> Vec<Demonstration> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    (0..count)
+        .map(|k| {
+            let jitter = if k == 0 {
+                Vector3::zeros()
+            } else {
+                Vector3::new(
+                    rng.random_range(-0.05..0.05),
+                    rng.random_range(-0.05..0.05),
+                    rng.random_range(-0.05..0.05),
+                )
+            };
+            let path = reach(START + jitter, OBJECT, &mut rng);
+            let samples = path
+                .iter()
+                .enumerate()
+                .map(|(i, &p)| sample(i as f64 * 0.05, p, 100.0, OBJECT, false))
+                .collect();
+            valid(Demonstration {
+                effect: effect.to_owned(),
+                samples,
+                origin: format!("synthetic-{effect}-{k}"),
+            })
+        })
+        .collect()
+}
+
+/// A grasp: reach open, close at the object, then lift 15 cm with the object grasped.
+pub fn grasp_demos(count: usize, seed: u64) -> Vec<Demonstration> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    (0..count)
+        .map(|k| {
+            let jitter = Vector3::new(
+                rng.random_range(-0.05..0.05),
+                rng.random_range(-0.05..0.05),
+                rng.random_range(-0.05..0.05),
+            );
+            let reach = reach(START + jitter, OBJECT, &mut rng);
+            let mut samples: Vec<Sample> = Vec::new();
+            let mut t = 0.0;
+            for (i, &p) in reach.iter().enumerate() {
+                let openness = if i + 1 == reach.len() { 0.0 } else { 100.0 };
+                samples.push(sample(t, p, openness, OBJECT, false));
+                t += 0.05;
+            }
+            let top = OBJECT + END;
+            for i in 1..=20 {
+                let lift = Vector3::new(0.0, 0.0, 0.15 * min_jerk(i as f64 / 20.0));
+                samples.push(sample(t, top + lift, 0.0, OBJECT + lift, true));
+                t += 0.05;
+            }
+            valid(Demonstration {
+                effect: "grasped".to_owned(),
+                samples,
+                origin: format!("synthetic-grasp-{k}"),
+            })
+        })
+        .collect()
+}
+
+/// A push: reach behind the object, then push it 15 cm along +x (the object moves along).
+pub fn push_demos(count: usize, seed: u64) -> Vec<Demonstration> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    (0..count)
+        .map(|k| {
+            let jitter = Vector3::new(
+                rng.random_range(-0.05..0.05),
+                rng.random_range(-0.05..0.05),
+                rng.random_range(-0.05..0.05),
+            );
+            let behind = Vector3::new(-0.05, 0.0, -0.04);
+            let reach = reach(START + jitter, OBJECT + behind - END, &mut rng);
+            let mut samples: Vec<Sample> = Vec::new();
+            let mut t = 0.0;
+            for &p in &reach {
+                samples.push(sample(t, p, 100.0, OBJECT, false));
+                t += 0.05;
+            }
+            let contact = reach[reach.len() - 1];
+            for i in 1..=20 {
+                let push = Vector3::new(0.15 * min_jerk(i as f64 / 20.0), 0.0, 0.0);
+                samples.push(sample(t, contact + push, 100.0, OBJECT + push, false));
+                t += 0.05;
+            }
+            valid(Demonstration {
+                effect: "pushed_far".to_owned(),
+                samples,
+                origin: format!("synthetic-push-{k}"),
+            })
+        })
+        .collect()
+}
+
+/// The generators build valid demonstrations by construction (finite values, increasing times,
+/// the same objects and states in every sample); validation is kept as a debug check.
+fn valid(demo: Demonstration) -> Demonstration {
+    debug_assert!(demo.validate().is_ok());
+    demo
+}
