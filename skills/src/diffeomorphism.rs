@@ -25,7 +25,7 @@ use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
 use crate::Error;
-use crate::translation::{LocalTranslation, rho_max};
+use crate::translation::{LocalTranslation, kernel_of_exponent, rho_max};
 
 /// How the straight-line source points are timed when the fit is given no time stamps.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -50,7 +50,7 @@ pub struct FitConfig {
     pub mu: f64,
     /// The fit stops once the largest residual is at most this (normalised units, ≥ 0).
     pub tolerance: f64,
-    /// An optional upper bound on ρ (> 0): kernels no narrower than 1/cap.
+    /// An optional upper bound on ρ (> 0, normalised units): kernels no narrower than 1/cap.
     pub rho_cap: Option<f64>,
     /// λ ≥ 0 in the 1-D search's cost mean‖ψ(z_i) − y_i‖² + λρ² (favours wide kernels).
     pub regulariser: f64,
@@ -62,17 +62,25 @@ pub struct FitConfig {
     pub untimed: SourceTiming,
 }
 
+/// The defaults: K = 150, β = 0.5, μ = 0.6, tolerance 1e-6, ρ ≤ 20, no regulariser, gain 1,
+/// 20 golden-section steps, arc-length timing. Measured choices within the paper's ranges:
+/// μ = 0.9 lets the greedy loop stall on LASA's GShape (largest residual 11 mm after 150
+/// translations, against 0.09 mm with μ = 0.6), and without a cap late translations (whose
+/// tiny v allows a huge ρ_max) become near-delta bumps on the demonstrated path that a fixed-step
+/// integrator of the field steps over (RK4 at 10 ms then strays 1–2 cm from the exact flow on
+/// the 3-D reach of the tests, 3e-5 m with the cap), while the fit still ends within 3e-5 of the
+/// span.
 impl Default for FitConfig {
     fn default() -> Self {
         Self {
             iterations: 150,
             beta: 0.5,
-            mu: 0.9,
+            mu: 0.6,
             tolerance: 1e-6,
-            rho_cap: None,
+            rho_cap: Some(20.0),
             regulariser: 0.0,
             gain: 1.0,
-            search_steps: 30,
+            search_steps: 20,
             untimed: SourceTiming::ArcLength,
         }
     }
@@ -121,7 +129,7 @@ pub struct FitReport {
     pub rms_residual: f64,
 }
 
-/// A rollout of the learned field (see [`Diffeomorphism::rollout`]).
+/// A trajectory of the learned system ([`Diffeomorphism::rollout`], [`Diffeomorphism::integrate`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Rollout<const D: usize> {
     /// The visited points, from the start; the last is the end.
@@ -405,8 +413,11 @@ impl<const D: usize> Diffeomorphism<D> {
         self.inverse(&self.to_normalised(p)).norm_squared()
     }
 
-    /// Integrates ṗ = velocity(p) from `start` with classic Runge–Kutta steps of `dt` seconds,
-    /// until within `tolerance` of the goal (demonstration units) or after `max_steps` steps.
+    /// The exact trajectory of the learned system from `start`, sampled every `dt` seconds:
+    /// p(t) = goal + s Φ(e^{−gain t} Φ⁻¹((start − goal)/s)), since ẏ = f(y) is the latent
+    /// ẋ = −gain·x seen through Φ. Stops within `tolerance` of the goal (demonstration units)
+    /// or after `max_steps` samples. Exact however stiff the field is; see
+    /// [`Diffeomorphism::integrate`] for following the field numerically.
     ///
     /// # Errors
     /// `dt` or `tolerance` not a finite number > 0, or a non-finite start.
@@ -417,22 +428,42 @@ impl<const D: usize> Diffeomorphism<D> {
         max_steps: usize,
         tolerance: f64,
     ) -> Result<Rollout<D>, Error> {
-        for (name, value) in [("dt", dt), ("tolerance", tolerance)] {
-            if !(value > 0.0 && value.is_finite()) {
-                return Err(Error::DiffeomorphismParameter {
-                    name,
-                    value,
-                    expected: "a finite number > 0",
-                });
+        check_rollout_arguments(start, dt, tolerance)?;
+        let latent = self.inverse(&self.to_normalised(start));
+        let decay = (-self.gain * dt).exp();
+        let normalised_tolerance = tolerance / self.scale;
+        let mut points = Vec::with_capacity(max_steps.min(4096) + 1);
+        points.push(*start);
+        let mut converged = self.to_normalised(start).norm() < normalised_tolerance;
+        let mut factor = 1.0;
+        for _ in 0..max_steps {
+            if converged {
+                break;
             }
+            factor *= decay;
+            let y = self.forward(&(latent * factor));
+            points.push(self.from_normalised(&y));
+            converged = y.norm() < normalised_tolerance;
         }
-        if let Some(&value) = start.iter().find(|x| !x.is_finite()) {
-            return Err(Error::DiffeomorphismParameter {
-                name: "start",
-                value,
-                expected: "finite coordinates",
-            });
-        }
+        Ok(Rollout { points, converged })
+    }
+
+    /// Follows the field numerically: classic Runge–Kutta steps of `dt` seconds on
+    /// ṗ = velocity(p) from `start`, until within `tolerance` of the goal (demonstration units),
+    /// after `max_steps` steps, or if the state stops being finite. This is what a controller
+    /// stepping along f sees; a fixed step can overshoot where Φ compresses space strongly
+    /// (large J_Φ), which [`Diffeomorphism::rollout`] cannot.
+    ///
+    /// # Errors
+    /// `dt` or `tolerance` not a finite number > 0, or a non-finite start.
+    pub fn integrate(
+        &self,
+        start: &SVector<f64, D>,
+        dt: f64,
+        max_steps: usize,
+        tolerance: f64,
+    ) -> Result<Rollout<D>, Error> {
+        check_rollout_arguments(start, dt, tolerance)?;
         // Integrate in normalised coordinates, where the field needs no rescaling.
         let mut y = self.to_normalised(start);
         let normalised_tolerance = tolerance / self.scale;
@@ -456,6 +487,31 @@ impl<const D: usize> Diffeomorphism<D> {
         }
         Ok(Rollout { points, converged })
     }
+}
+
+/// Rollouts need a positive finite step and tolerance and a finite start.
+fn check_rollout_arguments<const D: usize>(
+    start: &SVector<f64, D>,
+    dt: f64,
+    tolerance: f64,
+) -> Result<(), Error> {
+    for (name, value) in [("dt", dt), ("tolerance", tolerance)] {
+        if !(value > 0.0 && value.is_finite()) {
+            return Err(Error::DiffeomorphismParameter {
+                name,
+                value,
+                expected: "a finite number > 0",
+            });
+        }
+    }
+    if let Some(&value) = start.iter().find(|x| !x.is_finite()) {
+        return Err(Error::DiffeomorphismParameter {
+            name: "start",
+            value,
+            expected: "finite coordinates",
+        });
+    }
+    Ok(())
 }
 
 /// The goal (last point) and scale (largest per-dimension population standard deviation),
@@ -604,7 +660,7 @@ impl Fitter {
                 .iter()
                 .zip(&self.residual_dot_vector)
                 .map(|(&d, &rv)| {
-                    let k = (-r2 * d).exp();
+                    let k = kernel_of_exponent(-r2 * d);
                     k * (2.0 * rv + k * vv)
                 })
                 .sum();

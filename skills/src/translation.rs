@@ -182,8 +182,8 @@ impl<const D: usize> LocalTranslation<D> {
     }
 }
 
-/// exp(e), with the negligible tail cut to exactly zero.
+/// exp(e), with the negligible tail cut to exactly zero (no `exp` call there).
 #[inline]
-fn kernel_of_exponent(exponent: f64) -> f64 {
+pub(crate) fn kernel_of_exponent(exponent: f64) -> f64 {
     if exponent < NEGLIGIBLE_EXPONENT { 0.0 } else { exponent.exp() }
 }

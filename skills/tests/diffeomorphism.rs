@@ -225,11 +225,17 @@ fn check_rollouts<const D: usize>(phi: &Diffeomorphism<D>, points: &[SVector<f64
     for _ in 0..12 {
         let offset = SVector::<f64, D>::from_fn(|_, _| uniform()) * (0.2 * span);
         let start = points[0] + offset;
-        let rollout = phi.rollout(&start, 0.02, 3000, 1e-4 * span).expect("valid arguments");
-        assert!(rollout.converged, "rollout from {start:?} did not converge");
-        let values: Vec<f64> = rollout.points.iter().map(|p| phi.lyapunov(p)).collect();
-        for pair in values.windows(2) {
-            assert!(pair[1] < pair[0], "V rose from {} to {}", pair[0], pair[1]);
+        // The exact flow, and the field followed by Runge–Kutta steps.
+        let exact = phi.rollout(&start, 0.02, 3000, 1e-4 * span).expect("valid arguments");
+        let stepped = phi.integrate(&start, 0.02, 3000, 1e-4 * span).expect("valid arguments");
+        for rollout in [exact, stepped] {
+            assert!(rollout.converged, "rollout from {start:?} did not converge");
+            let end = rollout.points[rollout.points.len() - 1];
+            assert!((end - phi.goal()).norm() < 1e-4 * span);
+            let values: Vec<f64> = rollout.points.iter().map(|p| phi.lyapunov(p)).collect();
+            for pair in values.windows(2) {
+                assert!(pair[1] < pair[0], "V rose from {} to {}", pair[0], pair[1]);
+            }
         }
     }
 }
@@ -247,8 +253,13 @@ fn the_field_follows_the_demonstration() {
     // Started at the demonstrated start, the field retraces the path: every rollout point is
     // near the demonstration's polyline.
     let (phi, points) = fitted_3d();
-    let rollout = phi.rollout(&points[0], 0.01, 5000, 1e-5).expect("valid arguments");
+    let rollout = phi.integrate(&points[0], 0.01, 5000, 1e-5).expect("valid arguments");
     assert!(rollout.converged);
+    // The exact flow and the Runge–Kutta steps agree sample by sample.
+    let exact = phi.rollout(&points[0], 0.01, 5000, 1e-5).expect("valid arguments");
+    for (p, q) in rollout.points.iter().zip(&exact.points) {
+        assert!((p - q).norm() < 1e-4, "RK4 {p:?} vs exact {q:?}");
+    }
     let dense: Vec<Vector3<f64>> =
         (0..=400).map(|i| phi.reproduce(1.0 - i as f64 / 400.0)).collect();
     for p in &rollout.points {
@@ -314,6 +325,10 @@ fn bad_demonstrations_and_parameters_are_refused() {
     assert!(matches!(
         phi.rollout(&a, 0.0, 10, 1e-3),
         Err(Error::DiffeomorphismParameter { name: "dt", .. })
+    ));
+    assert!(matches!(
+        phi.integrate(&Vector2::new(f64::NAN, 0.0), 0.1, 10, 1e-3),
+        Err(Error::DiffeomorphismParameter { name: "start", .. })
     ));
 }
 
