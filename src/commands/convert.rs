@@ -1,18 +1,107 @@
-//! `planner convert` (being built; see the issue that owns it).
+//! `planner convert IN [-o OUT] [--to pddl|yaml]`: a domain and/or problem between PDDL and YAML.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
-use crate::exit::{CommandResult, Failure};
+use crate::exit::{CommandResult, Exit, Failure};
+
+/// The output format asked for with `--to`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Target {
+    /// PDDL, IPC syntax.
+    Pddl,
+    /// The YAML form of the same AST.
+    Yaml,
+}
 
 #[derive(Debug, clap::Args)]
 pub struct ConvertArgs {
-    /// Input file.
+    /// The domain or problem file to convert (.pddl, .yaml or .yml; a file may hold both).
     pub input: PathBuf,
+    /// Write the result to this file instead of stdout; its extension gives the format.
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+    /// The output format. Default: from the extension of -o, else the other format than the
+    /// input's.
+    #[arg(long, value_enum)]
+    pub to: Option<Target>,
+}
+
+/// The validated command line.
+#[derive(Debug)]
+struct Config {
+    input: PathBuf,
+    output: Option<PathBuf>,
+    to: planner::Format,
+}
+
+impl Config {
+    fn from_args(args: ConvertArgs) -> Result<Self, Failure> {
+        let from_output = match &args.output {
+            Some(path) => match planner::Format::from_extension(path) {
+                Some(format) => Some(format),
+                None if args.to.is_some() => None,
+                None => {
+                    return Err(Failure::config(format!(
+                        "cannot tell the output format from {}: expected a .pddl, .yaml or .yml file, or --to pddl|yaml",
+                        path.display()
+                    )));
+                }
+            },
+            None => None,
+        };
+        let asked = args.to.map(|t| match t {
+            Target::Pddl => planner::Format::Pddl,
+            Target::Yaml => planner::Format::Yaml,
+        });
+        let to = match (asked, from_output) {
+            (Some(asked), Some(ext)) if asked != ext => {
+                return Err(Failure::config(format!(
+                    "--to {} contradicts the extension of {}",
+                    if asked == planner::Format::Pddl { "pddl" } else { "yaml" },
+                    args.output
+                        .as_deref()
+                        .map(Path::display)
+                        .map(|d| d.to_string())
+                        .unwrap_or_default()
+                )));
+            }
+            (Some(format), _) | (None, Some(format)) => format,
+            // No hint: the other format than the input's.
+            (None, None) => match planner::Format::from_extension(&args.input) {
+                Some(planner::Format::Yaml) => planner::Format::Pddl,
+                _ => planner::Format::Yaml,
+            },
+        };
+        Ok(Self { input: args.input, output: args.output, to })
+    }
+}
+
+/// A planner error as a failure: unsupported features exit 34, other input errors 31.
+fn failure(error: planner::Error) -> Failure {
+    let code = if error.is_unsupported() { Exit::Unsupported } else { Exit::Input };
+    Failure::new(code, error)
 }
 
 pub fn run(args: ConvertArgs) -> CommandResult {
-    Err(Failure::new(
-        crate::exit::Exit::Unsupported,
-        miette::miette!("`planner convert` is not built yet (input {})", args.input.display()),
-    ))
+    let config = Config::from_args(args)?;
+    let (document, source) = planner::load_document(&config.input).map_err(failure)?;
+    // A domain is self-contained: check it, so a converted file is a valid one. A problem is
+    // checked when its domain is in the same file.
+    if let Some(domain) = &document.domain {
+        planner::check_domain(domain, &source).map_err(failure)?;
+        if let Some(problem) = &document.problem {
+            planner::check_problem(domain, problem, &source).map_err(failure)?;
+        }
+    }
+    let text = match config.to {
+        planner::Format::Pddl => planner::write_document(&document),
+        planner::Format::Yaml => planner::to_yaml(&document).map_err(failure)?,
+    };
+    match &config.output {
+        Some(path) => std::fs::write(path, text).map_err(|error| {
+            Failure::new(Exit::Config, miette::miette!("cannot write {}: {error}", path.display()))
+        })?,
+        None => print!("{text}"),
+    }
+    Ok(Exit::Success)
 }
