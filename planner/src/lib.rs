@@ -25,3 +25,23 @@ pub use ast::{
     InitFact, Metric, PredicateDecl, Problem, Requirement, Span, TOTAL_COST, Term, TypeDecl,
     TypeRef, TypedName,
 };
+
+// Back end: grounding, heuristics, search, plans, validation.
+mod ground;
+mod heuristic;
+mod limits;
+mod plan;
+mod search;
+mod task;
+mod validate;
+
+pub use ground::{GroundStats, ground, ground_with_init};
+pub use heuristic::{HeuristicKind, evaluate as evaluate_heuristic};
+pub use limits::{DEFAULT_MEMORY_LIMIT_MB, Limits};
+pub use plan::{Outcome, Plan, PlanStep, SearchResult, SearchStats};
+pub use search::{SearchAlgorithm, SearchConfig, search};
+pub use task::{
+    ConditionalEffect, FactId, GroundAtom, Literals, OpId, Operator, State, StateMismatch,
+    StepAtoms, Task,
+};
+pub use validate::{PlanFailure, PlanLine, Validation, parse_plan, validate};

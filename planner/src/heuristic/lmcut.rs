@@ -1,0 +1,218 @@
+//! LM-cut (Helmert & Domshlak 2009): repeatedly compute h_max, find a cut of the justification
+//! graph between the state and the goal, count its cheapest cost and subtract it from every
+//! operator in the cut. The sum of the cut costs is an admissible estimate.
+//!
+//! Costs live on ground operators, not on relaxed operators: a ground operator with conditional
+//! effects stands for several relaxed operators, and charging them separately would count the one
+//! action several times. Subtracting a cut's cost once per ground operator keeps the result a
+//! cost partitioning over ground operators, hence admissible.
+
+use super::additive::INF;
+use super::queue::MinQueue;
+use super::relaxed::{NONE, RelaxedTask};
+
+/// Buffers of LM-cut, reused across evaluations.
+#[derive(Debug)]
+pub(crate) struct LmCutState {
+    /// h_max value of each relaxed fact; the goal fact and the "true" fact come last.
+    hmax: Vec<u64>,
+    /// Per relaxed operator: its precondition with the largest h_max (its justification).
+    supp: Vec<u32>,
+    unsat: Vec<u32>,
+    costs: Vec<u64>,
+    queue: MinQueue,
+    in_zone: Vec<bool>,
+    reached: Vec<bool>,
+    stack: Vec<u32>,
+    cut: Vec<u32>,
+    in_cut: Vec<bool>,
+    action_seen: Vec<bool>,
+}
+
+impl LmCutState {
+    pub(crate) fn new(rt: &RelaxedTask) -> Self {
+        Self {
+            hmax: vec![INF; rt.num_rfacts],
+            supp: vec![NONE; rt.num_ops()],
+            unsat: vec![0; rt.num_ops()],
+            costs: rt.action_cost.clone(),
+            queue: MinQueue::default(),
+            in_zone: vec![false; rt.num_rfacts],
+            reached: vec![false; rt.num_rfacts],
+            stack: Vec::new(),
+            cut: Vec::new(),
+            in_cut: vec![false; rt.num_ops()],
+            action_seen: vec![false; rt.action_cost.len()],
+        }
+    }
+
+    /// The LM-cut value of the packed state `words`, or `None` for a dead end.
+    pub(crate) fn evaluate(&mut self, rt: &RelaxedTask, words: &[u64]) -> Option<u64> {
+        self.costs.copy_from_slice(&rt.action_cost);
+        let mut h = 0u64;
+        loop {
+            let hg = self.hmax_run(rt, words);
+            if hg == INF {
+                return None;
+            }
+            if hg == 0 {
+                return Some(h);
+            }
+            self.mark_goal_zone(rt);
+            self.find_cut(rt, words);
+            let mut cut_cost = INF;
+            for &o in &self.cut {
+                cut_cost = cut_cost.min(self.costs[rt.action[o as usize] as usize]);
+            }
+            if cut_cost == INF || cut_cost == 0 {
+                // Cannot happen with h_max > 0 (every cut operator costs > 0); stop safely.
+                return Some(h);
+            }
+            h = h.saturating_add(cut_cost);
+            for &o in &self.cut {
+                let a = rt.action[o as usize] as usize;
+                if !self.action_seen[a] {
+                    self.action_seen[a] = true;
+                    self.costs[a] -= cut_cost;
+                }
+            }
+            for &o in &self.cut {
+                self.action_seen[rt.action[o as usize] as usize] = false;
+                self.in_cut[o as usize] = false;
+            }
+        }
+    }
+
+    /// h_max of the goal (max over goal facts) under the current costs; records justifications.
+    fn hmax_run(&mut self, rt: &RelaxedTask, words: &[u64]) -> u64 {
+        self.hmax.fill(INF);
+        for o in 0..rt.num_ops() {
+            self.unsat[o] = rt.pre_start[o + 1] - rt.pre_start[o];
+            self.supp[o] = NONE;
+        }
+        self.queue.clear();
+        {
+            let (hmax, queue) = (&mut self.hmax, &mut self.queue);
+            rt.for_each_init(words, |f| {
+                hmax[f as usize] = 0;
+                queue.push(0, f);
+            });
+        }
+        for &o in &rt.no_pre {
+            let c = self.costs[rt.action[o as usize] as usize];
+            self.reach(rt, o as usize, c);
+        }
+        while let Some((c, f)) = self.queue.pop() {
+            let fu = f as usize;
+            if c > self.hmax[fu] {
+                continue;
+            }
+            for &o in rt.ops_with_pre(fu) {
+                let ou = o as usize;
+                self.unsat[ou] -= 1;
+                if self.unsat[ou] == 0 {
+                    // Popped in non-decreasing order: the last precondition is a maximal one.
+                    self.supp[ou] = f;
+                    let total = c.saturating_add(self.costs[rt.action[ou] as usize]);
+                    self.reach(rt, ou, total);
+                }
+            }
+        }
+        let mut hg = 0;
+        for &g in &rt.goal {
+            hg = hg.max(self.hmax[g as usize]);
+        }
+        hg
+    }
+
+    #[inline]
+    fn reach(&mut self, rt: &RelaxedTask, o: usize, total: u64) {
+        for &e in rt.eff_of_op(o) {
+            if total < self.hmax[e as usize] {
+                self.hmax[e as usize] = total;
+                self.queue.push(total, e);
+            }
+        }
+    }
+
+    /// Whether relaxed operator `o` was reached by the last h_max run.
+    #[inline]
+    fn enabled(&self, rt: &RelaxedTask, o: usize) -> bool {
+        self.unsat[o] == 0 || rt.pre_start[o] == rt.pre_start[o + 1]
+    }
+
+    /// The goal zone: facts from which the goal is reached through zero-cost operators in the
+    /// justification graph. The artificial goal fact is implicit: its zone is the goal facts
+    /// with maximal h_max, reached through zero-cost justifications.
+    fn mark_goal_zone(&mut self, rt: &RelaxedTask) {
+        self.in_zone.fill(false);
+        self.stack.clear();
+        let mut hg = 0;
+        for &g in &rt.goal {
+            hg = hg.max(self.hmax[g as usize]);
+        }
+        // The artificial goal operator (cost 0) is justified by one goal fact of maximal h_max:
+        // the first in goal order, as Fast Downward picks it.
+        if let Some(&g) = rt.goal.iter().find(|&&g| self.hmax[g as usize] == hg) {
+            self.in_zone[g as usize] = true;
+            self.stack.push(g);
+        }
+        while let Some(f) = self.stack.pop() {
+            for &o in rt.achievers(f as usize) {
+                let ou = o as usize;
+                if !self.enabled(rt, ou) || self.costs[rt.action[ou] as usize] != 0 {
+                    continue;
+                }
+                let s = self.supp[ou];
+                if s != NONE && !self.in_zone[s as usize] {
+                    self.in_zone[s as usize] = true;
+                    self.stack.push(s);
+                }
+            }
+        }
+    }
+
+    /// The operators crossing from the part reachable from the state (without entering the goal
+    /// zone) into the goal zone.
+    fn find_cut(&mut self, rt: &RelaxedTask, words: &[u64]) {
+        self.reached.fill(false);
+        self.cut.clear();
+        self.stack.clear();
+        {
+            let (reached, stack) = (&mut self.reached, &mut self.stack);
+            rt.for_each_init(words, |f| {
+                reached[f as usize] = true;
+                stack.push(f);
+            });
+        }
+        // Operators without preconditions hang off the always-true fact, reached first.
+        for i in 0..rt.no_pre.len() {
+            let o = rt.no_pre[i] as usize;
+            self.cross(rt, o);
+        }
+        while let Some(f) = self.stack.pop() {
+            for &o in rt.ops_with_pre(f as usize) {
+                let ou = o as usize;
+                if self.supp[ou] == f && self.enabled(rt, ou) {
+                    self.cross(rt, ou);
+                }
+            }
+        }
+    }
+
+    #[inline]
+    fn cross(&mut self, rt: &RelaxedTask, o: usize) {
+        for &e in rt.eff_of_op(o) {
+            let eu = e as usize;
+            if self.in_zone[eu] {
+                if !self.in_cut[o] {
+                    self.in_cut[o] = true;
+                    self.cut.push(o as u32);
+                }
+            } else if !self.reached[eu] {
+                self.reached[eu] = true;
+                self.stack.push(e);
+            }
+        }
+    }
+}

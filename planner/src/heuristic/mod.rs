@@ -1,0 +1,147 @@
+//! Heuristics over the delete relaxation: h_FF (with preferred operators), h_add, h_max and
+//! LM-cut, all with action costs. h_max and LM-cut are admissible (A* with them is cost-optimal);
+//! h_FF and h_add guide the satisficing search.
+
+mod additive;
+mod lmcut;
+mod queue;
+mod relaxed;
+
+use std::fmt;
+use std::str::FromStr;
+
+use additive::{Combine, Exploration, FfState, INF};
+use lmcut::LmCutState;
+use relaxed::RelaxedTask;
+
+use crate::task::{OpId, Task};
+
+/// Which heuristic guides a search.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum HeuristicKind {
+    /// h_FF: the cost of a relaxed plan (Hoffmann & Nebel 2001), with preferred operators.
+    Ff,
+    /// h_add: the sum of the goals' relaxed costs (not admissible).
+    Add,
+    /// h_max: the largest of the goals' relaxed costs (admissible).
+    Max,
+    /// LM-cut: a landmark cost partitioning (admissible, much better informed than h_max).
+    LmCut,
+    /// 0 for every state (uniform-cost search under A*).
+    Blind,
+}
+
+impl HeuristicKind {
+    /// Whether A* with this heuristic finds cost-optimal plans.
+    pub fn is_admissible(self) -> bool {
+        matches!(self, HeuristicKind::Max | HeuristicKind::LmCut | HeuristicKind::Blind)
+    }
+
+    /// The flag name: `ff`, `add`, `hmax`, `lmcut`, `blind`.
+    pub fn name(self) -> &'static str {
+        match self {
+            HeuristicKind::Ff => "ff",
+            HeuristicKind::Add => "add",
+            HeuristicKind::Max => "hmax",
+            HeuristicKind::LmCut => "lmcut",
+            HeuristicKind::Blind => "blind",
+        }
+    }
+}
+
+impl fmt::Display for HeuristicKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for HeuristicKind {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s.to_ascii_lowercase().as_str() {
+            "ff" | "hff" => Ok(HeuristicKind::Ff),
+            "add" | "hadd" => Ok(HeuristicKind::Add),
+            "max" | "hmax" => Ok(HeuristicKind::Max),
+            "lmcut" | "lm-cut" => Ok(HeuristicKind::LmCut),
+            "blind" => Ok(HeuristicKind::Blind),
+            other => Err(format!(
+                "unknown heuristic `{other}`: expected one of ff, add, hmax, lmcut, blind"
+            )),
+        }
+    }
+}
+
+/// How action costs enter a heuristic.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum CostAdjust {
+    /// The real costs (needed for admissibility).
+    Real,
+    /// Real cost plus one, as LAMA does: zero-cost actions still count, and short plans win ties.
+    PlusOne,
+}
+
+/// A heuristic bound to a task, with its buffers.
+#[derive(Debug)]
+pub(crate) struct Evaluator {
+    rt: RelaxedTask,
+    costs: Vec<u64>,
+    kind: Imp,
+}
+
+#[derive(Debug)]
+enum Imp {
+    Ff(FfState),
+    Explore(Exploration, Combine),
+    LmCut(LmCutState),
+    Blind,
+}
+
+impl Evaluator {
+    pub(crate) fn new(task: &Task, kind: HeuristicKind, adjust: CostAdjust) -> Self {
+        let rt = RelaxedTask::new(task);
+        let costs: Vec<u64> = match adjust {
+            CostAdjust::Real => rt.action_cost.clone(),
+            CostAdjust::PlusOne => rt.action_cost.iter().map(|c| c.saturating_add(1)).collect(),
+        };
+        let imp = match kind {
+            HeuristicKind::Ff => Imp::Ff(FfState::new(&rt)),
+            HeuristicKind::Add => Imp::Explore(Exploration::new(&rt), Combine::Sum),
+            HeuristicKind::Max => Imp::Explore(Exploration::new(&rt), Combine::Max),
+            HeuristicKind::LmCut => Imp::LmCut(LmCutState::new(&rt)),
+            HeuristicKind::Blind => Imp::Blind,
+        };
+        Self { rt, costs, kind: imp }
+    }
+
+    /// Whether this heuristic computes preferred operators.
+    pub(crate) fn has_preferred(&self) -> bool {
+        matches!(self.kind, Imp::Ff(_))
+    }
+
+    /// The estimate for the packed state `words`, `None` for a proven dead end. When asked and
+    /// supported, `preferred` gets the preferred operators (sorted).
+    pub(crate) fn evaluate(
+        &mut self,
+        words: &[u64],
+        preferred: Option<&mut Vec<OpId>>,
+    ) -> Option<u64> {
+        match &mut self.kind {
+            Imp::Ff(ff) => ff.evaluate(&self.rt, words, &self.costs, preferred),
+            Imp::Explore(ex, combine) => {
+                let h = ex.run(&self.rt, words, &self.costs, *combine);
+                (h != INF).then_some(h)
+            }
+            Imp::LmCut(lm) => {
+                // LM-cut uses the real costs it was built with; `costs` is only for the others.
+                lm.evaluate(&self.rt, words)
+            }
+            Imp::Blind => Some(0),
+        }
+    }
+}
+
+/// The value of heuristic `kind` in `state` of `task`, with real costs: `None` for a dead end.
+/// For tests and tools; the search keeps its evaluator and buffers instead.
+pub fn evaluate(task: &Task, kind: HeuristicKind, state: &crate::task::State) -> Option<u64> {
+    Evaluator::new(task, kind, CostAdjust::Real).evaluate(state.words(), None)
+}

@@ -1,0 +1,190 @@
+//! Search over the grounded task: greedy best-first search with lazy evaluation and preferred
+//! operators (the default, as in LAMA's first iteration), eager greedy best-first, A* (with an
+//! admissible heuristic, cost-optimal) and breadth-first search.
+//!
+//! Every search stores states once, bit-packed, in a [`registry::Registry`], breaks ties
+//! deterministically (lower h, then first in), checks its time and memory bounds every few
+//! hundred steps, and ends with an [`Outcome`].
+
+mod bfs;
+mod eager;
+mod lazy;
+mod registry;
+mod successors;
+
+use std::fmt;
+use std::str::FromStr;
+use std::time::Instant;
+
+use crate::heuristic::HeuristicKind;
+use crate::limits::{LimitHit, Limits};
+use crate::plan::{Outcome, Plan, SearchResult, SearchStats};
+use crate::task::{OpId, Task};
+
+/// The search algorithm.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum SearchAlgorithm {
+    /// Greedy best-first search, lazy (deferred) evaluation, with a preferred-operator queue
+    /// boosted on progress, like Fast Downward's `lazy_greedy` in LAMA's first iteration.
+    Gbfs,
+    /// Greedy best-first search with eager evaluation (every successor evaluated when generated).
+    EagerGbfs,
+    /// A*: f = g + h, ties broken on lower h, then first in. Cost-optimal with an admissible h.
+    Astar,
+    /// Breadth-first search (ignores costs and heuristics): shortest plans in steps.
+    Bfs,
+}
+
+impl SearchAlgorithm {
+    /// The flag name.
+    pub fn name(self) -> &'static str {
+        match self {
+            SearchAlgorithm::Gbfs => "gbfs",
+            SearchAlgorithm::EagerGbfs => "eager-gbfs",
+            SearchAlgorithm::Astar => "astar",
+            SearchAlgorithm::Bfs => "bfs",
+        }
+    }
+}
+
+impl fmt::Display for SearchAlgorithm {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for SearchAlgorithm {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s.to_ascii_lowercase().as_str() {
+            "gbfs" | "lazy-gbfs" | "greedy" => Ok(SearchAlgorithm::Gbfs),
+            "eager-gbfs" => Ok(SearchAlgorithm::EagerGbfs),
+            "astar" | "a*" => Ok(SearchAlgorithm::Astar),
+            "bfs" | "breadth-first" => Ok(SearchAlgorithm::Bfs),
+            other => Err(format!(
+                "unknown search `{other}`: expected one of gbfs, eager-gbfs, astar, bfs"
+            )),
+        }
+    }
+}
+
+/// What to search with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SearchConfig {
+    /// The algorithm.
+    pub algorithm: SearchAlgorithm,
+    /// The heuristic (ignored by breadth-first search).
+    pub heuristic: HeuristicKind,
+    /// Use the heuristic's preferred operators (greedy searches with h_FF).
+    pub preferred_operators: bool,
+    /// Only plans cheaper than this are searched for; a search that runs out of states under the
+    /// bound ends [`Outcome::Incomplete`].
+    pub bound: Option<u64>,
+}
+
+impl SearchConfig {
+    /// The default satisficing planner: lazy greedy best-first search with h_FF and preferred
+    /// operators.
+    pub fn satisficing() -> Self {
+        Self {
+            algorithm: SearchAlgorithm::Gbfs,
+            heuristic: HeuristicKind::Ff,
+            preferred_operators: true,
+            bound: None,
+        }
+    }
+
+    /// The default optimal planner: A* with LM-cut.
+    pub fn optimal() -> Self {
+        Self {
+            algorithm: SearchAlgorithm::Astar,
+            heuristic: HeuristicKind::LmCut,
+            preferred_operators: false,
+            bound: None,
+        }
+    }
+
+    /// Breadth-first search.
+    pub fn breadth_first() -> Self {
+        Self {
+            algorithm: SearchAlgorithm::Bfs,
+            heuristic: HeuristicKind::Blind,
+            preferred_operators: false,
+            bound: None,
+        }
+    }
+}
+
+impl Default for SearchConfig {
+    fn default() -> Self {
+        Self::satisficing()
+    }
+}
+
+/// Searches `task` for a plan.
+pub fn search(task: &Task, config: &SearchConfig, limits: &Limits) -> SearchResult {
+    let start = Instant::now();
+    let mut result = if task.goal_unreachable() {
+        SearchResult { outcome: Outcome::Unsolvable, stats: SearchStats::default() }
+    } else {
+        match config.algorithm {
+            SearchAlgorithm::Gbfs => lazy::run(task, config, limits, start),
+            SearchAlgorithm::EagerGbfs => eager::run(task, config, limits, start, false),
+            SearchAlgorithm::Astar => eager::run(task, config, limits, start, true),
+            SearchAlgorithm::Bfs => bfs::run(task, config, limits, start),
+        }
+    };
+    result.stats.search_time = start.elapsed();
+    result
+}
+
+/// Per-state search data, parallel to the registry's ids.
+#[derive(Debug, Default)]
+pub(crate) struct Nodes {
+    pub(crate) parent: Vec<u32>,
+    pub(crate) op: Vec<u32>,
+    pub(crate) g: Vec<u64>,
+}
+
+impl Nodes {
+    pub(crate) const NO_PARENT: u32 = u32::MAX;
+
+    pub(crate) fn push(&mut self, parent: u32, op: u32, g: u64) {
+        self.parent.push(parent);
+        self.op.push(op);
+        self.g.push(g);
+    }
+
+    /// The operators from the initial state to `id`.
+    pub(crate) fn path(&self, mut id: u32) -> Vec<OpId> {
+        let mut ops = Vec::new();
+        while self.parent[id as usize] != Self::NO_PARENT {
+            ops.push(OpId(self.op[id as usize]));
+            id = self.parent[id as usize];
+        }
+        ops.reverse();
+        ops
+    }
+
+    pub(crate) fn bytes(&self) -> u64 {
+        (self.parent.capacity() * 4 + self.op.capacity() * 4 + self.g.capacity() * 8) as u64
+    }
+}
+
+/// The outcome for a hit limit.
+pub(crate) fn limit_outcome(hit: LimitHit) -> Outcome {
+    match hit {
+        LimitHit::Time => Outcome::OutOfTime,
+        LimitHit::Memory => Outcome::OutOfMemory,
+    }
+}
+
+/// The outcome of an exhausted search: a proof, unless the bound cut some state off.
+pub(crate) fn exhausted(pruned_by_bound: bool) -> Outcome {
+    if pruned_by_bound { Outcome::Incomplete } else { Outcome::Unsolvable }
+}
+
+/// The solved outcome for the path to `id`.
+pub(crate) fn solved(task: &Task, nodes: &Nodes, id: u32) -> Outcome {
+    Outcome::Solved(Plan::from_ops(task, &nodes.path(id)))
+}

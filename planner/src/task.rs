@@ -1,0 +1,465 @@
+//! The grounded STRIPS task the search works on: facts as dense ids, ground operators with
+//! positive and negative preconditions, add and delete effects, conditional effects and integer
+//! costs, the initial state as a bitset, and the goal.
+//!
+//! Built by [`crate::ground`] from a lifted domain and problem. Static facts (those no action
+//! changes) are folded away during grounding: they appear in no precondition here, and the
+//! [`Task::static_atoms`] remember them so a new initial state can be checked against them.
+
+use std::collections::{BTreeSet, HashMap};
+use std::fmt;
+
+use serde::{Deserialize, Serialize};
+
+/// A ground atom: a predicate applied to object names, such as `(in croissant dish)`.
+#[derive(Debug, Clone, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+pub struct GroundAtom {
+    /// The predicate's name (lower case).
+    pub predicate: String,
+    /// The objects it holds of (lower case).
+    pub args: Vec<String>,
+}
+
+impl GroundAtom {
+    /// `(predicate args...)`; names are lower-cased, as PDDL is case-insensitive.
+    pub fn new<S: AsRef<str>>(predicate: &str, args: &[S]) -> Self {
+        Self {
+            predicate: predicate.to_lowercase(),
+            args: args.iter().map(|a| a.as_ref().to_lowercase()).collect(),
+        }
+    }
+}
+
+impl fmt::Display for GroundAtom {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "({}", self.predicate)?;
+        for arg in &self.args {
+            write!(f, " {arg}")?;
+        }
+        f.write_str(")")
+    }
+}
+
+/// The dense id of a fact (a ground atom that some action may change) in a [`Task`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct FactId(pub u32);
+
+impl FactId {
+    /// The id as an index into per-fact arrays.
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+/// The dense id of a ground operator in a [`Task`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct OpId(pub u32);
+
+impl OpId {
+    /// The id as an index into [`Task::operators`].
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+/// A state: the set of facts that hold, one bit per fact (closed world).
+#[derive(Debug, Clone, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct State {
+    words: Vec<u64>,
+}
+
+impl State {
+    /// The empty state over `num_facts` facts.
+    pub fn empty(num_facts: usize) -> Self {
+        Self { words: vec![0; words_for(num_facts)] }
+    }
+
+    /// A state from its packed words (as stored in the search's registry).
+    pub fn from_words(words: &[u64]) -> Self {
+        Self { words: words.to_vec() }
+    }
+
+    /// The packed words, 64 facts each.
+    pub fn words(&self) -> &[u64] {
+        &self.words
+    }
+
+    /// Whether `fact` holds.
+    pub fn contains(&self, fact: FactId) -> bool {
+        bit(&self.words, fact.index())
+    }
+
+    /// Makes `fact` hold (or not).
+    pub fn set(&mut self, fact: FactId, value: bool) {
+        set_bit(&mut self.words, fact.index(), value);
+    }
+
+    /// The facts that hold, in increasing id order.
+    pub fn facts(&self) -> impl Iterator<Item = FactId> + '_ {
+        ones(&self.words).map(|i| FactId(i as u32))
+    }
+}
+
+/// Number of 64-bit words that hold `num_facts` bits.
+pub(crate) fn words_for(num_facts: usize) -> usize {
+    num_facts.div_ceil(64).max(1)
+}
+
+#[inline]
+pub(crate) fn bit(words: &[u64], i: usize) -> bool {
+    words[i >> 6] >> (i & 63) & 1 == 1
+}
+
+#[inline]
+pub(crate) fn set_bit(words: &mut [u64], i: usize, value: bool) {
+    if value {
+        words[i >> 6] |= 1 << (i & 63);
+    } else {
+        words[i >> 6] &= !(1 << (i & 63));
+    }
+}
+
+/// The indices of the set bits, increasing.
+pub(crate) fn ones(words: &[u64]) -> impl Iterator<Item = usize> + '_ {
+    words.iter().enumerate().flat_map(|(w, &word)| {
+        let mut rest = word;
+        std::iter::from_fn(move || {
+            if rest == 0 {
+                return None;
+            }
+            let tz = rest.trailing_zeros() as usize;
+            rest &= rest - 1;
+            Some(w * 64 + tz)
+        })
+    })
+}
+
+/// A conjunction of fact literals.
+#[derive(Debug, Clone, Default, PartialEq, Eq, Hash)]
+pub struct Literals {
+    /// Facts that must hold.
+    pub pos: Vec<FactId>,
+    /// Facts that must not hold.
+    pub neg: Vec<FactId>,
+}
+
+impl Literals {
+    /// Whether every literal holds in the packed state `words`.
+    #[inline]
+    pub fn holds_in(&self, words: &[u64]) -> bool {
+        self.pos.iter().all(|f| bit(words, f.index()))
+            && !self.neg.iter().any(|f| bit(words, f.index()))
+    }
+
+    /// Whether there is no literal.
+    pub fn is_empty(&self) -> bool {
+        self.pos.is_empty() && self.neg.is_empty()
+    }
+}
+
+/// An effect that applies only when its condition holds in the state the operator is applied in.
+#[derive(Debug, Clone, Default, PartialEq, Eq, Hash)]
+pub struct ConditionalEffect {
+    /// The effect condition, over facts of the state before the operator.
+    pub condition: Literals,
+    /// Facts made true when the condition holds.
+    pub add: Vec<FactId>,
+    /// Facts made false when the condition holds.
+    pub del: Vec<FactId>,
+}
+
+/// A ground operator: an action schema with its parameters bound to objects.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub struct Operator {
+    /// The action schema's name.
+    pub name: String,
+    /// The objects bound to the schema's parameters, in order.
+    pub args: Vec<String>,
+    /// The precondition over non-static facts (static ones are folded away).
+    pub pre: Literals,
+    /// Facts made true.
+    pub add: Vec<FactId>,
+    /// Facts made false (an add of the same fact wins, as in PDDL).
+    pub del: Vec<FactId>,
+    /// Effects that depend on the state.
+    pub conditional: Vec<ConditionalEffect>,
+    /// The action's cost (1 under unit costs).
+    pub cost: u64,
+}
+
+impl Operator {
+    /// `(name arg ...)`, the plan-step text.
+    pub fn label(&self) -> String {
+        let mut out = format!("({}", self.name);
+        for a in &self.args {
+            out.push(' ');
+            out.push_str(a);
+        }
+        out.push(')');
+        out
+    }
+}
+
+/// The ground atoms of one plan step, for checking it against observed facts.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct StepAtoms {
+    /// Atoms that must hold before the step (non-static ones).
+    pub pre_pos: Vec<GroundAtom>,
+    /// Atoms that must not hold before the step.
+    pub pre_neg: Vec<GroundAtom>,
+    /// Atoms the step makes true, given the state it is applied in (conditional effects resolved).
+    pub add: Vec<GroundAtom>,
+    /// Atoms the step makes false, given the state it is applied in.
+    pub del: Vec<GroundAtom>,
+}
+
+/// Why a set of observed ground atoms cannot become the initial state of an existing task.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum StateMismatch {
+    /// The atom is not a fact of the grounded task (no action was reachable that touches it, or
+    /// it names an unknown predicate or object): the task must be grounded again.
+    UnknownAtom(GroundAtom),
+    /// A static atom (one no action changes) differs from the original initial state.
+    StaticChanged(GroundAtom),
+}
+
+/// A grounded STRIPS task with negative conditions, conditional effects and action costs.
+#[derive(Debug, Clone)]
+pub struct Task {
+    pub(crate) facts: Vec<GroundAtom>,
+    pub(crate) fact_index: HashMap<GroundAtom, FactId>,
+    pub(crate) operators: Vec<Operator>,
+    pub(crate) init: State,
+    pub(crate) goal: Literals,
+    pub(crate) static_atoms: BTreeSet<GroundAtom>,
+    pub(crate) unit_cost: bool,
+    /// Whether the lifted goal could be proved unreachable already while grounding.
+    pub(crate) goal_unreachable: bool,
+}
+
+impl Task {
+    /// Assembles a task. `facts` are the non-static ground atoms; `goal_unreachable` records that
+    /// grounding already found the goal impossible (a positive goal atom never reachable).
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn new(
+        facts: Vec<GroundAtom>,
+        operators: Vec<Operator>,
+        init: State,
+        goal: Literals,
+        static_atoms: BTreeSet<GroundAtom>,
+        unit_cost: bool,
+        goal_unreachable: bool,
+    ) -> Self {
+        let fact_index =
+            facts.iter().enumerate().map(|(i, a)| (a.clone(), FactId(i as u32))).collect();
+        Self { facts, fact_index, operators, init, goal, static_atoms, unit_cost, goal_unreachable }
+    }
+
+    /// Number of facts (bits of a state).
+    pub fn num_facts(&self) -> usize {
+        self.facts.len()
+    }
+
+    /// The ground atom of a fact.
+    pub fn atom(&self, fact: FactId) -> &GroundAtom {
+        &self.facts[fact.index()]
+    }
+
+    /// Every fact's atom, indexed by [`FactId`].
+    pub fn atoms(&self) -> &[GroundAtom] {
+        &self.facts
+    }
+
+    /// The fact `(predicate args...)`, if it is a fact of this task. Names are case-insensitive.
+    pub fn fact_id<S: AsRef<str>>(&self, predicate: &str, args: &[S]) -> Option<FactId> {
+        self.fact_index.get(&GroundAtom::new(predicate, args)).copied()
+    }
+
+    /// The fact of a ground atom, if it is one of this task.
+    pub fn fact_of(&self, atom: &GroundAtom) -> Option<FactId> {
+        self.fact_index.get(atom).copied()
+    }
+
+    /// The ground operators, indexed by [`OpId`].
+    pub fn operators(&self) -> &[Operator] {
+        &self.operators
+    }
+
+    /// One operator.
+    pub fn operator(&self, op: OpId) -> &Operator {
+        &self.operators[op.index()]
+    }
+
+    /// The first operator named `name` with these arguments (case-insensitive), if any. Several
+    /// operators can share a name when a disjunctive precondition was split; this is the first.
+    pub fn find_operator<S: AsRef<str>>(&self, name: &str, args: &[S]) -> Option<OpId> {
+        let name = name.to_lowercase();
+        self.operators
+            .iter()
+            .position(|o| {
+                o.name == name
+                    && o.args.len() == args.len()
+                    && o.args.iter().zip(args).all(|(a, b)| a.eq_ignore_ascii_case(b.as_ref()))
+            })
+            .map(|i| OpId(i as u32))
+    }
+
+    /// The operator named `name` with these arguments that is applicable in `state`, if any (the
+    /// one to apply when a disjunctive precondition was split into several operators).
+    pub fn find_applicable<S: AsRef<str>>(
+        &self,
+        state: &State,
+        name: &str,
+        args: &[S],
+    ) -> Option<OpId> {
+        let name = name.to_lowercase();
+        self.operators
+            .iter()
+            .position(|o| {
+                o.name == name
+                    && o.args.len() == args.len()
+                    && o.args.iter().zip(args).all(|(a, b)| a.eq_ignore_ascii_case(b.as_ref()))
+                    && o.pre.holds_in(state.words())
+            })
+            .map(|i| OpId(i as u32))
+    }
+
+    /// The initial state.
+    pub fn initial_state(&self) -> &State {
+        &self.init
+    }
+
+    /// The goal over facts.
+    pub fn goal(&self) -> &Literals {
+        &self.goal
+    }
+
+    /// The static atoms of the initial state (those no operator changes), type atoms excluded.
+    pub fn static_atoms(&self) -> &BTreeSet<GroundAtom> {
+        &self.static_atoms
+    }
+
+    /// Whether every operator costs 1 (no `:action-costs` metric).
+    pub fn is_unit_cost(&self) -> bool {
+        self.unit_cost
+    }
+
+    /// Whether grounding already proved the goal unreachable.
+    pub fn goal_unreachable(&self) -> bool {
+        self.goal_unreachable
+    }
+
+    /// Whether `op` is applicable in `state`.
+    pub fn applicable(&self, state: &State, op: OpId) -> bool {
+        self.operators[op.index()].pre.holds_in(state.words())
+    }
+
+    /// The state after applying `op` in `state` (which the caller checked it is applicable in).
+    pub fn apply(&self, state: &State, op: OpId) -> State {
+        let mut out = state.clone();
+        apply_into(&self.operators[op.index()], state.words(), &mut out.words);
+        out
+    }
+
+    /// Whether the goal holds in `state`.
+    pub fn is_goal(&self, state: &State) -> bool {
+        self.goal.holds_in(state.words())
+    }
+
+    /// The state in which exactly these atoms hold, checked against this task: every atom must be
+    /// a fact or one of the static atoms, and the static atoms must all be there.
+    ///
+    /// Type atoms are not part of observed states; an atom of a type predicate is an unknown atom.
+    pub fn state_from_atoms<'a>(
+        &self,
+        atoms: impl IntoIterator<Item = &'a GroundAtom>,
+    ) -> Result<State, StateMismatch> {
+        let mut state = State::empty(self.num_facts());
+        let mut statics_seen: BTreeSet<&GroundAtom> = BTreeSet::new();
+        for atom in atoms {
+            if let Some(f) = self.fact_of(atom) {
+                state.set(f, true);
+            } else if let Some(s) = self.static_atoms.get(atom) {
+                statics_seen.insert(s);
+            } else {
+                return Err(StateMismatch::UnknownAtom(atom.clone()));
+            }
+        }
+        if let Some(missing) = self.static_atoms.iter().find(|a| !statics_seen.contains(a)) {
+            return Err(StateMismatch::StaticChanged(missing.clone()));
+        }
+        Ok(state)
+    }
+
+    /// This task with another initial state given as ground atoms (replanning from observed
+    /// facts). Cheap: the grounding is reused. Fails when the atoms need a new grounding (an atom
+    /// the grounding never reached, or a changed static atom); then ground the problem again with
+    /// the observed atoms as its initial state ([`crate::ground_with_init`]).
+    pub fn with_initial_atoms<'a>(
+        &self,
+        atoms: impl IntoIterator<Item = &'a GroundAtom>,
+    ) -> Result<Task, StateMismatch> {
+        let state = self.state_from_atoms(atoms)?;
+        let mut task = self.clone();
+        task.init = state;
+        Ok(task)
+    }
+
+    /// The ground atoms of step `op` applied in `state`: its non-static preconditions and the
+    /// effects it has there (conditional effects resolved against `state`).
+    pub fn step_atoms(&self, state: &State, op: OpId) -> StepAtoms {
+        let o = &self.operators[op.index()];
+        let names = |fs: &[FactId]| fs.iter().map(|&f| self.atom(f).clone()).collect::<Vec<_>>();
+        let mut add = o.add.clone();
+        let mut del = o.del.clone();
+        for ce in &o.conditional {
+            if ce.condition.holds_in(state.words()) {
+                add.extend(&ce.add);
+                del.extend(&ce.del);
+            }
+        }
+        add.sort_unstable();
+        add.dedup();
+        del.sort_unstable();
+        del.dedup();
+        del.retain(|f| !add.contains(f));
+        StepAtoms {
+            pre_pos: names(&o.pre.pos),
+            pre_neg: names(&o.pre.neg),
+            add: names(&add),
+            del: names(&del),
+        }
+    }
+
+    /// The atoms that hold in `state`, static atoms included, sorted.
+    pub fn state_atoms(&self, state: &State) -> Vec<GroundAtom> {
+        let mut out: Vec<GroundAtom> = state.facts().map(|f| self.atom(f).clone()).collect();
+        out.extend(self.static_atoms.iter().cloned());
+        out.sort();
+        out
+    }
+}
+
+/// Applies `op` to the packed state `from`, writing the successor into `to` (same length).
+/// Conditions are evaluated on `from`; deletes are applied before adds, so an add wins.
+#[inline]
+pub(crate) fn apply_into(op: &Operator, from: &[u64], to: &mut [u64]) {
+    to.copy_from_slice(from);
+    if op.conditional.is_empty() {
+        for f in &op.del {
+            set_bit(to, f.index(), false);
+        }
+        for f in &op.add {
+            set_bit(to, f.index(), true);
+        }
+        return;
+    }
+    let fired: Vec<&ConditionalEffect> =
+        op.conditional.iter().filter(|ce| ce.condition.holds_in(from)).collect();
+    for f in op.del.iter().chain(fired.iter().flat_map(|ce| ce.del.iter())) {
+        set_bit(to, f.index(), false);
+    }
+    for f in op.add.iter().chain(fired.iter().flat_map(|ce| ce.add.iter())) {
+        set_bit(to, f.index(), true);
+    }
+}
