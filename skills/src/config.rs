@@ -81,7 +81,7 @@ impl Default for SkillConfig {
             neighbours: 2,
             clear_margin: 0.25,
             clamp_to_end: true,
-            fit: FitConfig { iterations: 60, tolerance: 1e-4, ..FitConfig::default() },
+            fit: FitConfig { iterations: 20, tolerance: 1e-3, ..FitConfig::default() },
         }
     }
 }

@@ -86,6 +86,9 @@ pub(crate) struct Cpd {
     pub counts: Vec<u32>,
     /// The argmax of each configuration, or [`UNSEEN`].
     best: Vec<u8>,
+    /// The answer for each configuration after the neighbour fallback: (value or [`UNSEEN`],
+    /// radius pooled, 0 when exact). Filled by [`Network::prepare`].
+    answer: Vec<(u8, u8)>,
 }
 
 impl Cpd {
@@ -102,6 +105,7 @@ impl Cpd {
             card,
             counts: vec![0; configs * card],
             best: vec![UNSEEN; configs],
+            answer: vec![(UNSEEN, 0); configs],
         }
     }
 
@@ -145,12 +149,6 @@ impl Cpd {
             let row = &self.counts[config * self.card..(config + 1) * self.card];
             self.best[config] = argmax(row).map_or(UNSEEN, |(k, _)| k as u8);
         }
-    }
-
-    #[inline]
-    pub(crate) fn best(&self, config: usize) -> Option<u16> {
-        let b = self.best[config];
-        (b != UNSEEN).then_some(u16::from(b))
     }
 
     pub(crate) fn row(&self, config: usize) -> &[u32] {
@@ -264,62 +262,57 @@ impl Network {
         graph
     }
 
-    /// The value of `child` for a full parent assignment: the exact configuration's argmax, or
-    /// the argmax of the counts pooled over relation bins within ±r, r = 1..=`radius`, taken at
-    /// the first radius where the best count is at least (1 + `margin`) times the second (at the
-    /// last radius the best is taken as it is).
-    #[inline]
-    pub(crate) fn lookup(
-        &self,
-        child: usize,
-        assignment: &[u16],
-        radius: u16,
-        margin: f64,
-    ) -> Lookup {
-        let cpd = &self.cpds[child];
-        if let Some(v) = cpd.best(cpd.config(assignment)) {
-            return Lookup::Exact(v);
-        }
-        let mut pooled = [0u32; MAX_CARD];
-        let mut scratch = [0u16; 16];
-        let n = assignment.len().min(scratch.len());
-        scratch[..n].copy_from_slice(&assignment[..n]);
-        let cards =
-            [self.bins.distance_count, self.bins.orientation_count, self.bins.inclination_count];
-        for r in 1..=radius {
-            pooled[..cpd.card].iter_mut().for_each(|c| *c = 0);
-            let r = i32::from(r);
-            for dd in -r..=r {
-                let d = i32::from(assignment[RELATION]) + dd;
-                if d < 0 || d >= cards[0] as i32 {
-                    continue;
+    /// Precomputes every configuration's answer (exact or pooled), so that inference is one
+    /// table read per child even when it falls back. The pooled counts of every configuration at
+    /// radius r are a box sum over the relation bins, computed with one separable pass per
+    /// relation parent (orientation wraps around, distance and inclination stop at their ends).
+    pub(crate) fn prepare(&mut self, radius: u16, margin: f64) {
+        let cards: Vec<usize> = self.parents.iter().map(Variable::card).collect();
+        for cpd in &mut self.cpds {
+            let mut answers: Vec<(u8, u8)> =
+                cpd.best.iter().map(|&b| if b == UNSEEN { (UNSEEN, 0) } else { (b, 0) }).collect();
+            let mut pending: Vec<usize> =
+                (0..cpd.configs()).filter(|&c| cpd.best[c] == UNSEEN).collect();
+            for r in 1..=radius {
+                if pending.is_empty() {
+                    break;
                 }
-                for dor in -r..=r {
-                    let o = (i32::from(assignment[RELATION + 1]) + dor).rem_euclid(cards[1] as i32);
-                    for dc in -r..=r {
-                        let c = i32::from(assignment[RELATION + 2]) + dc;
-                        if c < 0 || c >= cards[2] as i32 {
-                            continue;
-                        }
-                        scratch[RELATION] = d as u16;
-                        scratch[RELATION + 1] = o as u16;
-                        scratch[RELATION + 2] = c as u16;
-                        let row = cpd.row(cpd.config(&scratch[..n]));
-                        for (p, &k) in pooled.iter_mut().zip(row) {
-                            *p += k;
-                        }
+                let mut pooled = cpd.counts.clone();
+                for (k, &p) in cpd.parents.iter().enumerate() {
+                    if (RELATION..RELATION + 3).contains(&p) {
+                        let wrap = p == RELATION + 1;
+                        pooled = box_pass(&pooled, cpd.card, cpd.strides[k], cards[p], r, wrap);
                     }
                 }
+                pending.retain(|&config| {
+                    let row = &pooled[config * cpd.card..(config + 1) * cpd.card];
+                    let Some((best, top)) = argmax(row) else { return true };
+                    let second =
+                        row.iter().enumerate().filter(|&(k, _)| k != best).map(|(_, &n)| n).max();
+                    let clear = f64::from(top) >= (1.0 + margin) * f64::from(second.unwrap_or(0))
+                        && second != Some(top);
+                    if clear || r == radius {
+                        answers[config] = (best as u8, r.min(254) as u8);
+                        false
+                    } else {
+                        true
+                    }
+                });
             }
-            let row = &pooled[..cpd.card];
-            let Some((best, top)) = argmax(row) else { continue };
-            let second = row.iter().enumerate().filter(|&(k, _)| k != best).map(|(_, &n)| n).max();
-            let clear = f64::from(top) >= (1.0 + margin) * f64::from(second.unwrap_or(0));
-            if clear && second != Some(top) || r == i32::from(radius) {
-                return Lookup::Pooled(best as u16, r as u16);
-            }
+            cpd.answer = answers;
         }
-        Lookup::Unseen
+    }
+
+    /// The value of `child` for a full parent assignment, from the table [`Network::prepare`]
+    /// filled.
+    #[inline]
+    pub(crate) fn lookup(&self, child: usize, assignment: &[u16]) -> Lookup {
+        let cpd = &self.cpds[child];
+        match cpd.answer[cpd.config(assignment)] {
+            (UNSEEN, _) => Lookup::Unseen,
+            (v, 0) => Lookup::Exact(u16::from(v)),
+            (v, r) => Lookup::Pooled(u16::from(v), u16::from(r)),
+        }
     }
 
     /// The relation bins of Δ in this network.
@@ -327,4 +320,40 @@ impl Network {
     pub(crate) fn relation(&self, delta: &nalgebra::Vector3<f64>) -> Spherical {
         self.bins.relation(delta)
     }
+}
+
+/// One pass of a box sum of half-width `radius` along one parent dimension (stride, card).
+fn box_pass(
+    counts: &[u32],
+    card: usize,
+    stride: usize,
+    dimension: usize,
+    radius: u16,
+    wrap: bool,
+) -> Vec<u32> {
+    let mut out = vec![0u32; counts.len()];
+    let configs = counts.len() / card;
+    let mut r = i64::from(radius);
+    if wrap {
+        // A window as wide as the circle must not count a bin twice.
+        r = r.min((dimension as i64 - 1) / 2);
+    }
+    for config in 0..configs {
+        let value = ((config / stride) % dimension) as i64;
+        let base = config - value as usize * stride;
+        let target = &mut out[config * card..(config + 1) * card];
+        for offset in -r..=r {
+            let mut v = value + offset;
+            if wrap {
+                v = v.rem_euclid(dimension as i64);
+            } else if v < 0 || v >= dimension as i64 {
+                continue;
+            }
+            let source = base + v as usize * stride;
+            for (t, &c) in target.iter_mut().zip(&counts[source * card..(source + 1) * card]) {
+                *t += c;
+            }
+        }
+    }
+    out
 }

@@ -350,12 +350,7 @@ impl Skill {
         let mut values = [0u16; 4];
         let mut fallback: Option<u16> = None;
         for (child, value) in values.iter_mut().enumerate() {
-            match network.lookup(
-                child,
-                &assignment[..n],
-                self.config.neighbours,
-                self.config.clear_margin,
-            ) {
+            match network.lookup(child, &assignment[..n]) {
                 Lookup::Exact(v) => *value = v,
                 Lookup::Pooled(v, r) => {
                     *value = v;
@@ -479,5 +474,7 @@ fn network(
         cpd.count(&blocks, c);
         cpd
     });
-    Network { kind, bins, parents, children, cpds, blocks: blocks.len() }
+    let mut network = Network { kind, bins, parents, children, cpds, blocks: blocks.len() };
+    network.prepare(config.neighbours, config.clear_margin);
+    network
 }

@@ -309,5 +309,8 @@ fn load_network(
         cpds.push(cpd);
     }
     let cpds: [Cpd; 4] = cpds.try_into().map_err(|_| "4 CPDs expected".to_owned())?;
-    Ok(Network { kind, bins: file.bins, parents, children, cpds, blocks: file.blocks })
+    let mut network =
+        Network { kind, bins: file.bins, parents, children, cpds, blocks: file.blocks };
+    network.prepare(config.neighbours, config.clear_margin);
+    Ok(network)
 }
