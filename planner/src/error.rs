@@ -62,7 +62,15 @@ impl Source {
     /// located at the first whole-word occurrence of `hint` in the text, or at the start of the
     /// file when `hint` does not occur.
     pub fn at(&self, span: Span, hint: &str) -> (Snippet, SourceSpan) {
-        let span = if span.is_known() { span } else { self.find_word(hint) };
+        // Only the empty span at 0 is "unknown"; an empty span elsewhere is a position.
+        let mut span = if span.is_known() || span.start > 0 { span } else { self.find_word(hint) };
+        // An error at the end of the file points at its last character, which miette can show.
+        let len = self.text.len();
+        if span.start >= len && len > 0 {
+            let last = self.text.chars().next_back().map_or(1, char::len_utf8);
+            span = Span::new(len - last, len);
+        }
+        span.end = span.end.min(len);
         (Arc::new(self.named()), (span.start, span.end - span.start).into())
     }
 

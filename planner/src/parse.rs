@@ -97,6 +97,16 @@ fn check_parentheses(source: &Source) -> Result<(), Error> {
             _ if in_comment => {}
             b';' => in_comment = true,
             b'(' => {
+                // A section (`(:action`, `(:init` ...) only ever opens directly inside
+                // `(define`: one opening deeper means the section before it is still open.
+                if open.len() >= 2 && opens_section(&text[offset + 1..]) {
+                    let (src, span) = source.at(Span::new(open[1], open[1] + 1), "");
+                    let (line, _) = source.line_column(offset);
+                    let problem = format!(
+                        "this `(` is not closed before the next section starts on line {line}"
+                    );
+                    return Err(Error::Unbalanced { problem, src, span });
+                }
                 open.push(offset);
                 if open.len() > MAX_NESTING {
                     let (src, span) = source.at(Span::new(offset, offset + 1), "");
@@ -113,9 +123,9 @@ fn check_parentheses(source: &Source) -> Result<(), Error> {
             _ => {}
         }
     }
-    // The outermost unclosed parenthesis is the likeliest culprit: a missing `)` at the end
-    // leaves the `(define` open.
-    if let Some(&offset) = open.first() {
+    // The innermost parenthesis left open is the likeliest culprit: it swallowed everything
+    // after the place its `)` is missing from.
+    if let Some(&offset) = open.last() {
         let (src, span) = source.at(Span::new(offset, offset + 1), "");
         return Err(Error::Unbalanced {
             problem: format!(
@@ -127,6 +137,30 @@ fn check_parentheses(source: &Source) -> Result<(), Error> {
         });
     }
     Ok(())
+}
+
+/// Whether `rest` (the text after a `(`) starts a domain or problem section.
+fn opens_section(rest: &str) -> bool {
+    const SECTIONS: &[&str] = &[
+        "requirements",
+        "types",
+        "constants",
+        "predicates",
+        "functions",
+        "action",
+        "durative-action",
+        "derived",
+        "domain",
+        "objects",
+        "init",
+        "goal",
+        "metric",
+    ];
+    let Some(keyword) = rest.trim_start().strip_prefix(':') else { return false };
+    let end = keyword
+        .find(|c: char| !(c.is_ascii_alphanumeric() || c == '-' || c == '_'))
+        .unwrap_or(keyword.len());
+    SECTIONS.iter().any(|s| s.eq_ignore_ascii_case(&keyword[..end]))
 }
 
 /// What a grammar rule stands for, in an error message.
@@ -202,22 +236,54 @@ fn describe(rule: Rule) -> &'static str {
 }
 
 fn syntax_error(source: &Source, error: &pest::error::Error<Rule>) -> Error {
-    let offset = match error.location {
+    let mut offset = match error.location {
         pest::error::InputLocation::Pos(pos) => pos,
         pest::error::InputLocation::Span((start, _)) => start,
     };
-    let mut wanted: Vec<&str> = Vec::new();
+    let mut wanted: Vec<String> = Vec::new();
     if let pest::error::ErrorVariant::ParsingError { positives, .. } = &error.variant {
         for rule in positives {
-            let text = describe(*rule);
-            if !wanted.contains(&text) {
-                wanted.push(text);
+            push_unique(&mut wanted, describe(*rule).to_owned());
+        }
+    }
+    // pest reports the furthest *rule* that failed; a literal such as `)` that failed further
+    // on is only seen with error detail on. Parse again with it (errors are rare) and prefer the
+    // furthest position.
+    pest::set_error_detail(true);
+    let detailed = PddlGrammar::parse(Rule::file, source.text()).err();
+    pest::set_error_detail(false);
+    if let Some(attempts) = detailed.and_then(|e| e.parse_attempts()) {
+        let tokens: Vec<String> = attempts
+            .expected_tokens()
+            .into_iter()
+            .map(|token| token.to_string())
+            // Ranges (`a..z`) and built-ins say nothing a reader can use.
+            .filter(|token| {
+                !token.contains("..")
+                    && token != "BUILTIN_RULE"
+                    && token != ";"
+                    && !token.trim().is_empty()
+            })
+            .map(|token| format!("`{}`", token.to_lowercase()))
+            .collect();
+        // A bare `(` says less than the rules already listed at the same place.
+        let tokens: Vec<String> = if wanted.is_empty() {
+            tokens
+        } else {
+            tokens.into_iter().filter(|t| t != "`(`").collect()
+        };
+        if attempts.max_position > offset && !tokens.is_empty() {
+            offset = attempts.max_position;
+            wanted = tokens;
+        } else if attempts.max_position == offset {
+            for token in tokens {
+                push_unique(&mut wanted, token);
             }
         }
     }
     let expected = match wanted.as_slice() {
         [] => "valid PDDL".to_owned(),
-        [one] => (*one).to_owned(),
+        [one] => one.clone(),
         [init @ .., last] => format!("{} or {last}", init.join(", ")),
     };
     // Point at the whole token found there, or at one character.
@@ -229,6 +295,12 @@ fn syntax_error(source: &Source, error: &pest::error::Error<Rule>) -> Error {
         .max(rest.chars().next().map_or(0, char::len_utf8));
     let (src, span) = source.at(Span::new(offset, offset + token_len.max(1)), "");
     Error::Syntax { expected, src, span }
+}
+
+fn push_unique(list: &mut Vec<String>, item: String) {
+    if !list.contains(&item) {
+        list.push(item);
+    }
 }
 
 fn span_of(pair: &Pair<'_, Rule>) -> Span {

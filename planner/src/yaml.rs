@@ -52,17 +52,42 @@ pub fn to_yaml(document: &Document) -> Result<String, Error> {
 }
 
 fn yaml_error(source: &Source, error: &serde_yaml::Error) -> Error {
-    let offset = error.location().map_or(0, |l| l.index());
+    let message = error.to_string();
+    // serde_yaml knows the location of most errors; for some scanner errors it is only in the
+    // message ("at line 4 column 1"), so read it from there.
+    let offset = match error.location() {
+        Some(location) if location.index() > 0 || !message.contains(" line ") => location.index(),
+        _ => offset_in_message(source, &message).unwrap_or(0),
+    };
     let len =
         source.text()[offset.min(source.text().len())..].chars().next().map_or(0, char::len_utf8);
     let (src, span) = source.at(Span::new(offset, offset + len), "");
-    // serde_yaml appends " at line L column C"; the location is already in front.
-    let message = error.to_string();
-    let message = match message.rfind(" at line ") {
-        Some(i) => message[..i].to_owned(),
-        None => message,
-    };
+    // serde_yaml appends " at line L column C" for the error's own place, which the report
+    // already starts with; a different place (where a sequence began, say) is kept.
+    let (line, column) = source.line_column(offset);
+    let message = message
+        .strip_suffix(&format!(" at line {line} column {column}"))
+        .map_or(message.clone(), str::to_owned);
     Error::Yaml { message, src, span }
+}
+
+/// The byte offset of the first `line L column C` in a serde_yaml message.
+fn offset_in_message(source: &Source, message: &str) -> Option<usize> {
+    let rest = &message[message.find("line ")? + 5..];
+    let (line, rest) = rest.split_once(' ')?;
+    let line: usize = line.parse().ok()?;
+    let column: usize =
+        rest.strip_prefix("column ")?.split(|c: char| !c.is_ascii_digit()).next()?.parse().ok()?;
+    let line_start = if line <= 1 {
+        0
+    } else {
+        source.text().match_indices('\n').nth(line - 2).map(|(i, _)| i + 1)?
+    };
+    let offset = source.text()[line_start..]
+        .char_indices()
+        .nth(column.saturating_sub(1))
+        .map_or(source.text().len(), |(i, _)| line_start + i);
+    Some(offset)
 }
 
 /// Lower-cases every name, so YAML and PDDL agree (PDDL is case-insensitive).

@@ -1,0 +1,66 @@
+//! Inputs at the limits: huge files parse or fail fast, deep nesting is refused before it can
+//! overflow the stack (on a test thread's small stack, too), and nothing panics.
+
+use planner::{Error, MAX_NESTING, Source};
+
+#[test]
+fn nesting_up_to_the_limit_parses_and_beyond_is_refused() {
+    // `(define (domain d) (:action a :precondition` uses 2 levels.
+    let depth = MAX_NESTING - 2;
+    let text = format!(
+        "(define (domain d) (:predicates (p)) (:action a :precondition {}(p){}))",
+        "(not ".repeat(depth - 1),
+        ")".repeat(depth - 1)
+    );
+    planner::parse_pddl(&Source::new("deep.pddl", text)).expect("at the limit");
+    for depth in [MAX_NESTING + 1, 100_000] {
+        let text = format!("(define (domain d) {}{})", "(".repeat(depth), ")".repeat(depth));
+        let error = planner::parse_pddl(&Source::new("deep.pddl", text)).expect_err("too deep");
+        assert!(matches!(error, Error::TooDeep { max: MAX_NESTING, .. }), "{error}");
+    }
+}
+
+#[test]
+fn deep_yaml_is_refused_without_overflow() {
+    let text = format!("problem:\n  goal: {}x{}\n", "[".repeat(1000), "]".repeat(1000));
+    let error = planner::parse_yaml(&Source::new("deep.yaml", text)).expect_err("too deep");
+    assert!(matches!(error, Error::Yaml { .. }), "{error}");
+    let text = format!(
+        "problem:\n  goal:\n{}",
+        (0..300).map(|i| format!("{}not:\n", " ".repeat(4 + 2 * i))).collect::<String>()
+    );
+    let error = planner::parse_yaml(&Source::new("deep.yaml", text)).expect_err("too deep");
+    assert!(matches!(error, Error::Yaml { .. }), "{error}");
+}
+
+#[test]
+fn a_ten_megabyte_problem_parses() {
+    let mut text = String::from("(define (problem big) (:domain d) (:objects");
+    for i in 0..1000 {
+        text.push_str(&format!(" c{i}"));
+    }
+    text.push_str(")\n (:init\n");
+    let mut facts = 0;
+    while text.len() < 10 * 1024 * 1024 {
+        text.push_str(&format!("  (road c{} c{})\n", facts % 1000, (facts * 7) % 1000));
+        facts += 1;
+    }
+    text.push_str(" )\n (:goal (road c1 c2)))\n");
+    let document = planner::parse_pddl(&Source::new("big.pddl", text)).expect("parses");
+    assert_eq!(document.problem.expect("a problem").init.len(), facts);
+}
+
+#[test]
+fn ten_megabytes_of_garbage_fail_fast() {
+    // Balanced but meaningless: the grammar fails at the first token it cannot use.
+    let unit = "(x y (z) ?w 12 -) ";
+    let text = unit.repeat(10 * 1024 * 1024 / unit.len());
+    let error = planner::parse_pddl(&Source::new("junk.pddl", text)).expect_err("junk");
+    assert!(matches!(error, Error::Syntax { .. }), "{error}");
+    let location = error.location().expect("located");
+    assert_eq!((location.line, location.column), (1, 1));
+    // Ten megabytes of one unclosed parenthesis after another.
+    let text = "(".repeat(10 * 1024 * 1024);
+    let error = planner::parse_pddl(&Source::new("open.pddl", text)).expect_err("open");
+    assert!(matches!(error, Error::TooDeep { .. }), "{error}");
+}
