@@ -1,2 +1,39 @@
-//! Executes plans with IS²L skills: monitor (world -> facts), dispatch (plan step -> skill), the
-//! perception-action loop, replanning, recording and plots.
+//! Executes plans with IS²L skills: perception (world -> facts), bindings (action -> skill), the
+//! perception-action loop with replanning, MCAP recording and plots of runs.
+//!
+//! The data flow of `planner run` is the one in DESIGN.md: load the domain folder
+//! ([`Executor::load`]: domain and problem, `skills.yaml`, `perception.yaml`, `scene.yaml`, the
+//! skills learned from `demos/`), observe and abstract the world, check it against `:init`, plan,
+//! then run each step's bound skill in a closed loop until its effects are observed, replanning
+//! from observed facts when a skill stalls or the world leaves what the plan needs
+//! ([`Executor::run`]).
+
+mod binding;
+mod error;
+mod executor;
+mod facts;
+mod monitor;
+mod observer;
+mod perception;
+mod plot;
+mod record;
+mod report;
+mod run;
+mod skill_store;
+mod snapshot;
+mod world_view;
+
+pub use binding::{Binding, BindingKind, BindingSet, StartPose, StateSource};
+pub use error::{Error, Result};
+pub use executor::{DomainFiles, Executor};
+pub use facts::{Fact, FactDiff, FactSet, format_facts};
+pub use monitor::Step;
+pub use observer::{MovementRecord, Observers, RunObserver, RunStart};
+pub use perception::{
+    Perceive, Perception, PerceptionBuilder, PerceptionConfig, RuleConfig, Universe,
+};
+pub use plot::RunTrace;
+pub use record::RunRecorder;
+pub use report::{ActionReport, Outcome, PerturbationReport, Replan, RunReport};
+pub use run::{PerturbationSource, RunConfig};
+pub use snapshot::{AttrValue, ObjectView, ShapeKind, Snapshot};

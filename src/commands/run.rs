@@ -1,18 +1,135 @@
-//! `planner run` (being built; see the issue that owns it).
+//! `planner run`: plan, then execute the plan with IS²L skills in the simulated world, replanning
+//! when a skill stalls. Exit 0 when the goal is observed at the end, 1 when the run ended without
+//! it, 31 for a bad input file (domain, problem, bindings, perception, scene, demos, perturbation
+//! schedule), 36 for flags that make no sense.
 
 use std::path::PathBuf;
 
-use crate::exit::{CommandResult, Failure};
+use executor::{Executor, Observers, PerturbationSource, RunConfig, RunRecorder, RunTrace};
+
+use crate::exit::{CommandResult, Exit, Failure};
 
 #[derive(Debug, clap::Args)]
 pub struct RunArgs {
-    /// Input file.
+    /// The problem file (PDDL or YAML); its folder holds skills.yaml, perception.yaml, scene.yaml
+    /// and demos/.
     pub input: PathBuf,
+    /// The domain file (default: found beside the problem, as `planner plan` finds it).
+    #[arg(long)]
+    pub domain: Option<PathBuf>,
+    /// Seed of the sensor noise, the random start poses and random perturbations.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Perturbations: a schedule file (YAML), a built-in schedule name
+    /// (croissant-and-pan-moved, displaced-and-moved-twice) or `random`.
+    #[arg(long, value_name = "FILE|NAME|random")]
+    pub perturb: Option<String>,
+    /// How many random perturbations `--perturb random` draws.
+    #[arg(long, default_value_t = 3, value_name = "N")]
+    pub random_count: usize,
+    /// Record the run as MCAP (opens in Foxglove as a 3D scene).
+    #[arg(long, value_name = "FILE.mcap")]
+    pub record: Option<PathBuf>,
+    /// Draw the run seen from above as SVG.
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
+    /// Print the run report as JSON instead of the human summary.
+    #[arg(long)]
+    pub json: bool,
+    /// Replans allowed before the run gives up.
+    #[arg(long, default_value_t = 5, value_name = "K")]
+    pub max_replans: usize,
+    /// Start every action from where the last one ended (no random start poses).
+    #[arg(long)]
+    pub no_random_starts: bool,
+    /// Execute this plan file (IPC format) first instead of planning, e.g. to force the grasp
+    /// of a still-cold croissant; the executor checks each step and replans when one fails.
+    #[arg(long, value_name = "PLAN")]
+    pub force_plan: Option<PathBuf>,
+    /// End the run after this many simulated seconds.
+    #[arg(long, default_value_t = 600.0, value_name = "SECONDS")]
+    pub max_time: f64,
+}
+
+/// `--perturb` as given: a file when it names one, `random`, else a built-in schedule's name.
+pub fn perturbation_source(value: Option<&str>, random_count: usize) -> PerturbationSource {
+    match value {
+        None => PerturbationSource::None,
+        Some("random") => PerturbationSource::Random(sim::RandomPerturbations {
+            count: random_count,
+            ..sim::RandomPerturbations::default()
+        }),
+        Some(v) if std::path::Path::new(v).is_file() => PerturbationSource::File(v.into()),
+        Some(name) => PerturbationSource::Named(name.to_string()),
+    }
+}
+
+/// Maps an executor error to its exit code once, with the planner's rich diagnostics kept.
+pub fn failure(err: executor::Error) -> Failure {
+    match err {
+        executor::Error::Planner(e) => Failure::input(miette::Report::new(*e)),
+        other => Failure::input(miette::miette!("{other}")),
+    }
+}
+
+fn read_plan(path: &std::path::Path) -> Result<Vec<String>, Failure> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Failure::input(miette::miette!("cannot read {}: {e}", path.display())))?;
+    Ok(text
+        .lines()
+        .map(|l| l.split(';').next().unwrap_or_default().trim())
+        .filter(|l| !l.is_empty())
+        .map(str::to_string)
+        .collect())
 }
 
 pub fn run(args: RunArgs) -> CommandResult {
-    Err(Failure::new(
-        crate::exit::Exit::Unsupported,
-        miette::miette!("`planner run` is not built yet (input {})", args.input.display()),
-    ))
+    if !(args.max_time.is_finite() && args.max_time > 0.0) {
+        return Err(Failure::config(format!(
+            "--max-time must be a positive number of seconds, got {}",
+            args.max_time
+        )));
+    }
+    let config = RunConfig {
+        seed: args.seed,
+        perturbations: perturbation_source(args.perturb.as_deref(), args.random_count),
+        max_replans: args.max_replans,
+        random_starts: !args.no_random_starts,
+        forced_plan: args.force_plan.as_deref().map(read_plan).transpose()?,
+        max_time: args.max_time,
+    };
+    let executor = Executor::load(&args.input, args.domain.as_deref()).map_err(failure)?;
+    let mut recorder =
+        args.record.as_deref().map(RunRecorder::create).transpose().map_err(failure)?;
+    let mut trace = RunTrace::default();
+    let report = {
+        let mut observers = Observers::default();
+        if let Some(r) = recorder.as_mut() {
+            observers.list.push(r);
+        }
+        if args.plot.is_some() {
+            observers.list.push(&mut trace);
+        }
+        executor.run(&config, &mut observers).map_err(failure)?
+    };
+    if let Some(r) = recorder {
+        let path = r.finish().map_err(failure)?;
+        if !args.json {
+            eprintln!("recorded {}", path.display());
+        }
+    }
+    if let Some(plot) = &args.plot {
+        trace.plot_svg(plot).map_err(failure)?;
+        if !args.json {
+            eprintln!("plotted {}", plot.display());
+        }
+    }
+    if args.json {
+        let text = serde_json::to_string_pretty(&report)
+            .map_err(|e| Failure::new(Exit::Internal, miette::miette!("{e}")))?;
+        println!("{text}");
+    } else {
+        print!("{report}");
+    }
+    Ok(if report.goal_reached { Exit::Success } else { Exit::Negative })
 }

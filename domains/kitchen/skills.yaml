@@ -1,0 +1,46 @@
+# Binds each action of domain.pddl to an IS²L skill learned from demos/<skill>/*.mcap.
+#
+# - reference: the action parameter whose object the relation state δ is measured to;
+# - effect: the demonstrated effect label, `{?x}` standing for the action's argument;
+# - states: the high-level states the skill's networks are conditioned on, and where each value
+#   comes from (a perceived fact, or an object attribute);
+# - start: random puts the end-effector at a random pose 20-40 cm above the table first, as in
+#   the paper's experiment 3 ("before the grasp and press actions");
+# - timeout / patience: simulated seconds before the action, or its lack of progress, stalls.
+defaults:
+  timeout: 30
+  patience: 4
+
+actions:
+  press-on:
+    skill: press
+    reference: b
+    effect: pressed
+    states:
+      stove: { attribute: lit, of: s, values: { "true": "on", "false": "off" } }
+    start: random
+  press-off:
+    skill: press
+    reference: b
+    effect: pressed
+    states:
+      stove: { attribute: lit, of: s, values: { "true": "on", "false": "off" } }
+    start: random
+  grasp:
+    skill: grasp
+    reference: f
+    effect: "from-{?c}"
+    states:
+      grasped: "(holding ?f)"
+      temperature: { attribute: temperature, of: f }
+    start: random
+  release:
+    skill: release
+    reference: c
+    effect: "into-{?c}"
+    states:
+      grasped: "(holding ?f)"
+  # Heating is waiting, hands off, until the croissant is observed hot.
+  heat:
+    wait: true
+    timeout: 60

@@ -1,0 +1,450 @@
+//! Bindings (`skills.yaml` in a domain folder): which IS²L skill carries out each action schema,
+//! which parameter is the skill's reference object, which high-level states condition its
+//! network, and when to give up.
+//!
+//! ```yaml
+//! defaults: { timeout: 30, patience: 4 }
+//! actions:
+//!   grasp:
+//!     skill: grasp                # demos in demos/grasp/, learned on first use
+//!     reference: ?f               # δ is measured to the food
+//!     demo_reference: croissant   # its name in the demonstrations (if not obvious)
+//!     effect: "from-{?c}"         # the demonstrated effect label, with arguments substituted
+//!     states:
+//!       grasped: "(holding ?f)"   # "true"/"false" from a perceived fact
+//!       temperature: { attribute: temperature, of: f }   # `?` optional (quote it in {…})
+//!     start: random               # from a random pose 20–40 cm above the table (paper 4.2.3)
+//!   heat:
+//!     wait: true                  # no movement: hands off until the effects are observed
+//!     timeout: 60
+//! ```
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+use crate::error::{Error, Result};
+use crate::facts::{Fact, FactSet};
+use crate::snapshot::{AttrValue, Snapshot};
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawFile {
+    #[serde(default)]
+    defaults: RawDefaults,
+    actions: BTreeMap<String, RawBinding>,
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawDefaults {
+    timeout: Option<f64>,
+    patience: Option<f64>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawBinding {
+    skill: Option<String>,
+    file: Option<PathBuf>,
+    demos: Option<PathBuf>,
+    reference: Option<String>,
+    demo_reference: Option<String>,
+    effect: Option<String>,
+    #[serde(default)]
+    states: BTreeMap<String, StateSource>,
+    #[serde(default)]
+    wait: bool,
+    timeout: Option<f64>,
+    patience: Option<f64>,
+    #[serde(default)]
+    start: StartPose,
+}
+
+/// Where the value of a high-level state comes from.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(untagged)]
+pub enum StateSource {
+    /// `"(holding ?f)"`: `true` when the fact (arguments substituted) is observed, else `false`.
+    Fact(String),
+    /// `{ attribute: temperature, of: ?f }`: the object's attribute value as text, renamed by
+    /// `values` when given (`values: { "true": on, "false": off }` to match the demonstrations'
+    /// vocabulary).
+    Attribute {
+        attribute: String,
+        of: String,
+        #[serde(default)]
+        values: BTreeMap<String, String>,
+    },
+}
+
+/// Where the end-effector starts an action from.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum StartPose {
+    /// Wherever the previous action left it.
+    #[default]
+    Current,
+    /// A random pose in the scene's start region, drawn from the run's seed (paper 4.2.3: "the
+    /// end-effector was randomly located over the setup, in a range of 20–40 cm of height").
+    Random,
+}
+
+/// How an action is carried out.
+#[derive(Debug, Clone, PartialEq)]
+pub enum BindingKind {
+    /// An IS²L skill moves the end-effector.
+    Skill {
+        /// The skill's name (its demos folder and cache file are named after it).
+        skill: String,
+        /// A learned skill file given explicitly, relative to the domain folder.
+        file: Option<PathBuf>,
+        /// The demonstrations folder (default `demos/<skill>/`).
+        demos: PathBuf,
+        /// Index of the reference parameter among the action's parameters.
+        reference: usize,
+        /// The reference object's name in the demonstrations (`None`: `target`, as the
+        /// demonstrator records it, or the demonstrations' only object).
+        demo_reference: Option<String>,
+        /// The effect label, `{?x}` standing for the action's arguments.
+        effect: String,
+        /// High-level state name -> its source, parameters by index.
+        states: BTreeMap<String, StateSource>,
+    },
+    /// No movement: keep still, hands off, until the action's effects are observed.
+    Wait,
+}
+
+/// One action schema's binding, resolved against the domain.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Binding {
+    pub action: String,
+    /// The action's parameter names (with `?`), in order.
+    pub params: Vec<String>,
+    pub kind: BindingKind,
+    /// Simulated seconds after which the action counts as stalled.
+    pub timeout: f64,
+    /// Simulated seconds without progress after which the action counts as stalled.
+    pub patience: f64,
+    pub start: StartPose,
+}
+
+/// Every binding of a domain folder.
+#[derive(Debug, Clone)]
+pub struct BindingSet {
+    pub path: PathBuf,
+    pub bindings: BTreeMap<String, Binding>,
+}
+
+impl BindingSet {
+    /// Reads `skills.yaml` and resolves it against the domain's action schemas (name -> parameter
+    /// names). Every schema must be bound; every binding must name a schema and its parameters.
+    pub fn from_file(path: &Path, actions: &BTreeMap<String, Vec<String>>) -> Result<Self> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|source| Error::Read { path: path.to_path_buf(), source })?;
+        Self::from_yaml(&text, path, actions)
+    }
+
+    /// As [`BindingSet::from_file`], from text.
+    pub fn from_yaml(
+        text: &str,
+        path: &Path,
+        actions: &BTreeMap<String, Vec<String>>,
+    ) -> Result<Self> {
+        let raw: RawFile = serde_yaml::from_str(text).map_err(|e| Error::yaml(path, &e))?;
+        let raw_actions: BTreeMap<String, RawBinding> =
+            raw.actions.into_iter().map(|(k, v)| (k.to_lowercase(), v)).collect();
+        if let Some(unknown) = raw_actions.keys().find(|a| !actions.contains_key(*a)) {
+            return Err(Error::config(
+                path,
+                format!("`{unknown}` is bound but the domain has no such action"),
+            ));
+        }
+        let mut bindings = BTreeMap::new();
+        for (action, params) in actions {
+            let Some(rawb) = raw_actions.get(action) else {
+                return Err(Error::MissingBinding {
+                    path: path.to_path_buf(),
+                    action: action.clone(),
+                });
+            };
+            let binding = resolve(action, params, rawb, &raw.defaults)
+                .map_err(|m| Error::config(path, format!("action `{action}`: {m}")))?;
+            bindings.insert(action.clone(), binding);
+        }
+        Ok(Self { path: path.to_path_buf(), bindings })
+    }
+
+    pub fn get(&self, action: &str) -> Option<&Binding> {
+        self.bindings.get(action)
+    }
+}
+
+/// Finds a parameter by name, written with or without its `?` (YAML flow mappings need `?f` quoted).
+fn param_index(params: &[String], name: &str) -> std::result::Result<usize, String> {
+    let name = name.trim().to_lowercase();
+    let name = if name.starts_with('?') { name } else { format!("?{name}") };
+    params.iter().position(|p| *p == name).ok_or_else(|| {
+        format!("`{name}` is not one of the action's parameters ({})", params.join(" "))
+    })
+}
+
+fn resolve(
+    action: &str,
+    params: &[String],
+    raw: &RawBinding,
+    defaults: &RawDefaults,
+) -> std::result::Result<Binding, String> {
+    let timeout = raw.timeout.or(defaults.timeout).unwrap_or(30.0);
+    let patience = raw.patience.or(defaults.patience).unwrap_or(4.0);
+    for (what, v) in [("timeout", timeout), ("patience", patience)] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(format!("`{what}` must be a positive number of seconds, got {v}"));
+        }
+    }
+    let kind = match (&raw.skill, raw.wait) {
+        (Some(_), true) => return Err("give either `skill:` or `wait: true`, not both".into()),
+        (None, false) => return Err("needs `skill: NAME` or `wait: true`".into()),
+        (None, true) => {
+            if raw.reference.is_some()
+                || !raw.states.is_empty()
+                || raw.effect.is_some()
+                || raw.demo_reference.is_some()
+            {
+                return Err(
+                    "a `wait` binding moves nothing: drop `reference`, `effect`, `states`".into()
+                );
+            }
+            BindingKind::Wait
+        }
+        (Some(skill), false) => {
+            let reference = raw.reference.as_deref().ok_or(
+                "needs `reference: ?param` (the object the skill's relation is measured to)",
+            )?;
+            let reference = param_index(params, reference)?;
+            let effect = raw.effect.clone().unwrap_or_else(|| skill.clone());
+            check_template(&effect, params)?;
+            for (name, source) in &raw.states {
+                match source {
+                    StateSource::Fact(text) => {
+                        let fact = Fact::parse(text)
+                            .ok_or_else(|| format!("state `{name}`: `{text}` is not a fact"))?;
+                        for arg in fact.args.iter().filter(|a| a.starts_with('?')) {
+                            param_index(params, arg).map_err(|m| format!("state `{name}`: {m}"))?;
+                        }
+                    }
+                    StateSource::Attribute { of, .. } => {
+                        param_index(params, of).map_err(|m| format!("state `{name}`: {m}"))?;
+                    }
+                }
+            }
+            BindingKind::Skill {
+                skill: skill.clone(),
+                file: raw.file.clone(),
+                demos: raw.demos.clone().unwrap_or_else(|| PathBuf::from("demos").join(skill)),
+                reference,
+                demo_reference: raw.demo_reference.clone(),
+                effect,
+                states: raw
+                    .states
+                    .iter()
+                    .map(|(name, source)| {
+                        let source = match source {
+                            StateSource::Attribute { attribute, of, values } => {
+                                StateSource::Attribute {
+                                    attribute: attribute.clone(),
+                                    of: params[param_index(params, of).unwrap_or(0)].clone(),
+                                    values: values.clone(),
+                                }
+                            }
+                            other => other.clone(),
+                        };
+                        (name.clone(), source)
+                    })
+                    .collect(),
+            }
+        }
+    };
+    Ok(Binding {
+        action: action.to_string(),
+        params: params.to_vec(),
+        kind,
+        timeout,
+        patience,
+        start: raw.start,
+    })
+}
+
+/// Every `{?x}` in a template must name a parameter.
+fn check_template(template: &str, params: &[String]) -> std::result::Result<(), String> {
+    let mut rest = template;
+    while let Some(open) = rest.find('{') {
+        let close =
+            rest[open..].find('}').ok_or_else(|| format!("unclosed `{{` in `{template}`"))?;
+        param_index(params, &rest[open + 1..open + close])?;
+        rest = &rest[open + close + 1..];
+    }
+    Ok(())
+}
+
+/// Substitutes `{?x}` by the argument bound to `?x`.
+pub fn fill_template(template: &str, params: &[String], args: &[String]) -> String {
+    let mut out = template.to_string();
+    for (p, a) in params.iter().zip(args) {
+        out = out.replace(&format!("{{{p}}}"), a);
+    }
+    out
+}
+
+impl Binding {
+    /// The reference object of this action instance, for skill bindings.
+    pub fn reference<'a>(&self, args: &'a [String]) -> Option<&'a str> {
+        match &self.kind {
+            BindingKind::Skill { reference, .. } => args.get(*reference).map(String::as_str),
+            BindingKind::Wait => None,
+        }
+    }
+
+    /// The effect label for this action instance.
+    pub fn effect(&self, args: &[String]) -> Option<String> {
+        match &self.kind {
+            BindingKind::Skill { effect, .. } => Some(fill_template(effect, &self.params, args)),
+            BindingKind::Wait => None,
+        }
+    }
+
+    /// The high-level states the skill is conditioned on, valued from observed facts and the
+    /// world's attributes.
+    pub fn states(
+        &self,
+        args: &[String],
+        facts: &FactSet,
+        world: &Snapshot,
+    ) -> BTreeMap<String, String> {
+        let mut out = BTreeMap::new();
+        self.states_into(args, facts, world, &mut out);
+        out
+    }
+
+    /// [`Binding::states`] into an existing map, reusing its strings (the control loop calls this
+    /// every cycle).
+    pub fn states_into(
+        &self,
+        args: &[String],
+        facts: &FactSet,
+        world: &Snapshot,
+        out: &mut BTreeMap<String, String>,
+    ) {
+        let BindingKind::Skill { states, .. } = &self.kind else {
+            out.clear();
+            return;
+        };
+        if out.len() != states.len() || !states.keys().all(|k| out.contains_key(k)) {
+            out.clear();
+            for name in states.keys() {
+                out.insert(name.clone(), String::new());
+            }
+        }
+        fn bind<'a>(params: &[String], args: &'a [String], name: &'a str) -> &'a str {
+            params
+                .iter()
+                .position(|p| p == name)
+                .and_then(|i| args.get(i))
+                .map_or(name, String::as_str)
+        }
+        for (name, source) in states {
+            let Some(slot) = out.get_mut(name) else { continue };
+            slot.clear();
+            match source {
+                StateSource::Fact(text) => {
+                    let holds = Fact::parse(text).is_some_and(|f| {
+                        facts.iter().any(|g| {
+                            g.predicate == f.predicate
+                                && g.args.len() == f.args.len()
+                                && g.args
+                                    .iter()
+                                    .zip(&f.args)
+                                    .all(|(a, p)| a == bind(&self.params, args, p))
+                        })
+                    });
+                    slot.push_str(if holds { "true" } else { "false" });
+                }
+                StateSource::Attribute { attribute, of, values } => {
+                    let value = world
+                        .object(bind(&self.params, args, of))
+                        .and_then(|o| o.attributes.get(attribute));
+                    match value {
+                        Some(AttrValue::Text(t)) => slot.push_str(t),
+                        Some(v) => {
+                            use std::fmt::Write as _;
+                            let _ = write!(slot, "{v}");
+                        }
+                        None => slot.push_str("unknown"),
+                    }
+                    if let Some(renamed) = values.get(slot.as_str()) {
+                        slot.clone_from(renamed);
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn actions() -> BTreeMap<String, Vec<String>> {
+        [
+            ("grasp".to_string(), vec!["?f".to_string(), "?c".to_string()]),
+            ("heat".to_string(), vec!["?f".to_string(), "?c".to_string(), "?s".to_string()]),
+        ]
+        .into()
+    }
+
+    const GOOD: &str = "
+actions:
+  grasp:
+    skill: grasp
+    reference: ?f
+    effect: 'from-{?c}'
+    states:
+      grasped: '(holding ?f)'
+      temperature: { attribute: temperature, of: f }
+    start: random
+  heat: { wait: true, timeout: 60 }
+";
+
+    #[test]
+    fn resolves_parameters_and_templates() {
+        let set = BindingSet::from_yaml(GOOD, Path::new("skills.yaml"), &actions()).unwrap();
+        let grasp = set.get("grasp").unwrap();
+        let args = vec!["croissant".to_string(), "pan".to_string()];
+        assert_eq!(grasp.reference(&args), Some("croissant"));
+        assert_eq!(grasp.effect(&args).as_deref(), Some("from-pan"));
+        assert_eq!(grasp.start, StartPose::Random);
+        assert_eq!(set.get("heat").unwrap().kind, BindingKind::Wait);
+        assert_eq!(set.get("heat").unwrap().timeout, 60.0);
+    }
+
+    #[test]
+    fn missing_binding_names_the_action_and_file() {
+        let text = "actions:\n  grasp: { skill: grasp, reference: f }\n";
+        let err = BindingSet::from_yaml(text, Path::new("d/skills.yaml"), &actions()).unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "d/skills.yaml: action `heat` has no skill binding (add an entry `heat:` under `actions:`)"
+        );
+    }
+
+    #[test]
+    fn bad_reference_and_unknown_keys_are_refused() {
+        let text = "actions:\n  grasp: { skill: grasp, reference: '?x' }\n  heat: { wait: true }\n";
+        let err = BindingSet::from_yaml(text, Path::new("s.yaml"), &actions()).unwrap_err();
+        assert!(err.to_string().contains("`?x` is not one of the action's parameters"), "{err}");
+        let text = "actions:\n  grasp: { skill: grasp, reference: f, colour: red }\n";
+        let err = BindingSet::from_yaml(text, Path::new("s.yaml"), &actions()).unwrap_err();
+        assert!(matches!(err, Error::Yaml { line: 2, .. }), "{err:?}");
+    }
+}

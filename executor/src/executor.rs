@@ -1,0 +1,277 @@
+//! A loaded domain folder, ready to run: the domain and problem (through the planner), the
+//! bindings, the perception rules, the scene and the learned skills. Everything that can be
+//! wrong with the inputs is found here, before anything moves.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::{Path, PathBuf};
+
+use planner::{Condition, Domain, Effect, InitFact, Problem, SearchConfig};
+use skills::Skill;
+
+use crate::binding::BindingSet;
+use crate::error::{Error, Result};
+use crate::facts::{Fact, FactDiff, FactSet};
+use crate::monitor::Monitor;
+use crate::perception::{Perception, PerceptionBuilder, PerceptionConfig, Universe};
+use crate::snapshot::Snapshot;
+
+/// The files of a domain folder, by convention beside the problem.
+#[derive(Debug, Clone)]
+pub struct DomainFiles {
+    pub problem: PathBuf,
+    pub domain: PathBuf,
+    /// `skills.yaml`.
+    pub bindings: PathBuf,
+    /// `perception.yaml`.
+    pub perception: PathBuf,
+    /// `scene.yaml`, or `<problem>.scene.yaml` when a problem has its own scene.
+    pub scene: PathBuf,
+}
+
+impl DomainFiles {
+    /// The files for `problem`, with the domain file given or found as the planner finds it.
+    pub fn locate(problem: &Path, domain: Option<&Path>) -> Result<Self> {
+        let folder = problem.parent().map(Path::to_path_buf).unwrap_or_default();
+        let domain = match domain {
+            Some(d) => d.to_path_buf(),
+            None => planner::domain_candidates(problem)
+                .into_iter()
+                .find(|p| p.is_file())
+                .unwrap_or_else(|| problem.to_path_buf()),
+        };
+        let dir = domain.parent().map(Path::to_path_buf).unwrap_or_else(|| folder.clone());
+        let stem = problem.file_stem().and_then(|s| s.to_str()).unwrap_or_default();
+        let own_scene = folder.join(format!("{stem}.scene.yaml"));
+        let scene = if own_scene.is_file() { own_scene } else { dir.join("scene.yaml") };
+        Ok(Self {
+            problem: problem.to_path_buf(),
+            bindings: dir.join("skills.yaml"),
+            perception: dir.join("perception.yaml"),
+            scene,
+            domain,
+        })
+    }
+
+    /// The domain folder (where `demos/` lives).
+    pub fn folder(&self) -> PathBuf {
+        self.bindings.parent().map(Path::to_path_buf).unwrap_or_default()
+    }
+}
+
+/// A domain folder loaded and checked.
+#[derive(Debug)]
+pub struct Executor {
+    pub(crate) files: DomainFiles,
+    pub(crate) problem_text: String,
+    pub(crate) domain_text: String,
+    pub(crate) problem: Problem,
+    pub(crate) bindings: BindingSet,
+    pub(crate) perception: Perception,
+    pub(crate) scene: sim::Scene,
+    pub(crate) skills: BTreeMap<String, Skill>,
+    pub(crate) monitor: Monitor,
+    pub(crate) init: FactSet,
+    pub(crate) goal_text: String,
+}
+
+fn read(path: &Path) -> Result<String> {
+    std::fs::read_to_string(path).map_err(|source| Error::Read { path: path.to_path_buf(), source })
+}
+
+/// Every type an object of type `ty` belongs to.
+fn types_of(domain: &Domain, names: &[String]) -> BTreeSet<String> {
+    let mut out: BTreeSet<String> = ["object".to_string()].into();
+    for name in names {
+        out.insert(name.clone());
+        for t in &domain.types {
+            if domain.is_subtype(name, &t.name) {
+                out.insert(t.name.clone());
+            }
+        }
+    }
+    out
+}
+
+/// Predicates some action changes (adds or deletes, conditionally or not).
+fn changing_predicates(domain: &Domain) -> BTreeSet<String> {
+    fn walk(effects: &[Effect], out: &mut BTreeSet<String>) {
+        for e in effects {
+            match e {
+                Effect::Add(a) | Effect::Delete(a) => {
+                    out.insert(a.predicate.clone());
+                }
+                Effect::Forall { effects, .. } | Effect::When { effects, .. } => walk(effects, out),
+                Effect::IncreaseTotalCost(_) => {}
+            }
+        }
+    }
+    let mut out = BTreeSet::new();
+    for a in &domain.actions {
+        walk(&a.effect, &mut out);
+    }
+    out
+}
+
+/// The goal in PDDL-like text, for reports.
+fn condition_text(c: &Condition) -> String {
+    let list = |parts: &[Condition]| parts.iter().map(condition_text).collect::<Vec<_>>().join(" ");
+    match c {
+        Condition::True => "(and)".into(),
+        Condition::And(parts) => format!("(and {})", list(parts)),
+        Condition::Or(parts) => format!("(or {})", list(parts)),
+        Condition::Not(inner) => format!("(not {})", condition_text(inner)),
+        Condition::Imply(a, b) => format!("(imply {} {})", condition_text(a), condition_text(b)),
+        Condition::Atom(a) => {
+            let mut out = format!("({}", a.predicate);
+            for t in &a.terms {
+                out.push(' ');
+                out.push_str(t.name());
+            }
+            out + ")"
+        }
+        Condition::Equals { left, right, .. } => format!("(= {left} {right})"),
+        Condition::Exists { .. } => "(exists …)".into(),
+        Condition::Forall { .. } => "(forall …)".into(),
+    }
+}
+
+impl Executor {
+    /// Loads the problem, its domain and the domain folder's `skills.yaml`, `perception.yaml` and
+    /// `scene.yaml`, learns the bound skills, and checks that the scene's observed facts match
+    /// the problem's `:init`.
+    pub fn load(problem: &Path, domain: Option<&Path>) -> Result<Self> {
+        let files = DomainFiles::locate(problem, domain)?;
+        let (domain, problem) =
+            planner::load(&files.problem, domain).map_err(|e| Error::Planner(Box::new(e)))?;
+        let problem_text = read(&files.problem)?;
+        let domain_text =
+            if files.domain.is_file() { read(&files.domain)? } else { problem_text.clone() };
+
+        // Bindings first: a missing one is refused before anything else is built.
+        let actions: BTreeMap<String, Vec<String>> = domain
+            .actions
+            .iter()
+            .map(|a| (a.name.clone(), a.parameters.iter().map(|p| p.name.to_lowercase()).collect()))
+            .collect();
+        let bindings = BindingSet::from_file(&files.bindings, &actions)?;
+
+        // Perception over the problem's objects.
+        let mut universe = Universe::default();
+        for o in domain.constants.iter().chain(&problem.objects) {
+            universe.objects.insert(o.name.to_lowercase(), types_of(&domain, o.ty.names()));
+        }
+        for p in &domain.predicates {
+            universe.predicates.insert(
+                p.name.clone(),
+                p.parameters.iter().map(|t| t.ty.names().to_vec()).collect(),
+            );
+        }
+        let init: FactSet = problem
+            .init
+            .iter()
+            .filter_map(|f| match f {
+                InitFact::Atom(a) => Some(Fact::new(
+                    a.predicate.to_lowercase(),
+                    a.terms.iter().map(|t| t.name().to_lowercase()),
+                )),
+                InitFact::Value { .. } => None,
+            })
+            .collect();
+        let config = PerceptionConfig::from_file(&files.perception)?;
+        let perception = PerceptionBuilder::new(universe)
+            .config(&config, &files.perception)?
+            .static_facts(init.clone())
+            .build(&changing_predicates(&domain), &files.perception)?;
+
+        let scene =
+            sim::Scene::from_yaml_file(&files.scene).map_err(|e| Error::Sim(Box::new(e)))?;
+
+        // Grounding, and the effect labels each action can ask of its skill.
+        let (task, _) =
+            planner::ground(&domain, &problem).map_err(|e| Error::Planner(Box::new(e)))?;
+        let mut effects: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+        for op in task.operators() {
+            if let Some(effect) = bindings.get(&op.name).and_then(|b| b.effect(&op.args)) {
+                effects.entry(op.name.clone()).or_default().insert(effect);
+            }
+        }
+        let skills = crate::skill_store::load_skills(&files.folder(), &bindings, &effects)?;
+        let goal_text = condition_text(&problem.goal);
+        let monitor = Monitor::new(domain, problem.clone(), task, SearchConfig::optimal());
+        let executor = Self {
+            files,
+            problem_text,
+            domain_text,
+            problem,
+            bindings,
+            perception,
+            scene,
+            skills,
+            monitor,
+            init,
+            goal_text,
+        };
+        executor.check_scene()?;
+        Ok(executor)
+    }
+
+    /// The scene must hold every object the perception rules read, and its observed facts must
+    /// be the problem's `:init` (for the perceived predicates).
+    fn check_scene(&self) -> Result<()> {
+        let mut world = sim::World::new(&self.scene, 0);
+        let view = crate::world_view::WorldView::new(&mut world);
+        let snapshot = view.snapshot();
+        self.check_facts(snapshot, &self.perception.perceive(snapshot))
+    }
+
+    pub(crate) fn check_facts(&self, snapshot: &Snapshot, observed: &FactSet) -> Result<()> {
+        let mismatch = |message: String| Error::SceneMismatch {
+            scene: self.files.scene.clone(),
+            problem: self.files.problem.clone(),
+            message,
+        };
+        let scope = self.perception.perceived_predicates();
+        // Objects named in `:init` facts of perceived predicates must exist in the scene (cells
+        // of a grid are names, not objects, and are exempt by the rule reading them).
+        let missing: BTreeSet<&String> = self
+            .init
+            .iter()
+            .filter(|f| scope.contains(&f.predicate))
+            .flat_map(|f| f.args.first())
+            .filter(|o| !snapshot.objects.contains_key(*o))
+            .collect();
+        if !missing.is_empty() {
+            return Err(mismatch(format!(
+                "the problem names objects the scene lacks: {}",
+                missing.into_iter().cloned().collect::<Vec<_>>().join(", ")
+            )));
+        }
+        let diff = FactDiff::between(&self.init, observed, Some(&scope));
+        if !diff.is_empty() {
+            return Err(mismatch(format!("the observed facts differ from `:init`: {diff}")));
+        }
+        Ok(())
+    }
+
+    pub fn files(&self) -> &DomainFiles {
+        &self.files
+    }
+
+    pub fn problem_name(&self) -> &str {
+        &self.problem.name
+    }
+
+    pub fn scene(&self) -> &sim::Scene {
+        &self.scene
+    }
+
+    /// The problem's `:init` facts.
+    pub fn init_facts(&self) -> &FactSet {
+        &self.init
+    }
+
+    /// The plan from the problem's initial state.
+    pub fn initial_plan(&self) -> Result<Vec<crate::monitor::Step>> {
+        self.monitor.plan(&self.init).map_err(Error::Planning)
+    }
+}

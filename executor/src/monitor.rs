@@ -1,0 +1,201 @@
+//! The planner's view of observed facts: grounding them into a state, checking a plan step's
+//! preconditions and effects, simulating the rest of a plan, and planning from them.
+
+use std::collections::BTreeSet;
+use std::fmt;
+use std::time::Duration;
+
+use planner::{Domain, GroundAtom, Limits, Outcome, Problem, SearchConfig, State, Task};
+
+use crate::facts::{Fact, FactSet, format_facts};
+
+/// One plan step as the executor carries it: the action's name and its arguments.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Step {
+    pub name: String,
+    pub args: Vec<String>,
+}
+
+impl Step {
+    /// Parses `(name arg …)`.
+    pub fn parse(text: &str) -> Option<Self> {
+        let fact = Fact::parse(text)?;
+        Some(Self { name: fact.predicate, args: fact.args })
+    }
+}
+
+impl fmt::Display for Step {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "({}", self.name)?;
+        for a in &self.args {
+            write!(f, " {a}")?;
+        }
+        write!(f, ")")
+    }
+}
+
+/// What a step changes when applied in a given state.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub(crate) struct Effects {
+    pub add: Vec<Fact>,
+    pub del: Vec<Fact>,
+}
+
+impl Effects {
+    /// Whether every effect is observed.
+    pub(crate) fn hold_in(&self, facts: &FactSet) -> bool {
+        self.add.iter().all(|f| facts.contains(f)) && !self.del.iter().any(|f| facts.contains(f))
+    }
+
+    /// `facts` with the effects applied.
+    pub(crate) fn applied_to(&self, facts: &FactSet) -> FactSet {
+        let mut out = facts.clone();
+        for f in &self.del {
+            out.remove(f);
+        }
+        out.extend(self.add.iter().cloned());
+        out
+    }
+
+    /// The effects not yet observed, for messages.
+    pub(crate) fn missing(&self, facts: &FactSet) -> String {
+        let add = self.add.iter().filter(|f| !facts.contains(*f)).map(ToString::to_string);
+        let del = self.del.iter().filter(|f| facts.contains(*f)).map(|f| format!("(not {f})"));
+        add.chain(del).collect::<Vec<_>>().join(" ")
+    }
+}
+
+fn atom(fact: &Fact) -> GroundAtom {
+    GroundAtom { predicate: fact.predicate.clone(), args: fact.args.clone() }
+}
+
+fn fact(atom: &GroundAtom) -> Fact {
+    Fact { predicate: atom.predicate.clone(), args: atom.args.clone() }
+}
+
+/// Grounds observed facts: keeps a task whose static atoms match them, grounding again (from the
+/// observed facts) when the world changed something the domain treats as static (a pan moved to
+/// another stove).
+#[derive(Debug, Clone)]
+pub(crate) struct Monitor {
+    domain: Domain,
+    problem: Problem,
+    task: Task,
+    search: SearchConfig,
+    timeout: Duration,
+}
+
+impl Monitor {
+    pub(crate) fn new(domain: Domain, problem: Problem, task: Task, search: SearchConfig) -> Self {
+        Self { domain, problem, task, search, timeout: Duration::from_secs(20) }
+    }
+
+    /// A task whose statics are those of `facts`, and the state of `facts` in it.
+    fn ground(&self, facts: &FactSet) -> Result<(std::borrow::Cow<'_, Task>, State), String> {
+        let atoms: Vec<GroundAtom> = facts.iter().map(atom).collect();
+        let statics_match = {
+            let observed: BTreeSet<&GroundAtom> =
+                atoms.iter().filter(|a| self.task.fact_of(a).is_none()).collect();
+            observed.len() == self.task.static_atoms().len()
+                && observed.iter().all(|a| self.task.static_atoms().contains(*a))
+        };
+        if statics_match {
+            let mut state = State::empty(self.task.num_facts());
+            for a in &atoms {
+                if let Some(f) = self.task.fact_of(a) {
+                    state.set(f, true);
+                }
+            }
+            return Ok((std::borrow::Cow::Borrowed(&self.task), state));
+        }
+        let (task, _) = planner::ground_with_init(&self.domain, &self.problem, &atoms)
+            .map_err(|e| format!("grounding the observed facts failed: {e}"))?;
+        let state = task.initial_state().clone();
+        Ok((std::borrow::Cow::Owned(task), state))
+    }
+
+    /// Whether the goal holds in the observed facts.
+    pub(crate) fn goal_holds(&self, facts: &FactSet) -> bool {
+        self.ground(facts).is_ok_and(|(task, state)| task.is_goal(&state))
+    }
+
+    /// The step's effects if it is applicable in `facts`, else why not (the failing literals).
+    pub(crate) fn check_step(&self, facts: &FactSet, step: &Step) -> Result<Effects, String> {
+        let (task, state) = self.ground(facts)?;
+        match task.find_applicable(&state, &step.name, &step.args) {
+            Some(op) => {
+                let atoms = task.step_atoms(&state, op);
+                Ok(Effects {
+                    add: atoms.add.iter().map(fact).collect(),
+                    del: atoms.del.iter().map(fact).collect(),
+                })
+            }
+            None => Err(match task.find_operator(&step.name, &step.args) {
+                Some(op) => {
+                    let atoms = task.step_atoms(&state, op);
+                    let missing = atoms
+                        .pre_pos
+                        .iter()
+                        .filter(|a| task.fact_of(a).is_none_or(|f| !state.contains(f)))
+                        .map(ToString::to_string);
+                    let present = atoms
+                        .pre_neg
+                        .iter()
+                        .filter(|a| task.fact_of(a).is_some_and(|f| state.contains(f)))
+                        .map(|a| format!("(not {a})"));
+                    let failing: Vec<String> = missing.chain(present).collect();
+                    if failing.is_empty() {
+                        format!("{step} is not applicable in the observed facts")
+                    } else {
+                        format!("precondition of {step} does not hold: {}", failing.join(" "))
+                    }
+                }
+                None => format!("{step} is not applicable: its static preconditions do not hold"),
+            }),
+        }
+    }
+
+    /// Simulates `rest` from `facts`; `Err` says which step would fail (or that the goal would
+    /// not hold at the end, when `goal` is set).
+    pub(crate) fn check_rest(
+        &self,
+        facts: &FactSet,
+        rest: &[Step],
+        goal: bool,
+    ) -> Result<(), String> {
+        let mut facts = facts.clone();
+        for step in rest {
+            let effects = self.check_step(&facts, step)?;
+            facts = effects.applied_to(&facts);
+        }
+        if goal && !self.goal_holds(&facts) {
+            return Err(format!(
+                "the rest of the plan would not reach the goal from {}",
+                format_facts(&facts)
+            ));
+        }
+        Ok(())
+    }
+
+    /// A plan from the observed facts to the goal.
+    pub(crate) fn plan(&self, facts: &FactSet) -> Result<Vec<Step>, String> {
+        let (task, _) = self.ground(facts)?;
+        let task = match task {
+            std::borrow::Cow::Borrowed(t) => {
+                let atoms: Vec<GroundAtom> = facts.iter().map(atom).collect();
+                t.with_initial_atoms(&atoms).map_err(|e| format!("{e:?}"))?
+            }
+            std::borrow::Cow::Owned(t) => t,
+        };
+        let limits = Limits::new().with_timeout(self.timeout);
+        let result = planner::search(&task, &self.search, &limits);
+        match result.outcome {
+            Outcome::Solved(plan) => Ok(plan
+                .steps
+                .iter()
+                .map(|s| Step { name: s.name.clone(), args: s.args.clone() })
+                .collect()),
+            other => Err(format!("no plan from the observed facts ({})", other.name())),
+        }
+    }
+}

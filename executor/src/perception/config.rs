@@ -1,0 +1,186 @@
+//! The perception file (`perception.yaml` in a domain folder): one built-in rule per perceived
+//! predicate, with its tolerances. Predicates that no action changes (`controls`, `cookware`) need
+//! no rule: they are static and come from the problem's `:init`.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use serde::Deserialize;
+
+use crate::error::{Error, Result};
+use crate::snapshot::AttrValue;
+
+/// The whole file: `predicates: { NAME: RULE, … }`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PerceptionConfig {
+    pub predicates: BTreeMap<String, RuleConfig>,
+}
+
+/// A built-in rule, chosen by its `rule:` key. Argument order follows the predicate's parameters.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(tag = "rule", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum RuleConfig {
+    /// `(P ?inner ?container)`: the inner object's base lies within the container's rim
+    /// (horizontal distance ≤ radius − margin) and its base is between the container's base − `below`
+    /// and top + `above`; never while held.
+    Inside {
+        #[serde(default)]
+        margin: f64,
+        #[serde(default = "default_below")]
+        below: f64,
+        #[serde(default = "default_above")]
+        above: f64,
+    },
+    /// `(P ?upper ?lower)`: the upper object rests on the lower: horizontal distance ≤ the lower's
+    /// radius + `margin`, and the upper's base within `tolerance` of the lower's top.
+    On {
+        #[serde(default)]
+        margin: f64,
+        #[serde(default = "default_on_tolerance")]
+        tolerance: f64,
+    },
+    /// `(P ?a ?b)`: the two objects' base centres are within `distance` metres.
+    Near { distance: f64 },
+    /// `(P ?a ?b)`: a's base is higher than b's top and a is horizontally within b's radius +
+    /// `margin`.
+    Above {
+        #[serde(default)]
+        margin: f64,
+    },
+    /// `(P ?o)`: the gripper holds the object: the gripper's sensor says so, or (without one) the
+    /// gripper is closed within `max_distance` of the object.
+    Holding {
+        #[serde(default = "default_hold_distance")]
+        max_distance: f64,
+    },
+    /// `(P)`: the gripper holds none of the problem's objects (same test as `holding`).
+    HandEmpty {
+        #[serde(default = "default_hold_distance")]
+        max_distance: f64,
+    },
+    /// `(P ?o)`: the object's attribute equals the value (`lit: true`, `temperature: hot`).
+    Attribute { attribute: String, equals: AttrValue },
+    /// `(P ?o ?cell)`: the object's base lies in the grid cell named by `?cell`. Cells are named by
+    /// `pattern` with `{col}` (along y, from `origin`) and `{row}` (along x) placeholders, each
+    /// `size` metres wide; cell (0, 0)'s corner is `origin` = [x, y] (plus `first` for 1-based).
+    CellOf {
+        origin: [f64; 2],
+        size: f64,
+        pattern: String,
+        #[serde(default)]
+        first: i64,
+    },
+}
+
+fn default_below() -> f64 {
+    0.02
+}
+fn default_above() -> f64 {
+    0.04
+}
+fn default_on_tolerance() -> f64 {
+    0.03
+}
+fn default_hold_distance() -> f64 {
+    0.05
+}
+
+impl PerceptionConfig {
+    /// Reads and checks the file; errors carry its line and column.
+    pub fn from_file(path: &Path) -> Result<Self> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|source| Error::Read { path: path.to_path_buf(), source })?;
+        Self::from_yaml(&text, path)
+    }
+
+    /// Parses YAML text; `path` is only used in messages.
+    pub fn from_yaml(text: &str, path: &Path) -> Result<Self> {
+        let config: Self = serde_yaml::from_str(text).map_err(|e| Error::yaml(path, &e))?;
+        for (name, rule) in &config.predicates {
+            rule.check().map_err(|m| Error::config(path, format!("predicate `{name}`: {m}")))?;
+        }
+        Ok(config)
+    }
+}
+
+impl RuleConfig {
+    /// The number of arguments the rule reads, to be checked against the predicate's arity.
+    pub fn arity(&self) -> usize {
+        match self {
+            Self::HandEmpty { .. } => 0,
+            Self::Holding { .. } | Self::Attribute { .. } => 1,
+            Self::Inside { .. }
+            | Self::On { .. }
+            | Self::Near { .. }
+            | Self::Above { .. }
+            | Self::CellOf { .. } => 2,
+        }
+    }
+
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::Inside { .. } => "inside",
+            Self::On { .. } => "on",
+            Self::Near { .. } => "near",
+            Self::Above { .. } => "above",
+            Self::Holding { .. } => "holding",
+            Self::HandEmpty { .. } => "hand-empty",
+            Self::Attribute { .. } => "attribute",
+            Self::CellOf { .. } => "cell-of",
+        }
+    }
+
+    fn check(&self) -> std::result::Result<(), String> {
+        let finite_nonneg = |what: &str, v: f64| {
+            if v.is_finite() && v >= 0.0 {
+                Ok(())
+            } else {
+                Err(format!("`{what}` must be a finite non-negative number of metres, got {v}"))
+            }
+        };
+        match self {
+            Self::Inside { margin, below, above } => {
+                finite_nonneg("below", *below)?;
+                finite_nonneg("above", *above)?;
+                if margin.is_finite() { Ok(()) } else { Err("`margin` must be finite".into()) }
+            }
+            Self::On { margin, tolerance } => {
+                finite_nonneg("tolerance", *tolerance)?;
+                if margin.is_finite() { Ok(()) } else { Err("`margin` must be finite".into()) }
+            }
+            Self::Near { distance } => finite_nonneg("distance", *distance),
+            Self::Above { margin } => {
+                if margin.is_finite() {
+                    Ok(())
+                } else {
+                    Err("`margin` must be finite".into())
+                }
+            }
+            Self::Holding { max_distance } | Self::HandEmpty { max_distance } => {
+                finite_nonneg("max_distance", *max_distance)
+            }
+            Self::Attribute { attribute, .. } => {
+                if attribute.is_empty() {
+                    Err("`attribute` is empty".into())
+                } else {
+                    Ok(())
+                }
+            }
+            Self::CellOf { origin, size, pattern, .. } => {
+                if !(size.is_finite() && *size > 0.0) {
+                    return Err(format!("`size` must be positive, got {size}"));
+                }
+                if !origin.iter().all(|v| v.is_finite()) {
+                    return Err("`origin` must be finite".into());
+                }
+                if !(pattern.contains("{row}") && pattern.contains("{col}")) {
+                    return Err(format!(
+                        "`pattern` must contain both {{row}} and {{col}}, got `{pattern}`"
+                    ));
+                }
+                Ok(())
+            }
+        }
+    }
+}

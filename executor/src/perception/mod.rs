@@ -1,0 +1,218 @@
+//! Perception: the world observation abstracted into ground facts, by rules configured per
+//! predicate (see [`PerceptionConfig`]) or written in Rust (see [`Perceive`]).
+
+mod config;
+mod perceive;
+mod rules;
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::fmt;
+use std::path::Path;
+
+pub use config::{PerceptionConfig, RuleConfig};
+pub use perceive::Perceive;
+
+use crate::error::{Error, Result};
+use crate::facts::{Fact, FactSet};
+use crate::snapshot::Snapshot;
+
+/// The objects of a problem and the predicates of its domain, typed: what perception enumerates.
+#[derive(Debug, Clone, Default)]
+pub struct Universe {
+    /// Each object with every type it belongs to (its declared type and the ancestors).
+    pub objects: BTreeMap<String, BTreeSet<String>>,
+    /// Each predicate with its parameters' types (several for an `either` type).
+    pub predicates: BTreeMap<String, Vec<Vec<String>>>,
+}
+
+impl Universe {
+    /// Every argument tuple of `predicate` built from objects of the right types, sorted.
+    fn candidates(&self, param_types: &[Vec<String>]) -> Vec<Vec<String>> {
+        let mut tuples: Vec<Vec<String>> = vec![Vec::new()];
+        for tys in param_types {
+            let fitting: Vec<&String> = self
+                .objects
+                .iter()
+                .filter(|(_, types)| tys.iter().any(|ty| types.contains(ty) || ty == "object"))
+                .map(|(name, _)| name)
+                .collect();
+            tuples = tuples
+                .into_iter()
+                .flat_map(|t| {
+                    fitting.iter().map(move |o| {
+                        let mut t = t.clone();
+                        t.push((*o).clone());
+                        t
+                    })
+                })
+                .collect();
+        }
+        tuples
+    }
+}
+
+/// Assembles a [`Perception`]: built-in rules from a file, custom ones in code, static facts.
+pub struct PerceptionBuilder {
+    universe: Universe,
+    rules: BTreeMap<String, Box<dyn Perceive>>,
+    static_facts: FactSet,
+}
+
+impl fmt::Debug for PerceptionBuilder {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("PerceptionBuilder")
+            .field("rules", &self.rules.keys().collect::<Vec<_>>())
+            .field("static_facts", &self.static_facts.len())
+            .finish()
+    }
+}
+
+impl PerceptionBuilder {
+    pub fn new(universe: Universe) -> Self {
+        Self { universe, rules: BTreeMap::new(), static_facts: FactSet::new() }
+    }
+
+    /// Adds every rule of a perception file, checking each predicate exists with the rule's arity.
+    pub fn config(mut self, config: &PerceptionConfig, path: &Path) -> Result<Self> {
+        for (name, rule) in &config.predicates {
+            let name = name.to_lowercase();
+            let Some(params) = self.universe.predicates.get(&name) else {
+                return Err(Error::config(
+                    path,
+                    format!("predicate `{name}` is not declared in the domain"),
+                ));
+            };
+            if params.len() != rule.arity() {
+                return Err(Error::config(
+                    path,
+                    format!(
+                        "predicate `{name}` has {} parameter(s) but rule `{}` reads {}",
+                        params.len(),
+                        rule.name(),
+                        rule.arity()
+                    ),
+                ));
+            }
+            self.rules.insert(name, rules::build(rule));
+        }
+        Ok(self)
+    }
+
+    /// Registers a custom rule for `predicate` (replacing a configured one).
+    pub fn rule(mut self, predicate: impl Into<String>, rule: Box<dyn Perceive>) -> Self {
+        self.rules.insert(predicate.into().to_lowercase(), rule);
+        self
+    }
+
+    /// Facts that hold throughout (the problem's `:init` facts of static predicates).
+    pub fn static_facts(mut self, facts: FactSet) -> Self {
+        self.static_facts = facts;
+        self
+    }
+
+    /// Checks that every predicate in `changing` (those some action changes) has a rule, and
+    /// compiles the candidate tuples. `path` names the perception file in errors.
+    pub fn build(self, changing: &BTreeSet<String>, path: &Path) -> Result<Perception> {
+        if let Some(missing) = changing.iter().find(|p| !self.rules.contains_key(*p)) {
+            return Err(Error::config(
+                path,
+                format!(
+                    "predicate `{missing}` changes during the task but has no perception rule \
+                     (add `{missing}: {{ rule: … }}` under `predicates:`)"
+                ),
+            ));
+        }
+        let static_facts: FactSet = self
+            .static_facts
+            .into_iter()
+            .filter(|f| !self.rules.contains_key(&f.predicate))
+            .collect();
+        let mut entries = Vec::new();
+        for (predicate, rule) in self.rules {
+            let params = self.universe.predicates.get(&predicate).cloned().unwrap_or_default();
+            let candidates = self.universe.candidates(&params);
+            entries.push(Entry { predicate, candidates, rule });
+        }
+        Ok(Perception { entries, static_facts })
+    }
+}
+
+struct Entry {
+    predicate: String,
+    candidates: Vec<Vec<String>>,
+    rule: Box<dyn Perceive>,
+}
+
+/// Abstracts a [`Snapshot`] into the ground facts that hold in it.
+pub struct Perception {
+    entries: Vec<Entry>,
+    static_facts: FactSet,
+}
+
+impl fmt::Debug for Perception {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Perception")
+            .field("perceived", &self.perceived_predicates())
+            .field("static_facts", &self.static_facts)
+            .finish()
+    }
+}
+
+impl Perception {
+    /// All facts that hold: the perceived ones and the static ones.
+    pub fn perceive(&self, world: &Snapshot) -> FactSet {
+        let mut facts = self.static_facts.clone();
+        for entry in &self.entries {
+            for args in &entry.candidates {
+                if entry.rule.holds(args, world) {
+                    facts.insert(Fact { predicate: entry.predicate.clone(), args: args.clone() });
+                }
+            }
+        }
+        facts
+    }
+
+    /// Evaluates every candidate atom into `bits` (one per candidate, in a fixed order) and says
+    /// whether any changed: the control loop rebuilds the fact set only then.
+    pub(crate) fn evaluate(&self, world: &Snapshot, bits: &mut Vec<bool>) -> bool {
+        let total: usize = self.entries.iter().map(|e| e.candidates.len()).sum();
+        let mut changed = bits.len() != total;
+        bits.resize(total, false);
+        let mut i = 0;
+        for entry in &self.entries {
+            for args in &entry.candidates {
+                let holds = entry.rule.holds(args, world);
+                if bits[i] != holds {
+                    bits[i] = holds;
+                    changed = true;
+                }
+                i += 1;
+            }
+        }
+        changed
+    }
+
+    /// The fact set of evaluated `bits`, static facts included.
+    pub(crate) fn facts_of(&self, bits: &[bool]) -> FactSet {
+        let mut facts = self.static_facts.clone();
+        let mut i = 0;
+        for entry in &self.entries {
+            for args in &entry.candidates {
+                if bits.get(i).copied().unwrap_or(false) {
+                    facts.insert(Fact { predicate: entry.predicate.clone(), args: args.clone() });
+                }
+                i += 1;
+            }
+        }
+        facts
+    }
+
+    /// The predicates read from the world (the others are static).
+    pub fn perceived_predicates(&self) -> BTreeSet<String> {
+        self.entries.iter().map(|e| e.predicate.clone()).collect()
+    }
+
+    pub fn static_facts(&self) -> &FactSet {
+        &self.static_facts
+    }
+}

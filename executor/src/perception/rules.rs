@@ -1,0 +1,328 @@
+//! The built-in perception rules, one per geometric or attribute relation (see [`RuleConfig`]).
+
+use crate::perception::config::RuleConfig;
+use crate::perception::perceive::Perceive;
+use crate::snapshot::{AttrValue, ObjectView, Snapshot};
+
+/// Builds the rule object for a configured built-in.
+pub(crate) fn build(rule: &RuleConfig) -> Box<dyn Perceive> {
+    match rule.clone() {
+        RuleConfig::Inside { margin, below, above } => Box::new(Inside { margin, below, above }),
+        RuleConfig::On { margin, tolerance } => Box::new(On { margin, tolerance }),
+        RuleConfig::Near { distance } => Box::new(Near { distance }),
+        RuleConfig::Above { margin } => Box::new(Above { margin }),
+        RuleConfig::Holding { max_distance } => Box::new(Holding { max_distance }),
+        RuleConfig::HandEmpty { max_distance } => Box::new(HandEmpty { max_distance }),
+        RuleConfig::Attribute { attribute, equals } => Box::new(Attribute { attribute, equals }),
+        RuleConfig::CellOf { origin, size, pattern, first } => {
+            Box::new(CellOf { origin, size, pattern: CellPattern::parse(&pattern), first })
+        }
+    }
+}
+
+fn two<'a>(args: &[String], world: &'a Snapshot) -> Option<(&'a ObjectView, &'a ObjectView)> {
+    match args {
+        [a, b] if a != b => Some((world.object(a)?, world.object(b)?)),
+        _ => None,
+    }
+}
+
+fn horizontal(a: &ObjectView, b: &ObjectView) -> f64 {
+    (a.position.xy() - b.position.xy()).norm()
+}
+
+/// Whether the gripper holds `name`: by its sensor when it has one, else by geometry.
+fn held(world: &Snapshot, name: &str, max_distance: f64) -> bool {
+    if world.held_known {
+        return world.held.as_deref() == Some(name);
+    }
+    !world.gripper_open()
+        && world.object(name).is_some_and(|o| {
+            let grasp_point = o.position + nalgebra::Vector3::new(0.0, 0.0, o.height / 2.0);
+            (grasp_point - world.end_effector).norm() <= max_distance
+        })
+}
+
+#[derive(Debug)]
+struct Inside {
+    margin: f64,
+    below: f64,
+    above: f64,
+}
+
+impl Perceive for Inside {
+    fn holds(&self, args: &[String], world: &Snapshot) -> bool {
+        let Some((inner, container)) = two(args, world) else { return false };
+        if held(world, &args[0], f64::INFINITY) && world.held_known {
+            return false;
+        }
+        let dz = inner.position.z - container.position.z;
+        horizontal(inner, container) <= container.inner_radius - self.margin
+            && dz >= -self.below
+            && dz <= container.height + self.above
+    }
+}
+
+#[derive(Debug)]
+struct On {
+    margin: f64,
+    tolerance: f64,
+}
+
+impl Perceive for On {
+    fn holds(&self, args: &[String], world: &Snapshot) -> bool {
+        let Some((upper, lower)) = two(args, world) else { return false };
+        let top = lower.position.z + lower.height;
+        horizontal(upper, lower) <= lower.radius + self.margin
+            && (upper.position.z - top).abs() <= self.tolerance
+    }
+}
+
+#[derive(Debug)]
+struct Near {
+    distance: f64,
+}
+
+impl Perceive for Near {
+    fn holds(&self, args: &[String], world: &Snapshot) -> bool {
+        two(args, world).is_some_and(|(a, b)| (a.position - b.position).norm() <= self.distance)
+    }
+}
+
+#[derive(Debug)]
+struct Above {
+    margin: f64,
+}
+
+impl Perceive for Above {
+    fn holds(&self, args: &[String], world: &Snapshot) -> bool {
+        two(args, world).is_some_and(|(a, b)| {
+            a.position.z > b.position.z + b.height && horizontal(a, b) <= b.radius + self.margin
+        })
+    }
+}
+
+#[derive(Debug)]
+struct Holding {
+    max_distance: f64,
+}
+
+impl Perceive for Holding {
+    fn holds(&self, args: &[String], world: &Snapshot) -> bool {
+        matches!(args, [o] if held(world, o, self.max_distance))
+    }
+}
+
+#[derive(Debug)]
+struct HandEmpty {
+    max_distance: f64,
+}
+
+impl Perceive for HandEmpty {
+    fn holds(&self, _args: &[String], world: &Snapshot) -> bool {
+        if world.held_known {
+            return world.held.is_none();
+        }
+        !world.objects.keys().any(|o| held(world, o, self.max_distance))
+    }
+}
+
+#[derive(Debug)]
+struct Attribute {
+    attribute: String,
+    equals: AttrValue,
+}
+
+impl Perceive for Attribute {
+    fn holds(&self, args: &[String], world: &Snapshot) -> bool {
+        let [o] = args else { return false };
+        world
+            .object(o)
+            .and_then(|o| o.attributes.get(&self.attribute))
+            .is_some_and(|v| v.matches(&self.equals))
+    }
+}
+
+#[derive(Debug)]
+struct CellOf {
+    origin: [f64; 2],
+    size: f64,
+    pattern: CellPattern,
+    first: i64,
+}
+
+impl Perceive for CellOf {
+    fn holds(&self, args: &[String], world: &Snapshot) -> bool {
+        let [o, cell] = args else { return false };
+        let (Some(object), Some((row, col))) = (world.object(o), self.pattern.cell(cell)) else {
+            return false;
+        };
+        let (r, c) = self.cell_at(object.position.x, object.position.y);
+        r == row && c == col
+    }
+}
+
+impl CellOf {
+    /// The (row, col) of a point: rows along x, columns along y.
+    fn cell_at(&self, x: f64, y: f64) -> (i64, i64) {
+        let row = ((x - self.origin[0]) / self.size).floor() as i64 + self.first;
+        let col = ((y - self.origin[1]) / self.size).floor() as i64 + self.first;
+        (row, col)
+    }
+}
+
+/// A cell-name pattern like `c{row}_{col}`: literal pieces and two integer placeholders.
+#[derive(Debug, Clone)]
+pub(crate) struct CellPattern {
+    pieces: Vec<Piece>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+enum Piece {
+    Literal(String),
+    Row,
+    Col,
+}
+
+impl CellPattern {
+    pub(crate) fn parse(pattern: &str) -> Self {
+        let mut pieces = Vec::new();
+        let mut rest = pattern.to_lowercase();
+        while !rest.is_empty() {
+            let next = [("{row}", Piece::Row), ("{col}", Piece::Col)]
+                .into_iter()
+                .filter_map(|(tag, piece)| rest.find(tag).map(|at| (at, tag.len(), piece)))
+                .min_by_key(|(at, _, _)| *at);
+            match next {
+                Some((at, len, piece)) => {
+                    if at > 0 {
+                        pieces.push(Piece::Literal(rest[..at].to_string()));
+                    }
+                    pieces.push(piece);
+                    rest = rest[at + len..].to_string();
+                }
+                None => {
+                    pieces.push(Piece::Literal(std::mem::take(&mut rest)));
+                }
+            }
+        }
+        Self { pieces }
+    }
+
+    /// The (row, col) a cell name encodes, or `None` when it does not fit the pattern.
+    pub(crate) fn cell(&self, name: &str) -> Option<(i64, i64)> {
+        let mut rest = name;
+        let (mut row, mut col) = (None, None);
+        for piece in &self.pieces {
+            match piece {
+                Piece::Literal(text) => rest = rest.strip_prefix(text.as_str())?,
+                Piece::Row | Piece::Col => {
+                    let len = rest
+                        .char_indices()
+                        .take_while(|(i, c)| c.is_ascii_digit() || (*i == 0 && *c == '-'))
+                        .count();
+                    let value: i64 = rest[..len].parse().ok()?;
+                    rest = &rest[len..];
+                    if *piece == Piece::Row { row = Some(value) } else { col = Some(value) }
+                }
+            }
+        }
+        if rest.is_empty() { Some((row?, col?)) } else { None }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::collections::BTreeMap;
+
+    use nalgebra::Vector3;
+
+    use super::*;
+    use crate::snapshot::ShapeKind;
+
+    fn object(kind: ShapeKind, p: [f64; 3], radius: f64, height: f64) -> ObjectView {
+        ObjectView {
+            kind,
+            position: Vector3::from(p),
+            radius,
+            inner_radius: radius,
+            height,
+            size: [2.0 * radius, 2.0 * radius, height],
+            attributes: BTreeMap::new(),
+        }
+    }
+
+    fn world() -> Snapshot {
+        let mut objects = BTreeMap::new();
+        objects.insert("dish".into(), object(ShapeKind::Container, [0.6, 0.2, 0.02], 0.09, 0.02));
+        objects.insert("stove1".into(), object(ShapeKind::Other, [0.6, 0.2, 0.0], 0.1, 0.02));
+        objects
+            .insert("croissant".into(), object(ShapeKind::Other, [0.61, 0.21, 0.03], 0.04, 0.03));
+        let mut lit = object(ShapeKind::Other, [0.6, -0.2, 0.0], 0.1, 0.02);
+        lit.attributes.insert("lit".into(), AttrValue::Bool(true));
+        objects.insert("stove4".into(), lit);
+        Snapshot {
+            time: 0.0,
+            end_effector: Vector3::new(0.6, 0.21, 0.3),
+            openness: 100.0,
+            held: None,
+            held_known: false,
+            objects,
+        }
+    }
+
+    fn args(a: &[&str]) -> Vec<String> {
+        a.iter().map(|s| s.to_string()).collect()
+    }
+
+    #[test]
+    fn inside_on_and_attribute() {
+        let w = world();
+        let inside = build(&RuleConfig::Inside { margin: 0.0, below: 0.02, above: 0.04 });
+        assert!(inside.holds(&args(&["croissant", "dish"]), &w));
+        assert!(!inside.holds(&args(&["croissant", "stove4"]), &w));
+        let on = build(&RuleConfig::On { margin: 0.0, tolerance: 0.01 });
+        assert!(on.holds(&args(&["dish", "stove1"]), &w));
+        assert!(!on.holds(&args(&["dish", "stove4"]), &w));
+        let lit = build(&RuleConfig::Attribute {
+            attribute: "lit".into(),
+            equals: AttrValue::Text("on".into()),
+        });
+        assert!(lit.holds(&args(&["stove4"]), &w));
+        assert!(!lit.holds(&args(&["stove1"]), &w));
+    }
+
+    #[test]
+    fn holding_by_geometry_and_by_sensor() {
+        let mut w = world();
+        let holding = build(&RuleConfig::Holding { max_distance: 0.05 });
+        let empty = build(&RuleConfig::HandEmpty { max_distance: 0.05 });
+        assert!(!holding.holds(&args(&["croissant"]), &w));
+        assert!(empty.holds(&[], &w));
+        w.end_effector = Vector3::new(0.61, 0.21, 0.07);
+        w.openness = 0.0;
+        assert!(holding.holds(&args(&["croissant"]), &w));
+        assert!(!empty.holds(&[], &w));
+        w.held_known = true;
+        assert!(!holding.holds(&args(&["croissant"]), &w), "the sensor says nothing is held");
+        w.held = Some("croissant".into());
+        assert!(holding.holds(&args(&["croissant"]), &w));
+    }
+
+    #[test]
+    fn cell_patterns() {
+        let p = CellPattern::parse("c{row}_{col}");
+        assert_eq!(p.cell("c3_12"), Some((3, 12)));
+        assert_eq!(p.cell("c3_"), None);
+        assert_eq!(p.cell("d3_1"), None);
+        let w = world();
+        let cell = build(&RuleConfig::CellOf {
+            origin: [0.5, 0.1],
+            size: 0.1,
+            pattern: "c{row}_{col}".into(),
+            first: 0,
+        });
+        assert!(cell.holds(&args(&["croissant", "c1_1"]), &w));
+        assert!(!cell.holds(&args(&["croissant", "c0_1"]), &w));
+    }
+}

@@ -1,0 +1,590 @@
+//! The perception-action loop: execute a plan step by step with the bound skills, watching the
+//! observed facts, and replan from them when a skill stalls, a precondition fails or the world
+//! leaves what the rest of the plan needs.
+
+use std::collections::{BTreeMap, VecDeque};
+use std::path::PathBuf;
+
+use nalgebra::Vector3;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use sim::{Command, Event, Perturbation, RandomPerturbations, Schedule, World};
+
+use crate::binding::{Binding, BindingKind, StartPose};
+use crate::error::{Error, Result};
+use crate::executor::Executor;
+use crate::facts::FactSet;
+use crate::monitor::{Effects, Step};
+use crate::observer::{MovementRecord, RunObserver, RunStart};
+use crate::report::{ActionReport, Outcome, PerturbationReport, Replan, RunReport};
+use crate::world_view::WorldView;
+
+/// Which perturbations the world applies during a run.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub enum PerturbationSource {
+    #[default]
+    None,
+    /// A schedule built into the simulator (`croissant-and-pan-moved`, …).
+    Named(String),
+    /// A schedule file (YAML).
+    File(PathBuf),
+    /// Random perturbations drawn from the run's seed.
+    Random(RandomPerturbations),
+}
+
+/// How to run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunConfig {
+    /// Seeds the sensor noise, the random start poses and random perturbations.
+    pub seed: u64,
+    pub perturbations: PerturbationSource,
+    /// Replans allowed before the run gives up.
+    pub max_replans: usize,
+    /// Put the end-effector at a random pose before the actions whose binding asks for it
+    /// (`start: random`, paper 4.2.3).
+    pub random_starts: bool,
+    /// Execute this plan first instead of planning (to force an action early, as the paper
+    /// forced the grasp of a still-cold croissant). Its steps are checked, not trusted.
+    pub forced_plan: Option<Vec<String>>,
+    /// The run ends after this many simulated seconds.
+    pub max_time: f64,
+}
+
+impl Default for RunConfig {
+    fn default() -> Self {
+        Self {
+            seed: 0,
+            perturbations: PerturbationSource::None,
+            max_replans: 5,
+            random_starts: true,
+            forced_plan: None,
+            max_time: 600.0,
+        }
+    }
+}
+
+/// Progress of the running action towards its skill's demonstrated end.
+#[derive(Debug)]
+struct Progress {
+    best: f64,
+    since: f64,
+}
+
+impl Progress {
+    fn new(time: f64) -> Self {
+        Self { best: f64::INFINITY, since: time }
+    }
+
+    fn reset(&mut self, time: f64) {
+        *self = Self::new(time);
+    }
+
+    /// Records a distance to the target; progress is an improvement of at least 3 mm.
+    fn update(&mut self, distance: f64, time: f64) {
+        if distance < self.best - 0.003 {
+            self.best = distance;
+            self.since = time;
+        }
+    }
+}
+
+/// How an action attempt ended, before it becomes an [`ActionReport`].
+struct Attempt {
+    outcome: Outcome,
+    reason: Option<String>,
+}
+
+/// One run in progress.
+struct Run<'a> {
+    exec: &'a Executor,
+    config: &'a RunConfig,
+    world: World,
+    view: WorldView,
+    rng: ChaCha8Rng,
+    bits: Vec<bool>,
+    facts: FactSet,
+    actions: Vec<ActionReport>,
+    replans: Vec<Replan>,
+    perturbations: Vec<PerturbationReport>,
+    steps: usize,
+    observer: &'a mut dyn RunObserver,
+    /// Reused buffers for the skill's observation.
+    states: BTreeMap<String, String>,
+}
+
+impl Executor {
+    /// Runs the problem once in a fresh world.
+    pub fn run(&self, config: &RunConfig, observer: &mut dyn RunObserver) -> Result<RunReport> {
+        let mut world = World::new(&self.scene, config.seed);
+        let schedule = match &config.perturbations {
+            PerturbationSource::None => None,
+            PerturbationSource::Named(name) => {
+                Some(Schedule::named(name, &self.scene).map_err(|e| Error::Sim(Box::new(e)))?)
+            }
+            PerturbationSource::File(path) => Some(
+                Schedule::from_yaml_file(path, &self.scene).map_err(|e| Error::Sim(Box::new(e)))?,
+            ),
+            PerturbationSource::Random(spec) => {
+                Some(Schedule::random(&self.scene, config.seed ^ 0x5eed_cafe, spec))
+            }
+        };
+        if let Some(s) = schedule {
+            world.set_schedule(s);
+        }
+        let forced: Option<Vec<Step>> = match &config.forced_plan {
+            None => None,
+            Some(lines) => Some(
+                lines
+                    .iter()
+                    .map(|l| {
+                        Step::parse(l).ok_or_else(|| {
+                            Error::Planning(format!("`{l}` is not a plan step `(action arg …)`"))
+                        })
+                    })
+                    .collect::<Result<_>>()?,
+            ),
+        };
+        let view = WorldView::new(&mut world);
+        let mut bits = Vec::new();
+        self.perception.evaluate(view.snapshot(), &mut bits);
+        let facts = self.perception.facts_of(&bits);
+        self.check_facts(view.snapshot(), &facts)?;
+        let mut run = Run {
+            exec: self,
+            config,
+            world,
+            view,
+            rng: ChaCha8Rng::seed_from_u64(config.seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) ^ 1),
+            bits,
+            facts,
+            actions: Vec::new(),
+            replans: Vec::new(),
+            perturbations: Vec::new(),
+            steps: 0,
+            observer,
+            states: BTreeMap::new(),
+        };
+        run.execute(forced)
+    }
+}
+
+impl Run<'_> {
+    fn time(&self) -> f64 {
+        self.world.time()
+    }
+
+    fn execute(&mut self, forced: Option<Vec<Step>>) -> Result<RunReport> {
+        let forced_plan = forced.is_some();
+        let initial: Vec<Step> = match forced {
+            Some(plan) => plan,
+            None => self.exec.monitor.plan(&self.facts).map_err(Error::Planning)?,
+        };
+        let initial_labels: Vec<String> = initial.iter().map(ToString::to_string).collect();
+        self.observer.started(&RunStart {
+            problem_name: &self.exec.problem.name,
+            problem_text: &self.exec.problem_text,
+            domain_text: &self.exec.domain_text,
+            plan: &initial_labels,
+            facts: &self.facts,
+            world: self.view.snapshot(),
+        });
+        let mut queue: VecDeque<Step> = initial.into();
+        // A forced plan is checked step by step but not against the goal: it is meant to be wrong.
+        let mut check_goal = !forced_plan;
+        let end_reason = loop {
+            if self.exec.monitor.goal_holds(&self.facts) {
+                break "the goal holds".to_string();
+            }
+            if self.time() >= self.config.max_time {
+                break format!("the run reached its time limit ({} s)", self.config.max_time);
+            }
+            let cause = match queue.pop_front() {
+                None => {
+                    format!("the plan is done but the goal {} is not observed", self.exec.goal_text)
+                }
+                Some(step) => match self.exec.monitor.check_step(&self.facts, &step) {
+                    Err(why) => {
+                        self.record_action(
+                            &step,
+                            self.time(),
+                            0,
+                            0,
+                            0,
+                            Attempt {
+                                outcome: Outcome::PreconditionFailed,
+                                reason: Some(why.clone()),
+                            },
+                        );
+                        why
+                    }
+                    Ok(effects) => {
+                        let rest: Vec<Step> = queue.iter().cloned().collect();
+                        match self.run_action(&step, &effects, &rest, check_goal) {
+                            None => continue,
+                            Some(cause) => cause,
+                        }
+                    }
+                },
+            };
+            if self.replans.len() >= self.config.max_replans {
+                break format!(
+                    "{cause}; no replans left (--max-replans {})",
+                    self.config.max_replans
+                );
+            }
+            let time = self.time();
+            match self.exec.monitor.plan(&self.facts) {
+                Ok(plan) => {
+                    let replan = Replan {
+                        cause,
+                        time,
+                        new_plan: plan.iter().map(ToString::to_string).collect(),
+                    };
+                    self.observer.replanned(&replan);
+                    self.replans.push(replan);
+                    queue = plan.into();
+                    check_goal = true;
+                }
+                Err(why) => {
+                    let replan = Replan { cause: cause.clone(), time, new_plan: Vec::new() };
+                    self.observer.replanned(&replan);
+                    self.replans.push(replan);
+                    break format!("{cause}; replanning found {why}");
+                }
+            }
+        };
+        let goal_reached = self.exec.monitor.goal_holds(&self.facts);
+        let report = RunReport {
+            problem: self.exec.problem.name.clone(),
+            seed: self.config.seed,
+            goal_reached,
+            goal: self.exec.goal_text.clone(),
+            end_reason,
+            initial_plan: initial_labels,
+            actions: std::mem::take(&mut self.actions),
+            replans: std::mem::take(&mut self.replans),
+            perturbations: std::mem::take(&mut self.perturbations),
+            final_facts: self.facts.iter().map(ToString::to_string).collect(),
+            steps: self.steps,
+            sim_time: self.time(),
+        };
+        self.observer.finished(&report);
+        Ok(report)
+    }
+
+    fn record_action(
+        &mut self,
+        step: &Step,
+        start: f64,
+        steps: usize,
+        movements: usize,
+        fallback: usize,
+        attempt: Attempt,
+    ) {
+        let report = ActionReport {
+            name: step.to_string(),
+            outcome: attempt.outcome,
+            steps,
+            sim_time: self.time() - start,
+            start_time: start,
+            reason: attempt.reason,
+            movements,
+            fallback_movements: fallback,
+        };
+        self.observer.action_ended(&report);
+        self.actions.push(report);
+    }
+
+    /// Observes and abstracts; returns whether the facts changed.
+    fn observe(&mut self) -> bool {
+        let snapshot = self.view.refresh(&mut self.world);
+        if self.exec.perception.evaluate(snapshot, &mut self.bits) {
+            let facts = self.exec.perception.facts_of(&self.bits);
+            if facts != self.facts {
+                self.facts = facts;
+                self.observer.facts_changed(self.world.time(), &self.facts);
+                return true;
+            }
+        }
+        false
+    }
+
+    /// One world step under `command`; reports the perturbations it applied. Returns whether a
+    /// perturbation fired.
+    fn step(
+        &mut self,
+        command: &Command,
+        action: usize,
+        movement: Option<&MovementRecord>,
+    ) -> bool {
+        let before_ee = self.world.end_effector().position();
+        let before: Vec<Vector3<f64>> = self.world.objects().iter().map(|o| o.position()).collect();
+        let fired: Vec<Perturbation> = self
+            .world
+            .step(command)
+            .iter()
+            .filter_map(|e| match e {
+                Event::Perturbed { perturbation } => Some(*perturbation),
+                _ => None,
+            })
+            .collect();
+        self.steps += 1;
+        self.observer.step(self.view.snapshot(), action, movement);
+        for p in &fired {
+            let description = p.describe(self.world.objects());
+            let (target, from, to) = match p {
+                Perturbation::MoveObject { object, .. } => {
+                    let o = self.world.object(*object);
+                    let from = before.get(object.index()).copied().unwrap_or(o.position());
+                    (Some(o.name().to_string()), Some(from.into()), Some(o.position().into()))
+                }
+                Perturbation::DisplaceEndEffector { .. } => (
+                    Some("end-effector".to_string()),
+                    Some(before_ee.into()),
+                    Some(self.world.end_effector().position().into()),
+                ),
+                Perturbation::HoldEndEffector { .. } => {
+                    (Some("end-effector".to_string()), None, None)
+                }
+                Perturbation::SwitchStove { stove, .. } => {
+                    (Some(self.world.object(*stove).name().to_string()), None, None)
+                }
+                _ => (None, None, None),
+            };
+            let report =
+                PerturbationReport { time: self.world.time(), description, target, from, to };
+            self.observer.perturbed(&report);
+            self.perturbations.push(report);
+        }
+        !fired.is_empty()
+    }
+
+    /// Drives the end-effector to a random start pose: up first, across, then to the height.
+    fn go_to_random_start(&mut self, action: usize, label: &str) -> usize {
+        let region = self.exec.scene.start_region();
+        let mut draw = |k: usize| {
+            let (lo, hi) = (region.min[k], region.max[k]);
+            if hi > lo { self.rng.random_range(lo..=hi) } else { lo }
+        };
+        let target = Vector3::new(draw(0), draw(1), draw(2));
+        let openness = self.world.end_effector().openness();
+        let step_len = self.exec.scene.robot().speed_limit * self.world.time_step();
+        let mut steps = 0;
+        for _ in 0..2000 {
+            let at = self.world.end_effector().position();
+            let waypoint = if at.z < target.z - 0.005 && (at.xy() - target.xy()).norm() > 0.005 {
+                Vector3::new(at.x, at.y, target.z)
+            } else {
+                target
+            };
+            let d = waypoint - at;
+            if (target - at).norm() < 0.003 {
+                break;
+            }
+            let d = if d.norm() > step_len { d / d.norm() * step_len } else { d };
+            let record = MovementRecord {
+                action: label.to_string(),
+                network: "start-pose".into(),
+                fallback: false,
+                displacement: d.into(),
+                openness,
+            };
+            self.view.refresh(&mut self.world);
+            self.step(&Command::new(d, openness), action, Some(&record));
+            steps += 1;
+            if self.world.end_effector().position() == at && d.norm() > 1e-6 {
+                break; // blocked (reach limit or held): start from here
+            }
+        }
+        steps
+    }
+
+    /// Runs one action until its effects are observed; `None` when done, else the replan cause.
+    fn run_action(
+        &mut self,
+        step: &Step,
+        effects: &Effects,
+        rest: &[Step],
+        check_goal: bool,
+    ) -> Option<String> {
+        let index = self.actions.len();
+        let label = step.to_string();
+        let start = self.time();
+        let Some(binding) = self.exec.bindings.get(&step.name) else {
+            // Bindings were checked at load time; a plan step naming an unknown action is the
+            // forced plan's error.
+            let why = format!("{label} names no bound action");
+            self.record_action(
+                step,
+                start,
+                0,
+                0,
+                0,
+                Attempt { outcome: Outcome::PreconditionFailed, reason: Some(why.clone()) },
+            );
+            return Some(why);
+        };
+        self.world.set_phase(Some(&step.name));
+        self.observer.action_started(start, index, &label);
+        let mut steps = 0;
+        if binding.start == StartPose::Random && self.config.random_starts {
+            steps += self.go_to_random_start(index, &label);
+        }
+        let (attempt, movements, fallback, more) =
+            self.cycle(binding, step, effects, rest, check_goal, index);
+        steps += more;
+        self.world.set_phase(None);
+        let cause = match attempt.outcome {
+            Outcome::Done => None,
+            outcome => {
+                Some(format!("{label} {outcome}: {}", attempt.reason.clone().unwrap_or_default()))
+            }
+        };
+        self.record_action(step, start, steps, movements, fallback, attempt);
+        cause
+    }
+
+    /// The perception-action cycle of one action.
+    fn cycle(
+        &mut self,
+        binding: &Binding,
+        step: &Step,
+        effects: &Effects,
+        rest: &[Step],
+        check_goal: bool,
+        index: usize,
+    ) -> (Attempt, usize, usize, usize) {
+        let label = step.to_string();
+        let start = self.time();
+        let mut progress = Progress::new(start);
+        let (mut movements, mut fallback, mut steps) = (0usize, 0usize, 0usize);
+        let skill_parts = match &binding.kind {
+            BindingKind::Skill { skill, .. } => {
+                let skill = self.exec.skills.get(skill);
+                let reference = binding.reference(&step.args).map(str::to_string);
+                let effect = binding.effect(&step.args);
+                match (skill, reference, effect) {
+                    (Some(s), Some(r), Some(e)) => Some((s, r, e)),
+                    _ => {
+                        let why =
+                            format!("{label}: the binding's skill, reference or effect is missing");
+                        return (Attempt { outcome: Outcome::Stalled, reason: Some(why) }, 0, 0, 0);
+                    }
+                }
+            }
+            BindingKind::Wait => None,
+        };
+        let end_relation = skill_parts
+            .as_ref()
+            .and_then(|(s, _, e)| s.end_relation(e))
+            .unwrap_or_else(Vector3::zeros);
+        let mut changed = true;
+        loop {
+            if changed {
+                if effects.hold_in(&self.facts) {
+                    return (
+                        Attempt { outcome: Outcome::Done, reason: None },
+                        movements,
+                        fallback,
+                        steps,
+                    );
+                }
+                let expected = effects.applied_to(&self.facts);
+                if let Err(why) = self.exec.monitor.check_rest(&expected, rest, check_goal) {
+                    let attempt = Attempt {
+                        outcome: Outcome::Interrupted,
+                        reason: Some(format!(
+                            "the observed facts left what the rest of the plan needs: {why}"
+                        )),
+                    };
+                    return (attempt, movements, fallback, steps);
+                }
+            }
+            let now = self.time();
+            if now - start > binding.timeout {
+                let why = format!(
+                    "{} s passed without observing {}",
+                    binding.timeout,
+                    effects.missing(&self.facts)
+                );
+                return (
+                    Attempt { outcome: Outcome::TimedOut, reason: Some(why) },
+                    movements,
+                    fallback,
+                    steps,
+                );
+            }
+            if skill_parts.is_some() && now - progress.since > binding.patience {
+                let why = format!("no progress for {} s", binding.patience);
+                return (
+                    Attempt { outcome: Outcome::Stalled, reason: Some(why) },
+                    movements,
+                    fallback,
+                    steps,
+                );
+            }
+            let snapshot = self.view.snapshot();
+            let (command, record) = match &skill_parts {
+                None => (Command::hold(snapshot.openness), None),
+                Some((skill, reference, effect)) => {
+                    let Some(reference_pos) = snapshot.object(reference).map(|o| o.position) else {
+                        let why = format!("the reference object `{reference}` is not observed");
+                        return (
+                            Attempt { outcome: Outcome::Stalled, reason: Some(why) },
+                            movements,
+                            fallback,
+                            steps,
+                        );
+                    };
+                    binding.states_into(&step.args, &self.facts, snapshot, &mut self.states);
+                    let observation = skills::Observation {
+                        end_effector: snapshot.end_effector,
+                        reference: reference_pos,
+                        openness: snapshot.openness,
+                        states: std::mem::take(&mut self.states),
+                    };
+                    let answer = skill.next_movement(&observation, effect);
+                    self.states = observation.states;
+                    match answer {
+                        Err(stall) => {
+                            let why = format!("the skill inferred no movement: {stall}");
+                            return (
+                                Attempt { outcome: Outcome::Stalled, reason: Some(why) },
+                                movements,
+                                fallback,
+                                steps,
+                            );
+                        }
+                        Ok(m) => {
+                            movements += 1;
+                            if m.fallback.is_some() {
+                                fallback += 1;
+                            }
+                            let target = reference_pos + end_relation;
+                            progress.update((snapshot.end_effector - target).norm(), now);
+                            if (snapshot.openness >= 50.0) != (m.openness >= 50.0) {
+                                progress.reset(now);
+                            }
+                            let record = MovementRecord {
+                                action: label.clone(),
+                                network: m.network.to_string(),
+                                fallback: m.fallback.is_some(),
+                                displacement: m.displacement.into(),
+                                openness: m.openness,
+                            };
+                            (Command::new(m.displacement, m.openness), Some(record))
+                        }
+                    }
+                }
+            };
+            if self.step(&command, index, record.as_ref()) {
+                progress.reset(self.time());
+            }
+            steps += 1;
+            changed = self.observe();
+            if changed {
+                progress.reset(self.time());
+            }
+        }
+    }
+}

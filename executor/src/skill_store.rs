@@ -1,0 +1,124 @@
+//! Loads the skills a domain folder's bindings name: from a learned skill file when the binding
+//! gives one, else learned from the demonstrations (`demos/<skill>/*.mcap`) on first use.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::{Path, PathBuf};
+
+use skills::{Demonstration, Skill, SkillConfig};
+
+use crate::binding::{BindingKind, BindingSet};
+use crate::error::{Error, Result};
+
+fn skill_err(skill: &str, message: impl Into<String>) -> Error {
+    Error::Skill { skill: skill.to_string(), message: message.into() }
+}
+
+/// The demonstrations of a folder, sorted by file name so learning is deterministic.
+pub(crate) fn read_demos(skill: &str, dir: &Path) -> Result<Vec<Demonstration>> {
+    let entries =
+        std::fs::read_dir(dir).map_err(|source| Error::Read { path: dir.to_path_buf(), source })?;
+    let mut files: Vec<PathBuf> = entries
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "mcap" || x == "csv"))
+        .collect();
+    files.sort();
+    if files.is_empty() {
+        return Err(skill_err(
+            skill,
+            format!("no demonstrations (*.mcap or *.csv) in {}", dir.display()),
+        ));
+    }
+    files
+        .iter()
+        .map(|f| {
+            let demo = if f.extension().is_some_and(|x| x == "csv") {
+                Demonstration::read_csv(f, None)
+            } else {
+                Demonstration::read_mcap(f)
+            };
+            demo.map_err(|e| skill_err(skill, e.to_string()))
+        })
+        .collect()
+}
+
+/// Learns (or loads) every skill the bindings name, checking each against its bindings: the
+/// high-level states must be the skill's, and every effect label the domain's actions can ask
+/// for must be one the skill was shown (`effects` lists them per skill).
+pub(crate) fn load_skills(
+    folder: &Path,
+    bindings: &BindingSet,
+    effects: &BTreeMap<String, BTreeSet<String>>,
+) -> Result<BTreeMap<String, Skill>> {
+    let mut out = BTreeMap::new();
+    for binding in bindings.bindings.values() {
+        let BindingKind::Skill { skill, demos, demo_reference, states, .. } = &binding.kind else {
+            continue;
+        };
+        if !out.contains_key(skill) {
+            let dir = folder.join(demos);
+            let demos = read_demos(skill, &dir)?;
+            let reference = match demo_reference {
+                Some(r) => r.clone(),
+                None => {
+                    let names: BTreeSet<String> =
+                        demos.iter().flat_map(|d| d.object_names()).collect();
+                    if names.contains(sim::TARGET) {
+                        // The demonstrator records the reference object as `target` in every
+                        // sample, whatever its name in the scene.
+                        sim::TARGET.to_string()
+                    } else if names.len() == 1 {
+                        names.into_iter().next().unwrap_or_default()
+                    } else {
+                        return Err(Error::BindingMismatch {
+                            path: bindings.path.clone(),
+                            action: binding.action.clone(),
+                            skill: skill.clone(),
+                            message: format!(
+                                "its demonstrations show several objects ({}); name the \
+                                 reference one with `demo_reference:`",
+                                names.into_iter().collect::<Vec<_>>().join(", ")
+                            ),
+                        });
+                    }
+                }
+            };
+            let config = SkillConfig::builder(reference)
+                .states(states.keys().cloned())
+                .build()
+                .map_err(|e| skill_err(skill, e.to_string()))?;
+            let learned =
+                Skill::learn(&demos, &config).map_err(|e| skill_err(skill, e.to_string()))?;
+            out.insert(skill.clone(), learned);
+        }
+        let Some(learned) = out.get(skill) else { continue };
+        let wanted: BTreeSet<&String> = states.keys().collect();
+        let has: BTreeSet<&String> = learned.config().states.iter().collect();
+        if wanted != has {
+            return Err(Error::BindingMismatch {
+                path: bindings.path.clone(),
+                action: binding.action.clone(),
+                skill: skill.clone(),
+                message: format!(
+                    "the binding conditions it on states [{}] while the skill's networks are \
+                     conditioned on [{}]",
+                    wanted.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", "),
+                    has.iter().map(|s| s.as_str()).collect::<Vec<_>>().join(", ")
+                ),
+            });
+        }
+        for effect in effects.get(&binding.action).into_iter().flatten() {
+            if !learned.effects().contains(effect) {
+                return Err(Error::BindingMismatch {
+                    path: bindings.path.clone(),
+                    action: binding.action.clone(),
+                    skill: skill.clone(),
+                    message: format!(
+                        "the action asks for effect `{effect}` but the skill was shown only [{}]",
+                        learned.effects().join(", ")
+                    ),
+                });
+            }
+        }
+    }
+    Ok(out)
+}

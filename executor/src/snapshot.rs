@@ -1,0 +1,106 @@
+//! What the executor sees of the world at one instant: the end-effector, the gripper and each
+//! object's pose, size and attributes, as a motion-capture system and the robot's own sensors
+//! report them. Perception rules and the recorder read only this, never the simulator's internals.
+
+use std::collections::BTreeMap;
+use std::fmt;
+
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+/// An attribute value as the world reports it (a stove's `lit`, a food's `temperature`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum AttrValue {
+    Bool(bool),
+    Number(f64),
+    Text(String),
+}
+
+impl AttrValue {
+    /// Loose equality for perception rules: text compares case-insensitively, numbers to 1e-9,
+    /// and `true`/`false`/`on`/`off` text matches booleans.
+    pub fn matches(&self, other: &AttrValue) -> bool {
+        match (self, other) {
+            (Self::Bool(a), Self::Bool(b)) => a == b,
+            (Self::Number(a), Self::Number(b)) => (a - b).abs() <= 1e-9,
+            (Self::Text(a), Self::Text(b)) => a.eq_ignore_ascii_case(b),
+            (Self::Bool(b), Self::Text(t)) | (Self::Text(t), Self::Bool(b)) => {
+                text_bool(t) == Some(*b)
+            }
+            _ => false,
+        }
+    }
+}
+
+fn text_bool(text: &str) -> Option<bool> {
+    match text.to_ascii_lowercase().as_str() {
+        "true" | "on" | "yes" => Some(true),
+        "false" | "off" | "no" => Some(false),
+        _ => None,
+    }
+}
+
+impl fmt::Display for AttrValue {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Bool(b) => write!(f, "{b}"),
+            Self::Number(n) => write!(f, "{n}"),
+            Self::Text(t) => write!(f, "{t}"),
+        }
+    }
+}
+
+/// The shape class of an object, which decides how containment and support are measured.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ShapeKind {
+    Cylinder,
+    Box,
+    /// A flat round container (dish, pan): food lies within its rim.
+    Container,
+    Button,
+    Other,
+}
+
+/// One object as observed: `position` is the centre of its base (where it rests), `radius` the
+/// radius of the smallest circle around its footprint, `inner_radius` how far from its axis
+/// something counts as within it (a container's rim minus its wall; else `radius`), `size` its
+/// full extents [x, y, z] (a cylinder's x and y are its diameter).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ObjectView {
+    pub kind: ShapeKind,
+    pub position: Vector3<f64>,
+    pub radius: f64,
+    pub inner_radius: f64,
+    pub height: f64,
+    pub size: [f64; 3],
+    pub attributes: BTreeMap<String, AttrValue>,
+}
+
+/// The world at one instant.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Snapshot {
+    /// Simulated time, seconds since the world was built.
+    pub time: f64,
+    /// `world_from_gripper` translation: where the end-effector is.
+    pub end_effector: Vector3<f64>,
+    /// Gripper openness, 0 closed to 100 open; open when at least 50 (paper 4.1).
+    pub openness: f64,
+    /// What the gripper reports holding, when the robot has such a sensor; perception falls back
+    /// to geometry (closed gripper near the object) when this is `None` and `held_known` is false.
+    pub held: Option<String>,
+    /// Whether `held` comes from a sensor (then `None` means "holds nothing").
+    pub held_known: bool,
+    pub objects: BTreeMap<String, ObjectView>,
+}
+
+impl Snapshot {
+    pub fn gripper_open(&self) -> bool {
+        self.openness >= 50.0
+    }
+
+    pub fn object(&self, name: &str) -> Option<&ObjectView> {
+        self.objects.get(name)
+    }
+}
