@@ -58,7 +58,7 @@ fn ten_megabytes_of_garbage_fail_fast() {
     let error = planner::parse_pddl(&Source::new("junk.pddl", text)).expect_err("junk");
     assert!(matches!(error, Error::Syntax { .. }), "{error}");
     let location = error.location().expect("located");
-    assert_eq!((location.line, location.column), (1, 1));
+    assert_eq!((location.line, location.column), (1, 2), "at `x`, where `define` was expected");
     // Ten megabytes of one unclosed parenthesis after another.
     let text = "(".repeat(10 * 1024 * 1024);
     let error = planner::parse_pddl(&Source::new("open.pddl", text)).expect_err("open");
