@@ -15,13 +15,19 @@
 //!   `COMPARE_SAMPLES` points equidistant in arc length: RMSE pairs the i-th points (a
 //!   timing-free reproduction error, since the latent system's speed is not the demonstrator's);
 //!   DTW is the dynamic-time-warping cost (Euclidean point distance) divided by the warping
-//!   path's length, i.e. the mean distance between aligned points;
+//!   path's length, i.e. the mean distance between aligned points; `mean_demo_rmse_mm_mean` is
+//!   the RMSE of the fitted mean demonstration itself against the demos, the floor that fitting
+//!   one path for seven demonstrations sets;
 //! - `direction_error`: ė = mean |1 − f·ẋ/(‖f‖‖ẋ‖)| over every moving sample of every demo
 //!   (ẋ by central differences; samples slower than 1e-3 of the demo's peak speed, as at the
 //!   resting start, have no direction and are skipped);
-//! - `converged`: the fraction of rollouts from perturbed starts (each demo's start plus a
-//!   uniform offset in a disc of `--perturbation` times the shape's span, seeded) that come
-//!   within `GOAL_TOLERANCE_MM` of the goal.
+//! - `converged`: the fraction of rollouts from perturbed starts (`--starts` per demo: its start
+//!   plus a uniform offset in a disc of `--perturbation` times the shape's span, seeded by
+//!   `--seed`) that come within `GOAL_TOLERANCE_MM` of the goal along the exact flow
+//!   ([`Diffeomorphism::rollout`]); `converged_rk4` the same when the field is followed by RK4
+//!   steps of `ROLLOUT_DT` ([`Diffeomorphism::integrate`]);
+//! - `fit_residual_max_mm`, `translations`: the fit's largest residual on its waypoints and Φ's
+//!   number of translations.
 //!
 //! Fitting a shape with 7 demonstrations: the diffeomorphism bends one straight line onto one
 //! path, so the example fits the *mean* demonstration (the demos averaged sample by sample at
@@ -331,6 +337,8 @@ fn benchmark(path: &Path, options: &Options, seed: u64) -> Result<serde_json::Va
 
     let mut rmse_mm = Vec::with_capacity(demos.len());
     let mut dtw_mm = Vec::with_capacity(demos.len());
+    // The same RMSE for the mean demonstration itself: the floor set by fitting one path.
+    let mut mean_rmse_mm = Vec::with_capacity(demos.len());
     let mut reproductions_converged = 0;
     for demo in &demos {
         let rollout = phi
@@ -340,6 +348,7 @@ fn benchmark(path: &Path, options: &Options, seed: u64) -> Result<serde_json::Va
         let reproduced = resample_by_arc_length(&rollout.points, COMPARE_SAMPLES);
         let demonstrated = resample_by_arc_length(&demo.points, COMPARE_SAMPLES);
         rmse_mm.push(rmse(&reproduced, &demonstrated));
+        mean_rmse_mm.push(rmse(&resample_by_arc_length(&mean, COMPARE_SAMPLES), &demonstrated));
         dtw_mm.push(dtw(&reproduced, &demonstrated));
     }
     let (direction_error, direction_samples) = direction_error(&phi, &demos);
@@ -384,6 +393,7 @@ fn benchmark(path: &Path, options: &Options, seed: u64) -> Result<serde_json::Va
         "fit_ms": round(fit_ms, 3),
         "rmse_mm": rmse_mm.iter().map(|&x| round(x, 2)).collect::<Vec<_>>(),
         "rmse_mm_mean": round(self::mean(&rmse_mm), 2),
+        "mean_demo_rmse_mm_mean": round(self::mean(&mean_rmse_mm), 2),
         "dtw_mm": dtw_mm.iter().map(|&x| round(x, 2)).collect::<Vec<_>>(),
         "dtw_mm_mean": round(self::mean(&dtw_mm), 2),
         "reproductions_converged": reproductions_converged,
