@@ -1,18 +1,284 @@
-//! `planner plan` (being built; see the issue that owns it).
+//! `planner plan PROBLEM [--domain D] [--optimal | --search ...] [--heuristic ...] [--timeout S]
+//! [--memory-limit MB] [--bound COST] [-o FILE] [--json] [--stats]`: ground and search, print
+//! the plan in IPC format.
 
 use std::path::PathBuf;
+use std::time::{Duration, Instant};
 
-use crate::exit::{CommandResult, Failure};
+use planner::{HeuristicKind, Limits, Outcome, SearchAlgorithm, SearchConfig};
+
+use crate::exit::{CommandResult, Exit, Failure};
+
+/// The search asked for with `--search`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum SearchFlag {
+    /// Lazy greedy best-first search with preferred operators (the default).
+    Gbfs,
+    /// Eager greedy best-first search.
+    EagerGbfs,
+    /// A* (cost-optimal with an admissible heuristic).
+    Astar,
+    /// Breadth-first search (shortest plan in steps).
+    Bfs,
+}
+
+/// The heuristic asked for with `--heuristic`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum HeuristicFlag {
+    /// h_FF, the relaxed plan's cost, with preferred operators.
+    Ff,
+    /// h_add.
+    Add,
+    /// h_max (admissible).
+    Hmax,
+    /// LM-cut (admissible).
+    Lmcut,
+    /// 0 everywhere.
+    Blind,
+}
 
 #[derive(Debug, clap::Args)]
 pub struct PlanArgs {
-    /// Input file.
+    /// The problem file (PDDL or YAML; may also hold the domain).
     pub input: PathBuf,
+    /// The domain file. Default: domain.pddl beside the problem, then <problem>-domain.pddl,
+    /// domain_<problem>.pddl (as Fast Downward's driver looks for it).
+    #[arg(long, value_name = "FILE")]
+    pub domain: Option<PathBuf>,
+    /// Find a cost-optimal plan: A* with LM-cut (or --heuristic hmax|blind).
+    #[arg(long)]
+    pub optimal: bool,
+    /// The search algorithm. Default: gbfs, or astar with --optimal.
+    #[arg(long, value_enum)]
+    pub search: Option<SearchFlag>,
+    /// The heuristic. Default: ff for greedy searches, lmcut for A*.
+    #[arg(long, value_enum)]
+    pub heuristic: Option<HeuristicFlag>,
+    /// Stop after this many seconds (grounding included) with exit code 23.
+    #[arg(long, value_name = "SECONDS")]
+    pub timeout: Option<f64>,
+    /// Stop when the search's states and open lists exceed this many MiB, with exit code 22.
+    #[arg(long, value_name = "MB", default_value_t = planner::DEFAULT_MEMORY_LIMIT_MB)]
+    pub memory_limit: u64,
+    /// Only look for plans cheaper than this; none found gives exit code 12.
+    #[arg(long, value_name = "COST")]
+    pub bound: Option<u64>,
+    /// Write the plan to this file instead of stdout.
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
+    /// Print a JSON result on stdout instead of the plan.
+    #[arg(long)]
+    pub json: bool,
+    /// Print grounding and search statistics on stderr.
+    #[arg(long)]
+    pub stats: bool,
+}
+
+/// The validated command line.
+#[derive(Debug)]
+struct Config {
+    problem: PathBuf,
+    domain: Option<PathBuf>,
+    search: SearchConfig,
+    timeout: Option<Duration>,
+    memory_mb: u64,
+    output: Option<PathBuf>,
+    json: bool,
+    stats: bool,
+}
+
+impl Config {
+    fn from_args(args: PlanArgs) -> Result<Self, Failure> {
+        let algorithm = match (args.optimal, args.search) {
+            (true, None | Some(SearchFlag::Astar)) => SearchAlgorithm::Astar,
+            (true, Some(other)) => {
+                return Err(Failure::config(format!(
+                    "--optimal needs A*, but --search {} was given; drop one of them",
+                    search_name(other)
+                )));
+            }
+            (false, None) => SearchAlgorithm::Gbfs,
+            (false, Some(SearchFlag::Gbfs)) => SearchAlgorithm::Gbfs,
+            (false, Some(SearchFlag::EagerGbfs)) => SearchAlgorithm::EagerGbfs,
+            (false, Some(SearchFlag::Astar)) => SearchAlgorithm::Astar,
+            (false, Some(SearchFlag::Bfs)) => SearchAlgorithm::Bfs,
+        };
+        let heuristic = match args.heuristic {
+            None => match algorithm {
+                SearchAlgorithm::Astar => HeuristicKind::LmCut,
+                SearchAlgorithm::Bfs => HeuristicKind::Blind,
+                SearchAlgorithm::Gbfs | SearchAlgorithm::EagerGbfs => HeuristicKind::Ff,
+            },
+            Some(h) => {
+                if algorithm == SearchAlgorithm::Bfs {
+                    return Err(Failure::config(
+                        "breadth-first search uses no heuristic; drop --heuristic or choose another --search",
+                    ));
+                }
+                match h {
+                    HeuristicFlag::Ff => HeuristicKind::Ff,
+                    HeuristicFlag::Add => HeuristicKind::Add,
+                    HeuristicFlag::Hmax => HeuristicKind::Max,
+                    HeuristicFlag::Lmcut => HeuristicKind::LmCut,
+                    HeuristicFlag::Blind => HeuristicKind::Blind,
+                }
+            }
+        };
+        if args.optimal && !heuristic.is_admissible() {
+            return Err(Failure::config(format!(
+                "--optimal needs an admissible heuristic (lmcut, hmax or blind), not {heuristic}"
+            )));
+        }
+        let timeout = match args.timeout {
+            None => None,
+            Some(t) if t.is_finite() && t > 0.0 && t < 1e9 => Some(Duration::from_secs_f64(t)),
+            Some(t) => {
+                return Err(Failure::config(format!(
+                    "--timeout {t}: expected a positive number of seconds"
+                )));
+            }
+        };
+        if args.memory_limit == 0 {
+            return Err(Failure::config("--memory-limit 0: expected a positive number of MiB"));
+        }
+        let search = SearchConfig {
+            algorithm,
+            heuristic,
+            preferred_operators: heuristic == HeuristicKind::Ff,
+            bound: args.bound,
+        };
+        Ok(Self {
+            problem: args.input,
+            domain: args.domain,
+            search,
+            timeout,
+            memory_mb: args.memory_limit,
+            output: args.output,
+            json: args.json,
+            stats: args.stats,
+        })
+    }
+}
+
+fn search_name(s: SearchFlag) -> &'static str {
+    match s {
+        SearchFlag::Gbfs => "gbfs",
+        SearchFlag::EagerGbfs => "eager-gbfs",
+        SearchFlag::Astar => "astar",
+        SearchFlag::Bfs => "bfs",
+    }
+}
+
+/// A planner error as a failure: unsupported features exit 34, other input errors 31.
+fn failure(error: planner::Error) -> Failure {
+    let code = if error.is_unsupported() { Exit::Unsupported } else { Exit::Input };
+    Failure::new(code, error)
 }
 
 pub fn run(args: PlanArgs) -> CommandResult {
-    Err(Failure::new(
-        crate::exit::Exit::Unsupported,
-        miette::miette!("`planner plan` is not built yet (input {})", args.input.display()),
-    ))
+    let config = Config::from_args(args)?;
+    let start = Instant::now();
+    let (domain, problem) =
+        planner::load(&config.problem, config.domain.as_deref()).map_err(failure)?;
+    let (task, ground_stats) = planner::ground(&domain, &problem).map_err(failure)?;
+
+    let mut limits = Limits::new().with_memory_mb(config.memory_mb);
+    let mut timed_out_grounding = false;
+    if let Some(t) = config.timeout {
+        match t.checked_sub(start.elapsed()) {
+            Some(left) if !left.is_zero() => limits = limits.with_timeout(left),
+            _ => timed_out_grounding = true,
+        }
+    }
+    let result = if timed_out_grounding {
+        planner::SearchResult {
+            outcome: Outcome::OutOfTime,
+            stats: planner::SearchStats::default(),
+        }
+    } else {
+        planner::search(&task, &config.search, &limits)
+    };
+    let total = start.elapsed();
+    let stats = &result.stats;
+
+    if config.stats {
+        eprintln!(
+            "grounding: {} facts, {} operators ({} reachable atoms) in {:.3} s",
+            ground_stats.facts,
+            ground_stats.operators,
+            ground_stats.reachable_atoms,
+            ground_stats.time.as_secs_f64()
+        );
+        eprintln!(
+            "search ({} with {}): {} expanded, {} generated, {} evaluated, {} dead ends, {} states, initial h {}, {:.3} s, ~{:.1} MiB",
+            config.search.algorithm,
+            config.search.heuristic,
+            stats.expanded,
+            stats.generated,
+            stats.evaluated,
+            stats.dead_ends,
+            stats.registered,
+            stats.initial_h.map_or("inf".to_owned(), |h| h.to_string()),
+            stats.search_time.as_secs_f64(),
+            stats.peak_memory_bytes as f64 / (1024.0 * 1024.0)
+        );
+        eprintln!("total time: {:.3} s", total.as_secs_f64());
+    }
+
+    if let (Some(plan), Some(path)) = (result.outcome.plan(), &config.output) {
+        std::fs::write(path, plan.to_ipc()).map_err(|e| {
+            Failure::new(
+                Exit::Input,
+                miette::miette!("cannot write the plan to {}: {e}", path.display()),
+            )
+        })?;
+    }
+    if config.json {
+        let plan = result.outcome.plan();
+        let json = serde_json::json!({
+            "solved": plan.is_some(),
+            "outcome": result.outcome.name(),
+            "plan": plan.map(|p| p.steps.iter().map(|s| s.label()).collect::<Vec<_>>()).unwrap_or_default(),
+            "cost": plan.map(|p| p.cost),
+            "length": plan.map(|p| p.len()),
+            "unit_cost": task.is_unit_cost(),
+            "expanded": stats.expanded,
+            "generated": stats.generated,
+            "evaluated": stats.evaluated,
+            "initial_h": stats.initial_h,
+            "facts": ground_stats.facts,
+            "operators": ground_stats.operators,
+            "grounding_time_s": ground_stats.time.as_secs_f64(),
+            "search_time_s": stats.search_time.as_secs_f64(),
+            "total_time_s": total.as_secs_f64(),
+            "search": config.search.algorithm.name(),
+            "heuristic": config.search.heuristic.name(),
+        });
+        println!("{json:#}");
+    } else if let Some(plan) = result.outcome.plan() {
+        if config.output.is_none() {
+            print!("{}", plan.to_ipc());
+        } else {
+            eprintln!("plan found: {} steps, cost {}", plan.len(), plan.cost);
+        }
+    }
+    Ok(match result.outcome {
+        Outcome::Solved(_) => Exit::Success,
+        Outcome::Unsolvable => {
+            eprintln!("no plan: the task is unsolvable (search space exhausted)");
+            Exit::Unsolvable
+        }
+        Outcome::Incomplete => {
+            eprintln!("no plan within the bound: the search ended without a plan (incomplete)");
+            Exit::Incomplete
+        }
+        Outcome::OutOfTime => {
+            eprintln!("no plan: out of time after {:.3} s", total.as_secs_f64());
+            Exit::OutOfTime
+        }
+        Outcome::OutOfMemory => {
+            eprintln!("no plan: the search exceeded the memory bound of {} MiB", config.memory_mb);
+            Exit::OutOfMemory
+        }
+    })
 }

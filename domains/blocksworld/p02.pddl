@@ -1,0 +1,16 @@
+(define (problem blocksworld-p02)
+  (:domain blocksworld)
+  (:objects b1 b2 b3 b4)
+  (:init
+    (handempty)
+    (ontable b1)
+    (on b2 b1)
+    (clear b2)
+    (ontable b3)
+    (clear b3)
+    (ontable b4)
+    (clear b4))
+  (:goal (and
+    (on b4 b3)
+    (ontable b2)
+    (ontable b1))))

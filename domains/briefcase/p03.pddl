@@ -1,0 +1,20 @@
+(define (problem briefcase-p03)
+  (:domain briefcase)
+  (:objects place0 place1 place2 place3 place4 - location
+    item1 item2 item3 item4 item5 item6 - portable)
+  (:init
+    (is-at place0)
+    (at item1 place0) (small item1)
+    (at item2 place3) (small item2)
+    (at item3 place3) (small item3)
+    (at item4 place2) (small item4)
+    (at item5 place3) (small item5)
+    (at item6 place3) (small item6))
+  (:goal (and
+    (at item1 place3)
+    (at item2 place1)
+    (at item3 place2)
+    (at item4 place4)
+    (at item5 place1)
+    (at item6 place2)
+    (forall (?x - portable) (not (in ?x))))))

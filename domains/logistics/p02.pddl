@@ -1,0 +1,34 @@
+(define (problem logistics-p02)
+  (:domain logistics)
+  (:objects
+    city1 - city apt1 - airport truck1 - truck pos1-1 - location pos1-2 - location
+    city2 - city apt2 - airport truck2 - truck pos2-1 - location pos2-2 - location
+    city3 - city apt3 - airport truck3 - truck pos3-1 - location pos3-2 - location
+    plane1 - airplane
+    pkg1 - package
+    pkg2 - package
+    pkg3 - package
+    pkg4 - package)
+  (:init
+    (in-city apt1 city1)
+    (in-city pos1-1 city1)
+    (in-city pos1-2 city1)
+    (at truck1 pos1-1)
+    (in-city apt2 city2)
+    (in-city pos2-1 city2)
+    (in-city pos2-2 city2)
+    (at truck2 pos2-1)
+    (in-city apt3 city3)
+    (in-city pos3-1 city3)
+    (in-city pos3-2 city3)
+    (at truck3 apt3)
+    (at plane1 apt3)
+    (at pkg1 pos3-1)
+    (at pkg2 pos3-1)
+    (at pkg3 apt3)
+    (at pkg4 apt1))
+  (:goal (and
+    (at pkg1 apt2)
+    (at pkg2 apt1)
+    (at pkg3 apt1)
+    (at pkg4 pos1-1))))

@@ -1,0 +1,40 @@
+(define (problem logistics-p03)
+  (:domain logistics)
+  (:objects
+    city1 - city apt1 - airport truck1 - truck pos1-1 - location pos1-2 - location
+    city2 - city apt2 - airport truck2 - truck pos2-1 - location pos2-2 - location
+    city3 - city apt3 - airport truck3 - truck pos3-1 - location pos3-2 - location
+    plane1 - airplane
+    pkg1 - package
+    pkg2 - package
+    pkg3 - package
+    pkg4 - package
+    pkg5 - package
+    pkg6 - package)
+  (:init
+    (in-city apt1 city1)
+    (in-city pos1-1 city1)
+    (in-city pos1-2 city1)
+    (at truck1 apt1)
+    (in-city apt2 city2)
+    (in-city pos2-1 city2)
+    (in-city pos2-2 city2)
+    (at truck2 pos2-1)
+    (in-city apt3 city3)
+    (in-city pos3-1 city3)
+    (in-city pos3-2 city3)
+    (at truck3 apt3)
+    (at plane1 apt2)
+    (at pkg1 apt2)
+    (at pkg2 pos2-2)
+    (at pkg3 pos3-1)
+    (at pkg4 apt3)
+    (at pkg5 pos2-1)
+    (at pkg6 pos2-1))
+  (:goal (and
+    (at pkg1 pos1-1)
+    (at pkg2 pos1-1)
+    (at pkg3 pos1-2)
+    (at pkg4 pos2-1)
+    (at pkg5 apt1)
+    (at pkg6 pos3-1))))

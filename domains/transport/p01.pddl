@@ -1,0 +1,31 @@
+(define (problem transport-p01)
+  (:domain transport)
+  (:objects city-loc-0 city-loc-1 city-loc-2 city-loc-3 city-loc-4 city-loc-5 - location
+    truck-1 - vehicle
+    package-1 package-2 - package
+    capacity-0 capacity-1 capacity-2 capacity-3 capacity-4 - capacity-number)
+  (:init
+    (= (total-cost) 0)
+    (capacity-predecessor capacity-0 capacity-1)
+    (capacity-predecessor capacity-1 capacity-2)
+    (capacity-predecessor capacity-2 capacity-3)
+    (capacity-predecessor capacity-3 capacity-4)
+    (road city-loc-0 city-loc-1) (road city-loc-1 city-loc-0)
+    (= (road-length city-loc-0 city-loc-1) 26) (= (road-length city-loc-1 city-loc-0) 26)
+    (road city-loc-0 city-loc-2) (road city-loc-2 city-loc-0)
+    (= (road-length city-loc-0 city-loc-2) 43) (= (road-length city-loc-2 city-loc-0) 43)
+    (road city-loc-2 city-loc-3) (road city-loc-3 city-loc-2)
+    (= (road-length city-loc-2 city-loc-3) 102) (= (road-length city-loc-3 city-loc-2) 102)
+    (road city-loc-2 city-loc-4) (road city-loc-4 city-loc-2)
+    (= (road-length city-loc-2 city-loc-4) 41) (= (road-length city-loc-4 city-loc-2) 41)
+    (road city-loc-0 city-loc-5) (road city-loc-5 city-loc-0)
+    (= (road-length city-loc-0 city-loc-5) 102) (= (road-length city-loc-5 city-loc-0) 102)
+    (road city-loc-1 city-loc-3) (road city-loc-3 city-loc-1)
+    (= (road-length city-loc-1 city-loc-3) 72) (= (road-length city-loc-3 city-loc-1) 72)
+    (at truck-1 city-loc-5) (capacity truck-1 capacity-3)
+    (at package-1 city-loc-2)
+    (at package-2 city-loc-5))
+  (:goal (and
+    (at package-1 city-loc-1)
+    (at package-2 city-loc-1)))
+  (:metric minimize (total-cost)))
