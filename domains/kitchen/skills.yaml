@@ -5,7 +5,8 @@
 # - states: the high-level states the skill's networks are conditioned on, and where each value
 #   comes from (a perceived fact, or an object attribute);
 # - start: random puts the end-effector at a random pose 20-40 cm above the table first, as in
-#   the paper's experiment 3 ("before the grasp and press actions");
+#   the paper's experiment 3 ("before the grasp and press actions"); start: { lift: H } lifts
+#   the end-effector H metres first, as the release demonstrations do;
 # - timeout / patience: simulated seconds before the action, or its lack of progress, stalls.
 defaults:
   timeout: 30
@@ -40,6 +41,7 @@ actions:
     effect: "into-{?c}"
     states:
       grasped: "(holding ?f)"
+    start: { lift: 0.10 }
   # Heating is waiting, hands off, until the croissant is observed hot.
   heat:
     wait: true

@@ -59,7 +59,15 @@ struct RawBinding {
     timeout: Option<f64>,
     patience: Option<f64>,
     #[serde(default)]
-    start: StartPose,
+    start: Option<RawStart>,
+}
+
+/// `start: current | random | { lift: H }`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged)]
+enum RawStart {
+    Name(String),
+    Lift { lift: f64 },
 }
 
 /// Where the value of a high-level state comes from.
@@ -80,8 +88,7 @@ pub enum StateSource {
 }
 
 /// Where the end-effector starts an action from.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub enum StartPose {
     /// Wherever the previous action left it.
     #[default]
@@ -89,6 +96,9 @@ pub enum StartPose {
     /// A random pose in the scene's start region, drawn from the run's seed (paper 4.2.3: "the
     /// end-effector was randomly located over the setup, in a range of 20–40 cm of height").
     Random,
+    /// `{ lift: 0.10 }`: straight up by this many metres first, as the demonstrations of a
+    /// release do before carrying the food (so a held object clears the rim it was taken from).
+    Lift(f64),
 }
 
 /// How an action is carried out.
@@ -203,6 +213,22 @@ fn resolve(
             return Err(format!("`{what}` must be a positive number of seconds, got {v}"));
         }
     }
+    let start = match &raw.start {
+        None => StartPose::Current,
+        Some(RawStart::Name(n)) if n == "current" => StartPose::Current,
+        Some(RawStart::Name(n)) if n == "random" => StartPose::Random,
+        Some(RawStart::Name(n)) => {
+            return Err(format!("`start: {n}` is not one of current, random, {{ lift: METRES }}"));
+        }
+        Some(RawStart::Lift { lift }) if lift.is_finite() && *lift > 0.0 && *lift < 1.0 => {
+            StartPose::Lift(*lift)
+        }
+        Some(RawStart::Lift { lift }) => {
+            return Err(format!(
+                "`start: {{ lift: {lift} }}` must lift by more than 0 and less than 1 m"
+            ));
+        }
+    };
     let kind = match (&raw.skill, raw.wait) {
         (Some(_), true) => return Err("give either `skill:` or `wait: true`, not both".into()),
         (None, false) => return Err("needs `skill: NAME` or `wait: true`".into()),
@@ -272,7 +298,7 @@ fn resolve(
         kind,
         timeout,
         patience,
-        start: raw.start,
+        start,
     })
 }
 

@@ -301,6 +301,12 @@ impl Run<'_> {
         if self.exec.perception.evaluate(snapshot, &mut self.bits) {
             let facts = self.exec.perception.facts_of(&self.bits);
             if facts != self.facts {
+                tracing::debug!(
+                    t = self.world.time(),
+                    facts = %crate::facts::format_facts(&facts),
+                    ee = ?self.view.snapshot().end_effector.as_slice(),
+                    "facts changed"
+                );
                 self.facts = facts;
                 self.observer.facts_changed(self.world.time(), &self.facts);
                 return true;
@@ -367,6 +373,12 @@ impl Run<'_> {
             if hi > lo { self.rng.random_range(lo..=hi) } else { lo }
         };
         let target = Vector3::new(draw(0), draw(1), draw(2));
+        self.go_to(target, action, label)
+    }
+
+    /// Drives the end-effector to `target` at its speed limit, up first when it must rise (so
+    /// nothing on the table is swept), holding the gripper as it is.
+    fn go_to(&mut self, target: Vector3<f64>, action: usize, label: &str) -> usize {
         let openness = self.world.end_effector().openness();
         let step_len = self.exec.scene.robot().speed_limit * self.world.time_step();
         let mut steps = 0;
@@ -427,8 +439,15 @@ impl Run<'_> {
         self.world.set_phase(Some(&step.name));
         self.observer.action_started(start, index, &label);
         let mut steps = 0;
-        if binding.start == StartPose::Random && self.config.random_starts {
-            steps += self.go_to_random_start(index, &label);
+        match binding.start {
+            StartPose::Random if self.config.random_starts => {
+                steps += self.go_to_random_start(index, &label);
+            }
+            StartPose::Lift(height) => {
+                let target = self.world.end_effector().position() + Vector3::new(0.0, 0.0, height);
+                steps += self.go_to(target, index, &label);
+            }
+            _ => {}
         }
         let (attempt, movements, fallback, more) =
             self.cycle(binding, step, effects, rest, check_goal, index);
@@ -479,6 +498,10 @@ impl Run<'_> {
             .and_then(|(s, _, e)| s.end_relation(e))
             .unwrap_or_else(Vector3::zeros);
         let mut changed = true;
+        // A gripper command is carried out to the end before the next inference, as a movement
+        // is in the paper: otherwise an ambiguous bin flips open/closed every cycle and the
+        // gripper never crosses its threshold.
+        let mut gripper_target: Option<f64> = None;
         loop {
             if changed {
                 if effects.hold_in(&self.facts) {
@@ -524,9 +547,13 @@ impl Run<'_> {
                 );
             }
             let snapshot = self.view.snapshot();
-            let (command, record) = match &skill_parts {
-                None => (Command::hold(snapshot.openness), None),
-                Some((skill, reference, effect)) => {
+            if gripper_target.is_some_and(|t| (snapshot.openness - t).abs() < 0.5) {
+                gripper_target = None;
+            }
+            let (command, record) = match (&skill_parts, gripper_target) {
+                (Some(_), Some(target)) => (Command::hold(target), None),
+                (None, _) => (Command::hold(snapshot.openness), None),
+                (Some((skill, reference, effect)), None) => {
                     let Some(reference_pos) = snapshot.object(reference).map(|o| o.position) else {
                         let why = format!("the reference object `{reference}` is not observed");
                         return (
@@ -556,6 +583,17 @@ impl Run<'_> {
                             );
                         }
                         Ok(m) => {
+                            tracing::trace!(
+                                t = now,
+                                action = %label,
+                                delta = ?(snapshot.end_effector - reference_pos).as_slice(),
+                                network = %m.network,
+                                fallback = ?m.fallback,
+                                displacement = ?m.displacement.as_slice(),
+                                openness = m.openness,
+                                gripper = snapshot.openness,
+                                "movement"
+                            );
                             movements += 1;
                             if m.fallback.is_some() {
                                 fallback += 1;
@@ -564,6 +602,7 @@ impl Run<'_> {
                             progress.update((snapshot.end_effector - target).norm(), now);
                             if (snapshot.openness >= 50.0) != (m.openness >= 50.0) {
                                 progress.reset(now);
+                                gripper_target = Some(m.openness);
                             }
                             let record = MovementRecord {
                                 action: label.clone(),
