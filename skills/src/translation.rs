@@ -145,6 +145,10 @@ impl<const D: usize> LocalTranslation<D> {
         let dv = d.dot(&self.vector);
         let vv = self.vector.norm_squared();
         let r2 = self.rho * self.rho;
+        if !(dd.is_finite() && dv.is_finite()) {
+            // A non-finite query has no preimage; pass it through rather than iterate on NaN.
+            return (*y, 0.0);
+        }
         // The preimage lies on the segment {y − λv : λ ∈ [0, 1]}; when even its point nearest
         // to c has a negligible kernel, λ = 0 (exactly what the forward map computes there).
         let nearest = if vv > 0.0 { (dv / vv).clamp(0.0, 1.0) } else { 0.0 };

@@ -333,6 +333,19 @@ fn bad_demonstrations_and_parameters_are_refused() {
 }
 
 #[test]
+fn far_and_non_finite_queries() {
+    let (phi, points) = fitted_3d();
+    // Far from every kernel Φ is the identity: the field points straight at the goal.
+    let far = phi.goal() + Vector3::new(1e3, -2e3, 5e2);
+    let direction = phi.direction(&far).expect("not the goal");
+    assert!((direction - (phi.goal() - far).normalize()).norm() < 1e-9);
+    // Non-finite queries answer "no direction" instead of iterating on NaN.
+    assert_eq!(phi.direction(&Vector3::new(f64::NAN, 0.0, 0.0)), None);
+    assert_eq!(phi.direction(&Vector3::new(f64::INFINITY, 0.0, 0.0)), None);
+    assert!(phi.lyapunov(&points[0]) > phi.lyapunov(&points[5]));
+}
+
+#[test]
 fn two_points_fit_exactly() {
     // The simplest demonstration: the straight line itself, Φ = identity up to round-off.
     let points = [Vector3::new(0.3, 0.1, 0.2), Vector3::new(0.5, 0.0, 0.0)];
