@@ -13,7 +13,7 @@
 //! # What is recorded
 //!
 //! Each sample holds the time, the end-effector position and every object's position as the
-//! motion capture gives them (the scene's noise), the gripper openness, and:
+//! motion capture gives them (the scene's noise; rounded to 10 µm), the gripper openness, and:
 //!
 //! - objects: every object that is not a wall, by name, plus **`target`**: the position of the
 //!   demonstrated skill's reference object (the croissant for grasp, the receiving container for
@@ -233,6 +233,11 @@ pub fn demonstrate(
     (0..count).map(|index| demonstrate_one(scene, skill, index, seed)).collect()
 }
 
+/// The file name demonstration `index` of `skill` is written to: `<skill>-<index>.mcap`.
+pub fn demo_file_name(skill: DemoSkill, index: usize) -> String {
+    format!("{}-{index}.mcap", skill.name())
+}
+
 /// A demonstration's own random stream: a SplitMix64 step over (seed, index) so that streams of
 /// neighbouring seeds or indices are unrelated.
 fn demo_seed(seed: u64, index: usize) -> u64 {
@@ -364,10 +369,11 @@ impl Recorder {
         let mut objects = BTreeMap::new();
         for o in &obs.objects {
             if o.kind != Kind::Wall {
-                objects.insert(o.name.to_string(), o.position);
+                objects.insert(o.name.to_string(), round_position(o.position));
             }
         }
-        objects.insert(TARGET.to_owned(), obs.objects[self.reference.index()].position);
+        let target = round_position(obs.objects[self.reference.index()].position);
+        objects.insert(TARGET.to_owned(), target);
         let mut states = BTreeMap::new();
         if let Some(food) = self.food {
             let grasped = obs.attached.is_some_and(|a| obs.objects[a.index()].kind == Kind::Food);
@@ -381,12 +387,18 @@ impl Recorder {
         }
         self.samples.push(Sample {
             t: round_time(obs.time - self.start),
-            end_effector: obs.end_effector,
-            openness: obs.openness,
+            end_effector: round_position(obs.end_effector),
+            openness: (obs.openness * 1e3).round() / 1e3,
             objects,
             states,
         });
     }
+}
+
+/// Positions rounded to 10 µm, far below the motion capture's noise: the digits beyond carry
+/// nothing and would triple the files' size.
+fn round_position(p: Vector3<f64>) -> Vector3<f64> {
+    p.map(|v| (v * 1e5).round() / 1e5)
 }
 
 /// Times rounded to the microsecond so that steps × dt prints identically everywhere.

@@ -51,7 +51,9 @@ mod shape;
 mod world;
 
 pub use command::Command;
-pub use demonstrator::{DEMO_SKILLS, DemoSkill, Direction, Recording, TARGET, Vessel, demonstrate};
+pub use demonstrator::{
+    DEMO_SKILLS, DemoSkill, Direction, Recording, TARGET, Vessel, demo_file_name, demonstrate,
+};
 pub use end_effector::{EndEffector, OPEN_THRESHOLD};
 pub use error::Error;
 pub use event::Event;

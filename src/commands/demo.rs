@@ -1,18 +1,90 @@
-//! `planner demo` (being built; see the issue that owns it).
+//! `planner demo SKILL --scene FILE [-n K] [--seed S] -o DIR`: record K demonstrations of a skill
+//! with the scripted teacher in a simulated scene, as MCAP files `DIR/<skill>-<i>.mcap`.
 
 use std::path::PathBuf;
 
-use crate::exit::{CommandResult, Failure};
+use crate::exit::{CommandResult, Exit, Failure};
 
 #[derive(Debug, clap::Args)]
 pub struct DemoArgs {
-    /// Input file.
-    pub input: PathBuf,
+    /// The skill to demonstrate: press, grasp, grasp-from-dish, grasp-from-pan, release,
+    /// release-into-pan, release-into-dish, push-{left,right,far,close},
+    /// set-{left,right,front,back}.
+    pub skill: String,
+    /// The scene file (YAML), e.g. domains/kitchen/scene.yaml. Default: scene.yaml in --domain.
+    #[arg(long, value_name = "FILE")]
+    pub scene: Option<PathBuf>,
+    /// A domain folder: the scene defaults to DIR/scene.yaml and the output to DIR/demos/SKILL.
+    #[arg(long, value_name = "DIR")]
+    pub domain: Option<PathBuf>,
+    /// How many demonstrations to record.
+    #[arg(short = 'n', long = "count", default_value_t = 3, value_name = "K")]
+    pub count: usize,
+    /// Seed of the teacher's variation and of the sensor noise.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// The folder to write the MCAP files to (created if missing).
+    #[arg(short = 'o', long = "output", value_name = "DIR")]
+    pub output: Option<PathBuf>,
+}
+
+/// The flags, validated.
+#[derive(Debug)]
+struct DemoConfig {
+    skill: sim::DemoSkill,
+    scene: PathBuf,
+    count: usize,
+    seed: u64,
+    output: PathBuf,
+}
+
+impl DemoArgs {
+    fn validate(self) -> Result<DemoConfig, Failure> {
+        let skill = sim::DemoSkill::parse(&self.skill).map_err(Failure::config)?;
+        let scene = match (self.scene, &self.domain) {
+            (Some(scene), _) => scene,
+            (None, Some(domain)) => domain.join("scene.yaml"),
+            (None, None) => {
+                return Err(Failure::config("give the scene with --scene FILE (or --domain DIR)"));
+            }
+        };
+        let output = match (self.output, &self.domain) {
+            (Some(output), _) => output,
+            (None, Some(domain)) => domain.join("demos").join(skill.name()),
+            (None, None) => return Err(Failure::config("give the output folder with -o DIR")),
+        };
+        if self.count == 0 {
+            return Err(Failure::config("-n must be at least 1"));
+        }
+        Ok(DemoConfig { skill, scene, count: self.count, seed: self.seed, output })
+    }
 }
 
 pub fn run(args: DemoArgs) -> CommandResult {
-    Err(Failure::new(
-        crate::exit::Exit::Unsupported,
-        miette::miette!("`planner demo` is not built yet (input {})", args.input.display()),
-    ))
+    let config = args.validate()?;
+    let scene = sim::Scene::from_yaml_file(&config.scene).map_err(|e| match e {
+        sim::Error::Io { .. } => Failure::config(e),
+        other => Failure::input(miette::miette!("{other}")),
+    })?;
+    let recordings =
+        sim::demonstrate(&scene, config.skill, config.count, config.seed).map_err(|e| match e {
+            // The skill needs objects the scene lacks: the flags do not fit together.
+            sim::Error::Demonstrator { .. } => Failure::config(e),
+            other => Failure::new(Exit::Internal, miette::miette!("{other}")),
+        })?;
+    std::fs::create_dir_all(&config.output)
+        .map_err(|e| Failure::config(format!("cannot create {}: {e}", config.output.display())))?;
+    for (index, recording) in recordings.iter().enumerate() {
+        let path = config.output.join(sim::demo_file_name(config.skill, index));
+        let demo = &recording.demonstration;
+        demo.write_mcap(&path).map_err(|e| Failure::config(e.to_string()))?;
+        println!(
+            "{}  {} samples, {:.2} s, effect {}",
+            path.display(),
+            demo.samples.len(),
+            demo.samples.last().map_or(0.0, |s| s.t),
+            demo.effect
+        );
+    }
+    Ok(Exit::Success)
 }

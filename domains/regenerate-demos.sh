@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Regenerates every shipped demonstration, byte for byte, with the scripted teacher of the `sim`
+# crate. Each line below is one `planner demo` call (sim/tests/shipped_demos.rs reads these lines
+# and checks that the library reproduces the files). Run from anywhere: ./domains/regenerate-demos.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+demo() { cargo run --quiet --release -- demo "$@"; }
+
+# Kitchen (experiments 2 and 3): press the button, grasp from the dish and the pan, release into
+# the pan and the dish.
+demo press --scene domains/kitchen/scene.yaml -n 4 --seed 1 -o domains/kitchen/demos/press
+demo grasp --scene domains/kitchen/scene.yaml -n 4 --seed 2 -o domains/kitchen/demos/grasp
+demo release --scene domains/kitchen/scene.yaml -n 4 --seed 3 -o domains/kitchen/demos/release
+
+# Mazes (experiment 1): one-cell pushes and the four sets, with maze 1's cylinder.
+demo push-left --scene domains/maze/maze1.yaml -n 3 --seed 10 -o domains/maze/demos/push-left
+demo push-right --scene domains/maze/maze1.yaml -n 3 --seed 11 -o domains/maze/demos/push-right
+demo push-far --scene domains/maze/maze1.yaml -n 3 --seed 12 -o domains/maze/demos/push-far
+demo push-close --scene domains/maze/maze1.yaml -n 3 --seed 13 -o domains/maze/demos/push-close
+demo set-left --scene domains/maze/maze1.yaml -n 3 --seed 20 -o domains/maze/demos/set-left
+demo set-right --scene domains/maze/maze1.yaml -n 3 --seed 21 -o domains/maze/demos/set-right
+demo set-front --scene domains/maze/maze1.yaml -n 3 --seed 22 -o domains/maze/demos/set-front
+demo set-back --scene domains/maze/maze1.yaml -n 3 --seed 23 -o domains/maze/demos/set-back
