@@ -1,18 +1,194 @@
-//! `planner learn` (being built; see the issue that owns it).
+//! `planner learn --demos FILE... -o SKILL [--reference NAME] [--states A,B] [--structure
+//! fixed|learned] [...]`: read demonstrations (MCAP or CSV), learn an IS²L skill (coarse and fine
+//! Bayesian networks), write the skill file.
 
-use std::path::PathBuf;
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
 
-use crate::exit::{CommandResult, Failure};
+use indicatif::{ProgressBar, ProgressStyle};
+use skills::{Demonstration, Score, Skill, SkillConfig, Structure};
+
+use crate::exit::{CommandResult, Exit, Failure};
+
+/// `--structure`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum StructureFlag {
+    /// Every parent (effect, relation, each state) into every movement node (the paper's).
+    Fixed,
+    /// Arcs from state nodes into movement nodes by hill climbing on --score.
+    Learned,
+}
+
+/// `--score`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ScoreFlag {
+    Bic,
+    Aic,
+}
 
 #[derive(Debug, clap::Args)]
 pub struct LearnArgs {
-    /// Input file.
-    pub input: PathBuf,
+    /// Demonstration files: MCAP (`.mcap`, as `planner demo` writes) or CSV (`.csv`).
+    #[arg(long, required = true, num_args = 1.., value_name = "FILE")]
+    pub demos: Vec<PathBuf>,
+    /// Where to write the skill file (JSON).
+    #[arg(short, long, value_name = "SKILL")]
+    pub output: PathBuf,
+    /// The reference object the relation state is measured to. Default: the demonstrations'
+    /// only object.
+    #[arg(long, value_name = "NAME")]
+    pub reference: Option<String>,
+    /// The high-level states to condition on, comma separated (`gripper` is derived from the
+    /// openness). Default: every state the demonstrations record.
+    #[arg(long, value_delimiter = ',', value_name = "NAME,...")]
+    pub states: Option<Vec<String>>,
+    /// Fixed or learned network structure.
+    #[arg(long, value_enum, default_value = "fixed")]
+    pub structure: StructureFlag,
+    /// The score of structure learning.
+    #[arg(long, value_enum, default_value = "bic")]
+    pub score: ScoreFlag,
+    /// The effect label of CSV files that carry no `# effect:` line.
+    #[arg(long, value_name = "LABEL")]
+    pub effect: Option<String>,
+    /// Waypoints per demonstration.
+    #[arg(long, default_value_t = 10)]
+    pub waypoints: usize,
+    /// The coarse vicinity: P grid values a side.
+    #[arg(long, default_value_t = 8, value_name = "P")]
+    pub coarse_positions: usize,
+    /// The coarse vicinity's side Q, metres.
+    #[arg(long, default_value_t = 0.40, value_name = "Q")]
+    pub coarse_side: f64,
+    /// The fine vicinity: P grid values a side.
+    #[arg(long, default_value_t = 7, value_name = "P")]
+    pub fine_positions: usize,
+    /// The fine vicinity's side Q, metres.
+    #[arg(long, default_value_t = 0.20, value_name = "Q")]
+    pub fine_side: f64,
+    /// Use the fine network within this distance of the reference object, metres.
+    #[arg(long, default_value_t = 0.10, value_name = "METRES")]
+    pub fine_within: f64,
+    /// Movement length bins over one grid spacing.
+    #[arg(long, default_value_t = 4, value_name = "N")]
+    pub move_distance_bins: usize,
+    /// The largest neighbour-fallback radius, in relation bins.
+    #[arg(long, default_value_t = 2, value_name = "N")]
+    pub neighbours: u16,
+    /// The Dirichlet pseudo-count per CPD cell (1 = Laplace).
+    #[arg(long, default_value_t = 1.0, value_name = "ALPHA")]
+    pub prior: f64,
+    /// Let inferred moves carry the end-effector past the demonstrated end relation.
+    #[arg(long)]
+    pub no_clamp: bool,
 }
 
 pub fn run(args: LearnArgs) -> CommandResult {
-    Err(Failure::new(
-        crate::exit::Exit::Unsupported,
-        miette::miette!("`planner learn` is not built yet (input {})", args.input.display()),
-    ))
+    let progress = progress_bar(2 * args.demos.len() as u64);
+    let mut demos = Vec::with_capacity(args.demos.len());
+    for path in &args.demos {
+        progress.set_message(format!("reading {}", path.display()));
+        demos.push(read_demo(path, args.effect.as_deref()).map_err(skill_failure)?);
+        progress.inc(1);
+    }
+    let config = config(&args, &demos)?;
+    progress.set_message("augmenting and counting");
+    let skill = Skill::learn_with_progress(&demos, &config, |_, _| progress.inc(1))
+        .map_err(skill_failure)?;
+    progress.finish_and_clear();
+    skill.save(&args.output).map_err(skill_failure)?;
+    let coarse = skill.network(skills::NetworkKind::Coarse);
+    let fine = skill.network(skills::NetworkKind::Fine);
+    println!(
+        "learned a skill from {} demonstration(s): effects {}; reference `{}`; states [{}]; {} coarse and {} fine blocks; wrote {}",
+        demos.len(),
+        skill.effects().join(", "),
+        config.reference,
+        config.states.join(", "),
+        coarse.block_count(),
+        fine.block_count(),
+        args.output.display()
+    );
+    Ok(Exit::Success)
+}
+
+fn progress_bar(total: u64) -> ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(total);
+    if let Ok(style) = ProgressStyle::with_template("{bar:30} {pos}/{len} {msg}") {
+        bar.set_style(style);
+    }
+    bar
+}
+
+/// A demonstration from an MCAP or CSV file (by extension; anything else is read as MCAP).
+pub(crate) fn read_demo(path: &Path, effect: Option<&str>) -> Result<Demonstration, skills::Error> {
+    let csv = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("csv"));
+    if csv { Demonstration::read_csv(path, effect) } else { Demonstration::read_mcap(path) }
+}
+
+fn config(args: &LearnArgs, demos: &[Demonstration]) -> Result<SkillConfig, Failure> {
+    let reference = match &args.reference {
+        Some(name) => name.clone(),
+        None => {
+            let mut objects: Vec<String> = demos.iter().flat_map(|d| d.object_names()).collect();
+            objects.sort();
+            objects.dedup();
+            match objects.as_slice() {
+                [only] => only.clone(),
+                [] => {
+                    return Err(Failure::config(
+                        "the demonstrations record no object; nothing to learn a relation to",
+                    ));
+                }
+                many => {
+                    return Err(Failure::config(format!(
+                        "the demonstrations record several objects ({}); choose one with --reference",
+                        many.join(", ")
+                    )));
+                }
+            }
+        }
+    };
+    let states = match &args.states {
+        Some(states) => states.iter().filter(|s| !s.is_empty()).cloned().collect(),
+        None => {
+            let mut states: Vec<String> = demos.iter().flat_map(|d| d.state_names()).collect();
+            states.sort();
+            states.dedup();
+            states
+        }
+    };
+    SkillConfig::builder(reference)
+        .states(states)
+        .structure(match args.structure {
+            StructureFlag::Fixed => Structure::Fixed,
+            StructureFlag::Learned => Structure::Learned,
+        })
+        .score(match args.score {
+            ScoreFlag::Bic => Score::Bic,
+            ScoreFlag::Aic => Score::Aic,
+        })
+        .waypoints(args.waypoints)
+        .coarse(args.coarse_positions, args.coarse_side)
+        .fine(args.fine_positions, args.fine_side)
+        .fine_within(args.fine_within)
+        .move_distance_bins(args.move_distance_bins)
+        .neighbours(args.neighbours)
+        .prior(args.prior)
+        .clamp_to_end(!args.no_clamp)
+        .build()
+        .map_err(|e| Failure::config(format!("--flags: {e}")))
+}
+
+/// The exit code of a skills error: bad input files 31, another file version 34, flags 36.
+pub(crate) fn skill_failure(error: skills::Error) -> Failure {
+    let code = match &error {
+        skills::Error::SkillVersion { .. } => Exit::Unsupported,
+        skills::Error::Config { .. } => Exit::Config,
+        _ => Exit::Input,
+    };
+    Failure::new(code, miette::miette!("{error}"))
 }
