@@ -333,6 +333,20 @@ fn bad_demonstrations_and_parameters_are_refused() {
 }
 
 #[test]
+fn direction_is_the_fitted_path_tangent() {
+    // On the fitted path p(τ) = goal + s Φ(τ y_0), f = −gain τ J_Φ y_0 ∝ −dp/dτ: the direction
+    // IS²L keeps is the path's tangent towards the goal.
+    let (phi, _) = fitted_3d();
+    let h = 1e-6;
+    for i in 1..40 {
+        let tau = i as f64 / 40.0;
+        let tangent = (phi.reproduce(tau - h) - phi.reproduce(tau + h)).normalize();
+        let direction = phi.direction(&phi.reproduce(tau)).expect("not the goal");
+        assert!((direction - tangent).norm() < 1e-4, "τ = {tau}: {direction:?} vs {tangent:?}");
+    }
+}
+
+#[test]
 fn far_and_non_finite_queries() {
     let (phi, points) = fitted_3d();
     // Far from every kernel Φ is the identity: the field points straight at the goal.
