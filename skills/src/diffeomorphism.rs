@@ -121,7 +121,8 @@ impl FitConfig {
 pub struct FitReport {
     /// Translations in Φ, including the final one sending Φ(0) to 0.
     pub translations: usize,
-    /// Whether the greedy loop stopped at the tolerance (rather than after K iterations).
+    /// Whether the largest residual ended within [`FitConfig::tolerance`] (normalised units);
+    /// false when K translations were not enough.
     pub reached_tolerance: bool,
     /// The largest ‖Φ(x_i) − ξ_i‖ over the demonstration.
     pub max_residual: f64,
@@ -226,11 +227,9 @@ impl<const D: usize> Diffeomorphism<D> {
 
         let mut fitter = Fitter::new(targets.len(), config);
         let mut translations = Vec::with_capacity(config.iterations + 1);
-        let mut reached_tolerance = false;
         for _ in 0..config.iterations {
             let (worst, residual) = largest_residual(&images, &targets);
             if residual <= config.tolerance {
-                reached_tolerance = true;
                 break;
             }
             let centre = images[worst];
@@ -241,9 +240,6 @@ impl<const D: usize> Diffeomorphism<D> {
             };
             images.iter_mut().for_each(|z| *z = translation.apply(z));
             translations.push(translation);
-        }
-        if config.iterations > 0 && !reached_tolerance {
-            reached_tolerance = largest_residual(&images, &targets).1 <= config.tolerance;
         }
 
         // The last translation: centred on Φ(0), moving it by −Φ(0), so that k = exp(0) = 1
@@ -262,7 +258,7 @@ impl<const D: usize> Diffeomorphism<D> {
         let max_squared = squared.iter().copied().fold(0.0, f64::max);
         let report = FitReport {
             translations: translations.len(),
-            reached_tolerance,
+            reached_tolerance: max_squared.sqrt() <= config.tolerance,
             max_residual: max_squared.sqrt() * scale,
             rms_residual: (squared.iter().sum::<f64>() / squared.len() as f64).sqrt() * scale,
         };
