@@ -347,6 +347,25 @@ fn direction_is_the_fitted_path_tangent() {
 }
 
 #[test]
+fn the_fit_is_invariant_to_units_and_placement() {
+    // Normalising by the goal and the largest standard deviation makes millimetres, metres and
+    // a shifted demonstration give the same field, up to round-off.
+    let (points, times) = reach_3d();
+    let (phi, _) = fitted_3d();
+    let shift = Vector3::new(-3.0, 10.0, 0.5);
+    let moved: Vec<Vector3<f64>> = points.iter().map(|p| p * 1000.0 + shift).collect();
+    let other = Diffeomorphism::fit(&moved, Some(&times), &FitConfig::default()).expect("valid");
+    assert_eq!(other.translations().len(), phi.translations().len());
+    for y in grid(&phi, &points, 4) {
+        let p = phi.from_normalised(&y);
+        let (Some(a), Some(b)) = (phi.direction(&p), other.direction(&(p * 1000.0 + shift))) else {
+            continue;
+        };
+        assert!((a - b).norm() < 1e-6, "{a:?} vs {b:?}");
+    }
+}
+
+#[test]
 fn far_and_non_finite_queries() {
     let (phi, points) = fitted_3d();
     // Far from every kernel Φ is the identity: the field points straight at the goal.
