@@ -42,10 +42,10 @@ pub fn check_problem(domain: &Domain, problem: &Problem, source: &Source) -> Res
     }
     let constants: BTreeSet<&str> = domain.constants.iter().map(|c| c.name.as_str()).collect();
     let mut objects: Vec<TypedName> = domain.constants.clone();
+    let domain_checker = Checker::new(domain, source, &[])?;
     for object in &problem.objects {
         ctx.name(&object.name, object.span, false)?;
-        let checker = Checker::new(domain, source, &[])?;
-        checker.type_ref(&object.ty, object.span)?;
+        domain_checker.type_ref(&object.ty, object.span)?;
         if let Some(first) = seen.get(object.name.as_str()) {
             if !(constants.contains(object.name.as_str()) && first.ty == object.ty) {
                 return Err(ctx.duplicate(NameKind::Object, &object.name, object.span, first.span));
@@ -99,6 +99,8 @@ impl Locator<'_> {
     }
 
     fn duplicate(&self, kind: NameKind, name: &str, span: Span, first: Span) -> Error {
+        // Without a location (YAML), the second declaration is the second place the name is.
+        let span = if span.is_known() { span } else { self.source.find_word(name, 1) };
         let (src, here) = self.source.at(span, name);
         Error::Duplicate {
             kind,
@@ -287,8 +289,7 @@ impl<'a> Checker<'a> {
             self.domain.types.iter().map(|t| (t.name.as_str(), t.parents.as_slice())).collect();
         let mut done: BTreeSet<&str> = BTreeSet::new();
         for decl in &self.domain.types {
-            let mut path: Vec<&str> = Vec::new();
-            if let Some(cycle) = find_cycle(&decl.name, &parents, &mut path, &mut done) {
+            if let Some(cycle) = find_cycle(&decl.name, &parents, &mut done) {
                 let first = self.domain.types.iter().find(|t| t.name == cycle[0]);
                 let span = first.map_or(Span::UNKNOWN, |t| t.span);
                 let (src, span) = self.at.source.at(span, cycle[0]);
@@ -393,22 +394,43 @@ impl<'a> Checker<'a> {
                 ),
             ));
         };
-        if predicate.parameters.len() != atom.terms.len() {
-            let (src, span) = self.at.source.at(atom.span, &atom.predicate);
+        self.arguments(
+            NameKind::Predicate,
+            &atom.predicate,
+            &predicate.parameters,
+            &atom.terms,
+            atom.span,
+            scope,
+        )
+    }
+
+    /// The arguments of a predicate or function application: their number, each one defined,
+    /// and constants of fitting types.
+    fn arguments(
+        &self,
+        kind: NameKind,
+        name: &str,
+        parameters: &[TypedName],
+        terms: &[Term],
+        span: Span,
+        scope: &[&TypedName],
+    ) -> Result<(), Error> {
+        if parameters.len() != terms.len() {
+            let (src, span) = self.at.source.at(span, name);
             return Err(Error::Arity {
-                kind: NameKind::Predicate,
-                name: atom.predicate.clone(),
-                expected: predicate.parameters.len(),
-                found: atom.terms.len(),
+                kind,
+                name: name.to_owned(),
+                expected: parameters.len(),
+                found: terms.len(),
                 src,
                 span,
             });
         }
-        for (i, (term, parameter)) in atom.terms.iter().zip(&predicate.parameters).enumerate() {
-            let ty = self.term(term, scope, atom.span)?;
-            if let (Term::Constant(name), Some(ty)) = (term, ty) {
-                self.fits(name, &ty, &parameter.ty, atom.span, || {
-                    format!("argument {} of predicate `{}`", i + 1, atom.predicate)
+        for (i, (term, parameter)) in terms.iter().zip(parameters).enumerate() {
+            let ty = self.term(term, scope, span)?;
+            if let (Term::Constant(constant), Some(ty)) = (term, ty) {
+                self.fits(constant, &ty, &parameter.ty, span, || {
+                    format!("argument {} of {kind} `{name}`", i + 1)
                 })?;
             }
         }
@@ -461,26 +483,14 @@ impl<'a> Checker<'a> {
                 ),
             ));
         };
-        if function.parameters.len() != term.terms.len() {
-            let (src, span) = self.at.source.at(term.span, &term.function);
-            return Err(Error::Arity {
-                kind: NameKind::Function,
-                name: term.function.clone(),
-                expected: function.parameters.len(),
-                found: term.terms.len(),
-                src,
-                span,
-            });
-        }
-        for (i, (t, parameter)) in term.terms.iter().zip(&function.parameters).enumerate() {
-            let ty = self.term(t, scope, term.span)?;
-            if let (Term::Constant(name), Some(ty)) = (t, ty) {
-                self.fits(name, &ty, &parameter.ty, term.span, || {
-                    format!("argument {} of function `{}`", i + 1, term.function)
-                })?;
-            }
-        }
-        Ok(())
+        self.arguments(
+            NameKind::Function,
+            &term.function,
+            &function.parameters,
+            &term.terms,
+            term.span,
+            scope,
+        )
     }
 
     fn condition(&self, condition: &Condition, scope: &[&TypedName]) -> Result<(), Error> {
@@ -549,28 +559,36 @@ impl<'a> Checker<'a> {
     }
 }
 
-/// A cycle through `name` in the parent graph, as the list of its types, first repeated last.
+/// A cycle reachable from `start` in the parent graph, as the list of its types with the first
+/// repeated last. Iterative, so a long chain of types cannot exhaust the stack.
 fn find_cycle<'t>(
-    name: &'t str,
+    start: &'t str,
     parents: &BTreeMap<&'t str, &'t [String]>,
-    path: &mut Vec<&'t str>,
     done: &mut BTreeSet<&'t str>,
 ) -> Option<Vec<&'t str>> {
-    if let Some(i) = path.iter().position(|p| *p == name) {
-        let mut cycle = path[i..].to_vec();
-        cycle.push(name);
-        return Some(cycle);
-    }
-    if done.contains(name) {
-        return None;
-    }
-    path.push(name);
-    for parent in parents.get(name).copied().unwrap_or_default() {
-        if let Some(cycle) = find_cycle(parent, parents, path, done) {
+    // The current path, each node with the index of its next parent to visit, and each node's
+    // place on it.
+    let mut path: Vec<(&'t str, usize)> = vec![(start, 0)];
+    let mut on_path: BTreeMap<&'t str, usize> = BTreeMap::from([(start, 0)]);
+    while let Some(&mut (node, ref mut next)) = path.last_mut() {
+        let node_parents = parents.get(node).copied().unwrap_or_default();
+        let Some(parent) = node_parents.get(*next) else {
+            done.insert(node);
+            on_path.remove(node);
+            path.pop();
+            continue;
+        };
+        *next += 1;
+        let parent = parent.as_str();
+        if let Some(&i) = on_path.get(parent) {
+            let mut cycle: Vec<&str> = path[i..].iter().map(|(p, _)| *p).collect();
+            cycle.push(parent);
             return Some(cycle);
         }
+        if !done.contains(parent) {
+            on_path.insert(parent, path.len());
+            path.push((parent, 0));
+        }
     }
-    path.pop();
-    done.insert(name);
     None
 }

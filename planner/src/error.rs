@@ -63,7 +63,8 @@ impl Source {
     /// file when `hint` does not occur.
     pub fn at(&self, span: Span, hint: &str) -> (Snippet, SourceSpan) {
         // Only the empty span at 0 is "unknown"; an empty span elsewhere is a position.
-        let mut span = if span.is_known() || span.start > 0 { span } else { self.find_word(hint) };
+        let mut span =
+            if span.is_known() || span.start > 0 { span } else { self.find_word(hint, 0) };
         // An error at the end of the file points at its last character, which miette can show.
         let len = self.text.len();
         if span.start >= len && len > 0 {
@@ -74,8 +75,9 @@ impl Source {
         (Arc::new(self.named()), (span.start, span.end - span.start).into())
     }
 
-    /// The first occurrence of `word` not inside a longer name, or an empty span at 0.
-    fn find_word(&self, word: &str) -> Span {
+    /// The occurrence number `nth` (0-based) of `word` not inside a longer name, else the first,
+    /// else an empty span at 0.
+    pub(crate) fn find_word(&self, word: &str, nth: usize) -> Span {
         if word.is_empty() {
             return Span::UNKNOWN;
         }
@@ -84,17 +86,21 @@ impl Source {
         // Lower-casing can change byte lengths outside ASCII; only use it when it does not.
         let haystack: &str = if lower.len() == self.text.len() { &lower } else { &self.text };
         let mut from = 0;
+        let mut found_spans: Vec<Span> = Vec::new();
         while let Some(found) = haystack[from..].find(word) {
             let start = from + found;
             let end = start + word.len();
             let before_ok = haystack[..start].chars().next_back().is_none_or(|c| !is_name(c));
             let after_ok = haystack[end..].chars().next().is_none_or(|c| !is_name(c));
             if before_ok && after_ok {
-                return Span::new(start, end);
+                if found_spans.len() == nth {
+                    return Span::new(start, end);
+                }
+                found_spans.push(Span::new(start, end));
             }
             from = end;
         }
-        Span::UNKNOWN
+        found_spans.first().copied().unwrap_or(Span::UNKNOWN)
     }
 }
 

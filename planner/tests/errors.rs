@@ -309,3 +309,10 @@ fn a_domain_where_a_problem_is_expected() {
     let _ = std::fs::remove_dir_all(&dir);
     insta::assert_snapshot!(render(&error).replace(&dir.display().to_string(), "[tmp]"));
 }
+
+#[test]
+fn yaml_duplicate_points_at_the_second_declaration() {
+    insta::assert_snapshot!(yaml_error(
+        "domain:\n  name: kitchen\n  predicates:\n  - name: lit\n  - name: hot\n  - name: lit\n"
+    ));
+}

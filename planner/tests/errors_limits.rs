@@ -64,3 +64,33 @@ fn ten_megabytes_of_garbage_fail_fast() {
     let error = planner::parse_pddl(&Source::new("open.pddl", text)).expect_err("open");
     assert!(matches!(error, Error::TooDeep { .. }), "{error}");
 }
+
+#[test]
+fn a_long_chain_of_types_is_checked_without_recursion() {
+    // t0 - t1 - ... - t199999 - t0: a cycle found by an iterative search.
+    let n = 200_000;
+    let types = (0..n)
+        .map(|i| planner::TypeDecl {
+            name: format!("t{i}"),
+            parents: vec![format!("t{}", (i + 1) % n)],
+            span: planner::Span::UNKNOWN,
+        })
+        .collect();
+    let domain = planner::Domain {
+        name: "chain".into(),
+        requirements: vec![],
+        types,
+        constants: vec![],
+        predicates: vec![],
+        functions: vec![],
+        actions: vec![],
+        span: planner::Span::UNKNOWN,
+    };
+    let error =
+        planner::check_domain(&domain, &Source::new("chain.yaml", "domain:\n  name: chain\n"))
+            .expect_err("a cycle");
+    assert!(
+        matches!(&error, Error::TypeCycle { cycle, .. } if cycle.starts_with("t0 - t1 - ")),
+        "{error}"
+    );
+}
