@@ -76,7 +76,7 @@ struct Options {
 }
 
 const USAGE: &str = "usage: lasa [--waypoints N] [--iterations K] [--repeats R] [--starts M] \
-[--perturbation F] [--seed S] [--timed] [--beta B] [--mu M] [--rho-cap C] [--regulariser L] \
+[--perturbation F] [--seed S] [--timed] [--beta B] [--beta-final B] [--mu M] [--rho-cap C] [--regulariser L] \
 FILE.csv...";
 
 fn parse_options() -> Result<Options, String> {
@@ -124,6 +124,9 @@ fn parse_options() -> Result<Options, String> {
             }
             "--timed" => options.timed = true,
             "--beta" => options.config.beta = number("--beta", value("--beta")?)?,
+            "--beta-final" => {
+                options.config.beta_final = Some(number("--beta-final", value("--beta-final")?)?);
+            }
             "--mu" => options.config.mu = number("--mu", value("--mu")?)?,
             "--rho-cap" => options.config.rho_cap = Some(number("--rho-cap", value("--rho-cap")?)?),
             "--regulariser" => {

@@ -45,6 +45,9 @@ pub struct FitConfig {
     pub iterations: usize,
     /// β ∈ (0, 1]: each translation moves the worst-matched point this fraction of the way.
     pub beta: f64,
+    /// An optional β schedule: β rises linearly from [`FitConfig::beta`] at the first
+    /// translation to this value (in (0, 1]) at the K-th (the note's "1/3 up to ~0.8").
+    pub beta_final: Option<f64>,
     /// μ ∈ (0, 1): the radius parameter is searched in [0, μ ρ_max(v)], keeping every
     /// translation's Jacobian determinant at least 1 − μ.
     pub mu: f64,
@@ -62,7 +65,7 @@ pub struct FitConfig {
     pub untimed: SourceTiming,
 }
 
-/// The defaults: K = 150, β = 0.5, μ = 0.6, tolerance 1e-6, ρ ≤ 20, no regulariser, gain 1,
+/// The defaults: K = 150, β = 0.5 (no schedule), μ = 0.6, tolerance 1e-6, ρ ≤ 20, no regulariser, gain 1,
 /// 20 golden-section steps, arc-length timing. Measured choices within the paper's ranges:
 /// μ = 0.9 lets the greedy loop stall on LASA's GShape (largest residual 11 mm after 150
 /// translations, against 0.09 mm with μ = 0.6), and without a cap late translations (whose
@@ -75,6 +78,7 @@ impl Default for FitConfig {
         Self {
             iterations: 150,
             beta: 0.5,
+            beta_final: None,
             mu: 0.6,
             tolerance: 1e-6,
             rho_cap: Some(20.0),
@@ -87,6 +91,17 @@ impl Default for FitConfig {
 }
 
 impl FitConfig {
+    /// β for the translation of index `iteration` (0-based) under the optional schedule.
+    fn beta_at(&self, iteration: usize) -> f64 {
+        match self.beta_final {
+            Some(last) if self.iterations > 1 => {
+                let fraction = iteration as f64 / (self.iterations - 1) as f64;
+                self.beta + (last - self.beta) * fraction
+            }
+            _ => self.beta,
+        }
+    }
+
     /// Checks every parameter's range; the error names the parameter and what was expected.
     pub fn validate(&self) -> Result<(), Error> {
         let bad = |name: &'static str, value: f64, expected: &'static str| {
@@ -94,6 +109,11 @@ impl FitConfig {
         };
         if !(self.beta > 0.0 && self.beta <= 1.0) {
             return bad("beta", self.beta, "a number in (0, 1]");
+        }
+        if let Some(beta) = self.beta_final
+            && !(beta > 0.0 && beta <= 1.0)
+        {
+            return bad("beta_final", beta, "a number in (0, 1]");
         }
         if !(self.mu > 0.0 && self.mu < 1.0) {
             return bad("mu", self.mu, "a number in (0, 1)");
@@ -227,13 +247,13 @@ impl<const D: usize> Diffeomorphism<D> {
 
         let mut fitter = Fitter::new(targets.len(), config);
         let mut translations = Vec::with_capacity(config.iterations + 1);
-        for _ in 0..config.iterations {
+        for iteration in 0..config.iterations {
             let (worst, residual) = largest_residual(&images, &targets);
             if residual <= config.tolerance {
                 break;
             }
             let centre = images[worst];
-            let vector = (targets[worst] - centre) * config.beta;
+            let vector = (targets[worst] - centre) * config.beta_at(iteration);
             let Some(translation) = fitter.best_translation(centre, vector, &images, &targets)
             else {
                 break;
