@@ -87,6 +87,16 @@ fn fitted_2d() -> (Diffeomorphism<2>, Vec<Vector2<f64>>) {
     (phi, points)
 }
 
+#[test]
+fn a_beta_schedule_fits_as_well() {
+    let (points, times) = reach_3d();
+    let config = FitConfig { beta: 1.0 / 3.0, beta_final: Some(0.8), ..FitConfig::default() };
+    let phi = Diffeomorphism::fit(&points, Some(&times), &config).expect("valid demo");
+    assert!(phi.forward(&Vector3::zeros()).norm() < 1e-12);
+    assert!(phi.report().max_residual < 1e-4 * span(&points));
+    check_round_trip(&phi, &points);
+}
+
 fn check_round_trip<const D: usize>(phi: &Diffeomorphism<D>, points: &[SVector<f64, D>]) {
     for y in grid(phi, points, if D == 2 { 25 } else { 9 }) {
         let back = phi.forward(&phi.inverse(&y));
@@ -321,6 +331,14 @@ fn bad_demonstrations_and_parameters_are_refused() {
     let bad = FitConfig { mu: 1.0, ..FitConfig::default() };
     let error = Diffeomorphism::fit(&[a, b], None, &bad).expect_err("mu = 1 is not < 1");
     assert!(error.to_string().contains("`mu`"), "{error}");
+    let bad = FitConfig { beta_final: Some(1.5), ..FitConfig::default() };
+    let error = Diffeomorphism::fit(&[a, b], None, &bad).expect_err("beta_final > 1");
+    assert!(error.to_string().contains("`beta_final`"), "{error}");
+    let bad = FitConfig { rho_cap: Some(f64::NAN), ..FitConfig::default() };
+    assert!(matches!(
+        Diffeomorphism::fit(&[a, b], None, &bad),
+        Err(Error::DiffeomorphismParameter { name: "rho_cap", .. })
+    ));
     let (phi, _) = fitted_2d();
     assert!(matches!(
         phi.rollout(&a, 0.0, 10, 1e-3),
