@@ -1,0 +1,100 @@
+//! Grounding of the ADL fragment: existential and universal preconditions, disjunctions and
+//! implications split into operators, conditional and universal effects, equality, constants,
+//! static facts folded away, and replanning from observed atoms.
+
+use planner::{
+    GroundAtom, Limits, SearchConfig, Source, StateMismatch, ground, ground_with_init, parse_pddl,
+    parse_plan, search, validate,
+};
+
+fn parse(domain: &str, problem: &str) -> (planner::Domain, planner::Problem) {
+    let d = parse_pddl(&Source::new("d.pddl", domain)).expect("parses").domain.expect("domain");
+    let p = parse_pddl(&Source::new("p.pddl", problem)).expect("parses").problem.expect("problem");
+    (d, p)
+}
+
+const DOMAIN: &str = "
+(define (domain lights)
+  (:requirements :adl)
+  (:types room lamp)
+  (:constants hall - room)
+  (:predicates (connected ?a ?b - room) (at ?r - room) (in ?l - lamp ?r - room) (on ?l - lamp)
+               (bright ?r - room) (visited ?r - room))
+  ; Walk to a connected room, or anywhere from the hall.
+  (:action walk
+    :parameters (?from ?to - room)
+    :precondition (and (at ?from) (not (= ?from ?to))
+                       (or (connected ?from ?to) (= ?from hall)))
+    :effect (and (not (at ?from)) (at ?to) (visited ?to)))
+  ; Switch on every lamp of the room you are in.
+  (:action switch-all
+    :parameters (?r - room)
+    :precondition (and (at ?r) (exists (?l - lamp) (in ?l ?r)))
+    :effect (forall (?l - lamp) (when (in ?l ?r) (on ?l))))
+  ; A room is bright when all its lamps are on.
+  (:action declare-bright
+    :parameters (?r - room)
+    :precondition (forall (?l - lamp) (imply (in ?l ?r) (on ?l)))
+    :effect (bright ?r)))";
+
+const PROBLEM: &str = "
+(define (problem p) (:domain lights)
+  (:objects a b c - room l1 l2 l3 - lamp)
+  (:init (at hall) (connected a b) (connected b a) (connected b c) (connected c b) (in l1 b) (in l2 b) (in l3 c))
+  (:goal (and (bright b) (bright c) (at a))))";
+
+#[test]
+fn adl_constructs_ground_and_plan_validates() {
+    let (d, p) = parse(DOMAIN, PROBLEM);
+    let (task, stats) = ground(&d, &p).expect("grounds");
+    // Static `connected` and `in` are folded away: no fact of theirs.
+    assert!(task.atoms().iter().all(|a| a.predicate != "connected" && a.predicate != "in"));
+    assert!(task.fact_id("at", &["hall"]).is_some());
+    assert_eq!(stats.facts, task.num_facts());
+    // `walk` is split: from the hall to anywhere (3 rooms), and along the four connections.
+    let walks: Vec<_> = task.operators().iter().filter(|o| o.name == "walk").collect();
+    assert_eq!(walks.len(), 7, "{:?}", walks.iter().map(|o| o.label()).collect::<Vec<_>>());
+    // `switch-all` exists only for rooms with a lamp (the existential), with conditional
+    // effects compiled to plain adds because `in` is static.
+    let switches: Vec<_> = task.operators().iter().filter(|o| o.name == "switch-all").collect();
+    assert_eq!(switches.len(), 2);
+    assert!(switches.iter().all(|o| o.conditional.is_empty() && !o.add.is_empty()));
+    let result = search(&task, &SearchConfig::optimal(), &Limits::default());
+    let plan = result.outcome.plan().expect("solved");
+    let lines = parse_plan(&Source::new("plan", plan.to_ipc())).expect("parses");
+    assert!(validate(&d, &p, &lines).expect("validates").is_valid());
+    // hall -> c, switch, declare c, c -> b, switch, declare b, b -> a: 7 steps.
+    assert_eq!(plan.len(), 7, "{}", plan.to_ipc());
+}
+
+#[test]
+fn replanning_from_observed_atoms() {
+    let (d, p) = parse(DOMAIN, PROBLEM);
+    let (task, _) = ground(&d, &p).expect("grounds");
+    let mut observed: Vec<GroundAtom> = task.static_atoms().iter().cloned().collect();
+    observed.push(GroundAtom::new("at", &["b"]));
+    observed.push(GroundAtom::new("on", &["l1"]));
+    observed.push(GroundAtom::new("on", &["l2"]));
+    let replanned = task.with_initial_atoms(&observed).expect("all atoms are facts of the task");
+    let plan = search(&replanned, &SearchConfig::optimal(), &Limits::default());
+    let plan = plan.outcome.plan().expect("solved");
+    // bright b, walk c, switch c, bright c, walk b, walk a.
+    assert_eq!(plan.len(), 6, "{}", plan.to_ipc());
+    let first = plan.steps[0].op;
+    let atoms = replanned.step_atoms(replanned.initial_state(), first);
+    assert!(!atoms.add.is_empty());
+
+    // A static atom that changed needs a new grounding, which works from the observed atoms.
+    let mut moved = observed.clone();
+    moved.retain(|a| a.predicate != "connected" || a.args != ["b", "c"]);
+    assert!(matches!(task.with_initial_atoms(&moved), Err(StateMismatch::StaticChanged(_))));
+    let (reground, _) = ground_with_init(&d, &p, &moved).expect("grounds");
+    let r = search(&reground, &SearchConfig::optimal(), &Limits::default());
+    // Without the b-c connection, c can only be reached from the hall, which nothing leads to.
+    assert!(r.outcome.plan().is_none());
+    assert_eq!(r.outcome.name(), "unsolvable");
+    // An atom the grounding never reached.
+    let mut odd = observed.clone();
+    odd.push(GroundAtom::new("visited", &["nowhere"]));
+    assert!(matches!(task.with_initial_atoms(&odd), Err(StateMismatch::UnknownAtom(_))));
+}
