@@ -59,8 +59,42 @@ static FIXTURE: LazyLock<Fixture> = LazyLock::new(|| {
             bucket.push(observation);
         }
     }
+    export(&skill, &coarse, &fine, &fallback);
     Fixture { skill, coarse, fine, fallback }
 });
+
+/// For `bench/skills/peer.sh`: with `IS2L_BENCH_SKILL` set, the benchmarked skill is saved
+/// there, and with `IS2L_BENCH_QUERIES` the parent configurations of the benchmarked
+/// observations, so that the peers answer the very same queries on the very same CPDs.
+fn export(skill: &Skill, coarse: &[Observation], fine: &[Observation], fallback: &[Observation]) {
+    if let Ok(path) = std::env::var("IS2L_BENCH_SKILL") {
+        skill.save(&path).expect("write the skill file for the peers");
+    }
+    let Ok(path) = std::env::var("IS2L_BENCH_QUERIES") else { return };
+    let mut queries = Vec::new();
+    for (bucket, observations) in [("coarse", coarse), ("fine", fine), ("fallback", fallback)] {
+        for o in observations {
+            let m = skill.next_movement(o, "reached").expect("answered when bucketed");
+            let network = skill.network(m.network);
+            let relation = network.bins().relation(&(o.end_effector - o.reference));
+            queries.push(serde_json::json!({
+                "bucket": bucket,
+                "network": m.network,
+                "evidence": {
+                    "effect": 0,
+                    "distance": relation[0],
+                    "orientation": relation[1],
+                    "inclination": relation[2],
+                    "grasped": 0,
+                },
+                "rust_answer": [m.bins[0], m.bins[1], m.bins[2], u16::from(m.openness >= 50.0)],
+                "fallback": m.fallback.is_some() || m.switched,
+            }));
+        }
+    }
+    let text = serde_json::to_string_pretty(&queries).expect("queries serialise");
+    std::fs::write(&path, text).expect("write the queries for the peers");
+}
 
 fn run(bencher: divan::Bencher, pick: fn(&Fixture) -> &[Observation]) {
     let fixture = &*FIXTURE;

@@ -208,12 +208,41 @@ impl Skill {
                 vocabulary: &vocabulary,
                 effect: effect as u16,
             };
-            for (blocks, bins, v) in [
-                (&mut coarse_blocks, &coarse_bins, config.coarse),
-                (&mut fine_blocks, &fine_bins, config.fine),
-            ] {
-                augmentation::add_blocks(demo, &waypoints, &phases, &context, bins, v, blocks)?;
-            }
+            // The two networks' vicinities are independent: build them on two threads (the
+            // field evaluations dominate learning). Each thread appends to its own blocks, so the
+            // result does not depend on scheduling.
+            let (coarse, fine) = std::thread::scope(|scope| {
+                let fine = scope.spawn(|| {
+                    augmentation::add_blocks(
+                        demo,
+                        &waypoints,
+                        &phases,
+                        &context,
+                        &fine_bins,
+                        config.fine,
+                        &mut fine_blocks,
+                    )
+                });
+                let coarse = augmentation::add_blocks(
+                    demo,
+                    &waypoints,
+                    &phases,
+                    &context,
+                    &coarse_bins,
+                    config.coarse,
+                    &mut coarse_blocks,
+                );
+                // A panic in the thread is a bug; report it as a failed fit rather than abort.
+                let fine = fine.join().unwrap_or_else(|_| {
+                    Err(Error::FieldFit {
+                        origin: demo.origin().to_owned(),
+                        reason: "the fine vicinity's thread panicked".to_owned(),
+                    })
+                });
+                (coarse, fine)
+            });
+            coarse?;
+            fine?;
             for w in &waypoints {
                 let sample = &demo.samples[w.sample];
                 let mut index = 0;
