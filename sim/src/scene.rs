@@ -319,12 +319,18 @@ fn known_names(objects: &[Object]) -> String {
     objects.iter().map(|o| o.name()).collect::<Vec<_>>().join(", ")
 }
 
-/// The 1-based line of the `name: NAME` key of an object's entry (0 when not found).
+/// The 1-based line of the `name: NAME` key of an object's entry, block or flow style (0 when
+/// not found).
 fn line_of(text: &str, name: &str) -> usize {
     text.lines()
         .position(|line| {
-            let l = line.trim_start().trim_start_matches("- ").trim_start();
-            l.strip_prefix("name:").is_some_and(|v| v.trim().trim_matches(['"', '\'']) == name)
+            line.match_indices("name:").any(|(at, key)| {
+                // A key, not the tail of another one (`surname:`).
+                let before = line[..at].chars().next_back();
+                let is_key = before.is_none_or(|c| c == ' ' || c == '{' || c == ',' || c == '-');
+                let value = line[at + key.len()..].split([',', '}', '#']).next().unwrap_or("");
+                is_key && value.trim().trim_matches(['"', '\'']) == name
+            })
         })
         .map_or(0, |i| i + 1)
 }

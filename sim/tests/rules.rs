@@ -2,8 +2,8 @@
 
 #![allow(clippy::unwrap_used)] // test helpers outside #[test] functions
 
-use nalgebra::{Vector2, Vector3};
-use sim::{Command, Event, Kind, Perturbation, Placement, Scene, Support, Temperature, World};
+use nalgebra::Vector3;
+use sim::{Command, Event, Perturbation, Placement, Scene, Support, Temperature, World};
 
 fn kitchen() -> Scene {
     Scene::from_yaml_file(concat!(env!("CARGO_MANIFEST_DIR"), "/../domains/kitchen/scene.yaml"))
@@ -236,6 +236,4 @@ fn reach_and_speed_clip_the_movement() {
     let p = world.end_effector().position();
     world.step(&Command::new(Vector3::new(f64::NAN, 0.0, 0.0), f64::INFINITY));
     assert_eq!(world.end_effector().position(), p);
-    let _ = Vector2::<f64>::zeros();
-    let _ = Kind::Food;
 }
