@@ -553,7 +553,7 @@ pub struct Action {
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub parameters: Vec<TypedName>,
     /// What must hold to apply it ([`Condition::True`] when absent).
-    #[serde(default = "condition_true")]
+    #[serde(default = "condition_true", skip_serializing_if = "Condition::is_true")]
     pub precondition: Condition,
     /// What applying it changes.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
@@ -565,6 +565,13 @@ pub struct Action {
 
 fn condition_true() -> Condition {
     Condition::True
+}
+
+impl Condition {
+    /// Whether this is [`Condition::True`].
+    pub fn is_true(&self) -> bool {
+        matches!(self, Condition::True)
+    }
 }
 
 /// A planning domain.
