@@ -94,11 +94,11 @@ def pyagrum_engine(networks):
                 bn.addArc(p, child)
         for child, (parents, shape, card, probabilities, _) in cpds.items():
             cpt = bn.cpt(child)
-            # Potential dimensions follow cpt.names; arrange ours to match.
+            # The tensor's numpy axes are cpt.names reversed; arrange ours to match.
             ours = probabilities.reshape(shape + [card])
             order = list(parents) + [child]
-            axes = [order.index(n) for n in cpt.names]
-            cpt.fillWith(ours.transpose(axes).flatten().tolist())
+            axes = [order.index(n) for n in reversed(cpt.names)]
+            cpt[:] = ours.transpose(axes)
         ie = gum.LazyPropagation(bn)
         models[kind] = (bn, ie)
 

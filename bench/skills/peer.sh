@@ -22,7 +22,7 @@ if [ ! -x "$venv/bin/python" ]; then
     "$venv/bin/pip" install --quiet numpy "pyagrum==3.3.1"
     # pgmpy's own dependency list pulls in torch, which VariableElimination does not need.
     "$venv/bin/pip" install --quiet --no-deps "pgmpy==1.1.2"
-    "$venv/bin/pip" install --quiet networkx scipy pandas pyparsing tqdm joblib opt_einsum statsmodels scikit-learn
+    "$venv/bin/pip" install --quiet networkx scipy pandas pyparsing tqdm joblib opt_einsum statsmodels scikit-learn "scikit-base>=0.12.4"
 fi
 
 cd "$root"

@@ -1,0 +1,173 @@
+//! `planner learn` and `planner skill show|eval` through the binary.
+
+use std::path::{Path, PathBuf};
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+
+fn planner() -> Command {
+    Command::cargo_bin("planner").expect("the planner binary is built by cargo test")
+}
+
+/// Three synthetic reach demonstrations written as MCAP files.
+fn write_demos(dir: &Path) -> Vec<PathBuf> {
+    skills::synthetic::reach_demos(3, 7, "reached")
+        .iter()
+        .enumerate()
+        .map(|(k, demo)| {
+            let path = dir.join(format!("reach-{k}.mcap"));
+            demo.write_mcap(&path).expect("write demo");
+            path
+        })
+        .collect()
+}
+
+fn learn(dir: &Path, extra: &[&str]) -> PathBuf {
+    let skill = dir.join("reach.skill.json");
+    let mut cmd = planner();
+    cmd.arg("learn").arg("--demos").args(write_demos(dir)).arg("-o").arg(&skill).args(extra);
+    cmd.assert().success().stdout(predicate::str::contains("effects reached"));
+    skill
+}
+
+#[test]
+fn learn_show_and_eval_a_skill() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let skill = learn(dir.path(), &[]);
+    planner()
+        .args(["skill", "show"])
+        .arg(&skill)
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("reference object: croissant"))
+        .stdout(predicate::str::contains("coarse network: P=8 Q=0.40 m"))
+        .stdout(predicate::str::contains("move_dist"))
+        .stdout(predicate::str::contains("coverage"));
+    let out = planner().args(["skill", "show", "--json"]).arg(&skill).output().expect("run");
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("show --json");
+    assert_eq!(json["networks"][1]["distance_bins"], 15);
+
+    let eval = |seed: &str| {
+        planner()
+            .args(["skill", "eval"])
+            .arg(&skill)
+            .args(["--starts", "20", "--seed", seed, "--json"])
+            .output()
+            .expect("run")
+    };
+    let first = eval("3");
+    assert!(first.status.success(), "{}", String::from_utf8_lossy(&first.stderr));
+    let reports: serde_json::Value = serde_json::from_slice(&first.stdout).expect("eval --json");
+    let rate = reports[0]["success_rate"].as_f64().expect("success_rate");
+    assert!(rate >= 0.95, "success rate {rate}");
+    assert!(reports[0]["final_error"]["median"].as_f64().expect("median") <= 0.01);
+    assert_eq!(first.stdout, eval("3").stdout, "same seed, same output");
+}
+
+#[test]
+fn learned_structure_and_min_success() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let skill = learn(dir.path(), &["--structure", "learned", "--states", "grasped"]);
+    planner()
+        .args(["skill", "show"])
+        .arg(&skill)
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("structure: Learned"));
+    // An impossible bar gives the negative answer, exit 1.
+    planner()
+        .args(["skill", "eval"])
+        .arg(&skill)
+        .args(["--starts", "3", "--max-moves", "1", "--min-success", "1"])
+        .assert()
+        .code(1);
+}
+
+#[test]
+fn csv_demonstrations_are_learned() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let mut paths = Vec::new();
+    for (k, demo) in skills::synthetic::reach_demos(2, 9, "reached").iter().enumerate() {
+        let mut text =
+            String::from("t,ee_x,ee_y,ee_z,openness,croissant_x,croissant_y,croissant_z\n");
+        for s in &demo.samples {
+            let (e, o) = (s.end_effector, s.objects["croissant"]);
+            text.push_str(&format!(
+                "{},{},{},{},{},{},{},{}\n",
+                s.t, e.x, e.y, e.z, s.openness, o.x, o.y, o.z
+            ));
+        }
+        let path = dir.path().join(format!("d{k}.csv"));
+        std::fs::write(&path, text).expect("write");
+        paths.push(path);
+    }
+    let skill = dir.path().join("csv.skill.json");
+    planner()
+        .arg("learn")
+        .arg("--demos")
+        .args(&paths)
+        .args(["--effect", "reached", "-o"])
+        .arg(&skill)
+        .assert()
+        .success();
+    assert!(skill.exists());
+    // Without an effect label the CSV is refused, naming the file.
+    planner()
+        .arg("learn")
+        .arg("--demos")
+        .arg(&paths[0])
+        .arg("-o")
+        .arg(&skill)
+        .assert()
+        .code(31)
+        .stderr(predicate::str::contains("d0.csv"))
+        .stderr(predicate::str::contains("effect"));
+}
+
+#[test]
+fn bad_inputs_have_their_exit_codes() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let bad = dir.path().join("broken.mcap");
+    std::fs::write(&bad, b"not an mcap file").expect("write");
+    let out = dir.path().join("x.json");
+    planner()
+        .arg("learn")
+        .arg("--demos")
+        .arg(&bad)
+        .arg("-o")
+        .arg(&out)
+        .assert()
+        .code(31)
+        .stderr(predicate::str::contains("broken.mcap"));
+
+    let skill = learn(dir.path(), &[]);
+    let text = std::fs::read_to_string(&skill).expect("read");
+    let v2 = dir.path().join("v2.json");
+    std::fs::write(&v2, text.replacen("\"format_version\": 1", "\"format_version\": 2", 1))
+        .expect("write");
+    planner()
+        .args(["skill", "show"])
+        .arg(&v2)
+        .assert()
+        .code(34)
+        .stderr(predicate::str::contains("format version 2"));
+
+    planner()
+        .arg("learn")
+        .arg("--demos")
+        .args(write_demos(dir.path()))
+        .args(["--reference", "pan", "-o"])
+        .arg(&out)
+        .assert()
+        .code(31)
+        .stderr(predicate::str::contains("`pan`"));
+    planner()
+        .arg("learn")
+        .arg("--demos")
+        .args(write_demos(dir.path()))
+        .args(["--coarse-positions", "1", "-o"])
+        .arg(&out)
+        .assert()
+        .code(36);
+    planner().args(["learn", "-o"]).arg(&out).assert().code(2);
+}
