@@ -13,7 +13,7 @@
 //! ```yaml
 //! perturbations:
 //!   - when: { phase: grasp, after: 1.0 }          # or { at: 2.5 } or { near: croissant, within: 0.1, phase: grasp }
-//!     do: { move: { object: croissant, onto: stove2 } }     # or at: [x, y]
+//!     do: { move: { object: croissant, onto: stove2 } }     # or at: [x, y], or by: [dx, dy]
 //!   - when: { at: 3.0 }
 //!     do: { displace_end_effector: [0.10, 0.0, 0.05] }
 //!   - when: { at: 4.0 }
@@ -47,6 +47,8 @@ pub enum Placement {
     /// Centred on this object, resting on the topmost thing there (onto a stove that carries a
     /// pan means into the pan).
     Onto(ObjectId),
+    /// Slid by this vector [dx, dy] from where it is, resting on what lies there.
+    Shift(Vector2<f64>),
 }
 
 /// One external change to the world.
@@ -75,6 +77,9 @@ impl Perturbation {
             }
             Perturbation::MoveObject { object, to: Placement::At(xy) } => {
                 format!("moved {} to ({:.3}, {:.3})", name(object), xy.x, xy.y)
+            }
+            Perturbation::MoveObject { object, to: Placement::Shift(by) } => {
+                format!("slid {} by ({:.3}, {:.3})", name(object), by.x, by.y)
             }
             Perturbation::DisplaceEndEffector { by } => {
                 format!("displaced the end-effector by ({:.3}, {:.3}, {:.3})", by.x, by.y, by.z)
@@ -163,7 +168,10 @@ impl Schedule {
     ///
     /// - `croissant-and-pan-moved` (Figure 9a): during `grasp`, when the end-effector comes within
     ///   10 cm of the croissant, the croissant is moved onto stove 2; during `release`, when the
-    ///   end-effector comes within 15 cm of the pan, the pan is moved onto stove 3.
+    ///   end-effector comes within 15 cm of the pan, the pan is slid 6 cm (5 cm towards the robot,
+    ///   3 cm to the left). In the paper the pan went from stove 4 to stove 1; here stove 1 holds
+    ///   the dish and only stove 4 can be lit, and the pan must stay on a lit stove for the
+    ///   croissant to go in (the PDDL's cookware rule), so it moves on its stove.
     /// - `displaced-and-moved-twice` (Figure 9b), all during `grasp`: within 12 cm of the croissant
     ///   it is moved onto stove 3; within 15 cm the end-effector is pushed 15 cm away (and 5 cm
     ///   up); within 12 cm the croissant is moved into the pan (stove 4); within 15 cm the
@@ -188,7 +196,10 @@ impl Schedule {
                 );
                 s.push(
                     near(pan, 0.15, "release"),
-                    Perturbation::MoveObject { object: pan, to: Placement::Onto(id("stove3")?) },
+                    Perturbation::MoveObject {
+                        object: pan,
+                        to: Placement::Shift(Vector2::new(-0.05, 0.03)),
+                    },
                 );
             }
             "displaced-and-moved-twice" => {
@@ -366,16 +377,21 @@ impl Schedule {
                 }
             };
             let perturbation = match &entry.action {
-                Action::Move { object, onto, at } => {
+                Action::Move { object, onto, at, by } => {
                     let object = lookup(object)?;
-                    let to = match (onto, at) {
-                        (Some(target), None) => Placement::Onto(lookup(target)?),
-                        (None, Some([x, y])) if x.is_finite() && y.is_finite() => {
-                            Placement::At(Vector2::new(*x, *y))
+                    let finite = |v: &[f64; 2]| v.iter().all(|c| c.is_finite());
+                    let to = match (onto, at, by) {
+                        (Some(target), None, None) => Placement::Onto(lookup(target)?),
+                        (None, Some(xy), None) if finite(xy) => {
+                            Placement::At(Vector2::new(xy[0], xy[1]))
+                        }
+                        (None, None, Some(d)) if finite(d) => {
+                            Placement::Shift(Vector2::new(d[0], d[1]))
                         }
                         _ => {
                             return Err(bad(
-                                "`move` takes `onto: OBJECT` or `at: [x, y]`".to_owned()
+                                "`move` takes one of `onto: OBJECT`, `at: [x, y]`, `by: [dx, dy]`"
+                                    .to_owned(),
                             ));
                         }
                     };
@@ -440,6 +456,8 @@ enum Action {
         onto: Option<String>,
         #[serde(default)]
         at: Option<[f64; 2]>,
+        #[serde(default)]
+        by: Option<[f64; 2]>,
     },
     DisplaceEndEffector([f64; 3]),
     HoldEndEffector(f64),
@@ -524,6 +542,7 @@ impl World {
                 let xy = match to {
                     Placement::At(xy) => xy,
                     Placement::Onto(target) => self.objects[target.index()].xy(),
+                    Placement::Shift(by) => self.objects[object.index()].xy() + by,
                 };
                 self.settle_at(object, xy);
             }

@@ -124,8 +124,9 @@ fn a_phase_trigger_waits_for_its_phase_and_duration_and_entries_fire_in_order() 
 fn croissant_and_pan_moved_fires_during_the_grasp_and_the_release() {
     let scene = kitchen();
     let mut world = World::new(&scene, 3);
-    let [croissant, pan, stove2, stove3] =
-        ["croissant", "pan", "stove2", "stove3"].map(|n| id(&scene, n));
+    let [croissant, pan, stove2, stove4] =
+        ["croissant", "pan", "stove2", "stove4"].map(|n| id(&scene, n));
+    let pan_start = scene.objects()[pan.index()].position();
     world.set_schedule(Schedule::named("croissant-and-pan-moved", &scene).unwrap());
     world.set_phase(Some("grasp"));
     let fired = head_for(&mut world, croissant, Vector3::zeros(), true, 2000);
@@ -142,8 +143,13 @@ fn croissant_and_pan_moved_fires_during_the_grasp_and_the_release() {
     world.set_phase(Some("release"));
     let fired = head_for(&mut world, pan, Vector3::new(0.0, 0.0, 0.06), false, 2000);
     assert_eq!(fired.len(), 1, "{fired:?}");
-    assert_eq!(fired[0].1, Perturbation::MoveObject { object: pan, to: Placement::Onto(stove3) });
-    assert_eq!(world.object(pan).support(), Support::Object(stove3));
+    assert_eq!(
+        fired[0].1,
+        Perturbation::MoveObject { object: pan, to: Placement::Shift(Vector2::new(-0.05, 0.03)) }
+    );
+    assert_eq!(world.object(pan).support(), Support::Object(stove4), "still on its lit stove");
+    let slid = world.object(pan).position() - pan_start;
+    assert!((slid - Vector3::new(-0.05, 0.03, 0.0)).norm() < 1e-9, "{slid:?}");
     let events = world.step(&Command::hold(100.0)).to_vec();
     let more: Vec<Event> =
         (0..10).flat_map(|_| world.step(&Command::hold(100.0)).to_vec()).collect();
@@ -263,6 +269,19 @@ fn schedules_read_from_yaml_with_errors_that_name_the_entry() {
     assert_eq!(s.entries().len(), 5);
     assert_eq!(s.entries()[0].trigger, Trigger::PhaseFor { phase: "grasp".into(), seconds: 1.0 });
     assert_eq!(s.entries()[4].perturbation, Perturbation::SetNoise { sigma: 0.004 });
+    let slid = Schedule::from_yaml_str(
+        &text.replace("onto: stove2", "by: [0.02, -0.01]"),
+        "p.yaml",
+        &scene,
+    )
+    .unwrap();
+    assert_eq!(
+        slid.entries()[0].perturbation,
+        Perturbation::MoveObject {
+            object: id(&scene, "croissant"),
+            to: Placement::Shift(Vector2::new(0.02, -0.01))
+        }
+    );
     let err =
         Schedule::from_yaml_str(&text.replace("onto: stove2", "onto: stove9"), "p.yaml", &scene)
             .unwrap_err();
