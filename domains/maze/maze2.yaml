@@ -1,31 +1,148 @@
-# Maze 2 of the IS²L paper (experiment 1, Figure 6 bottom): push the cake from c0_4 to c2_1.
-# Generated to match domains/maze/README.md exactly (the single definition of the geometry): a
-# 4 x 6 grid of 0.15 m cells with its corner at (0.35, -0.45), rows along +x, columns along +y,
-# cell `c<r>_<c>`; walls 0.01 m thick and 0.05 m high on cell edges (interior walls 1 cm shorter
-# than the edge so that they never overlap the border), and a border around the grid.
-name: maze2
-time_step: 0.02
-table:
-  top: 0.0
-  min: [0.25, -0.90]
-  max: [1.05, 0.90]
-robot:
-  start: [0.325, 0.225, 0.30]
-grid: { corner: [0.35, -0.45], cell: 0.15, rows: 4, columns: 6 }
-start_region:            # 20-40 cm above the table over the grid
-  min: [0.40, -0.40, 0.20]
-  max: [0.80, 0.40, 0.40]
-objects:
-  - name: cake       # the paper's cake (square, wider and lower than the cylinder), in c0_4
-    kind: block
-    shape: { box: { size: [0.09, 0.09, 0.06] } }
-    at: [0.425, 0.225]
-  - { name: border_close, kind: wall, shape: { box: { size: [0.01, 0.9, 0.05] } }, at: [0.35, 0.0] }  # x = 0.35
-  - { name: border_far, kind: wall, shape: { box: { size: [0.01, 0.9, 0.05] } }, at: [0.95, 0.0] }  # x = 0.95
-  - { name: border_right, kind: wall, shape: { box: { size: [0.59, 0.01, 0.05] } }, at: [0.65, -0.45] }  # y = -0.45
-  - { name: border_left, kind: wall, shape: { box: { size: [0.59, 0.01, 0.05] } }, at: [0.65, 0.45] }  # y = 0.45
-  - { name: wall_c0_3_c1_3, kind: wall, shape: { box: { size: [0.01, 0.14, 0.05] } }, at: [0.5, 0.075] }  # c0_3|c1_3
-  - { name: wall_c0_4_c1_4, kind: wall, shape: { box: { size: [0.01, 0.14, 0.05] } }, at: [0.5, 0.225] }  # c0_4|c1_4
-  - { name: wall_c0_5_c1_5, kind: wall, shape: { box: { size: [0.01, 0.14, 0.05] } }, at: [0.5, 0.375] }  # c0_5|c1_5
-  - { name: wall_c0_1_c0_2, kind: wall, shape: { box: { size: [0.14, 0.01, 0.05] } }, at: [0.425, -0.15] }  # c0_1|c0_2
-  - { name: wall_c1_1_c1_2, kind: wall, shape: { box: { size: [0.14, 0.01, 0.05] } }, at: [0.575, -0.15] }  # c1_1|c1_2
+problem:
+  name: maze2
+  domain: maze
+  objects:
+  - name: c0_0
+    type: cell
+  - name: c0_1
+    type: cell
+  - name: c0_2
+    type: cell
+  - name: c0_3
+    type: cell
+  - name: c0_4
+    type: cell
+  - name: c0_5
+    type: cell
+  - name: c1_0
+    type: cell
+  - name: c1_1
+    type: cell
+  - name: c1_2
+    type: cell
+  - name: c1_3
+    type: cell
+  - name: c1_4
+    type: cell
+  - name: c1_5
+    type: cell
+  - name: c2_0
+    type: cell
+  - name: c2_1
+    type: cell
+  - name: c2_2
+    type: cell
+  - name: c2_3
+    type: cell
+  - name: c2_4
+    type: cell
+  - name: c2_5
+    type: cell
+  - name: c3_0
+    type: cell
+  - name: c3_1
+    type: cell
+  - name: c3_2
+    type: cell
+  - name: c3_3
+    type: cell
+  - name: c3_4
+    type: cell
+  - name: c3_5
+    type: cell
+  - name: cake
+    type: pushable
+  init:
+  - atom: at cake c0_4
+  - atom: ee-at-left cake
+  - atom: free c0_0
+  - atom: free c0_1
+  - atom: free c0_2
+  - atom: free c0_3
+  - atom: free c0_5
+  - atom: free c1_0
+  - atom: free c1_1
+  - atom: free c1_2
+  - atom: free c1_3
+  - atom: free c1_4
+  - atom: free c1_5
+  - atom: free c2_0
+  - atom: free c2_1
+  - atom: free c2_2
+  - atom: free c2_3
+  - atom: free c2_4
+  - atom: free c2_5
+  - atom: free c3_0
+  - atom: free c3_1
+  - atom: free c3_2
+  - atom: free c3_3
+  - atom: free c3_4
+  - atom: free c3_5
+  - atom: step-far c0_0 c1_0
+  - atom: step-left c0_0 c0_1
+  - atom: step-far c0_1 c1_1
+  - atom: step-right c0_1 c0_0
+  - atom: step-far c0_2 c1_2
+  - atom: step-left c0_2 c0_3
+  - atom: step-left c0_3 c0_4
+  - atom: step-right c0_3 c0_2
+  - atom: step-left c0_4 c0_5
+  - atom: step-right c0_4 c0_3
+  - atom: step-right c0_5 c0_4
+  - atom: step-far c1_0 c2_0
+  - atom: step-close c1_0 c0_0
+  - atom: step-left c1_0 c1_1
+  - atom: step-far c1_1 c2_1
+  - atom: step-close c1_1 c0_1
+  - atom: step-right c1_1 c1_0
+  - atom: step-far c1_2 c2_2
+  - atom: step-close c1_2 c0_2
+  - atom: step-left c1_2 c1_3
+  - atom: step-far c1_3 c2_3
+  - atom: step-left c1_3 c1_4
+  - atom: step-right c1_3 c1_2
+  - atom: step-far c1_4 c2_4
+  - atom: step-left c1_4 c1_5
+  - atom: step-right c1_4 c1_3
+  - atom: step-far c1_5 c2_5
+  - atom: step-right c1_5 c1_4
+  - atom: step-far c2_0 c3_0
+  - atom: step-close c2_0 c1_0
+  - atom: step-left c2_0 c2_1
+  - atom: step-far c2_1 c3_1
+  - atom: step-close c2_1 c1_1
+  - atom: step-left c2_1 c2_2
+  - atom: step-right c2_1 c2_0
+  - atom: step-far c2_2 c3_2
+  - atom: step-close c2_2 c1_2
+  - atom: step-left c2_2 c2_3
+  - atom: step-right c2_2 c2_1
+  - atom: step-far c2_3 c3_3
+  - atom: step-close c2_3 c1_3
+  - atom: step-left c2_3 c2_4
+  - atom: step-right c2_3 c2_2
+  - atom: step-far c2_4 c3_4
+  - atom: step-close c2_4 c1_4
+  - atom: step-left c2_4 c2_5
+  - atom: step-right c2_4 c2_3
+  - atom: step-far c2_5 c3_5
+  - atom: step-close c2_5 c1_5
+  - atom: step-right c2_5 c2_4
+  - atom: step-close c3_0 c2_0
+  - atom: step-left c3_0 c3_1
+  - atom: step-close c3_1 c2_1
+  - atom: step-left c3_1 c3_2
+  - atom: step-right c3_1 c3_0
+  - atom: step-close c3_2 c2_2
+  - atom: step-left c3_2 c3_3
+  - atom: step-right c3_2 c3_1
+  - atom: step-close c3_3 c2_3
+  - atom: step-left c3_3 c3_4
+  - atom: step-right c3_3 c3_2
+  - atom: step-close c3_4 c2_4
+  - atom: step-left c3_4 c3_5
+  - atom: step-right c3_4 c3_3
+  - atom: step-close c3_5 c2_5
+  - atom: step-right c3_5 c3_4
+  goal:
+    atom: at cake c2_1

@@ -81,7 +81,7 @@ fn kitchen_files_parse_check_and_match_their_yaml() {
 
 #[test]
 fn maze_files_parse_and_check() {
-    check_folder("maze", &["domain", "maze1", "maze2"], false);
+    check_folder("maze", &["domain", "maze1", "maze2"], true);
 }
 
 #[test]
