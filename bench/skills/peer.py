@@ -98,7 +98,7 @@ def pyagrum_engine(networks):
             ours = probabilities.reshape(shape + [card])
             order = list(parents) + [child]
             axes = [order.index(n) for n in reversed(cpt.names)]
-            cpt[:] = ours.transpose(axes)
+            cpt[:] = np.ascontiguousarray(ours.transpose(axes))
         ie = gum.LazyPropagation(bn)
         models[kind] = (bn, ie)
 
