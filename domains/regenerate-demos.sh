@@ -13,11 +13,11 @@ demo grasp --scene domains/kitchen/scene.yaml -n 4 --seed 2 -o domains/kitchen/d
 demo release --scene domains/kitchen/scene.yaml -n 4 --seed 3 -o domains/kitchen/demos/release
 
 # Mazes (experiment 1): one-cell pushes and the four sets, with maze 1's cylinder.
-demo push-left --scene domains/maze/maze1.yaml -n 3 --seed 10 -o domains/maze/demos/push-left
-demo push-right --scene domains/maze/maze1.yaml -n 3 --seed 11 -o domains/maze/demos/push-right
-demo push-far --scene domains/maze/maze1.yaml -n 3 --seed 12 -o domains/maze/demos/push-far
-demo push-close --scene domains/maze/maze1.yaml -n 3 --seed 13 -o domains/maze/demos/push-close
-demo set-left --scene domains/maze/maze1.yaml -n 3 --seed 20 -o domains/maze/demos/set-left
-demo set-right --scene domains/maze/maze1.yaml -n 3 --seed 21 -o domains/maze/demos/set-right
-demo set-front --scene domains/maze/maze1.yaml -n 3 --seed 22 -o domains/maze/demos/set-front
-demo set-back --scene domains/maze/maze1.yaml -n 3 --seed 23 -o domains/maze/demos/set-back
+demo push-left --scene domains/maze/maze1.scene.yaml -n 3 --seed 10 -o domains/maze/demos/push-left
+demo push-right --scene domains/maze/maze1.scene.yaml -n 3 --seed 11 -o domains/maze/demos/push-right
+demo push-far --scene domains/maze/maze1.scene.yaml -n 3 --seed 12 -o domains/maze/demos/push-far
+demo push-close --scene domains/maze/maze1.scene.yaml -n 3 --seed 13 -o domains/maze/demos/push-close
+demo set-left --scene domains/maze/maze1.scene.yaml -n 3 --seed 20 -o domains/maze/demos/set-left
+demo set-right --scene domains/maze/maze1.scene.yaml -n 3 --seed 21 -o domains/maze/demos/set-right
+demo set-front --scene domains/maze/maze1.scene.yaml -n 3 --seed 22 -o domains/maze/demos/set-front
+demo set-back --scene domains/maze/maze1.scene.yaml -n 3 --seed 23 -o domains/maze/demos/set-back

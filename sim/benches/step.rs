@@ -74,7 +74,7 @@ fn kitchen_step_holding(bencher: Bencher) {
 /// Maze 1: the end-effector pushing the cylinder among 9 walls.
 #[divan::bench]
 fn maze_step_pushing(bencher: Bencher) {
-    let scene = scene("maze/maze1.yaml");
+    let scene = scene("maze/maze1.scene.yaml");
     let mut world = World::new(&scene, 1);
     let cylinder = world.object_id("cylinder").unwrap_or_else(|| panic!("cylinder"));
     let p = world.object(cylinder).position();

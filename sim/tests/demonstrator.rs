@@ -81,7 +81,7 @@ fn kitchen_skills_replay_open_loop_to_their_effects() {
 
 #[test]
 fn maze_skills_replay_open_loop_to_their_effects() {
-    for maze in ["maze/maze1.yaml", "maze/maze2.yaml"] {
+    for maze in ["maze/maze1.scene.yaml", "maze/maze2.scene.yaml"] {
         let scene = scene(maze);
         for d in ["left", "right", "far", "close"] {
             let push = DemoSkill::parse(&format!("push-{d}")).unwrap();
@@ -152,7 +152,7 @@ fn the_same_seed_gives_the_same_bytes_and_another_seed_other_demos() {
 fn unknown_skills_and_scenes_without_the_objects_are_errors() {
     let err = DemoSkill::parse("juggle").unwrap_err().to_string();
     assert!(err.contains("juggle") && err.contains("push-far"), "{err}");
-    let maze = scene("maze/maze1.yaml");
+    let maze = scene("maze/maze1.scene.yaml");
     let err = demonstrate(&maze, DemoSkill::parse("press").unwrap(), 1, 0).unwrap_err().to_string();
     assert!(err.contains("no button"), "{err}");
 }

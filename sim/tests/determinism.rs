@@ -33,7 +33,7 @@ fn trace(scene: &Scene, seed: u64) -> String {
 
 #[test]
 fn the_same_seed_gives_the_same_trace_byte_for_byte() {
-    for file in ["kitchen/scene.yaml", "maze/maze1.yaml"] {
+    for file in ["kitchen/scene.yaml", "maze/maze1.scene.yaml"] {
         let path = format!("{}/../domains/{file}", env!("CARGO_MANIFEST_DIR"));
         let scene = Scene::from_yaml_file(path).expect("shipped scene");
         let a = trace(&scene, 42);

@@ -38,7 +38,8 @@ fn the_kitchen_is_figure_7() {
 
 #[test]
 fn the_mazes_follow_the_readme_grid() {
-    for (file, object) in [("maze/maze1.yaml", "cylinder"), ("maze/maze2.yaml", "cake")] {
+    for (file, object) in [("maze/maze1.scene.yaml", "cylinder"), ("maze/maze2.scene.yaml", "cake")]
+    {
         let scene = shipped(file);
         let grid = scene.grid().unwrap();
         assert_eq!((grid.rows, grid.columns, grid.cell, grid.corner), (4, 6, 0.15, [0.35, -0.45]));
