@@ -112,7 +112,19 @@ impl Locator<'_> {
     }
 
     fn undefined(&self, kind: NameKind, name: &str, span: Span, expected: String) -> Error {
-        let (src, span) = self.source.at(span, name);
+        self.undefined_in(kind, name, span, "", expected)
+    }
+
+    /// An undefined name inside `within` (the text of its atom, which locates it in YAML).
+    fn undefined_in(
+        &self,
+        kind: NameKind,
+        name: &str,
+        span: Span,
+        within: &str,
+        expected: String,
+    ) -> Error {
+        let (src, span) = self.source.at_any(span, &[within, name]);
         Error::Undefined { kind, name: name.to_owned(), expected, src, span }
     }
 
@@ -142,6 +154,16 @@ impl Locator<'_> {
         };
         Err(Error::Syntax { expected, src, span })
     }
+}
+
+/// `pred a ?b`: an atom as its YAML string, to find it in a YAML source.
+fn applied_text(head: &str, terms: &[Term]) -> String {
+    let mut text = head.to_owned();
+    for term in terms {
+        text.push(' ');
+        text.push_str(term.name());
+    }
+    text
 }
 
 /// Lists names for an `expected ...` message, a few at most.
@@ -335,21 +357,24 @@ impl<'a> Checker<'a> {
         Ok(())
     }
 
+    /// A term used in `within` (its atom's text, for locating it in YAML).
     fn term(
         &self,
         term: &Term,
         scope: &[&TypedName],
         span: Span,
+        within: &str,
     ) -> Result<Option<TypeRef>, Error> {
         match term {
             Term::Variable(name) => {
                 self.at.name(name, span, true)?;
                 match scope.iter().rev().find(|p| p.name == *name) {
                     Some(p) => Ok(Some(p.ty.clone())),
-                    None => Err(self.at.undefined(
+                    None => Err(self.at.undefined_in(
                         NameKind::Variable,
                         name,
                         span,
+                        within,
                         one_of(
                             scope.iter().map(|p| p.name.as_str()),
                             "no variable here (none is bound: a ground atom)",
@@ -361,10 +386,11 @@ impl<'a> Checker<'a> {
                 self.at.name(name, span, false)?;
                 match self.objects.get(name) {
                     Some(ty) => Ok(Some(ty.clone())),
-                    None => Err(self.at.undefined(
+                    None => Err(self.at.undefined_in(
                         self.object_kind,
                         name,
                         span,
+                        within,
                         one_of(
                             self.objects.keys().map(String::as_str),
                             "a declared constant or object (none are declared)",
@@ -376,18 +402,20 @@ impl<'a> Checker<'a> {
     }
 
     fn atom(&self, atom: &Atom, scope: &[&TypedName]) -> Result<(), Error> {
+        let within = applied_text(&atom.predicate, &atom.terms);
         let Some(predicate) = self.domain.predicate(&atom.predicate) else {
             if self.domain.functions.iter().any(|f| f.name == atom.predicate) {
                 return Err(self.at.misuse(
                     atom.span,
-                    &atom.predicate,
+                    &within,
                     format!("`{}` is a numeric function, used here as a predicate; expected a predicate", atom.predicate),
                 ));
             }
-            return Err(self.at.undefined(
+            return Err(self.at.undefined_in(
                 NameKind::Predicate,
                 &atom.predicate,
                 atom.span,
+                &within,
                 one_of(
                     self.domain.predicates.iter().map(|p| p.name.as_str()),
                     "a declared predicate (none are declared)",
@@ -399,7 +427,7 @@ impl<'a> Checker<'a> {
             &atom.predicate,
             &predicate.parameters,
             &atom.terms,
-            atom.span,
+            (atom.span, &within),
             scope,
         )
     }
@@ -412,11 +440,11 @@ impl<'a> Checker<'a> {
         name: &str,
         parameters: &[TypedName],
         terms: &[Term],
-        span: Span,
+        (span, within): (Span, &str),
         scope: &[&TypedName],
     ) -> Result<(), Error> {
         if parameters.len() != terms.len() {
-            let (src, span) = self.at.source.at(span, name);
+            let (src, span) = self.at.source.at_any(span, &[within, name]);
             return Err(Error::Arity {
                 kind,
                 name: name.to_owned(),
@@ -427,9 +455,9 @@ impl<'a> Checker<'a> {
             });
         }
         for (i, (term, parameter)) in terms.iter().zip(parameters).enumerate() {
-            let ty = self.term(term, scope, span)?;
+            let ty = self.term(term, scope, span, within)?;
             if let (Term::Constant(constant), Some(ty)) = (term, ty) {
-                self.fits(constant, &ty, &parameter.ty, span, || {
+                self.fits(constant, &ty, &parameter.ty, span, within, || {
                     format!("argument {} of {kind} `{name}`", i + 1)
                 })?;
             }
@@ -444,6 +472,7 @@ impl<'a> Checker<'a> {
         ty: &TypeRef,
         expected: &TypeRef,
         span: Span,
+        within: &str,
         context: impl Fn() -> String,
     ) -> Result<(), Error> {
         let fits = ty
@@ -453,7 +482,7 @@ impl<'a> Checker<'a> {
         if fits {
             return Ok(());
         }
-        let (src, span) = self.at.source.at(span, name);
+        let (src, span) = self.at.source.at_any(span, &[within, name]);
         Err(Error::WrongType {
             name: name.to_owned(),
             found: ty.to_string(),
@@ -465,18 +494,20 @@ impl<'a> Checker<'a> {
     }
 
     fn function_term(&self, term: &FunctionTerm, scope: &[&TypedName]) -> Result<(), Error> {
+        let within = applied_text(&term.function, &term.terms);
         let Some(function) = self.domain.functions.iter().find(|f| f.name == term.function) else {
             if self.domain.predicate(&term.function).is_some() {
                 return Err(self.at.misuse(
                     term.span,
-                    &term.function,
+                    &within,
                     format!("`{}` is a predicate, used here as a numeric function; expected a function declared in (:functions ...)", term.function),
                 ));
             }
-            return Err(self.at.undefined(
+            return Err(self.at.undefined_in(
                 NameKind::Function,
                 &term.function,
                 term.span,
+                &within,
                 one_of(
                     self.domain.functions.iter().map(|f| f.name.as_str()),
                     "a function declared in (:functions ...) (none are declared)",
@@ -488,7 +519,7 @@ impl<'a> Checker<'a> {
             &term.function,
             &function.parameters,
             &term.terms,
-            term.span,
+            (term.span, &within),
             scope,
         )
     }
@@ -513,8 +544,8 @@ impl<'a> Checker<'a> {
             }
             Condition::Atom(atom) => self.atom(atom, scope),
             Condition::Equals { left, right, span } => {
-                self.term(left, scope, *span)?;
-                self.term(right, scope, *span)?;
+                self.term(left, scope, *span, "")?;
+                self.term(right, scope, *span, "")?;
                 Ok(())
             }
         }

@@ -62,9 +62,22 @@ impl Source {
     /// located at the first whole-word occurrence of `hint` in the text, or at the start of the
     /// file when `hint` does not occur.
     pub fn at(&self, span: Span, hint: &str) -> (Snippet, SourceSpan) {
+        self.at_any(span, &[hint])
+    }
+
+    /// [`Source::at`] with several hints, tried in order (the enclosing atom's text, then the
+    /// name, say).
+    pub(crate) fn at_any(&self, span: Span, hints: &[&str]) -> (Snippet, SourceSpan) {
         // Only the empty span at 0 is "unknown"; an empty span elsewhere is a position.
-        let mut span =
-            if span.is_known() || span.start > 0 { span } else { self.find_word(hint, 0) };
+        let mut span = if span.is_known() || span.start > 0 {
+            span
+        } else {
+            hints
+                .iter()
+                .map(|hint| self.find_word(hint, 0))
+                .find(Span::is_known)
+                .unwrap_or(Span::UNKNOWN)
+        };
         // An error at the end of the file points at its last character, which miette can show.
         let len = self.text.len();
         if span.start >= len && len > 0 {

@@ -316,3 +316,10 @@ fn yaml_duplicate_points_at_the_second_declaration() {
         "domain:\n  name: kitchen\n  predicates:\n  - name: lit\n  - name: hot\n  - name: lit\n"
     ));
 }
+
+#[test]
+fn yaml_wrong_arity_points_at_the_use_not_the_declaration() {
+    insta::assert_snapshot!(yaml_error(
+        "domain:\n  name: kitchen\n  predicates:\n  - name: lit\n  actions:\n  - name: on\n    effect:\n    - add: lit extra\n"
+    ));
+}
