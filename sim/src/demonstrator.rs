@@ -304,7 +304,6 @@ fn perform(
     mut record: Option<&mut Recorder>,
 ) {
     let dt = world.time_step();
-    let mut openness = world.end_effector().openness();
     for m in moves {
         let (from, to, duration, target_openness) = match *m {
             Move::To(to, o) => {
@@ -318,7 +317,7 @@ fn perform(
                 (p, p, seconds, o)
             }
         };
-        openness = target_openness.clamp(0.0, 100.0);
+        let openness = target_openness.clamp(0.0, 100.0);
         let steps = (duration / dt).ceil().max(1.0) as usize;
         for k in 1..=steps {
             let s = k as f64 / steps as f64;
@@ -331,7 +330,6 @@ fn perform(
             }
         }
     }
-    let _ = openness;
 }
 
 /// Collects samples from the world's observations.

@@ -169,7 +169,8 @@ impl World {
         &self.objects
     }
 
-    /// One object's true state.
+    /// One object's true state. Ids come from this world's scene ([`World::object_id`],
+    /// [`crate::Scene::object_id`]); an id from a scene with fewer objects panics.
     pub fn object(&self, id: ObjectId) -> &Object {
         &self.objects[id.index()]
     }

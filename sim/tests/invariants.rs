@@ -5,7 +5,7 @@
 
 use nalgebra::Vector3;
 use proptest::prelude::*;
-use sim::{Command, Footprint, Kind, Scene, Support, World};
+use sim::{Command, Kind, Scene, Support, World};
 
 fn scene(file: &str) -> Scene {
     Scene::from_yaml_file(format!("{}/../domains/{file}", env!("CARGO_MANIFEST_DIR"))).unwrap()
@@ -64,6 +64,5 @@ proptest! {
                 }
             }
         }
-        let _ = Footprint::Circle(0.0);
     }
 }
