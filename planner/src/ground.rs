@@ -867,7 +867,7 @@ impl Grounder {
         }
         let atom = &rule.body[order[step]];
         let rel = &self.rels[atom.pred as usize];
-        let saved = binding.clone();
+        let fresh = unbound_mask(&atom.args, binding);
         // Use the index of the first bound argument, if any.
         let key = atom.args.iter().enumerate().find_map(|(pos, t)| match *t {
             T::Obj(o) => Some(((pos as u64) << 32) | o as u64),
@@ -883,7 +883,7 @@ impl Grounder {
                     if self.unify(ri, &atom.args, rel.tuple(id as usize), binding) {
                         self.join(ri, order, step + 1, binding, out);
                     }
-                    binding.copy_from_slice(&saved);
+                    reset(&atom.args, fresh, binding);
                 }
             }
             None => {
@@ -891,7 +891,7 @@ impl Grounder {
                     if self.unify(ri, &atom.args, rel.tuple(id), binding) {
                         self.join(ri, order, step + 1, binding, out);
                     }
-                    binding.copy_from_slice(&saved);
+                    reset(&atom.args, fresh, binding);
                 }
             }
         }
@@ -1273,12 +1273,12 @@ impl Grounder {
     ) {
         if let Some((first, rest)) = body.split_first() {
             let rel = &self.rels[first.pred as usize];
-            let saved = binding.clone();
+            let fresh = unbound_mask(&first.args, binding);
             for id in 0..rel.count {
                 if self.unify_action(action, &first.args, rel.tuple(id), binding) {
                     self.effect_bindings(action, rest, filters, vars, binding, out);
                 }
-                binding.copy_from_slice(&saved);
+                reset(&first.args, fresh, binding);
             }
             return;
         }
@@ -1329,6 +1329,30 @@ impl Grounder {
             }
         }
         true
+    }
+}
+
+/// Bit i set when argument i is a variable unbound in `binding` (arities stay far below 64).
+fn unbound_mask(args: &[T], binding: &[u32]) -> u64 {
+    let mut mask = 0u64;
+    for (i, t) in args.iter().enumerate().take(64) {
+        if let T::Var(v) = t
+            && binding[*v as usize] == u32::MAX
+        {
+            mask |= 1 << i;
+        }
+    }
+    mask
+}
+
+/// Unbinds the variables of `mask` (undoing a failed or finished unification).
+fn reset(args: &[T], mask: u64, binding: &mut [u32]) {
+    for (i, t) in args.iter().enumerate().take(64) {
+        if mask >> i & 1 == 1
+            && let T::Var(v) = t
+        {
+            binding[*v as usize] = u32::MAX;
+        }
     }
 }
 

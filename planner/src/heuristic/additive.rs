@@ -61,10 +61,8 @@ impl Exploration {
     ) -> u64 {
         self.cost.fill(INF);
         self.supporter.fill(NONE);
-        for o in 0..rt.num_ops() {
-            self.unsat[o] = rt.pre_start[o + 1] - rt.pre_start[o];
-            self.acc[o] = 0;
-        }
+        self.unsat.copy_from_slice(&rt.pre_count);
+        self.acc.fill(0);
         self.epoch = self.epoch.wrapping_add(1);
         if self.epoch == 0 {
             self.in_init.fill(u32::MAX);

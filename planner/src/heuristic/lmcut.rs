@@ -86,10 +86,8 @@ impl LmCutState {
     /// h_max of the goal (max over goal facts) under the current costs; records justifications.
     fn hmax_run(&mut self, rt: &RelaxedTask, words: &[u64]) -> u64 {
         self.hmax.fill(INF);
-        for o in 0..rt.num_ops() {
-            self.unsat[o] = rt.pre_start[o + 1] - rt.pre_start[o];
-            self.supp[o] = NONE;
-        }
+        self.unsat.copy_from_slice(&rt.pre_count);
+        self.supp.fill(NONE);
         self.queue.clear();
         {
             let (hmax, queue) = (&mut self.hmax, &mut self.queue);

@@ -12,6 +12,8 @@ const MAX_BUCKET_KEY: u64 = 1 << 16;
 pub(crate) struct MinQueue {
     buckets: Vec<Vec<u32>>,
     current: usize,
+    /// One past the highest bucket used since the last clear.
+    used: usize,
     in_buckets: usize,
     heap: BinaryHeap<Reverse<(u64, u32)>>,
 }
@@ -19,11 +21,12 @@ pub(crate) struct MinQueue {
 impl MinQueue {
     pub(crate) fn clear(&mut self) {
         if self.in_buckets > 0 {
-            for b in &mut self.buckets[self.current..] {
+            for b in &mut self.buckets[self.current..self.used] {
                 b.clear();
             }
         }
         self.current = 0;
+        self.used = 0;
         self.in_buckets = 0;
         self.heap.clear();
     }
@@ -37,11 +40,12 @@ impl MinQueue {
             }
             debug_assert!(k >= self.current);
             self.buckets[k].push(fact);
+            self.used = self.used.max(k + 1);
             self.in_buckets += 1;
         } else {
             // Once the heap is in use, every key goes there, so the order stays exact.
             if self.in_buckets > 0 {
-                for k in self.current..self.buckets.len() {
+                for k in self.current..self.used {
                     for f in std::mem::take(&mut self.buckets[k]) {
                         self.heap.push(Reverse((k as u64, f)));
                     }

@@ -32,6 +32,8 @@ pub(crate) struct RelaxedTask {
     /// Per relaxed fact: the relaxed operators that add it.
     pub(crate) ach_start: Vec<u32>,
     pub(crate) ach: Vec<u32>,
+    /// Per relaxed operator: its number of preconditions.
+    pub(crate) pre_count: Vec<u32>,
     /// Relaxed operators without preconditions.
     pub(crate) no_pre: Vec<u32>,
     /// The relaxed goal.
@@ -92,6 +94,7 @@ impl RelaxedTask {
             ach_start: Vec::new(),
             ach: Vec::new(),
             no_pre: Vec::new(),
+            pre_count: Vec::new(),
             goal: Vec::new(),
             is_goal: vec![false; num_rfacts],
             action_cost: task.operators().iter().map(|o| o.cost).collect(),
@@ -152,6 +155,7 @@ impl RelaxedTask {
         self.pre_of = pd;
         self.ach_start = as_;
         self.ach = ad;
+        self.pre_count = (0..nops).map(|o| self.pre_start[o + 1] - self.pre_start[o]).collect();
         self.no_pre =
             (0..nops).filter(|&o| self.pre_of_op(o).is_empty()).map(|o| o as u32).collect();
     }

@@ -1,0 +1,153 @@
+"""Runs planner, Fast Downward lama-first and pyperplan on the instances, validates every plan
+with `planner validate`, and prints a Markdown table (see run.sh)."""
+
+import argparse
+import glob
+import json
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+# pyperplan reads STRIPS with typing only: no action costs, no ADL.
+PYPERPLAN_DOMAINS = {"blocksworld", "gripper", "logistics"}
+
+
+def timed(cmd, cwd, limit):
+    start = time.perf_counter()
+    try:
+        proc = subprocess.run(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                              timeout=limit + 5)
+        code = proc.returncode
+    except subprocess.TimeoutExpired:
+        code = None
+    return time.perf_counter() - start, code
+
+
+def validate(planner, domain, problem, plan):
+    proc = subprocess.run([planner, "validate", "--json", "--domain", domain, problem, plan],
+                          stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    try:
+        verdict = json.loads(proc.stdout)
+    except json.JSONDecodeError:
+        return False, None
+    return verdict.get("valid", False), verdict.get("cost")
+
+
+def run_one(name, args, domain, problem, work):
+    """(wall seconds, solved, valid, cost) of one planner on one problem."""
+    plan = os.path.join(work, "plan.txt")
+    if os.path.exists(plan):
+        os.remove(plan)
+    limit = args.time_limit
+    if name == "planner":
+        cmd = [args.planner, "plan", "--domain", domain, problem, "-o", plan,
+               "--timeout", str(limit)]
+    elif name == "lama-first":
+        fd = glob.glob(os.path.join(args.venv, "lib", "python*", "site-packages",
+                                    "up_fast_downward", "downward", "fast-downward.py"))[0]
+        cmd = [os.path.join(args.venv, "bin", "python"), fd, "--overall-time-limit",
+               f"{limit}s", "--plan-file", plan, "--alias", "lama-first", domain, problem]
+    else:
+        d = os.path.join(work, "domain.pddl")
+        p = os.path.join(work, "problem.pddl")
+        shutil.copy(domain, d)
+        shutil.copy(problem, p)
+        if os.path.exists(p + ".soln"):
+            os.remove(p + ".soln")
+        cmd = [os.path.join(args.venv, "bin", "pyperplan"), "-H", "hff", "-s", "gbf", d, p]
+    seconds, code = timed(cmd, work, limit)
+    if name == "pyperplan" and os.path.exists(os.path.join(work, "problem.pddl.soln")):
+        shutil.move(os.path.join(work, "problem.pddl.soln"), plan)
+    solved = code == 0 and os.path.exists(plan) and seconds <= limit
+    if not solved:
+        return seconds, False, False, None
+    valid, cost = validate(args.planner, domain, problem, plan)
+    return seconds, True, valid, cost
+
+
+def median(xs):
+    return statistics.median(xs) if xs else float("nan")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--planner", required=True)
+    ap.add_argument("--venv", required=True)
+    ap.add_argument("--instances", required=True)
+    ap.add_argument("--time-limit", type=float, default=60)
+    ap.add_argument("--results", required=True)
+    args = ap.parse_args()
+
+    results = []
+    work = tempfile.mkdtemp(prefix="bench-planners-")
+    for domain_dir in sorted(glob.glob(os.path.join(args.instances, "*"))):
+        dname = os.path.basename(domain_dir)
+        domain = os.path.join(domain_dir, "domain.pddl")
+        for problem in sorted(glob.glob(os.path.join(domain_dir, "p*.pddl"))):
+            row = {"domain": dname, "problem": os.path.basename(problem)}
+            planners = ["planner", "lama-first"]
+            if dname in PYPERPLAN_DOMAINS:
+                planners.append("pyperplan")
+            for name in planners:
+                seconds, solved, valid, cost = run_one(name, args, domain, problem, work)
+                row[name] = {"time": seconds, "solved": solved, "valid": valid, "cost": cost}
+                print(f"{dname} {row['problem']} {name}: "
+                      f"{'solved' if solved else 'unsolved'} {'valid' if valid else ''} "
+                      f"cost={cost} {seconds:.3f}s", file=sys.stderr, flush=True)
+            results.append(row)
+    shutil.rmtree(work, ignore_errors=True)
+    with open(args.results, "w") as f:
+        json.dump(results, f, indent=1)
+
+    print(f"\nTime limit {args.time_limit:g} s per run; wall time includes process start, "
+          "parsing and (for Fast Downward) the Python translator.\n")
+    print("| domain | n | coverage planner / lama-first / pyperplan | invalid plans | "
+          "median s planner | median s lama-first | median s pyperplan | "
+          "median ratio lama/planner | median ratio pyperplan/planner | mean cost planner/lama |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    domains = sorted({r["domain"] for r in results})
+    all_rows = {"lama": [], "pyp": [], "cost": []}
+    cov_total = {"planner": 0, "lama-first": 0, "pyperplan": 0}
+    n_total = 0
+    for d in domains + ["all"]:
+        rows = [r for r in results if d == "all" or r["domain"] == d]
+        n = len(rows)
+        cov = {k: sum(1 for r in rows if k in r and r[k]["solved"]) for k in cov_total}
+        has_pyp = any("pyperplan" in r for r in rows)
+        invalid = sum(1 for r in rows for k in cov_total
+                      if k in r and r[k]["solved"] and not r[k]["valid"])
+        both_lama = [r for r in rows if r["planner"]["solved"] and r["lama-first"]["solved"]]
+        both_pyp = [r for r in rows if "pyperplan" in r and r["planner"]["solved"]
+                    and r["pyperplan"]["solved"]]
+        lama_ratio = [r["lama-first"]["time"] / r["planner"]["time"] for r in both_lama]
+        pyp_ratio = [r["pyperplan"]["time"] / r["planner"]["time"] for r in both_pyp]
+        cost_ratio = [r["planner"]["cost"] / r["lama-first"]["cost"] for r in both_lama
+                      if r["lama-first"]["cost"]]
+        pyp_cov = f"{cov['pyperplan']}" if has_pyp else "n/a"
+        print(f"| {d} | {n} | {cov['planner']} / {cov['lama-first']} / {pyp_cov} | {invalid} | "
+              f"{median([r['planner']['time'] for r in both_lama]):.3f} | "
+              f"{median([r['lama-first']['time'] for r in both_lama]):.3f} | "
+              f"{median([r['pyperplan']['time'] for r in both_pyp]):.3f} | "
+              f"{median(lama_ratio):.1f}x | {median(pyp_ratio):.1f}x | "
+              f"{(statistics.mean(cost_ratio) if cost_ratio else float('nan')):.3f} |")
+    print("\nPer instance (seconds; cost):\n")
+    print("| domain | problem | planner | lama-first | pyperplan |")
+    print("|---|---|---|---|---|")
+    for r in results:
+        def cell(k):
+            if k not in r:
+                return "n/a"
+            x = r[k]
+            if not x["solved"]:
+                return f"- ({x['time']:.2f})"
+            return f"{x['time']:.3f}; {x['cost']}" + ("" if x["valid"] else " INVALID")
+        print(f"| {r['domain']} | {r['problem']} | {cell('planner')} | {cell('lama-first')} | "
+              f"{cell('pyperplan')} |")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Benchmark `planner` against pyperplan (GBFS with h_FF) and Fast Downward (`--alias lama-first`)
+# on generated classic instances of growing size, with the same time limit, validating every plan
+# with `planner validate`. Installs its peers itself into a local virtual environment.
+#
+#   bench/planners/run.sh                       # defaults below
+#   TIME_LIMIT=60 INSTANCES="logistics:40:8" bench/planners/run.sh
+#
+# INSTANCES is a list of domain:largest-size:count (see planner/examples/generate.rs).
+set -euo pipefail
+
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+TARGET=${CARGO_TARGET_DIR:-$ROOT/target}
+WORK=${BENCH_WORK:-$TARGET/bench-planners}
+TIME_LIMIT=${TIME_LIMIT:-60}
+SEED=${SEED:-2026}
+INSTANCES=${INSTANCES:-"blocksworld:40:6 gripper:40:5 logistics:30:6 transport:30:5 briefcase:16:4"}
+VENV=$WORK/venv
+
+mkdir -p "$WORK"
+if ! "$VENV/bin/python" -c "import up_fast_downward" 2>/dev/null || [ ! -x "$VENV/bin/pyperplan" ]; then
+  echo "installing pyperplan and up-fast-downward into $VENV" >&2
+  python3 -m venv "$VENV"
+  "$VENV/bin/pip" install --quiet pyperplan==2.1 up-fast-downward==1.0.0
+fi
+
+echo "building planner (release)" >&2
+(cd "$ROOT" && cargo build --release --quiet -p planner-cli && cargo build --release --quiet -p planner --example generate)
+
+rm -rf "$WORK/instances"
+for spec in $INSTANCES; do
+  IFS=: read -r domain size count <<<"$spec"
+  "$TARGET/release/examples/generate" "$domain" "$size" --count "$count" --seed "$SEED" -o "$WORK/instances/$domain"
+done
+
+"$VENV/bin/python" "$ROOT/bench/planners/bench.py" \
+  --planner "$TARGET/release/planner" --venv "$VENV" --instances "$WORK/instances" \
+  --time-limit "$TIME_LIMIT" --results "$WORK/results.json"

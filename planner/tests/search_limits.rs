@@ -1,0 +1,52 @@
+//! The search ends cleanly at its bounds: a tiny memory bound gives OutOfMemory, a tiny timeout
+//! OutOfTime, a cost bound below the optimum Incomplete; the IPC output has Fast Downward's form.
+
+use std::path::PathBuf;
+use std::time::Duration;
+
+use planner::{Limits, Outcome, SearchConfig, ground, load, search};
+
+fn task(path: &str) -> planner::Task {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..").join(path);
+    let (d, p) = load(&path, None).expect("loads");
+    ground(&d, &p).expect("grounds").0
+}
+
+#[test]
+fn memory_bound_ends_the_search() {
+    let t = task("domains/logistics/p05.pddl");
+    let r = search(&t, &SearchConfig::breadth_first(), &Limits::new().with_memory_mb(1));
+    assert_eq!(r.outcome, Outcome::OutOfMemory);
+    assert!(r.stats.peak_memory_bytes > 1024 * 1024);
+}
+
+#[test]
+fn timeout_ends_the_search() {
+    let t = task("domains/logistics/p05.pddl");
+    let limits = Limits::new().with_timeout(Duration::from_millis(50));
+    let r = search(&t, &SearchConfig::breadth_first(), &limits);
+    assert_eq!(r.outcome, Outcome::OutOfTime);
+}
+
+#[test]
+fn cost_bound_below_the_optimum_is_incomplete() {
+    let t = task("domains/kitchen/heat_croissant.pddl");
+    for mut config in [SearchConfig::satisficing(), SearchConfig::optimal()] {
+        config.bound = Some(7);
+        assert_eq!(search(&t, &config, &Limits::default()).outcome, Outcome::Incomplete);
+        config.bound = Some(8);
+        let r = search(&t, &config, &Limits::default());
+        assert_eq!(r.outcome.plan().map(|p| p.cost), Some(7));
+    }
+}
+
+#[test]
+fn ipc_output_ends_with_the_cost_line() {
+    let t = task("domains/transport/p01.pddl");
+    let r = search(&t, &SearchConfig::optimal(), &Limits::default());
+    let plan = r.outcome.plan().expect("solved");
+    let text = plan.to_ipc();
+    assert!(text.ends_with(&format!("; cost = {} (general cost)\n", plan.cost)), "{text}");
+    assert_eq!(text.lines().count(), plan.len() + 1);
+    assert!(!t.is_unit_cost());
+}

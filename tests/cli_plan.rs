@@ -1,0 +1,175 @@
+//! `planner plan`: every exit code (0 plan, 11 unsolvable, 12 incomplete, 22 out of memory,
+//! 23 out of time, 31 bad input, 34 unsupported, 36 bad flags), the IPC and JSON outputs, -o.
+
+use std::path::{Path, PathBuf};
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+
+fn planner() -> Command {
+    Command::cargo_bin("planner").expect("the planner binary is built by cargo test")
+}
+
+fn repo(path: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
+}
+
+const KITCHEN_DOMAIN: &str = "domains/kitchen/domain.pddl";
+
+/// A problem over the kitchen domain with this goal, in a temporary folder.
+fn kitchen_problem(dir: &Path, goal: &str) -> PathBuf {
+    let text = format!(
+        "(define (problem p) (:domain kitchen)
+           (:objects croissant - food dish pan - container stove1 stove4 - stove button - button)
+           (:init (in croissant dish) (hand-empty) (on-stove dish stove1) (on-stove pan stove4)
+                  (controls button stove4) (cookware pan))
+           (:goal {goal}))"
+    );
+    let path = dir.join("p.pddl");
+    std::fs::write(&path, text).expect("writes");
+    path
+}
+
+#[test]
+fn optimal_kitchen_plan_is_the_papers_seven_steps() {
+    planner()
+        .args(["plan", "--optimal"])
+        .arg(repo("domains/kitchen/heat_croissant.pddl"))
+        .assert()
+        .code(0)
+        .stdout(predicate::eq(
+            "(press-on button stove4)\n(grasp croissant dish)\n(release croissant pan stove4)\n\
+             (heat croissant pan stove4)\n(grasp croissant pan)\n(release croissant dish stove1)\n\
+             (press-off button stove4)\n; cost = 7 (unit cost)\n",
+        ));
+}
+
+#[test]
+fn json_output_has_the_documented_fields() {
+    let out = planner()
+        .args(["plan", "--json"])
+        .arg(repo("domains/kitchen/heat_croissant.pddl"))
+        .assert()
+        .code(0)
+        .get_output()
+        .stdout
+        .clone();
+    let json: serde_json::Value = serde_json::from_slice(&out).expect("JSON on stdout");
+    assert_eq!(json["solved"], true);
+    assert_eq!(json["cost"], 7);
+    assert_eq!(json["plan"].as_array().map(Vec::len), Some(7));
+    for key in ["expanded", "generated", "search_time_s", "total_time_s", "facts", "operators"] {
+        assert!(json[key].is_number(), "{key} missing");
+    }
+}
+
+#[test]
+fn plan_to_a_file_validates_and_costs_are_general() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let plan = dir.path().join("plan.txt");
+    let problem = repo("domains/transport/p02.pddl");
+    planner()
+        .args(["plan", "--stats", "-o"])
+        .arg(&plan)
+        .arg(&problem)
+        .assert()
+        .code(0)
+        .stderr(predicate::str::contains("facts").and(predicate::str::contains("grounding")));
+    let text = std::fs::read_to_string(&plan).expect("the plan file");
+    assert!(text.contains("(general cost)"), "{text}");
+    planner().arg("validate").arg(&problem).arg(&plan).assert().code(0);
+}
+
+#[test]
+fn unsolvable_problem_exits_11() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    // Holding the croissant and an empty hand exclude each other: the search exhausts.
+    let p = kitchen_problem(dir.path(), "(and (holding croissant) (hand-empty))");
+    planner()
+        .args(["plan", "--domain"])
+        .arg(repo(KITCHEN_DOMAIN))
+        .arg(&p)
+        .assert()
+        .code(11)
+        .stderr(predicate::str::contains("unsolvable"));
+    // A goal that is not even reachable when deletes are ignored.
+    let p = kitchen_problem(dir.path(), "(in dish pan)");
+    for search in ["gbfs", "astar", "bfs"] {
+        planner()
+            .args(["plan", "--search", search, "--domain"])
+            .arg(repo(KITCHEN_DOMAIN))
+            .arg(&p)
+            .assert()
+            .code(11);
+    }
+}
+
+#[test]
+fn bound_below_the_optimal_cost_exits_12() {
+    planner()
+        .args(["plan", "--bound", "5"])
+        .arg(repo("domains/kitchen/heat_croissant.pddl"))
+        .assert()
+        .code(12);
+}
+
+#[test]
+fn memory_bound_exits_22() {
+    planner()
+        .args(["plan", "--search", "bfs", "--memory-limit", "1"])
+        .arg(repo("domains/logistics/p05.pddl"))
+        .assert()
+        .code(22)
+        .stderr(predicate::str::contains("memory"));
+}
+
+#[test]
+fn timeout_exits_23() {
+    planner()
+        .args(["plan", "--search", "bfs", "--timeout", "0.2"])
+        .arg(repo("domains/logistics/p05.pddl"))
+        .assert()
+        .code(23)
+        .stderr(predicate::str::contains("out of time"));
+}
+
+#[test]
+fn bad_input_exits_31() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let empty = dir.path().join("empty.pddl");
+    std::fs::write(&empty, "").expect("writes");
+    planner().args(["plan", "--domain"]).arg(repo(KITCHEN_DOMAIN)).arg(&empty).assert().code(31);
+    let broken = dir.path().join("broken.pddl");
+    std::fs::write(&broken, "(define (problem p) (:domain kitchen) (:init (hand-empty)")
+        .expect("w");
+    planner().args(["plan", "--domain"]).arg(repo(KITCHEN_DOMAIN)).arg(&broken).assert().code(31);
+    planner().args(["plan"]).arg(dir.path().join("missing.pddl")).assert().code(31);
+}
+
+#[test]
+fn unsupported_goal_exits_34() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let p = kitchen_problem(dir.path(), "(or (hot croissant) (lit stove1))");
+    planner()
+        .args(["plan", "--domain"])
+        .arg(repo(KITCHEN_DOMAIN))
+        .arg(&p)
+        .assert()
+        .code(34)
+        .stderr(predicate::str::contains("disjunctive goal"));
+}
+
+#[test]
+fn contradictory_flags_exit_36() {
+    let problem = repo("domains/kitchen/heat_croissant.pddl");
+    for flags in [
+        &["--optimal", "--heuristic", "ff"][..],
+        &["--optimal", "--search", "bfs"],
+        &["--search", "bfs", "--heuristic", "hmax"],
+        &["--timeout", "-1"],
+        &["--timeout", "nan"],
+        &["--memory-limit", "0"],
+    ] {
+        planner().arg("plan").args(flags).arg(&problem).assert().code(36);
+    }
+}

@@ -1,0 +1,130 @@
+//! `planner validate`: 0 for a valid plan, 1 for an invalid one (with the failing step and
+//! literal, or the unmet goal), 31 for a malformed plan file.
+
+use std::path::{Path, PathBuf};
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+
+fn planner() -> Command {
+    Command::cargo_bin("planner").expect("the planner binary is built by cargo test")
+}
+
+fn repo(path: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
+}
+
+fn plan_file(dir: &Path, text: &str) -> PathBuf {
+    let path = dir.join("plan.txt");
+    std::fs::write(&path, text).expect("writes");
+    path
+}
+
+const PAPER_PLAN: &str = "; the paper's plan, in mixed case and with comments
+(press-on button stove4)
+(GRASP croissant dish)   ; upper case is fine
+(release croissant pan stove4)
+(heat croissant pan stove4)
+(grasp croissant pan)
+(release croissant dish stove1)
+(press-off button stove4)
+; cost = 7 (unit cost)
+";
+
+#[test]
+fn the_papers_plan_is_valid() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let plan = plan_file(dir.path(), PAPER_PLAN);
+    planner()
+        .arg("validate")
+        .arg(repo("domains/kitchen/heat_croissant.pddl"))
+        .arg(&plan)
+        .assert()
+        .code(0)
+        .stdout(predicate::str::contains("Plan valid: 7 steps, cost 7"));
+}
+
+#[test]
+fn a_failing_precondition_names_step_line_and_literal() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    // Releasing into the pan before the stove is lit.
+    let plan = plan_file(dir.path(), "(grasp croissant dish)\n\n(release croissant pan stove4)\n");
+    planner()
+        .arg("validate")
+        .arg(repo("domains/kitchen/heat_croissant.pddl"))
+        .arg(&plan)
+        .assert()
+        .code(1)
+        .stdout(
+            predicate::str::contains("step 2 (line 3)")
+                .and(predicate::str::contains("(release croissant pan stove4)"))
+                .and(predicate::str::contains("(lit stove4)")),
+        );
+}
+
+#[test]
+fn an_unmet_goal_names_the_goal_literal() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let plan = plan_file(dir.path(), "(press-on button stove4)\n");
+    let out = planner()
+        .args(["validate", "--json"])
+        .arg(repo("domains/kitchen/heat_croissant.pddl"))
+        .arg(&plan)
+        .assert()
+        .code(1)
+        .get_output()
+        .stdout
+        .clone();
+    let json: serde_json::Value = serde_json::from_slice(&out).expect("JSON");
+    assert_eq!(json["valid"], false);
+    assert_eq!(json["failure_detail"]["kind"], "goal");
+    assert_eq!(json["failure_detail"]["literal"], "(hot croissant)");
+}
+
+#[test]
+fn unknown_actions_wrong_arity_and_objects_are_invalid() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let problem = repo("domains/kitchen/heat_croissant.pddl");
+    for (text, expected) in [
+        ("(fly croissant)\n", "unknown action `fly`"),
+        ("(grasp croissant)\n", "takes 2 argument(s), found 1"),
+        ("(grasp bagel dish)\n", "unknown object `bagel`"),
+        ("(grasp dish croissant)\n", "is not of type food"),
+    ] {
+        let plan = plan_file(dir.path(), text);
+        planner()
+            .arg("validate")
+            .arg(&problem)
+            .arg(&plan)
+            .assert()
+            .code(1)
+            .stdout(predicate::str::contains(expected));
+    }
+}
+
+#[test]
+fn a_malformed_plan_file_exits_31() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let problem = repo("domains/kitchen/heat_croissant.pddl");
+    for text in ["(grasp croissant dish\n", "grasp croissant dish\n", "()\n"] {
+        let plan = plan_file(dir.path(), text);
+        planner()
+            .arg("validate")
+            .arg(&problem)
+            .arg(&plan)
+            .assert()
+            .code(31)
+            .stderr(predicate::str::contains("plan.txt:1"));
+    }
+    planner().arg("validate").arg(&problem).arg(dir.path().join("none.txt")).assert().code(31);
+}
+
+#[test]
+fn adl_and_cost_plans_validate() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    for problem in ["domains/briefcase/p03.pddl", "domains/transport/p03.pddl"] {
+        let plan = dir.path().join("out.plan");
+        planner().args(["plan", "-o"]).arg(&plan).arg(repo(problem)).assert().code(0);
+        planner().arg("validate").arg(repo(problem)).arg(&plan).assert().code(0);
+    }
+}
