@@ -40,9 +40,25 @@ impl DomainFiles {
                 .unwrap_or_else(|| problem.to_path_buf()),
         };
         let dir = domain.parent().map(Path::to_path_buf).unwrap_or_else(|| folder.clone());
+        // The problem's own scene (`<problem>.scene.yaml`, or `<problem>.yaml` when that is a
+        // scene, as the maze folder ships them), else the folder's `scene.yaml`.
         let stem = problem.file_stem().and_then(|s| s.to_str()).unwrap_or_default();
-        let own_scene = folder.join(format!("{stem}.scene.yaml"));
-        let scene = if own_scene.is_file() { own_scene } else { dir.join("scene.yaml") };
+        let is_scene = |p: &Path| {
+            p.is_file()
+                && p != problem
+                && std::fs::read_to_string(p).is_ok_and(|t| {
+                    t.lines().any(|l| l.starts_with("objects:"))
+                        && t.lines().any(|l| l.starts_with("table:"))
+                })
+        };
+        let scene = [
+            folder.join(format!("{stem}.scene.yaml")),
+            dir.join("scene.yaml"),
+            folder.join(format!("{stem}.yaml")),
+        ]
+        .into_iter()
+        .find(|p| is_scene(p))
+        .unwrap_or_else(|| dir.join("scene.yaml"));
         Ok(Self {
             problem: problem.to_path_buf(),
             bindings: dir.join("skills.yaml"),

@@ -11,6 +11,7 @@
 mod binding;
 mod error;
 mod executor;
+mod experiment;
 mod facts;
 mod monitor;
 mod observer;
@@ -26,11 +27,12 @@ mod world_view;
 pub use binding::{Binding, BindingKind, BindingSet, StartPose, StateSource};
 pub use error::{Error, Result};
 pub use executor::{DomainFiles, Executor};
+pub use experiment::{Experiment, Summary, maze_final_error, run_seeds, wilson_interval};
 pub use facts::{Fact, FactDiff, FactSet, format_facts};
 pub use monitor::Step;
 pub use observer::{MovementRecord, Observers, RunObserver, RunStart};
 pub use perception::{
-    Perceive, Perception, PerceptionBuilder, PerceptionConfig, RuleConfig, Universe,
+    Perceive, Perception, PerceptionBuilder, PerceptionConfig, RuleConfig, Side, Universe,
 };
 pub use plot::RunTrace;
 pub use record::RunRecorder;

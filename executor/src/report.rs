@@ -92,6 +92,8 @@ pub struct RunReport {
     pub replans: Vec<Replan>,
     pub perturbations: Vec<PerturbationReport>,
     pub final_facts: Vec<String>,
+    /// Where each object ended, as observed (metres, base frame).
+    pub final_positions: std::collections::BTreeMap<String, [f64; 3]>,
     /// Total control cycles and simulated seconds.
     pub steps: usize,
     pub sim_time: f64,

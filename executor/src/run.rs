@@ -265,6 +265,13 @@ impl Run<'_> {
             replans: std::mem::take(&mut self.replans),
             perturbations: std::mem::take(&mut self.perturbations),
             final_facts: self.facts.iter().map(ToString::to_string).collect(),
+            final_positions: self
+                .view
+                .snapshot()
+                .objects
+                .iter()
+                .map(|(n, o)| (n.clone(), o.position.into()))
+                .collect(),
             steps: self.steps,
             sim_time: self.time(),
         };

@@ -1,18 +1,86 @@
-//! `planner experiment` (being built; see the issue that owns it).
+//! `planner experiment`: one of the paper's experiments over many seeds, in parallel, with a
+//! progress bar, printing the paper's table (or `--json`). Exit 0 when every run of every
+//! problem reached its goal, 1 otherwise.
 
 use std::path::PathBuf;
 
-use crate::exit::{CommandResult, Failure};
+use executor::{Executor, Experiment, RunConfig, Summary, maze_final_error, run_seeds};
+
+use crate::commands::run::{failure, perturbation_source};
+use crate::exit::{CommandResult, Exit, Failure};
 
 #[derive(Debug, clap::Args)]
 pub struct ExperimentArgs {
-    /// Input file.
-    pub input: PathBuf,
+    /// heat-croissant (experiment 3), maze1 or maze2 (experiment 1), perturbation-tests
+    /// (experiment 2).
+    pub input: String,
+    /// Runs (seeds) per problem.
+    #[arg(long, default_value_t = 10)]
+    pub runs: usize,
+    /// The first seed; run i uses seed + i.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Perturbations for every run: a schedule file, a built-in schedule name or `random`
+    /// (perturbation-tests brings its own).
+    #[arg(long, value_name = "FILE|NAME|random")]
+    pub perturb: Option<String>,
+    /// How many random perturbations `--perturb random` draws per run.
+    #[arg(long, default_value_t = 3, value_name = "N")]
+    pub random_count: usize,
+    /// The folder holding the domain folders (kitchen/, maze/).
+    #[arg(long, default_value = "domains")]
+    pub domains: PathBuf,
+    /// Replans allowed per run.
+    #[arg(long, default_value_t = 5, value_name = "K")]
+    pub max_replans: usize,
+    /// Print the summaries (with every run's report) as JSON.
+    #[arg(long)]
+    pub json: bool,
 }
 
 pub fn run(args: ExperimentArgs) -> CommandResult {
-    Err(Failure::new(
-        crate::exit::Exit::Unsupported,
-        miette::miette!("`planner experiment` is not built yet (input {})", args.input.display()),
-    ))
+    let experiment = Experiment::parse(&args.input).map_err(|e| Failure::config(e.to_string()))?;
+    if args.runs == 0 {
+        return Err(Failure::config("--runs must be at least 1"));
+    }
+    let problems = experiment.problems(&args.domains);
+    let bar = indicatif::ProgressBar::new((args.runs * problems.len()) as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{msg:24} [{bar:40}] {pos}/{len} runs ({elapsed})")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    if args.json {
+        bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
+    }
+    let mut summaries = Vec::new();
+    for (name, problem, perturbation) in problems {
+        bar.set_message(name.clone());
+        let executor = Executor::load(&problem, None).map_err(failure)?;
+        let config = RunConfig {
+            perturbations: perturbation
+                .unwrap_or_else(|| perturbation_source(args.perturb.as_deref(), args.random_count)),
+            max_replans: args.max_replans,
+            ..RunConfig::default()
+        };
+        let reports =
+            run_seeds(&executor, &config, args.seed, args.runs, &|| bar.inc(1)).map_err(failure)?;
+        let errors = if matches!(experiment, Experiment::Maze(_)) {
+            reports.iter().filter_map(|r| maze_final_error(&executor, r)).collect()
+        } else {
+            Vec::new()
+        };
+        summaries.push(Summary::new(name, reports, errors));
+    }
+    bar.finish_and_clear();
+    if args.json {
+        let text = serde_json::to_string_pretty(&summaries)
+            .map_err(|e| Failure::new(Exit::Internal, miette::miette!("{e}")))?;
+        println!("{text}");
+    } else {
+        for s in &summaries {
+            print!("{s}");
+        }
+    }
+    let all = summaries.iter().all(|s| s.successes == s.runs);
+    Ok(if all { Exit::Success } else { Exit::Negative })
 }

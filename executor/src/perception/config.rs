@@ -71,6 +71,47 @@ pub enum RuleConfig {
         #[serde(default)]
         first: i64,
     },
+    /// `(P ?cell)`: no object of the problem lies in the grid cell (same grid keys as
+    /// `cell-of`).
+    CellFree {
+        origin: [f64; 2],
+        size: f64,
+        pattern: String,
+        #[serde(default)]
+        first: i64,
+    },
+    /// `(P ?o)`: the end-effector stands at one side of the object (`left` +y, `right` −y,
+    /// `front` −x towards the robot, `back` +x): between its rim and `max_distance` beyond,
+    /// within `across` of its axis, at most `max_height` above its base.
+    EndEffectorAt {
+        side: Side,
+        #[serde(default = "default_side_distance")]
+        max_distance: f64,
+        #[serde(default = "default_across")]
+        across: f64,
+        #[serde(default = "default_side_height")]
+        max_height: f64,
+    },
+}
+
+/// A side of an object, in the robot base frame.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Side {
+    Left,
+    Right,
+    Front,
+    Back,
+}
+
+fn default_side_distance() -> f64 {
+    0.08
+}
+fn default_across() -> f64 {
+    0.04
+}
+fn default_side_height() -> f64 {
+    0.10
 }
 
 fn default_below() -> f64 {
@@ -109,7 +150,10 @@ impl RuleConfig {
     pub fn arity(&self) -> usize {
         match self {
             Self::HandEmpty { .. } => 0,
-            Self::Holding { .. } | Self::Attribute { .. } => 1,
+            Self::Holding { .. }
+            | Self::Attribute { .. }
+            | Self::CellFree { .. }
+            | Self::EndEffectorAt { .. } => 1,
             Self::Inside { .. }
             | Self::On { .. }
             | Self::Near { .. }
@@ -128,6 +172,8 @@ impl RuleConfig {
             Self::HandEmpty { .. } => "hand-empty",
             Self::Attribute { .. } => "attribute",
             Self::CellOf { .. } => "cell-of",
+            Self::CellFree { .. } => "cell-free",
+            Self::EndEffectorAt { .. } => "end-effector-at",
         }
     }
 
@@ -167,7 +213,13 @@ impl RuleConfig {
                     Ok(())
                 }
             }
-            Self::CellOf { origin, size, pattern, .. } => {
+            Self::EndEffectorAt { max_distance, across, max_height, .. } => {
+                finite_nonneg("max_distance", *max_distance)?;
+                finite_nonneg("across", *across)?;
+                finite_nonneg("max_height", *max_height)
+            }
+            Self::CellOf { origin, size, pattern, .. }
+            | Self::CellFree { origin, size, pattern, .. } => {
                 if !(size.is_finite() && *size > 0.0) {
                     return Err(format!("`size` must be positive, got {size}"));
                 }

@@ -9,7 +9,8 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::fmt;
 use std::path::Path;
 
-pub use config::{PerceptionConfig, RuleConfig};
+pub use config::{PerceptionConfig, RuleConfig, Side};
+
 pub use perceive::Perceive;
 
 use crate::error::{Error, Result};
@@ -93,7 +94,8 @@ impl PerceptionBuilder {
                     ),
                 ));
             }
-            self.rules.insert(name, rules::build(rule));
+            let objects: Vec<String> = self.universe.objects.keys().cloned().collect();
+            self.rules.insert(name, rules::build(rule, &objects));
         }
         Ok(self)
     }

@@ -1,11 +1,12 @@
 //! The built-in perception rules, one per geometric or attribute relation (see [`RuleConfig`]).
 
-use crate::perception::config::RuleConfig;
+use crate::perception::config::{RuleConfig, Side};
 use crate::perception::perceive::Perceive;
 use crate::snapshot::{AttrValue, ObjectView, Snapshot};
 
-/// Builds the rule object for a configured built-in.
-pub(crate) fn build(rule: &RuleConfig) -> Box<dyn Perceive> {
+/// Builds the rule object for a configured built-in; `objects` are the problem's objects (what
+/// `cell-free` looks for).
+pub(crate) fn build(rule: &RuleConfig, objects: &[String]) -> Box<dyn Perceive> {
     match rule.clone() {
         RuleConfig::Inside { margin, below, above } => Box::new(Inside { margin, below, above }),
         RuleConfig::On { margin, tolerance } => Box::new(On { margin, tolerance }),
@@ -16,6 +17,19 @@ pub(crate) fn build(rule: &RuleConfig) -> Box<dyn Perceive> {
         RuleConfig::Attribute { attribute, equals } => Box::new(Attribute { attribute, equals }),
         RuleConfig::CellOf { origin, size, pattern, first } => {
             Box::new(CellOf { origin, size, pattern: CellPattern::parse(&pattern), first })
+        }
+        RuleConfig::CellFree { origin, size, pattern, first } => Box::new(CellFree {
+            grid: CellOf { origin, size, pattern: CellPattern::parse(&pattern), first },
+            objects: objects.to_vec(),
+        }),
+        RuleConfig::EndEffectorAt { side, max_distance, across, max_height } => {
+            let u = match side {
+                Side::Left => [0.0, 1.0],
+                Side::Right => [0.0, -1.0],
+                Side::Front => [-1.0, 0.0],
+                Side::Back => [1.0, 0.0],
+            };
+            Box::new(EndEffectorAt { u, max_distance, across, max_height })
         }
     }
 }
@@ -171,6 +185,48 @@ impl CellOf {
     }
 }
 
+#[derive(Debug)]
+struct CellFree {
+    grid: CellOf,
+    objects: Vec<String>,
+}
+
+impl Perceive for CellFree {
+    fn holds(&self, args: &[String], world: &Snapshot) -> bool {
+        let [cell] = args else { return false };
+        let Some((row, col)) = self.grid.pattern.cell(cell) else { return false };
+        !self
+            .objects
+            .iter()
+            .filter_map(|o| world.object(o))
+            .any(|o| self.grid.cell_at(o.position.x, o.position.y) == (row, col))
+    }
+}
+
+#[derive(Debug)]
+struct EndEffectorAt {
+    u: [f64; 2],
+    max_distance: f64,
+    across: f64,
+    max_height: f64,
+}
+
+impl Perceive for EndEffectorAt {
+    fn holds(&self, args: &[String], world: &Snapshot) -> bool {
+        let [o] = args else { return false };
+        let Some(o) = world.object(o) else { return false };
+        let d = world.end_effector - o.position;
+        let along = d.x * self.u[0] + d.y * self.u[1];
+        let side = (d.x * self.u[1] - d.y * self.u[0]).abs();
+        // The object's extent along the side's direction (a box's half side, a cylinder's radius).
+        let extent = (o.size[0] / 2.0 * self.u[0]).abs() + (o.size[1] / 2.0 * self.u[1]).abs();
+        along >= extent
+            && along <= extent + self.max_distance
+            && side <= self.across
+            && d.z <= self.max_height
+    }
+}
+
 /// A cell-name pattern like `c{row}_{col}`: literal pieces and two integer placeholders.
 #[derive(Debug, Clone)]
 pub(crate) struct CellPattern {
@@ -271,6 +327,10 @@ mod tests {
         }
     }
 
+    fn build_one(rule: &RuleConfig) -> Box<dyn Perceive> {
+        build(rule, &[])
+    }
+
     fn args(a: &[&str]) -> Vec<String> {
         a.iter().map(|s| s.to_string()).collect()
     }
@@ -278,13 +338,13 @@ mod tests {
     #[test]
     fn inside_on_and_attribute() {
         let w = world();
-        let inside = build(&RuleConfig::Inside { margin: 0.0, below: 0.02, above: 0.04 });
+        let inside = build_one(&RuleConfig::Inside { margin: 0.0, below: 0.02, above: 0.04 });
         assert!(inside.holds(&args(&["croissant", "dish"]), &w));
         assert!(!inside.holds(&args(&["croissant", "stove4"]), &w));
-        let on = build(&RuleConfig::On { margin: 0.0, tolerance: 0.01 });
+        let on = build_one(&RuleConfig::On { margin: 0.0, tolerance: 0.01 });
         assert!(on.holds(&args(&["dish", "stove1"]), &w));
         assert!(!on.holds(&args(&["dish", "stove4"]), &w));
-        let lit = build(&RuleConfig::Attribute {
+        let lit = build_one(&RuleConfig::Attribute {
             attribute: "lit".into(),
             equals: AttrValue::Text("on".into()),
         });
@@ -295,8 +355,8 @@ mod tests {
     #[test]
     fn holding_by_geometry_and_by_sensor() {
         let mut w = world();
-        let holding = build(&RuleConfig::Holding { max_distance: 0.05 });
-        let empty = build(&RuleConfig::HandEmpty { max_distance: 0.05 });
+        let holding = build_one(&RuleConfig::Holding { max_distance: 0.05 });
+        let empty = build_one(&RuleConfig::HandEmpty { max_distance: 0.05 });
         assert!(!holding.holds(&args(&["croissant"]), &w));
         assert!(empty.holds(&[], &w));
         w.end_effector = Vector3::new(0.61, 0.21, 0.07);
@@ -316,7 +376,7 @@ mod tests {
         assert_eq!(p.cell("c3_"), None);
         assert_eq!(p.cell("d3_1"), None);
         let w = world();
-        let cell = build(&RuleConfig::CellOf {
+        let cell = build_one(&RuleConfig::CellOf {
             origin: [0.5, 0.1],
             size: 0.1,
             pattern: "c{row}_{col}".into(),

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Records one kitchen run with `planner run --record` and validates every message of it against
+# its channel's JSON Schema with the Python `mcap` and `jsonschema` packages, installed from PyPI
+# into a local virtual environment (ci/.venv). Run from anywhere.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+venv=ci/.venv
+if [ ! -x "$venv/bin/python" ]; then
+  python3 -m venv "$venv"
+  "$venv/bin/pip" install --quiet --disable-pip-version-check "mcap>=1.1" "jsonschema>=4.18"
+fi
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+cargo run --quiet --release -- run domains/kitchen/heat_croissant.pddl --seed 1 \
+  --record "$out/run.mcap" --plot "$out/run.svg" > "$out/summary.txt"
+cargo run --quiet --release -- run domains/kitchen/cold_to_pan.pddl --seed 2 \
+  --perturb displaced-and-moved-twice --record "$out/perturbed.mcap" > /dev/null
+"$venv/bin/python" ci/validate_run.py "$out/run.mcap" "$out/perturbed.mcap"

@@ -1,0 +1,215 @@
+//! The paper's experiments over many seeds, in parallel: experiment 3 (heat the croissant: the
+//! effects reproduced per run, as in Figure 11, and the full-task success rate with a 95% Wilson
+//! interval), experiment 1 (the mazes: solved, and the object's final distance to the goal
+//! cell's centre), experiment 2 (each perturbation test's success).
+
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+use rayon::prelude::*;
+use serde::Serialize;
+
+use crate::error::{Error, Result};
+use crate::executor::Executor;
+use crate::observer::RunObserver;
+use crate::report::RunReport;
+use crate::run::{PerturbationSource, RunConfig};
+
+/// The 95% Wilson score interval of `successes` out of `n`.
+pub fn wilson_interval(successes: usize, n: usize) -> (f64, f64) {
+    if n == 0 {
+        return (0.0, 1.0);
+    }
+    let z = 1.959_963_984_540_054_f64;
+    let (n, p) = (n as f64, successes as f64 / n as f64);
+    let denom = 1.0 + z * z / n;
+    let centre = (p + z * z / (2.0 * n)) / denom;
+    let half = z * (p * (1.0 - p) / n + z * z / (4.0 * n * n)).sqrt() / denom;
+    ((centre - half).max(0.0), (centre + half).min(1.0))
+}
+
+/// A run that discards every event.
+struct Quiet;
+impl RunObserver for Quiet {}
+
+/// Runs `config` once per seed `seed..seed + runs` in parallel; `done` is called after each run
+/// (from any thread). Reports come back in seed order.
+pub fn run_seeds(
+    executor: &Executor,
+    config: &RunConfig,
+    seed: u64,
+    runs: usize,
+    done: &(dyn Fn() + Sync),
+) -> Result<Vec<RunReport>> {
+    (0..runs as u64)
+        .into_par_iter()
+        .map(|i| {
+            let config = RunConfig { seed: seed + i, ..config.clone() };
+            let report = executor.run(&config, &mut Quiet);
+            done();
+            report
+        })
+        .collect()
+}
+
+/// The summary of many runs of one problem.
+#[derive(Debug, Clone, Serialize)]
+pub struct Summary {
+    pub name: String,
+    pub runs: usize,
+    pub successes: usize,
+    pub success_rate: f64,
+    /// 95% Wilson interval of the success rate.
+    pub interval: (f64, f64),
+    /// The length of the initial plan (the number of effects a complete run reproduces).
+    pub plan_length: usize,
+    /// How many runs reproduced k effects, k = 0..=plan_length (paper Figure 11).
+    pub effects_histogram: Vec<usize>,
+    /// Mean replans per run.
+    pub mean_replans: f64,
+    /// Mean simulated seconds per run.
+    pub mean_sim_time: f64,
+    /// The object's final distance to the goal cell's centre (maze experiments), per run.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub final_errors: Vec<f64>,
+    pub reports: Vec<RunReport>,
+}
+
+impl Summary {
+    /// Summarises reports; "effects reproduced" counts the initial plan's effects, each once,
+    /// whether by the first attempt or after a replan.
+    pub fn new(name: impl Into<String>, reports: Vec<RunReport>, final_errors: Vec<f64>) -> Self {
+        let runs = reports.len();
+        let successes = reports.iter().filter(|r| r.goal_reached).count();
+        let plan_length = reports.iter().map(|r| r.initial_plan.len()).max().unwrap_or(0);
+        let mut effects_histogram = vec![0; plan_length + 1];
+        for r in &reports {
+            let k = if r.goal_reached { plan_length } else { effects_of_plan(r).min(plan_length) };
+            effects_histogram[k] += 1;
+        }
+        let mean = |f: &dyn Fn(&RunReport) -> f64| {
+            if runs == 0 { 0.0 } else { reports.iter().map(f).sum::<f64>() / runs as f64 }
+        };
+        Self {
+            name: name.into(),
+            runs,
+            successes,
+            success_rate: if runs == 0 { 0.0 } else { successes as f64 / runs as f64 },
+            interval: wilson_interval(successes, runs),
+            plan_length,
+            effects_histogram,
+            mean_replans: mean(&|r| r.replans.len() as f64),
+            mean_sim_time: mean(&|r| r.sim_time),
+            final_errors,
+            reports,
+        }
+    }
+}
+
+/// The initial plan's steps whose action was carried out `done` at some point, in order.
+fn effects_of_plan(report: &RunReport) -> usize {
+    let mut done = report.actions.iter().filter(|a| a.outcome == crate::Outcome::Done);
+    report.initial_plan.iter().take_while(|step| done.any(|a| &a.name == *step)).count()
+}
+
+impl fmt::Display for Summary {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(f, "{}: {} runs", self.name, self.runs)?;
+        writeln!(f, "  effects reproduced per run (of {}):", self.plan_length)?;
+        for (k, count) in self.effects_histogram.iter().enumerate() {
+            if *count > 0 {
+                writeln!(
+                    f,
+                    "    {k:>2} effects: {count:>4} runs {}",
+                    "#".repeat((*count).min(60))
+                )?;
+            }
+        }
+        writeln!(
+            f,
+            "  full task: {}/{} = {:.1}% (95% Wilson interval {:.1}%–{:.1}%)",
+            self.successes,
+            self.runs,
+            100.0 * self.success_rate,
+            100.0 * self.interval.0,
+            100.0 * self.interval.1
+        )?;
+        writeln!(
+            f,
+            "  mean replans per run {:.2}, mean simulated time {:.1} s",
+            self.mean_replans, self.mean_sim_time
+        )?;
+        if !self.final_errors.is_empty() {
+            let mut e = self.final_errors.clone();
+            e.sort_by(f64::total_cmp);
+            let median = e[e.len() / 2];
+            let max = e.last().copied().unwrap_or(0.0);
+            writeln!(
+                f,
+                "  final distance to the goal cell's centre: median {:.1} mm, max {:.1} mm",
+                1000.0 * median,
+                1000.0 * max
+            )?;
+        }
+        Ok(())
+    }
+}
+
+/// One of the paper's experiments.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Experiment {
+    /// Experiment 3: `domains/kitchen/heat_croissant.pddl`.
+    HeatCroissant,
+    /// Experiment 1, maze 1 or 2.
+    Maze(u8),
+    /// Experiment 2: the two perturbation tests on `domains/kitchen/cold_to_pan.pddl`.
+    PerturbationTests,
+}
+
+impl Experiment {
+    pub fn parse(name: &str) -> Result<Self> {
+        match name {
+            "heat-croissant" => Ok(Self::HeatCroissant),
+            "maze1" => Ok(Self::Maze(1)),
+            "maze2" => Ok(Self::Maze(2)),
+            "perturbation-tests" => Ok(Self::PerturbationTests),
+            other => Err(Error::UnknownExperiment(other.to_string())),
+        }
+    }
+
+    /// The problems it runs, with the perturbations each one gets (`None`: the caller's).
+    pub fn problems(&self, domains: &Path) -> Vec<(String, PathBuf, Option<PerturbationSource>)> {
+        match self {
+            Self::HeatCroissant => {
+                vec![("heat-croissant".into(), domains.join("kitchen/heat_croissant.pddl"), None)]
+            }
+            Self::Maze(n) => {
+                vec![(format!("maze{n}"), domains.join(format!("maze/maze{n}.pddl")), None)]
+            }
+            Self::PerturbationTests => ["croissant-and-pan-moved", "displaced-and-moved-twice"]
+                .into_iter()
+                .map(|name| {
+                    (
+                        format!("test {name}"),
+                        domains.join("kitchen/cold_to_pan.pddl"),
+                        Some(PerturbationSource::Named(name.to_string())),
+                    )
+                })
+                .collect(),
+        }
+    }
+}
+
+/// The object's final distance to the centre of the goal cell, for maze runs: the goal's
+/// `(at ?o ?cell)` atoms read against the scene's grid.
+pub fn maze_final_error(executor: &Executor, report: &RunReport) -> Option<f64> {
+    let grid = executor.scene().grid()?;
+    let goal = crate::Fact::parse(&report.goal).or_else(|| {
+        crate::Fact::parse(report.goal.trim().trim_start_matches("(and").trim_end_matches(')'))
+    })?;
+    let (object, cell) = (goal.args.first()?, goal.args.get(1)?);
+    let (r, c) = grid.parse_cell(cell)?;
+    let centre = grid.centre(r, c);
+    let p = report.final_positions.get(object)?;
+    Some(((p[0] - centre.x).powi(2) + (p[1] - centre.y).powi(2)).sqrt())
+}

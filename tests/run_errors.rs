@@ -1,0 +1,96 @@
+//! Inputs refused before anything moves: a missing binding, a mismatched scene, and the CLI's
+//! exit codes for them.
+
+#![allow(clippy::unwrap_used)] // test helpers unwrap like the tests they serve
+
+use std::path::{Path, PathBuf};
+
+use assert_cmd::Command;
+use executor::{Error, Executor};
+
+/// A copy of the kitchen domain folder to break.
+fn kitchen_copy() -> (tempfile::TempDir, PathBuf) {
+    let dir = tempfile::tempdir().unwrap();
+    let src = Path::new("domains/kitchen");
+    for entry in std::fs::read_dir(src).unwrap() {
+        let path = entry.unwrap().path();
+        if path.is_file() {
+            std::fs::copy(&path, dir.path().join(path.file_name().unwrap())).unwrap();
+        }
+    }
+    for skill in ["press", "grasp", "release"] {
+        let to = dir.path().join("demos").join(skill);
+        std::fs::create_dir_all(&to).unwrap();
+        for entry in std::fs::read_dir(src.join("demos").join(skill)).unwrap() {
+            let path = entry.unwrap().path();
+            std::fs::copy(&path, to.join(path.file_name().unwrap())).unwrap();
+        }
+    }
+    let problem = dir.path().join("heat_croissant.pddl");
+    (dir, problem)
+}
+
+#[test]
+fn a_missing_binding_names_the_action_and_the_file() {
+    let (dir, problem) = kitchen_copy();
+    let bindings = dir.path().join("skills.yaml");
+    let text = std::fs::read_to_string(&bindings).unwrap();
+    let cut = text.find("  heat:").unwrap();
+    std::fs::write(&bindings, &text[..cut]).unwrap();
+    let err = Executor::load(&problem, None).unwrap_err();
+    assert!(matches!(&err, Error::MissingBinding { action, .. } if action == "heat"), "{err:?}");
+    let message = err.to_string();
+    assert!(message.contains("skills.yaml") && message.contains("`heat`"), "{message}");
+    Command::cargo_bin("planner")
+        .unwrap()
+        .args(["run", problem.to_str().unwrap()])
+        .assert()
+        .code(31)
+        .stderr(predicates::str::contains("heat"));
+}
+
+#[test]
+fn a_scene_that_contradicts_the_init_lists_the_facts() {
+    let (dir, problem) = kitchen_copy();
+    let scene = dir.path().join("scene.yaml");
+    let text = std::fs::read_to_string(&scene).unwrap();
+    // The croissant starts in the pan instead of the dish.
+    let text = text.replacen("    on: dish\n", "    on: pan\n", 1);
+    std::fs::write(&scene, text).unwrap();
+    let err = Executor::load(&problem, None).unwrap_err();
+    let message = err.to_string();
+    assert!(matches!(err, Error::SceneMismatch { .. }), "{message}");
+    assert!(message.contains("(in croissant dish)"), "{message}");
+    assert!(message.contains("(in croissant pan)"), "{message}");
+}
+
+#[test]
+fn a_binding_whose_effect_the_skill_was_never_shown_is_refused() {
+    let (dir, problem) = kitchen_copy();
+    let bindings = dir.path().join("skills.yaml");
+    let text = std::fs::read_to_string(&bindings).unwrap();
+    // Ask the release skill for an effect no demonstration shows.
+    let text = text.replace("effect: \"into-{?c}\"", "effect: \"onto-{?c}\"");
+    std::fs::write(&bindings, text).unwrap();
+    let err = Executor::load(&problem, None).unwrap_err();
+    assert!(matches!(err, Error::BindingMismatch { .. }), "{err}");
+    assert!(err.to_string().contains("effect `onto-"), "{err}");
+}
+
+#[test]
+fn planner_run_prints_the_run_and_exits_zero_on_the_goal() {
+    let out = Command::cargo_bin("planner")
+        .unwrap()
+        .args(["run", "domains/kitchen/heat_croissant.pddl", "--json", "--seed", "4"])
+        .assert()
+        .code(0)
+        .get_output()
+        .stdout
+        .clone();
+    let json: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    assert_eq!(json["goal_reached"], true);
+    assert!(json["actions"].as_array().is_some_and(|a| a.len() >= 7));
+    for key in ["replans", "perturbations", "final_facts"] {
+        assert!(json.get(key).is_some(), "{key} missing from {json}");
+    }
+}

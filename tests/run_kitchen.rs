@@ -1,0 +1,117 @@
+//! Experiment 3 end to end: the kitchen run heats the croissant from random start poses, a
+//! forced cold grasp stalls and recovers through a replan, and a stove switched off during
+//! heating is pressed on again.
+
+#![allow(clippy::unwrap_used)] // test helpers unwrap like the tests they serve
+
+use std::path::Path;
+
+use executor::{Executor, Outcome, PerturbationSource, RunConfig, RunObserver, run_seeds};
+
+const PROBLEM: &str = "domains/kitchen/heat_croissant.pddl";
+
+struct Quiet;
+impl RunObserver for Quiet {}
+
+fn kitchen() -> Executor {
+    Executor::load(Path::new(PROBLEM), None).expect("the kitchen domain folder loads")
+}
+
+#[test]
+fn heats_the_croissant_on_at_least_38_of_40_seeds_with_random_start_poses() {
+    let executor = kitchen();
+    let reports = run_seeds(&executor, &RunConfig::default(), 1000, 40, &|| {}).unwrap();
+    let reached = reports.iter().filter(|r| r.goal_reached).count();
+    let failures: Vec<String> = reports
+        .iter()
+        .filter(|r| !r.goal_reached)
+        .map(|r| format!("seed {}: {}", r.seed, r.end_reason))
+        .collect();
+    assert!(reached >= 38, "{reached}/40 reached the goal; failures: {failures:#?}");
+    // The paper's plan, in the paper's order.
+    assert_eq!(
+        reports[0].initial_plan,
+        [
+            "(press-on button stove4)",
+            "(grasp croissant dish)",
+            "(release croissant pan stove4)",
+            "(heat croissant pan stove4)",
+            "(grasp croissant pan)",
+            "(release croissant dish stove1)",
+            "(press-off button stove4)",
+        ]
+    );
+    for r in reports.iter().filter(|r| r.goal_reached) {
+        assert!(r.final_facts.contains(&"(hot croissant)".to_string()), "{:?}", r.final_facts);
+        assert!(r.final_facts.contains(&"(in croissant dish)".to_string()));
+        assert!(!r.final_facts.contains(&"(lit stove4)".to_string()));
+    }
+}
+
+#[test]
+fn the_same_seed_gives_the_same_run() {
+    let executor = kitchen();
+    let config = RunConfig { seed: 5, ..RunConfig::default() };
+    let a = executor.run(&config, &mut Quiet).unwrap();
+    let b = executor.run(&config, &mut Quiet).unwrap();
+    assert_eq!(serde_json::to_string(&a).unwrap(), serde_json::to_string(&b).unwrap());
+}
+
+#[test]
+fn a_forced_cold_grasp_stalls_and_the_run_reaches_the_goal_through_a_replan() {
+    let executor = kitchen();
+    // The paper's forced grasp: take the croissant out of the pan before it is hot.
+    let forced = [
+        "(press-on button stove4)",
+        "(grasp croissant dish)",
+        "(release croissant pan stove4)",
+        "(grasp croissant pan)",
+        "(release croissant dish stove1)",
+        "(press-off button stove4)",
+    ];
+    let config = RunConfig {
+        seed: 3,
+        forced_plan: Some(forced.iter().map(|s| s.to_string()).collect()),
+        ..RunConfig::default()
+    };
+    let report = executor.run(&config, &mut Quiet).unwrap();
+    let grasp = report
+        .actions
+        .iter()
+        .find(|a| a.name == "(grasp croissant pan)")
+        .expect("the forced grasp was attempted");
+    assert_eq!(grasp.outcome, Outcome::Stalled, "{grasp:?}");
+    let reason = grasp.reason.as_deref().unwrap_or_default();
+    assert!(reason.contains("temperature=cold"), "stall reason: {reason}");
+    let replan = report.replans.first().expect("a replan after the stall");
+    assert!(replan.cause.contains("(grasp croissant pan) stalled"), "{}", replan.cause);
+    assert_eq!(replan.new_plan.first().map(String::as_str), Some("(heat croissant pan stove4)"));
+    assert!(report.goal_reached, "{}", report.end_reason);
+}
+
+#[test]
+fn a_stove_switched_off_during_heating_leads_to_a_replan_that_presses_the_button_again() {
+    let executor = kitchen();
+    let dir = tempfile::tempdir().unwrap();
+    let schedule = dir.path().join("stove-off.yaml");
+    std::fs::write(
+        &schedule,
+        "perturbations:\n  - when: { phase: heat, after: 2.0 }\n    do: { switch_stove: { stove: stove4, lit: false } }\n",
+    )
+    .unwrap();
+    let config = RunConfig {
+        seed: 11,
+        perturbations: PerturbationSource::File(schedule),
+        ..RunConfig::default()
+    };
+    let report = executor.run(&config, &mut Quiet).unwrap();
+    assert_eq!(report.perturbations.len(), 1, "{:?}", report.perturbations);
+    let heat = report.actions.iter().find(|a| a.name.starts_with("(heat")).unwrap();
+    assert_eq!(heat.outcome, Outcome::Interrupted, "{heat:?}");
+    let replan = report.replans.first().expect("a replan after the stove went off");
+    assert!(replan.cause.contains("(heat croissant pan stove4) interrupted"), "{}", replan.cause);
+    assert_eq!(replan.new_plan.first().map(String::as_str), Some("(press-on button stove4)"));
+    let presses = report.actions.iter().filter(|a| a.name == "(press-on button stove4)").count();
+    assert_eq!(presses, 2, "the button is pressed on again");
+    assert!(report.goal_reached, "{}", report.end_reason);
+}
