@@ -176,6 +176,31 @@ fn one_of<'a>(names: impl IntoIterator<Item = &'a str>, none: &str) -> String {
     }
 }
 
+/// The names declared so far in one name space, to report the second declaration of one.
+#[derive(Default)]
+struct Names<'a> {
+    first: BTreeMap<&'a str, Span>,
+}
+
+impl<'a> Names<'a> {
+    /// Declares `name` (checking it is a valid name), or reports it declared twice.
+    fn declare(
+        &mut self,
+        at: &Locator<'_>,
+        kind: NameKind,
+        name: &'a str,
+        span: Span,
+    ) -> Result<(), Error> {
+        let variable = kind == NameKind::Parameter;
+        at.name(name, span, variable)?;
+        if let Some(&first) = self.first.get(name) {
+            return Err(at.duplicate(kind, name, span, first));
+        }
+        self.first.insert(name, span);
+        Ok(())
+    }
+}
+
 struct Checker<'a> {
     domain: &'a Domain,
     at: Locator<'a>,
@@ -203,55 +228,21 @@ impl<'a> Checker<'a> {
         let domain = self.domain;
         self.at.name(&domain.name, domain.span, false)?;
         self.types()?;
-        let mut constants: BTreeMap<&str, Span> = BTreeMap::new();
+        let mut constants = Names::default();
         for constant in &domain.constants {
-            self.at.name(&constant.name, constant.span, false)?;
-            if let Some(&first) = constants.get(constant.name.as_str()) {
-                return Err(self.at.duplicate(
-                    NameKind::Constant,
-                    &constant.name,
-                    constant.span,
-                    first,
-                ));
-            }
-            constants.insert(&constant.name, constant.span);
+            constants.declare(&self.at, NameKind::Constant, &constant.name, constant.span)?;
             self.type_ref(&constant.ty, constant.span)?;
         }
-        let mut predicates: BTreeMap<&str, Span> = BTreeMap::new();
+        let mut predicates = Names::default();
         for predicate in &domain.predicates {
-            self.at.name(&predicate.name, predicate.span, false)?;
-            if let Some(&first) = predicates.get(predicate.name.as_str()) {
-                return Err(self.at.duplicate(
-                    NameKind::Predicate,
-                    &predicate.name,
-                    predicate.span,
-                    first,
-                ));
-            }
-            predicates.insert(&predicate.name, predicate.span);
+            predicates.declare(&self.at, NameKind::Predicate, &predicate.name, predicate.span)?;
             // Repeated variables are accepted here, as in IPC files: `(in ?obj ?obj)`.
             self.parameters(&predicate.parameters, false)?;
         }
-        let mut functions: BTreeMap<&str, Span> = BTreeMap::new();
+        // Functions and predicates share one name space (an atom could be either).
+        let mut functions = predicates;
         for function in &domain.functions {
-            self.at.name(&function.name, function.span, false)?;
-            if let Some(&first) = functions.get(function.name.as_str()) {
-                return Err(self.at.duplicate(
-                    NameKind::Function,
-                    &function.name,
-                    function.span,
-                    first,
-                ));
-            }
-            if let Some(&first) = predicates.get(function.name.as_str()) {
-                return Err(self.at.duplicate(
-                    NameKind::Function,
-                    &function.name,
-                    function.span,
-                    first,
-                ));
-            }
-            functions.insert(&function.name, function.span);
+            functions.declare(&self.at, NameKind::Function, &function.name, function.span)?;
             if function.name == TOTAL_COST && !function.parameters.is_empty() {
                 return Err(self.at.misuse(
                     function.span,
@@ -261,13 +252,9 @@ impl<'a> Checker<'a> {
             }
             self.parameters(&function.parameters, false)?;
         }
-        let mut actions: BTreeMap<&str, Span> = BTreeMap::new();
+        let mut actions = Names::default();
         for action in &domain.actions {
-            self.at.name(&action.name, action.span, false)?;
-            if let Some(&first) = actions.get(action.name.as_str()) {
-                return Err(self.at.duplicate(NameKind::Action, &action.name, action.span, first));
-            }
-            actions.insert(&action.name, action.span);
+            actions.declare(&self.at, NameKind::Action, &action.name, action.span)?;
             self.parameters(&action.parameters, true)?;
             let scope: Vec<&TypedName> = action.parameters.iter().collect();
             self.condition(&action.precondition, &scope)?;
@@ -280,13 +267,9 @@ impl<'a> Checker<'a> {
 
     /// Types: valid unique names, defined parents, no cycle.
     fn types(&self) -> Result<(), Error> {
-        let mut seen: BTreeMap<&str, Span> = BTreeMap::new();
+        let mut seen = Names::default();
         for decl in &self.domain.types {
-            self.at.name(&decl.name, decl.span, false)?;
-            if let Some(&first) = seen.get(decl.name.as_str()) {
-                return Err(self.at.duplicate(NameKind::Type, &decl.name, decl.span, first));
-            }
-            seen.insert(&decl.name, decl.span);
+            seen.declare(&self.at, NameKind::Type, &decl.name, decl.span)?;
             if decl.name == TypeRef::OBJECT && !decl.parents.is_empty() {
                 let (src, span) = self.at.source.at(decl.span, &decl.name);
                 return Err(Error::TypeCycle {
@@ -338,19 +321,12 @@ impl<'a> Checker<'a> {
     /// Parameter lists: variable names, defined types, and (for actions and quantifiers) no name
     /// twice.
     fn parameters(&self, parameters: &[TypedName], unique: bool) -> Result<(), Error> {
-        let mut seen: BTreeMap<&str, Span> = BTreeMap::new();
+        let mut seen = Names::default();
         for parameter in parameters {
-            self.at.name(&parameter.name, parameter.span, true)?;
             if unique {
-                if let Some(&first) = seen.get(parameter.name.as_str()) {
-                    return Err(self.at.duplicate(
-                        NameKind::Parameter,
-                        &parameter.name,
-                        parameter.span,
-                        first,
-                    ));
-                }
-                seen.insert(&parameter.name, parameter.span);
+                seen.declare(&self.at, NameKind::Parameter, &parameter.name, parameter.span)?;
+            } else {
+                self.at.name(&parameter.name, parameter.span, true)?;
             }
             self.type_ref(&parameter.ty, parameter.span)?;
         }
