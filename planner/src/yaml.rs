@@ -4,7 +4,8 @@
 //! as single-key mappings (`and: [...]`, `not: {atom: lit ?s}`, `add: hot ?f`), atoms as one
 //! string `"predicate arg ..."` with `?` on variables, and typed names as `{name, type}` where
 //! `type` is a string or, for `either`, a list. Unknown keys are errors. Names are lower-cased
-//! on reading, as in PDDL.
+//! on reading, as in PDDL. In YAML's flow style (`{...}`, `[...]`) a `?variable` must be quoted,
+//! since `?` is an indicator there; the block style `planner convert` writes needs no quotes.
 
 use crate::ast::{
     Atom, Condition, CostExpr, Document, Effect, FunctionTerm, InitFact, Span, Term, TypedName,
