@@ -13,6 +13,8 @@
 //!    high-level states at that waypoint, the movement u(g)·min(Q/(P−1), ‖goal − g‖) with u the
 //!    field's unit direction (never past the goal), and next_openness = the openness at the next
 //!    waypoint (open when ≥ 50).
+//! 4. Optionally (`demo_move_weight` > 0, an ablation, not a default) the demonstrated move at
+//!    each waypoint is counted that many more times.
 
 use std::borrow::Cow;
 
@@ -156,6 +158,8 @@ pub(crate) struct Context<'a> {
     /// The value vocabulary of each state, sorted.
     pub vocabulary: &'a [Vec<String>],
     pub effect: u16,
+    /// How many times the demonstrated move itself is counted (0: not at all).
+    pub demo_move_weight: u32,
 }
 
 /// Adds the blocks of one demonstration's waypoints to one network's blocks.
@@ -204,6 +208,20 @@ pub(crate) fn add_blocks(
                     let movement = bins.movement(&(direction * length));
                     let relation = bins.relation(&(g - object));
                     assignment[1..4].copy_from_slice(&relation);
+                    blocks.push(&assignment, [movement[0], movement[1], movement[2], next_open]);
+                }
+            }
+        }
+        // The ablation the authors tried: count the demonstrated move itself (from this waypoint
+        // towards the next one of the phase, at most one spacing long) `demo_move_weight` times.
+        if context.demo_move_weight > 0 && next.phase == waypoint.phase && k + 1 < waypoints.len() {
+            let step = next.position - waypoint.position;
+            let length = step.norm();
+            if length > 1e-9 {
+                let movement = bins.movement(&(step * (spacing.min(length) / length)));
+                let relation = bins.relation(&(waypoint.position - object));
+                assignment[1..4].copy_from_slice(&relation);
+                for _ in 0..context.demo_move_weight {
                     blocks.push(&assignment, [movement[0], movement[1], movement[2], next_open]);
                 }
             }

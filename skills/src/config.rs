@@ -57,6 +57,10 @@ pub struct SkillConfig {
     /// of the effect (true). Not in the paper: it stops the end-of-motion oscillation that the
     /// coarse relation bins near the object otherwise cause.
     pub clamp_to_end: bool,
+    /// Count the demonstrated move at each waypoint this many extra times (0; the authors tried
+    /// 3 as an ablation).
+    #[serde(default)]
+    pub demo_move_weight: u32,
     /// The diffeomorphism fit.
     pub fit: FitConfig,
 }
@@ -81,6 +85,7 @@ impl Default for SkillConfig {
             neighbours: 2,
             clear_margin: 0.25,
             clamp_to_end: true,
+            demo_move_weight: 0,
             fit: FitConfig { iterations: 20, tolerance: 1e-3, ..FitConfig::default() },
         }
     }
@@ -229,6 +234,12 @@ impl SkillConfigBuilder {
     /// Whether displacements are shortened so as not to pass the demonstrated end.
     pub fn clamp_to_end(mut self, clamp: bool) -> Self {
         self.config.clamp_to_end = clamp;
+        self
+    }
+
+    /// How many extra times the demonstrated move at each waypoint is counted.
+    pub fn demo_move_weight(mut self, weight: u32) -> Self {
+        self.config.demo_move_weight = weight;
         self
     }
 

@@ -207,6 +207,7 @@ impl Skill {
                 states: &config.states,
                 vocabulary: &vocabulary,
                 effect: effect as u16,
+                demo_move_weight: config.demo_move_weight,
             };
             // The two networks' vicinities are independent: build them on two threads (the
             // field evaluations dominate learning). Each thread appends to its own blocks, so the

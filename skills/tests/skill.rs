@@ -210,3 +210,19 @@ fn learning_refuses_a_demo_without_the_reference_object() {
     assert!(SkillConfig::builder("croissant").coarse(1, 0.4).build().is_err());
     assert!(Skill::learn(&[], &SkillConfig::builder("croissant").build().expect("c")).is_err());
 }
+
+#[test]
+fn the_demonstrated_move_can_be_counted_more() {
+    let demos = reach_demos(3, 7, "reached");
+    let base = SkillConfig::builder("croissant").states(["grasped"]);
+    let plain = Skill::learn(&demos, &base.clone().build().expect("config")).expect("learn");
+    let weighted =
+        Skill::learn(&demos, &base.demo_move_weight(3).build().expect("config")).expect("learn");
+    let fine = skills::NetworkKind::Fine;
+    let extra = weighted.network(fine).block_count() - plain.network(fine).block_count();
+    // 3 demos × 9 waypoints with a successor × 3.
+    assert_eq!(extra, 3 * 9 * 3);
+    let config = RolloutConfig { states: states(), ..RolloutConfig::default() };
+    let report = rollout(&weighted, START, OBJECT, "reached", &config).expect("rollout");
+    assert!(report.succeeded(), "{:?}", report.end);
+}

@@ -81,6 +81,10 @@ pub struct LearnArgs {
     /// Let inferred moves carry the end-effector past the demonstrated end relation.
     #[arg(long)]
     pub no_clamp: bool,
+    /// Count the demonstrated move at each waypoint this many extra times (an ablation; the
+    /// authors tried 3).
+    #[arg(long, default_value_t = 0, value_name = "N")]
+    pub demo_move_weight: u32,
 }
 
 pub fn run(args: LearnArgs) -> CommandResult {
@@ -179,6 +183,7 @@ fn config(args: &LearnArgs, demos: &[Demonstration]) -> Result<SkillConfig, Fail
         .neighbours(args.neighbours)
         .prior(args.prior)
         .clamp_to_end(!args.no_clamp)
+        .demo_move_weight(args.demo_move_weight)
         .build()
         .map_err(|e| Failure::config(format!("--flags: {e}")))
 }
