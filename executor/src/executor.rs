@@ -255,6 +255,7 @@ impl Executor {
             .filter(|f| scope.contains(&f.predicate))
             .flat_map(|f| f.args.first())
             .filter(|o| !snapshot.objects.contains_key(*o))
+            .filter(|o| !self.scene.grid().is_some_and(|g| g.parse_cell(o).is_some()))
             .collect();
         if !missing.is_empty() {
             return Err(mismatch(format!(

@@ -98,8 +98,13 @@ impl RunTrace {
             .draw()
             .map_err(|e| err(&e))?;
 
-        // Objects: the start outlined, the end filled.
-        for (name, o) in &self.last {
+        // Objects, lowest first so a stove does not hide the pan on it: the start outlined, the
+        // end filled.
+        let mut objects: Vec<(&String, &ObjectView)> = self.last.iter().collect();
+        objects.sort_by(|a, b| {
+            (a.1.position.z + a.1.height).total_cmp(&(b.1.position.z + b.1.height))
+        });
+        for (name, o) in objects {
             let c = object_colour(name, o);
             let fill = RGBColor((c[0] * 255.0) as u8, (c[1] * 255.0) as u8, (c[2] * 255.0) as u8);
             if let Some(start) =
@@ -110,7 +115,7 @@ impl RunTrace {
                     .map_err(|e| err(&e))?;
             }
             chart
-                .draw_series(std::iter::once(shape(o, fill.mix(0.45).filled())))
+                .draw_series(std::iter::once(shape(o, fill.mix(0.35).filled())))
                 .map_err(|e| err(&e))?;
             chart
                 .draw_series(std::iter::once(shape(o, BLACK.stroke_width(1))))

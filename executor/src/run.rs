@@ -509,6 +509,10 @@ impl Run<'_> {
         // is in the paper: otherwise an ambiguous bin flips open/closed every cycle and the
         // gripper never crosses its threshold.
         let mut gripper_target: Option<f64> = None;
+        // A violation of what the rest of the plan needs must persist for SETTLE seconds before
+        // it interrupts: the skill's own movement makes facts about the end-effector flicker.
+        const SETTLE: f64 = 0.5;
+        let mut violation: Option<(f64, String)> = None;
         loop {
             if changed {
                 if effects.hold_in(&self.facts) {
@@ -520,7 +524,14 @@ impl Run<'_> {
                     );
                 }
                 let expected = effects.applied_to(&self.facts);
-                if let Err(why) = self.exec.monitor.check_rest(&expected, rest, check_goal) {
+                violation = match self.exec.monitor.check_rest(&expected, rest, check_goal) {
+                    Ok(()) => None,
+                    Err(why) => Some((violation.map_or(self.time(), |(t, _)| t), why)),
+                };
+            }
+            let now = self.time();
+            if let Some((since, why)) = &violation {
+                if now - since >= SETTLE {
                     let attempt = Attempt {
                         outcome: Outcome::Interrupted,
                         reason: Some(format!(
@@ -530,7 +541,6 @@ impl Run<'_> {
                     return (attempt, movements, fallback, steps);
                 }
             }
-            let now = self.time();
             if now - start > binding.timeout {
                 let why = format!(
                     "{} s passed without observing {}",

@@ -51,9 +51,15 @@ pub(crate) fn load_skills(
 ) -> Result<BTreeMap<String, Skill>> {
     let mut out = BTreeMap::new();
     for binding in bindings.bindings.values() {
-        let BindingKind::Skill { skill, demos, demo_reference, states, .. } = &binding.kind else {
+        let BindingKind::Skill { skill, file, demos, demo_reference, states, .. } = &binding.kind
+        else {
             continue;
         };
+        if let (false, Some(file)) = (out.contains_key(skill), file) {
+            let path = folder.join(file);
+            let loaded = Skill::load(&path).map_err(|e| skill_err(skill, e.to_string()))?;
+            out.insert(skill.clone(), loaded);
+        }
         if !out.contains_key(skill) {
             let dir = folder.join(demos);
             let demos = read_demos(skill, &dir)?;
@@ -86,8 +92,7 @@ pub(crate) fn load_skills(
                 .states(states.keys().cloned())
                 .build()
                 .map_err(|e| skill_err(skill, e.to_string()))?;
-            let learned =
-                Skill::learn(&demos, &config).map_err(|e| skill_err(skill, e.to_string()))?;
+            let learned = cached_or_learned(folder, skill, &demos, &config)?;
             out.insert(skill.clone(), learned);
         }
         let Some(learned) = out.get(skill) else { continue };
@@ -121,4 +126,37 @@ pub(crate) fn load_skills(
         }
     }
     Ok(out)
+}
+
+/// The skill learned from `demos` with `config`: read from `<folder>/.cache/<skill>.skill.json`
+/// when that file was learned from exactly these demonstrations (by SHA-256) with this
+/// configuration, else learned and written there (best effort: a read-only folder only costs
+/// the learning time of the next run).
+fn cached_or_learned(
+    folder: &Path,
+    skill: &str,
+    demos: &[Demonstration],
+    config: &SkillConfig,
+) -> Result<Skill> {
+    let cache = folder.join(".cache").join(format!("{skill}.skill.json"));
+    if let Ok(cached) = Skill::load(&cache) {
+        if cached.config() == config && cached.check_demos(demos).is_ok() {
+            return Ok(cached);
+        }
+        tracing::info!(skill, "demonstrations or configuration changed: relearning");
+    }
+    let learned = Skill::learn(demos, config).map_err(|e| skill_err(skill, e.to_string()))?;
+    // Written to a unique temporary name, then renamed, so concurrent runs never read half a file.
+    static COUNTER: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = COUNTER.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let tmp = cache.with_extension(format!("tmp{}-{n}", std::process::id()));
+    let written = std::fs::create_dir_all(folder.join(".cache"))
+        .map_err(|e| e.to_string())
+        .and_then(|()| learned.save(&tmp).map_err(|e| e.to_string()))
+        .and_then(|()| std::fs::rename(&tmp, &cache).map_err(|e| e.to_string()));
+    if let Err(e) = written {
+        let _ = std::fs::remove_file(&tmp);
+        tracing::warn!(skill, cache = %cache.display(), "cannot cache the learned skill: {e}");
+    }
+    Ok(learned)
 }

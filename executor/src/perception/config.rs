@@ -82,7 +82,8 @@ pub enum RuleConfig {
     },
     /// `(P ?o)`: the end-effector stands at one side of the object (`left` +y, `right` −y,
     /// `front` −x towards the robot, `back` +x): between its rim and `max_distance` beyond,
-    /// within `across` of its axis, at most `max_height` above its base.
+    /// within `across` of its axis (and nearer to it than to the rim's normal, so sides never
+    /// overlap), at most `max_height` above its base.
     EndEffectorAt {
         side: Side,
         #[serde(default = "default_side_distance")]
@@ -108,7 +109,7 @@ fn default_side_distance() -> f64 {
     0.08
 }
 fn default_across() -> f64 {
-    0.04
+    0.06
 }
 fn default_side_height() -> f64 {
     0.10

@@ -220,9 +220,11 @@ impl Perceive for EndEffectorAt {
         let side = (d.x * self.u[1] - d.y * self.u[0]).abs();
         // The object's extent along the side's direction (a box's half side, a cylinder's radius).
         let extent = (o.size[0] / 2.0 * self.u[0]).abs() + (o.size[1] / 2.0 * self.u[1]).abs();
+        // The side is the one the offset points to most, so neighbouring sides never overlap.
         along >= extent
             && along <= extent + self.max_distance
             && side <= self.across
+            && side < along
             && d.z <= self.max_height
     }
 }
