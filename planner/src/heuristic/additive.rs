@@ -82,33 +82,12 @@ impl Exploration {
             let c = action_cost[rt.action[o as usize] as usize];
             self.reach_effects(rt, o as usize, c);
         }
-        let mut goals_left = rt.goal.len();
-        if goals_left == 0 {
+        if rt.goal.is_empty() {
             return 0;
         }
-        while let Some((c, f)) = self.queue.pop() {
-            let fu = f as usize;
-            if c > self.cost[fu] {
-                continue;
-            }
-            if rt.is_goal[fu] {
-                goals_left -= 1;
-                if goals_left == 0 {
-                    break;
-                }
-            }
-            for &o in rt.ops_with_pre(fu) {
-                let ou = o as usize;
-                self.acc[ou] = match combine {
-                    Combine::Sum => self.acc[ou].saturating_add(c),
-                    Combine::Max => self.acc[ou].max(c),
-                };
-                self.unsat[ou] -= 1;
-                if self.unsat[ou] == 0 {
-                    let total = self.acc[ou].saturating_add(action_cost[rt.action[ou] as usize]);
-                    self.reach_effects(rt, ou, total);
-                }
-            }
+        match combine {
+            Combine::Sum => self.dijkstra::<true>(rt, action_cost),
+            Combine::Max => self.dijkstra::<false>(rt, action_cost),
         }
         let mut h = 0u64;
         for &g in &rt.goal {
@@ -122,6 +101,47 @@ impl Exploration {
             };
         }
         h
+    }
+
+    /// The main loop, with the buffers borrowed as plain slices so the compiler keeps them in
+    /// registers (this loop is where the satisficing planner spends its time).
+    fn dijkstra<const SUM: bool>(&mut self, rt: &RelaxedTask, action_cost: &[u64]) {
+        let Self { cost, supporter, unsat, acc, queue, .. } = self;
+        let (cost, supporter, unsat, acc) =
+            (&mut cost[..], &mut supporter[..], &mut unsat[..], &mut acc[..]);
+        let (pre_of_start, pre_of) = (&rt.pre_of_start[..], &rt.pre_of[..]);
+        let (eff_start, eff) = (&rt.eff_start[..], &rt.eff[..]);
+        let (action, is_goal) = (&rt.action[..], &rt.is_goal[..]);
+        let mut goals_left = rt.goal.len();
+        while let Some((c, f)) = queue.pop() {
+            let fu = f as usize;
+            if c > cost[fu] {
+                continue;
+            }
+            if is_goal[fu] {
+                goals_left -= 1;
+                if goals_left == 0 {
+                    break;
+                }
+            }
+            for &o in &pre_of[pre_of_start[fu] as usize..pre_of_start[fu + 1] as usize] {
+                let ou = o as usize;
+                let a = if SUM { acc[ou].saturating_add(c) } else { acc[ou].max(c) };
+                acc[ou] = a;
+                unsat[ou] -= 1;
+                if unsat[ou] == 0 {
+                    let total = a.saturating_add(action_cost[action[ou] as usize]);
+                    for &e in &eff[eff_start[ou] as usize..eff_start[ou + 1] as usize] {
+                        let eu = e as usize;
+                        if total < cost[eu] {
+                            cost[eu] = total;
+                            supporter[eu] = o;
+                            queue.push(total, e);
+                        }
+                    }
+                }
+            }
+        }
     }
 
     #[inline]
