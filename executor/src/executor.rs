@@ -255,7 +255,7 @@ impl Executor {
             .filter(|f| scope.contains(&f.predicate))
             .flat_map(|f| f.args.first())
             .filter(|o| !snapshot.objects.contains_key(*o))
-            .filter(|o| !self.scene.grid().is_some_and(|g| g.parse_cell(o).is_some()))
+            .filter(|o| self.scene.grid().is_none_or(|g| g.parse_cell(o).is_none()))
             .collect();
         if !missing.is_empty() {
             return Err(mismatch(format!(

@@ -530,16 +530,16 @@ impl Run<'_> {
                 };
             }
             let now = self.time();
-            if let Some((since, why)) = &violation {
-                if now - since >= SETTLE {
-                    let attempt = Attempt {
-                        outcome: Outcome::Interrupted,
-                        reason: Some(format!(
-                            "the observed facts left what the rest of the plan needs: {why}"
-                        )),
-                    };
-                    return (attempt, movements, fallback, steps);
-                }
+            if let Some((since, why)) = &violation
+                && now - since >= SETTLE
+            {
+                let attempt = Attempt {
+                    outcome: Outcome::Interrupted,
+                    reason: Some(format!(
+                        "the observed facts left what the rest of the plan needs: {why}"
+                    )),
+                };
+                return (attempt, movements, fallback, steps);
             }
             if now - start > binding.timeout {
                 let why = format!(
