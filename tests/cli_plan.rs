@@ -92,8 +92,8 @@ fn unsolvable_problem_exits_11() {
         .assert()
         .code(11)
         .stderr(predicate::str::contains("unsolvable"));
-    // A goal that is not even reachable when deletes are ignored.
-    let p = kitchen_problem(dir.path(), "(in dish pan)");
+    // A goal that is not even reachable when deletes are ignored: no button lights stove 1.
+    let p = kitchen_problem(dir.path(), "(lit stove1)");
     for search in ["gbfs", "astar", "bfs"] {
         planner()
             .args(["plan", "--search", search, "--domain"])
@@ -166,7 +166,7 @@ fn contradictory_flags_exit_36() {
         &["--optimal", "--heuristic", "ff"][..],
         &["--optimal", "--search", "bfs"],
         &["--search", "bfs", "--heuristic", "hmax"],
-        &["--timeout", "-1"],
+        &["--timeout=-1"],
         &["--timeout", "nan"],
         &["--memory-limit", "0"],
     ] {
