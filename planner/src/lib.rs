@@ -12,6 +12,11 @@ mod parse;
 mod write;
 mod yaml;
 
+pub use ast::{
+    Action, Atom, Condition, CostExpr, Document, Domain, Effect, FunctionDecl, FunctionTerm,
+    InitFact, Metric, PredicateDecl, Problem, Requirement, Span, TOTAL_COST, Term, TypeDecl,
+    TypeRef, TypedName,
+};
 pub use check::{check_domain, check_problem};
 pub use error::{Error, Location, NameKind, Snippet, Source, locate};
 pub use load::{
@@ -20,11 +25,6 @@ pub use load::{
 pub use parse::{MAX_NESTING, parse_pddl};
 pub use write::{write_document, write_domain, write_problem};
 pub use yaml::{parse_yaml, to_yaml};
-pub use ast::{
-    Action, Atom, Condition, CostExpr, Document, Domain, Effect, FunctionDecl, FunctionTerm,
-    InitFact, Metric, PredicateDecl, Problem, Requirement, Span, TOTAL_COST, Term, TypeDecl,
-    TypeRef, TypedName,
-};
 
 // Back end: grounding, heuristics, search, plans, validation.
 mod ground;
