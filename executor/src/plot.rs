@@ -111,14 +111,14 @@ impl RunTrace {
                 self.initial.get(name).filter(|s| (s.position - o.position).norm() > 0.005)
             {
                 chart
-                    .draw_series(std::iter::once(shape(start, fill.stroke_width(1))))
+                    .draw_series(std::iter::once(outline(start, fill.stroke_width(1))))
                     .map_err(|e| err(&e))?;
             }
             chart
                 .draw_series(std::iter::once(shape(o, fill.mix(0.35).filled())))
                 .map_err(|e| err(&e))?;
             chart
-                .draw_series(std::iter::once(shape(o, BLACK.stroke_width(1))))
+                .draw_series(std::iter::once(outline(o, BLACK.stroke_width(1))))
                 .map_err(|e| err(&e))?;
             chart
                 .draw_series(std::iter::once(Text::new(
@@ -187,9 +187,23 @@ impl RunTrace {
     }
 }
 
+/// An object's footprint outline, closed (plotters' `Polygon` is always filled).
+fn outline(o: &ObjectView, style: ShapeStyle) -> PathElement<(f64, f64)> {
+    let mut points = footprint(o);
+    if let Some(first) = points.first().copied() {
+        points.push(first);
+    }
+    PathElement::new(points, style)
+}
+
+/// An object's footprint filled.
+fn shape(o: &ObjectView, style: ShapeStyle) -> Polygon<(f64, f64)> {
+    Polygon::new(footprint(o), style)
+}
+
 /// An object's footprint: a rectangle for boxes, a polygonal circle otherwise (in data units,
 /// unlike plotters' pixel-radius `Circle`).
-fn shape(o: &ObjectView, style: ShapeStyle) -> Polygon<(f64, f64)> {
+fn footprint(o: &ObjectView) -> Vec<(f64, f64)> {
     let (x, y) = (o.position.x, o.position.y);
     let points = if o.kind == ShapeKind::Box {
         let (hx, hy) = (o.size[0] / 2.0, o.size[1] / 2.0);
@@ -202,5 +216,5 @@ fn shape(o: &ObjectView, style: ShapeStyle) -> Polygon<(f64, f64)> {
             })
             .collect()
     };
-    Polygon::new(points, style)
+    points
 }
