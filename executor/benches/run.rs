@@ -19,15 +19,15 @@ fn problem() -> PathBuf {
 }
 
 fn main() {
-    if let Ok(executor) = Executor::load(&problem(), None) {
-        if let Ok(report) = executor.run(&RunConfig::default(), &mut Quiet) {
-            eprintln!(
-                "kitchen run: {} control cycles, {} actions, goal reached: {}",
-                report.steps,
-                report.actions.len(),
-                report.goal_reached
-            );
-        }
+    if let Ok(executor) = Executor::load(&problem(), None)
+        && let Ok(report) = executor.run(&RunConfig::default(), &mut Quiet)
+    {
+        eprintln!(
+            "kitchen run: {} control cycles, {} actions, goal reached: {}",
+            report.steps,
+            report.actions.len(),
+            report.goal_reached
+        );
     }
     divan::main();
 }

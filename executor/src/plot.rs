@@ -205,7 +205,7 @@ fn shape(o: &ObjectView, style: ShapeStyle) -> Polygon<(f64, f64)> {
 /// unlike plotters' pixel-radius `Circle`).
 fn footprint(o: &ObjectView) -> Vec<(f64, f64)> {
     let (x, y) = (o.position.x, o.position.y);
-    let points = if o.kind == ShapeKind::Box {
+    if o.kind == ShapeKind::Box {
         let (hx, hy) = (o.size[0] / 2.0, o.size[1] / 2.0);
         vec![(y - hy, x - hx), (y + hy, x - hx), (y + hy, x + hx), (y - hy, x + hx)]
     } else {
@@ -215,6 +215,5 @@ fn footprint(o: &ObjectView) -> Vec<(f64, f64)> {
                 (y + o.radius * a.sin(), x + o.radius * a.cos())
             })
             .collect()
-    };
-    points
+    }
 }
