@@ -50,7 +50,7 @@ def run_one(name, args, domain, problem, work):
         fd = glob.glob(os.path.join(args.venv, "lib", "python*", "site-packages",
                                     "up_fast_downward", "downward", "fast-downward.py"))[0]
         cmd = [os.path.join(args.venv, "bin", "python"), fd, "--overall-time-limit",
-               f"{limit}s", "--plan-file", plan, "--alias", "lama-first", domain, problem]
+               f"{limit:g}s", "--plan-file", plan, "--alias", "lama-first", domain, problem]
     else:
         d = os.path.join(work, "domain.pddl")
         p = os.path.join(work, "problem.pddl")
