@@ -11,7 +11,7 @@ table:
   min: [0.25, -0.90]
   max: [1.05, 0.90]
 robot:
-  start: [0.325, 0.225, 0.30]
+  start: [0.425, 0.31, 0.03]     # at the cake's left, at push height: maze2.pddl starts with (ee-at-left cake)
 grid: { corner: [0.35, -0.45], cell: 0.15, rows: 4, columns: 6 }
 start_region:            # 20-40 cm above the table over the grid
   min: [0.40, -0.40, 0.20]
