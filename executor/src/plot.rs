@@ -93,7 +93,7 @@ impl RunTrace {
             .map_err(|e| err(&e))?;
         chart
             .configure_mesh()
-            .x_desc("y (m, robot's left →left)")
+            .x_desc("y (m, the robot's left on the left)")
             .y_desc("x (m, away from the robot)")
             .draw()
             .map_err(|e| err(&e))?;
