@@ -22,14 +22,19 @@ pub struct PlanStep {
 impl PlanStep {
     /// `(name arg ...)`.
     pub fn label(&self) -> String {
-        let mut out = format!("({}", self.name);
-        for a in &self.args {
-            out.push(' ');
-            out.push_str(a);
-        }
-        out.push(')');
-        out
+        action_label(&self.name, &self.args)
     }
+}
+
+/// `(name arg ...)`: how a ground action is written in a plan, shared by plan steps and operators.
+pub(crate) fn action_label(name: &str, args: &[String]) -> String {
+    let mut out = format!("({name}");
+    for a in args {
+        out.push(' ');
+        out.push_str(a);
+    }
+    out.push(')');
+    out
 }
 
 /// A sequence of ground actions and its cost.

@@ -190,13 +190,7 @@ pub struct Operator {
 impl Operator {
     /// `(name arg ...)`, the plan-step text.
     pub fn label(&self) -> String {
-        let mut out = format!("({}", self.name);
-        for a in &self.args {
-            out.push(' ');
-            out.push_str(a);
-        }
-        out.push(')');
-        out
+        crate::plan::action_label(&self.name, &self.args)
     }
 }
 
