@@ -62,13 +62,23 @@ pub(crate) struct Phase {
 }
 
 impl Phase {
-    fn direction(&self, g: &Vector3<f64>) -> Option<Vector3<f64>> {
-        if let Some(d) = self.field.as_ref().and_then(|f| f.direction(g)) {
-            return Some(d);
+    /// The field's unit direction at each point, or where it has none (no field, or at its
+    /// goal) the straight direction to the phase's goal; `None` at the goal itself.
+    fn directions(&self, points: &[Vector3<f64>], directions: &mut Vec<Option<Vector3<f64>>>) {
+        match &self.field {
+            Some(field) => field.directions_into(points, directions),
+            None => {
+                directions.clear();
+                directions.resize(points.len(), None);
+            }
         }
-        let to_goal = self.goal - g;
-        let norm = to_goal.norm();
-        (norm > 1e-12).then(|| to_goal / norm)
+        for (g, direction) in points.iter().zip(directions.iter_mut()) {
+            if direction.is_none() {
+                let to_goal = self.goal - g;
+                let norm = to_goal.norm();
+                *direction = (norm > 1e-12).then(|| to_goal / norm);
+            }
+        }
     }
 }
 
@@ -162,70 +172,88 @@ pub(crate) struct Context<'a> {
     pub demo_move_weight: u32,
 }
 
-/// Adds the blocks of one demonstration's waypoints to one network's blocks.
-pub(crate) fn add_blocks(
+/// The blocks of waypoint `k` of one demonstration for one network, appended to `blocks`.
+/// `points` and `directions` are scratch buffers (their contents are overwritten), so that
+/// the inner loop allocates nothing once they have grown.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn add_waypoint_blocks(
     demo: &Demonstration,
     waypoints: &[Waypoint],
+    k: usize,
     phases: &[Phase],
     context: &Context<'_>,
     bins: &Bins,
     vicinity: VicinityConfig,
+    scratch: &mut Scratch,
     blocks: &mut Blocks,
 ) -> Result<(), Error> {
     let VicinityConfig { positions, side } = vicinity;
     let spacing = side / (positions - 1) as f64;
-    let mut assignment = vec![0u16; FIRST_STATE + context.states.len()];
+    let assignment = &mut scratch.assignment;
+    assignment.clear();
+    assignment.resize(FIRST_STATE + context.states.len(), 0);
     assignment[0] = context.effect;
-    for (k, waypoint) in waypoints.iter().enumerate() {
-        let sample = &demo.samples[waypoint.sample];
-        let object =
-            *sample.objects.get(context.reference).ok_or_else(|| Error::MissingObject {
-                origin: demo.origin().to_owned(),
-                index: waypoint.sample,
-                object: context.reference.to_owned(),
-            })?;
-        for (i, name) in context.states.iter().enumerate() {
-            let value = state_value(sample, name).ok_or_else(|| Error::MissingState {
-                origin: demo.origin().to_owned(),
-                index: waypoint.sample,
-                state: name.clone(),
-            })?;
-            // The vocabulary was built from these same demonstrations.
-            let index = context.vocabulary[i].iter().position(|v| *v == *value).unwrap_or(0);
-            assignment[FIRST_STATE + i] = index as u16;
-        }
-        let next = waypoints.get(k + 1).unwrap_or(waypoint);
-        let next_open = u16::from(demo.samples[next.sample].openness >= OPEN_THRESHOLD);
-        let phase = &phases[waypoint.phase];
-        for i in 0..positions {
-            for j in 0..positions {
-                for l in 0..positions {
-                    let offset = Vector3::new(i as f64, j as f64, l as f64) * spacing
-                        - Vector3::repeat(side / 2.0);
-                    let g = waypoint.position + offset;
-                    let Some(direction) = phase.direction(&g) else { continue };
-                    let length = spacing.min((phase.goal - g).norm());
-                    let movement = bins.movement(&(direction * length));
-                    let relation = bins.relation(&(g - object));
-                    assignment[1..4].copy_from_slice(&relation);
-                    blocks.push(&assignment, [movement[0], movement[1], movement[2], next_open]);
-                }
+    let waypoint = &waypoints[k];
+    let sample = &demo.samples[waypoint.sample];
+    let object = *sample.objects.get(context.reference).ok_or_else(|| Error::MissingObject {
+        origin: demo.origin().to_owned(),
+        index: waypoint.sample,
+        object: context.reference.to_owned(),
+    })?;
+    for (i, name) in context.states.iter().enumerate() {
+        let value = state_value(sample, name).ok_or_else(|| Error::MissingState {
+            origin: demo.origin().to_owned(),
+            index: waypoint.sample,
+            state: name.clone(),
+        })?;
+        // The vocabulary was built from these same demonstrations.
+        let index = context.vocabulary[i].iter().position(|v| *v == *value).unwrap_or(0);
+        assignment[FIRST_STATE + i] = index as u16;
+    }
+    let next = waypoints.get(k + 1).unwrap_or(waypoint);
+    let next_open = u16::from(demo.samples[next.sample].openness >= OPEN_THRESHOLD);
+    let phase = &phases[waypoint.phase];
+    let points = &mut scratch.points;
+    points.clear();
+    for i in 0..positions {
+        for j in 0..positions {
+            for l in 0..positions {
+                let offset = Vector3::new(i as f64, j as f64, l as f64) * spacing
+                    - Vector3::repeat(side / 2.0);
+                points.push(waypoint.position + offset);
             }
         }
-        // The ablation the authors tried: count the demonstrated move itself (from this waypoint
-        // towards the next one of the phase, at most one spacing long) `demo_move_weight` times.
-        if context.demo_move_weight > 0 && next.phase == waypoint.phase && k + 1 < waypoints.len() {
-            let step = next.position - waypoint.position;
-            let length = step.norm();
-            if length > 1e-9 {
-                let movement = bins.movement(&(step * (spacing.min(length) / length)));
-                let relation = bins.relation(&(waypoint.position - object));
-                assignment[1..4].copy_from_slice(&relation);
-                for _ in 0..context.demo_move_weight {
-                    blocks.push(&assignment, [movement[0], movement[1], movement[2], next_open]);
-                }
+    }
+    phase.directions(points, &mut scratch.directions);
+    for (g, direction) in points.iter().zip(&scratch.directions) {
+        let Some(direction) = direction else { continue };
+        let length = spacing.min((phase.goal - g).norm());
+        let movement = bins.movement(&(direction * length));
+        let relation = bins.relation(&(g - object));
+        assignment[1..4].copy_from_slice(&relation);
+        blocks.push(assignment, [movement[0], movement[1], movement[2], next_open]);
+    }
+    // The ablation the authors tried: count the demonstrated move itself (from this waypoint
+    // towards the next one of the phase, at most one spacing long) `demo_move_weight` times.
+    if context.demo_move_weight > 0 && next.phase == waypoint.phase && k + 1 < waypoints.len() {
+        let step = next.position - waypoint.position;
+        let length = step.norm();
+        if length > 1e-9 {
+            let movement = bins.movement(&(step * (spacing.min(length) / length)));
+            let relation = bins.relation(&(waypoint.position - object));
+            assignment[1..4].copy_from_slice(&relation);
+            for _ in 0..context.demo_move_weight {
+                blocks.push(assignment, [movement[0], movement[1], movement[2], next_open]);
             }
         }
     }
     Ok(())
+}
+
+/// Reusable buffers of [`add_waypoint_blocks`].
+#[derive(Default)]
+pub(crate) struct Scratch {
+    assignment: Vec<u16>,
+    points: Vec<Vector3<f64>>,
+    directions: Vec<Option<Vector3<f64>>>,
 }

@@ -27,6 +27,10 @@ use serde::{Deserialize, Serialize};
 use crate::Error;
 use crate::translation::{LocalTranslation, kernel_of_exponent, rho_max};
 
+/// Points evaluated together by [`Diffeomorphism::directions_into`]: enough independent Newton
+/// chains to hide the latency of `exp` and of the Newton division.
+const LANES: usize = 4;
+
 /// How the straight-line source points are timed when the fit is given no time stamps.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum SourceTiming {
@@ -421,6 +425,53 @@ impl<const D: usize> Diffeomorphism<D> {
         let velocity = self.normalised_velocity(&self.to_normalised(p));
         let norm = velocity.norm();
         (norm > 0.0 && norm.is_finite()).then(|| velocity / norm)
+    }
+
+    /// [`Diffeomorphism::direction`] at each of `points`, written to `directions` (cleared
+    /// first; one entry per point, in order), with the same arithmetic per point, so the same
+    /// bits. For the many grid points of the augmentation: points go through the translations
+    /// eight at a time, translation by translation, so that the lanes' independent Newton
+    /// chains overlap in the pipeline and each translation's constants are loaded once per
+    /// batch; nothing is allocated beyond `directions`' growth.
+    pub fn directions_into(
+        &self,
+        points: &[SVector<f64, D>],
+        directions: &mut Vec<Option<SVector<f64, D>>>,
+    ) {
+        directions.clear();
+        directions.reserve(points.len());
+        for chunk in points.chunks(LANES) {
+            let n = chunk.len();
+            let mut ys = [SVector::<f64, D>::zeros(); LANES];
+            let mut jacobians = [SMatrix::<f64, D, D>::identity(); LANES];
+            for (y, p) in ys.iter_mut().zip(chunk) {
+                *y = self.to_normalised(p);
+            }
+            // Φ(0) = 0 exactly: the field vanishes at the goal (pull_back's special case).
+            let at_goal: [bool; LANES] =
+                std::array::from_fn(|k| k < n && ys[k] == SVector::<f64, D>::zeros());
+            for t in self.translations.iter().rev() {
+                let factor = 2.0 * t.rho() * t.rho();
+                let (preimages, kernels) = t.inverse_with_kernel_lanes(&ys, n);
+                for k in 0..n {
+                    if kernels[k] != 0.0 {
+                        let column = jacobians[k] * t.vector();
+                        let d = preimages[k] - t.centre();
+                        jacobians[k] -= column * d.transpose() * (factor * kernels[k]);
+                    }
+                }
+                ys = preimages;
+            }
+            for k in 0..n {
+                if at_goal[k] {
+                    directions.push(None);
+                    continue;
+                }
+                let velocity = jacobians[k] * (ys[k] * -self.gain);
+                let norm = velocity.norm();
+                directions.push((norm > 0.0 && norm.is_finite()).then(|| velocity / norm));
+            }
+        }
     }
 
     /// The Lyapunov function V = ‖Φ⁻¹((p − goal)/s)‖² at `p` (dimensionless; 0 only at the

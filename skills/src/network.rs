@@ -63,6 +63,16 @@ impl Blocks {
         self.children[0].len()
     }
 
+    /// Moves every block of `other` to the end of these (same parent count).
+    pub(crate) fn append(&mut self, other: &mut Blocks) {
+        for (column, more) in self.parents.iter_mut().zip(&mut other.parents) {
+            column.append(more);
+        }
+        for (column, more) in self.children.iter_mut().zip(&mut other.children) {
+            column.append(more);
+        }
+    }
+
     pub(crate) fn push(&mut self, parents: &[u16], children: [u16; 4]) {
         for (column, &v) in self.parents.iter_mut().zip(parents) {
             column.push(v);

@@ -4,6 +4,7 @@
 use std::collections::BTreeMap;
 
 use nalgebra::Vector3;
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::augmentation::{self, Context, GRIPPER_STATE, gripper_value};
@@ -209,41 +210,35 @@ impl Skill {
                 effect: effect as u16,
                 demo_move_weight: config.demo_move_weight,
             };
-            // The two networks' vicinities are independent: build them on two threads (the
-            // field evaluations dominate learning). Each thread appends to its own blocks, so the
-            // result does not depend on scheduling.
-            let (coarse, fine) = std::thread::scope(|scope| {
-                let fine = scope.spawn(|| {
-                    augmentation::add_blocks(
+            // Every (network, waypoint) vicinity is independent: rayon builds them in parallel
+            // (the field evaluations dominate learning), each into its own blocks, appended in
+            // task order, so the result does not depend on scheduling.
+            let networks = [(&coarse_bins, config.coarse), (&fine_bins, config.fine)];
+            let tasks = networks.len() * waypoints.len();
+            let built: Vec<Result<Blocks, Error>> = (0..tasks)
+                .into_par_iter()
+                .map_init(augmentation::Scratch::default, |scratch, task| {
+                    let (bins, vicinity) = networks[task / waypoints.len()];
+                    let mut blocks = Blocks::with_parents(parent_count);
+                    augmentation::add_waypoint_blocks(
                         demo,
                         &waypoints,
+                        task % waypoints.len(),
                         &phases,
                         &context,
-                        &fine_bins,
-                        config.fine,
-                        &mut fine_blocks,
-                    )
-                });
-                let coarse = augmentation::add_blocks(
-                    demo,
-                    &waypoints,
-                    &phases,
-                    &context,
-                    &coarse_bins,
-                    config.coarse,
-                    &mut coarse_blocks,
-                );
-                // A panic in the thread is a bug; report it as a failed fit rather than abort.
-                let fine = fine.join().unwrap_or_else(|_| {
-                    Err(Error::FieldFit {
-                        origin: demo.origin().to_owned(),
-                        reason: "the fine vicinity's thread panicked".to_owned(),
-                    })
-                });
-                (coarse, fine)
-            });
-            coarse?;
-            fine?;
+                        bins,
+                        vicinity,
+                        scratch,
+                        &mut blocks,
+                    )?;
+                    Ok(blocks)
+                })
+                .collect();
+            for (task, blocks) in built.into_iter().enumerate() {
+                let target =
+                    if task < waypoints.len() { &mut coarse_blocks } else { &mut fine_blocks };
+                target.append(&mut blocks?);
+            }
             for w in &waypoints {
                 let sample = &demo.samples[w.sample];
                 let mut index = 0;
@@ -261,9 +256,14 @@ impl Skill {
             network(kind, bins, blocks, &effects, &config.states, &vocabulary, config)
         };
         let ends = end_relations(&effects, &summaries);
+        // Counting and the fallback tables of the two networks are independent.
+        let (coarse, fine) = rayon::join(
+            || make(NetworkKind::Coarse, coarse_bins, coarse_blocks),
+            || make(NetworkKind::Fine, fine_bins, fine_blocks),
+        );
         Ok(Skill {
-            coarse: make(NetworkKind::Coarse, coarse_bins, coarse_blocks),
-            fine: make(NetworkKind::Fine, fine_bins, fine_blocks),
+            coarse,
+            fine,
             config: config.clone(),
             effects,
             vocabulary,

@@ -18,6 +18,10 @@ const NEGLIGIBLE_EXPONENT: f64 = -40.0;
 /// Newton's residual tolerance on g(λ) = k(y − λv) − λ (the note's 1e-12).
 const NEWTON_TOLERANCE: f64 = 1e-12;
 
+/// A Newton step is taken as the root once its predicted error |g''| g² / (2|g'|³) is below
+/// 1e-16 (the test compares |g''| g² with twice that times |g'|³).
+const ACCEPT: f64 = 2e-16;
+
 /// Safeguarded Newton gives up after this many steps; bisection inside the bracket makes each
 /// step at least halve the interval, so 200 steps are far more than the 1e-12 needs.
 const NEWTON_MAX_STEPS: usize = 200;
@@ -135,48 +139,103 @@ impl<const D: usize> LocalTranslation<D> {
     /// The preimage is x = y − λ v where λ ∈ [0, 1] is the root of the strictly decreasing
     /// g(λ) = exp(−ρ² ‖y − λv − c‖²) − λ (g(0) ≥ 0 ≥ g(1)). Newton from λ = 0, clamped to the
     /// bracket that the signs of g maintain and falling back to bisection when a step would
-    /// leave it, runs until |g| < 1e-12; one more Newton step then polishes λ to round-off.
-    /// Returning λ lets callers build J_ψ at the preimage without another `exp`.
+    /// leave it, runs until |g| < 1e-12 or until the next step's predicted error
+    /// |g''| g² / (2 |g'|³) is below 1e-16 (quadratic convergence); that last Newton step gives
+    /// λ to round-off. The second test saves an `exp` per inverse: most preimages lie in a
+    /// kernel's tail, where the first step from λ = 0 is already exact. Returning λ lets
+    /// callers build J_ψ at the preimage without another `exp`. When even the point of the
+    /// segment {y − λv} nearest to c has a negligible kernel (below e^−40), λ = 0.
     #[inline]
     pub fn inverse_with_kernel(&self, y: &SVector<f64, D>) -> (SVector<f64, D>, f64) {
-        let d = y - self.centre;
-        // ‖d − λv‖² = dd − 2λ dv + λ² vv: g and g' are scalar functions of λ.
-        let dd = d.norm_squared();
-        let dv = d.dot(&self.vector);
+        // One lane of the batched inverse: the same arithmetic, so the same bits.
+        let (preimages, kernels) = self.inverse_with_kernel_lanes::<1>(&[*y], 1);
+        (preimages[0], kernels[0])
+    }
+
+    /// [`LocalTranslation::inverse_with_kernel`] of the first `n` of `L` points at once, each
+    /// lane's result bit for bit what a one-lane call gives: the lanes run the same safeguarded Newton
+    /// iteration in lockstep, a lane that has converged staying frozen, so that their
+    /// independent `exp` → slope → division chains overlap in the pipeline instead of each
+    /// waiting for the last (and the loop's exit is one branch for all lanes, not one
+    /// mispredicted exit per point).
+    #[inline]
+    pub(crate) fn inverse_with_kernel_lanes<const L: usize>(
+        &self,
+        ys: &[SVector<f64, D>; L],
+        n: usize,
+    ) -> ([SVector<f64, D>; L], [f64; L]) {
         let vv = self.vector.norm_squared();
         let r2 = self.rho * self.rho;
-        if !(dd.is_finite() && dv.is_finite()) {
-            // A non-finite query has no preimage; pass it through rather than iterate on NaN.
-            return (*y, 0.0);
-        }
-        // The preimage lies on the segment {y − λv : λ ∈ [0, 1]}; when even its point nearest
-        // to c has a negligible kernel, λ = 0 (exactly what the forward map computes there).
-        let nearest = if vv > 0.0 { (dv / vv).clamp(0.0, 1.0) } else { 0.0 };
-        if -r2 * (dd - 2.0 * nearest * dv + nearest * nearest * vv) < NEGLIGIBLE_EXPONENT {
-            return (*y, 0.0);
-        }
-        let (mut low, mut high) = (0.0_f64, 1.0_f64);
-        let mut lambda = 0.0_f64;
-        for _ in 0..NEWTON_MAX_STEPS {
-            let k = kernel_of_exponent(-r2 * (dd - 2.0 * lambda * dv + lambda * lambda * vv));
-            let g = k - lambda;
-            // g' = 2ρ² k (dv − λ vv) − 1 = −det J_ψ(x) < 0 under the validity bound.
-            let slope = 2.0 * r2 * k * (dv - lambda * vv) - 1.0;
-            if g > 0.0 {
-                low = lambda;
-            } else {
-                high = lambda;
+        // One division for all lanes (the cut-off test below needs no more precision).
+        let inverse_vv = 1.0 / vv;
+        let (mut dd, mut dv) = ([0.0_f64; L], [0.0_f64; L]);
+        let mut active = [false; L];
+        let mut remaining = 0usize;
+        for k in 0..n.min(L) {
+            let d = ys[k] - self.centre;
+            dd[k] = d.norm_squared();
+            dv[k] = d.dot(&self.vector);
+            if !(dd[k].is_finite() && dv[k].is_finite()) {
+                // A non-finite query has no preimage; pass it through rather than iterate.
+                continue;
             }
-            let step = if slope < 0.0 { lambda - g / slope } else { f64::NAN };
-            if g.abs() < NEWTON_TOLERANCE {
-                if step.is_finite() {
-                    lambda = step.clamp(0.0, 1.0);
-                }
-                break;
+            let nearest = if vv > 0.0 { (dv[k] * inverse_vv).clamp(0.0, 1.0) } else { 0.0 };
+            if -r2 * (dd[k] - 2.0 * nearest * dv[k] + nearest * nearest * vv) >= NEGLIGIBLE_EXPONENT
+            {
+                active[k] = true;
+                remaining += 1;
             }
-            lambda = if step > low && step < high { step } else { 0.5 * (low + high) };
         }
-        (y - self.vector * lambda, lambda)
+        let iterated = active;
+        let (mut low, mut high, mut lambda) = ([0.0_f64; L], [1.0_f64; L], [0.0_f64; L]);
+        let mut steps = 0;
+        while remaining > 0 && steps < NEWTON_MAX_STEPS {
+            steps += 1;
+            // Three passes over the lanes, so that the arithmetic around the `exp` calls is
+            // straight-line code over arrays (vectorised); inactive lanes compute too and keep
+            // their values.
+            let exponents: [f64; L] = std::array::from_fn(|k| {
+                let lam = lambda[k];
+                -r2 * (dd[k] - 2.0 * lam * dv[k] + lam * lam * vv)
+            });
+            let kernels: [f64; L] = std::array::from_fn(|k| kernel_of_exponent(exponents[k]));
+            for k in 0..L {
+                let lam = lambda[k];
+                let kernel = kernels[k];
+                let g = kernel - lam;
+                let u = dv[k] - lam * vv;
+                let slope = 2.0 * r2 * kernel * u - 1.0;
+                let (lo, hi) = if g > 0.0 { (lam, high[k]) } else { (low[k], lam) };
+                let step = if slope < 0.0 { lam - g / slope } else { f64::NAN };
+                // Quadratic convergence: the step from λ lands within |g''| g² / (2|g'|³) of
+                // the root; once that is below round-off the step is the answer.
+                let curvature = (kernel * (4.0 * r2 * r2 * u * u - 2.0 * r2 * vv)).abs();
+                let converged = g.abs() < NEWTON_TOLERANCE
+                    || (g.abs() < 1e-6
+                        && curvature * g * g < ACCEPT * (slope * slope * slope).abs());
+                let next = if converged {
+                    if step.is_finite() { step.clamp(0.0, 1.0) } else { lam }
+                } else if step > lo && step < hi {
+                    step
+                } else {
+                    0.5 * (lo + hi)
+                };
+                let live = active[k];
+                low[k] = if live { lo } else { low[k] };
+                high[k] = if live { hi } else { high[k] };
+                lambda[k] = if live { next } else { lam };
+                active[k] = live && !converged;
+            }
+            remaining = active.iter().filter(|&&a| a).count();
+        }
+        // A lane that never iterated passes through unchanged (λ = 0).
+        let preimages =
+            std::array::from_fn(
+                |k| {
+                    if iterated[k] { ys[k] - self.vector * lambda[k] } else { ys[k] }
+                },
+            );
+        (preimages, lambda)
     }
 
     /// ψ⁻¹(y) (see [`LocalTranslation::inverse_with_kernel`]).
