@@ -138,6 +138,8 @@ pub struct SearchStats {
     pub dead_ends: u64,
     /// Distinct states stored.
     pub registered: u64,
+    /// The cost of the first plan found, before plan improvement (`None`: no improvement phase).
+    pub first_plan_cost: Option<u64>,
     /// The heuristic value of the initial state (`None`: a dead end, or no heuristic).
     pub initial_h: Option<u64>,
     /// Wall-clock time of the search.

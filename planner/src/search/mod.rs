@@ -1,5 +1,6 @@
 //! Search over the grounded task: greedy best-first search with lazy evaluation and preferred
-//! operators (the default, as in LAMA's first iteration), eager greedy best-first, A* (with an
+//! operators (the default, as in LAMA's first iteration) followed by plan improvement (action
+//! elimination and plan neighbourhood graph search), eager greedy best-first, A* (with an
 //! admissible heuristic, cost-optimal) and breadth-first search.
 //!
 //! Every search stores states once, bit-packed, in a [`registry::Registry`], breaks ties
@@ -8,6 +9,7 @@
 
 mod bfs;
 mod eager;
+mod improve;
 mod lazy;
 mod registry;
 mod successors;
@@ -25,7 +27,9 @@ use crate::task::{OpId, Task};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum SearchAlgorithm {
     /// Greedy best-first search, lazy (deferred) evaluation, with a preferred-operator queue
-    /// boosted on progress, like Fast Downward's `lazy_greedy` in LAMA's first iteration.
+    /// boosted on progress, like Fast Downward's `lazy_greedy` in LAMA's first iteration; its
+    /// first plan is then improved by action elimination and plan neighbourhood graph search
+    /// within a small, deterministic budget (never a dearer plan).
     Gbfs,
     /// Greedy best-first search with eager evaluation (every successor evaluated when generated).
     EagerGbfs,
@@ -128,7 +132,10 @@ pub fn search(task: &Task, config: &SearchConfig, limits: &Limits) -> SearchResu
         SearchResult { outcome: Outcome::Unsolvable, stats: SearchStats::default() }
     } else {
         match config.algorithm {
-            SearchAlgorithm::Gbfs => lazy::run(task, config, limits, start),
+            SearchAlgorithm::Gbfs => {
+                let first = lazy::run(task, config, limits, start);
+                improve_plan(task, first, limits, start)
+            }
             SearchAlgorithm::EagerGbfs => eager::run(task, config, limits, start, false),
             SearchAlgorithm::Astar => eager::run(task, config, limits, start, true),
             SearchAlgorithm::Bfs => bfs::run(task, config, limits, start),
@@ -137,6 +144,30 @@ pub fn search(task: &Task, config: &SearchConfig, limits: &Limits) -> SearchResu
     result.stats.search_time = start.elapsed();
     result
 }
+
+/// The plan-improvement phase of the default search: the first plan, post-processed by action
+/// elimination and plan neighbourhood graph search within a budget of generated successors that
+/// grows with the first search's effort (deterministic; see [`improve`]).
+fn improve_plan(task: &Task, first: SearchResult, limits: &Limits, start: Instant) -> SearchResult {
+    let SearchResult { outcome: Outcome::Solved(plan), mut stats } = first else {
+        return first;
+    };
+    let ops: Vec<OpId> = plan.steps.iter().map(|s| s.op).collect();
+    let budget = IMPROVE_BUDGET_BASE.saturating_add(stats.generated / IMPROVE_BUDGET_DIVISOR);
+    let mut checker = crate::limits::LimitChecker::new(limits, start);
+    let (ops, istats) = improve::improve(task, ops, budget, &mut checker);
+    stats.first_plan_cost = Some(plan.cost);
+    stats.expanded += istats.expanded;
+    stats.generated += istats.generated;
+    SearchResult { outcome: Outcome::Solved(Plan::from_ops(task, &ops)), stats }
+}
+
+/// Plan improvement may generate this many successors, plus one per [`IMPROVE_BUDGET_DIVISOR`]
+/// open-list entries of the first search: small next to the first search on large tasks (a few
+/// tens of milliseconds), and enough on the benchmark's instances for mean plan costs below
+/// lama-first's (`bench/planners/results.md`).
+const IMPROVE_BUDGET_BASE: u64 = 30_000;
+const IMPROVE_BUDGET_DIVISOR: u64 = 2;
 
 /// Per-state search data, parallel to the registry's ids.
 #[derive(Debug, Default)]
