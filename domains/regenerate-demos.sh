@@ -12,12 +12,14 @@ demo press --scene domains/kitchen/scene.yaml -n 4 --seed 1 -o domains/kitchen/d
 demo grasp --scene domains/kitchen/scene.yaml -n 4 --seed 2 -o domains/kitchen/demos/grasp
 demo release --scene domains/kitchen/scene.yaml -n 4 --seed 3 -o domains/kitchen/demos/release
 
-# Mazes (experiment 1): one-cell pushes and the four sets, with maze 1's cylinder.
-demo push-left --scene domains/maze/maze1.scene.yaml -n 3 --seed 10 -o domains/maze/demos/push-left
-demo push-right --scene domains/maze/maze1.scene.yaml -n 3 --seed 11 -o domains/maze/demos/push-right
-demo push-far --scene domains/maze/maze1.scene.yaml -n 3 --seed 12 -o domains/maze/demos/push-far
-demo push-close --scene domains/maze/maze1.scene.yaml -n 3 --seed 13 -o domains/maze/demos/push-close
-demo set-left --scene domains/maze/maze1.scene.yaml -n 3 --seed 20 -o domains/maze/demos/set-left
-demo set-right --scene domains/maze/maze1.scene.yaml -n 3 --seed 21 -o domains/maze/demos/set-right
-demo set-front --scene domains/maze/maze1.scene.yaml -n 3 --seed 22 -o domains/maze/demos/set-front
-demo set-back --scene domains/maze/maze1.scene.yaml -n 3 --seed 23 -o domains/maze/demos/set-back
+# Mazes (experiment 1): one-cell pushes and the four sets, in the teaching scene (the maze grid
+# with both mazes' objects): each skill shown 8 times, alternately with the cylinder and the
+# cake, in cells drawn at random.
+demo push-left --scene domains/maze/teach.scene.yaml -n 8 --seed 10 -o domains/maze/demos/push-left
+demo push-right --scene domains/maze/teach.scene.yaml -n 8 --seed 11 -o domains/maze/demos/push-right
+demo push-far --scene domains/maze/teach.scene.yaml -n 8 --seed 12 -o domains/maze/demos/push-far
+demo push-close --scene domains/maze/teach.scene.yaml -n 8 --seed 13 -o domains/maze/demos/push-close
+demo set-left --scene domains/maze/teach.scene.yaml -n 16 --seed 20 -o domains/maze/demos/set-left
+demo set-right --scene domains/maze/teach.scene.yaml -n 16 --seed 21 -o domains/maze/demos/set-right
+demo set-front --scene domains/maze/teach.scene.yaml -n 16 --seed 22 -o domains/maze/demos/set-front
+demo set-back --scene domains/maze/teach.scene.yaml -n 16 --seed 23 -o domains/maze/demos/set-back

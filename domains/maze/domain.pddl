@@ -2,6 +2,9 @@
 ; through a maze of walls on the table. The grid convention (cell names, size, frame) is in README.md.
 ;
 ; - `(at ?o ?c)`: the object stands in cell ?c; `(free ?c)`: no object stands in ?c.
+; - `(centred ?o)`: the object stands at the centre of its cell (within 1.4 cm along x and y): a
+;   push is done when the object has travelled the whole cell, the distance the paper's designer
+;   chose, not when it is just over the edge.
 ; - `(step-far ?from ?to)` etc.: ?to is the neighbour of ?from in that direction and no wall
 ;   separates them (far = +x, close = -x, left = +y, right = -y, in the robot base frame).
 ; - `(ee-at-left ?o)` etc.: the end-effector stands at that side of the object: left (+y side),
@@ -21,7 +24,8 @@
     (ee-at-left ?o - pushable)
     (ee-at-right ?o - pushable)
     (ee-at-front ?o - pushable)
-    (ee-at-back ?o - pushable))
+    (ee-at-back ?o - pushable)
+    (centred ?o - pushable))
 
   ; Each set action moves the end-effector to one side of ?o and away from every other side of
   ; every object, since the end-effector is in one place only.
@@ -61,22 +65,22 @@
   (:action push-left
     :parameters (?o - pushable ?from ?to - cell)
     :precondition (and (at ?o ?from) (step-left ?from ?to) (free ?to) (ee-at-right ?o))
-    :effect (and (at ?o ?to) (not (at ?o ?from)) (free ?from) (not (free ?to))))
+    :effect (and (at ?o ?to) (not (at ?o ?from)) (free ?from) (not (free ?to)) (centred ?o)))
 
   ; Push right (-y): from the object's left side.
   (:action push-right
     :parameters (?o - pushable ?from ?to - cell)
     :precondition (and (at ?o ?from) (step-right ?from ?to) (free ?to) (ee-at-left ?o))
-    :effect (and (at ?o ?to) (not (at ?o ?from)) (free ?from) (not (free ?to))))
+    :effect (and (at ?o ?to) (not (at ?o ?from)) (free ?from) (not (free ?to)) (centred ?o)))
 
   ; Push close (-x, towards the robot): from the object's back (far) side.
   (:action push-close
     :parameters (?o - pushable ?from ?to - cell)
     :precondition (and (at ?o ?from) (step-close ?from ?to) (free ?to) (ee-at-back ?o))
-    :effect (and (at ?o ?to) (not (at ?o ?from)) (free ?from) (not (free ?to))))
+    :effect (and (at ?o ?to) (not (at ?o ?from)) (free ?from) (not (free ?to)) (centred ?o)))
 
   ; Push far (+x, away from the robot): from the object's front (close) side.
   (:action push-far
     :parameters (?o - pushable ?from ?to - cell)
     :precondition (and (at ?o ?from) (step-far ?from ?to) (free ?to) (ee-at-front ?o))
-    :effect (and (at ?o ?to) (not (at ?o ?from)) (free ?from) (not (free ?to)))))
+    :effect (and (at ?o ?to) (not (at ?o ?from)) (free ?from) (not (free ?to)) (centred ?o))))

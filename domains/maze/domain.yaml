@@ -60,6 +60,10 @@ domain:
     parameters:
     - name: ?o
       type: pushable
+  - name: centred
+    parameters:
+    - name: ?o
+      type: pushable
   actions:
   - name: set-left
     parameters:
@@ -200,6 +204,7 @@ domain:
     - delete: at ?o ?from
     - add: free ?from
     - delete: free ?to
+    - add: centred ?o
   - name: push-right
     parameters:
     - name: ?o
@@ -219,6 +224,7 @@ domain:
     - delete: at ?o ?from
     - add: free ?from
     - delete: free ?to
+    - add: centred ?o
   - name: push-close
     parameters:
     - name: ?o
@@ -238,6 +244,7 @@ domain:
     - delete: at ?o ?from
     - add: free ?from
     - delete: free ?to
+    - add: centred ?o
   - name: push-far
     parameters:
     - name: ?o
@@ -257,3 +264,4 @@ domain:
     - delete: at ?o ?from
     - add: free ?from
     - delete: free ?to
+    - add: centred ?o

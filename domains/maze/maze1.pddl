@@ -10,6 +10,7 @@
     cylinder - pushable)
   (:init
     (at cylinder c0_4)
+    (centred cylinder)
     (free c0_0)
     (free c0_1)
     (free c0_2)
@@ -99,4 +100,4 @@
     (step-right c3_4 c3_3)
     (step-close c3_5 c2_5)
     (step-right c3_5 c3_4))
-  (:goal (at cylinder c0_2)))
+  (:goal (and (at cylinder c0_2) (centred cylinder))))

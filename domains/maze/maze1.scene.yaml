@@ -2,7 +2,7 @@
 # The scene of maze1.pddl (the executor finds it as <problem>.scene.yaml), built to match
 # domains/maze/README.md exactly (the single definition of the geometry): a
 # 4 x 6 grid of 0.15 m cells with its corner at (0.35, -0.45), rows along +x, columns along +y,
-# cell `c<r>_<c>`; walls 0.01 m thick and 0.05 m high on cell edges (interior walls 1 cm shorter
+# cell `c<r>_<c>`; walls 0.01 m thick and 0.02 m high on cell edges (interior walls 1 cm shorter
 # than the edge so that they never overlap the border), and a border around the grid.
 name: maze1
 time_step: 0.02
@@ -21,12 +21,12 @@ objects:
     kind: block
     shape: { cylinder: { radius: 0.035, height: 0.10 } }
     at: [0.425, 0.225]
-  - { name: border_close, kind: wall, shape: { box: { size: [0.01, 0.9, 0.05] } }, at: [0.35, 0.0] }  # x = 0.35
-  - { name: border_far, kind: wall, shape: { box: { size: [0.01, 0.9, 0.05] } }, at: [0.95, 0.0] }  # x = 0.95
-  - { name: border_right, kind: wall, shape: { box: { size: [0.59, 0.01, 0.05] } }, at: [0.65, -0.45] }  # y = -0.45
-  - { name: border_left, kind: wall, shape: { box: { size: [0.59, 0.01, 0.05] } }, at: [0.65, 0.45] }  # y = 0.45
-  - { name: wall_c0_3_c0_4, kind: wall, shape: { box: { size: [0.14, 0.01, 0.05] } }, at: [0.425, 0.15] }  # c0_3|c0_4
-  - { name: wall_c1_3_c1_4, kind: wall, shape: { box: { size: [0.14, 0.01, 0.05] } }, at: [0.575, 0.15] }  # c1_3|c1_4
-  - { name: wall_c1_2_c2_2, kind: wall, shape: { box: { size: [0.01, 0.14, 0.05] } }, at: [0.65, -0.075] }  # c1_2|c2_2
-  - { name: wall_c1_3_c2_3, kind: wall, shape: { box: { size: [0.01, 0.14, 0.05] } }, at: [0.65, 0.075] }  # c1_3|c2_3
-  - { name: wall_c1_1_c1_2, kind: wall, shape: { box: { size: [0.14, 0.01, 0.05] } }, at: [0.575, -0.15] }  # c1_1|c1_2
+  - { name: border_close, kind: wall, shape: { box: { size: [0.01, 0.9, 0.02] } }, at: [0.35, 0.0] }  # x = 0.35
+  - { name: border_far, kind: wall, shape: { box: { size: [0.01, 0.9, 0.02] } }, at: [0.95, 0.0] }  # x = 0.95
+  - { name: border_right, kind: wall, shape: { box: { size: [0.59, 0.01, 0.02] } }, at: [0.65, -0.45] }  # y = -0.45
+  - { name: border_left, kind: wall, shape: { box: { size: [0.59, 0.01, 0.02] } }, at: [0.65, 0.45] }  # y = 0.45
+  - { name: wall_c0_3_c0_4, kind: wall, shape: { box: { size: [0.14, 0.01, 0.02] } }, at: [0.425, 0.15] }  # c0_3|c0_4
+  - { name: wall_c1_3_c1_4, kind: wall, shape: { box: { size: [0.14, 0.01, 0.02] } }, at: [0.575, 0.15] }  # c1_3|c1_4
+  - { name: wall_c1_2_c2_2, kind: wall, shape: { box: { size: [0.01, 0.14, 0.02] } }, at: [0.65, -0.075] }  # c1_2|c2_2
+  - { name: wall_c1_3_c2_3, kind: wall, shape: { box: { size: [0.01, 0.14, 0.02] } }, at: [0.65, 0.075] }  # c1_3|c2_3
+  - { name: wall_c1_1_c1_2, kind: wall, shape: { box: { size: [0.14, 0.01, 0.02] } }, at: [0.575, -0.15] }  # c1_1|c1_2

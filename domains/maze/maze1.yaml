@@ -54,6 +54,7 @@ problem:
     type: pushable
   init:
   - atom: at cylinder c0_4
+  - atom: centred cylinder
   - atom: free c0_0
   - atom: free c0_1
   - atom: free c0_2
@@ -144,4 +145,6 @@ problem:
   - atom: step-close c3_5 c2_5
   - atom: step-right c3_5 c3_4
   goal:
-    atom: at cylinder c0_2
+    and:
+    - atom: at cylinder c0_2
+    - atom: centred cylinder

@@ -10,6 +10,7 @@
     cake - pushable)
   (:init
     (at cake c0_4)
+    (centred cake)
     (ee-at-left cake)
     (free c0_0)
     (free c0_1)
@@ -100,4 +101,4 @@
     (step-right c3_4 c3_3)
     (step-close c3_5 c2_5)
     (step-right c3_5 c3_4))
-  (:goal (at cake c2_1)))
+  (:goal (and (at cake c2_1) (centred cake))))

@@ -54,6 +54,7 @@ problem:
     type: pushable
   init:
   - atom: at cake c0_4
+  - atom: centred cake
   - atom: ee-at-left cake
   - atom: free c0_0
   - atom: free c0_1
@@ -145,4 +146,6 @@ problem:
   - atom: step-close c3_5 c2_5
   - atom: step-right c3_5 c3_4
   goal:
-    atom: at cake c2_1
+    and:
+    - atom: at cake c2_1
+    - atom: centred cake

@@ -204,11 +204,13 @@ impl Experiment {
 /// `(at ?o ?cell)` atoms read against the scene's grid.
 pub fn maze_final_error(executor: &Executor, report: &RunReport) -> Option<f64> {
     let grid = executor.scene().grid()?;
-    let goal = crate::Fact::parse(&report.goal).or_else(|| {
-        crate::Fact::parse(report.goal.trim().trim_start_matches("(and").trim_end_matches(')'))
+    // The first goal atom `(P ?o ?cell)` whose second argument names a cell of the grid.
+    let inner = report.goal.trim().trim_start_matches("(and");
+    let (object, (r, c)) = inner.split_inclusive(')').find_map(|atom| {
+        let goal = crate::Fact::parse(atom.trim())?;
+        Some((goal.args.first()?.clone(), grid.parse_cell(goal.args.get(1)?)?))
     })?;
-    let (object, cell) = (goal.args.first()?, goal.args.get(1)?);
-    let (r, c) = grid.parse_cell(cell)?;
+    let object = &object;
     let centre = grid.centre(r, c);
     let p = report.final_positions.get(object)?;
     Some(((p[0] - centre.x).powi(2) + (p[1] - centre.y).powi(2)).sqrt())

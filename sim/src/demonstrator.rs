@@ -511,25 +511,35 @@ fn demonstrate_one(
             (into, moves, Check::RestsIn(food, into), format!("into-{}", vessel.name()))
         }
         DemoSkill::Push(direction) => {
-            let block = need_kind(scene, skill, Kind::Block)?;
+            let block = teaching_block(scene, skill, index)?;
             let distance = scene.grid().map_or(0.15, |g| g.cell);
             let cell = free_cell(&world, scene, skill, block, direction, &mut teacher, true)?;
             world.apply(&Perturbation::MoveObject { object: block, to: Placement::At(cell) });
-            let (side, height) = side_point(&world, block, -direction.unit(), &mut teacher);
-            place_end_effector(&mut world, side);
-            let u = Vector3::new(direction.unit().x, direction.unit().y, 0.0);
-            let gap = (side.xy() - world.object(block).position().xy()).norm()
-                - half_extent(&world, block, direction.unit())
-                - world.robot().radius;
+            let centre = world.object(block).position();
+            let u2 = direction.unit();
+            let u = Vector3::new(u2.x, u2.y, 0.0);
+            let across = Vector3::new(-u2.y, u2.x, 0.0);
+            let height = push_height(&world, block);
+            // The end-effector's centre when its face touches the block.
+            let contact = half_extent(&world, block, u2) + world.robot().radius;
+            // The hand starts where a set leaves it, never exactly: 0.5–3 cm short of the
+            // block, up to 1.5 cm off its axis, ±0.5 cm in height. The person first lines the
+            // hand up with the block's centre, just short of it, then pushes straight through,
+            // then eases off.
+            let gap = teacher.uniform(0.005, 0.03);
+            let start = Vector3::new(centre.x, centre.y, height) - u * (contact + gap)
+                + across * teacher.uniform(-0.015, 0.015)
+                + Vector3::new(0.0, 0.0, teacher.uniform(-0.005, 0.005));
+            place_end_effector(&mut world, start);
+            let short = teacher.uniform(0.002, 0.006);
+            let line = Vector3::new(centre.x, centre.y, height) - u * (contact + short);
             let amount = distance + teacher.uniform(-0.004, 0.004);
-            let end = side + u * (gap + amount);
+            let end = line + u * (short + amount);
             let moves = vec![
                 Move::Dwell(teacher.uniform(0.1, 0.3), 100.0),
-                Move::To(Vector3::new(end.x, end.y, height), 100.0),
-                Move::To(
-                    Vector3::new(end.x, end.y, height) - u * teacher.uniform(0.01, 0.02),
-                    100.0,
-                ),
+                Move::To(line, 100.0),
+                Move::To(end, 100.0),
+                Move::To(end - u * teacher.uniform(0.005, 0.015), 100.0),
             ];
             let before = world.object(block).position();
             (
@@ -540,16 +550,22 @@ fn demonstrate_one(
             )
         }
         DemoSkill::Set(direction) => {
-            let block = need_kind(scene, skill, Kind::Block)?;
+            let block = teaching_block(scene, skill, index)?;
             let cell = free_cell(&world, scene, skill, block, direction, &mut teacher, false)?;
             world.apply(&Perturbation::MoveObject { object: block, to: Placement::At(cell) });
             place_end_effector(&mut world, random_start(scene, &mut teacher));
             let (side, height) = side_point(&world, block, direction.unit(), &mut teacher);
+            let u = Vector3::new(direction.unit().x, direction.unit().y, 0.0);
+            // Over to 6–10 cm beyond the side at a safe height, then down a straight glide to
+            // the side at push height: the hand is never over the block below its top, comes
+            // in along the axis the push will follow, and never sweeps the walls (lower than
+            // push height).
+            let out = side + u * teacher.uniform(0.06, 0.10);
             let safe = safe_height(&world) + teacher.uniform(0.03, 0.06);
             let start = world.end_effector().position();
             let moves = vec![
                 Move::To(Vector3::new(start.x, start.y, start.z.max(safe)), 100.0),
-                Move::To(Vector3::new(side.x, side.y, start.z.max(safe)), 100.0),
+                Move::To(Vector3::new(out.x, out.y, safe), 100.0),
                 Move::To(Vector3::new(side.x, side.y, height), 100.0),
             ];
             let before = world.object(block).position();
@@ -726,7 +742,8 @@ fn half_extent(world: &World, block: ObjectId, u: Vector2<f64>) -> f64 {
     }
 }
 
-/// The point at the block's side along `u`, 1.5–3 cm clear of it, at push height; and that height.
+/// The point at the block's side along `u`, 1–2.5 cm clear of it and up to 5 mm off its axis,
+/// at push height; and that height.
 fn side_point(
     world: &World,
     block: ObjectId,
@@ -734,11 +751,35 @@ fn side_point(
     teacher: &mut Teacher,
 ) -> (Vector3<f64>, f64) {
     let o = world.object(block);
-    let gap = teacher.uniform(0.015, 0.03);
+    let gap = teacher.uniform(0.01, 0.025);
     let d = half_extent(world, block, u) + world.robot().radius + gap;
-    let height = o.position().z + (o.shape().height() * 0.4).min(0.035);
-    let xy = o.position().xy() + u * d;
+    let height = push_height(world, block);
+    let xy = o.position().xy() + u * d + Vector2::new(-u.y, u.x) * teacher.uniform(-0.005, 0.005);
     (Vector3::new(xy.x, xy.y, height), height)
+}
+
+/// The height the end-effector pushes a block at: 4 cm above its base, or 2 cm below its top
+/// for a lower block (low enough to push it, high enough to pass over a maze's 2 cm walls).
+fn push_height(world: &World, block: ObjectId) -> f64 {
+    let o = world.object(block);
+    let h = o.shape().height();
+    o.position().z + (h - 0.02).min(0.04).max(h * 0.4)
+}
+
+/// The block a maze demonstration uses: in a scene with several blocks (the teaching scene,
+/// with both mazes' objects parked beside the grid) they take turns by demonstration index.
+fn teaching_block(scene: &Scene, skill: DemoSkill, index: usize) -> Result<ObjectId, Error> {
+    let blocks: Vec<ObjectId> = scene
+        .objects()
+        .iter()
+        .enumerate()
+        .filter(|(_, o)| o.kind() == Kind::Block)
+        .map(|(i, _)| ObjectId(i as u16))
+        .collect();
+    match blocks.len() {
+        0 => need_kind(scene, skill, Kind::Block),
+        n => Ok(blocks[index % n]),
+    }
 }
 
 /// A cell centre (or, without a grid, the block's own place) where the block can be pushed one
@@ -759,8 +800,16 @@ fn free_cell(
     let u = direction.unit();
     let walls: Vec<&crate::object::Object> =
         world.objects().iter().filter(|o| o.kind() == Kind::Wall).collect();
+    // A wall in the block's way, and a wall in the end-effector's way at push height (a maze's
+    // low walls pass under it).
     let blocked = |p: Vector2<f64>| {
         walls.iter().any(|w| w.shape().footprint().contains(p - w.position().xy()))
+    };
+    let ee_bottom = push_height(world, block) - world.robot().radius;
+    let ee_blocked = |p: Vector2<f64>| {
+        walls
+            .iter()
+            .any(|w| w.top() > ee_bottom && w.shape().footprint().contains(p - w.position().xy()))
     };
     let shoulder = Vector3::from(world.robot().shoulder);
     let reach = world.robot().reach - 0.03;
@@ -771,14 +820,8 @@ fn free_cell(
             // The side the end-effector works from: behind the block for a push, at it for a set.
             let side = if push { -u } else { u };
             let boundary = centre + side * (grid.cell / 2.0);
-            let mut ok = !blocked(boundary)
-                && grid
-                    .cell_of(Vector3::new(
-                        boundary.x + side.x * 0.01,
-                        boundary.y + side.y * 0.01,
-                        0.0,
-                    ))
-                    .is_some();
+            // The end-effector's way in, at the side (it may come down beyond the grid).
+            let mut ok = !ee_blocked(boundary);
             if push {
                 let next = centre + u * grid.cell;
                 ok &= grid.cell_of(Vector3::new(next.x, next.y, 0.0)).is_some()

@@ -71,6 +71,11 @@ pub enum RuleConfig {
         #[serde(default)]
         first: i64,
     },
+    /// `(P ?o)`: the object's base is centred in the grid cell it lies in: within `within`
+    /// metres of the cell's centre along x and along y. A push whose effect includes it ends
+    /// with the object placed at the next cell's centre (the distance the paper's designer chose
+    /// to push), not just over the cell's edge.
+    CellCentred { origin: [f64; 2], size: f64, within: f64 },
     /// `(P ?cell)`: no object of the problem lies in the grid cell (same grid keys as
     /// `cell-of`).
     CellFree {
@@ -154,6 +159,7 @@ impl RuleConfig {
             Self::Holding { .. }
             | Self::Attribute { .. }
             | Self::CellFree { .. }
+            | Self::CellCentred { .. }
             | Self::EndEffectorAt { .. } => 1,
             Self::Inside { .. }
             | Self::On { .. }
@@ -174,6 +180,7 @@ impl RuleConfig {
             Self::Attribute { .. } => "attribute",
             Self::CellOf { .. } => "cell-of",
             Self::CellFree { .. } => "cell-free",
+            Self::CellCentred { .. } => "cell-centred",
             Self::EndEffectorAt { .. } => "end-effector-at",
         }
     }
@@ -218,6 +225,22 @@ impl RuleConfig {
                 finite_nonneg("max_distance", *max_distance)?;
                 finite_nonneg("across", *across)?;
                 finite_nonneg("max_height", *max_height)
+            }
+            Self::CellCentred { origin, size, within } => {
+                if !(size.is_finite() && *size > 0.0) {
+                    return Err(format!("`size` must be positive, got {size}"));
+                }
+                if !origin.iter().all(|v| v.is_finite()) {
+                    return Err("`origin` must be finite".into());
+                }
+                if !(within.is_finite() && *within > 0.0 && *within <= size / 2.0) {
+                    return Err(format!(
+                        "`within` must be a distance > 0 and at most half the cell size ({}), \
+                         got {within}",
+                        size / 2.0
+                    ));
+                }
+                Ok(())
             }
             Self::CellOf { origin, size, pattern, .. }
             | Self::CellFree { origin, size, pattern, .. } => {

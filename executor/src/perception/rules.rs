@@ -18,6 +18,9 @@ pub(crate) fn build(rule: &RuleConfig, objects: &[String]) -> Box<dyn Perceive> 
         RuleConfig::CellOf { origin, size, pattern, first } => {
             Box::new(CellOf { origin, size, pattern: CellPattern::parse(&pattern), first })
         }
+        RuleConfig::CellCentred { origin, size, within } => {
+            Box::new(CellCentred { origin, size, within })
+        }
         RuleConfig::CellFree { origin, size, pattern, first } => Box::new(CellFree {
             grid: CellOf { origin, size, pattern: CellPattern::parse(&pattern), first },
             objects: objects.to_vec(),
@@ -182,6 +185,28 @@ impl CellOf {
         let row = ((x - self.origin[0]) / self.size).floor() as i64 + self.first;
         let col = ((y - self.origin[1]) / self.size).floor() as i64 + self.first;
         (row, col)
+    }
+}
+
+/// The object within `within` of its cell's centre along each axis (a square window, so that
+/// stopping short along one push is tolerated across the next).
+#[derive(Debug)]
+struct CellCentred {
+    origin: [f64; 2],
+    size: f64,
+    within: f64,
+}
+
+impl Perceive for CellCentred {
+    fn holds(&self, args: &[String], world: &Snapshot) -> bool {
+        let [o] = args else { return false };
+        let Some(object) = world.object(o) else { return false };
+        let off = |v: f64, origin: f64| {
+            let u = (v - origin) / self.size;
+            ((u - u.floor()) - 0.5).abs() * self.size
+        };
+        off(object.position.x, self.origin[0]) <= self.within
+            && off(object.position.y, self.origin[1]) <= self.within
     }
 }
 
@@ -386,5 +411,12 @@ mod tests {
         });
         assert!(cell.holds(&args(&["croissant", "c1_1"]), &w));
         assert!(!cell.holds(&args(&["croissant", "c0_1"]), &w));
+        // The croissant at (0.61, 0.21) is 4 cm from the centre (0.65, 0.25) of its cell along
+        // x and along y.
+        let centred =
+            |within| build_one(&RuleConfig::CellCentred { origin: [0.5, 0.1], size: 0.1, within });
+        assert!(!centred(0.035).holds(&args(&["croissant"]), &w));
+        assert!(centred(0.045).holds(&args(&["croissant"]), &w));
+        assert!(!centred(0.045).holds(&args(&["nothing"]), &w));
     }
 }
