@@ -142,15 +142,15 @@ fn bad_inputs_have_their_exit_codes() {
 
     let skill = learn(dir.path(), &[]);
     let text = std::fs::read_to_string(&skill).expect("read");
-    let v2 = dir.path().join("v2.json");
-    std::fs::write(&v2, text.replacen("\"format_version\": 1", "\"format_version\": 2", 1))
+    let v1 = dir.path().join("v1.json");
+    std::fs::write(&v1, text.replacen("\"format_version\": 2", "\"format_version\": 1", 1))
         .expect("write");
     planner()
         .args(["skill", "show"])
-        .arg(&v2)
+        .arg(&v1)
         .assert()
         .code(34)
-        .stderr(predicate::str::contains("format version 2"));
+        .stderr(predicate::str::contains("format version 1"));
 
     planner()
         .arg("learn")
@@ -170,4 +170,53 @@ fn bad_inputs_have_their_exit_codes() {
         .assert()
         .code(36);
     planner().args(["learn", "-o"]).arg(&out).assert().code(2);
+}
+
+/// `skill eval` replays a demonstration's state switch: a release learned from synthetic
+/// demonstrations succeeds once `grasped` turns false where the demonstrations opened the
+/// gripper, and mostly fails with `--no-replay`, which holds the states fixed.
+#[test]
+fn eval_replays_the_demonstrations_state_switches() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let demos: Vec<PathBuf> = skills::synthetic::release_demos(4, 21)
+        .iter()
+        .enumerate()
+        .map(|(k, demo)| {
+            let path = dir.path().join(format!("release-{k}.mcap"));
+            demo.write_mcap(&path).expect("write demo");
+            path
+        })
+        .collect();
+    let skill = dir.path().join("release.skill.json");
+    planner()
+        .arg("learn")
+        .arg("--demos")
+        .args(&demos)
+        .args(["--reference", "pan", "--states", "grasped", "-o"])
+        .arg(&skill)
+        .assert()
+        .success();
+    let rate = |extra: &[&str]| {
+        let out = planner()
+            .args(["skill", "eval"])
+            .arg(&skill)
+            .args(["--starts", "30", "--seed", "2", "--json"])
+            .args(extra)
+            .output()
+            .expect("run");
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let reports: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+        reports[0]["success_rate"].as_f64().expect("success_rate")
+    };
+    let replayed = rate(&[]);
+    assert!(replayed >= 0.95, "replayed {replayed}");
+    let fixed = rate(&["--no-replay"]);
+    assert!(fixed <= 0.5, "fixed {fixed}");
+    planner()
+        .args(["skill", "eval"])
+        .arg(&skill)
+        .arg("--switch-tolerance=-1")
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("switch tolerance"));
 }

@@ -1,5 +1,7 @@
 //! Evaluation of a skill under perturbed starts (`planner skill eval`): closed-loop rollouts over
-//! the free-space point model from starts spread around each demonstrated start.
+//! the free-space point model from starts spread around each demonstrated start, each replaying
+//! the events of the demonstration it starts from (its state switches and carries; see
+//! [`crate::rollout`]).
 
 use std::collections::BTreeMap;
 
@@ -19,13 +21,17 @@ pub struct EvalConfig {
     pub seed: u64,
     /// Each start is a demonstrated start displaced uniformly within ±spread on each axis, m.
     pub spread: f64,
-    /// Tolerance and move limit of each rollout (its states and openness come from the demo).
+    /// Tolerances and move limit of each rollout (its states, openness and events come from
+    /// the demo).
     pub rollout: RolloutConfig,
+    /// Replay each demonstration's events (true); false holds the states and the reference
+    /// object fixed throughout.
+    pub replay: bool,
 }
 
 impl Default for EvalConfig {
     fn default() -> Self {
-        Self { starts: 100, seed: 0, spread: 0.10, rollout: RolloutConfig::default() }
+        Self { starts: 100, seed: 0, spread: 0.10, rollout: RolloutConfig::default(), replay: true }
     }
 }
 
@@ -60,6 +66,11 @@ pub struct EvalReport {
     pub success_rate: f64,
     /// ‖Δ − Δ_end‖ at the end of each rollout, m.
     pub final_error: Summary,
+    /// ‖pushed − demonstrated displacement‖ of the reference object at the end, m, over the
+    /// rollouts whose demonstration pushed it (NaN when none did).
+    pub object_error: Summary,
+    /// Rollouts that ended before every required event of their demonstration had fired.
+    pub events_missed: usize,
     /// Rollout path length / demonstrated path length.
     pub path_length_ratio: Summary,
     /// RMSE from the rollout's relation path to the demonstrated one, m (successful rollouts).
@@ -99,7 +110,8 @@ pub fn rmse_to_polyline(path: &[Vector3<f64>], reference: &[Vector3<f64>]) -> f6
 }
 
 /// Runs `config.starts` rollouts for each effect of the skill, each from a demonstrated start
-/// (taken in turn) displaced within ±spread, the reference object at the origin.
+/// (taken in turn) displaced within ±spread, the reference object at the origin, replaying that
+/// demonstration's events unless `config.replay` is false.
 pub fn evaluate(skill: &Skill, config: &EvalConfig) -> Result<Vec<EvalReport>, Error> {
     if !(config.spread >= 0.0 && config.spread.is_finite()) {
         return Err(Error::Config {
@@ -111,6 +123,7 @@ pub fn evaluate(skill: &Skill, config: &EvalConfig) -> Result<Vec<EvalReport>, E
     for effect in skill.effects() {
         let demos: Vec<_> = skill.demos().iter().filter(|d| d.effect == *effect).collect();
         let (mut errors, mut ratios, mut rmses, mut moves) = (vec![], vec![], vec![], vec![]);
+        let (mut object_errors, mut events_missed) = (vec![], 0);
         let mut stalls = BTreeMap::new();
         let (mut successes, mut move_limit, mut fallback_moves) = (0, 0, 0);
         for k in 0..config.starts {
@@ -129,10 +142,15 @@ pub fn evaluate(skill: &Skill, config: &EvalConfig) -> Result<Vec<EvalReport>, E
             let rollout_config = RolloutConfig {
                 states: demo.start_states.clone(),
                 openness: demo.start_openness,
+                events: if config.replay { demo.events.clone() } else { Vec::new() },
                 ..config.rollout.clone()
             };
             let report = rollout(skill, start, Vector3::zeros(), effect, &rollout_config)?;
             errors.push(report.final_error);
+            object_errors.extend(report.object_error);
+            if report.events_fired < report.events_required {
+                events_missed += 1;
+            }
             moves.push(report.moves.len() as f64);
             fallback_moves += report.fallback_moves();
             match &report.end {
@@ -157,6 +175,8 @@ pub fn evaluate(skill: &Skill, config: &EvalConfig) -> Result<Vec<EvalReport>, E
                 0.0
             },
             final_error: Summary::of(&errors),
+            object_error: Summary::of(&object_errors),
+            events_missed,
             path_length_ratio: Summary::of(&ratios),
             path_rmse: Summary::of(&rmses),
             moves: Summary::of(&moves),

@@ -9,6 +9,7 @@
 
 mod augmentation;
 mod config;
+mod demo_event;
 mod demonstration;
 mod demonstration_csv;
 mod demonstration_mcap;
@@ -26,6 +27,7 @@ mod translation;
 
 pub use augmentation::{GRIPPER_STATE, OPEN_THRESHOLD};
 pub use config::{SkillConfig, SkillConfigBuilder, VicinityConfig};
+pub use demo_event::{ALONG, DemoEvent, MOVED};
 pub use demonstration::{Demonstration, Sample};
 pub use demonstration_mcap::{
     BASE_FRAME, DEMO_FORMAT_VERSION, END_EFFECTOR_TOPIC, GRIPPER_TOPIC, METADATA_NAME,

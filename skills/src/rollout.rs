@@ -1,12 +1,27 @@
 //! A closed-loop rollout of a skill over a free-space point model (no simulator): the end-effector
-//! moves by exactly the inferred displacement, the reference object stays where it is unless a
-//! perturbation moves it. For tests and `planner skill eval`.
+//! moves by exactly the inferred displacement; the reference object stays where it is unless a
+//! perturbation moves it or a replayed [`DemoEvent`] has it carried. For tests and
+//! `planner skill eval`.
+//!
+//! Replaying a demonstration's events drives the world through the skill's phases the way the
+//! demonstration did: each event fires, in order, once the rollout reaches it (a state event or a
+//! carry's start when the relation Δ comes within [`RolloutConfig::switch_tolerance`] of the
+//! relation where the demonstration had it; a carry's end once the object has been carried as
+//! far as demonstrated, less [`RolloutConfig::object_tolerance`]). A carried (attached) object
+//! moves with the end-effector, move for move; a pushed one through a one-sided contact (see
+//! [`DemoEvent::CarryStart`]). The rollout succeeds once every event has fired and the effect is
+//! reached: the object displaced as demonstrated (within the object tolerance) when the
+//! demonstration pushed it (an executor stops at that effect, so what the demonstration did
+//! afterwards, such as backing off, is not required), else the relation at the demonstrated end
+//! (within [`RolloutConfig::tolerance`]). The transport of an attached object after it is
+//! attached is not required (its relation to the end-effector cannot change, so the
+//! relation-conditioned networks cannot steer it, and an executor stops at the attachment).
 
 use std::collections::BTreeMap;
 
 use nalgebra::Vector3;
 
-use crate::{Error, Movement, Observation, Skill, Stall};
+use crate::{DemoEvent, Error, Movement, Observation, Skill, Stall};
 
 /// A perturbation applied before the move of step `at` (0-based).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -26,12 +41,24 @@ pub struct RolloutConfig {
     pub tolerance: f64,
     /// The most inferred moves (60).
     pub max_moves: usize,
-    /// The high-level states observed at every step.
+    /// The high-level states observed at the start (and at every step, unless an event
+    /// changes them).
     pub states: BTreeMap<String, String>,
     /// The gripper openness at the start (100, open).
     pub openness: f64,
     /// Perturbations, applied in order.
     pub perturbations: Vec<Perturbation>,
+    /// A demonstration's events to replay, in order ([`DemoSummary::events`]; none: the
+    /// states stay fixed and the object is never carried).
+    ///
+    /// [`DemoSummary::events`]: crate::DemoSummary::events
+    pub events: Vec<DemoEvent>,
+    /// A state event or a carry's start fires within this of its relation, metres (0.02).
+    pub switch_tolerance: f64,
+    /// A carry ends this short of the demonstrated displacement, and the effect of a carry is
+    /// reached within this of it, metres (0.02: wider than half the longest fine move, so
+    /// that a push in a straight line cannot step over it).
+    pub object_tolerance: f64,
 }
 
 impl Default for RolloutConfig {
@@ -42,6 +69,9 @@ impl Default for RolloutConfig {
             states: BTreeMap::new(),
             openness: 100.0,
             perturbations: Vec::new(),
+            events: Vec::new(),
+            switch_tolerance: 0.02,
+            object_tolerance: 0.02,
         }
     }
 }
@@ -72,6 +102,14 @@ pub struct RolloutReport {
     pub final_error: f64,
     /// The demonstrated final relation Δ_end.
     pub target: Vector3<f64>,
+    /// How many of [`RolloutConfig::events`] fired.
+    pub events_fired: usize,
+    /// How many had to fire for success (all but the trailing end of an attached carry).
+    pub events_required: usize,
+    /// The displacement of the reference object by carrying (zero if never carried), metres.
+    pub carried: Vector3<f64>,
+    /// ‖carried − demonstrated displacement‖ when a push was replayed, metres.
+    pub object_error: Option<f64>,
 }
 
 impl RolloutReport {
@@ -97,10 +135,12 @@ impl RolloutReport {
 }
 
 /// Runs `skill` for `effect` from the end-effector at `start` with the reference object at
-/// `reference`, until the relation reaches the demonstrated end, the move limit, or a stall.
+/// `reference`, replaying [`RolloutConfig::events`], until the effect is reached (see the
+/// module documentation), the move limit, or a stall.
 ///
 /// # Errors
-/// The skill has no demonstration of `effect`, or the tolerance is not a finite number > 0.
+/// The skill has no demonstration of `effect`, the tolerance is not a finite number > 0, or a
+/// switch or object tolerance is not a finite number ≥ 0.
 pub fn rollout(
     skill: &Skill,
     start: Vector3<f64>,
@@ -118,6 +158,17 @@ pub fn rollout(
             reason: format!("the skill has no demonstration of `{effect}`"),
         });
     };
+    for (name, value) in [
+        ("switch tolerance", config.switch_tolerance),
+        ("object tolerance", config.object_tolerance),
+    ] {
+        if !(value >= 0.0 && value.is_finite()) {
+            return Err(Error::Config {
+                reason: format!("rollout {name} {value}, expected a finite length ≥ 0"),
+            });
+        }
+    }
+    let (required, demonstrated) = requirements(&config.events);
     let mut observation = Observation {
         end_effector: start,
         reference,
@@ -128,9 +179,26 @@ pub fn rollout(
     let mut references = vec![reference];
     let mut moves = Vec::new();
     let mut held = 0usize;
+    let mut fired = 0usize;
+    let mut carry: Option<Carry> = None;
+    let mut carried = Vector3::zeros();
+    // The end-effector's last move (zero before the first and while held).
+    let mut last_move = Vector3::zeros();
     let error = |o: &Observation| (o.end_effector - o.reference - target).norm();
     let end = loop {
-        if error(&observation) <= config.tolerance {
+        fired += replay(
+            &config.events[fired..],
+            &mut observation,
+            &mut carry,
+            &mut carried,
+            &last_move,
+            config,
+        );
+        let at_effect = match demonstrated {
+            Some(d) => (carried - d).norm() <= config.object_tolerance,
+            None => error(&observation) <= config.tolerance,
+        };
+        if fired >= required && at_effect {
             break RolloutEnd::Reached;
         }
         let step = moves.len();
@@ -149,10 +217,21 @@ pub fn rollout(
         }
         match skill.next_movement(&observation, effect) {
             Ok(m) => {
+                last_move = Vector3::zeros();
                 if held > 0 {
                     held -= 1;
                 } else {
+                    last_move = m.displacement;
                     observation.end_effector += m.displacement;
+                    if let Some(carry) = &carry {
+                        let moved = if carry.pushed {
+                            carry.object_motion(&observation, &m.displacement, config)
+                        } else {
+                            m.displacement
+                        };
+                        observation.reference += moved;
+                        carried += moved;
+                    }
                 }
                 observation.openness = m.openness;
                 moves.push(m);
@@ -163,5 +242,140 @@ pub fn rollout(
         references.push(observation.reference);
     };
     let final_error = error(&observation);
-    Ok(RolloutReport { path, reference: references, moves, end, final_error, target })
+    let object_error = demonstrated.map(|d| (carried - d).norm());
+    Ok(RolloutReport {
+        path,
+        reference: references,
+        moves,
+        end,
+        final_error,
+        target,
+        events_fired: fired,
+        events_required: required,
+        carried,
+        object_error,
+    })
+}
+
+/// How many of `events` must fire for success, and the displacement a push must achieve (the
+/// last pushed carry's). The transport of a carried (attached) object is not required: once
+/// attached the relation to it cannot change, so the relation-conditioned networks have
+/// nothing to steer it by, and an executor stops at the attachment (a grasp's `holding`); a
+/// trailing carry end of an attached carry is left out.
+fn requirements(events: &[DemoEvent]) -> (usize, Option<Vector3<f64>>) {
+    let mut pushed = false;
+    let mut demonstrated = None;
+    let mut required = events.len();
+    for (k, event) in events.iter().enumerate() {
+        match event {
+            DemoEvent::CarryStart { pushed: p, .. } => pushed = *p,
+            DemoEvent::CarryEnd { displacement } if pushed => demonstrated = Some(*displacement),
+            DemoEvent::CarryEnd { .. } if k + 1 == events.len() => required = k,
+            _ => {}
+        }
+    }
+    (required, demonstrated)
+}
+
+/// A replayed carry in progress.
+struct Carry {
+    /// The relation where the demonstration's carry started.
+    relation: Vector3<f64>,
+    /// The unit direction of the demonstrated displacement (zero if none).
+    direction: Vector3<f64>,
+    pushed: bool,
+}
+
+impl Carry {
+    /// How a pushed object moves once the end-effector is at its new place in `observation`
+    /// after moving by `last_move`:
+    /// a one-sided contact along the demonstrated direction a. The object advances just
+    /// enough that the relation's component along a does not pass the demonstrated contact's,
+    /// and only while the end-effector is within the switch tolerance of the contact across a
+    /// (else it has slipped off) and was not, before the move, past the object's centre plane
+    /// (on its far side); it never follows a retreat. (A carried object simply moves with
+    /// every move.)
+    fn object_motion(
+        &self,
+        observation: &Observation,
+        last_move: &Vector3<f64>,
+        config: &RolloutConfig,
+    ) -> Vector3<f64> {
+        let a = self.direction;
+        let relation = observation.end_effector - observation.reference;
+        let lateral = (relation - self.relation) - a * (relation - self.relation).dot(&a);
+        let advance = relation.dot(&a) - self.relation.dot(&a);
+        // In contact only on the object's near half: before the move the end-effector was not
+        // past the object's centre plane along a (the demonstrated contact distance past the
+        // contact), where it would be on the far side and not drive the object forwards.
+        let before = advance - last_move.dot(&a);
+        let depth = -self.relation.dot(&a);
+        if advance > 0.0 && before <= depth && lateral.norm() <= config.switch_tolerance {
+            a * advance
+        } else {
+            Vector3::zeros()
+        }
+    }
+}
+
+/// Fires the leading `events` whose trigger holds now; returns how many fired.
+fn replay(
+    events: &[DemoEvent],
+    observation: &mut Observation,
+    carry: &mut Option<Carry>,
+    carried: &mut Vector3<f64>,
+    last_move: &Vector3<f64>,
+    config: &RolloutConfig,
+) -> usize {
+    let mut fired = 0;
+    for (k, event) in events.iter().enumerate() {
+        let relation = observation.end_effector - observation.reference;
+        let near = |at: &Vector3<f64>| (relation - at).norm() <= config.switch_tolerance;
+        match event {
+            DemoEvent::States { relation: at, states } if near(at) => {
+                for (name, value) in states {
+                    observation.states.insert(name.clone(), value.clone());
+                }
+            }
+            DemoEvent::CarryStart { relation: at, pushed } => {
+                // The demonstrated displacement is the next carry end's.
+                let direction = events[k..]
+                    .iter()
+                    .find_map(|e| match e {
+                        DemoEvent::CarryEnd { displacement } => {
+                            Some(displacement.try_normalize(0.0).unwrap_or_else(Vector3::zeros))
+                        }
+                        _ => None,
+                    })
+                    .unwrap_or_else(Vector3::zeros);
+                let started = Carry { relation: *at, direction, pushed: *pushed };
+                // A push also starts when the end-effector has reached or crossed the contact
+                // in one move (it would have hit the object); the contact then resolves at once.
+                let moved = if *pushed {
+                    started.object_motion(observation, last_move, config)
+                } else {
+                    Vector3::zeros()
+                };
+                if !(near(at) || moved != Vector3::zeros()) {
+                    break;
+                }
+                observation.reference += moved;
+                *carried += moved;
+                *carry = Some(started);
+            }
+            DemoEvent::CarryEnd { displacement } if carry.is_some() => {
+                // Carried as far as demonstrated (along the demonstrated direction), less the
+                // tolerance.
+                let length = displacement.norm();
+                let along = if length > 0.0 { carried.dot(displacement) / length } else { 0.0 };
+                if along < length - config.object_tolerance {
+                    break;
+                }
+                *carry = None;
+            }
+            _ => break,
+        }
+        fired += 1;
+    }
+    fired
 }

@@ -8,12 +8,13 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::augmentation::{self, Context, GRIPPER_STATE, gripper_value};
+use crate::demo_event::demo_events;
 use crate::discretisation::{Bins, Spherical};
 use crate::network::{
     Blocks, CHILD_NAMES, Cpd, FIRST_STATE, Lookup, Network, NetworkKind, Variable,
 };
 use crate::structure;
-use crate::{Demonstration, Error, SkillConfig};
+use crate::{DemoEvent, Demonstration, Error, SkillConfig};
 
 /// What a skill knows about one source demonstration (kept in the skill file).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -28,10 +29,14 @@ pub struct DemoSummary {
     pub relation_path: Vec<Vector3<f64>>,
     /// The end-effector path length, metres.
     pub path_length: f64,
-    /// The conditioning states at the first sample.
+    /// The conditioning states the demonstration records at its first sample (the `gripper`
+    /// pseudo-state, when derived, is not among them: it follows the openness).
     pub start_states: BTreeMap<String, String>,
     /// The gripper openness at the first sample.
     pub start_openness: f64,
+    /// Where the states switched and the reference object was carried, in time order (what
+    /// an evaluation replays).
+    pub events: Vec<DemoEvent>,
 }
 
 impl DemoSummary {
@@ -452,12 +457,10 @@ fn summarise(demo: &Demonstration, reference: &str, states: &[String]) -> DemoSu
         path_length: path.windows(2).map(|w| (w[1] - w[0]).norm()).sum(),
         start_states: states
             .iter()
-            .filter_map(|name| {
-                augmentation::state_value(&demo.samples[0], name)
-                    .map(|v| (name.clone(), v.into_owned()))
-            })
+            .filter_map(|name| demo.samples[0].states.get(name).map(|v| (name.clone(), v.clone())))
             .collect(),
         start_openness: demo.samples[0].openness,
+        events: demo_events(demo, reference, states),
     }
 }
 

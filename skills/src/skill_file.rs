@@ -14,8 +14,9 @@ use crate::{Error, Skill, SkillConfig};
 
 /// The `format` field of every skill file.
 pub const SKILL_FORMAT: &str = "is2l-skill";
-/// The skill file format version this build writes and reads.
-pub const SKILL_FORMAT_VERSION: u32 = 1;
+/// The skill file format version this build writes and reads. 2: each demonstration's summary
+/// carries its events (state switches, carries) and only the start states it records.
+pub const SKILL_FORMAT_VERSION: u32 = 2;
 
 #[derive(Debug, Serialize, Deserialize)]
 struct Header {

@@ -1,6 +1,6 @@
-//! Synthetic demonstrations: seeded minimum-jerk reaches, grasps and pushes of a `croissant`, for
-//! tests, benchmarks and trying the CLI without a simulator. Every function takes a seed; the same
-//! seed gives the same demonstrations.
+//! Synthetic demonstrations: seeded minimum-jerk reaches, grasps, pushes of a `croissant` and its
+//! releases into a `pan`, for tests, benchmarks and trying the CLI without a simulator. Every
+//! function takes a seed; the same seed gives the same demonstrations.
 
 use std::collections::BTreeMap;
 
@@ -143,6 +143,60 @@ pub fn push_demos(count: usize, seed: u64) -> Vec<Demonstration> {
                 effect: "pushed_far".to_owned(),
                 samples,
                 origin: format!("synthetic-push-{k}"),
+            })
+        })
+        .collect()
+}
+
+/// Where the synthetic release puts the croissant: a pan (the release's reference object).
+pub const PAN: Vector3<f64> = Vector3::new(0.55, -0.20, 0.02);
+/// Where the release opens the gripper: end-effector − pan.
+pub const RELEASE: Vector3<f64> = Vector3::new(0.0, 0.0, 0.06);
+
+/// A release into the `pan`: carry the grasped croissant (3 cm below the end-effector) from
+/// within ±5 cm of [`START`] to [`RELEASE`] above the pan, open the gripper in place
+/// (`grasped` turns false once it is half open, and the croissant drops into the pan), then
+/// back off 10 cm upwards.
+pub fn release_demos(count: usize, seed: u64) -> Vec<Demonstration> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let held = Vector3::new(0.0, 0.0, -0.03);
+    let at = |t: f64, ee: Vector3<f64>, openness: f64, croissant: Vector3<f64>, grasped: bool| {
+        let mut s = sample(t, ee, openness, croissant, grasped);
+        s.objects.insert("pan".to_owned(), PAN);
+        s
+    };
+    (0..count)
+        .map(|k| {
+            let jitter = Vector3::new(
+                rng.random_range(-0.05..0.05),
+                rng.random_range(-0.05..0.05),
+                rng.random_range(-0.05..0.05),
+            );
+            let reach = reach(START + jitter, PAN + RELEASE - END, &mut rng);
+            let mut samples: Vec<Sample> = Vec::new();
+            let mut t = 0.0;
+            for &p in &reach {
+                samples.push(at(t, p, 0.0, p + held, true));
+                t += 0.05;
+            }
+            let release = PAN + RELEASE;
+            let dropped = PAN + Vector3::new(0.0, 0.0, 0.01);
+            for i in 1..=5 {
+                let openness = 20.0 * i as f64;
+                let grasped = openness < 50.0;
+                let croissant = if grasped { release + held } else { dropped };
+                samples.push(at(t, release, openness, croissant, grasped));
+                t += 0.05;
+            }
+            for i in 1..=20 {
+                let lift = Vector3::new(0.0, 0.0, 0.10 * min_jerk(i as f64 / 20.0));
+                samples.push(at(t, release + lift, 100.0, dropped, false));
+                t += 0.05;
+            }
+            valid(Demonstration {
+                effect: "released".to_owned(),
+                samples,
+                origin: format!("synthetic-release-{k}"),
             })
         })
         .collect()

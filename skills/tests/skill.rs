@@ -177,12 +177,12 @@ fn skill_file_errors_are_clear() {
     let (skill, demos) = reach_skill();
     let dir = tempfile::tempdir().expect("tempdir");
     let json = skill.to_json();
-    let path = dir.path().join("v2.json");
-    std::fs::write(&path, json.replacen("\"format_version\": 1", "\"format_version\": 2", 1))
+    let path = dir.path().join("v1.json");
+    std::fs::write(&path, json.replacen("\"format_version\": 2", "\"format_version\": 1", 1))
         .expect("write");
-    let err = Skill::load(&path).expect_err("version 2");
-    assert!(matches!(err, skills::Error::SkillVersion { found: 2, expected: 1, .. }), "{err}");
-    assert!(err.to_string().contains("v2.json"), "{err}");
+    let err = Skill::load(&path).expect_err("version 1");
+    assert!(matches!(err, skills::Error::SkillVersion { found: 1, expected: 2, .. }), "{err}");
+    assert!(err.to_string().contains("v1.json"), "{err}");
 
     let path = dir.path().join("cut.json");
     std::fs::write(&path, &json[..json.len() / 2]).expect("write");

@@ -41,6 +41,18 @@ pub struct EvalArgs {
     /// The most moves per rollout.
     #[arg(long, default_value_t = 60)]
     pub max_moves: usize,
+    /// A replayed state switch or carry start fires within this distance of the relation
+    /// where the demonstration had it, metres.
+    #[arg(long, default_value_t = 0.02, value_name = "METRES")]
+    pub switch_tolerance: f64,
+    /// A replayed carry ends, and its effect counts as reached, within this distance of the
+    /// demonstrated displacement of the reference object, metres.
+    #[arg(long, default_value_t = 0.02, value_name = "METRES")]
+    pub object_tolerance: f64,
+    /// Hold the high-level states and the reference object fixed instead of replaying each
+    /// demonstration's state switches and carries.
+    #[arg(long)]
+    pub no_replay: bool,
     /// Exit 1 when an effect's success rate is below this fraction.
     #[arg(long, value_name = "RATE")]
     pub min_success: Option<f64>,
@@ -214,8 +226,11 @@ fn eval(args: &EvalArgs) -> CommandResult {
         rollout: RolloutConfig {
             tolerance: args.tolerance,
             max_moves: args.max_moves,
+            switch_tolerance: args.switch_tolerance,
+            object_tolerance: args.object_tolerance,
             ..RolloutConfig::default()
         },
+        replay: !args.no_replay,
     };
     let reports = skills::evaluate(&skill, &config).map_err(skill_failure)?;
     if args.json {
@@ -238,6 +253,19 @@ fn eval(args: &EvalArgs) -> CommandResult {
                 r.stalls.values().sum::<usize>(),
                 r.fallback_moves
             );
+            if r.object_error.max.is_finite() {
+                println!(
+                    "  pushed object: displacement error median {:.2} cm, max {:.2} cm",
+                    100.0 * r.object_error.median,
+                    100.0 * r.object_error.max
+                );
+            }
+            if r.events_missed > 0 {
+                println!(
+                    "  {} rollouts ended before their demo's state switches and pushes had all happened",
+                    r.events_missed
+                );
+            }
             for (reason, count) in &r.stalls {
                 println!("  stalled {count}×: {reason}");
             }

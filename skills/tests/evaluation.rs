@@ -1,0 +1,175 @@
+//! The evaluation's point model replays what the demonstrations did to the world: a release's
+//! state switch and a push's carried object (synthetic demonstrations).
+
+mod common;
+
+use common::*;
+use nalgebra::Vector3;
+use skills::{DemoEvent, EvalConfig, RolloutConfig, Skill, SkillConfig, evaluate, rollout};
+
+fn release_skill() -> Skill {
+    let demos = release_demos(4, 21);
+    let config = SkillConfig::builder("pan").states(["grasped"]).build().expect("config");
+    Skill::learn(&demos, &config).expect("learn")
+}
+
+/// The synthetic pushes, each ending with a 3 cm back-off from the object (as the simulator's
+/// teacher does): a push that ends in contact has its end relation at the contact, where the
+/// skill's clamp to the end relation shortens every push to nothing.
+fn push_skill() -> Skill {
+    let mut demos = push_demos(5, 4);
+    for demo in &mut demos {
+        let last = demo.samples.last().cloned().expect("samples");
+        for i in 1..=10 {
+            let mut s = last.clone();
+            s.t = last.t + 0.05 * i as f64;
+            s.end_effector.x -= 0.03 * f64::from(i) / 10.0;
+            demo.samples.push(s);
+        }
+    }
+    let config = SkillConfig::builder("croissant").states(["grasped"]).build().expect("config");
+    Skill::learn(&demos, &config).expect("learn")
+}
+
+fn rate(skill: &Skill, replay: bool) -> (f64, skills::EvalReport) {
+    let config = EvalConfig { starts: 60, seed: 5, replay, ..EvalConfig::default() };
+    let report = evaluate(skill, &config).expect("evaluate").remove(0);
+    (report.success_rate, report)
+}
+
+#[test]
+fn a_release_records_where_its_state_switched() {
+    let skill = release_skill();
+    for demo in skill.demos() {
+        let [DemoEvent::States { relation, states }] = demo.events.as_slice() else {
+            panic!("{}: {:?}", demo.origin, demo.events);
+        };
+        assert!((relation - RELEASE).norm() < 1e-9, "{relation:?}");
+        assert_eq!(states.get("grasped").map(String::as_str), Some("false"));
+        // The croissant is not the reference: nothing is carried.
+        assert_eq!(demo.start_states.get("grasped").map(String::as_str), Some("true"));
+    }
+}
+
+#[test]
+fn a_release_succeeds_once_its_state_switch_is_replayed() {
+    let skill = release_skill();
+    let (replayed, report) = rate(&skill, true);
+    assert!(replayed >= 0.95, "{report:?}");
+    assert_eq!(report.events_missed, 0, "{report:?}");
+    // Held at grasped = true, the skill only knows the way down: it never backs off.
+    let (fixed, report) = rate(&skill, false);
+    assert!(fixed <= 0.5, "{report:?}");
+}
+
+#[test]
+fn a_release_rollout_switches_the_state_at_the_demonstrated_relation() {
+    let skill = release_skill();
+    let demo = &skill.demos()[0];
+    let config = RolloutConfig {
+        states: demo.start_states.clone(),
+        openness: demo.start_openness,
+        events: demo.events.clone(),
+        ..RolloutConfig::default()
+    };
+    let start = demo.relation_path[0] + PAN;
+    let report = rollout(&skill, start, PAN, "released", &config).expect("rollout");
+    assert!(report.succeeded(), "{:?}", report.end);
+    assert_eq!(report.events_fired, 1);
+    // It passed by the release point, then backed off upwards to the demonstrated end.
+    let nearest = report.relation_path().iter().map(|r| (r - RELEASE).norm()).fold(1.0, f64::min);
+    assert!(nearest <= config.switch_tolerance, "{nearest}");
+    assert!(report.final_error <= config.tolerance);
+    assert_eq!(report.carried, Vector3::zeros());
+}
+
+#[test]
+fn a_push_records_its_carried_object() {
+    let skill = push_skill();
+    for demo in skill.demos() {
+        let [DemoEvent::CarryStart { relation, pushed }, DemoEvent::CarryEnd { displacement }] =
+            demo.events.as_slice()
+        else {
+            panic!("{}: {:?}", demo.origin, demo.events);
+        };
+        assert!(*pushed, "the object lay ahead of the end-effector");
+        assert!((relation - Vector3::new(-0.05, 0.0, -0.04)).norm() < 0.01, "{relation:?}");
+        assert!((displacement - Vector3::new(0.15, 0.0, 0.0)).norm() < 1e-9, "{displacement:?}");
+    }
+}
+
+#[test]
+fn a_push_moves_the_object_as_demonstrated() {
+    let skill = push_skill();
+    // Starts within ±10 cm of a contact 6 cm from the object's centre: some pass beside or
+    // through the object and never touch it.
+    let (replayed, report) = rate(&skill, true);
+    assert!(replayed >= 0.65, "{report:?}");
+    assert!(report.object_error.median <= 0.02, "{report:?}");
+    // Held fixed, the object is never pushed: success would only mean touching it (the
+    // demonstration ends in contact), and nothing is measured of the push.
+    let (_, report) = rate(&skill, false);
+    assert!(report.object_error.median.is_nan(), "{report:?}");
+
+    // From each demonstrated start, whether or not the push gets there: the object moves only
+    // forwards along the demonstrated push, only while the end-effector is at the contact, and
+    // as far as demonstrated in the rollouts that succeed.
+    for demo in skill.demos() {
+        let config = RolloutConfig {
+            states: demo.start_states.clone(),
+            events: demo.events.clone(),
+            ..RolloutConfig::default()
+        };
+        let start = demo.relation_path[0] + OBJECT;
+        let report = rollout(&skill, start, OBJECT, "pushed_far", &config).expect("rollout");
+        let moved = report.reference.last().copied().expect("path") - OBJECT;
+        assert_eq!(moved, report.carried);
+        if report.succeeded() {
+            assert!((moved - Vector3::new(0.15, 0.0, 0.0)).norm() <= 0.02, "{moved:?}");
+        }
+        for (pair, path) in report.reference.windows(2).zip(report.path.windows(2)) {
+            let step = pair[1] - pair[0];
+            assert!(step.x >= 0.0 && step.y == 0.0 && step.z == 0.0, "{step:?}");
+            if step.x > 0.0 {
+                let relation = path[1] - pair[1];
+                assert!(
+                    (relation - Vector3::new(-0.05, 0.0, -0.04)).norm() <= 0.03,
+                    "{relation:?}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn a_grasped_object_is_carried_not_pushed() {
+    let demos = grasp_demos(3, 3);
+    let config = SkillConfig::builder("croissant").states(["grasped"]).build().expect("config");
+    let skill = Skill::learn(&demos, &config).expect("learn");
+    for demo in skill.demos() {
+        let kinds: Vec<&str> = demo
+            .events
+            .iter()
+            .map(|e| match e {
+                DemoEvent::States { .. } => "states",
+                DemoEvent::CarryStart { pushed: true, .. } => "push",
+                DemoEvent::CarryStart { pushed: false, .. } => "carry",
+                DemoEvent::CarryEnd { .. } => "end",
+                _ => "other",
+            })
+            .collect();
+        assert_eq!(kinds, ["states", "carry", "end"], "{}", demo.origin);
+    }
+}
+
+#[test]
+fn bad_tolerances_are_refused() {
+    let skill = push_skill();
+    for config in [
+        RolloutConfig { switch_tolerance: -0.01, ..RolloutConfig::default() },
+        RolloutConfig { object_tolerance: f64::NAN, ..RolloutConfig::default() },
+    ] {
+        let err = rollout(&skill, START, OBJECT, "pushed_far", &config).expect_err("refused");
+        assert!(err.to_string().contains("tolerance"), "{err}");
+    }
+}
