@@ -5,7 +5,10 @@
 ; - `release` into a pan needs its stove lit (the pan is preheated), so the button is pressed first;
 ; - `press-off` cools any food left in a pan on that stove (conditional effect), so the croissant is
 ;   taken back to the dish before the stove is switched off;
-; - `heat` stands for waiting, hands off, until the food is hot in a container on a lit stove.
+; - `heat` stands for waiting, hands off, until the food is hot in a container on a lit stove;
+; - `pick` takes food that lies in no container (knocked onto a stove or the table): it is only
+;   applicable then, so it never competes with `grasp` in the paper's plan, and it makes a
+;   croissant moved out of its dish recoverable.
 (define (domain kitchen)
   (:requirements :strips :typing :negative-preconditions :disjunctive-preconditions
                  :conditional-effects :universal-preconditions)
@@ -37,6 +40,11 @@
     :parameters (?f - food ?c - container)
     :precondition (and (in ?f ?c) (hand-empty))
     :effect (and (holding ?f) (not (in ?f ?c)) (not (hand-empty))))
+
+  (:action pick
+    :parameters (?f - food)
+    :precondition (and (hand-empty) (forall (?c - container) (not (in ?f ?c))))
+    :effect (and (holding ?f) (not (hand-empty))))
 
   (:action release
     :parameters (?f - food ?c - container ?s - stove)

@@ -104,6 +104,23 @@ domain:
     - add: holding ?f
     - delete: in ?f ?c
     - delete: hand-empty
+  - name: pick
+    parameters:
+    - name: ?f
+      type: food
+    precondition:
+      and:
+      - atom: hand-empty
+      - forall:
+          variables:
+          - name: ?c
+            type: container
+          condition:
+            not:
+              atom: in ?f ?c
+    effect:
+    - add: holding ?f
+    - delete: hand-empty
   - name: release
     parameters:
     - name: ?f

@@ -35,6 +35,16 @@ actions:
       grasped: "(holding ?f)"
       temperature: { attribute: temperature, of: f }
     start: random
+  # Food lying in no container (knocked onto a stove or the table) is taken from above as from
+  # the dish: the same skill and demonstrations, δ measured to the food wherever it lies.
+  pick:
+    skill: grasp
+    reference: f
+    effect: from-dish
+    states:
+      grasped: "(holding ?f)"
+      temperature: { attribute: temperature, of: f }
+    start: random
   release:
     skill: release
     reference: c

@@ -13,6 +13,7 @@ mod error;
 mod executor;
 mod experiment;
 mod facts;
+mod guard;
 mod monitor;
 mod observer;
 mod perception;

@@ -5,7 +5,9 @@ use std::collections::BTreeSet;
 use std::fmt;
 use std::time::Duration;
 
-use planner::{Domain, GroundAtom, Limits, Outcome, Problem, SearchConfig, State, Task};
+use planner::{
+    Atom, Condition, Domain, GroundAtom, Limits, Outcome, Problem, SearchConfig, State, Task, Term,
+};
 
 use crate::facts::{Fact, FactSet, format_facts};
 
@@ -71,6 +73,15 @@ fn atom(fact: &Fact) -> GroundAtom {
 
 fn fact(atom: &GroundAtom) -> Fact {
     Fact { predicate: atom.predicate.clone(), args: atom.args.clone() }
+}
+
+/// A step the executor will not take again in one state: its skill found no data for the
+/// high-level states of that state (a grasp of a still-cold croissant out of the pan), and the
+/// same state would give the same answer.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub(crate) struct Ban {
+    pub step: Step,
+    pub facts: FactSet,
 }
 
 /// Grounds observed facts: keeps a task whose static atoms match them, grounding again (from the
@@ -177,6 +188,56 @@ impl Monitor {
         Ok(())
     }
 
+    /// A plan from the observed facts to the goal in which no banned step is taken in the state
+    /// it was banned in; `Err` when there is none (then plan without the bans, if any are left
+    /// worth trying).
+    ///
+    /// The bans become preconditions: each banned action schema gets
+    /// `(not (and (= ?p arg) … <the banned state's fluent atoms, true or negated>))`, and the
+    /// problem is grounded again from the observed facts.
+    pub(crate) fn plan_avoiding(&self, facts: &FactSet, bans: &[Ban]) -> Result<Vec<Step>, String> {
+        if bans.is_empty() {
+            return self.plan(facts);
+        }
+        let mut domain = self.domain.clone();
+        for ban in bans {
+            let Some(action) = domain.actions.iter_mut().find(|a| a.name == ban.step.name) else {
+                continue;
+            };
+            let mut parts: Vec<Condition> = action
+                .parameters
+                .iter()
+                .zip(&ban.step.args)
+                .map(|(p, arg)| Condition::Equals {
+                    left: Term::Variable(p.name.clone()),
+                    right: Term::Constant(arg.clone()),
+                    span: Default::default(),
+                })
+                .collect();
+            for fluent in self.task.atoms() {
+                let atom = Condition::Atom(Atom::new(
+                    fluent.predicate.clone(),
+                    fluent.args.iter().map(|a| Term::Constant(a.clone())).collect(),
+                ));
+                parts.push(if ban.facts.contains(&fact(fluent)) {
+                    atom
+                } else {
+                    Condition::Not(Box::new(atom))
+                });
+            }
+            let banned = Condition::Not(Box::new(Condition::And(parts)));
+            let original = std::mem::replace(&mut action.precondition, Condition::True);
+            action.precondition = match original {
+                Condition::True => Condition::And(vec![banned]),
+                other => Condition::And(vec![other, banned]),
+            };
+        }
+        let atoms: Vec<GroundAtom> = facts.iter().map(atom).collect();
+        let (task, _) = planner::ground_with_init(&domain, &self.problem, &atoms)
+            .map_err(|e| format!("grounding the observed facts failed: {e}"))?;
+        self.search(&task)
+    }
+
     /// A plan from the observed facts to the goal.
     pub(crate) fn plan(&self, facts: &FactSet) -> Result<Vec<Step>, String> {
         let (task, _) = self.ground(facts)?;
@@ -187,8 +248,12 @@ impl Monitor {
             }
             std::borrow::Cow::Owned(t) => t,
         };
+        self.search(&task)
+    }
+
+    fn search(&self, task: &Task) -> Result<Vec<Step>, String> {
         let limits = Limits::new().with_timeout(self.timeout);
-        let result = planner::search(&task, &self.search, &limits);
+        let result = planner::search(task, &self.search, &limits);
         match result.outcome {
             Outcome::Solved(plan) => Ok(plan
                 .steps

@@ -23,7 +23,8 @@ pub struct RunStart<'a> {
 pub struct MovementRecord {
     /// The action it serves, `(grasp croissant dish)`.
     pub action: String,
-    /// Which network answered (`coarse`, `fine`), or `wait` / `start-pose` for moves the
+    /// Which network answered (`coarse`, `fine`), `rim-guard` when the rim guard replaced its
+    /// movement (see the executor's guard module), or `wait` / `start-pose` for moves the
     /// executor makes itself.
     pub network: String,
     /// Whether the answer came from pooled neighbouring relation bins.

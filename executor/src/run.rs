@@ -14,7 +14,7 @@ use crate::binding::{Binding, BindingKind, StartPose};
 use crate::error::{Error, Result};
 use crate::executor::Executor;
 use crate::facts::FactSet;
-use crate::monitor::{Effects, Step};
+use crate::monitor::{Ban, Effects, Step};
 use crate::observer::{MovementRecord, RunObserver, RunStart};
 use crate::report::{ActionReport, Outcome, PerturbationReport, Replan, RunReport};
 use crate::world_view::WorldView;
@@ -92,6 +92,14 @@ impl Progress {
 struct Attempt {
     outcome: Outcome,
     reason: Option<String>,
+    /// The skill had no data for the high-level states: the same state would stall it again.
+    no_data: bool,
+}
+
+impl Attempt {
+    fn new(outcome: Outcome, reason: Option<String>) -> Self {
+        Self { outcome, reason, no_data: false }
+    }
 }
 
 /// One run in progress.
@@ -110,6 +118,8 @@ struct Run<'a> {
     observer: &'a mut dyn RunObserver,
     /// Reused buffers for the skill's observation.
     states: BTreeMap<String, String>,
+    /// Steps whose skill found no data in a state, not to be planned again in it.
+    bans: Vec<Ban>,
 }
 
 impl Executor {
@@ -163,6 +173,7 @@ impl Executor {
             steps: 0,
             observer,
             states: BTreeMap::new(),
+            bans: Vec::new(),
         };
         run.execute(forced)
     }
@@ -210,10 +221,7 @@ impl Run<'_> {
                             0,
                             0,
                             0,
-                            Attempt {
-                                outcome: Outcome::PreconditionFailed,
-                                reason: Some(why.clone()),
-                            },
+                            Attempt::new(Outcome::PreconditionFailed, Some(why.clone())),
                         );
                         why
                     }
@@ -233,7 +241,13 @@ impl Run<'_> {
                 );
             }
             let time = self.time();
-            match self.exec.monitor.plan(&self.facts) {
+            // Avoid what stalled for want of data; if nothing else reaches the goal, try anyway.
+            let planned = match self.exec.monitor.plan_avoiding(&self.facts, &self.bans) {
+                Ok(plan) => Ok(plan),
+                Err(_) if !self.bans.is_empty() => self.exec.monitor.plan(&self.facts),
+                Err(why) => Err(why),
+            };
+            match planned {
                 Ok(plan) => {
                     let replan = Replan {
                         cause,
@@ -411,8 +425,11 @@ impl Run<'_> {
             self.view.refresh(&mut self.world);
             self.step(&Command::new(d, openness), action, Some(&record));
             steps += 1;
-            if self.world.end_effector().position() == at && d.norm() > 1e-6 {
-                break; // blocked (reach limit or held): start from here
+            // Blocked by the reach limit: start from here. Held still by someone (a temporal
+            // perturbation): wait it out, as the arm's controller feels the hold.
+            let held = self.world.time() < self.world.end_effector().held_until();
+            if self.world.end_effector().position() == at && d.norm() > 1e-6 && !held {
+                break;
             }
         }
         steps
@@ -439,7 +456,7 @@ impl Run<'_> {
                 0,
                 0,
                 0,
-                Attempt { outcome: Outcome::PreconditionFailed, reason: Some(why.clone()) },
+                Attempt::new(Outcome::PreconditionFailed, Some(why.clone())),
             );
             return Some(why);
         };
@@ -460,6 +477,9 @@ impl Run<'_> {
             self.cycle(binding, step, effects, rest, check_goal, index);
         steps += more;
         self.world.set_phase(None);
+        if attempt.no_data {
+            self.bans.push(Ban { step: step.clone(), facts: self.facts.clone() });
+        }
         let cause = match attempt.outcome {
             Outcome::Done => None,
             outcome => {
@@ -494,7 +514,7 @@ impl Run<'_> {
                     _ => {
                         let why =
                             format!("{label}: the binding's skill, reference or effect is missing");
-                        return (Attempt { outcome: Outcome::Stalled, reason: Some(why) }, 0, 0, 0);
+                        return (Attempt::new(Outcome::Stalled, Some(why)), 0, 0, 0);
                     }
                 }
             }
@@ -516,12 +536,7 @@ impl Run<'_> {
         loop {
             if changed {
                 if effects.hold_in(&self.facts) {
-                    return (
-                        Attempt { outcome: Outcome::Done, reason: None },
-                        movements,
-                        fallback,
-                        steps,
-                    );
+                    return (Attempt::new(Outcome::Done, None), movements, fallback, steps);
                 }
                 let expected = effects.applied_to(&self.facts);
                 violation = match self.exec.monitor.check_rest(&expected, rest, check_goal) {
@@ -533,12 +548,10 @@ impl Run<'_> {
             if let Some((since, why)) = &violation
                 && now - since >= SETTLE
             {
-                let attempt = Attempt {
-                    outcome: Outcome::Interrupted,
-                    reason: Some(format!(
-                        "the observed facts left what the rest of the plan needs: {why}"
-                    )),
-                };
+                let attempt = Attempt::new(
+                    Outcome::Interrupted,
+                    Some(format!("the observed facts left what the rest of the plan needs: {why}")),
+                );
                 return (attempt, movements, fallback, steps);
             }
             if now - start > binding.timeout {
@@ -547,21 +560,11 @@ impl Run<'_> {
                     binding.timeout,
                     effects.missing(&self.facts)
                 );
-                return (
-                    Attempt { outcome: Outcome::TimedOut, reason: Some(why) },
-                    movements,
-                    fallback,
-                    steps,
-                );
+                return (Attempt::new(Outcome::TimedOut, Some(why)), movements, fallback, steps);
             }
             if skill_parts.is_some() && now - progress.since > binding.patience {
                 let why = format!("no progress for {} s", binding.patience);
-                return (
-                    Attempt { outcome: Outcome::Stalled, reason: Some(why) },
-                    movements,
-                    fallback,
-                    steps,
-                );
+                return (Attempt::new(Outcome::Stalled, Some(why)), movements, fallback, steps);
             }
             let snapshot = self.view.snapshot();
             if gripper_target.is_some_and(|t| (snapshot.openness - t).abs() < 0.5) {
@@ -574,7 +577,7 @@ impl Run<'_> {
                     let Some(reference_pos) = snapshot.object(reference).map(|o| o.position) else {
                         let why = format!("the reference object `{reference}` is not observed");
                         return (
-                            Attempt { outcome: Outcome::Stalled, reason: Some(why) },
+                            Attempt::new(Outcome::Stalled, Some(why)),
                             movements,
                             fallback,
                             steps,
@@ -592,8 +595,10 @@ impl Run<'_> {
                     match answer {
                         Err(stall) => {
                             let why = format!("the skill inferred no movement: {stall}");
+                            // Only the relation state depends on where the arm happens to be.
+                            let no_data = !matches!(stall, skills::Stall::UnseenRelation { .. });
                             return (
-                                Attempt { outcome: Outcome::Stalled, reason: Some(why) },
+                                Attempt { no_data, ..Attempt::new(Outcome::Stalled, Some(why)) },
                                 movements,
                                 fallback,
                                 steps,
@@ -621,14 +626,26 @@ impl Run<'_> {
                                 progress.reset(now);
                                 gripper_target = Some(m.openness);
                             }
+                            let robot = self.exec.scene.robot();
+                            let max_step = robot.speed_limit * self.world.time_step();
+                            let guarded = crate::guard::keep_clear_of_rims(
+                                snapshot,
+                                robot.radius,
+                                max_step,
+                                m.displacement,
+                            );
+                            let (displacement, network) = match guarded {
+                                Some(d) => (d, "rim-guard".to_string()),
+                                None => (m.displacement, m.network.to_string()),
+                            };
                             let record = MovementRecord {
                                 action: label.clone(),
-                                network: m.network.to_string(),
+                                network,
                                 fallback: m.fallback.is_some(),
-                                displacement: m.displacement.into(),
+                                displacement: displacement.into(),
                                 openness: m.openness,
                             };
-                            (Command::new(m.displacement, m.openness), Some(record))
+                            (Command::new(displacement, m.openness), Some(record))
                         }
                     }
                 }

@@ -88,7 +88,7 @@ fn maze_files_parse_and_check() {
 fn kitchen_vocabulary_is_what_the_executor_binds() {
     let domain = planner::load_domain(&domains_dir().join("kitchen/domain.pddl")).expect("kitchen");
     let actions: Vec<&str> = domain.actions.iter().map(|a| a.name.as_str()).collect();
-    assert_eq!(actions, ["press-on", "press-off", "grasp", "release", "heat"]);
+    assert_eq!(actions, ["press-on", "press-off", "grasp", "pick", "release", "heat"]);
     let predicates: Vec<&str> = domain.predicates.iter().map(|p| p.name.as_str()).collect();
     assert_eq!(
         predicates,

@@ -33,9 +33,10 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
 use crate::event::Event;
-use crate::object::{Kind, Object, ObjectId};
+use crate::object::{Kind, Object, ObjectId, Support};
 use crate::rules::reach::clip_to_reach;
 use crate::scene::Scene;
+use crate::shape::Shape;
 use crate::world::World;
 
 /// Where a moved object is put.
@@ -233,9 +234,19 @@ impl Schedule {
     }
 
     /// A schedule drawn from `seed`: `count` perturbations at sorted random times, each one of
-    /// moving a food or container onto a random stove, displacing the end-effector (up to
-    /// `max_displacement`), holding it still (0.5–2 s), switching a random stove, or setting the
-    /// noise (0–5 mm). Kinds the scene has no objects for are not drawn.
+    ///
+    /// - moving an object: a food or block onto a random stove or to a random point of the
+    ///   scene's start region (on what lies there); a **container within its support**: to a
+    ///   random point within 60% of the radius of what it stands on in the scene (its stove),
+    ///   or slid up to 5 cm when it stands on the table;
+    /// - displacing the end-effector (up to `max_displacement`), holding it still (0.5–2 s),
+    ///   switching a random stove, or setting the noise (0–5 mm).
+    ///
+    /// Containers stay on their support because nothing in the world can carry one back: the
+    /// gripper grasps food only and a pushed container is stopped by the stoves' edges, so a pan
+    /// knocked off its stove would make the task unrecoverable by construction rather than test
+    /// the executor (food knocked out of its container can be picked up again). Kinds the scene
+    /// has no objects for are not drawn.
     pub fn random(scene: &Scene, seed: u64, spec: &RandomPerturbations) -> Schedule {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let ids = |kinds: &[Kind]| -> Vec<ObjectId> {
@@ -260,7 +271,10 @@ impl Schedule {
                 match rng.random_range(0..5) {
                     0 if !movable.is_empty() => {
                         let object = movable[rng.random_range(0..movable.len())];
-                        let to = if !stoves.is_empty() && rng.random_bool(0.5) {
+                        let o = &scene.objects()[object.index()];
+                        let to = if o.kind() == Kind::Container {
+                            within_support(scene, o, &mut rng)
+                        } else if !stoves.is_empty() && rng.random_bool(0.5) {
                             Placement::Onto(stoves[rng.random_range(0..stoves.len())])
                         } else {
                             Placement::At(Vector2::new(
@@ -420,6 +434,29 @@ impl Schedule {
             s.push(trigger, perturbation);
         }
         Ok(s)
+    }
+}
+
+/// Where a random move puts a container: a random point within 60% of the supporting radius of
+/// what it stands on in the scene (so it stays there), or a slide of up to 5 cm on the table.
+fn within_support(scene: &Scene, container: &Object, rng: &mut ChaCha8Rng) -> Placement {
+    let mut in_disc = |radius: f64| {
+        // Uniform over the disc: the square root of a uniform radius fraction.
+        let r = radius * rng.random_range(0.0..=1.0f64).sqrt();
+        let angle = rng.random_range(-std::f64::consts::PI..=std::f64::consts::PI);
+        Vector2::new(r * angle.cos(), r * angle.sin())
+    };
+    match container.support() {
+        Support::Object(s) => {
+            let base = &scene.objects()[s.index()];
+            let radius = match *base.shape() {
+                Shape::Cylinder { radius, .. } | Shape::Button { radius, .. } => radius,
+                Shape::Container { radius, wall, .. } => radius - wall,
+                Shape::Box { size } => size[0].min(size[1]) / 2.0,
+            };
+            Placement::At(base.xy() + in_disc(0.6 * radius))
+        }
+        _ => Placement::Shift(in_disc(0.05)),
     }
 }
 

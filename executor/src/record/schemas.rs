@@ -204,7 +204,10 @@ pub fn movement() -> Value {
         json!({
             "timestamp": time("time"),
             "action": string(),
-            "network": { "type": "string", "enum": ["coarse", "fine", "wait", "start-pose"] },
+            "network": {
+                "type": "string",
+                "enum": ["coarse", "fine", "wait", "start-pose", "rim-guard"]
+            },
             "fallback": { "type": "boolean" },
             "displacement": vector3("is2l.Vector3"),
             "openness": { "type": "number", "minimum": 0, "maximum": 100 }
