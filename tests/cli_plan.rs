@@ -1,5 +1,6 @@
 //! `planner plan`: every exit code (0 plan, 11 unsolvable, 12 incomplete, 22 out of memory,
-//! 23 out of time, 31 bad input, 34 unsupported, 36 bad flags), the IPC and JSON outputs, -o.
+//! 23 out of time, 31 bad input, 34 unsupported, 36 bad flags), the IPC and JSON outputs, -o,
+//! and goals with `or`, `exists` and `imply`.
 
 use std::path::{Path, PathBuf};
 
@@ -147,16 +148,72 @@ fn bad_input_exits_31() {
 }
 
 #[test]
-fn unsupported_goal_exits_34() {
+fn unsupported_requirement_exits_34() {
     let dir = tempfile::tempdir().expect("a temporary folder");
-    let p = kitchen_problem(dir.path(), "(or (hot croissant) (lit stove1))");
+    let domain = dir.path().join("domain.pddl");
+    std::fs::write(&domain, "(define (domain d)\n  (:requirements :strips :durative-actions))\n")
+        .expect("writes");
+    let problem = dir.path().join("p.pddl");
+    std::fs::write(&problem, "(define (problem p) (:domain d) (:init) (:goal (and)))").expect("w");
     planner()
         .args(["plan", "--domain"])
-        .arg(repo(KITCHEN_DOMAIN))
-        .arg(&p)
+        .arg(&domain)
+        .arg(&problem)
         .assert()
         .code(34)
-        .stderr(predicate::str::contains("disjunctive goal"));
+        .stderr(predicate::str::contains(":durative-actions"));
+}
+
+#[test]
+fn disjunctive_and_existential_goals_plan_and_validate() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    // (goal, cheapest plan's length): one way to satisfy each goal is cheaper than the others.
+    let goals = [
+        ("(or (and (hot croissant) (in croissant dish)) (holding croissant))", 1),
+        ("(exists (?c - container) (and (in croissant ?c) (not (= ?c dish))))", 3),
+        ("(imply (in croissant dish) (lit stove4))", 1),
+        ("(or (in croissant dish) (hot croissant))", 0),
+    ];
+    for (goal, steps) in goals {
+        let problem = kitchen_problem(dir.path(), goal);
+        for flags in [&[][..], &["--optimal"], &["--search", "bfs"]] {
+            let plan = dir.path().join("plan.txt");
+            planner()
+                .args(["plan", "--domain"])
+                .arg(repo(KITCHEN_DOMAIN))
+                .arg(&problem)
+                .args(flags)
+                .arg("-o")
+                .arg(&plan)
+                .assert()
+                .code(0);
+            let text = std::fs::read_to_string(&plan).expect("the plan file");
+            let lines = text.lines().filter(|l| l.starts_with('(')).count();
+            if !flags.is_empty() {
+                // Optimal and breadth-first plans are shortest (unit costs).
+                assert_eq!(lines, steps, "{goal} {flags:?}:\n{text}");
+            }
+            assert!(!text.contains("goal"), "no artificial goal step: {text}");
+            assert!(text.contains(&format!("; cost = {lines} (unit cost)")), "{text}");
+            planner()
+                .args(["validate", "--domain"])
+                .arg(repo(KITCHEN_DOMAIN))
+                .arg(&problem)
+                .arg(&plan)
+                .assert()
+                .code(0);
+        }
+    }
+}
+
+#[test]
+fn an_unreachable_disjunctive_goal_exits_11() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    // The dish never stands on stove4, and the button lights only stove4.
+    let goal =
+        "(or (on-stove dish stove4) (exists (?s - stove) (and (lit ?s) (not (= ?s stove4)))))";
+    let problem = kitchen_problem(dir.path(), goal);
+    planner().args(["plan", "--domain"]).arg(repo(KITCHEN_DOMAIN)).arg(&problem).assert().code(11);
 }
 
 #[test]

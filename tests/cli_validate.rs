@@ -128,3 +128,34 @@ fn adl_and_cost_plans_validate() {
         planner().arg("validate").arg(repo(problem)).arg(&plan).assert().code(0);
     }
 }
+
+#[test]
+fn disjunctive_and_existential_goals_are_checked() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let problem = dir.path().join("p.pddl");
+    std::fs::write(
+        &problem,
+        "(define (problem p) (:domain kitchen)
+           (:objects croissant - food dish pan - container stove1 stove4 - stove button - button)
+           (:init (in croissant dish) (hand-empty) (on-stove dish stove1) (on-stove pan stove4)
+                  (controls button stove4) (cookware pan))
+           (:goal (or (hot croissant)
+                      (exists (?c - container) (and (in croissant ?c) (not (= ?c dish)))))))",
+    )
+    .expect("writes");
+    let domain = repo("domains/kitchen/domain.pddl");
+    let good = plan_file(
+        dir.path(),
+        "(press-on button stove4)\n(grasp croissant dish)\n(release croissant pan stove4)\n",
+    );
+    planner().args(["validate", "--domain"]).arg(&domain).arg(&problem).arg(&good).assert().code(0);
+    let short = plan_file(dir.path(), "(press-on button stove4)\n(grasp croissant dish)\n");
+    planner()
+        .args(["validate", "--domain"])
+        .arg(&domain)
+        .arg(&problem)
+        .arg(&short)
+        .assert()
+        .code(1)
+        .stdout(predicate::str::contains("goal").and(predicate::str::contains("(or")));
+}

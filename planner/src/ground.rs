@@ -3,7 +3,8 @@
 //! 1. Each action is normalised: its precondition to negation normal form, universal
 //!    quantifiers expanded over the (typed) objects, existential ones turned into extra
 //!    parameters, then to disjunctive normal form; each disjunct becomes its own *schema*
-//!    (an operator variant). Effects are flattened into (forall variables, condition, literal)
+//!    (an operator variant). A goal that is not a conjunction of ground literals becomes one
+//!    more such action, free, adding the fact that is then the goal. Effects are flattened into (forall variables, condition, literal)
 //!    items, conditions likewise in DNF.
 //! 2. Reachability as a Datalog fixpoint (as Fast Downward's translator does): an atom-at-a-time
 //!    semi-naive evaluation where each newly reached atom triggers the rules it can match, joined
@@ -17,14 +18,21 @@ use std::collections::{BTreeSet, HashMap, HashSet, VecDeque};
 use std::time::{Duration, Instant};
 
 use crate::ast::{
-    Action, Condition, CostExpr, Domain, Effect, InitFact, Metric, Problem, Term, TypeRef,
-    TypedName,
+    Action, Atom, Condition, CostExpr, Domain, Effect, InitFact, Metric, Problem, Span, Term,
+    TypeRef, TypedName,
 };
 use crate::error::Error;
-use crate::task::{ConditionalEffect, FactId, GroundAtom, Literals, Operator, State, Task};
+use crate::task::{ConditionalEffect, FactId, GroundAtom, Literals, OpId, Operator, State, Task};
 
 /// Disjunctive normal forms larger than this are refused rather than built.
 const MAX_DNF: usize = 4096;
+
+/// The artificial action and fact a goal that is not a conjunction of ground literals (`or`,
+/// `exists`, `imply`, equality) is compiled into: the action's precondition is the goal, it
+/// costs nothing and adds the fact, and the fact is the task's goal. `=` cannot start a PDDL
+/// name, so neither can clash with the domain's; plans never show the action.
+const GOAL_ACTION: &str = "=goal";
+const GOAL_FACT: &str = "=goal-reached";
 
 /// Figures of one grounding.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -65,7 +73,7 @@ pub fn ground_with_init(
 ) -> Result<(Task, GroundStats), Error> {
     let start = Instant::now();
     let mut g = Grounder::new(domain, problem)?;
-    g.normalise_actions(domain)?;
+    g.normalise_actions(domain, problem)?;
     g.load_init(init)?;
     g.fixpoint();
     let (task, reachable) = g.build_task(domain, problem)?;
@@ -244,6 +252,8 @@ struct Grounder {
     param_names: Vec<Vec<String>>,
     /// The fluent atoms of the initial state.
     init_fluent: HashSet<(u32, Vec<u32>)>,
+    /// The artificial goal action's index and its fact's predicate, when the goal was compiled.
+    goal_action: Option<(usize, u32)>,
 }
 
 impl Grounder {
@@ -271,6 +281,7 @@ impl Grounder {
             app_pred: Vec::new(),
             action_names: Vec::new(),
             param_names: Vec::new(),
+            goal_action: None,
             init_fluent: HashSet::new(),
         };
         for o in domain.constants.iter().chain(&problem.objects) {
@@ -347,7 +358,7 @@ impl Grounder {
         id
     }
 
-    fn normalise_actions(&mut self, domain: &Domain) -> Result<(), Error> {
+    fn normalise_actions(&mut self, domain: &Domain, problem: &Problem) -> Result<(), Error> {
         // Fluent predicates: those some effect changes.
         fn mark(effects: &[Effect], out: &mut Vec<String>) {
             for e in effects {
@@ -371,7 +382,42 @@ impl Grounder {
         for (ai, action) in domain.actions.iter().enumerate() {
             self.normalise_action(domain, ai, action)?;
         }
+        if self.goal_needs_action(domain, &problem.goal)? {
+            let pred = self.pred(GOAL_FACT, 0);
+            self.fluent[pred as usize] = true;
+            let action = Action {
+                name: GOAL_ACTION.to_owned(),
+                parameters: Vec::new(),
+                precondition: problem.goal.clone(),
+                effect: vec![Effect::Add(Atom {
+                    predicate: GOAL_FACT.to_owned(),
+                    terms: Vec::new(),
+                    span: Span::UNKNOWN,
+                })],
+                span: Span::UNKNOWN,
+            };
+            let ai = domain.actions.len();
+            self.normalise_action(domain, ai, &action)?;
+            self.goal_action = Some((ai, pred));
+        }
         Ok(())
+    }
+
+    /// Whether the goal is more than a conjunction of ground atoms and negated atoms (one
+    /// disjunct without variables or equalities), so it goes through an artificial action whose
+    /// precondition grounding handles like any ADL precondition.
+    fn goal_needs_action(&mut self, domain: &Domain, goal: &Condition) -> Result<bool, Error> {
+        let mut av = ActionVars::default();
+        let f = self.nnf(domain, goal, true, &mut Vec::new(), &mut av)?;
+        let disjuncts = dnf(&f)?;
+        Ok(match disjuncts.as_slice() {
+            [] => false, // false: unreachable
+            [conj] => conj.iter().any(|l| match l {
+                Lit::Atom { args, .. } => args.iter().any(|t| matches!(t, T::Var(_))),
+                Lit::Eq { .. } | Lit::Type { .. } => true,
+            }),
+            _ => true,
+        })
     }
 
     fn normalise_action(
@@ -968,17 +1014,27 @@ impl Grounder {
 
         let use_costs = problem.metric == Some(Metric::MinimizeTotalCost);
         let mut operators: Vec<Operator> = Vec::new();
+        let mut goal_ops: Vec<OpId> = Vec::new();
         let mut seen: HashSet<Operator> = HashSet::new();
         for k in 0..self.schemas.len() {
             let p = self.app_pred[k] as usize;
+            let is_goal = self.goal_action.is_some_and(|(a, _)| a == self.schemas[k].action);
             let mut bindings: Vec<Vec<u32>> =
                 (0..self.rels[p].count).map(|i| self.rels[p].tuple(i).to_vec()).collect();
             bindings.sort();
             for tuple in bindings {
-                if let Some(op) = self.instantiate(domain, k, &tuple, &fact_of, use_costs)?
-                    && seen.insert(op.clone())
-                {
-                    operators.push(op);
+                if let Some(mut op) = self.instantiate(domain, k, &tuple, &fact_of, use_costs)? {
+                    if is_goal {
+                        // Reaching the goal is free; the arguments were existential variables.
+                        op.cost = 0;
+                        op.args.clear();
+                    }
+                    if seen.insert(op.clone()) {
+                        if is_goal {
+                            goal_ops.push(OpId(operators.len() as u32));
+                        }
+                        operators.push(op);
+                    }
                 }
             }
         }
@@ -1004,25 +1060,28 @@ impl Grounder {
             }
         }
 
-        // The goal.
-        let mut av = ActionVars::default();
-        let mut scope = Vec::new();
-        let goal_f = self.nnf(domain, &problem.goal, true, &mut scope, &mut av)?;
-        let goal_dnf = dnf(&goal_f)?;
-        let (goal, goal_unreachable) = match goal_dnf.as_slice() {
-            [] => (Literals::default(), true),
-            [conj] => self.ground_goal(conj, &fact_of)?,
-            _ => {
-                return Err(unsupported(
-                    "a disjunctive goal (`or`, `imply` or a negated `and` in :goal)",
-                ));
+        // The goal: the artificial goal fact, or the ground conjunction itself.
+        let (goal, goal_unreachable) = if let Some((_, pred)) = self.goal_action {
+            let reached = Lit::Atom { pred, args: Vec::new(), positive: true };
+            self.ground_goal(&[reached], &fact_of)?
+        } else {
+            let mut av = ActionVars::default();
+            let mut scope = Vec::new();
+            let goal_f = self.nnf(domain, &problem.goal, true, &mut scope, &mut av)?;
+            match dnf(&goal_f)?.as_slice() {
+                [] => (Literals::default(), true),
+                [conj] => self.ground_goal(conj, &fact_of)?,
+                _ => return Err(unsupported("a goal that is not one conjunction")),
             }
         };
-        let unit_cost = operators.iter().all(|o| o.cost == 1);
-        Ok((
-            Task::new(facts, operators, init, goal, static_atoms, unit_cost, goal_unreachable),
-            reachable,
-        ))
+        let unit_cost = operators
+            .iter()
+            .enumerate()
+            .all(|(i, o)| o.cost == 1 || goal_ops.binary_search(&OpId(i as u32)).is_ok());
+        let mut task =
+            Task::new(facts, operators, init, goal, static_atoms, unit_cost, goal_unreachable);
+        task.goal_ops = goal_ops;
+        Ok((task, reachable))
     }
 
     fn init_fluent_contains(&self, key: &(u32, Vec<u32>)) -> bool {
@@ -1043,7 +1102,8 @@ impl Grounder {
                         .iter()
                         .map(|t| match t {
                             T::Obj(o) => Ok(*o),
-                            T::Var(_) => Err(unsupported("an existential quantifier in :goal")),
+                            // Not reached: such goals are compiled into the goal action.
+                            T::Var(_) => Err(unsupported("a goal literal with a variable")),
                         })
                         .collect::<Result<_, _>>()?;
                     let p = *pred as usize;
@@ -1061,7 +1121,8 @@ impl Grounder {
                     }
                 }
                 Lit::Eq { .. } | Lit::Type { .. } => {
-                    return Err(unsupported("an existential quantifier in :goal"));
+                    // Not reached: such goals are compiled into the goal action.
+                    return Err(unsupported("an equality or quantified variable in a goal"));
                 }
             }
         }

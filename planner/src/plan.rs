@@ -49,10 +49,12 @@ pub struct Plan {
 }
 
 impl Plan {
-    /// The plan of these operators of `task`.
+    /// The plan of these operators of `task`; artificial goal operators are left out (they cost
+    /// nothing).
     pub fn from_ops(task: &Task, ops: &[OpId]) -> Self {
         let steps = ops
             .iter()
+            .filter(|&&op| !task.is_goal_operator(op))
             .map(|&op| {
                 let o = task.operator(op);
                 PlanStep { op, name: o.name.clone(), args: o.args.clone() }

@@ -229,6 +229,10 @@ pub struct Task {
     pub(crate) unit_cost: bool,
     /// Whether the lifted goal could be proved unreachable already while grounding.
     pub(crate) goal_unreachable: bool,
+    /// The artificial goal operators (sorted), when the goal was not a conjunction of ground
+    /// literals: each has one way of satisfying the goal as its precondition, costs nothing and
+    /// adds the fact that is then [`Task::goal`]. Plans leave them out.
+    pub(crate) goal_ops: Vec<OpId>,
 }
 
 impl Task {
@@ -246,7 +250,17 @@ impl Task {
     ) -> Self {
         let fact_index =
             facts.iter().enumerate().map(|(i, a)| (a.clone(), FactId(i as u32))).collect();
-        Self { facts, fact_index, operators, init, goal, static_atoms, unit_cost, goal_unreachable }
+        Self {
+            facts,
+            fact_index,
+            operators,
+            init,
+            goal,
+            static_atoms,
+            unit_cost,
+            goal_unreachable,
+            goal_ops: Vec::new(),
+        }
     }
 
     /// Number of facts (bits of a state).
@@ -323,9 +337,23 @@ impl Task {
         &self.init
     }
 
-    /// The goal over facts.
+    /// The goal over facts. For a goal with `or`, `exists`, `imply` or equality this is the one
+    /// fact the artificial goal operators add ([`Task::goal_operators`]); [`Task::is_goal`]
+    /// tests the goal itself.
     pub fn goal(&self) -> &Literals {
         &self.goal
+    }
+
+    /// The artificial operators a goal that is not a conjunction of ground literals was compiled
+    /// into (sorted; empty otherwise). Each is applicable exactly where one way of satisfying
+    /// the goal holds; they cost nothing and never appear in a [`crate::Plan`].
+    pub fn goal_operators(&self) -> &[OpId] {
+        &self.goal_ops
+    }
+
+    /// Whether `op` is one of the artificial goal operators.
+    pub fn is_goal_operator(&self, op: OpId) -> bool {
+        self.goal_ops.binary_search(&op).is_ok()
     }
 
     /// The static atoms of the initial state (those no operator changes), type atoms excluded.
@@ -355,9 +383,11 @@ impl Task {
         out
     }
 
-    /// Whether the goal holds in `state`.
+    /// Whether the goal holds in `state` (for a compiled goal: some goal operator applies).
     pub fn is_goal(&self, state: &State) -> bool {
-        self.goal.holds_in(state.words())
+        let w = state.words();
+        self.goal.holds_in(w)
+            || self.goal_ops.iter().any(|&o| self.operators[o.index()].pre.holds_in(w))
     }
 
     /// The state in which exactly these atoms hold, checked against this task: every atom must be

@@ -92,6 +92,12 @@ fn goals_may_use_the_whole_fragment() {
            (:goal (and (forall (?x) (imply (p ?x) (q ?x))) (or (p a) (not (= a b))))))",
     );
     assert!(matches!(p.goal, Condition::And(ref parts) if parts.len() == 2));
+    let p = common::problem(
+        "(define (problem p) (:domain d) (:objects a b)
+           (:goal (or (exists (?x) (and (p ?x) (not (= ?x a)))) (q b))))",
+    );
+    let Condition::Or(options) = &p.goal else { panic!("or") };
+    assert!(matches!(&options[0], Condition::Exists { variables, .. } if variables.len() == 1));
 }
 
 #[test]

@@ -98,3 +98,85 @@ fn replanning_from_observed_atoms() {
     odd.push(GroundAtom::new("visited", &["nowhere"]));
     assert!(matches!(task.with_initial_atoms(&odd), Err(StateMismatch::UnknownAtom(_))));
 }
+
+/// The lights problem with another goal.
+fn with_goal(goal: &str) -> (planner::Domain, planner::Problem) {
+    let problem = format!(
+        "(define (problem p) (:domain lights)
+           (:objects a b c - room l1 l2 l3 - lamp)
+           (:init (at hall) (connected a b) (connected b a) (connected b c) (connected c b)
+                  (in l1 b) (in l2 b) (in l3 c))
+           (:goal {goal}))"
+    );
+    parse(DOMAIN, &problem)
+}
+
+fn optimal_plan(d: &planner::Domain, p: &planner::Problem) -> planner::Plan {
+    let (task, _) = ground(d, p).expect("grounds");
+    let result = search(&task, &SearchConfig::optimal(), &Limits::default());
+    let plan = result.outcome.plan().expect("solved").clone();
+    let lines = parse_plan(&Source::new("plan", plan.to_ipc())).expect("parses");
+    assert!(validate(d, p, &lines).expect("validates").is_valid(), "{}", plan.to_ipc());
+    plan
+}
+
+#[test]
+fn a_disjunctive_goal_becomes_goal_operators_left_out_of_plans() {
+    let (d, p) = with_goal("(or (bright c) (and (at a) (visited b)))");
+    let (task, _) = ground(&d, &p).expect("grounds");
+    // One free goal operator per disjunct; the goal is the fact they add.
+    assert_eq!(task.goal_operators().len(), 2);
+    for &op in task.goal_operators() {
+        assert_eq!(task.operator(op).cost, 0);
+        assert!(task.operator(op).args.is_empty());
+    }
+    assert_eq!(task.goal().pos.len(), 1);
+    assert!(!task.is_goal(task.initial_state()));
+    // `is_goal` tests the goal itself, not the artificial fact.
+    let mut state = task.initial_state().clone();
+    state.set(task.fact_id("at", &["a"]).expect("a fact"), true);
+    assert!(!task.is_goal(&state));
+    state.set(task.fact_id("visited", &["b"]).expect("a fact"), true);
+    assert!(task.is_goal(&state));
+    // walk a (from the hall), walk b: 2 steps; bright c needs 4. No goal step in the plan.
+    let plan = optimal_plan(&d, &p);
+    assert_eq!(plan.len(), 2, "{}", plan.to_ipc());
+    assert_eq!(plan.cost, 2);
+    assert!(plan.unit_cost);
+    assert!(plan.steps.iter().all(|s| !task.is_goal_operator(s.op)));
+    // The satisficing and breadth-first searches agree that the plan is valid and stripped.
+    for config in [SearchConfig::satisficing(), SearchConfig::breadth_first()] {
+        let result = search(&task, &config, &Limits::default());
+        let plan = result.outcome.plan().expect("solved");
+        let lines = parse_plan(&Source::new("plan", plan.to_ipc())).expect("parses");
+        assert!(validate(&d, &p, &lines).expect("validates").is_valid(), "{}", plan.to_ipc());
+        assert!(!plan.to_ipc().contains("goal"));
+    }
+}
+
+#[test]
+fn an_existential_goal_binds_its_variables_by_reachability() {
+    // Some lamp other than l1 on: l2 (in b, with l1) or l3 (in c).
+    let (d, p) = with_goal("(exists (?l - lamp) (and (on ?l) (not (= ?l l1))))");
+    let (task, _) = ground(&d, &p).expect("grounds");
+    assert_eq!(task.goal_operators().len(), 2, "one per lamp other than l1");
+    // walk b, switch-all b.
+    let plan = optimal_plan(&d, &p);
+    assert_eq!(plan.len(), 2, "{}", plan.to_ipc());
+    // Nested: a room that is bright and visited, or the hall left behind.
+    let (d, p) =
+        with_goal("(or (exists (?r - room) (and (bright ?r) (visited ?r))) (not (at hall)))");
+    assert_eq!(optimal_plan(&d, &p).len(), 1);
+}
+
+#[test]
+fn compiled_goals_that_hold_initially_or_never_are_decided() {
+    let (d, p) = with_goal("(or (at hall) (bright a))");
+    assert!(optimal_plan(&d, &p).is_empty());
+    // No lamp is in a; nothing ever lights it, and the hall has no lamp either.
+    let (d, p) = with_goal("(exists (?l - lamp) (or (in ?l a) (in ?l hall)))");
+    let (task, _) = ground(&d, &p).expect("grounds");
+    assert!(task.goal_unreachable());
+    let r = search(&task, &SearchConfig::satisficing(), &Limits::default());
+    assert_eq!(r.outcome.name(), "unsolvable");
+}
