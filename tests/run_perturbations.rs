@@ -44,3 +44,57 @@ fn end_effector_displaced_and_croissant_moved_twice_during_one_grasp() {
     let grasp = report.actions.iter().find(|a| a.name == "(grasp croissant dish)").unwrap();
     assert_eq!(grasp.outcome, executor::Outcome::Done);
 }
+
+/// Runs the heat-croissant problem under a schedule file written from `yaml`.
+fn heat_croissant_with(yaml: &str, seed: u64) -> executor::RunReport {
+    let dir = tempfile::tempdir().unwrap();
+    let schedule = dir.path().join("schedule.yaml");
+    std::fs::write(&schedule, yaml).unwrap();
+    let executor = Executor::load(Path::new("domains/kitchen/heat_croissant.pddl"), None).unwrap();
+    let config =
+        RunConfig { seed, perturbations: PerturbationSource::File(schedule), ..Default::default() };
+    executor.run(&config, &mut Quiet).unwrap()
+}
+
+#[test]
+fn a_croissant_knocked_onto_a_bare_stove_is_picked_up_after_a_replan() {
+    let report = heat_croissant_with(
+        "perturbations:\n  - when: { phase: press-on, after: 0.3 }\n    \
+         do: { move: { object: croissant, onto: stove2 } }\n",
+        6,
+    );
+    assert_eq!(report.perturbations.len(), 1, "{:#?}", report.perturbations);
+    let replan = report.replans.first().expect("a replan once the croissant left the dish");
+    assert!(replan.cause.contains("(in croissant dish)"), "{}", replan.cause);
+    assert!(replan.new_plan.contains(&"(pick croissant)".to_string()), "{:?}", replan.new_plan);
+    let pick = report.actions.iter().find(|a| a.name == "(pick croissant)").unwrap();
+    assert_eq!(pick.outcome, executor::Outcome::Done);
+    assert!(report.goal_reached, "{}", report.end_reason);
+}
+
+#[test]
+fn a_step_whose_skill_has_no_data_is_not_planned_again_in_the_same_state() {
+    // Stove 1 lit under the dish and the cold croissant dropped into the pan: the shortest plan
+    // takes it out of the pan cold to heat it in the dish, which the grasp skill was never shown.
+    let report = heat_croissant_with(
+        "perturbations:\n  - when: { phase: press-on, after: 0.2 }\n    \
+         do: { switch_stove: { stove: stove1, lit: true } }\n  \
+         - when: { phase: press-on, after: 0.4 }\n    \
+         do: { move: { object: croissant, onto: stove4 } }\n",
+        5,
+    );
+    let stalls: Vec<&executor::ActionReport> = report
+        .actions
+        .iter()
+        .filter(|a| a.name == "(grasp croissant pan)" && a.outcome == executor::Outcome::Stalled)
+        .collect();
+    assert!(!stalls.is_empty(), "{:#?}", report.actions);
+    assert!(stalls.iter().all(|a| a.reason.as_deref().unwrap_or("").contains("temperature=cold")));
+    // Each stall banned the grasp in its state, so no two replans repeat a stalled state's plan.
+    let after: Vec<&Vec<String>> = report.replans.iter().skip(1).map(|r| &r.new_plan).collect();
+    assert!(after.windows(2).all(|w| w[0] != w[1]), "{after:#?}");
+    assert!(report.replans.len() < 5, "{:#?}", report.replans);
+    assert!(report.goal_reached, "{}", report.end_reason);
+    let heat = report.actions.iter().find(|a| a.name.starts_with("(heat")).unwrap();
+    assert_eq!(heat.name, "(heat croissant pan stove4)");
+}

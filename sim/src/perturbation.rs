@@ -600,3 +600,34 @@ impl World {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn random_moves_keep_containers_on_their_support_and_move_food_anywhere() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../domains/kitchen/scene.yaml");
+        let scene = Scene::from_yaml_file(path).unwrap();
+        let spec = RandomPerturbations { count: 6, ..RandomPerturbations::default() };
+        let (mut containers, mut food_off) = (0, 0);
+        for seed in 0..200 {
+            for entry in Schedule::random(&scene, seed, &spec).entries() {
+                let Perturbation::MoveObject { object, .. } = entry.perturbation else { continue };
+                let mut world = World::new(&scene, seed);
+                world.apply(&entry.perturbation);
+                let (before, after) = (&scene.objects()[object.index()], world.object(object));
+                match before.kind() {
+                    Kind::Container => {
+                        containers += 1;
+                        assert_eq!(after.support(), before.support(), "{:?}", entry.perturbation);
+                        assert!((after.xy() - before.xy()).norm() <= 0.6 * 0.085 + 1e-9);
+                    }
+                    Kind::Food => food_off += usize::from(after.support() != before.support()),
+                    _ => {}
+                }
+            }
+        }
+        assert!(containers > 50 && food_off > 50, "{containers} {food_off}");
+    }
+}
