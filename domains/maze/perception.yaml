@@ -14,7 +14,7 @@
 # is 4 cm). Looser, and a set would end before the hand is where a push starts from.
 predicates:
   at: { rule: cell-of, origin: [0.35, -0.45], size: 0.15, pattern: "c{row}_{col}" }
-  centred: { rule: cell-centred, origin: [0.35, -0.45], size: 0.15, within: 0.014 }
+  centred: { rule: cell-centred, origin: [0.35, -0.45], size: 0.15, within: 0.01, across: 0.025 }
   free: { rule: cell-free, origin: [0.35, -0.45], size: 0.15, pattern: "c{row}_{col}" }
   ee-at-left: { rule: end-effector-at, side: left, max_distance: 0.05, across: 0.015, max_height: 0.055 }
   ee-at-right: { rule: end-effector-at, side: right, max_distance: 0.05, across: 0.015, max_height: 0.055 }

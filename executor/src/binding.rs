@@ -14,6 +14,7 @@
 //!       grasped: "(holding ?f)"   # "true"/"false" from a perceived fact
 //!       temperature: { attribute: temperature, of: f }   # `?` optional (quote it in {…})
 //!     start: random               # from a random pose 20–40 cm above the table (paper 4.2.3)
+//!     fine_within: 0.2            # fine network within 20 cm of the reference (default 0.10)
 //!   heat:
 //!     wait: true                  # no movement: hands off until the effects are observed
 //!     timeout: 60
@@ -60,6 +61,7 @@ struct RawBinding {
     patience: Option<f64>,
     #[serde(default)]
     start: Option<RawStart>,
+    fine_within: Option<f64>,
 }
 
 /// `start: current | random | { lift: H }`.
@@ -121,6 +123,10 @@ pub enum BindingKind {
         effect: String,
         /// High-level state name -> its source, parameters by index.
         states: BTreeMap<String, StateSource>,
+        /// `fine_within: 0.2`: the fine network answers within this distance of the reference
+        /// object (the skill's default 0.10 m otherwise), for a skill whose demonstrations
+        /// end farther from it than the fine network's usual reach.
+        fine_within: Option<f64>,
     },
     /// No movement: keep still, hands off, until the action's effects are observed.
     Wait,
@@ -289,6 +295,12 @@ fn resolve(
                         (name.clone(), source)
                     })
                     .collect(),
+                fine_within: match raw.fine_within {
+                    Some(f) if !(f.is_finite() && f > 0.0) => {
+                        return Err(format!("`fine_within` must be a distance > 0, got {f}"));
+                    }
+                    f => f,
+                },
             }
         }
     };

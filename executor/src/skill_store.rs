@@ -51,7 +51,8 @@ pub(crate) fn load_skills(
 ) -> Result<BTreeMap<String, Skill>> {
     let mut out = BTreeMap::new();
     for binding in bindings.bindings.values() {
-        let BindingKind::Skill { skill, file, demos, demo_reference, states, .. } = &binding.kind
+        let BindingKind::Skill { skill, file, demos, demo_reference, states, fine_within, .. } =
+            &binding.kind
         else {
             continue;
         };
@@ -88,10 +89,11 @@ pub(crate) fn load_skills(
                     }
                 }
             };
-            let config = SkillConfig::builder(reference)
-                .states(states.keys().cloned())
-                .build()
-                .map_err(|e| skill_err(skill, e.to_string()))?;
+            let mut builder = SkillConfig::builder(reference).states(states.keys().cloned());
+            if let Some(metres) = fine_within {
+                builder = builder.fine_within(*metres);
+            }
+            let config = builder.build().map_err(|e| skill_err(skill, e.to_string()))?;
             let learned = cached_or_learned(folder, skill, &demos, &config)?;
             out.insert(skill.clone(), learned);
         }

@@ -71,11 +71,19 @@ pub enum RuleConfig {
         #[serde(default)]
         first: i64,
     },
-    /// `(P ?o)`: the object's base is centred in the grid cell it lies in: within `within`
-    /// metres of the cell's centre along x and along y. A push whose effect includes it ends
-    /// with the object placed at the next cell's centre (the distance the paper's designer chose
-    /// to push), not just over the cell's edge.
-    CellCentred { origin: [f64; 2], size: f64, within: f64 },
+    /// `(P ?o)`: the object's base is centred in the grid cell it lies in, as a push can place
+    /// it: within `within` metres of the cell's centre along the grid axis from the end-effector
+    /// to the object (the axis a push moves it along), and within `across` (default `within`)
+    /// along the other axis. A push whose effect includes it ends with the object at the next
+    /// cell's centre (the distance the paper's designer chose to push), not just over the
+    /// cell's edge; what the push cannot correct, the offset across, is tolerated up to `across`.
+    CellCentred {
+        origin: [f64; 2],
+        size: f64,
+        within: f64,
+        #[serde(default)]
+        across: Option<f64>,
+    },
     /// `(P ?cell)`: no object of the problem lies in the grid cell (same grid keys as
     /// `cell-of`).
     CellFree {
@@ -226,7 +234,7 @@ impl RuleConfig {
                 finite_nonneg("across", *across)?;
                 finite_nonneg("max_height", *max_height)
             }
-            Self::CellCentred { origin, size, within } => {
+            Self::CellCentred { origin, size, within, across } => {
                 if !(size.is_finite() && *size > 0.0) {
                     return Err(format!("`size` must be positive, got {size}"));
                 }
@@ -240,7 +248,14 @@ impl RuleConfig {
                         size / 2.0
                     ));
                 }
-                Ok(())
+                match across {
+                    Some(a) if !(a.is_finite() && *a > 0.0 && *a <= size / 2.0) => Err(format!(
+                        "`across` must be a distance > 0 and at most half the cell size ({}), \
+                         got {a}",
+                        size / 2.0
+                    )),
+                    _ => Ok(()),
+                }
             }
             Self::CellOf { origin, size, pattern, .. }
             | Self::CellFree { origin, size, pattern, .. } => {

@@ -18,8 +18,8 @@ pub(crate) fn build(rule: &RuleConfig, objects: &[String]) -> Box<dyn Perceive> 
         RuleConfig::CellOf { origin, size, pattern, first } => {
             Box::new(CellOf { origin, size, pattern: CellPattern::parse(&pattern), first })
         }
-        RuleConfig::CellCentred { origin, size, within } => {
-            Box::new(CellCentred { origin, size, within })
+        RuleConfig::CellCentred { origin, size, within, across } => {
+            Box::new(CellCentred { origin, size, within, across: across.unwrap_or(within) })
         }
         RuleConfig::CellFree { origin, size, pattern, first } => Box::new(CellFree {
             grid: CellOf { origin, size, pattern: CellPattern::parse(&pattern), first },
@@ -188,13 +188,14 @@ impl CellOf {
     }
 }
 
-/// The object within `within` of its cell's centre along each axis (a square window, so that
-/// stopping short along one push is tolerated across the next).
+/// The object within `within` of its cell's centre along the grid axis from the end-effector to
+/// the object, within `across` along the other.
 #[derive(Debug)]
 struct CellCentred {
     origin: [f64; 2],
     size: f64,
     within: f64,
+    across: f64,
 }
 
 impl Perceive for CellCentred {
@@ -205,8 +206,11 @@ impl Perceive for CellCentred {
             let u = (v - origin) / self.size;
             ((u - u.floor()) - 0.5).abs() * self.size
         };
-        off(object.position.x, self.origin[0]) <= self.within
-            && off(object.position.y, self.origin[1]) <= self.within
+        let (x, y) =
+            (off(object.position.x, self.origin[0]), off(object.position.y, self.origin[1]));
+        let to_object = object.position - world.end_effector;
+        let (along, across) = if to_object.x.abs() >= to_object.y.abs() { (x, y) } else { (y, x) };
+        along <= self.within && across <= self.across
     }
 }
 
@@ -412,11 +416,22 @@ mod tests {
         assert!(cell.holds(&args(&["croissant", "c1_1"]), &w));
         assert!(!cell.holds(&args(&["croissant", "c0_1"]), &w));
         // The croissant at (0.61, 0.21) is 4 cm from the centre (0.65, 0.25) of its cell along
-        // x and along y.
-        let centred =
-            |within| build_one(&RuleConfig::CellCentred { origin: [0.5, 0.1], size: 0.1, within });
-        assert!(!centred(0.035).holds(&args(&["croissant"]), &w));
-        assert!(centred(0.045).holds(&args(&["croissant"]), &w));
-        assert!(!centred(0.045).holds(&args(&["nothing"]), &w));
+        // x and along y; the end-effector at (0.6, 0.21) is behind it along x.
+        let centred = |within, across| {
+            build_one(&RuleConfig::CellCentred { origin: [0.5, 0.1], size: 0.1, within, across })
+        };
+        assert!(!centred(0.035, None).holds(&args(&["croissant"]), &w));
+        assert!(centred(0.045, None).holds(&args(&["croissant"]), &w));
+        assert!(!centred(0.045, None).holds(&args(&["nothing"]), &w));
+        let mut w = w;
+        if let Some(c) = w.objects.get_mut("croissant") {
+            c.position = Vector3::new(0.645, 0.21, 0.03);
+        }
+        // 0.5 cm from the centre along x (the end-effector's axis), 4 cm across.
+        assert!(!centred(0.01, None).holds(&args(&["croissant"]), &w));
+        assert!(centred(0.01, Some(0.045)).holds(&args(&["croissant"]), &w));
+        // Seen from the side (the end-effector along y), along and across swap.
+        w.end_effector = Vector3::new(0.645, 0.1, 0.03);
+        assert!(!centred(0.01, Some(0.045)).holds(&args(&["croissant"]), &w));
     }
 }
