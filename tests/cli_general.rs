@@ -34,3 +34,20 @@ fn an_unknown_subcommand_is_a_usage_error() {
 fn a_missing_argument_is_a_usage_error() {
     planner().arg("plan").assert().code(2);
 }
+
+#[test]
+fn a_reader_closing_the_pipe_ends_the_command_quietly() {
+    // `planner convert ... | head -0`: the read end is closed before the command prints.
+    let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("planner"))
+        .args(["convert", "domains/logistics/p05.pddl", "--to", "yaml"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("planner starts");
+    drop(child.stdout.take());
+    let output = child.wait_with_output().expect("planner ends");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success(), "exit {:?}, stderr:\n{stderr}", output.status.code());
+    assert!(!stderr.contains("internal error"), "{stderr}");
+}
