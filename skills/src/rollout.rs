@@ -5,9 +5,12 @@
 //!
 //! Replaying a demonstration's events drives the world through the skill's phases the way the
 //! demonstration did: each event fires, in order, once the rollout reaches it (a state event or a
-//! carry's start when the relation Δ comes within [`RolloutConfig::switch_tolerance`] of the
-//! relation where the demonstration had it; a carry's end once the object has been carried as
-//! far as demonstrated, less [`RolloutConfig::object_tolerance`]). A carried (attached) object
+//! push's start when the relation Δ comes within [`RolloutConfig::switch_tolerance`] of the
+//! relation where the demonstration had it; an attachment, and a state switch right before it
+//! such as a grasp's `grasped`, only within [`RolloutConfig::tolerance`] of the attachment's
+//! relation, since the attached relation is frozen and could never reach the demonstrated end
+//! from further off; a carry's end once the object has been carried as far as demonstrated,
+//! less [`RolloutConfig::object_tolerance`]). A carried (attached) object
 //! moves with the end-effector, move for move; a pushed one through a one-sided contact (see
 //! [`DemoEvent::CarryStart`]). The rollout succeeds once every event has fired and the effect is
 //! reached: the object displaced as demonstrated (within the object tolerance) when the
@@ -53,7 +56,8 @@ pub struct RolloutConfig {
     ///
     /// [`DemoSummary::events`]: crate::DemoSummary::events
     pub events: Vec<DemoEvent>,
-    /// A state event or a carry's start fires within this of its relation, metres (0.02).
+    /// A state event or a push's start fires within this of its relation, metres (0.02; an
+    /// attachment within [`RolloutConfig::tolerance`]).
     pub switch_tolerance: f64,
     /// A carry ends this short of the demonstrated displacement, and the effect of a carry is
     /// reached within this of it, metres (0.02: wider than half the longest fine move, so
@@ -331,8 +335,22 @@ fn replay(
     for (k, event) in events.iter().enumerate() {
         let relation = observation.end_effector - observation.reference;
         let near = |at: &Vector3<f64>| (relation - at).norm() <= config.switch_tolerance;
+        // An attachment freezes the relation, so it takes hold only within the success
+        // tolerance of where the demonstration's did (further off, the effect could never be
+        // reached).
+        let attaches = |at: &Vector3<f64>| (relation - at).norm() <= config.tolerance;
         match event {
-            DemoEvent::States { relation: at, states } if near(at) => {
+            // A state switch followed by an attachment (a grasp's `holding`, then the lift)
+            // is one physical event: the switch waits for the attachment's place.
+            DemoEvent::States { relation: at, states }
+                if near(at)
+                    && match events.get(k + 1) {
+                        Some(DemoEvent::CarryStart { relation, pushed: false }) => {
+                            attaches(relation)
+                        }
+                        _ => true,
+                    } =>
+            {
                 for (name, value) in states {
                     observation.states.insert(name.clone(), value.clone());
                 }
@@ -356,7 +374,8 @@ fn replay(
                 } else {
                     Vector3::zeros()
                 };
-                if !(near(at) || moved != Vector3::zeros()) {
+                let reached = if *pushed { near(at) } else { attaches(at) };
+                if !(reached || moved != Vector3::zeros()) {
                     break;
                 }
                 observation.reference += moved;

@@ -162,6 +162,46 @@ fn a_grasped_object_is_carried_not_pushed() {
     }
 }
 
+/// A grasp's `grasped` switch and the attachment that follows it are one event: they take
+/// hold only where the rollout reaches the demonstrated grasp (within the success tolerance),
+/// never a little above it, where the frozen relation could no longer reach the grasp.
+#[test]
+fn a_grasp_attaches_only_at_the_demonstrated_grasp() {
+    let demos = grasp_demos(3, 3);
+    let config = SkillConfig::builder("croissant").states(["grasped"]).build().expect("config");
+    let skill = Skill::learn(&demos, &config).expect("learn");
+    let (replayed, report) = rate(&skill, true);
+    assert!(replayed >= 0.95, "{report:?}");
+    let mut offsets = (0..40).map(|k| {
+        let s = 0.02 * f64::from(k % 5) - 0.04;
+        Vector3::new(s, -s, 0.5 * s)
+    });
+    for demo in skill.demos().iter().cycle().take(40) {
+        let config = RolloutConfig {
+            states: demo.start_states.clone(),
+            openness: demo.start_openness,
+            events: demo.events.clone(),
+            ..RolloutConfig::default()
+        };
+        let start = demo.relation_path[0] + OBJECT + offsets.next().expect("offset");
+        let report = rollout(&skill, start, OBJECT, "grasped", &config).expect("rollout");
+        // The switch comes with the attachment (never `grasped` with nothing held), and an
+        // attachment is where the demonstrated grasp is: the effect is reached at once.
+        assert_eq!(report.events_fired >= 1, report.events_fired >= 2, "{report:?}");
+        if report.events_fired >= 2 {
+            assert!(report.succeeded(), "{:?} {}", report.end, report.final_error);
+            let [DemoEvent::States { .. }, DemoEvent::CarryStart { relation: at, .. }, ..] =
+                demo.events.as_slice()
+            else {
+                panic!("{:?}", demo.events);
+            };
+            let relation =
+                report.path.last().expect("path") - report.reference.last().expect("path");
+            assert!((relation - at).norm() <= config.tolerance, "{relation:?} vs {at:?}");
+        }
+    }
+}
+
 #[test]
 fn bad_tolerances_are_refused() {
     let skill = push_skill();
