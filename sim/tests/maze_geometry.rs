@@ -63,3 +63,33 @@ fn walls_stand_exactly_where_the_problem_has_no_step() {
         assert!(pddl.contains(&format!("(at {object} {})", Grid::cell_name(r, c))), "{maze}");
     }
 }
+
+#[test]
+fn the_teaching_scene_has_both_mazes_grid_border_and_objects() {
+    let teach = Scene::from_yaml_file(format!("{}/maze/teach.scene.yaml", domains())).unwrap();
+    for (maze, object) in [("maze1", "cylinder"), ("maze2", "cake")] {
+        let scene = Scene::from_yaml_file(format!("{}/maze/{maze}.scene.yaml", domains())).unwrap();
+        assert_eq!(teach.grid(), scene.grid(), "{maze}");
+        // The same arm (maze 2 starts it at the cake's side).
+        let mut arm = *teach.robot();
+        arm.start = scene.robot().start;
+        assert_eq!(&arm, scene.robot(), "{maze}: the same arm");
+        let shape =
+            |s: &Scene, name: &str| *s.objects()[s.object_id(name).unwrap().index()].shape();
+        assert_eq!(shape(&teach, object), shape(&scene, object), "{maze}: {object}");
+        for border in ["border_close", "border_far", "border_left", "border_right"] {
+            assert_eq!(shape(&teach, border), shape(&scene, border), "{maze}: {border}");
+        }
+        // Every wall passes under the end-effector at push height (4 cm, its half-side 1.5 cm
+        // below): the walls stop the objects, not the hand.
+        let bottom = 0.04 - scene.robot().radius;
+        for w in scene.objects().iter().filter(|o| o.kind() == Kind::Wall) {
+            assert!(w.top() < bottom, "{maze}: {} is {} m high", w.name(), w.top());
+        }
+    }
+    // Both objects are parked off the grid, so a demonstration's cell is free.
+    let grid = teach.grid().unwrap();
+    for o in teach.objects().iter().filter(|o| o.kind() == Kind::Block) {
+        assert!(grid.cell_of(o.position()).is_none(), "{} is parked on the grid", o.name());
+    }
+}
