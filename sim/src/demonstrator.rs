@@ -7,8 +7,11 @@
 //! on average), approach heights and via-point offsets (about 1 cm), and a small tremor
 //! (low-pass filtered, about 0.5 mm). Grasp and press start from a pose drawn in the scene's
 //! start region (20–40 cm above the table, paper 4.2.3); release starts where the (unrecorded)
-//! grasp before it ended; set starts from the start region; push starts where a set leaves the
-//! end-effector (at the object's side, low).
+//! grasp before it ended; set starts from the start region and glides down to the side along
+//! its axis; push starts where a set leaves the end-effector (at the object's side at push
+//! height, 0.5–3 cm short and up to 1.5 cm off its axis), lines up and pushes straight. In a
+//! scene with several blocks (the maze teaching scene) push and set take them in turn by
+//! demonstration index.
 //!
 //! # What is recorded
 //!
