@@ -6,32 +6,16 @@
 use std::hint::black_box;
 
 use nalgebra::Vector3;
+use skills::synthetic::lifted_reach;
 use skills::{Diffeomorphism, FitConfig};
 
 fn main() {
     divan::main();
 }
 
-/// A 3-D reach with a lift, `n` waypoints over 2 s (minimum-jerk timing), in metres.
-fn reach(n: usize) -> (Vec<Vector3<f64>>, Vec<f64>) {
-    let from = Vector3::new(0.45, 0.25, 0.30);
-    let to = Vector3::new(0.62, -0.10, 0.06);
-    let times: Vec<f64> = (0..n).map(|i| 2.0 * i as f64 / (n - 1) as f64).collect();
-    let points = times
-        .iter()
-        .map(|t| {
-            let s = t / 2.0;
-            let progress = 10.0 * s.powi(3) - 15.0 * s.powi(4) + 6.0 * s.powi(5);
-            let lift = Vector3::new(0.0, 0.05, 0.12) * (std::f64::consts::PI * progress).sin();
-            from + (to - from) * progress + lift
-        })
-        .collect();
-    (points, times)
-}
-
 /// 512 query points: an 8 × 8 × 8 vicinity grid of side 0.4 m around the demo's middle.
 fn vicinity() -> Vec<Vector3<f64>> {
-    let (points, _) = reach(10);
+    let (points, _) = lifted_reach(10);
     let middle = points[points.len() / 2];
     let mut grid = Vec::with_capacity(512);
     for i in 0..8 {
@@ -48,13 +32,13 @@ fn vicinity() -> Vec<Vector3<f64>> {
 
 #[divan::bench(args = [8, 10, 30])]
 fn fit_3d(bencher: divan::Bencher, waypoints: usize) {
-    let (points, times) = reach(waypoints);
+    let (points, times) = lifted_reach(waypoints);
     let config = FitConfig::default();
     bencher.bench(|| Diffeomorphism::fit(black_box(&points), Some(&times), &config));
 }
 
 fn fitted() -> Diffeomorphism<3> {
-    let (points, times) = reach(10);
+    let (points, times) = lifted_reach(10);
     match Diffeomorphism::fit(&points, Some(&times), &FitConfig::default()) {
         Ok(phi) => phi,
         Err(error) => panic!("the benchmark demo fits: {error}"),

@@ -45,6 +45,24 @@ pub fn reach(start: Vector3<f64>, object: Vector3<f64>, rng: &mut ChaCha8Rng) ->
         .collect()
 }
 
+/// A 3-D end-effector reach with a lift (metres): `n` ≥ 2 waypoints over 2 s with minimum-jerk
+/// timing, from (0.45, 0.25, 0.30) to (0.62, −0.10, 0.06), bowed up to 12 cm up and 5 cm left.
+/// The points and their times (the fixture of the diffeomorphism tests and benchmarks).
+pub fn lifted_reach(n: usize) -> (Vec<Vector3<f64>>, Vec<f64>) {
+    let from = Vector3::new(0.45, 0.25, 0.30);
+    let to = Vector3::new(0.62, -0.10, 0.06);
+    let times: Vec<f64> = (0..n).map(|i| 2.0 * i as f64 / (n.max(2) - 1) as f64).collect();
+    let points = times
+        .iter()
+        .map(|t| {
+            let progress = min_jerk(t / 2.0);
+            let lift = Vector3::new(0.0, 0.05, 0.12) * (std::f64::consts::PI * progress).sin();
+            from + (to - from) * progress + lift
+        })
+        .collect();
+    (points, times)
+}
+
 fn sample(t: f64, ee: Vector3<f64>, openness: f64, object: Vector3<f64>, grasped: bool) -> Sample {
     let mut objects = BTreeMap::new();
     objects.insert("croissant".to_owned(), object);
@@ -58,26 +76,14 @@ pub fn reach_demos(count: usize, seed: u64, effect: &str) -> Vec<Demonstration> 
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     (0..count)
         .map(|k| {
-            let jitter = if k == 0 {
-                Vector3::zeros()
-            } else {
-                Vector3::new(
-                    rng.random_range(-0.05..0.05),
-                    rng.random_range(-0.05..0.05),
-                    rng.random_range(-0.05..0.05),
-                )
-            };
+            let jitter = if k == 0 { Vector3::zeros() } else { jitter(&mut rng) };
             let path = reach(START + jitter, OBJECT, &mut rng);
             let samples = path
                 .iter()
                 .enumerate()
                 .map(|(i, &p)| sample(i as f64 * 0.05, p, 100.0, OBJECT, false))
                 .collect();
-            valid(Demonstration {
-                effect: effect.to_owned(),
-                samples,
-                origin: format!("synthetic-{effect}-{k}"),
-            })
+            demo(effect, effect, k, samples)
         })
         .collect()
 }
@@ -87,11 +93,7 @@ pub fn grasp_demos(count: usize, seed: u64) -> Vec<Demonstration> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     (0..count)
         .map(|k| {
-            let jitter = Vector3::new(
-                rng.random_range(-0.05..0.05),
-                rng.random_range(-0.05..0.05),
-                rng.random_range(-0.05..0.05),
-            );
+            let jitter = jitter(&mut rng);
             let reach = reach(START + jitter, OBJECT, &mut rng);
             let mut samples: Vec<Sample> = Vec::new();
             let mut t = 0.0;
@@ -106,11 +108,7 @@ pub fn grasp_demos(count: usize, seed: u64) -> Vec<Demonstration> {
                 samples.push(sample(t, top + lift, 0.0, OBJECT + lift, true));
                 t += 0.05;
             }
-            valid(Demonstration {
-                effect: "grasped".to_owned(),
-                samples,
-                origin: format!("synthetic-grasp-{k}"),
-            })
+            demo("grasped", "grasp", k, samples)
         })
         .collect()
 }
@@ -120,11 +118,7 @@ pub fn push_demos(count: usize, seed: u64) -> Vec<Demonstration> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     (0..count)
         .map(|k| {
-            let jitter = Vector3::new(
-                rng.random_range(-0.05..0.05),
-                rng.random_range(-0.05..0.05),
-                rng.random_range(-0.05..0.05),
-            );
+            let jitter = jitter(&mut rng);
             let behind = Vector3::new(-0.05, 0.0, -0.04);
             let reach = reach(START + jitter, OBJECT + behind - END, &mut rng);
             let mut samples: Vec<Sample> = Vec::new();
@@ -139,11 +133,7 @@ pub fn push_demos(count: usize, seed: u64) -> Vec<Demonstration> {
                 samples.push(sample(t, contact + push, 100.0, OBJECT + push, false));
                 t += 0.05;
             }
-            valid(Demonstration {
-                effect: "pushed_far".to_owned(),
-                samples,
-                origin: format!("synthetic-push-{k}"),
-            })
+            demo("pushed_far", "push", k, samples)
         })
         .collect()
 }
@@ -167,11 +157,7 @@ pub fn release_demos(count: usize, seed: u64) -> Vec<Demonstration> {
     };
     (0..count)
         .map(|k| {
-            let jitter = Vector3::new(
-                rng.random_range(-0.05..0.05),
-                rng.random_range(-0.05..0.05),
-                rng.random_range(-0.05..0.05),
-            );
+            let jitter = jitter(&mut rng);
             let reach = reach(START + jitter, PAN + RELEASE - END, &mut rng);
             let mut samples: Vec<Sample> = Vec::new();
             let mut t = 0.0;
@@ -193,13 +179,27 @@ pub fn release_demos(count: usize, seed: u64) -> Vec<Demonstration> {
                 samples.push(at(t, release + lift, 100.0, dropped, false));
                 t += 0.05;
             }
-            valid(Demonstration {
-                effect: "released".to_owned(),
-                samples,
-                origin: format!("synthetic-release-{k}"),
-            })
+            demo("released", "release", k, samples)
         })
         .collect()
+}
+
+/// A start offset within ±5 cm on each axis.
+fn jitter(rng: &mut ChaCha8Rng) -> Vector3<f64> {
+    Vector3::new(
+        rng.random_range(-0.05..0.05),
+        rng.random_range(-0.05..0.05),
+        rng.random_range(-0.05..0.05),
+    )
+}
+
+/// The `k`-th synthetic demonstration of a `kind` (its origin `synthetic-<kind>-<k>`).
+fn demo(effect: &str, kind: &str, k: usize, samples: Vec<Sample>) -> Demonstration {
+    valid(Demonstration {
+        effect: effect.to_owned(),
+        samples,
+        origin: format!("synthetic-{kind}-{k}"),
+    })
 }
 
 /// The generators build valid demonstrations by construction (finite values, increasing times,

@@ -3,25 +3,8 @@
 
 use nalgebra::{SMatrix, SVector, Vector2, Vector3};
 use proptest::prelude::*;
+use skills::synthetic::lifted_reach;
 use skills::{Diffeomorphism, Error, FitConfig, LocalTranslation, VALIDITY_BOUND, rho_max};
-
-/// A 3-D end-effector reach (metres) with a lift: 10 waypoints, minimum-jerk timing.
-fn reach_3d() -> (Vec<Vector3<f64>>, Vec<f64>) {
-    let from = Vector3::new(0.45, 0.25, 0.30);
-    let to = Vector3::new(0.62, -0.10, 0.06);
-    let n = 10;
-    let times: Vec<f64> = (0..n).map(|i| 2.0 * i as f64 / (n - 1) as f64).collect();
-    let points = times
-        .iter()
-        .map(|t| {
-            let s = t / 2.0;
-            let progress = 10.0 * s.powi(3) - 15.0 * s.powi(4) + 6.0 * s.powi(5);
-            let lift = Vector3::new(0.0, 0.05, 0.12) * (std::f64::consts::PI * progress).sin();
-            from + (to - from) * progress + lift
-        })
-        .collect();
-    (points, times)
-}
 
 /// A 2-D C-shaped curve (millimetres, like LASA): 12 waypoints, no time stamps.
 fn curve_2d() -> Vec<Vector2<f64>> {
@@ -75,7 +58,7 @@ fn grid<const D: usize>(
 }
 
 fn fitted_3d() -> (Diffeomorphism<3>, Vec<Vector3<f64>>) {
-    let (points, times) = reach_3d();
+    let (points, times) = lifted_reach(10);
     let phi =
         Diffeomorphism::fit(&points, Some(&times), &FitConfig::default()).expect("valid demo");
     (phi, points)
@@ -89,7 +72,7 @@ fn fitted_2d() -> (Diffeomorphism<2>, Vec<Vector2<f64>>) {
 
 #[test]
 fn a_beta_schedule_fits_as_well() {
-    let (points, times) = reach_3d();
+    let (points, times) = lifted_reach(10);
     let config = FitConfig { beta: 1.0 / 3.0, beta_final: Some(0.8), ..FitConfig::default() };
     let phi = Diffeomorphism::fit(&points, Some(&times), &config).expect("valid demo");
     assert!(phi.forward(&Vector3::zeros()).norm() < 1e-12);
@@ -205,7 +188,7 @@ fn check_residual<const D: usize>(
 
 #[test]
 fn small_demos_fit_to_a_ten_thousandth_of_their_span() {
-    let (points, times) = reach_3d();
+    let (points, times) = lifted_reach(10);
     let (phi, _) = fitted_3d();
     let taus: Vec<f64> = times.iter().map(|t| (times[9] - t) / times[9]).collect();
     check_residual(&phi, &points, &taus);
@@ -368,7 +351,7 @@ fn direction_is_the_fitted_path_tangent() {
 fn the_fit_is_invariant_to_units_and_placement() {
     // Normalising by the goal and the largest standard deviation makes millimetres, metres and
     // a shifted demonstration give the same field, up to round-off.
-    let (points, times) = reach_3d();
+    let (points, times) = lifted_reach(10);
     let (phi, _) = fitted_3d();
     let shift = Vector3::new(-3.0, 10.0, 0.5);
     let moved: Vec<Vector3<f64>> = points.iter().map(|p| p * 1000.0 + shift).collect();
