@@ -2,6 +2,11 @@
 //! graph between the state and the goal, count its cheapest cost and subtract it from every
 //! operator in the cut. The sum of the cut costs is an admissible estimate.
 //!
+//! Only the first h_max of a state is computed in full. After a cut, costs only went down, and
+//! only for the cut's operators, so h_max is updated incrementally as Fast Downward does: the
+//! cheaper operators' effects are re-queued, and a fact that got cheaper re-examines only the
+//! operators it justifies (their largest precondition is the only one whose drop matters).
+//!
 //! Costs live on ground operators, not on relaxed operators: a ground operator with conditional
 //! effects stands for several relaxed operators, and charging them separately would count the one
 //! action several times. Subtracting a cut's cost once per ground operator keeps the result a
@@ -27,6 +32,8 @@ pub(crate) struct LmCutState {
     cut: Vec<u32>,
     in_cut: Vec<bool>,
     action_seen: Vec<bool>,
+    /// The ground operators whose cost the last cut lowered.
+    lowered: Vec<u32>,
 }
 
 impl LmCutState {
@@ -43,6 +50,7 @@ impl LmCutState {
             cut: Vec::new(),
             in_cut: vec![false; rt.num_ops()],
             action_seen: vec![false; rt.action_cost.len()],
+            lowered: Vec::new(),
         }
     }
 
@@ -50,8 +58,10 @@ impl LmCutState {
     pub(crate) fn evaluate(&mut self, rt: &RelaxedTask, words: &[u64]) -> Option<u64> {
         self.costs.copy_from_slice(&rt.action_cost);
         let mut h = 0u64;
+        let mut first = true;
         loop {
-            let hg = self.hmax_run(rt, words);
+            let hg = if first { self.hmax_run(rt, words) } else { self.hmax_update(rt) };
+            first = false;
             if hg == INF {
                 return None;
             }
@@ -69,11 +79,13 @@ impl LmCutState {
                 return Some(h);
             }
             h = h.saturating_add(cut_cost);
+            self.lowered.clear();
             for &o in &self.cut {
                 let a = rt.action[o as usize] as usize;
                 if !self.action_seen[a] {
                     self.action_seen[a] = true;
                     self.costs[a] -= cut_cost;
+                    self.lowered.push(a as u32);
                 }
             }
             for &o in &self.cut {
@@ -116,11 +128,51 @@ impl LmCutState {
                 }
             }
         }
-        let mut hg = 0;
-        for &g in &rt.goal {
-            hg = hg.max(self.hmax[g as usize]);
+        self.goal_hmax(rt)
+    }
+
+    /// h_max of the goal after the costs of the operators in `lowered` went down: re-queues the
+    /// effects of their relaxed operators, then propagates decreases through the operators each
+    /// cheaper fact justifies. Reachability is unchanged, so operators not enabled stay so.
+    fn hmax_update(&mut self, rt: &RelaxedTask) -> u64 {
+        self.queue.clear();
+        for i in 0..self.lowered.len() {
+            let a = self.lowered[i] as usize;
+            let cost = self.costs[a];
+            for o in rt.ops_of_action(a) {
+                if !self.enabled(rt, o) {
+                    continue;
+                }
+                let s = self.supp[o];
+                let base = if s == NONE { 0 } else { self.hmax[s as usize] };
+                self.reach(rt, o, base.saturating_add(cost));
+            }
         }
-        hg
+        while let Some((c, f)) = self.queue.pop() {
+            let fu = f as usize;
+            if c > self.hmax[fu] {
+                continue;
+            }
+            for &o in rt.ops_with_pre(fu) {
+                let ou = o as usize;
+                if self.supp[ou] != f || self.unsat[ou] != 0 {
+                    continue; // f is not what o's cost hangs on
+                }
+                // f got cheaper: o's largest precondition may now be another, cheaper one.
+                let (mut best, mut best_cost) = (f, c);
+                for &q in rt.pre_of_op(ou) {
+                    let qc = self.hmax[q as usize];
+                    if qc > best_cost {
+                        best = q;
+                        best_cost = qc;
+                    }
+                }
+                self.supp[ou] = best;
+                let total = best_cost.saturating_add(self.costs[rt.action[ou] as usize]);
+                self.reach(rt, ou, total);
+            }
+        }
+        self.goal_hmax(rt)
     }
 
     #[inline]
@@ -131,6 +183,11 @@ impl LmCutState {
                 self.queue.push(total, e);
             }
         }
+    }
+
+    /// h_max of the goal: the largest over the goal facts.
+    fn goal_hmax(&self, rt: &RelaxedTask) -> u64 {
+        rt.goal.iter().map(|&g| self.hmax[g as usize]).max().unwrap_or(0)
     }
 
     /// Whether relaxed operator `o` was reached by the last h_max run.
@@ -145,10 +202,7 @@ impl LmCutState {
     fn mark_goal_zone(&mut self, rt: &RelaxedTask) {
         self.in_zone.fill(false);
         self.stack.clear();
-        let mut hg = 0;
-        for &g in &rt.goal {
-            hg = hg.max(self.hmax[g as usize]);
-        }
+        let hg = self.goal_hmax(rt);
         // The artificial goal operator (cost 0) is justified by one goal fact of maximal h_max:
         // the first in goal order, as Fast Downward picks it.
         if let Some(&g) = rt.goal.iter().find(|&&g| self.hmax[g as usize] == hg) {

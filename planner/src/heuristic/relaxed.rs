@@ -24,8 +24,11 @@ pub(crate) struct RelaxedTask {
     /// Per relaxed operator: its effects.
     pub(crate) eff_start: Vec<u32>,
     pub(crate) eff: Vec<u32>,
-    /// The ground operator each relaxed operator comes from.
+    /// The ground operator each relaxed operator comes from (non-decreasing: the relaxed
+    /// operators of one ground operator are contiguous).
     pub(crate) action: Vec<u32>,
+    /// Per ground operator: its relaxed operators, `action_ops_start[a]..action_ops_start[a+1]`.
+    pub(crate) action_ops_start: Vec<u32>,
     /// Per relaxed fact: the relaxed operators it is a precondition of.
     pub(crate) pre_of_start: Vec<u32>,
     pub(crate) pre_of: Vec<u32>,
@@ -89,6 +92,7 @@ impl RelaxedTask {
             eff_start: vec![0],
             eff: Vec::new(),
             action: Vec::new(),
+            action_ops_start: Vec::new(),
             pre_of_start: Vec::new(),
             pre_of: Vec::new(),
             ach_start: Vec::new(),
@@ -158,6 +162,15 @@ impl RelaxedTask {
         self.pre_count = (0..nops).map(|o| self.pre_start[o + 1] - self.pre_start[o]).collect();
         self.no_pre =
             (0..nops).filter(|&o| self.pre_of_op(o).is_empty()).map(|o| o as u32).collect();
+        let nactions = self.action_cost.len();
+        let mut start = vec![0u32; nactions + 1];
+        for &a in &self.action {
+            start[a as usize + 1] += 1;
+        }
+        for a in 0..nactions {
+            start[a + 1] += start[a];
+        }
+        self.action_ops_start = start;
     }
 
     pub(crate) fn num_ops(&self) -> usize {
@@ -177,6 +190,12 @@ impl RelaxedTask {
     #[inline]
     pub(crate) fn ops_with_pre(&self, f: usize) -> &[u32] {
         &self.pre_of[self.pre_of_start[f] as usize..self.pre_of_start[f + 1] as usize]
+    }
+
+    /// The relaxed operators of ground operator `a`.
+    #[inline]
+    pub(crate) fn ops_of_action(&self, a: usize) -> std::ops::Range<usize> {
+        self.action_ops_start[a] as usize..self.action_ops_start[a + 1] as usize
     }
 
     #[inline]
