@@ -866,34 +866,9 @@ impl Grounder {
         }
     }
 
-    /// Binds the atom pattern `pattern` to the tuple `args`; false when they do not match (or a
-    /// variable's type excludes the object).
+    /// Binds the atom pattern `pattern` of a body atom of rule `ri` to the tuple `args`.
     fn unify(&self, ri: usize, pattern: &[T], args: &[u32], binding: &mut [u32]) -> bool {
-        if pattern.len() != args.len() {
-            return false;
-        }
-        let vars = &self.actions[self.rules[ri].action].vars;
-        for (t, &o) in pattern.iter().zip(args) {
-            match *t {
-                T::Obj(c) => {
-                    if c != o {
-                        return false;
-                    }
-                }
-                T::Var(v) => {
-                    let b = &mut binding[v as usize];
-                    if *b == u32::MAX {
-                        if !self.type_sets[vars[v as usize].ty as usize].mask[o as usize] {
-                            return false;
-                        }
-                        *b = o;
-                    } else if *b != o {
-                        return false;
-                    }
-                }
-            }
-        }
-        true
+        self.unify_action(self.rules[ri].action, pattern, args, binding)
     }
 
     /// Joins the body atoms `order[step..]` of rule `ri` against the reached atoms, then binds
@@ -1361,6 +1336,8 @@ impl Grounder {
         }
     }
 
+    /// Binds the atom pattern `pattern` (over the variables of `action`) to the tuple `args`;
+    /// false when they do not match (or a variable's type excludes the object).
     fn unify_action(
         &self,
         action: usize,

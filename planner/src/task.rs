@@ -301,15 +301,7 @@ impl Task {
     /// The first operator named `name` with these arguments (case-insensitive), if any. Several
     /// operators can share a name when a disjunctive precondition was split; this is the first.
     pub fn find_operator<S: AsRef<str>>(&self, name: &str, args: &[S]) -> Option<OpId> {
-        let name = name.to_lowercase();
-        self.operators
-            .iter()
-            .position(|o| {
-                o.name == name
-                    && o.args.len() == args.len()
-                    && o.args.iter().zip(args).all(|(a, b)| a.eq_ignore_ascii_case(b.as_ref()))
-            })
-            .map(|i| OpId(i as u32))
+        self.find_where(name, args, |_| true)
     }
 
     /// The operator named `name` with these arguments that is applicable in `state`, if any (the
@@ -320,6 +312,16 @@ impl Task {
         name: &str,
         args: &[S],
     ) -> Option<OpId> {
+        self.find_where(name, args, |o| o.pre.holds_in(state.words()))
+    }
+
+    /// The first operator named `name` with these arguments (case-insensitive) that passes `keep`.
+    fn find_where<S: AsRef<str>>(
+        &self,
+        name: &str,
+        args: &[S],
+        keep: impl Fn(&Operator) -> bool,
+    ) -> Option<OpId> {
         let name = name.to_lowercase();
         self.operators
             .iter()
@@ -327,7 +329,7 @@ impl Task {
                 o.name == name
                     && o.args.len() == args.len()
                     && o.args.iter().zip(args).all(|(a, b)| a.eq_ignore_ascii_case(b.as_ref()))
-                    && o.pre.holds_in(state.words())
+                    && keep(o)
             })
             .map(|i| OpId(i as u32))
     }

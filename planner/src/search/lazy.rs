@@ -11,13 +11,12 @@ use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 use std::time::Instant;
 
-use super::registry::Registry;
-use super::successors::SuccessorGenerator;
-use super::{Nodes, SearchConfig, exhausted, limit_outcome, solved};
+use super::space::Space;
+use super::{SearchConfig, limit_outcome};
 use crate::heuristic::{CostAdjust, Evaluator};
-use crate::limits::{LimitChecker, Limits};
-use crate::plan::{Outcome, SearchResult, SearchStats};
-use crate::task::{OpId, Task, apply_into, words_for};
+use crate::limits::Limits;
+use crate::plan::{Outcome, SearchResult};
+use crate::task::{OpId, Task, apply_into};
 
 /// How much a new best h favours the preferred open list (Fast Downward's default).
 const BOOST: i64 = 1000;
@@ -34,64 +33,48 @@ pub(crate) fn run(
     let adjust = if task.is_unit_cost() { CostAdjust::Real } else { CostAdjust::PlusOne };
     let mut eval = Evaluator::new(task, config.heuristic, adjust);
     let use_pref = config.preferred_operators && eval.has_preferred();
-    let succ = SuccessorGenerator::new(task);
-    let words = words_for(task.num_facts());
-    let mut registry = Registry::new(words);
-    let mut nodes = Nodes::default();
-    let mut stats = SearchStats::default();
-    let mut checker = LimitChecker::new(limits, start);
+    let mut space = Space::new(task, limits, start);
 
     let mut regular: BinaryHeap<Entry> = BinaryHeap::new();
     let mut preferred_list: BinaryHeap<Entry> = BinaryHeap::new();
     let mut priority = [0i64; 2];
     let mut seq = 0u64;
     let mut best_h = u64::MAX;
-    let mut pruned = false;
-
-    let mut applicable: Vec<OpId> = Vec::new();
     let mut pref: Vec<OpId> = Vec::new();
-    let mut buf = vec![0u64; words];
-
-    let init = task.initial_state().words();
-    let (root, _) = registry.insert(init);
-    nodes.push(Nodes::NO_PARENT, 0, 0);
-    let finish = |outcome: Outcome, mut stats: SearchStats, registry: &Registry, bytes: u64| {
-        stats.registered = registry.len() as u64;
-        stats.peak_memory_bytes = stats.peak_memory_bytes.max(bytes);
-        SearchResult { outcome, stats }
-    };
 
     // `current` is the state to expand next, with its h and preferred operators in `pref`.
-    let mut current = root;
+    let mut current = Space::ROOT;
+    let init = task.initial_state().words();
     if task.goal.holds_in(init) {
-        return finish(solved(task, &nodes, root), stats, &registry, 0);
+        let outcome = space.solved(task, current);
+        return space.finish(outcome, 0);
     }
-    stats.evaluated += 1;
+    space.stats.evaluated += 1;
     let Some(mut current_h) = eval.evaluate(init, use_pref.then_some(&mut pref)) else {
-        stats.dead_ends += 1;
-        return finish(Outcome::Unsolvable, stats, &registry, 0);
+        space.stats.dead_ends += 1;
+        return space.finish(Outcome::Unsolvable, 0);
     };
-    stats.initial_h = Some(current_h);
+    space.stats.initial_h = Some(current_h);
 
     loop {
         // Expand `current`.
-        stats.expanded += 1;
+        space.stats.expanded += 1;
         if current_h < best_h {
             best_h = current_h;
             if use_pref {
                 priority[1] -= BOOST;
             }
         }
-        let g = nodes.g[current as usize];
-        succ.applicable(task, registry.get(current), &mut applicable);
-        for &op in &applicable {
+        let g = space.nodes.g[current as usize];
+        space.expand(task, current);
+        for &op in &space.applicable {
             let cost = task.operators[op.index()].cost;
             if config.bound.is_some_and(|b| g.saturating_add(cost) >= b) {
-                pruned = true;
+                space.pruned = true;
                 continue;
             }
             seq += 1;
-            stats.generated += 1;
+            space.stats.generated += 1;
             regular.push(Reverse((current_h, seq, current, op.0)));
             if use_pref && pref.binary_search(&op).is_ok() {
                 preferred_list.push(Reverse((current_h, seq, current, op.0)));
@@ -100,10 +83,9 @@ pub(crate) fn run(
 
         // Fetch the next new state.
         loop {
-            if let Some(hit) = checker.check(|| used(&registry, &nodes, &regular, &preferred_list))
-            {
-                let b = used(&registry, &nodes, &regular, &preferred_list);
-                return finish(limit_outcome(hit), stats, &registry, b);
+            if let Some(hit) = space.check(|| used(&regular, &preferred_list)) {
+                let b = used(&regular, &preferred_list);
+                return space.finish(limit_outcome(hit), b);
             }
             let pick = if preferred_list.is_empty() {
                 0
@@ -114,38 +96,38 @@ pub(crate) fn run(
             };
             let entry = if pick == 1 { preferred_list.pop() } else { regular.pop() };
             let Some(Reverse((_, _, parent, op))) = entry else {
-                let b = used(&registry, &nodes, &regular, &preferred_list);
-                return finish(exhausted(pruned), stats, &registry, b);
+                let b = used(&regular, &preferred_list);
+                let outcome = space.exhausted();
+                return space.finish(outcome, b);
             };
             priority[pick] += 1;
             let o = &task.operators[op as usize];
-            apply_into(o, registry.get(parent), &mut buf);
-            let (id, is_new) = registry.insert(&buf);
+            apply_into(o, space.registry.get(parent), &mut space.buf);
+            let (id, is_new) = space.registry.insert(&space.buf);
             if !is_new {
                 continue;
             }
-            let g = nodes.g[parent as usize] + o.cost;
-            nodes.push(parent, op, g);
-            if task.goal.holds_in(&buf) {
-                let b = used(&registry, &nodes, &regular, &preferred_list);
-                return finish(solved(task, &nodes, id), stats, &registry, b);
+            let g = space.nodes.g[parent as usize] + o.cost;
+            space.nodes.push(parent, op, g);
+            if task.goal.holds_in(&space.buf) {
+                let b = used(&regular, &preferred_list);
+                let outcome = space.solved(task, id);
+                return space.finish(outcome, b);
             }
-            stats.evaluated += 1;
-            match eval.evaluate(&buf, use_pref.then_some(&mut pref)) {
+            space.stats.evaluated += 1;
+            match eval.evaluate(&space.buf, use_pref.then_some(&mut pref)) {
                 Some(h) => {
                     current = id;
                     current_h = h;
                     break;
                 }
-                None => stats.dead_ends += 1,
+                None => space.stats.dead_ends += 1,
             }
         }
     }
 }
 
-/// The search's estimated memory use in bytes.
-fn used(registry: &Registry, nodes: &Nodes, a: &BinaryHeap<Entry>, b: &BinaryHeap<Entry>) -> u64 {
-    registry.bytes()
-        + nodes.bytes()
-        + ((a.capacity() + b.capacity()) * std::mem::size_of::<Entry>()) as u64
+/// The open lists' estimated memory use in bytes.
+fn used(a: &BinaryHeap<Entry>, b: &BinaryHeap<Entry>) -> u64 {
+    ((a.capacity() + b.capacity()) * std::mem::size_of::<Entry>()) as u64
 }

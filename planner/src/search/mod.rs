@@ -12,6 +12,7 @@ mod eager;
 mod improve;
 mod lazy;
 mod registry;
+mod space;
 mod successors;
 
 use std::fmt;

@@ -1,0 +1,112 @@
+//! The search space every search shares: the state registry with per-state nodes (parent,
+//! operator, g), the successor generator, the counters, the limit checker and the buffers of
+//! one expansion. Each search keeps only its open list and its order of expansion.
+
+use std::time::Instant;
+
+use super::registry::Registry;
+use super::successors::SuccessorGenerator;
+use super::{Nodes, exhausted, solved};
+use crate::limits::{LimitChecker, LimitHit, Limits};
+use crate::plan::{Outcome, SearchResult, SearchStats};
+use crate::task::{OpId, Task, apply_into, words_for};
+
+#[derive(Debug)]
+pub(crate) struct Space {
+    pub(crate) registry: Registry,
+    pub(crate) nodes: Nodes,
+    pub(crate) stats: SearchStats,
+    checker: LimitChecker,
+    succ: SuccessorGenerator,
+    /// The operators applicable in the state last expanded.
+    pub(crate) applicable: Vec<OpId>,
+    /// The state last expanded, and the successor last generated.
+    pub(crate) state: Vec<u64>,
+    pub(crate) buf: Vec<u64>,
+    /// Whether the cost bound cut off some successor (then exhaustion proves nothing).
+    pub(crate) pruned: bool,
+}
+
+impl Space {
+    /// The space holding only the initial state, id 0, without a parent.
+    pub(crate) fn new(task: &Task, limits: &Limits, start: Instant) -> Self {
+        let words = words_for(task.num_facts());
+        let mut registry = Registry::new(words);
+        registry.insert(task.initial_state().words());
+        let mut nodes = Nodes::default();
+        nodes.push(Nodes::NO_PARENT, 0, 0);
+        Self {
+            registry,
+            nodes,
+            stats: SearchStats::default(),
+            checker: LimitChecker::new(limits, start),
+            succ: SuccessorGenerator::new(task),
+            applicable: Vec::new(),
+            state: vec![0; words],
+            buf: vec![0; words],
+            pruned: false,
+        }
+    }
+
+    /// The id of the initial state.
+    pub(crate) const ROOT: u32 = 0;
+
+    /// Bytes held by the registry and the nodes (the searches add their open lists).
+    fn bytes(&self) -> u64 {
+        self.registry.bytes() + self.nodes.bytes()
+    }
+
+    /// Checks the time and memory bounds every few calls; `extra` gives the bytes the search
+    /// holds besides the space (its open lists).
+    pub(crate) fn check(&mut self, extra: impl FnOnce() -> u64) -> Option<LimitHit> {
+        let (registry, nodes) = (&self.registry, &self.nodes);
+        self.checker.check(|| registry.bytes() + nodes.bytes() + extra())
+    }
+
+    /// Loads state `id` into `state` and its applicable operators into `applicable`.
+    pub(crate) fn expand(&mut self, task: &Task, id: u32) {
+        self.state.copy_from_slice(self.registry.get(id));
+        self.succ.applicable(task, &self.state, &mut self.applicable);
+    }
+
+    /// Generates the successor of `state` by `op`, reached with cost `g` so far, into `buf` and
+    /// registers it: (its id, whether it is new, its g). `None` when it is not cheaper than
+    /// `bound` (and then `pruned` is set).
+    pub(crate) fn generate(
+        &mut self,
+        task: &Task,
+        op: OpId,
+        g: u64,
+        bound: Option<u64>,
+    ) -> Option<(u32, bool, u64)> {
+        let o = task.operator(op);
+        let new_g = g.saturating_add(o.cost);
+        if bound.is_some_and(|b| new_g >= b) {
+            self.pruned = true;
+            return None;
+        }
+        apply_into(o, &self.state, &mut self.buf);
+        self.stats.generated += 1;
+        let (sid, is_new) = self.registry.insert(&self.buf);
+        Some((sid, is_new, new_g))
+    }
+
+    /// The solved outcome for the path to `id`.
+    pub(crate) fn solved(&self, task: &Task, id: u32) -> Outcome {
+        solved(task, &self.nodes, id)
+    }
+
+    /// The outcome of running out of states: a proof, unless the bound cut some off.
+    pub(crate) fn exhausted(&self) -> Outcome {
+        exhausted(self.pruned)
+    }
+
+    /// The result; the space's bytes plus `extra` (the open lists) are its peak memory.
+    pub(crate) fn finish(self, outcome: Outcome, extra: u64) -> SearchResult {
+        let bytes = self.bytes() + extra;
+        let mut stats = self.stats;
+        stats.registered = self.registry.len() as u64;
+        stats.peak_memory_bytes = stats.peak_memory_bytes.max(bytes);
+        SearchResult { outcome, stats }
+    }
+}
