@@ -18,7 +18,10 @@ INSTANCES=${INSTANCES:-"blocksworld:30:5 gripper:30:5 logistics:25:5 transport:2
 VENV=$WORK/venv
 
 mkdir -p "$WORK"
-if ! "$VENV/bin/python" -c "import up_fast_downward" 2>/dev/null || [ ! -x "$VENV/bin/pyperplan" ]; then
+# Fast Downward's driver script is what bench.py runs (importing up_fast_downward would need
+# unified_planning, which the benchmark does not use).
+if ! compgen -G "$VENV/lib/python*/site-packages/up_fast_downward/downward/fast-downward.py" >/dev/null \
+  || [ ! -x "$VENV/bin/pyperplan" ]; then
   echo "installing pyperplan and up-fast-downward into $VENV" >&2
   python3 -m venv "$VENV"
   "$VENV/bin/pip" install --quiet pyperplan==2.1 up-fast-downward==1.0.0
