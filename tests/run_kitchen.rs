@@ -115,3 +115,21 @@ fn a_stove_switched_off_during_heating_leads_to_a_replan_that_presses_the_button
     assert_eq!(presses, 2, "the button is pressed on again");
     assert!(report.goal_reached, "{}", report.end_reason);
 }
+
+#[test]
+fn an_action_cycle_steps_one_skill_by_hand_and_refuses_steps_it_cannot_run() {
+    let executor = kitchen();
+    let mut cycle = executor.action_cycle("(grasp croissant dish)", 4).unwrap();
+    for n in 1..=100 {
+        let d = cycle.cycle().unwrap_or_else(|stall| panic!("cycle {n} stalled: {stall}"));
+        assert!(d.iter().all(|v| v.is_finite()) && d.norm() > 0.0, "a movement: {d:?}");
+        assert!((cycle.time() - 0.02 * n as f64).abs() < 1e-9);
+    }
+    assert!(!cycle.facts().iter().any(|f| f.to_string() == "(lit stove4)"));
+    let unbound = executor.action_cycle("(juggle croissant)", 0).unwrap_err().to_string();
+    assert!(unbound.contains("names no bound action"), "{unbound}");
+    let wait = executor.action_cycle("(heat croissant pan stove4)", 0).unwrap_err().to_string();
+    assert!(wait.contains("`wait` action"), "{wait}");
+    let cold = executor.action_cycle("(grasp croissant pan)", 0).unwrap_err().to_string();
+    assert!(cold.contains("(in croissant pan)"), "{cold}");
+}

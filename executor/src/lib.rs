@@ -9,6 +9,7 @@
 //! ([`Executor::run`]).
 
 mod binding;
+mod cycle;
 mod error;
 mod executor;
 mod experiment;
@@ -26,6 +27,7 @@ mod snapshot;
 mod world_view;
 
 pub use binding::{Binding, BindingKind, BindingSet, StartPose, StateSource};
+pub use cycle::ActionCycle;
 pub use error::{Error, Result};
 pub use executor::{DomainFiles, Executor};
 pub use experiment::{Experiment, Summary, maze_final_error, run_seeds, wilson_interval};

@@ -583,16 +583,16 @@ impl Run<'_> {
                             steps,
                         );
                     };
-                    binding.states_into(&step.args, &self.facts, snapshot, &mut self.states);
-                    let observation = skills::Observation {
-                        end_effector: snapshot.end_effector,
+                    let input = crate::cycle::InferInput {
+                        args: &step.args,
+                        effect,
                         reference: reference_pos,
-                        openness: snapshot.openness,
-                        states: std::mem::take(&mut self.states),
+                        facts: &self.facts,
+                        snapshot,
+                        robot: self.exec.scene.robot(),
+                        time_step: self.world.time_step(),
                     };
-                    let answer = skill.next_movement(&observation, effect);
-                    self.states = observation.states;
-                    match answer {
+                    match crate::cycle::infer(skill, binding, &input, &mut self.states) {
                         Err(stall) => {
                             let why = format!("the skill inferred no movement: {stall}");
                             // Only the relation state depends on where the arm happens to be.
@@ -604,7 +604,8 @@ impl Run<'_> {
                                 steps,
                             );
                         }
-                        Ok(m) => {
+                        Ok(inferred) => {
+                            let m = &inferred.movement;
                             tracing::trace!(
                                 t = now,
                                 action = %label,
@@ -626,26 +627,19 @@ impl Run<'_> {
                                 progress.reset(now);
                                 gripper_target = Some(m.openness);
                             }
-                            let robot = self.exec.scene.robot();
-                            let max_step = robot.speed_limit * self.world.time_step();
-                            let guarded = crate::guard::keep_clear_of_rims(
-                                snapshot,
-                                robot.radius,
-                                max_step,
-                                m.displacement,
-                            );
-                            let (displacement, network) = match guarded {
-                                Some(d) => (d, "rim-guard".to_string()),
-                                None => (m.displacement, m.network.to_string()),
+                            let network = if inferred.guarded {
+                                "rim-guard".to_string()
+                            } else {
+                                m.network.to_string()
                             };
                             let record = MovementRecord {
                                 action: label.clone(),
                                 network,
                                 fallback: m.fallback.is_some(),
-                                displacement: displacement.into(),
+                                displacement: inferred.displacement.into(),
                                 openness: m.openness,
                             };
-                            (Command::new(displacement, m.openness), Some(record))
+                            (Command::new(inferred.displacement, m.openness), Some(record))
                         }
                     }
                 }
