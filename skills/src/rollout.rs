@@ -297,8 +297,8 @@ impl Carry {
     /// enough that the relation's component along a does not pass the demonstrated contact's,
     /// and only while the end-effector is within the switch tolerance of the contact across a
     /// (else it has slipped off) and was not, before the move, past the object's centre plane
-    /// (on its far side); it never follows a retreat. (A carried object simply moves with
-    /// every move.)
+    /// (on its far side); it never follows a retreat and never moves further than the
+    /// end-effector's own move along a. (A carried object simply moves with every move.)
     fn object_motion(
         &self,
         observation: &Observation,
@@ -314,8 +314,12 @@ impl Carry {
         // contact), where it would be on the far side and not drive the object forwards.
         let before = advance - last_move.dot(&a);
         let depth = -self.relation.dot(&a);
-        if advance > 0.0 && before <= depth && lateral.norm() <= config.switch_tolerance {
-            a * advance
+        // A pusher drives the object no further than it moved itself along a: an end-effector
+        // already inside the object (it slipped off the face and came back in from the side)
+        // does not throw it forwards by the whole overlap at once.
+        let pushed = advance.min(last_move.dot(&a));
+        if pushed > 0.0 && before <= depth && lateral.norm() <= config.switch_tolerance {
+            a * pushed
         } else {
             Vector3::zeros()
         }

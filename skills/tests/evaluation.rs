@@ -102,10 +102,10 @@ fn a_push_records_its_carried_object() {
 fn a_push_moves_the_object_as_demonstrated() {
     let skill = push_skill();
     // Starts within ±10 cm of a contact 6 cm from the object's centre: some pass beside or
-    // through the object and never touch it.
+    // through the object and never touch it (49 of these 60 succeed; 70-87% over seeds 0-11).
     let (replayed, report) = rate(&skill, true);
-    assert!(replayed >= 0.65, "{report:?}");
-    assert!(report.object_error.median <= 0.02, "{report:?}");
+    assert!(replayed >= 0.75, "{report:?}");
+    assert!(report.object_error.median <= 0.015, "{report:?}");
     // Held fixed, the object is never pushed: success would only mean touching it (the
     // demonstration ends in contact), and nothing is measured of the push.
     let (_, report) = rate(&skill, false);
@@ -113,7 +113,10 @@ fn a_push_moves_the_object_as_demonstrated() {
 
     // From each demonstrated start, whether or not the push gets there: the object moves only
     // forwards along the demonstrated push, only while the end-effector is at the contact, and
-    // as far as demonstrated in the rollouts that succeed.
+    // as far as demonstrated in the rollouts that succeed; and most succeed (4 of the 5: a
+    // push that slips off the object's face and comes back in from the side moves it no
+    // further than the end-effector moves, instead of throwing it past the demonstrated end).
+    let mut succeeded = 0;
     for demo in skill.demos() {
         let config = RolloutConfig {
             states: demo.start_states.clone(),
@@ -123,22 +126,24 @@ fn a_push_moves_the_object_as_demonstrated() {
         let start = demo.relation_path[0] + OBJECT;
         let report = rollout(&skill, start, OBJECT, "pushed_far", &config).expect("rollout");
         let moved = report.reference.last().copied().expect("path") - OBJECT;
-        assert_eq!(moved, report.carried);
+        assert!((moved - report.carried).norm() < 1e-12, "{moved:?} {:?}", report.carried);
         if report.succeeded() {
             assert!((moved - Vector3::new(0.15, 0.0, 0.0)).norm() <= 0.02, "{moved:?}");
+            succeeded += 1;
         }
         for (pair, path) in report.reference.windows(2).zip(report.path.windows(2)) {
             let step = pair[1] - pair[0];
             assert!(step.x >= 0.0 && step.y == 0.0 && step.z == 0.0, "{step:?}");
             if step.x > 0.0 {
+                // At the face's contact across the push (within the switch tolerance), on the
+                // object's near half before the move (at most one move past its centre after).
                 let relation = path[1] - pair[1];
-                assert!(
-                    (relation - Vector3::new(-0.05, 0.0, -0.04)).norm() <= 0.03,
-                    "{relation:?}"
-                );
+                let across = Vector3::new(0.0, relation.y, relation.z + 0.04);
+                assert!(across.norm() <= 0.02 && relation.x <= 0.03, "{relation:?}");
             }
         }
     }
+    assert!(succeeded >= 4, "{succeeded} of 5 demonstrated starts");
 }
 
 #[test]
