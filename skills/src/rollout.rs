@@ -229,7 +229,7 @@ pub fn rollout(
                     observation.end_effector += m.displacement;
                     if let Some(carry) = &carry {
                         let moved = if carry.pushed {
-                            carry.object_motion(&observation, &m.displacement, config)
+                            carry.object_motion(&observation, &m.displacement, false, config)
                         } else {
                             m.displacement
                         };
@@ -297,12 +297,14 @@ impl Carry {
     /// enough that the relation's component along a does not pass the demonstrated contact's,
     /// and only while the end-effector is within the switch tolerance of the contact across a
     /// (else it has slipped off) and was not, before the move, past the object's centre plane
-    /// (on its far side); it never follows a retreat and never moves further than the
-    /// end-effector's own move along a. (A carried object simply moves with every move.)
+    /// (on its far side); it never follows a retreat and, after the first touch, never moves
+    /// further than the end-effector's own move along a. (A carried object simply moves with
+    /// every move.)
     fn object_motion(
         &self,
         observation: &Observation,
         last_move: &Vector3<f64>,
+        first: bool,
         config: &RolloutConfig,
     ) -> Vector3<f64> {
         let a = self.direction;
@@ -314,10 +316,11 @@ impl Carry {
         // contact), where it would be on the far side and not drive the object forwards.
         let before = advance - last_move.dot(&a);
         let depth = -self.relation.dot(&a);
-        // A pusher drives the object no further than it moved itself along a: an end-effector
-        // already inside the object (it slipped off the face and came back in from the side)
-        // does not throw it forwards by the whole overlap at once.
-        let pushed = advance.min(last_move.dot(&a));
+        // Once pushing, the pusher drives the object no further than it moved itself along a:
+        // an end-effector that slipped off the face and came back in from the side does not
+        // throw the object forwards by the whole overlap at once. The first touch (`first`)
+        // resolves its overlap, at most the switch tolerance or one move.
+        let pushed = if first { advance } else { advance.min(last_move.dot(&a)) };
         if pushed > 0.0 && before <= depth && lateral.norm() <= config.switch_tolerance {
             a * pushed
         } else {
@@ -374,7 +377,7 @@ fn replay(
                 // A push also starts when the end-effector has reached or crossed the contact
                 // in one move (it would have hit the object); the contact then resolves at once.
                 let moved = if *pushed {
-                    started.object_motion(observation, last_move, config)
+                    started.object_motion(observation, last_move, true, config)
                 } else {
                     Vector3::zeros()
                 };

@@ -102,7 +102,7 @@ fn a_push_records_its_carried_object() {
 fn a_push_moves_the_object_as_demonstrated() {
     let skill = push_skill();
     // Starts within ±10 cm of a contact 6 cm from the object's centre: some pass beside or
-    // through the object and never touch it (49 of these 60 succeed; 70-87% over seeds 0-11).
+    // through the object and never touch it (51 of these 60 succeed; 73% at seed 0).
     let (replayed, report) = rate(&skill, true);
     assert!(replayed >= 0.75, "{report:?}");
     assert!(report.object_error.median <= 0.015, "{report:?}");
