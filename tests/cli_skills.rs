@@ -220,3 +220,91 @@ fn eval_replays_the_demonstrations_state_switches() {
         .failure()
         .stderr(predicate::str::contains("switch tolerance"));
 }
+
+/// A copy of the kitchen domain folder (its files and demos, no cache) in a temporary folder.
+fn kitchen_folder() -> tempfile::TempDir {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("domains/kitchen");
+    for entry in std::fs::read_dir(&src).expect("kitchen folder") {
+        let path = entry.expect("entry").path();
+        if path.is_file() {
+            std::fs::copy(&path, dir.path().join(path.file_name().expect("name"))).expect("copy");
+        }
+    }
+    for skill in ["press", "grasp", "release"] {
+        let to = dir.path().join("demos").join(skill);
+        std::fs::create_dir_all(&to).expect("demos dir");
+        for entry in std::fs::read_dir(src.join("demos").join(skill)).expect("demos") {
+            let path = entry.expect("entry").path();
+            std::fs::copy(&path, to.join(path.file_name().expect("name"))).expect("copy demo");
+        }
+    }
+    dir
+}
+
+#[test]
+fn learn_from_a_domain_folders_bindings_fills_the_executors_cache() {
+    let kitchen = kitchen_folder();
+    planner()
+        .arg("learn")
+        .arg("--domain-dir")
+        .arg(kitchen.path())
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("learned `grasp` (actions grasp, pick) from 4"))
+        .stdout(predicate::str::contains("learned `press` (actions press-off, press-on)"))
+        .stdout(predicate::str::contains("states [grasped, temperature]"));
+    let cache = kitchen.path().join(".cache");
+    for skill in ["grasp", "press", "release"] {
+        let path = cache.join(format!("{skill}.skill.json"));
+        let learned = skills::Skill::load(&path).expect("a skill file in the cache");
+        assert_eq!(learned.config().reference, "target");
+    }
+    // The executor takes them as they are: same demos, same configuration.
+    let before = std::fs::read(cache.join("grasp.skill.json")).expect("read");
+    executor::Executor::load(&kitchen.path().join("heat_croissant.pddl"), None).expect("loads");
+    assert_eq!(std::fs::read(cache.join("grasp.skill.json")).expect("read"), before);
+
+    // One action, into another folder.
+    let out = kitchen.path().join("out");
+    planner()
+        .arg("learn")
+        .arg("--domain-dir")
+        .arg(kitchen.path())
+        .args(["--action", "release", "-o"])
+        .arg(&out)
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("learned `release` (actions release)"));
+    assert!(out.join("release.skill.json").is_file());
+    assert!(!out.join("grasp.skill.json").exists());
+}
+
+#[test]
+fn learn_from_a_domain_folder_refuses_unknown_actions_and_missing_demos() {
+    let kitchen = kitchen_folder();
+    let learn = |action: &str| {
+        let mut cmd = planner();
+        cmd.arg("learn").arg("--domain-dir").arg(kitchen.path()).args(["--action", action]);
+        cmd
+    };
+    learn("juggle").assert().code(36).stderr(
+        predicate::str::contains("`juggle`").and(predicate::str::contains("no such action")),
+    );
+    learn("heat").assert().code(36).stderr(predicate::str::contains("no skill moves"));
+    planner()
+        .args(["learn", "--action", "grasp", "-o", "x.json"])
+        .assert()
+        .failure()
+        .stderr(predicate::str::contains("--domain-dir"));
+    std::fs::remove_dir_all(kitchen.path().join("demos/release")).expect("remove demos");
+    learn("release").assert().code(31).stderr(predicate::str::contains("demos/release"));
+    let empty = tempfile::tempdir().expect("temp dir");
+    planner()
+        .arg("learn")
+        .arg("--domain-dir")
+        .arg(empty.path())
+        .assert()
+        .code(31)
+        .stderr(predicate::str::contains("domain.pddl"));
+}

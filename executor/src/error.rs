@@ -27,6 +27,12 @@ pub enum Error {
     )]
     MissingBinding { path: PathBuf, action: String },
 
+    /// An action named on the command line that has no skill to learn.
+    #[error(
+        "{path}: cannot learn a skill for action `{action}`: {why} (actions learned from demos: {known})"
+    )]
+    UnknownAction { path: PathBuf, action: String, why: String, known: String },
+
     /// A learned skill's variables (high-level states, effects) do not match its binding.
     #[error("{path}: action `{action}` is bound to skill `{skill}`, but {message}")]
     BindingMismatch { path: PathBuf, action: String, skill: String, message: String },

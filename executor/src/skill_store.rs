@@ -51,9 +51,7 @@ pub(crate) fn load_skills(
 ) -> Result<BTreeMap<String, Skill>> {
     let mut out = BTreeMap::new();
     for binding in bindings.bindings.values() {
-        let BindingKind::Skill { skill, file, demos, demo_reference, states, fine_within, .. } =
-            &binding.kind
-        else {
+        let BindingKind::Skill { skill, file, states, .. } = &binding.kind else {
             continue;
         };
         if let (false, Some(file)) = (out.contains_key(skill), file) {
@@ -62,38 +60,7 @@ pub(crate) fn load_skills(
             out.insert(skill.clone(), loaded);
         }
         if !out.contains_key(skill) {
-            let dir = folder.join(demos);
-            let demos = read_demos(skill, &dir)?;
-            let reference = match demo_reference {
-                Some(r) => r.clone(),
-                None => {
-                    let names: BTreeSet<String> =
-                        demos.iter().flat_map(|d| d.object_names()).collect();
-                    if names.contains(sim::TARGET) {
-                        // The demonstrator records the reference object as `target` in every
-                        // sample, whatever its name in the scene.
-                        sim::TARGET.to_string()
-                    } else if names.len() == 1 {
-                        names.into_iter().next().unwrap_or_default()
-                    } else {
-                        return Err(Error::BindingMismatch {
-                            path: bindings.path.clone(),
-                            action: binding.action.clone(),
-                            skill: skill.clone(),
-                            message: format!(
-                                "its demonstrations show several objects ({}); name the \
-                                 reference one with `demo_reference:`",
-                                names.into_iter().collect::<Vec<_>>().join(", ")
-                            ),
-                        });
-                    }
-                }
-            };
-            let mut builder = SkillConfig::builder(reference).states(states.keys().cloned());
-            if let Some(metres) = fine_within {
-                builder = builder.fine_within(*metres);
-            }
-            let config = builder.build().map_err(|e| skill_err(skill, e.to_string()))?;
+            let (demos, config) = learning_inputs(folder, bindings, binding)?;
             let learned = cached_or_learned(folder, skill, &demos, &config)?;
             out.insert(skill.clone(), learned);
         }
@@ -130,6 +97,79 @@ pub(crate) fn load_skills(
     Ok(out)
 }
 
+/// The demonstrations of a skill binding and the configuration `planner run` learns it with: the
+/// reference object named by `demo_reference` (else `target`, as the demonstrator records it, or
+/// the demonstrations' only object), the binding's states and fine radius.
+pub(crate) fn learning_inputs(
+    folder: &Path,
+    bindings: &BindingSet,
+    binding: &crate::binding::Binding,
+) -> Result<(Vec<Demonstration>, SkillConfig)> {
+    let BindingKind::Skill { skill, demos, demo_reference, states, fine_within, .. } =
+        &binding.kind
+    else {
+        return Err(Error::config(
+            &bindings.path,
+            format!("action `{}` waits: it has no skill to learn", binding.action),
+        ));
+    };
+    let dir = folder.join(demos);
+    let demos = read_demos(skill, &dir)?;
+    let reference = match demo_reference {
+        Some(r) => r.clone(),
+        None => {
+            let names: BTreeSet<String> = demos.iter().flat_map(|d| d.object_names()).collect();
+            if names.contains(sim::TARGET) {
+                // The demonstrator records the reference object as `target` in every
+                // sample, whatever its name in the scene.
+                sim::TARGET.to_string()
+            } else if names.len() == 1 {
+                names.into_iter().next().unwrap_or_default()
+            } else {
+                return Err(Error::BindingMismatch {
+                    path: bindings.path.clone(),
+                    action: binding.action.clone(),
+                    skill: skill.clone(),
+                    message: format!(
+                        "its demonstrations show several objects ({}); name the reference one \
+                         with `demo_reference:`",
+                        names.into_iter().collect::<Vec<_>>().join(", ")
+                    ),
+                });
+            }
+        }
+    };
+    let mut builder = SkillConfig::builder(reference).states(states.keys().cloned());
+    if let Some(metres) = fine_within {
+        builder = builder.fine_within(*metres);
+    }
+    let config = builder.build().map_err(|e| skill_err(skill, e.to_string()))?;
+    Ok((demos, config))
+}
+
+/// Where the executor caches the skill `skill` learned in `folder`.
+pub fn skill_cache_path(folder: &Path, skill: &str) -> PathBuf {
+    folder.join(".cache").join(format!("{skill}.skill.json"))
+}
+
+/// Writes `skill` to `path` under a unique temporary name, then renames it, so that concurrent
+/// runs never read half a file.
+pub(crate) fn write_skill(skill: &Skill, path: &Path) -> std::result::Result<(), String> {
+    static COUNTER: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = COUNTER.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let tmp = path.with_extension(format!("tmp{}-{n}", std::process::id()));
+    let written = path
+        .parent()
+        .map_or(Ok(()), std::fs::create_dir_all)
+        .map_err(|e| e.to_string())
+        .and_then(|()| skill.save(&tmp).map_err(|e| e.to_string()))
+        .and_then(|()| std::fs::rename(&tmp, path).map_err(|e| e.to_string()));
+    if written.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    written
+}
+
 /// The skill learned from `demos` with `config`: read from `<folder>/.cache/<skill>.skill.json`
 /// when that file was learned from exactly these demonstrations (by SHA-256) with this
 /// configuration, else learned and written there (best effort: a read-only folder only costs
@@ -140,7 +180,7 @@ fn cached_or_learned(
     demos: &[Demonstration],
     config: &SkillConfig,
 ) -> Result<Skill> {
-    let cache = folder.join(".cache").join(format!("{skill}.skill.json"));
+    let cache = skill_cache_path(folder, skill);
     if let Ok(cached) = Skill::load(&cache) {
         if cached.config() == config && cached.check_demos(demos).is_ok() {
             return Ok(cached);
@@ -148,16 +188,8 @@ fn cached_or_learned(
         tracing::info!(skill, "demonstrations or configuration changed: relearning");
     }
     let learned = Skill::learn(demos, config).map_err(|e| skill_err(skill, e.to_string()))?;
-    // Written to a unique temporary name, then renamed, so concurrent runs never read half a file.
-    static COUNTER: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-    let n = COUNTER.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-    let tmp = cache.with_extension(format!("tmp{}-{n}", std::process::id()));
-    let written = std::fs::create_dir_all(folder.join(".cache"))
-        .map_err(|e| e.to_string())
-        .and_then(|()| learned.save(&tmp).map_err(|e| e.to_string()))
-        .and_then(|()| std::fs::rename(&tmp, &cache).map_err(|e| e.to_string()));
-    if let Err(e) = written {
-        let _ = std::fs::remove_file(&tmp);
+    // Best effort: a read-only folder only costs the learning time of the next run.
+    if let Err(e) = write_skill(&learned, &cache) {
         tracing::warn!(skill, cache = %cache.display(), "cannot cache the learned skill: {e}");
     }
     Ok(learned)

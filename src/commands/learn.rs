@@ -1,6 +1,11 @@
 //! `planner learn --demos FILE... -o SKILL [--reference NAME] [--states A,B] [--structure
 //! fixed|learned] [...]`: read demonstrations (MCAP or CSV), learn an IS²L skill (coarse and fine
 //! Bayesian networks), write the skill file.
+//!
+//! `planner learn --domain-dir DIR [--action NAME] [-o OUT_DIR]`: learn every skill the domain
+//! folder's `skills.yaml` binds (or the one of an action) from its `demos/`, with the binding's
+//! reference object and high-level states, into the cache `planner run` reads
+//! (`DIR/.cache/<skill>.skill.json`, or `OUT_DIR/<skill>.skill.json`).
 
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -29,18 +34,26 @@ pub enum ScoreFlag {
 #[derive(Debug, clap::Args)]
 pub struct LearnArgs {
     /// Demonstration files: MCAP (`.mcap`, as `planner demo` writes) or CSV (`.csv`).
-    #[arg(long, required = true, num_args = 1.., value_name = "FILE")]
+    #[arg(long, required_unless_present = "domain_dir", num_args = 1.., value_name = "FILE")]
     pub demos: Vec<PathBuf>,
-    /// Where to write the skill file (JSON).
-    #[arg(short, long, value_name = "SKILL")]
-    pub output: PathBuf,
+    /// Learn the skills a domain folder's `skills.yaml` binds, from its `demos/`, as `planner
+    /// run` would (the flags below apply to --demos only).
+    #[arg(long, value_name = "DIR", conflicts_with = "demos")]
+    pub domain_dir: Option<PathBuf>,
+    /// With --domain-dir: only the skill of this action.
+    #[arg(long, value_name = "NAME", requires = "domain_dir")]
+    pub action: Option<String>,
+    /// Where to write the skill file (JSON); with --domain-dir, the folder for the skill files
+    /// (default: the domain folder's `.cache/`, which `planner run` reads).
+    #[arg(short, long, value_name = "SKILL", required_unless_present = "domain_dir")]
+    pub output: Option<PathBuf>,
     /// The reference object the relation state is measured to. Default: the demonstrations'
     /// only object.
-    #[arg(long, value_name = "NAME")]
+    #[arg(long, value_name = "NAME", conflicts_with = "domain_dir")]
     pub reference: Option<String>,
     /// The high-level states to condition on, comma separated (`gripper` is derived from the
     /// openness). Default: every state the demonstrations record.
-    #[arg(long, value_delimiter = ',', value_name = "NAME,...")]
+    #[arg(long, value_delimiter = ',', value_name = "NAME,...", conflicts_with = "domain_dir")]
     pub states: Option<Vec<String>>,
     /// Fixed or learned network structure.
     #[arg(long, value_enum, default_value = "fixed")]
@@ -88,6 +101,12 @@ pub struct LearnArgs {
 }
 
 pub fn run(args: LearnArgs) -> CommandResult {
+    if let Some(dir) = &args.domain_dir {
+        return run_domain(dir, args.action.as_deref(), args.output.as_deref());
+    }
+    let Some(output) = args.output.clone() else {
+        return Err(Failure::config("--demos needs -o SKILL, the skill file to write"));
+    };
     let progress = progress_bar(2 * args.demos.len() as u64);
     let mut demos = Vec::with_capacity(args.demos.len());
     for path in &args.demos {
@@ -100,7 +119,7 @@ pub fn run(args: LearnArgs) -> CommandResult {
     let skill = Skill::learn_with_progress(&demos, &config, |_, _| progress.inc(1))
         .map_err(skill_failure)?;
     progress.finish_and_clear();
-    skill.save(&args.output).map_err(skill_failure)?;
+    skill.save(&output).map_err(skill_failure)?;
     let coarse = skill.network(skills::NetworkKind::Coarse);
     let fine = skill.network(skills::NetworkKind::Fine);
     println!(
@@ -111,8 +130,48 @@ pub fn run(args: LearnArgs) -> CommandResult {
         config.states.join(", "),
         coarse.block_count(),
         fine.block_count(),
-        args.output.display()
+        output.display()
     );
+    Ok(Exit::Success)
+}
+
+/// `--domain-dir`: every skill the bindings learn from demos (or the one of `action`).
+fn run_domain(dir: &Path, action: Option<&str>, out_dir: Option<&Path>) -> CommandResult {
+    let jobs = executor::domain_skill_jobs(dir, action).map_err(|e| match e {
+        executor::Error::UnknownAction { .. } => Failure::config(e.to_string()),
+        other => crate::commands::run::failure(other),
+    })?;
+    if jobs.is_empty() {
+        println!("{}: no action is bound to a skill learned from demos", dir.display());
+        return Ok(Exit::Success);
+    }
+    let progress = progress_bar(jobs.iter().map(|j| j.demos.len() as u64).sum());
+    let mut lines = Vec::new();
+    for job in &jobs {
+        progress.set_message(format!("learning {}", job.skill));
+        let skill = job.learn(|_, _| progress.inc(1)).map_err(crate::commands::run::failure)?;
+        let path = match out_dir {
+            Some(d) => d.join(format!("{}.skill.json", job.skill)),
+            None => job.cache.clone(),
+        };
+        job.save(&skill, &path).map_err(crate::commands::run::failure)?;
+        lines.push(format!(
+            "learned `{}` (actions {}) from {} demonstration(s) in {}: effects {}; reference `{}`; \
+             states [{}]; wrote {}",
+            job.skill,
+            job.actions.join(", "),
+            job.demos.len(),
+            job.demos_dir.display(),
+            skill.effects().join(", "),
+            job.config.reference,
+            job.config.states.join(", "),
+            path.display()
+        ));
+    }
+    progress.finish_and_clear();
+    for line in lines {
+        println!("{line}");
+    }
     Ok(Exit::Success)
 }
 
