@@ -62,6 +62,7 @@ pub(crate) fn infer(
         snapshot,
         input.robot.radius,
         max_step,
+        input.reference,
         movement.displacement,
     );
     Ok(Inferred {

@@ -40,13 +40,15 @@ impl Body {
 }
 
 /// The movement to command instead of `displacement`, or `None` when it is clear of every rim.
-/// `radius` is the end-effector's (the scene's robot radius), `max_step` the longest movement the
+/// `target` is the skill's reference object (a wall it lies against is not guarded), `radius` the
+/// end-effector's (the scene's robot radius), `max_step` the longest movement the
 /// arm makes in one step (speed limit × time step): the movement is looked at as the arm will
 /// make it, so that no step jumps across a rim unseen.
 pub(crate) fn keep_clear_of_rims(
     snapshot: &Snapshot,
     radius: f64,
     max_step: f64,
+    target: Vector3<f64>,
     displacement: Vector3<f64>,
 ) -> Option<Vector3<f64>> {
     let p = snapshot.end_effector;
@@ -66,6 +68,13 @@ pub(crate) fn keep_clear_of_rims(
     let mut changed = false;
     for (name, c) in &snapshot.objects {
         if c.kind != ShapeKind::Container || Some(name.as_str()) == held {
+            continue;
+        }
+        // The skill's reference object lies against this wall (food knocked against a rim): the
+        // end-effector must go there, so the wall is not guarded.
+        let target_distance =
+            ((target.x - c.position.x).powi(2) + (target.y - c.position.y).powi(2)).sqrt();
+        if target_distance > 0.8 * c.inner_radius && target_distance < c.radius + 3.0 * radius {
             continue;
         }
         let rim_top = c.position.z + c.height;
@@ -119,6 +128,9 @@ mod tests {
     use super::*;
     use crate::snapshot::ObjectView;
 
+    /// The food in the dish's centre, the usual reference.
+    const CENTRE: Vector3<f64> = Vector3::new(0.65, 0.30, 0.014);
+
     fn dish_world(ee: [f64; 3]) -> Snapshot {
         let dish = ObjectView {
             kind: ShapeKind::Container,
@@ -144,7 +156,7 @@ mod tests {
         // Low beside the dish's outer wall, heading for its centre.
         let world = dish_world([0.65, 0.40, 0.02]);
         let d = Vector3::new(0.0, -0.01, 0.0);
-        let lifted = keep_clear_of_rims(&world, 0.015, 0.01, d).expect("guarded");
+        let lifted = keep_clear_of_rims(&world, 0.015, 0.01, CENTRE, d).expect("guarded");
         assert_eq!(lifted, Vector3::new(0.0, 0.0, 0.01));
     }
 
@@ -152,7 +164,7 @@ mod tests {
     fn a_descent_over_the_rim_passes_over_it() {
         let world = dish_world([0.65, 0.40, 0.06]);
         let d = Vector3::new(0.0, -0.006, -0.006);
-        let passing = keep_clear_of_rims(&world, 0.015, 0.01, d).expect("guarded");
+        let passing = keep_clear_of_rims(&world, 0.015, 0.01, CENTRE, d).expect("guarded");
         assert_eq!(passing.y, -0.006);
         assert!(passing.z > -0.006, "{passing:?}");
     }
@@ -160,17 +172,36 @@ mod tests {
     #[test]
     fn movements_clear_of_rims_and_inside_the_dish_are_left_alone() {
         let above = dish_world([0.65, 0.40, 0.20]);
-        assert_eq!(keep_clear_of_rims(&above, 0.015, 0.01, Vector3::new(0.0, -0.01, -0.01)), None);
+        assert_eq!(
+            keep_clear_of_rims(&above, 0.015, 0.01, CENTRE, Vector3::new(0.0, -0.01, -0.01)),
+            None
+        );
         let inside = dish_world([0.65, 0.31, 0.03]);
-        assert_eq!(keep_clear_of_rims(&inside, 0.015, 0.01, Vector3::new(0.0, 0.01, 0.0)), None);
+        assert_eq!(
+            keep_clear_of_rims(&inside, 0.015, 0.01, CENTRE, Vector3::new(0.0, 0.01, 0.0)),
+            None
+        );
     }
 
     #[test]
     fn heading_out_of_the_dish_at_rim_height_climbs_first() {
         let inside = dish_world([0.65, 0.35, 0.03]);
         let d = Vector3::new(0.0, 0.01, 0.0);
-        assert_eq!(keep_clear_of_rims(&inside, 0.015, 0.01, d), Some(Vector3::new(0.0, 0.0, 0.01)));
+        assert_eq!(
+            keep_clear_of_rims(&inside, 0.015, 0.01, CENTRE, d),
+            Some(Vector3::new(0.0, 0.0, 0.01))
+        );
         // Heading back in is left alone.
-        assert_eq!(keep_clear_of_rims(&inside, 0.015, 0.01, -d), None);
+        assert_eq!(keep_clear_of_rims(&inside, 0.015, 0.01, CENTRE, -d), None);
+    }
+
+    #[test]
+    fn food_lying_against_the_rim_can_be_reached() {
+        let world = dish_world([0.65, 0.40, 0.02]);
+        let against = Vector3::new(0.65, 0.39, 0.0);
+        assert_eq!(
+            keep_clear_of_rims(&world, 0.015, 0.01, against, Vector3::new(0.0, -0.01, 0.0)),
+            None
+        );
     }
 }
