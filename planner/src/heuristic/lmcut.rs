@@ -112,11 +112,8 @@ impl LmCutState {
             let c = self.costs[rt.action[o as usize] as usize];
             self.reach(rt, o as usize, c);
         }
-        while let Some((c, f)) = self.queue.pop() {
+        while let Some((c, f)) = self.pop_settled() {
             let fu = f as usize;
-            if c > self.hmax[fu] {
-                continue;
-            }
             for &o in rt.ops_with_pre(fu) {
                 let ou = o as usize;
                 self.unsat[ou] -= 1;
@@ -148,11 +145,8 @@ impl LmCutState {
                 self.reach(rt, o, base.saturating_add(cost));
             }
         }
-        while let Some((c, f)) = self.queue.pop() {
+        while let Some((c, f)) = self.pop_settled() {
             let fu = f as usize;
-            if c > self.hmax[fu] {
-                continue;
-            }
             for &o in rt.ops_with_pre(fu) {
                 let ou = o as usize;
                 if self.supp[ou] != f || self.unsat[ou] != 0 {
@@ -183,6 +177,17 @@ impl LmCutState {
                 self.queue.push(total, e);
             }
         }
+    }
+
+    /// The next queued fact whose entry is not stale, with its h_max.
+    #[inline]
+    fn pop_settled(&mut self) -> Option<(u64, u32)> {
+        while let Some((c, f)) = self.queue.pop() {
+            if c <= self.hmax[f as usize] {
+                return Some((c, f));
+            }
+        }
+        None
     }
 
     /// h_max of the goal: the largest over the goal facts.
