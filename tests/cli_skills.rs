@@ -247,7 +247,7 @@ fn learn_from_a_domain_folders_bindings_fills_the_executors_cache() {
     let kitchen = kitchen_folder();
     planner()
         .arg("learn")
-        .arg("--domain-dir")
+        .arg("--domain")
         .arg(kitchen.path())
         .assert()
         .success()
@@ -269,9 +269,9 @@ fn learn_from_a_domain_folders_bindings_fills_the_executors_cache() {
     let out = kitchen.path().join("out");
     planner()
         .arg("learn")
-        .arg("--domain-dir")
+        .arg("--domain")
         .arg(kitchen.path())
-        .args(["--action", "release", "-o"])
+        .args(["release", "-o"])
         .arg(&out)
         .assert()
         .success()
@@ -285,7 +285,7 @@ fn learn_from_a_domain_folder_refuses_unknown_actions_and_missing_demos() {
     let kitchen = kitchen_folder();
     let learn = |action: &str| {
         let mut cmd = planner();
-        cmd.arg("learn").arg("--domain-dir").arg(kitchen.path()).args(["--action", action]);
+        cmd.arg("learn").arg(action).arg("--domain").arg(kitchen.path());
         cmd
     };
     learn("juggle").assert().code(36).stderr(
@@ -293,16 +293,16 @@ fn learn_from_a_domain_folder_refuses_unknown_actions_and_missing_demos() {
     );
     learn("heat").assert().code(36).stderr(predicate::str::contains("no skill moves"));
     planner()
-        .args(["learn", "--action", "grasp", "-o", "x.json"])
+        .args(["learn", "grasp", "-o", "x.json"])
         .assert()
         .failure()
-        .stderr(predicate::str::contains("--domain-dir"));
+        .stderr(predicate::str::contains("--domain"));
     std::fs::remove_dir_all(kitchen.path().join("demos/release")).expect("remove demos");
     learn("release").assert().code(31).stderr(predicate::str::contains("demos/release"));
     let empty = tempfile::tempdir().expect("temp dir");
     planner()
         .arg("learn")
-        .arg("--domain-dir")
+        .arg("--domain")
         .arg(empty.path())
         .assert()
         .code(31)

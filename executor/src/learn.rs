@@ -1,6 +1,6 @@
 //! Learning a domain folder's skills from its bindings, as `planner run` learns them on first use
 //! (the same demonstrations, reference object, high-level states and cache file), for
-//! `planner learn --domain-dir`.
+//! `planner learn --domain DIR`.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};

@@ -2,7 +2,7 @@
 //! fixed|learned] [...]`: read demonstrations (MCAP or CSV), learn an IS²L skill (coarse and fine
 //! Bayesian networks), write the skill file.
 //!
-//! `planner learn --domain-dir DIR [--action NAME] [-o OUT_DIR]`: learn every skill the domain
+//! `planner learn [ACTION] --domain DIR [-o OUT_DIR]`: learn every skill the domain
 //! folder's `skills.yaml` binds (or the one of an action) from its `demos/`, with the binding's
 //! reference object and high-level states, into the cache `planner run` reads
 //! (`DIR/.cache/<skill>.skill.json`, or `OUT_DIR/<skill>.skill.json`).
@@ -34,26 +34,26 @@ pub enum ScoreFlag {
 #[derive(Debug, clap::Args)]
 pub struct LearnArgs {
     /// Demonstration files: MCAP (`.mcap`, as `planner demo` writes) or CSV (`.csv`).
-    #[arg(long, required_unless_present = "domain_dir", num_args = 1.., value_name = "FILE")]
+    #[arg(long, required_unless_present = "domain", num_args = 1.., value_name = "FILE")]
     pub demos: Vec<PathBuf>,
     /// Learn the skills a domain folder's `skills.yaml` binds, from its `demos/`, as `planner
     /// run` would (the flags below apply to --demos only).
-    #[arg(long, value_name = "DIR", conflicts_with = "demos")]
-    pub domain_dir: Option<PathBuf>,
-    /// With --domain-dir: only the skill of this action.
-    #[arg(long, value_name = "NAME", requires = "domain_dir")]
+    #[arg(long, visible_alias = "domain-dir", value_name = "DIR", conflicts_with = "demos")]
+    pub domain: Option<PathBuf>,
+    /// With --domain: only the skill bound to this action (`planner learn grasp --domain D`).
+    #[arg(value_name = "ACTION", requires = "domain")]
     pub action: Option<String>,
-    /// Where to write the skill file (JSON); with --domain-dir, the folder for the skill files
+    /// Where to write the skill file (JSON); with --domain, the folder for the skill files
     /// (default: the domain folder's `.cache/`, which `planner run` reads).
-    #[arg(short, long, value_name = "SKILL", required_unless_present = "domain_dir")]
+    #[arg(short, long, value_name = "SKILL", required_unless_present = "domain")]
     pub output: Option<PathBuf>,
     /// The reference object the relation state is measured to. Default: the demonstrations'
     /// only object.
-    #[arg(long, value_name = "NAME", conflicts_with = "domain_dir")]
+    #[arg(long, value_name = "NAME", conflicts_with = "domain")]
     pub reference: Option<String>,
     /// The high-level states to condition on, comma separated (`gripper` is derived from the
     /// openness). Default: every state the demonstrations record.
-    #[arg(long, value_delimiter = ',', value_name = "NAME,...", conflicts_with = "domain_dir")]
+    #[arg(long, value_delimiter = ',', value_name = "NAME,...", conflicts_with = "domain")]
     pub states: Option<Vec<String>>,
     /// Fixed or learned network structure.
     #[arg(long, value_enum, default_value = "fixed")]
@@ -101,7 +101,7 @@ pub struct LearnArgs {
 }
 
 pub fn run(args: LearnArgs) -> CommandResult {
-    if let Some(dir) = &args.domain_dir {
+    if let Some(dir) = &args.domain {
         return run_domain(dir, args.action.as_deref(), args.output.as_deref());
     }
     let Some(output) = args.output.clone() else {
@@ -135,7 +135,7 @@ pub fn run(args: LearnArgs) -> CommandResult {
     Ok(Exit::Success)
 }
 
-/// `--domain-dir`: every skill the bindings learn from demos (or the one of `action`).
+/// `--domain`: every skill the bindings learn from demos (or the one of `action`).
 fn run_domain(dir: &Path, action: Option<&str>, out_dir: Option<&Path>) -> CommandResult {
     let jobs = executor::domain_skill_jobs(dir, action).map_err(|e| match e {
         executor::Error::UnknownAction { .. } => Failure::config(e.to_string()),
