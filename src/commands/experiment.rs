@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use executor::{Executor, Experiment, RunConfig, Summary, maze_final_error, run_seeds};
 
-use crate::commands::run::{failure, perturbation_source};
+use crate::commands::run::{PerturbArgs, failure};
 use crate::exit::{CommandResult, Exit, Failure};
 
 #[derive(Debug, clap::Args)]
@@ -20,13 +20,8 @@ pub struct ExperimentArgs {
     /// The first seed; run i uses seed + i.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// Perturbations for every run: a schedule file, a built-in schedule name or `random`
-    /// (perturbation-tests brings its own).
-    #[arg(long, value_name = "FILE|NAME|random")]
-    pub perturb: Option<String>,
-    /// How many random perturbations `--perturb random` draws per run.
-    #[arg(long, default_value_t = 3, value_name = "N")]
-    pub random_count: usize,
+    #[command(flatten)]
+    pub perturb: PerturbArgs,
     /// The folder holding the domain folders (kitchen/, maze/).
     #[arg(long, default_value = "domains")]
     pub domains: PathBuf,
@@ -57,8 +52,7 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
         bar.set_message(name.clone());
         let executor = Executor::load(&problem, None).map_err(failure)?;
         let config = RunConfig {
-            perturbations: perturbation
-                .unwrap_or_else(|| perturbation_source(args.perturb.as_deref(), args.random_count)),
+            perturbations: perturbation.unwrap_or_else(|| args.perturb.source()),
             max_replans: args.max_replans,
             ..RunConfig::default()
         };

@@ -20,13 +20,8 @@ pub struct RunArgs {
     /// Seed of the sensor noise, the random start poses and random perturbations.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// Perturbations: a schedule file (YAML), a built-in schedule name
-    /// (croissant-and-pan-moved, displaced-and-moved-twice) or `random`.
-    #[arg(long, value_name = "FILE|NAME|random")]
-    pub perturb: Option<String>,
-    /// How many random perturbations `--perturb random` draws.
-    #[arg(long, default_value_t = 3, value_name = "N")]
-    pub random_count: usize,
+    #[command(flatten)]
+    pub perturb: PerturbArgs,
     /// Record the run as MCAP (opens in Foxglove as a 3D scene).
     #[arg(long, value_name = "FILE.mcap")]
     pub record: Option<PathBuf>,
@@ -51,16 +46,31 @@ pub struct RunArgs {
     pub max_time: f64,
 }
 
-/// `--perturb` as given: a file when it names one, `random`, else a built-in schedule's name.
-pub fn perturbation_source(value: Option<&str>, random_count: usize) -> PerturbationSource {
-    match value {
-        None => PerturbationSource::None,
-        Some("random") => PerturbationSource::Random(sim::RandomPerturbations {
-            count: random_count,
-            ..sim::RandomPerturbations::default()
-        }),
-        Some(v) if std::path::Path::new(v).is_file() => PerturbationSource::File(v.into()),
-        Some(name) => PerturbationSource::Named(name.to_string()),
+/// `--perturb` and `--random-count`, shared by `planner run` and `planner experiment`.
+#[derive(Debug, clap::Args)]
+pub struct PerturbArgs {
+    /// Perturbations: a schedule file (YAML), a built-in schedule name
+    /// (croissant-and-pan-moved, displaced-and-moved-twice) or `random` (for `planner
+    /// experiment`, applied to every run; perturbation-tests brings its own).
+    #[arg(long, value_name = "FILE|NAME|random")]
+    pub perturb: Option<String>,
+    /// How many random perturbations `--perturb random` draws per run.
+    #[arg(long, default_value_t = 3, value_name = "N")]
+    pub random_count: usize,
+}
+
+impl PerturbArgs {
+    /// `--perturb` as given: a file when it names one, `random`, else a built-in schedule's name.
+    pub fn source(&self) -> PerturbationSource {
+        match self.perturb.as_deref() {
+            None => PerturbationSource::None,
+            Some("random") => PerturbationSource::Random(sim::RandomPerturbations {
+                count: self.random_count,
+                ..sim::RandomPerturbations::default()
+            }),
+            Some(v) if std::path::Path::new(v).is_file() => PerturbationSource::File(v.into()),
+            Some(name) => PerturbationSource::Named(name.to_string()),
+        }
     }
 }
 
@@ -92,7 +102,7 @@ pub fn run(args: RunArgs) -> CommandResult {
     }
     let config = RunConfig {
         seed: args.seed,
-        perturbations: perturbation_source(args.perturb.as_deref(), args.random_count),
+        perturbations: args.perturb.source(),
         max_replans: args.max_replans,
         random_starts: !args.no_random_starts,
         forced_plan: args.force_plan.as_deref().map(read_plan).transpose()?,
