@@ -34,7 +34,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::Error;
 use crate::event::Event;
 use crate::object::{Kind, Object, ObjectId, Support};
-use crate::rules::reach::clip_to_reach;
+use crate::rules::reach::clip_to_workspace;
 use crate::scene::Scene;
 use crate::shape::Shape;
 use crate::world::World;
@@ -584,9 +584,8 @@ impl World {
                 self.settle_at(object, xy);
             }
             Perturbation::DisplaceEndEffector { by } => {
-                let mut p = clip_to_reach(self.ee.position + by, &self.robot);
-                p.z = p.z.max(self.table.top + self.robot.radius);
-                self.ee.position = p;
+                self.ee.position =
+                    clip_to_workspace(self.ee.position + by, &self.robot, self.table.top);
                 self.carry_attached();
             }
             Perturbation::HoldEndEffector { seconds } => {

@@ -393,7 +393,6 @@ fn two_points_fit_exactly() {
 proptest! {
     #![proptest_config(ProptestConfig {
         cases: 64,
-        failure_persistence: None,
         ..ProptestConfig::default()
     })]
 

@@ -81,7 +81,10 @@ fn push_one(world: &mut World, i: usize, pusher: Pusher) {
         world.translate_with_contents(id, Vector3::new(blocked.x, blocked.y, 0.0));
         // The object could not make way: the pusher stops against it.
         if let Some(t2) = contact(&world.objects[i], &pusher) {
-            world.ee.position -= Vector3::new(t2.x, t2.y, 0.0);
+            // Backing off never takes the arm past its reach or into the table.
+            let backed = world.ee.position - Vector3::new(t2.x, t2.y, 0.0);
+            world.ee.position =
+                crate::rules::reach::clip_to_workspace(backed, &world.robot, world.table.top);
         }
     }
     resettle(world, id);

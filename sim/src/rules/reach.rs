@@ -46,9 +46,7 @@ pub(crate) fn move_end_effector(world: &mut World, displacement: Vector3<f64>) {
         p.z + r,
         None,
     );
-    let mut p = clip_to_reach(p, &robot);
-    p.z = p.z.max(world.table.top + r);
-    world.ee.position = p;
+    world.ee.position = clip_to_workspace(p, &robot, world.table.top);
 }
 
 /// `p` pulled back onto the reach sphere around the shoulder when beyond it.
@@ -57,6 +55,44 @@ pub(crate) fn clip_to_reach(p: Vector3<f64>, robot: &crate::scene::Robot) -> Vec
     let arm = p - shoulder;
     let length = arm.norm();
     if length > robot.reach { shoulder + arm * (robot.reach / length) } else { p }
+}
+
+/// The point nearest `p` where the end-effector can be: within `reach` of the shoulder and its
+/// centre at least `radius` above the table top.
+///
+/// This is the exact projection onto the intersection of the reach ball and the half-space over
+/// the table. Clipping to the ball and then raising onto the table (the two one at a time) can
+/// leave the point outside the ball: near the table at the edge of the reach, raising moves it
+/// away from a shoulder that is lower than the point, or along the sphere's surface outwards.
+pub(crate) fn clip_to_workspace(
+    p: Vector3<f64>,
+    robot: &crate::scene::Robot,
+    table_top: f64,
+) -> Vector3<f64> {
+    let floor = table_top + robot.radius;
+    let shoulder = Vector3::from(robot.shoulder);
+    let inside_ball = |q: Vector3<f64>| (q - shoulder).norm() <= robot.reach;
+    if p.z >= floor && inside_ball(p) {
+        return p;
+    }
+    // The ball's projection is the answer when it lies over the table, the plane's when it lies
+    // within reach; otherwise the answer is on the circle where the sphere meets the plane.
+    let on_ball = clip_to_reach(p, robot);
+    if on_ball.z >= floor {
+        return on_ball;
+    }
+    let on_plane = Vector3::new(p.x, p.y, floor);
+    if inside_ball(on_plane) {
+        return on_plane;
+    }
+    let height = floor - shoulder.z;
+    // Scenes put the table within reach below the shoulder; a circle of radius 0 otherwise.
+    let circle = (robot.reach * robot.reach - height * height).max(0.0).sqrt();
+    let across = p.xy() - shoulder.xy();
+    let direction = if across.norm() > 0.0 { across / across.norm() } else { Vector2::x() };
+    // A hair inside the circle, so that rounding never leaves the point beyond the reach.
+    let xy = shoulder.xy() + direction * circle * (1.0 - 1e-12);
+    Vector3::new(xy.x, xy.y, floor)
 }
 
 /// The highest surface under `xy` at or below `bottom` (the height the moving body's bottom was
@@ -128,4 +164,50 @@ fn slide_out(
         }
     }
     Vector3::new(total.x, total.y, 0.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::Vector3;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    use super::clip_to_workspace;
+    use crate::scene::Robot;
+
+    /// The clipped point is feasible, feasible points stay put, and no feasible point drawn at
+    /// random is nearer the commanded one (the projection is exact, not one clip after another).
+    #[test]
+    fn the_workspace_projection_is_feasible_and_nearest() {
+        let robot = Robot::default();
+        let shoulder = Vector3::from(robot.shoulder);
+        let feasible = |q: Vector3<f64>| {
+            (q - shoulder).norm() <= robot.reach + 1e-12 && q.z >= robot.radius - 1e-12
+        };
+        let mut rng = ChaCha8Rng::seed_from_u64(15);
+        let mut draw = |rng: &mut ChaCha8Rng| {
+            Vector3::new(
+                rng.random_range(-1.2..1.4),
+                rng.random_range(-1.4..1.2),
+                rng.random_range(-0.4..1.4),
+            )
+        };
+        for _ in 0..2000 {
+            let p = draw(&mut rng);
+            let q = clip_to_workspace(p, &robot, 0.0);
+            assert!(feasible(q), "{p:?} -> {q:?}");
+            if feasible(p) {
+                assert_eq!(p, q);
+            }
+            for _ in 0..50 {
+                let other = draw(&mut rng);
+                if feasible(other) {
+                    assert!(
+                        (p - q).norm() <= (p - other).norm() + 1e-9,
+                        "{p:?} -> {q:?}, {other:?}"
+                    );
+                }
+            }
+        }
+    }
 }

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Explores the property tests with fresh random seeds. CI and `cargo test` use the fixed seed in
+# .cargo/config.toml, so that every clone gets the same answer; this script draws a new seed per
+# round (ROUNDS rounds, default 20) and runs every property test with it, ROUNDS times as many
+# cases in all. A failure prints its seed (rerun with PROPTEST_RNG_SEED=<seed> cargo test ...), and
+# proptest appends the shrunk case to the test's `.proptest-regressions` file: commit that line
+# with the fix, so that CI replays the case before any new ones.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+rounds=${1:-20}
+# Every test binary that holds a `proptest!` block, as `package:test`.
+targets=$(grep -l 'proptest!' */tests/*.rs tests/*.rs 2>/dev/null \
+  | sed -E 's#^(tests)/([^/]+)\.rs$#planner-cli:\2#; s#^([^/]+)/tests/([^/]+)\.rs$#\1:\2#')
+args=()
+for t in $targets; do args+=(-p "${t%%:*}" --test "${t##*:}"); done
+cargo test --locked --quiet --no-run "${args[@]}"
+failed=0
+for round in $(seq "$rounds"); do
+  seed=$(od -An -N8 -tu8 /dev/urandom | tr -d ' ')
+  for t in $targets; do
+    if ! PROPTEST_RNG_SEED=$seed cargo test --locked --quiet -p "${t%%:*}" --test "${t##*:}" \
+      > /tmp/explore-proptests.$$ 2>&1; then
+      echo "round $round: ${t##*:} FAILED with PROPTEST_RNG_SEED=$seed"
+      grep -E 'minimal failing input|panicked' /tmp/explore-proptests.$$ | head -5
+      failed=1
+    fi
+  done
+  echo "round $round/$rounds (seed $seed) done"
+done
+rm -f /tmp/explore-proptests.$$
+exit $failed
