@@ -37,16 +37,22 @@ impl From<Exit> for ExitCode {
 }
 
 /// A command that failed: what to print and which code to exit with. Each error is reported once,
-/// here, by `main`.
+/// by `main`.
 #[derive(Debug)]
 pub struct Failure {
     pub code: Exit,
-    pub report: miette::Report,
+    /// What to print on stderr; `None` ends the command without a word (a closed stdout pipe).
+    pub report: Option<miette::Report>,
 }
 
 impl Failure {
     pub fn new(code: Exit, report: impl Into<miette::Report>) -> Self {
-        Self { code, report: report.into() }
+        Self { code, report: Some(report.into()) }
+    }
+
+    /// Ends the command with `code` and prints nothing.
+    pub fn quiet(code: Exit) -> Self {
+        Self { code, report: None }
     }
 
     /// A bad input file.

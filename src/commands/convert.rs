@@ -101,7 +101,7 @@ pub fn run(args: ConvertArgs) -> CommandResult {
         Some(path) => std::fs::write(path, text).map_err(|error| {
             Failure::new(Exit::Config, miette::miette!("cannot write {}: {error}", path.display()))
         })?,
-        None => print!("{text}"),
+        None => crate::output::print(format_args!("{text}"))?,
     }
     Ok(Exit::Success)
 }

@@ -78,13 +78,13 @@ pub fn run(args: DemoArgs) -> CommandResult {
         let path = config.output.join(sim::demo_file_name(config.skill, index));
         let demo = &recording.demonstration;
         demo.write_mcap(&path).map_err(|e| Failure::config(e.to_string()))?;
-        println!(
+        crate::output::println(format_args!(
             "{}  {} samples, {:.2} s, effect {}",
             path.display(),
             demo.samples.len(),
             demo.samples.last().map_or(0.0, |s| s.t),
             demo.effect
-        );
+        ))?;
     }
     Ok(Exit::Success)
 }

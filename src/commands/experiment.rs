@@ -69,10 +69,10 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
     if args.json {
         let text = serde_json::to_string_pretty(&summaries)
             .map_err(|e| Failure::new(Exit::Internal, miette::miette!("{e}")))?;
-        println!("{text}");
+        crate::output::println(format_args!("{text}"))?;
     } else {
         for s in &summaries {
-            print!("{s}");
+            crate::output::print(format_args!("{s}"))?;
         }
     }
     let all = summaries.iter().all(|s| s.successes == s.runs);

@@ -122,7 +122,7 @@ pub fn run(args: LearnArgs) -> CommandResult {
     skill.save(&output).map_err(skill_failure)?;
     let coarse = skill.network(skills::NetworkKind::Coarse);
     let fine = skill.network(skills::NetworkKind::Fine);
-    println!(
+    crate::output::println(format_args!(
         "learned a skill from {} demonstration(s): effects {}; reference `{}`; states [{}]; {} coarse and {} fine blocks; wrote {}",
         demos.len(),
         skill.effects().join(", "),
@@ -131,7 +131,7 @@ pub fn run(args: LearnArgs) -> CommandResult {
         coarse.block_count(),
         fine.block_count(),
         output.display()
-    );
+    ))?;
     Ok(Exit::Success)
 }
 
@@ -142,7 +142,10 @@ fn run_domain(dir: &Path, action: Option<&str>, out_dir: Option<&Path>) -> Comma
         other => crate::commands::run::failure(other),
     })?;
     if jobs.is_empty() {
-        println!("{}: no action is bound to a skill learned from demos", dir.display());
+        crate::output::println(format_args!(
+            "{}: no action is bound to a skill learned from demos",
+            dir.display()
+        ))?;
         return Ok(Exit::Success);
     }
     let progress = progress_bar(jobs.iter().map(|j| j.demos.len() as u64).sum());
@@ -170,7 +173,7 @@ fn run_domain(dir: &Path, action: Option<&str>, out_dir: Option<&Path>) -> Comma
     }
     progress.finish_and_clear();
     for line in lines {
-        println!("{line}");
+        crate::output::println(format_args!("{line}"))?;
     }
     Ok(Exit::Success)
 }

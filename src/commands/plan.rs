@@ -254,10 +254,10 @@ pub fn run(args: PlanArgs) -> CommandResult {
             "search": config.search.algorithm.name(),
             "heuristic": config.search.heuristic.name(),
         });
-        println!("{json:#}");
+        crate::output::println(format_args!("{json:#}"))?;
     } else if let Some(plan) = result.outcome.plan() {
         if config.output.is_none() {
-            print!("{}", plan.to_ipc());
+            crate::output::print(format_args!("{}", plan.to_ipc()))?;
         } else {
             eprintln!("plan found: {} steps, cost {}", plan.len(), plan.cost);
         }

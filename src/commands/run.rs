@@ -137,9 +137,9 @@ pub fn run(args: RunArgs) -> CommandResult {
     if args.json {
         let text = serde_json::to_string_pretty(&report)
             .map_err(|e| Failure::new(Exit::Internal, miette::miette!("{e}")))?;
-        println!("{text}");
+        crate::output::println(format_args!("{text}"))?;
     } else {
-        print!("{report}");
+        crate::output::print(format_args!("{report}"))?;
     }
     Ok(if report.goal_reached { Exit::Success } else { Exit::Negative })
 }

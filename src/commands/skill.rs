@@ -163,25 +163,31 @@ fn show(path: &PathBuf, json: bool) -> CommandResult {
         networks,
     };
     if json {
-        println!("{}", to_json(&report)?);
+        crate::output::println(format_args!("{}", to_json(&report)?))?;
         return Ok(Exit::Success);
     }
-    println!("skill {} (format version {})", report.file, report.format_version);
-    println!("reference object: {}", report.reference);
+    crate::output::println(format_args!(
+        "skill {} (format version {})",
+        report.file, report.format_version
+    ))?;
+    crate::output::println(format_args!("reference object: {}", report.reference))?;
     let states: Vec<String> =
         report.states.iter().map(|(s, v)| format!("{s} ∈ {{{}}}", v.join(", "))).collect();
-    println!(
+    crate::output::println(format_args!(
         "high-level states: {}",
         if states.is_empty() { "none".into() } else { states.join("; ") }
-    );
-    println!("effects: {}", report.effects.join(", "));
-    println!("structure: {:?}", report.structure);
-    println!("demonstrations ({}):", report.demos.len());
+    ))?;
+    crate::output::println(format_args!("effects: {}", report.effects.join(", ")))?;
+    crate::output::println(format_args!("structure: {:?}", report.structure))?;
+    crate::output::println(format_args!("demonstrations ({}):", report.demos.len()))?;
     for (effect, origin, sha) in &report.demos {
-        println!("  {effect:<16} {}  {origin}", &sha[..sha.len().min(16)]);
+        crate::output::println(format_args!(
+            "  {effect:<16} {}  {origin}",
+            &sha[..sha.len().min(16)]
+        ))?;
     }
     for n in &report.networks {
-        println!(
+        crate::output::println(format_args!(
             "{} network: P={} Q={:.2} m; distance {} bins of {:.2} cm, orientation {}, inclination {}, move length {} bins of {:.2} cm; {} blocks",
             n.network,
             n.positions,
@@ -193,19 +199,22 @@ fn show(path: &PathBuf, json: bool) -> CommandResult {
             n.move_distance_bins,
             n.move_distance_bin * 100.0,
             n.blocks
-        );
+        ))?;
         for c in &n.children {
             let share = 100.0 * c.seen_configurations as f64 / c.configurations.max(1) as f64;
-            println!(
+            crate::output::println(format_args!(
                 "  {:<14} <- {:<60} coverage {}/{} ({share:.1}%)",
                 c.child,
                 c.parents.join(", "),
                 c.seen_configurations,
                 c.configurations
-            );
+            ))?;
         }
         let arcs: Vec<String> = n.state_arcs.iter().map(|(s, c)| format!("{s} -> {c}")).collect();
-        println!("  state arcs: {}", if arcs.is_empty() { "none".into() } else { arcs.join(", ") });
+        crate::output::println(format_args!(
+            "  state arcs: {}",
+            if arcs.is_empty() { "none".into() } else { arcs.join(", ") }
+        ))?;
     }
     Ok(Exit::Success)
 }
@@ -234,10 +243,10 @@ fn eval(args: &EvalArgs) -> CommandResult {
     };
     let reports = skills::evaluate(&skill, &config).map_err(skill_failure)?;
     if args.json {
-        println!("{}", to_json(&reports)?);
+        crate::output::println(format_args!("{}", to_json(&reports)?))?;
     } else {
         for r in &reports {
-            println!(
+            crate::output::println(format_args!(
                 "{}: {}/{} succeeded ({:.1}%); final error median {:.2} cm, max {:.2} cm; path length ratio median {:.2}; path RMSE median {:.2} cm; moves median {:.0}, max {:.0}; move limit {}; stalls {}; fallback moves {}",
                 r.effect,
                 r.successes,
@@ -252,22 +261,22 @@ fn eval(args: &EvalArgs) -> CommandResult {
                 r.move_limit,
                 r.stalls.values().sum::<usize>(),
                 r.fallback_moves
-            );
+            ))?;
             if r.object_error.max.is_finite() {
-                println!(
+                crate::output::println(format_args!(
                     "  pushed object: displacement error median {:.2} cm, max {:.2} cm",
                     100.0 * r.object_error.median,
                     100.0 * r.object_error.max
-                );
+                ))?;
             }
             if r.events_missed > 0 {
-                println!(
+                crate::output::println(format_args!(
                     "  {} rollouts ended before their demo's state switches and pushes had all happened",
                     r.events_missed
-                );
+                ))?;
             }
             for (reason, count) in &r.stalls {
-                println!("  stalled {count}×: {reason}");
+                crate::output::println(format_args!("  stalled {count}×: {reason}"))?;
             }
         }
     }

@@ -49,19 +49,23 @@ pub fn run(args: ValidateArgs) -> CommandResult {
             "failure": verdict.failure.as_ref().map(|f| f.to_string()),
             "failure_detail": verdict.failure,
         });
-        println!("{json:#}");
+        crate::output::println(format_args!("{json:#}"))?;
     }
     match &verdict.failure {
         None => {
             if !args.json {
                 let kind = if verdict.unit_cost { "unit cost" } else { "general cost" };
-                println!("Plan valid: {} steps, cost {} ({kind})", steps.len(), verdict.cost);
+                crate::output::println(format_args!(
+                    "Plan valid: {} steps, cost {} ({kind})",
+                    steps.len(),
+                    verdict.cost
+                ))?;
             }
             Ok(Exit::Success)
         }
         Some(f) => {
             if !args.json {
-                println!("Plan invalid: {f}");
+                crate::output::println(format_args!("Plan invalid: {f}"))?;
             }
             Ok(Exit::Negative)
         }

@@ -1,0 +1,27 @@
+//! Standard output of every command. Rust ignores SIGPIPE, so a reader that goes away
+//! (`planner plan … | head`) turns each later write into a `BrokenPipe` error: that error ends the
+//! command quietly with exit 0, as a Unix tool ends on SIGPIPE. Any other write error is reported.
+
+use std::fmt::Display;
+use std::io::Write;
+
+use crate::exit::{Exit, Failure};
+
+/// Writes `text` to standard output.
+pub fn print(text: impl Display) -> Result<(), Failure> {
+    let mut out = std::io::stdout().lock();
+    write!(out, "{text}").and_then(|()| out.flush()).map_err(failure)
+}
+
+/// Writes `text` and a newline to standard output.
+pub fn println(text: impl Display) -> Result<(), Failure> {
+    print(format_args!("{text}\n"))
+}
+
+fn failure(error: std::io::Error) -> Failure {
+    if error.kind() == std::io::ErrorKind::BrokenPipe {
+        Failure::quiet(Exit::Success)
+    } else {
+        Failure::new(Exit::Internal, miette::miette!("cannot write to standard output: {error}"))
+    }
+}
