@@ -68,3 +68,71 @@ impl Failure {
 
 /// What every command returns.
 pub type CommandResult = Result<Exit, Failure>;
+
+/// The exit code of a planner error: an unsupported feature 34, any other bad input 31.
+fn planner_code(error: &planner::Error) -> Exit {
+    if error.is_unsupported() { Exit::Unsupported } else { Exit::Input }
+}
+
+/// The exit code of a skills error: a skill file of another format version 34, a configuration
+/// that is not possible 36, any other bad input (demo, skill file) 31.
+fn skills_code(error: &skills::Error) -> Exit {
+    match error {
+        skills::Error::SkillVersion { .. } => Exit::Unsupported,
+        skills::Error::Config { .. } => Exit::Config,
+        _ => Exit::Input,
+    }
+}
+
+/// The exit code of a plan search that ended without a plan, as `planner plan` exits.
+fn outcome_code(outcome: &planner::Outcome) -> Exit {
+    match outcome {
+        planner::Outcome::Solved(_) => Exit::Success,
+        planner::Outcome::Unsolvable => Exit::Unsolvable,
+        planner::Outcome::Incomplete => Exit::Incomplete,
+        planner::Outcome::OutOfTime => Exit::OutOfTime,
+        planner::Outcome::OutOfMemory => Exit::OutOfMemory,
+    }
+}
+
+impl From<planner::Error> for Failure {
+    fn from(error: planner::Error) -> Self {
+        Self::new(planner_code(&error), error)
+    }
+}
+
+impl From<skills::Error> for Failure {
+    fn from(error: skills::Error) -> Self {
+        Self::new(skills_code(&error), miette::Report::from_err(error))
+    }
+}
+
+impl From<sim::Error> for Failure {
+    fn from(error: sim::Error) -> Self {
+        Self::input(miette::Report::from_err(error))
+    }
+}
+
+impl From<executor::Error> for Failure {
+    /// Each executor error gets the code the same failure has in every other subcommand: a
+    /// domain needing `:durative-actions` exits 34 from `planner run` as from `planner plan`,
+    /// an unsolvable task 11, a skill file of another version 34.
+    fn from(error: executor::Error) -> Self {
+        use executor::{Error, MonitorError};
+        // The planner's own diagnostic, with its source snippet.
+        if let Error::Planner(e) = error {
+            return Self::from(*e);
+        }
+        let code = match &error {
+            Error::Monitor(MonitorError::Ground(e)) => planner_code(e),
+            Error::Monitor(MonitorError::NoPlan(outcome)) => outcome_code(outcome),
+            // A step the caller asked for that does not apply in the observed world.
+            Error::Monitor(_) => Exit::Config,
+            // Inside a domain folder a skill's configuration comes from skills.yaml: a bad file.
+            Error::Skill { source: skills::Error::SkillVersion { .. }, .. } => Exit::Unsupported,
+            Error::UnknownAction { .. } | Error::UnknownExperiment(_) => Exit::Config,
+            _ => Exit::Input,
+        };
+        Self::new(code, miette::Report::from_err(error))
+    }
+}

@@ -168,7 +168,7 @@ impl BindingSet {
         path: &Path,
         actions: &BTreeMap<String, Vec<String>>,
     ) -> Result<Self> {
-        let raw: RawFile = serde_yaml::from_str(text).map_err(|e| Error::yaml(path, &e))?;
+        let raw: RawFile = serde_yaml::from_str(text).map_err(|e| Error::yaml(path, e))?;
         let raw_actions: BTreeMap<String, RawBinding> =
             raw.actions.into_iter().map(|(k, v)| (k.to_lowercase(), v)).collect();
         if let Some(unknown) = raw_actions.keys().find(|a| !actions.contains_key(*a)) {

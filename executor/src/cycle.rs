@@ -93,36 +93,37 @@ impl Executor {
     /// scene (`seed` seeds its sensor noise). The step must be bound to a skill and applicable
     /// in the observed facts.
     pub fn action_cycle(&self, step: &str, seed: u64) -> Result<ActionCycle<'_>> {
-        let parsed = Step::parse(step).ok_or_else(|| {
-            Error::Planning(format!("`{step}` is not a plan step `(action arg …)`"))
-        })?;
+        let parsed = Step::parse(step)
+            .ok_or_else(|| Error::step(step, "not a plan step `(action arg …)`"))?;
         let binding = self
             .bindings
             .get(&parsed.name)
-            .ok_or_else(|| Error::Planning(format!("{parsed} names no bound action")))?;
+            .ok_or_else(|| Error::step(&parsed, "names no bound action"))?;
         let BindingKind::Skill { skill, .. } = &binding.kind else {
-            return Err(Error::Planning(format!("{parsed} is a `wait` action: no skill moves")));
+            return Err(Error::step(&parsed, "is a `wait` action: no skill moves"));
         };
-        let skill = self.skills.get(skill).ok_or_else(|| Error::Skill {
-            skill: skill.clone(),
-            message: "not loaded".to_string(),
-        })?;
+        // Every skill a binding names is loaded with the executor.
+        let skill = self
+            .skills
+            .get(skill)
+            .ok_or_else(|| Error::step(&parsed, format!("its skill `{skill}` is not loaded")))?;
         let (Some(reference), Some(effect)) =
             (binding.reference(&parsed.args).map(str::to_string), binding.effect(&parsed.args))
         else {
-            return Err(Error::Planning(format!("{parsed} lacks its reference argument")));
+            return Err(Error::step(&parsed, "lacks its reference argument"));
         };
         let mut world = World::new(&self.scene, seed);
         let view = WorldView::new(&mut world);
         if view.snapshot().object(&reference).is_none() {
-            return Err(Error::Planning(format!(
-                "{parsed}: the reference object `{reference}` is not in the scene"
-            )));
+            return Err(Error::step(
+                &parsed,
+                format!("the reference object `{reference}` is not in the scene"),
+            ));
         }
         let mut bits = Vec::new();
         self.perception.evaluate(view.snapshot(), &mut bits);
         let facts = self.perception.facts_of(&bits);
-        self.monitor.check_step(&facts, &parsed).map_err(Error::Planning)?;
+        self.monitor.check_step(&facts, &parsed)?;
         world.set_phase(Some(&parsed.name));
         Ok(ActionCycle {
             exec: self,

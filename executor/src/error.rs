@@ -1,5 +1,6 @@
-//! The executor's one error type. Every variant names the file (or record) and what was expected,
-//! so the CLI can print it once and exit with the input-error code.
+//! The executor's error types. Every variant names the file (or record) and what was expected,
+//! and keeps the error it comes from as its `source`, so the CLI prints the chain once and maps
+//! each kind to its exit code in one place (`src/exit.rs`).
 
 use std::path::PathBuf;
 
@@ -7,76 +8,218 @@ use std::path::PathBuf;
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum Error {
-    #[error("cannot read {path}: {source}")]
-    Read { path: PathBuf, source: std::io::Error },
+    /// A file could not be read.
+    #[error("cannot read {path}")]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        #[source]
+        source: std::io::Error,
+    },
 
-    #[error("cannot write {path}: {source}")]
-    Write { path: PathBuf, source: std::io::Error },
+    /// A file could not be written.
+    #[error("cannot write {path}")]
+    Write {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        #[source]
+        source: std::io::Error,
+    },
 
-    #[error("{path}:{line}:{column}: {message}")]
-    Yaml { path: PathBuf, line: usize, column: usize, message: String },
+    /// A YAML file (`skills.yaml`, `perception.yaml`) does not parse into its shape.
+    #[error("{path}:{line}:{column}: the YAML does not fit the file's schema")]
+    Yaml {
+        /// The file.
+        path: PathBuf,
+        /// 1-based line (0 when the parser gave none).
+        line: usize,
+        /// 1-based column (0 when the parser gave none).
+        column: usize,
+        /// The parser's error.
+        source: serde_yaml::Error,
+    },
 
     /// A configuration file parses but says something impossible (an unknown parameter, a
     /// predicate with no rule, a negative time-out).
     #[error("{path}: {message}")]
-    Config { path: PathBuf, message: String },
+    Config {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong, and what was expected.
+        message: String,
+    },
+
+    /// A domain folder without its domain file.
+    #[error("{folder} holds no domain.pddl (or domain.yaml) beside skills.yaml")]
+    NoDomain {
+        /// The folder.
+        folder: PathBuf,
+    },
 
     /// An action schema of the domain has no entry in `skills.yaml`.
     #[error(
         "{path}: action `{action}` has no skill binding (add an entry `{action}:` under `actions:`)"
     )]
-    MissingBinding { path: PathBuf, action: String },
+    MissingBinding {
+        /// `skills.yaml`.
+        path: PathBuf,
+        /// The unbound action.
+        action: String,
+    },
 
     /// An action named on the command line that has no skill to learn.
     #[error(
         "{path}: cannot learn a skill for action `{action}`: {why} (actions learned from demos: {known})"
     )]
-    UnknownAction { path: PathBuf, action: String, why: String, known: String },
+    UnknownAction {
+        /// `skills.yaml`.
+        path: PathBuf,
+        /// The action asked for.
+        action: String,
+        /// Why it has no skill to learn.
+        why: String,
+        /// The actions that do.
+        known: String,
+    },
 
     /// A learned skill's variables (high-level states, effects) do not match its binding.
     #[error("{path}: action `{action}` is bound to skill `{skill}`, but {message}")]
-    BindingMismatch { path: PathBuf, action: String, skill: String, message: String },
+    BindingMismatch {
+        /// `skills.yaml`.
+        path: PathBuf,
+        /// The action.
+        action: String,
+        /// The skill it is bound to.
+        skill: String,
+        /// What differs.
+        message: String,
+    },
 
     /// The scene lacks an object the problem names, or its observed facts contradict `:init`.
     #[error("the scene {scene} does not match the problem {problem}: {message}")]
-    SceneMismatch { scene: PathBuf, problem: PathBuf, message: String },
+    SceneMismatch {
+        /// The scene file.
+        scene: PathBuf,
+        /// The problem file.
+        problem: PathBuf,
+        /// What differs.
+        message: String,
+    },
 
     /// The domain or problem file is wrong (the planner's error carries file, line and column).
     #[error(transparent)]
     Planner(Box<planner::Error>),
 
-    /// Planning from the observed facts failed outright (not "no plan": that ends a run).
-    #[error("planning: {0}")]
-    Planning(String),
+    /// Planning from the observed facts ended without a plan (the initial plan of a run, or the
+    /// plan `initial_plan` asks for); a replan that finds none ends the run instead.
+    #[error(transparent)]
+    Monitor(#[from] crate::monitor::MonitorError),
 
-    #[error("skill `{skill}`: {message}")]
-    Skill { skill: String, message: String },
+    /// A step of a plan given to the executor (`--force-plan`, an action cycle) cannot be
+    /// executed as written.
+    #[error("{file}step `{step}`: {why}", file = .file.as_ref().map(|f| format!("{}: ", f.display())).unwrap_or_default())]
+    Step {
+        /// The plan file, when the step comes from one.
+        file: Option<PathBuf>,
+        /// The step as written.
+        step: String,
+        /// What is wrong with it.
+        why: String,
+    },
+
+    /// A skill could not be read, learned or loaded.
+    #[error("skill `{skill}`")]
+    Skill {
+        /// The skill's name.
+        skill: String,
+        /// The skills library's error (it names the demo or skill file).
+        #[source]
+        source: skills::Error,
+    },
+
+    /// A skill's demos folder holds no demonstration.
+    #[error("skill `{skill}`: no demonstrations (*.mcap or *.csv) in {dir}")]
+    NoDemos {
+        /// The skill's name.
+        skill: String,
+        /// The folder.
+        dir: PathBuf,
+    },
 
     /// The scene or perturbation file is wrong.
     #[error(transparent)]
     Sim(Box<sim::Error>),
 
-    #[error("recording {path}: {message}")]
-    Record { path: PathBuf, message: String },
+    /// The recording could not be written.
+    #[error("recording {path}")]
+    Record {
+        /// The MCAP file.
+        path: PathBuf,
+        /// The MCAP writer's error.
+        #[source]
+        source: RecordError,
+    },
 
+    /// The plot could not be drawn.
     #[error("plot {path}: {message}")]
-    Plot { path: PathBuf, message: String },
+    Plot {
+        /// The SVG file.
+        path: PathBuf,
+        /// The drawing backend's message (plotters' errors are generic over the backend).
+        message: String,
+    },
 
+    /// `planner experiment NAME` names no experiment.
     #[error(
         "unknown experiment `{0}` (expected heat-croissant, maze1, maze2 or perturbation-tests)"
     )]
     UnknownExperiment(String),
 }
 
+/// What went wrong writing a recording.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum RecordError {
+    /// The MCAP writer failed.
+    #[error(transparent)]
+    Mcap(#[from] mcap::McapError),
+    /// A message did not serialise.
+    #[error(transparent)]
+    Json(#[from] serde_json::Error),
+}
+
 impl Error {
     /// Maps a YAML error to its file, line and column.
-    pub(crate) fn yaml(path: &std::path::Path, err: &serde_yaml::Error) -> Self {
-        let (line, column) = err.location().map_or((0, 0), |l| (l.line(), l.column()));
-        Self::Yaml { path: path.to_path_buf(), line, column, message: err.to_string() }
+    pub(crate) fn yaml(path: &std::path::Path, source: serde_yaml::Error) -> Self {
+        let (line, column) = source.location().map_or((0, 0), |l| (l.line(), l.column()));
+        Self::Yaml { path: path.to_path_buf(), line, column, source }
     }
 
     pub(crate) fn config(path: &std::path::Path, message: impl Into<String>) -> Self {
         Self::Config { path: path.to_path_buf(), message: message.into() }
+    }
+
+    pub(crate) fn skill(skill: &str, source: skills::Error) -> Self {
+        Self::Skill { skill: skill.to_string(), source }
+    }
+
+    /// A step given to the executor that cannot be executed as written.
+    pub(crate) fn step(step: impl ToString, why: impl Into<String>) -> Self {
+        Self::Step { file: None, step: step.to_string(), why: why.into() }
+    }
+}
+
+impl From<planner::Error> for Error {
+    fn from(error: planner::Error) -> Self {
+        Self::Planner(Box::new(error))
+    }
+}
+
+impl From<sim::Error> for Error {
+    fn from(error: sim::Error) -> Self {
+        Self::Sim(Box::new(error))
     }
 }
 

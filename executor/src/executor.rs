@@ -5,7 +5,7 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
-use planner::{Condition, Domain, Effect, InitFact, Problem, SearchConfig};
+use planner::{Condition, Domain, Effect, InitFact, Problem, SearchConfig, Term};
 use skills::Skill;
 
 use crate::binding::BindingSet;
@@ -157,8 +157,7 @@ impl Executor {
     /// the problem's `:init`.
     pub fn load(problem: &Path, domain: Option<&Path>) -> Result<Self> {
         let files = DomainFiles::locate(problem, domain)?;
-        let (domain, problem) =
-            planner::load(&files.problem, domain).map_err(|e| Error::Planner(Box::new(e)))?;
+        let (domain, problem) = planner::load(&files.problem, domain)?;
         let problem_text = read(&files.problem)?;
         let domain_text =
             if files.domain.is_file() { read(&files.domain)? } else { problem_text.clone() };
@@ -187,8 +186,8 @@ impl Executor {
             .iter()
             .filter_map(|f| match f {
                 InitFact::Atom(a) => Some(Fact::new(
-                    a.predicate.to_lowercase(),
-                    a.terms.iter().map(|t| t.name().to_lowercase()),
+                    &a.predicate,
+                    &a.terms.iter().map(Term::name).collect::<Vec<_>>(),
                 )),
                 InitFact::Value { .. } => None,
             })
@@ -199,12 +198,10 @@ impl Executor {
             .static_facts(init.clone())
             .build(&changing_predicates(&domain), &files.perception)?;
 
-        let scene =
-            sim::Scene::from_yaml_file(&files.scene).map_err(|e| Error::Sim(Box::new(e)))?;
+        let scene = sim::Scene::from_yaml_file(&files.scene)?;
 
         // Grounding, and the effect labels each action can ask of its skill.
-        let (task, _) =
-            planner::ground(&domain, &problem).map_err(|e| Error::Planner(Box::new(e)))?;
+        let (task, _) = planner::ground(&domain, &problem)?;
         let mut effects: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
         for op in task.operators() {
             if let Some(effect) = bindings.get(&op.name).and_then(|b| b.effect(&op.args)) {
@@ -289,6 +286,6 @@ impl Executor {
 
     /// The plan from the problem's initial state.
     pub fn initial_plan(&self) -> Result<Vec<crate::monitor::Step>> {
-        self.monitor.plan(&self.init).map_err(Error::Planning)
+        Ok(self.monitor.plan(&self.init)?)
     }
 }

@@ -1,52 +1,14 @@
-//! Ground facts as the executor sees them: a predicate and its object arguments, in sets that
-//! compare, diff and print deterministically (sorted, never hash order).
+//! Ground facts as the executor sees them (the planner's ground atoms), in sets that compare, diff
+//! and print deterministically (sorted, never hash order).
 
 use std::collections::BTreeSet;
 use std::fmt;
 
 use serde::{Deserialize, Serialize};
 
-/// One ground atom, e.g. `(in croissant dish)`. Names are lower case, as the planner stores them.
-#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
-pub struct Fact {
-    pub predicate: String,
-    pub args: Vec<String>,
-}
-
-impl Fact {
-    pub fn new(
-        predicate: impl Into<String>,
-        args: impl IntoIterator<Item = impl Into<String>>,
-    ) -> Self {
-        Self { predicate: predicate.into(), args: args.into_iter().map(Into::into).collect() }
-    }
-
-    /// Parses `(pred a b)` or `pred a b` (case-insensitive, as PDDL names are).
-    pub fn parse(text: &str) -> Option<Self> {
-        let inner = text.trim();
-        let inner = inner.strip_prefix('(').map_or(inner, |s| s.strip_suffix(')').unwrap_or(s));
-        let mut words = inner.split_whitespace().map(str::to_lowercase);
-        let predicate = words.next()?;
-        if predicate.contains(['(', ')']) {
-            return None;
-        }
-        let args: Vec<String> = words.collect();
-        if args.iter().any(|a| a.contains(['(', ')'])) {
-            return None;
-        }
-        Some(Self { predicate, args })
-    }
-}
-
-impl fmt::Display for Fact {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "({}", self.predicate)?;
-        for arg in &self.args {
-            write!(f, " {arg}")?;
-        }
-        write!(f, ")")
-    }
-}
+/// One ground atom, e.g. `(in croissant dish)`: the planner's own type, so that facts pass
+/// between perception, the monitor and the planner without conversion.
+pub use planner::GroundAtom as Fact;
 
 /// A set of ground facts in sorted order, so that printing and JSON are deterministic.
 pub type FactSet = BTreeSet<Fact>;
@@ -104,24 +66,14 @@ mod tests {
     use super::*;
 
     #[test]
-    fn parse_and_print_round_trip() {
-        let fact = Fact::parse("(In Croissant dish)").unwrap();
-        assert_eq!(fact, Fact::new("in", ["croissant", "dish"]));
-        assert_eq!(fact.to_string(), "(in croissant dish)");
-        assert_eq!(Fact::parse("hand-empty").unwrap().to_string(), "(hand-empty)");
-        assert!(Fact::parse("(a (b))").is_none());
-        assert!(Fact::parse("()").is_none());
-    }
-
-    #[test]
     fn diff_lists_both_sides_within_scope() {
         let expected: FactSet =
-            [Fact::new("in", ["c", "dish"]), Fact::new("controls", ["b", "s"])].into();
-        let observed: FactSet = [Fact::new("in", ["c", "pan"])].into();
+            [Fact::new("in", &["c", "dish"]), Fact::new("controls", &["b", "s"])].into();
+        let observed: FactSet = [Fact::new("in", &["c", "pan"])].into();
         let scope: BTreeSet<String> = ["in".to_string()].into();
         let diff = FactDiff::between(&expected, &observed, Some(&scope));
-        assert_eq!(diff.missing, vec![Fact::new("in", ["c", "dish"])]);
-        assert_eq!(diff.unexpected, vec![Fact::new("in", ["c", "pan"])]);
+        assert_eq!(diff.missing, vec![Fact::new("in", &["c", "dish"])]);
+        assert_eq!(diff.unexpected, vec![Fact::new("in", &["c", "pan"])]);
         assert_eq!(
             diff.to_string(),
             "expected but not observed: (in c dish); observed but not expected: (in c pan)"

@@ -32,15 +32,12 @@ impl SkillJob {
     /// Learns the skill; `progress(done, total)` is called as demonstrations are processed.
     pub fn learn(&self, progress: impl FnMut(usize, usize)) -> Result<Skill> {
         Skill::learn_with_progress(&self.demos, &self.config, progress)
-            .map_err(|e| Error::Skill { skill: self.skill.clone(), message: e.to_string() })
+            .map_err(|e| Error::skill(&self.skill, e))
     }
 
     /// Writes a learned skill to `path` (atomically: concurrent runs never read half a file).
     pub fn save(&self, skill: &Skill, path: &Path) -> Result<()> {
-        write_skill(skill, path).map_err(|message| Error::Write {
-            path: path.to_path_buf(),
-            source: std::io::Error::other(message),
-        })
+        write_skill(&self.skill, skill, path)
     }
 }
 
@@ -54,14 +51,8 @@ pub fn domain_skill_jobs(folder: &Path, action: Option<&str>) -> Result<Vec<Skil
         .iter()
         .map(|name| folder.join(name))
         .find(|p| p.is_file())
-        .ok_or_else(|| Error::Read {
-            path: folder.join("domain.pddl"),
-            source: std::io::Error::new(
-                std::io::ErrorKind::NotFound,
-                "a domain folder holds domain.pddl (or domain.yaml) beside skills.yaml",
-            ),
-        })?;
-    let domain = planner::load_domain(&domain_file).map_err(|e| Error::Planner(Box::new(e)))?;
+        .ok_or_else(|| Error::NoDomain { folder: folder.to_path_buf() })?;
+    let domain = planner::load_domain(&domain_file)?;
     let actions: BTreeMap<String, Vec<String>> = domain
         .actions
         .iter()

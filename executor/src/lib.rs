@@ -29,12 +29,12 @@ mod world_view;
 
 pub use binding::{Binding, BindingKind, BindingSet, StartPose, StateSource};
 pub use cycle::ActionCycle;
-pub use error::{Error, Result};
+pub use error::{Error, RecordError, Result};
 pub use executor::{DomainFiles, Executor};
 pub use experiment::{Experiment, Summary, maze_final_error, run_seeds, wilson_interval};
 pub use facts::{Fact, FactDiff, FactSet, format_facts};
 pub use learn::{SkillJob, domain_skill_jobs};
-pub use monitor::Step;
+pub use monitor::{MonitorError, Step};
 pub use observer::{MovementRecord, Observers, RunObserver, RunStart};
 pub use perception::{
     Perceive, Perception, PerceptionBuilder, PerceptionConfig, RuleConfig, Side, Universe,

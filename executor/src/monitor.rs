@@ -11,6 +11,47 @@ use planner::{
 
 use crate::facts::{Fact, FactSet, format_facts};
 
+/// Why the monitor has no answer for the observed facts.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum MonitorError {
+    /// The domain and problem could not be grounded again from the observed facts.
+    #[error("grounding the observed facts failed")]
+    Ground(#[source] Box<planner::Error>),
+    /// The observed facts are not a state of the grounded task.
+    #[error("the observed facts are not a state of the task: {0:?}")]
+    State(planner::StateMismatch),
+    /// The search ended without a plan (unsolvable, incomplete, out of time or memory).
+    #[error("no plan from the observed facts ({})", .0.name())]
+    NoPlan(Outcome),
+    /// A step's preconditions do not hold in the observed facts.
+    #[error("{}", not_applicable(.step, .failing))]
+    NotApplicable {
+        /// The step.
+        step: Step,
+        /// The failing literals, `(not …)` for a negative one; empty when only static
+        /// preconditions fail.
+        failing: Vec<String>,
+        /// Whether the step's static preconditions fail (no operator of that name and
+        /// arguments in the task).
+        statics: bool,
+    },
+    /// Simulating the rest of the plan ends in a state without the goal.
+    #[error("the rest of the plan would not reach the goal from {}", format_facts(.facts))]
+    GoalNotReached {
+        /// The facts the rest of the plan ends in.
+        facts: FactSet,
+    },
+}
+
+fn not_applicable(step: &Step, failing: &[String]) -> String {
+    if failing.is_empty() {
+        format!("{step} is not applicable: its static preconditions do not hold")
+    } else {
+        format!("precondition of {step} does not hold: {}", failing.join(" "))
+    }
+}
+
 /// One plan step as the executor carries it: the action's name and its arguments.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Step {
@@ -67,14 +108,6 @@ impl Effects {
     }
 }
 
-fn atom(fact: &Fact) -> GroundAtom {
-    GroundAtom { predicate: fact.predicate.clone(), args: fact.args.clone() }
-}
-
-fn fact(atom: &GroundAtom) -> Fact {
-    Fact { predicate: atom.predicate.clone(), args: atom.args.clone() }
-}
-
 /// A step the executor will not take again in one state: its skill found no data for the
 /// high-level states of that state (a grasp of a still-cold croissant out of the pan), and the
 /// same state would give the same answer.
@@ -102,25 +135,25 @@ impl Monitor {
     }
 
     /// A task whose statics are those of `facts`, and the state of `facts` in it.
-    fn ground(&self, facts: &FactSet) -> Result<(std::borrow::Cow<'_, Task>, State), String> {
-        let atoms: Vec<GroundAtom> = facts.iter().map(atom).collect();
+    fn ground(&self, facts: &FactSet) -> Result<(std::borrow::Cow<'_, Task>, State), MonitorError> {
         let statics_match = {
             let observed: BTreeSet<&GroundAtom> =
-                atoms.iter().filter(|a| self.task.fact_of(a).is_none()).collect();
+                facts.iter().filter(|a| self.task.fact_of(a).is_none()).collect();
             observed.len() == self.task.static_atoms().len()
                 && observed.iter().all(|a| self.task.static_atoms().contains(*a))
         };
         if statics_match {
             let mut state = State::empty(self.task.num_facts());
-            for a in &atoms {
+            for a in facts {
                 if let Some(f) = self.task.fact_of(a) {
                     state.set(f, true);
                 }
             }
             return Ok((std::borrow::Cow::Borrowed(&self.task), state));
         }
+        let atoms: Vec<GroundAtom> = facts.iter().cloned().collect();
         let (task, _) = planner::ground_with_init(&self.domain, &self.problem, &atoms)
-            .map_err(|e| format!("grounding the observed facts failed: {e}"))?;
+            .map_err(|e| MonitorError::Ground(Box::new(e)))?;
         let state = task.initial_state().clone();
         Ok((std::borrow::Cow::Owned(task), state))
     }
@@ -131,15 +164,12 @@ impl Monitor {
     }
 
     /// The step's effects if it is applicable in `facts`, else why not (the failing literals).
-    pub(crate) fn check_step(&self, facts: &FactSet, step: &Step) -> Result<Effects, String> {
+    pub(crate) fn check_step(&self, facts: &FactSet, step: &Step) -> Result<Effects, MonitorError> {
         let (task, state) = self.ground(facts)?;
         match task.find_applicable(&state, &step.name, &step.args) {
             Some(op) => {
                 let atoms = task.step_atoms(&state, op);
-                Ok(Effects {
-                    add: atoms.add.iter().map(fact).collect(),
-                    del: atoms.del.iter().map(fact).collect(),
-                })
+                Ok(Effects { add: atoms.add, del: atoms.del })
             }
             None => Err(match task.find_operator(&step.name, &step.args) {
                 Some(op) => {
@@ -154,14 +184,17 @@ impl Monitor {
                         .iter()
                         .filter(|a| task.fact_of(a).is_some_and(|f| state.contains(f)))
                         .map(|a| format!("(not {a})"));
-                    let failing: Vec<String> = missing.chain(present).collect();
-                    if failing.is_empty() {
-                        format!("{step} is not applicable in the observed facts")
-                    } else {
-                        format!("precondition of {step} does not hold: {}", failing.join(" "))
+                    MonitorError::NotApplicable {
+                        step: step.clone(),
+                        failing: missing.chain(present).collect(),
+                        statics: false,
                     }
                 }
-                None => format!("{step} is not applicable: its static preconditions do not hold"),
+                None => MonitorError::NotApplicable {
+                    step: step.clone(),
+                    failing: Vec::new(),
+                    statics: true,
+                },
             }),
         }
     }
@@ -173,17 +206,14 @@ impl Monitor {
         facts: &FactSet,
         rest: &[Step],
         goal: bool,
-    ) -> Result<(), String> {
+    ) -> Result<(), MonitorError> {
         let mut facts = facts.clone();
         for step in rest {
             let effects = self.check_step(&facts, step)?;
             facts = effects.applied_to(&facts);
         }
         if goal && !self.goal_holds(&facts) {
-            return Err(format!(
-                "the rest of the plan would not reach the goal from {}",
-                format_facts(&facts)
-            ));
+            return Err(MonitorError::GoalNotReached { facts });
         }
         Ok(())
     }
@@ -195,7 +225,11 @@ impl Monitor {
     /// The bans become preconditions: each banned action schema gets
     /// `(not (and (= ?p arg) … <the banned state's fluent atoms, true or negated>))`, and the
     /// problem is grounded again from the observed facts.
-    pub(crate) fn plan_avoiding(&self, facts: &FactSet, bans: &[Ban]) -> Result<Vec<Step>, String> {
+    pub(crate) fn plan_avoiding(
+        &self,
+        facts: &FactSet,
+        bans: &[Ban],
+    ) -> Result<Vec<Step>, MonitorError> {
         if bans.is_empty() {
             return self.plan(facts);
         }
@@ -219,7 +253,7 @@ impl Monitor {
                     fluent.predicate.clone(),
                     fluent.args.iter().map(|a| Term::Constant(a.clone())).collect(),
                 ));
-                parts.push(if ban.facts.contains(&fact(fluent)) {
+                parts.push(if ban.facts.contains(fluent) {
                     atom
                 } else {
                     Condition::Not(Box::new(atom))
@@ -232,26 +266,26 @@ impl Monitor {
                 other => Condition::And(vec![other, banned]),
             };
         }
-        let atoms: Vec<GroundAtom> = facts.iter().map(atom).collect();
+        let atoms: Vec<GroundAtom> = facts.iter().cloned().collect();
         let (task, _) = planner::ground_with_init(&domain, &self.problem, &atoms)
-            .map_err(|e| format!("grounding the observed facts failed: {e}"))?;
+            .map_err(|e| MonitorError::Ground(Box::new(e)))?;
         self.search(&task)
     }
 
     /// A plan from the observed facts to the goal.
-    pub(crate) fn plan(&self, facts: &FactSet) -> Result<Vec<Step>, String> {
+    pub(crate) fn plan(&self, facts: &FactSet) -> Result<Vec<Step>, MonitorError> {
         let (task, _) = self.ground(facts)?;
         let task = match task {
             std::borrow::Cow::Borrowed(t) => {
-                let atoms: Vec<GroundAtom> = facts.iter().map(atom).collect();
-                t.with_initial_atoms(&atoms).map_err(|e| format!("{e:?}"))?
+                let atoms: Vec<GroundAtom> = facts.iter().cloned().collect();
+                t.with_initial_atoms(&atoms).map_err(MonitorError::State)?
             }
             std::borrow::Cow::Owned(t) => t,
         };
         self.search(&task)
     }
 
-    fn search(&self, task: &Task) -> Result<Vec<Step>, String> {
+    fn search(&self, task: &Task) -> Result<Vec<Step>, MonitorError> {
         let limits = Limits::new().with_timeout(self.timeout);
         let result = planner::search(task, &self.search, &limits);
         match result.outcome {
@@ -260,7 +294,7 @@ impl Monitor {
                 .iter()
                 .map(|s| Step { name: s.name.clone(), args: s.args.clone() })
                 .collect()),
-            other => Err(format!("no plan from the observed facts ({})", other.name())),
+            other => Err(MonitorError::NoPlan(other)),
         }
     }
 }

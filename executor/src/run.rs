@@ -147,9 +147,8 @@ impl Executor {
                 lines
                     .iter()
                     .map(|l| {
-                        Step::parse(l).ok_or_else(|| {
-                            Error::Planning(format!("`{l}` is not a plan step `(action arg …)`"))
-                        })
+                        Step::parse(l)
+                            .ok_or_else(|| Error::step(l, "not a plan step `(action arg …)`"))
                     })
                     .collect::<Result<_>>()?,
             ),
@@ -188,7 +187,7 @@ impl Run<'_> {
         let forced_plan = forced.is_some();
         let initial: Vec<Step> = match forced {
             Some(plan) => plan,
-            None => self.exec.monitor.plan(&self.facts).map_err(Error::Planning)?,
+            None => self.exec.monitor.plan(&self.facts)?,
         };
         let initial_labels: Vec<String> = initial.iter().map(ToString::to_string).collect();
         self.observer.started(&RunStart {
@@ -215,6 +214,7 @@ impl Run<'_> {
                 }
                 Some(step) => match self.exec.monitor.check_step(&self.facts, &step) {
                     Err(why) => {
+                        let why = why.to_string();
                         self.record_action(
                             &step,
                             self.time(),
@@ -541,7 +541,7 @@ impl Run<'_> {
                 let expected = effects.applied_to(&self.facts);
                 violation = match self.exec.monitor.check_rest(&expected, rest, check_goal) {
                     Ok(()) => None,
-                    Err(why) => Some((violation.map_or(self.time(), |(t, _)| t), why)),
+                    Err(why) => Some((violation.map_or(self.time(), |(t, _)| t), why.to_string())),
                 };
             }
             let now = self.time();

@@ -9,10 +9,6 @@ use skills::{Demonstration, Skill, SkillConfig};
 use crate::binding::{BindingKind, BindingSet};
 use crate::error::{Error, Result};
 
-fn skill_err(skill: &str, message: impl Into<String>) -> Error {
-    Error::Skill { skill: skill.to_string(), message: message.into() }
-}
-
 /// The demonstrations of a folder, sorted by file name so learning is deterministic.
 pub(crate) fn read_demos(skill: &str, dir: &Path) -> Result<Vec<Demonstration>> {
     let entries =
@@ -23,10 +19,7 @@ pub(crate) fn read_demos(skill: &str, dir: &Path) -> Result<Vec<Demonstration>> 
         .collect();
     files.sort();
     if files.is_empty() {
-        return Err(skill_err(
-            skill,
-            format!("no demonstrations (*.mcap or *.csv) in {}", dir.display()),
-        ));
+        return Err(Error::NoDemos { skill: skill.to_string(), dir: dir.to_path_buf() });
     }
     files
         .iter()
@@ -36,7 +29,7 @@ pub(crate) fn read_demos(skill: &str, dir: &Path) -> Result<Vec<Demonstration>> 
             } else {
                 Demonstration::read_mcap(f)
             };
-            demo.map_err(|e| skill_err(skill, e.to_string()))
+            demo.map_err(|e| Error::skill(skill, e))
         })
         .collect()
 }
@@ -56,7 +49,7 @@ pub(crate) fn load_skills(
         };
         if let (false, Some(file)) = (out.contains_key(skill), file) {
             let path = folder.join(file);
-            let loaded = Skill::load(&path).map_err(|e| skill_err(skill, e.to_string()))?;
+            let loaded = Skill::load(&path).map_err(|e| Error::skill(skill, e))?;
             out.insert(skill.clone(), loaded);
         }
         if !out.contains_key(skill) {
@@ -143,7 +136,7 @@ pub(crate) fn learning_inputs(
     if let Some(metres) = fine_within {
         builder = builder.fine_within(*metres);
     }
-    let config = builder.build().map_err(|e| skill_err(skill, e.to_string()))?;
+    let config = builder.build().map_err(|e| Error::skill(skill, e))?;
     Ok((demos, config))
 }
 
@@ -154,16 +147,17 @@ pub fn skill_cache_path(folder: &Path, skill: &str) -> PathBuf {
 
 /// Writes `skill` to `path` under a unique temporary name, then renames it, so that concurrent
 /// runs never read half a file.
-pub(crate) fn write_skill(skill: &Skill, path: &Path) -> std::result::Result<(), String> {
+pub(crate) fn write_skill(name: &str, skill: &Skill, path: &Path) -> Result<()> {
     static COUNTER: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
     let n = COUNTER.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     let tmp = path.with_extension(format!("tmp{}-{n}", std::process::id()));
+    let write_error = |source| Error::Write { path: path.to_path_buf(), source };
     let written = path
         .parent()
         .map_or(Ok(()), std::fs::create_dir_all)
-        .map_err(|e| e.to_string())
-        .and_then(|()| skill.save(&tmp).map_err(|e| e.to_string()))
-        .and_then(|()| std::fs::rename(&tmp, path).map_err(|e| e.to_string()));
+        .map_err(write_error)
+        .and_then(|()| skill.save(&tmp).map_err(|e| Error::skill(name, e)))
+        .and_then(|()| std::fs::rename(&tmp, path).map_err(write_error));
     if written.is_err() {
         let _ = std::fs::remove_file(&tmp);
     }
@@ -187,10 +181,11 @@ fn cached_or_learned(
         }
         tracing::info!(skill, "demonstrations or configuration changed: relearning");
     }
-    let learned = Skill::learn(demos, config).map_err(|e| skill_err(skill, e.to_string()))?;
+    let learned = Skill::learn(demos, config).map_err(|e| Error::skill(skill, e))?;
     // Best effort: a read-only folder only costs the learning time of the next run.
-    if let Err(e) = write_skill(&learned, &cache) {
-        tracing::warn!(skill, cache = %cache.display(), "cannot cache the learned skill: {e}");
+    if let Err(e) = write_skill(skill, &learned, &cache) {
+        let cause = std::error::Error::source(&e).map(ToString::to_string).unwrap_or_default();
+        tracing::warn!(skill, cache = %cache.display(), "cannot cache the learned skill: {e}: {cause}");
     }
     Ok(learned)
 }

@@ -28,6 +28,28 @@ impl GroundAtom {
             args: args.iter().map(|a| a.as_ref().to_lowercase()).collect(),
         }
     }
+
+    /// Parses `(pred a b)` or `pred a b` (case-insensitive, as PDDL names are); `None` for
+    /// anything else (nested parentheses, no predicate).
+    ///
+    /// ```
+    /// use planner::GroundAtom;
+    /// let atom = GroundAtom::parse("(In Croissant dish)").expect("an atom");
+    /// assert_eq!(atom, GroundAtom::new("in", &["croissant", "dish"]));
+    /// assert_eq!(atom.to_string(), "(in croissant dish)");
+    /// assert!(GroundAtom::parse("(a (b))").is_none());
+    /// ```
+    pub fn parse(text: &str) -> Option<Self> {
+        let inner = text.trim();
+        let inner = inner.strip_prefix('(').map_or(inner, |s| s.strip_suffix(')').unwrap_or(s));
+        let mut words = inner.split_whitespace().map(str::to_lowercase);
+        let predicate = words.next()?;
+        let args: Vec<String> = words.collect();
+        if predicate.contains(['(', ')']) || args.iter().any(|a| a.contains(['(', ')'])) {
+            return None;
+        }
+        Some(Self { predicate, args })
+    }
 }
 
 impl fmt::Display for GroundAtom {

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use executor::{Executor, Experiment, RunConfig, Summary, maze_final_error, run_seeds};
 
-use crate::commands::run::{PerturbArgs, failure};
+use crate::commands::run::PerturbArgs;
 use crate::exit::{CommandResult, Exit, Failure};
 
 #[derive(Debug, clap::Args)]
@@ -50,14 +50,13 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
     let mut summaries = Vec::new();
     for (name, problem, perturbation) in problems {
         bar.set_message(name.clone());
-        let executor = Executor::load(&problem, None).map_err(failure)?;
+        let executor = Executor::load(&problem, None)?;
         let config = RunConfig {
             perturbations: perturbation.unwrap_or_else(|| args.perturb.source()),
             max_replans: args.max_replans,
             ..RunConfig::default()
         };
-        let reports =
-            run_seeds(&executor, &config, args.seed, args.runs, &|| bar.inc(1)).map_err(failure)?;
+        let reports = run_seeds(&executor, &config, args.seed, args.runs, &|| bar.inc(1))?;
         let errors = if matches!(experiment, Experiment::Maze(_)) {
             reports.iter().filter_map(|r| maze_final_error(&executor, r)).collect()
         } else {

@@ -139,7 +139,7 @@ pub fn run(args: LearnArgs) -> CommandResult {
 fn run_domain(dir: &Path, action: Option<&str>, out_dir: Option<&Path>) -> CommandResult {
     let jobs = executor::domain_skill_jobs(dir, action).map_err(|e| match e {
         executor::Error::UnknownAction { .. } => Failure::config(e.to_string()),
-        other => crate::commands::run::failure(other),
+        other => Failure::from(other),
     })?;
     if jobs.is_empty() {
         crate::output::println(format_args!(
@@ -152,12 +152,12 @@ fn run_domain(dir: &Path, action: Option<&str>, out_dir: Option<&Path>) -> Comma
     let mut lines = Vec::new();
     for job in &jobs {
         progress.set_message(format!("learning {}", job.skill));
-        let skill = job.learn(|_, _| progress.inc(1)).map_err(crate::commands::run::failure)?;
+        let skill = job.learn(|_, _| progress.inc(1))?;
         let path = match out_dir {
             Some(d) => d.join(format!("{}.skill.json", job.skill)),
             None => job.cache.clone(),
         };
-        job.save(&skill, &path).map_err(crate::commands::run::failure)?;
+        job.save(&skill, &path)?;
         lines.push(format!(
             "learned `{}` (actions {}) from {} demonstration(s) in {}: effects {}; reference `{}`; \
              states [{}]; wrote {}",

@@ -1,7 +1,8 @@
 //! `planner run`: plan, then execute the plan with IS²L skills in the simulated world, replanning
 //! when a skill stalls. Exit 0 when the goal is observed at the end, 1 when the run ended without
-//! it, 31 for a bad input file (domain, problem, bindings, perception, scene, demos, perturbation
-//! schedule), 36 for flags that make no sense.
+//! it; a failure before the run exits with its code from `src/exit.rs` (31 for a bad input file,
+//! 34 for an unsupported feature, 11 when no plan reaches the goal from the observed start, 36
+//! for flags that make no sense).
 
 use std::path::PathBuf;
 
@@ -74,23 +75,10 @@ impl PerturbArgs {
     }
 }
 
-/// Maps an executor error to its exit code once, with the planner's rich diagnostics kept.
-pub fn failure(err: executor::Error) -> Failure {
-    match err {
-        executor::Error::Planner(e) => Failure::input(miette::Report::new(*e)),
-        other => Failure::input(miette::miette!("{other}")),
-    }
-}
-
+/// The steps of an IPC plan file, read by the planner's plan reader (errors name the line).
 fn read_plan(path: &std::path::Path) -> Result<Vec<String>, Failure> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Failure::input(miette::miette!("cannot read {}: {e}", path.display())))?;
-    Ok(text
-        .lines()
-        .map(|l| l.split(';').next().unwrap_or_default().trim())
-        .filter(|l| !l.is_empty())
-        .map(str::to_string)
-        .collect())
+    let source = planner::read_source(path)?;
+    Ok(planner::parse_plan(&source)?.iter().map(ToString::to_string).collect())
 }
 
 pub fn run(args: RunArgs) -> CommandResult {
@@ -108,9 +96,8 @@ pub fn run(args: RunArgs) -> CommandResult {
         forced_plan: args.force_plan.as_deref().map(read_plan).transpose()?,
         max_time: args.max_time,
     };
-    let executor = Executor::load(&args.input, args.domain.as_deref()).map_err(failure)?;
-    let mut recorder =
-        args.record.as_deref().map(RunRecorder::create).transpose().map_err(failure)?;
+    let executor = Executor::load(&args.input, args.domain.as_deref())?;
+    let mut recorder = args.record.as_deref().map(RunRecorder::create).transpose()?;
     let mut trace = RunTrace::default();
     let report = {
         let mut observers = Observers::default();
@@ -120,16 +107,16 @@ pub fn run(args: RunArgs) -> CommandResult {
         if args.plot.is_some() {
             observers.list.push(&mut trace);
         }
-        executor.run(&config, &mut observers).map_err(failure)?
+        executor.run(&config, &mut observers)?
     };
     if let Some(r) = recorder {
-        let path = r.finish().map_err(failure)?;
+        let path = r.finish()?;
         if !args.json {
             eprintln!("recorded {}", path.display());
         }
     }
     if let Some(plot) = &args.plot {
-        trace.plot_svg(plot).map_err(failure)?;
+        trace.plot_svg(plot)?;
         if !args.json {
             eprintln!("plotted {}", plot.display());
         }

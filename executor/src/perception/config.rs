@@ -151,7 +151,7 @@ impl PerceptionConfig {
 
     /// Parses YAML text; `path` is only used in messages.
     pub fn from_yaml(text: &str, path: &Path) -> Result<Self> {
-        let config: Self = serde_yaml::from_str(text).map_err(|e| Error::yaml(path, &e))?;
+        let config: Self = serde_yaml::from_str(text).map_err(|e| Error::yaml(path, e))?;
         for (name, rule) in &config.predicates {
             rule.check().map_err(|m| Error::config(path, format!("predicate `{name}`: {m}")))?;
         }

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 
 use serde_json::{Value, json};
 
-use crate::error::{Error, Result};
+use crate::error::{Error, RecordError, Result};
 use crate::facts::{FactSet, format_facts};
 use crate::observer::{MovementRecord, RunObserver, RunStart};
 use crate::record::schemas;
@@ -28,7 +28,7 @@ pub struct RunRecorder {
     channels: BTreeMap<&'static str, u16>,
     sequence: u32,
     /// The first write error; later events are dropped and `finish` reports it.
-    error: Option<String>,
+    error: Option<RecordError>,
     last_pose_time: f64,
     last_path_time: f64,
     emitted: BTreeMap<String, ObjectView>,
@@ -114,17 +114,14 @@ pub(crate) fn object_colour(name: &str, o: &ObjectView) -> [f64; 4] {
 impl RunRecorder {
     /// Creates the file and declares every channel.
     pub fn create(path: &Path) -> Result<Self> {
-        let err = |e: &dyn std::fmt::Display| Error::Record {
-            path: path.to_path_buf(),
-            message: e.to_string(),
-        };
+        let err = |e: RecordError| Error::Record { path: path.to_path_buf(), source: e };
         let file = File::create(path)
             .map_err(|source| Error::Write { path: path.to_path_buf(), source })?;
         let mut writer = mcap::WriteOptions::new()
             .compression(Some(mcap::Compression::Zstd))
             .profile("")
             .create(BufWriter::new(file))
-            .map_err(|e| err(&e))?;
+            .map_err(|e| err(e.into()))?;
         let mut channels = BTreeMap::new();
         let defs: [(&'static str, &str, Value); 9] = [
             ("/tf", "foxglove.FrameTransforms", schemas::frame_transforms()),
@@ -143,11 +140,12 @@ impl RunRecorder {
             ),
         ];
         for (topic, name, schema) in defs {
-            let data = serde_json::to_vec(&schema).map_err(|e| err(&e))?;
-            let schema_id = writer.add_schema(name, "jsonschema", &data).map_err(|e| err(&e))?;
+            let data = serde_json::to_vec(&schema).map_err(|e| err(e.into()))?;
+            let schema_id =
+                writer.add_schema(name, "jsonschema", &data).map_err(|e| err(e.into()))?;
             let id = writer
                 .add_channel(schema_id, topic, "json", &BTreeMap::new())
-                .map_err(|e| err(&e))?;
+                .map_err(|e| err(e.into()))?;
             channels.insert(topic, id);
         }
         Ok(Self {
@@ -182,8 +180,8 @@ impl RunRecorder {
             log_time: nanos(time),
             publish_time: nanos(time),
         };
-        let result = serde_json::to_vec(message).map_err(|e| e.to_string()).and_then(|data| {
-            writer.write_to_known_channel(&header, &data).map_err(|e| e.to_string())
+        let result = serde_json::to_vec(message).map_err(RecordError::from).and_then(|data| {
+            writer.write_to_known_channel(&header, &data).map_err(RecordError::from)
         });
         if let Err(e) = result {
             self.error = Some(e);
@@ -203,7 +201,7 @@ impl RunRecorder {
             data: std::borrow::Cow::Borrowed(data),
         };
         if let Err(e) = writer.attach(&attachment) {
-            self.error = Some(e.to_string());
+            self.error = Some(e.into());
         }
     }
 
@@ -299,10 +297,10 @@ impl RunRecorder {
         let path = self.path.clone();
         let mut writer = self.writer.take();
         if let Some(e) = self.error.take() {
-            return Err(Error::Record { path, message: e });
+            return Err(Error::Record { path, source: e });
         }
         if let Some(w) = writer.as_mut() {
-            w.finish().map_err(|e| Error::Record { path: path.clone(), message: e.to_string() })?;
+            w.finish().map_err(|e| Error::Record { path: path.clone(), source: e.into() })?;
         }
         Ok(path)
     }

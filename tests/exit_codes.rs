@@ -1,0 +1,128 @@
+//! One exit code per kind of failure, the same in every subcommand (`src/exit.rs`): each case
+//! below runs the subcommand that can produce the code. The README's table lists them.
+
+use std::path::{Path, PathBuf};
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+
+fn planner() -> Command {
+    Command::cargo_bin("planner").expect("the planner binary is built by cargo test")
+}
+
+fn repo(path: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(path)
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let path = dir.join(name);
+    std::fs::write(&path, text).expect("a writable temporary folder");
+    path
+}
+
+fn kitchen_domain() -> String {
+    std::fs::read_to_string(repo("domains/kitchen/domain.pddl")).expect("the kitchen domain")
+}
+
+/// A kitchen problem whose goal no action can reach: no button controls stove 1.
+const UNSOLVABLE: &str = "(define (problem stove1-on) (:domain kitchen)
+  (:objects croissant - food dish pan - container stove1 stove2 stove3 stove4 - stove
+            button - button)
+  (:init (in croissant dish) (hand-empty) (on-stove dish stove1) (on-stove pan stove4)
+         (controls button stove4) (cookware pan))
+  (:goal (lit stove1)))";
+
+#[test]
+fn run_exits_11_when_the_task_is_unsolvable_as_plan_does() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let problem = write(dir.path(), "stove1_on.pddl", UNSOLVABLE);
+    let domain = repo("domains/kitchen/domain.pddl");
+    planner().arg("plan").arg(&problem).arg("--domain").arg(&domain).assert().code(11);
+    planner()
+        .arg("run")
+        .arg(&problem)
+        .arg("--domain")
+        .arg(&domain)
+        .assert()
+        .code(11)
+        .stderr(predicate::str::contains("unsolvable"));
+}
+
+#[test]
+fn run_exits_34_for_an_unsupported_requirement_as_plan_does() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let domain = kitchen_domain().replacen("(:requirements", "(:requirements :durative-actions", 1);
+    write(dir.path(), "domain.pddl", &domain);
+    let problem = write(
+        dir.path(),
+        "heat_croissant.pddl",
+        &std::fs::read_to_string(repo("domains/kitchen/heat_croissant.pddl")).expect("a problem"),
+    );
+    for command in ["plan", "run"] {
+        planner()
+            .arg(command)
+            .arg(&problem)
+            .assert()
+            .code(34)
+            .stderr(predicate::str::contains("durative-actions"));
+    }
+}
+
+#[test]
+fn run_exits_31_for_a_malformed_forced_plan_and_names_its_line() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let plan = write(dir.path(), "bad.plan", "(press-on button stove4)\n(grasp croissant dish\n");
+    planner()
+        .arg("run")
+        .arg(repo("domains/kitchen/heat_croissant.pddl"))
+        .arg("--force-plan")
+        .arg(&plan)
+        .assert()
+        .code(31)
+        .stderr(predicate::str::contains("bad.plan"))
+        .stderr(predicate::str::contains(":2:"));
+}
+
+#[test]
+fn run_exits_1_when_the_run_ends_without_the_goal() {
+    planner()
+        .arg("run")
+        .arg(repo("domains/kitchen/heat_croissant.pddl"))
+        .args(["--max-time", "1"])
+        .assert()
+        .code(1)
+        .stdout(predicate::str::contains("time limit"));
+}
+
+#[test]
+fn run_and_experiment_exit_36_for_flags_that_do_not_fit() {
+    planner()
+        .arg("run")
+        .arg(repo("domains/kitchen/heat_croissant.pddl"))
+        .arg("--max-time=-1")
+        .assert()
+        .code(36);
+    planner().args(["experiment", "boil-an-egg", "--runs", "1"]).assert().code(36);
+    planner().args(["experiment", "heat-croissant", "--runs", "0"]).assert().code(36);
+}
+
+#[test]
+fn run_and_experiment_exit_2_for_a_malformed_command_line() {
+    planner().args(["run", "--no-such-flag"]).assert().code(2);
+    planner().arg("experiment").assert().code(2);
+}
+
+#[test]
+fn experiment_exits_31_for_a_broken_domain_folder() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let kitchen = dir.path().join("kitchen");
+    std::fs::create_dir_all(&kitchen).expect("a folder");
+    write(&kitchen, "domain.pddl", "(define (domain kitchen) (:predicates (p))");
+    write(&kitchen, "heat_croissant.pddl", UNSOLVABLE);
+    planner()
+        .args(["experiment", "heat-croissant", "--runs", "1", "--domains"])
+        .arg(dir.path())
+        .assert()
+        .code(31)
+        .stderr(predicate::str::contains("domain.pddl"));
+}
