@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Records one kitchen run with `planner run --record` and validates every message of it against
+# Records one kitchen run with `planner run --record` (the dev build the tests use, so CI builds
+# nothing more) and validates every message of it against
 # its channel's JSON Schema with the Python `mcap` and `jsonschema` packages, installed from PyPI
 # into a local virtual environment (ci/.venv). Run from anywhere.
 set -euo pipefail
@@ -11,8 +12,8 @@ if [ ! -x "$venv/bin/python" ]; then
 fi
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-cargo run --quiet --release -- run domains/kitchen/heat_croissant.pddl --seed 1 \
+cargo run --quiet --locked -- run domains/kitchen/heat_croissant.pddl --seed 1 \
   --record "$out/run.mcap" --plot "$out/run.svg" > "$out/summary.txt"
-cargo run --quiet --release -- run domains/kitchen/cold_to_pan.pddl --seed 2 \
+cargo run --quiet --locked -- run domains/kitchen/cold_to_pan.pddl --seed 2 \
   --perturb displaced-and-moved-twice --record "$out/perturbed.mcap" > /dev/null
 "$venv/bin/python" ci/validate_run.py "$out/run.mcap" "$out/perturbed.mcap"
