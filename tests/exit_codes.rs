@@ -126,3 +126,23 @@ fn experiment_exits_31_for_a_broken_domain_folder() {
         .code(31)
         .stderr(predicate::str::contains("domain.pddl"));
 }
+
+#[test]
+fn run_exits_1_when_a_replan_proves_the_goal_unreachable() {
+    // The pan is carried off the table: the croissant can never be heated.
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let schedule = write(
+        dir.path(),
+        "pan_away.yaml",
+        "perturbations:\n  - when: { at: 1.0 }\n    do: { move: { object: pan, at: [-5, 3] } }\n",
+    );
+    planner()
+        .arg("run")
+        .arg(repo("domains/kitchen/heat_croissant.pddl"))
+        .arg("--perturb")
+        .arg(&schedule)
+        .assert()
+        .code(1)
+        .stdout(predicate::str::contains("goal reached").not())
+        .stdout(predicate::str::contains("unsolvable"));
+}

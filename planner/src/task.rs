@@ -409,6 +409,10 @@ impl Task {
 
     /// Whether the goal holds in `state` (for a compiled goal: some goal operator applies).
     pub fn is_goal(&self, state: &State) -> bool {
+        // A goal that grounding proved unreachable may keep no literals at all; it holds nowhere.
+        if self.goal_unreachable {
+            return false;
+        }
         let w = state.words();
         self.goal.holds_in(w)
             || self.goal_ops.iter().any(|&o| self.operators[o.index()].pre.holds_in(w))
