@@ -5,7 +5,7 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
-use planner::{Condition, Domain, Effect, InitFact, Problem, SearchConfig, Term};
+use planner::{InitFact, Problem, SearchConfig, Term};
 use skills::Skill;
 
 use crate::binding::BindingSet;
@@ -40,25 +40,11 @@ impl DomainFiles {
                 .unwrap_or_else(|| problem.to_path_buf()),
         };
         let dir = domain.parent().map(Path::to_path_buf).unwrap_or_else(|| folder.clone());
-        // The problem's own scene (`<problem>.scene.yaml`, or `<problem>.yaml` when that is a
-        // scene, as the maze folder ships them), else the folder's `scene.yaml`.
+        // Scenes are known by name, never guessed from their text: the problem's own
+        // `<problem>.scene.yaml` (as the maze folder ships them), else the folder's `scene.yaml`.
         let stem = problem.file_stem().and_then(|s| s.to_str()).unwrap_or_default();
-        let is_scene = |p: &Path| {
-            p.is_file()
-                && p != problem
-                && std::fs::read_to_string(p).is_ok_and(|t| {
-                    t.lines().any(|l| l.starts_with("objects:"))
-                        && t.lines().any(|l| l.starts_with("table:"))
-                })
-        };
-        let scene = [
-            folder.join(format!("{stem}.scene.yaml")),
-            dir.join("scene.yaml"),
-            folder.join(format!("{stem}.yaml")),
-        ]
-        .into_iter()
-        .find(|p| is_scene(p))
-        .unwrap_or_else(|| dir.join("scene.yaml"));
+        let own = folder.join(format!("{stem}.scene.yaml"));
+        let scene = if own.is_file() { own } else { dir.join("scene.yaml") };
         Ok(Self {
             problem: problem.to_path_buf(),
             bindings: dir.join("skills.yaml"),
@@ -94,63 +80,6 @@ fn read(path: &Path) -> Result<String> {
     std::fs::read_to_string(path).map_err(|source| Error::Read { path: path.to_path_buf(), source })
 }
 
-/// Every type an object of type `ty` belongs to.
-fn types_of(domain: &Domain, names: &[String]) -> BTreeSet<String> {
-    let mut out: BTreeSet<String> = ["object".to_string()].into();
-    for name in names {
-        out.insert(name.clone());
-        for t in &domain.types {
-            if domain.is_subtype(name, &t.name) {
-                out.insert(t.name.clone());
-            }
-        }
-    }
-    out
-}
-
-/// Predicates some action changes (adds or deletes, conditionally or not).
-fn changing_predicates(domain: &Domain) -> BTreeSet<String> {
-    fn walk(effects: &[Effect], out: &mut BTreeSet<String>) {
-        for e in effects {
-            match e {
-                Effect::Add(a) | Effect::Delete(a) => {
-                    out.insert(a.predicate.clone());
-                }
-                Effect::Forall { effects, .. } | Effect::When { effects, .. } => walk(effects, out),
-                Effect::IncreaseTotalCost(_) => {}
-            }
-        }
-    }
-    let mut out = BTreeSet::new();
-    for a in &domain.actions {
-        walk(&a.effect, &mut out);
-    }
-    out
-}
-
-/// The goal in PDDL-like text, for reports.
-fn condition_text(c: &Condition) -> String {
-    let list = |parts: &[Condition]| parts.iter().map(condition_text).collect::<Vec<_>>().join(" ");
-    match c {
-        Condition::True => "(and)".into(),
-        Condition::And(parts) => format!("(and {})", list(parts)),
-        Condition::Or(parts) => format!("(or {})", list(parts)),
-        Condition::Not(inner) => format!("(not {})", condition_text(inner)),
-        Condition::Imply(a, b) => format!("(imply {} {})", condition_text(a), condition_text(b)),
-        Condition::Atom(a) => {
-            let mut out = format!("({}", a.predicate);
-            for t in &a.terms {
-                out.push(' ');
-                out.push_str(t.name());
-            }
-            out + ")"
-        }
-        Condition::Equals { left, right, .. } => format!("(= {left} {right})"),
-        Condition::Exists { .. } => "(exists …)".into(),
-        Condition::Forall { .. } => "(forall …)".into(),
-    }
-}
-
 impl Executor {
     /// Loads the problem, its domain and the domain folder's `skills.yaml`, `perception.yaml` and
     /// `scene.yaml`, learns the bound skills, and checks that the scene's observed facts match
@@ -173,7 +102,7 @@ impl Executor {
         // Perception over the problem's objects.
         let mut universe = Universe::default();
         for o in domain.constants.iter().chain(&problem.objects) {
-            universe.objects.insert(o.name.to_lowercase(), types_of(&domain, o.ty.names()));
+            universe.objects.insert(o.name.to_lowercase(), domain.types_of(o.ty.names()));
         }
         for p in &domain.predicates {
             universe.predicates.insert(
@@ -196,7 +125,7 @@ impl Executor {
         let perception = PerceptionBuilder::new(universe)
             .config(&config, &files.perception)?
             .static_facts(init.clone())
-            .build(&changing_predicates(&domain), &files.perception)?;
+            .build(&domain.changing_predicates(), &files.perception)?;
 
         let scene = sim::Scene::from_yaml_file(&files.scene)?;
 
@@ -209,7 +138,7 @@ impl Executor {
             }
         }
         let skills = crate::skill_store::load_skills(&files.folder(), &bindings, &effects)?;
-        let goal_text = condition_text(&problem.goal);
+        let goal_text = planner::write_condition(&problem.goal);
         let monitor = Monitor::new(domain, problem.clone(), task, SearchConfig::optimal());
         let executor = Self {
             files,

@@ -623,7 +623,7 @@ impl Run<'_> {
                             }
                             let target = reference_pos + end_relation;
                             progress.update((snapshot.end_effector - target).norm(), now);
-                            if (snapshot.openness >= 50.0) != (m.openness >= 50.0) {
+                            if snapshot.gripper_open() != (m.openness >= skills::OPEN_THRESHOLD) {
                                 progress.reset(now);
                                 gripper_target = Some(m.openness);
                             }

@@ -97,7 +97,7 @@ pub struct Snapshot {
 
 impl Snapshot {
     pub fn gripper_open(&self) -> bool {
-        self.openness >= 50.0
+        self.openness >= skills::OPEN_THRESHOLD
     }
 
     pub fn object(&self, name: &str) -> Option<&ObjectView> {

@@ -13,6 +13,7 @@
 //! - source locations are [`Span`]s, which compare equal to each other and which serde skips, so
 //!   they never make two ASTs differ.
 
+use std::collections::BTreeSet;
 use std::fmt;
 
 use serde::{Deserialize, Serialize};
@@ -699,6 +700,44 @@ impl Domain {
             Some(decl) => decl.parents.iter().map(String::as_str).collect(),
             None => Vec::new(),
         }
+    }
+
+    /// Every type an object declared with `types` (one name, or the names of an `either`)
+    /// belongs to: those types, every declared type they descend from, and `object`.
+    pub fn types_of(&self, types: &[String]) -> BTreeSet<String> {
+        let mut out: BTreeSet<String> = [TypeRef::OBJECT.to_string()].into();
+        for name in types {
+            out.insert(name.clone());
+            for t in &self.types {
+                if self.is_subtype(name, &t.name) {
+                    out.insert(t.name.clone());
+                }
+            }
+        }
+        out
+    }
+
+    /// The predicates some action adds or deletes (conditionally or not): the fluents. The
+    /// others are static, fixed by a problem's `:init`.
+    pub fn changing_predicates(&self) -> BTreeSet<String> {
+        fn walk(effects: &[Effect], out: &mut BTreeSet<String>) {
+            for e in effects {
+                match e {
+                    Effect::Add(a) | Effect::Delete(a) => {
+                        out.insert(a.predicate.clone());
+                    }
+                    Effect::Forall { effects, .. } | Effect::When { effects, .. } => {
+                        walk(effects, out)
+                    }
+                    Effect::IncreaseTotalCost(_) => {}
+                }
+            }
+        }
+        let mut out = BTreeSet::new();
+        for a in &self.actions {
+            walk(&a.effect, &mut out);
+        }
+        out
     }
 
     /// Whether type `sub` is `sup` or descends from it. Terminates on cyclic hierarchies.

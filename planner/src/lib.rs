@@ -23,7 +23,7 @@ pub use load::{
     Format, domain_candidates, load, load_document, load_domain, parse_document, read_source,
 };
 pub use parse::{MAX_NESTING, parse_pddl};
-pub use write::{write_document, write_domain, write_problem};
+pub use write::{write_condition, write_document, write_domain, write_problem};
 pub use yaml::{parse_yaml, to_yaml};
 
 // Back end: grounding, heuristics, search, plans, validation.

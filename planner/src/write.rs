@@ -284,6 +284,20 @@ fn quantifier(head: &str, variables: &[TypedName], body: Sx) -> Sx {
     Sx::List(vec![word(head), Sx::Words(vec![Sx::List(typed_groups(variables)).flat()]), body])
 }
 
+/// A condition in PDDL on one line, e.g. `(and (hot croissant) (not (lit stove4)))`, as a
+/// report prints a goal.
+///
+/// ```
+/// let text = "(define (problem p) (:domain d) (:objects a - object) (:init) \
+///             (:goal (and (p a) (not (q a)))))";
+/// let document = planner::parse_pddl(&planner::Source::new("p.pddl", text)).expect("valid");
+/// let goal = &document.problem.expect("a problem").goal;
+/// assert_eq!(planner::write_condition(goal), "(and (p a) (not (q a)))");
+/// ```
+pub fn write_condition(condition: &Condition) -> String {
+    condition_sx(condition).flat()
+}
+
 fn condition_sx(condition: &Condition) -> Sx {
     match condition {
         Condition::True => word("(and)"),

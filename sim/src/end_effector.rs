@@ -4,8 +4,9 @@ use nalgebra::Vector3;
 
 use crate::object::ObjectId;
 
-/// Open means openness ≥ this (paper and skills crate convention).
-pub const OPEN_THRESHOLD: f64 = 50.0;
+/// Open means openness ≥ this: the skills crate's threshold, the one its networks discretise
+/// the gripper with (paper 4.1).
+pub use skills::OPEN_THRESHOLD;
 
 /// The end-effector's true state.
 #[derive(Debug, Clone, PartialEq)]

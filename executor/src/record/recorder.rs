@@ -16,7 +16,8 @@ use crate::report::{ActionReport, Outcome, PerturbationReport, Replan, RunReport
 use crate::snapshot::{AttrValue, ObjectView, ShapeKind, Snapshot};
 
 /// The world frame every entity and transform hangs from: the robot base.
-const WORLD: &str = "world";
+/// The robot base frame, which demonstrations are recorded in too: every pose is `base_from_…`.
+const BASE: &str = skills::BASE_FRAME;
 /// How often poses and the growing paths are published, in simulated seconds.
 const POSE_PERIOD: f64 = 0.05;
 const PATH_PERIOD: f64 = 0.25;
@@ -215,7 +216,7 @@ impl RunRecorder {
 
     fn entity(time: f64, id: &str, primitives: Value) -> Value {
         let mut e = json!({
-            "timestamp": stamp(time), "frame_id": WORLD, "id": id,
+            "timestamp": stamp(time), "frame_id": BASE, "id": id,
             "lifetime": { "sec": 0, "nsec": 0 }, "frame_locked": false, "metadata": [],
             "arrows": [], "cubes": [], "spheres": [], "cylinders": [], "lines": [],
             "triangles": [], "texts": [], "models": []
@@ -258,12 +259,12 @@ impl RunRecorder {
 
     fn publish_tf(&mut self, world: &Snapshot) {
         let mut transforms = vec![json!({
-            "timestamp": stamp(world.time), "parent_frame_id": WORLD, "child_frame_id": "gripper",
+            "timestamp": stamp(world.time), "parent_frame_id": BASE, "child_frame_id": "gripper",
             "translation": v3(world.end_effector.into()), "rotation": identity()
         })];
         for (name, o) in &world.objects {
             transforms.push(json!({
-                "timestamp": stamp(world.time), "parent_frame_id": WORLD, "child_frame_id": name,
+                "timestamp": stamp(world.time), "parent_frame_id": BASE, "child_frame_id": name,
                 "translation": v3(o.position.into()), "rotation": identity()
             }));
         }
