@@ -82,9 +82,12 @@ pub enum StateSource {
     /// `values` when given (`values: { "true": on, "false": off }` to match the demonstrations'
     /// vocabulary).
     Attribute {
+        /// The attribute's name.
         attribute: String,
+        /// The action parameter naming the object.
         of: String,
         #[serde(default)]
+        /// Renames of the attribute's values to the demonstrations' vocabulary.
         values: BTreeMap<String, String>,
     },
 }
@@ -135,21 +138,26 @@ pub enum BindingKind {
 /// One action schema's binding, resolved against the domain.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Binding {
+    /// The action schema's name.
     pub action: String,
     /// The action's parameter names (with `?`), in order.
     pub params: Vec<String>,
+    /// What executes it: a skill, or waiting.
     pub kind: BindingKind,
     /// Simulated seconds after which the action counts as stalled.
     pub timeout: f64,
     /// Simulated seconds without progress after which the action counts as stalled.
     pub patience: f64,
+    /// Where the end-effector goes before the skill starts.
     pub start: StartPose,
 }
 
 /// Every binding of a domain folder.
 #[derive(Debug, Clone)]
 pub struct BindingSet {
+    /// The `skills.yaml` the bindings were read from.
     pub path: PathBuf,
+    /// The bindings by action name.
     pub bindings: BTreeMap<String, Binding>,
 }
 
@@ -192,6 +200,7 @@ impl BindingSet {
         Ok(Self { path: path.to_path_buf(), bindings })
     }
 
+    /// The binding of an action schema.
     pub fn get(&self, action: &str) -> Option<&Binding> {
         self.bindings.get(action)
     }

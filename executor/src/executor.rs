@@ -18,7 +18,9 @@ use crate::snapshot::Snapshot;
 /// The files of a domain folder, by convention beside the problem.
 #[derive(Debug, Clone)]
 pub struct DomainFiles {
+    /// The problem file.
     pub problem: PathBuf,
+    /// The domain file (the problem file itself when it holds both).
     pub domain: PathBuf,
     /// `skills.yaml`.
     pub bindings: PathBuf,
@@ -196,14 +198,17 @@ impl Executor {
         Ok(())
     }
 
+    /// The domain folder's files.
     pub fn files(&self) -> &DomainFiles {
         &self.files
     }
 
+    /// The problem's name (`:problem`).
     pub fn problem_name(&self) -> &str {
         &self.problem.name
     }
 
+    /// The simulated scene the runs start from.
     pub fn scene(&self) -> &sim::Scene {
         &self.scene
     }

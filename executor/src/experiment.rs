@@ -11,7 +11,6 @@ use serde::Serialize;
 
 use crate::error::{Error, Result};
 use crate::executor::Executor;
-use crate::observer::RunObserver;
 use crate::report::RunReport;
 use crate::run::{PerturbationSource, RunConfig};
 
@@ -28,10 +27,6 @@ pub fn wilson_interval(successes: usize, n: usize) -> (f64, f64) {
     ((centre - half).max(0.0), (centre + half).min(1.0))
 }
 
-/// A run that discards every event.
-struct Quiet;
-impl RunObserver for Quiet {}
-
 /// Runs `config` once per seed `seed..seed + runs` in parallel; `done` is called after each run
 /// (from any thread). Reports come back in seed order.
 pub fn run_seeds(
@@ -45,7 +40,7 @@ pub fn run_seeds(
         .into_par_iter()
         .map(|i| {
             let config = RunConfig { seed: seed + i, ..config.clone() };
-            let report = executor.run(&config, &mut Quiet);
+            let report = executor.run(&config, &mut ());
             done();
             report
         })
@@ -55,9 +50,13 @@ pub fn run_seeds(
 /// The summary of many runs of one problem.
 #[derive(Debug, Clone, Serialize)]
 pub struct Summary {
+    /// The problem's name.
     pub name: String,
+    /// Runs made.
     pub runs: usize,
+    /// Runs that reached the goal.
     pub successes: usize,
+    /// `successes / runs`.
     pub success_rate: f64,
     /// 95% Wilson interval of the success rate.
     pub interval: (f64, f64),
@@ -72,6 +71,7 @@ pub struct Summary {
     /// The object's final distance to the goal cell's centre (maze experiments), per run.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub final_errors: Vec<f64>,
+    /// Every run's report, in seed order.
     pub reports: Vec<RunReport>,
 }
 
@@ -167,6 +167,7 @@ pub enum Experiment {
 }
 
 impl Experiment {
+    /// The experiment named on the command line (`heat-croissant`, `maze1`, `maze2`, `perturbation-tests`).
     pub fn parse(name: &str) -> Result<Self> {
         match name {
             "heat-croissant" => Ok(Self::HeatCroissant),

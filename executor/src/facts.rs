@@ -37,6 +37,7 @@ impl FactDiff {
         }
     }
 
+    /// Whether both sides agree.
     pub fn is_empty(&self) -> bool {
         self.missing.is_empty() && self.unexpected.is_empty()
     }

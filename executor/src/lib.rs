@@ -7,6 +7,20 @@
 //! then run each step's bound skill in a closed loop until its effects are observed, replanning
 //! from observed facts when a skill stalls or the world leaves what the plan needs
 //! ([`Executor::run`]).
+//!
+//! ```
+//! use executor::{Executor, RunConfig};
+//!
+//! // Doc tests run in the crate's folder; the kitchen is the paper's experiment 3.
+//! let kitchen = std::path::Path::new("../domains/kitchen/heat_croissant.pddl");
+//! let executor = Executor::load(kitchen, None)?;
+//! let report = executor.run(&RunConfig { seed: 1, ..RunConfig::default() }, &mut ())?;
+//! assert!(report.goal_reached, "{}", report.end_reason);
+//! assert_eq!(report.initial_plan.len(), 7);
+//! # Ok::<(), executor::Error>(())
+//! ```
+
+#![warn(missing_docs)]
 
 mod binding;
 mod cycle;

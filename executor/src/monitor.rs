@@ -55,7 +55,9 @@ fn not_applicable(step: &Step, failing: &[String]) -> String {
 /// One plan step as the executor carries it: the action's name and its arguments.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Step {
+    /// The action's name.
     pub name: String,
+    /// Its arguments (object names).
     pub args: Vec<String>,
 }
 

@@ -9,12 +9,17 @@ use crate::snapshot::Snapshot;
 /// What the run knows when it starts.
 #[derive(Debug, Clone, Copy)]
 pub struct RunStart<'a> {
+    /// The problem's name.
     pub problem_name: &'a str,
     /// The problem and domain files' text (they ride along in recordings).
     pub problem_text: &'a str,
+    /// The domain file's text.
     pub domain_text: &'a str,
+    /// The initial plan, one `(action arg …)` per step.
     pub plan: &'a [String],
+    /// The facts observed at the start.
     pub facts: &'a FactSet,
+    /// The world at the start.
     pub world: &'a Snapshot,
 }
 
@@ -29,28 +34,41 @@ pub struct MovementRecord {
     pub network: String,
     /// Whether the answer came from pooled neighbouring relation bins.
     pub fallback: bool,
+    /// The commanded end-effector displacement, metres.
     pub displacement: [f64; 3],
+    /// The commanded gripper openness, 0 to 100.
     pub openness: f64,
 }
 
 /// Receives the events of a run, in order.
 #[allow(unused_variables)]
 pub trait RunObserver {
+    /// The run starts, after its first plan.
     fn started(&mut self, start: &RunStart<'_>) {}
     /// After every world step: the world after it, the index of the action running (into
     /// the run's action list) and the movement commanded, if a skill inferred one.
     fn step(&mut self, world: &Snapshot, action: usize, movement: Option<&MovementRecord>) {}
+    /// The observed facts changed.
     fn facts_changed(&mut self, time: f64, facts: &FactSet) {}
+    /// Action `index` (`name`) starts at `time`.
     fn action_started(&mut self, time: f64, index: usize, name: &str) {}
+    /// An action ended (done, stalled, timed out or interrupted).
     fn action_ended(&mut self, report: &ActionReport) {}
+    /// The executor replanned.
     fn replanned(&mut self, replan: &Replan) {}
+    /// The world was perturbed.
     fn perturbed(&mut self, perturbation: &PerturbationReport) {}
+    /// The run ended.
     fn finished(&mut self, report: &RunReport) {}
 }
+
+/// The observer that discards every event (a run whose report is all that counts).
+impl RunObserver for () {}
 
 /// Forwards every event to several observers.
 #[derive(Default)]
 pub struct Observers<'a> {
+    /// The observers, called in order.
     pub list: Vec<&'a mut dyn RunObserver>,
 }
 

@@ -17,12 +17,17 @@ use crate::snapshot::{ObjectView, ShapeKind, Snapshot};
 /// Collects what the plot needs while the run goes.
 #[derive(Debug, Default, Clone)]
 pub struct RunTrace {
+    /// The plot's title.
     pub title: String,
     /// End-effector positions (x, y) by action index, thinned to 2 mm.
     pub paths: BTreeMap<usize, Vec<(f64, f64)>>,
+    /// Action names by index.
     pub action_names: BTreeMap<usize, String>,
+    /// The objects at the start.
     pub initial: BTreeMap<String, ObjectView>,
+    /// The objects at the end.
     pub last: BTreeMap<String, ObjectView>,
+    /// The perturbations, as they happened.
     pub perturbations: Vec<PerturbationReport>,
 }
 

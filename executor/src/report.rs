@@ -38,6 +38,7 @@ impl fmt::Display for Outcome {
 pub struct ActionReport {
     /// `(grasp croissant dish)`.
     pub name: String,
+    /// How it ended.
     pub outcome: Outcome,
     /// Control cycles spent on it.
     pub steps: usize,
@@ -50,21 +51,25 @@ pub struct ActionReport {
     pub reason: Option<String>,
     /// Inferred movements, and how many came from the neighbour fallback.
     pub movements: usize,
+    /// Movements the neighbour fallback answered.
     pub fallback_movements: usize,
 }
 
 /// One replan: why, and the plan the planner returned from the observed facts.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Replan {
+    /// Why the executor replanned.
     pub cause: String,
     /// Simulated time of the replan.
     pub time: f64,
+    /// The new plan (empty when none was found).
     pub new_plan: Vec<String>,
 }
 
 /// One perturbation the world applied, for logs, plots and recordings.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PerturbationReport {
+    /// Simulated seconds.
     pub time: f64,
     /// What happened, in words (`croissant moved onto stove3`).
     pub description: String,
@@ -75,27 +80,38 @@ pub struct PerturbationReport {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub from: Option<[f64; 3]>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    /// Where it was moved to, when it moved something.
     pub to: Option<[f64; 3]>,
 }
 
 /// The whole run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RunReport {
+    /// The problem's name.
     pub problem: String,
+    /// The run's seed.
     pub seed: u64,
+    /// Whether the goal holds in the observed facts at the end.
     pub goal_reached: bool,
     /// The goal as written, and why the run ended.
     pub goal: String,
+    /// Why the run ended.
     pub end_reason: String,
+    /// The first plan.
     pub initial_plan: Vec<String>,
+    /// Every action attempt, in order.
     pub actions: Vec<ActionReport>,
+    /// Every replan, in order.
     pub replans: Vec<Replan>,
+    /// Every perturbation, in order.
     pub perturbations: Vec<PerturbationReport>,
+    /// The observed facts at the end.
     pub final_facts: Vec<String>,
     /// Where each object ended, as observed (metres, base frame).
     pub final_positions: std::collections::BTreeMap<String, [f64; 3]>,
     /// Total control cycles and simulated seconds.
     pub steps: usize,
+    /// Simulated seconds.
     pub sim_time: f64,
 }
 

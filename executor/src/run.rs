@@ -23,6 +23,7 @@ use crate::world_view::WorldView;
 #[derive(Debug, Clone, Default, PartialEq)]
 pub enum PerturbationSource {
     #[default]
+    /// No perturbations.
     None,
     /// A schedule built into the simulator (`croissant-and-pan-moved`, …).
     Named(String),
@@ -37,6 +38,7 @@ pub enum PerturbationSource {
 pub struct RunConfig {
     /// Seeds the sensor noise, the random start poses and random perturbations.
     pub seed: u64,
+    /// Which perturbations the world applies.
     pub perturbations: PerturbationSource,
     /// Replans allowed before the run gives up.
     pub max_replans: usize,

@@ -12,8 +12,11 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
 pub enum AttrValue {
+    /// A truth value (`lit`).
     Bool(bool),
+    /// A number.
     Number(f64),
+    /// A text (`temperature: hot`).
     Text(String),
 }
 
@@ -55,11 +58,15 @@ impl fmt::Display for AttrValue {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum ShapeKind {
+    /// A cylinder (food, blocks).
     Cylinder,
+    /// A box.
     Box,
     /// A flat round container (dish, pan): food lies within its rim.
     Container,
+    /// A push button.
     Button,
+    /// Anything else.
     Other,
 }
 
@@ -69,12 +76,19 @@ pub enum ShapeKind {
 /// full extents [x, y, z] (a cylinder's x and y are its diameter).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ObjectView {
+    /// The shape class.
     pub kind: ShapeKind,
+    /// The centre of its base, metres.
     pub position: Vector3<f64>,
+    /// The radius of the smallest circle around its footprint.
     pub radius: f64,
+    /// How far from its axis something is within it.
     pub inner_radius: f64,
+    /// Its height.
     pub height: f64,
+    /// Its extents [x, y, z].
     pub size: [f64; 3],
+    /// Its attributes (`lit`, `temperature`).
     pub attributes: BTreeMap<String, AttrValue>,
 }
 
@@ -92,14 +106,17 @@ pub struct Snapshot {
     pub held: Option<String>,
     /// Whether `held` comes from a sensor (then `None` means "holds nothing").
     pub held_known: bool,
+    /// The objects by name.
     pub objects: BTreeMap<String, ObjectView>,
 }
 
 impl Snapshot {
+    /// Whether the gripper counts as open (openness ≥ `skills::OPEN_THRESHOLD`).
     pub fn gripper_open(&self) -> bool {
         self.openness >= skills::OPEN_THRESHOLD
     }
 
+    /// The object of that name, if observed.
     pub fn object(&self, name: &str) -> Option<&ObjectView> {
         self.objects.get(name)
     }

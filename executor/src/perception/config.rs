@@ -14,6 +14,7 @@ use crate::snapshot::AttrValue;
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PerceptionConfig {
+    /// The rule of each perceived predicate.
     pub predicates: BTreeMap<String, RuleConfig>,
 }
 
@@ -26,49 +27,69 @@ pub enum RuleConfig {
     /// and top + `above`; never while held.
     Inside {
         #[serde(default)]
+        /// Metres the inner object must lie within the rim (default 0).
         margin: f64,
         #[serde(default = "default_below")]
+        /// Metres below the container's base its base may be (default 0.02).
         below: f64,
         #[serde(default = "default_above")]
+        /// Metres above the container's top its base may be (default 0.04).
         above: f64,
     },
     /// `(P ?upper ?lower)`: the upper object rests on the lower: horizontal distance ≤ the lower's
     /// radius + `margin`, and the upper's base within `tolerance` of the lower's top.
     On {
         #[serde(default)]
+        /// Metres beyond the lower object's radius the upper may lie (default 0).
         margin: f64,
         #[serde(default = "default_on_tolerance")]
+        /// Metres between the upper's base and the lower's top.
         tolerance: f64,
     },
     /// `(P ?a ?b)`: the two objects' base centres are within `distance` metres.
-    Near { distance: f64 },
+    Near {
+        /// Metres between the two base centres.
+        distance: f64,
+    },
     /// `(P ?a ?b)`: a's base is higher than b's top and a is horizontally within b's radius +
     /// `margin`.
     Above {
         #[serde(default)]
+        /// Metres beyond the lower object's radius (default 0).
         margin: f64,
     },
     /// `(P ?o)`: the gripper holds the object: the gripper's sensor says so, or (without one) the
     /// gripper is closed within `max_distance` of the object.
     Holding {
         #[serde(default = "default_hold_distance")]
+        /// Metres between the closed gripper and the object without a grip sensor.
         max_distance: f64,
     },
     /// `(P)`: the gripper holds none of the problem's objects (same test as `holding`).
     HandEmpty {
         #[serde(default = "default_hold_distance")]
+        /// Metres between the closed gripper and an object without a grip sensor.
         max_distance: f64,
     },
     /// `(P ?o)`: the object's attribute equals the value (`lit: true`, `temperature: hot`).
-    Attribute { attribute: String, equals: AttrValue },
+    Attribute {
+        /// The attribute's name.
+        attribute: String,
+        /// The value it must have.
+        equals: AttrValue,
+    },
     /// `(P ?o ?cell)`: the object's base lies in the grid cell named by `?cell`. Cells are named by
     /// `pattern` with `{col}` (along y, from `origin`) and `{row}` (along x) placeholders, each
     /// `size` metres wide; cell (0, 0)'s corner is `origin` = [x, y] (plus `first` for 1-based).
     CellOf {
+        /// The corner [x, y] of cell (0, 0), metres.
         origin: [f64; 2],
+        /// A cell's side, metres.
         size: f64,
+        /// The cell names, with `{row}` and `{col}` placeholders.
         pattern: String,
         #[serde(default)]
+        /// The index of the first row and column (0 or 1).
         first: i64,
     },
     /// `(P ?o)`: the object's base is centred in the grid cell it lies in, as a push can place
@@ -78,19 +99,27 @@ pub enum RuleConfig {
     /// cell's centre (the distance the paper's designer chose to push), not just over the
     /// cell's edge; what the push cannot correct, the offset across, is tolerated up to `across`.
     CellCentred {
+        /// The corner [x, y] of cell (0, 0), metres.
         origin: [f64; 2],
+        /// A cell's side, metres.
         size: f64,
+        /// Metres from the cell's centre along the push axis.
         within: f64,
         #[serde(default)]
+        /// Metres from the cell's centre across it (default `within`).
         across: Option<f64>,
     },
     /// `(P ?cell)`: no object of the problem lies in the grid cell (same grid keys as
     /// `cell-of`).
     CellFree {
+        /// The corner [x, y] of cell (0, 0), metres.
         origin: [f64; 2],
+        /// A cell's side, metres.
         size: f64,
+        /// The cell names, with `{row}` and `{col}` placeholders.
         pattern: String,
         #[serde(default)]
+        /// The index of the first row and column (0 or 1).
         first: i64,
     },
     /// `(P ?o)`: the end-effector stands at one side of the object (`left` +y, `right` −y,
@@ -98,12 +127,16 @@ pub enum RuleConfig {
     /// within `across` of its axis (and nearer to it than to the rim's normal, so sides never
     /// overlap), at most `max_height` above its base.
     EndEffectorAt {
+        /// Which side of the object.
         side: Side,
         #[serde(default = "default_side_distance")]
+        /// Metres beyond the object's rim.
         max_distance: f64,
         #[serde(default = "default_across")]
+        /// Metres off the object's axis.
         across: f64,
         #[serde(default = "default_side_height")]
+        /// Metres above the object's base.
         max_height: f64,
     },
 }
@@ -112,9 +145,13 @@ pub enum RuleConfig {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Side {
+    /// +y.
     Left,
+    /// −y.
     Right,
+    /// −x, towards the robot.
     Front,
+    /// +x, away from the robot.
     Back,
 }
 
@@ -177,6 +214,7 @@ impl RuleConfig {
         }
     }
 
+    /// The rule's name as `perception.yaml` writes it.
     pub fn name(&self) -> &'static str {
         match self {
             Self::Inside { .. } => "inside",

@@ -69,6 +69,7 @@ impl fmt::Debug for PerceptionBuilder {
 }
 
 impl PerceptionBuilder {
+    /// A builder over the problem's objects and predicates.
     pub fn new(universe: Universe) -> Self {
         Self { universe, rules: BTreeMap::new(), static_facts: FactSet::new() }
     }
@@ -214,6 +215,7 @@ impl Perception {
         self.entries.iter().map(|e| e.predicate.clone()).collect()
     }
 
+    /// The static facts (from the problem's `:init`).
     pub fn static_facts(&self) -> &FactSet {
         &self.static_facts
     }
