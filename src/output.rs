@@ -4,6 +4,7 @@
 
 use std::fmt::Display;
 use std::io::Write;
+use std::path::Path;
 
 use crate::exit::{Exit, Failure};
 
@@ -23,5 +24,22 @@ fn failure(error: std::io::Error) -> Failure {
         Failure::quiet(Exit::Success)
     } else {
         Failure::new(Exit::Internal, miette::miette!("cannot write to standard output: {error}"))
+    }
+}
+
+/// Refuses an output path that names one of the command's inputs (exit 36): `planner run P
+/// --record P` must not destroy the problem it runs.
+pub fn refuse_overwriting(output: &Path, inputs: &[&Path]) -> Result<(), Failure> {
+    let same = |input: &Path| match (std::fs::canonicalize(output), std::fs::canonicalize(input)) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => false,
+    };
+    match inputs.iter().find(|input| same(input)) {
+        Some(input) => Err(Failure::config(format!(
+            "the output {} is an input of this command ({}); choose another file",
+            output.display(),
+            input.display()
+        ))),
+        None => Ok(()),
     }
 }

@@ -84,14 +84,19 @@ fn run_exits_31_for_a_malformed_forced_plan_and_names_its_line() {
 }
 
 #[test]
-fn run_exits_1_when_the_run_ends_without_the_goal() {
-    planner()
+fn run_exits_1_when_the_run_ends_without_the_goal_and_max_time_holds_inside_actions() {
+    // The first action (press-on) takes about 3.5 s: the run must stop within it, at 1 s.
+    let assert = planner()
         .arg("run")
         .arg(repo("domains/kitchen/heat_croissant.pddl"))
-        .args(["--max-time", "1"])
+        .args(["--max-time", "1", "--json"])
         .assert()
-        .code(1)
-        .stdout(predicate::str::contains("time limit"));
+        .code(1);
+    let report: serde_json::Value =
+        serde_json::from_slice(&assert.get_output().stdout).expect("a JSON report");
+    let time = report["sim_time"].as_f64().expect("sim_time");
+    assert!(time <= 1.0 + 0.021, "the run went on to {time} s");
+    assert!(report["end_reason"].as_str().is_some_and(|r| r.contains("time limit")), "{report}");
 }
 
 #[test]
@@ -145,4 +150,41 @@ fn run_exits_1_when_a_replan_proves_the_goal_unreachable() {
         .code(1)
         .stdout(predicate::str::contains("goal reached").not())
         .stdout(predicate::str::contains("unsolvable"));
+}
+
+#[test]
+fn a_failed_run_leaves_an_existing_recording_untouched() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let record = write(dir.path(), "run.mcap", "an earlier recording");
+    let schedule = write(dir.path(), "bad.yaml", "perturbations:\n  - when: { at: nope }\n");
+    planner()
+        .arg("run")
+        .arg(repo("domains/kitchen/heat_croissant.pddl"))
+        .arg("--perturb")
+        .arg(&schedule)
+        .arg("--record")
+        .arg(&record)
+        .assert()
+        .code(31);
+    assert_eq!(std::fs::read_to_string(&record).expect("still there"), "an earlier recording");
+    let left: Vec<_> = std::fs::read_dir(dir.path()).expect("the folder").collect();
+    assert_eq!(left.len(), 2, "no temporary file is left behind: {left:?}");
+}
+
+#[test]
+fn run_refuses_to_record_over_its_own_input() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let problem = write(dir.path(), "stove1_on.pddl", UNSOLVABLE);
+    let domain = repo("domains/kitchen/domain.pddl");
+    planner()
+        .arg("run")
+        .arg(&problem)
+        .arg("--domain")
+        .arg(&domain)
+        .arg("--record")
+        .arg(&problem)
+        .assert()
+        .code(36)
+        .stderr(predicate::str::contains("is an input"));
+    assert_eq!(std::fs::read_to_string(&problem).expect("still there"), UNSOLVABLE);
 }

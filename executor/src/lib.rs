@@ -32,6 +32,7 @@ mod guard;
 mod learn;
 mod monitor;
 mod observer;
+mod pending_file;
 mod perception;
 mod plot;
 mod record;
@@ -50,6 +51,7 @@ pub use facts::{Fact, FactDiff, FactSet, format_facts};
 pub use learn::{SkillJob, domain_skill_jobs};
 pub use monitor::{MonitorError, Step};
 pub use observer::{MovementRecord, Observers, RunObserver, RunStart};
+pub use pending_file::PendingFile;
 pub use perception::{
     Perceive, Perception, PerceptionBuilder, PerceptionConfig, RuleConfig, Side, Universe,
 };

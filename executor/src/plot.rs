@@ -87,7 +87,9 @@ impl RunTrace {
         let span = (x1 - x0).max(y1 - y0).max(0.1) / 2.0 + 0.05;
         let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
 
-        let root = SVGBackend::new(path, (900, 820)).into_drawing_area();
+        let pending = crate::pending_file::PendingFile::new(path);
+        let temporary = pending.path().to_path_buf();
+        let root = SVGBackend::new(&temporary, (900, 820)).into_drawing_area();
         root.fill(&WHITE).map_err(|e| err(&e))?;
         let mut chart = ChartBuilder::on(&root)
             .caption(format!("{} — seen from above", self.title), ("sans-serif", 20))
@@ -188,7 +190,7 @@ impl RunTrace {
             .draw()
             .map_err(|e| err(&e))?;
         root.present().map_err(|e| err(&e))?;
-        Ok(())
+        pending.commit().map(drop)
     }
 }
 

@@ -236,6 +236,12 @@ impl Run<'_> {
                     }
                 },
             };
+            if self.time() >= self.config.max_time {
+                break format!(
+                    "{cause}; the run reached its time limit ({} s)",
+                    self.config.max_time
+                );
+            }
             if self.replans.len() >= self.config.max_replans {
                 break format!(
                     "{cause}; no replans left (--max-replans {})",
@@ -555,6 +561,11 @@ impl Run<'_> {
                     Some(format!("the observed facts left what the rest of the plan needs: {why}")),
                 );
                 return (attempt, movements, fallback, steps);
+            }
+            // The run's own bound holds inside an action too, whatever the binding's time-out.
+            if now >= self.config.max_time {
+                let why = format!("the run reached its time limit ({} s)", self.config.max_time);
+                return (Attempt::new(Outcome::TimedOut, Some(why)), movements, fallback, steps);
             }
             if now - start > binding.timeout {
                 let why = format!(

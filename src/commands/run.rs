@@ -97,6 +97,12 @@ pub fn run(args: RunArgs) -> CommandResult {
         max_time: args.max_time,
     };
     let executor = Executor::load(&args.input, args.domain.as_deref())?;
+    let files = executor.files();
+    let inputs = [&files.problem, &files.domain, &files.bindings, &files.perception, &files.scene];
+    let inputs: Vec<&std::path::Path> = inputs.iter().map(|p| p.as_path()).collect();
+    for output in args.record.iter().chain(&args.plot) {
+        crate::output::refuse_overwriting(output, &inputs)?;
+    }
     let mut recorder = args.record.as_deref().map(RunRecorder::create).transpose()?;
     let mut trace = RunTrace::default();
     let report = {

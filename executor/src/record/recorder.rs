@@ -11,6 +11,7 @@ use serde_json::{Value, json};
 use crate::error::{Error, RecordError, Result};
 use crate::facts::{FactSet, format_facts};
 use crate::observer::{MovementRecord, RunObserver, RunStart};
+use crate::pending_file::PendingFile;
 use crate::record::schemas;
 use crate::report::{ActionReport, Outcome, PerturbationReport, Replan, RunReport};
 use crate::snapshot::{AttrValue, ObjectView, ShapeKind, Snapshot};
@@ -24,7 +25,8 @@ const PATH_PERIOD: f64 = 0.25;
 
 /// A run recorder: create it, pass it to the run as an observer, then [`RunRecorder::finish`].
 pub struct RunRecorder {
-    path: PathBuf,
+    /// The MCAP file being written, renamed onto its target by `finish`.
+    file: PendingFile,
     writer: Option<mcap::Writer<BufWriter<File>>>,
     channels: BTreeMap<&'static str, u16>,
     sequence: u32,
@@ -43,7 +45,10 @@ pub struct RunRecorder {
 
 impl std::fmt::Debug for RunRecorder {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("RunRecorder").field("path", &self.path).field("error", &self.error).finish()
+        f.debug_struct("RunRecorder")
+            .field("path", &self.file.target())
+            .field("error", &self.error)
+            .finish()
     }
 }
 
@@ -116,7 +121,8 @@ impl RunRecorder {
     /// Creates the file and declares every channel.
     pub fn create(path: &Path) -> Result<Self> {
         let err = |e: RecordError| Error::Record { path: path.to_path_buf(), source: e };
-        let file = File::create(path)
+        let pending = PendingFile::new(path);
+        let file = File::create(pending.path())
             .map_err(|source| Error::Write { path: path.to_path_buf(), source })?;
         let mut writer = mcap::WriteOptions::new()
             .compression(Some(mcap::Compression::Zstd))
@@ -150,7 +156,7 @@ impl RunRecorder {
             channels.insert(topic, id);
         }
         Ok(Self {
-            path: path.to_path_buf(),
+            file: pending,
             writer: Some(writer),
             channels,
             sequence: 0,
@@ -292,18 +298,22 @@ impl RunRecorder {
         self.last_path_time = time;
     }
 
-    /// Writes the summary and closes the file; reports the first error met while recording.
+    /// Writes the summary, closes the file and puts it in place; reports the first error met
+    /// while recording (then no file replaces what was at the path).
     pub fn finish(mut self) -> Result<PathBuf> {
         self.publish_paths(self.time);
-        let path = self.path.clone();
-        let mut writer = self.writer.take();
+        let path = self.file.target().to_path_buf();
+        let writer = self.writer.take();
         if let Some(e) = self.error.take() {
             return Err(Error::Record { path, source: e });
         }
-        if let Some(w) = writer.as_mut() {
+        if let Some(mut w) = writer {
             w.finish().map_err(|e| Error::Record { path: path.clone(), source: e.into() })?;
+            w.into_inner()
+                .into_inner()
+                .map_err(|e| Error::Write { path: path.clone(), source: e.into_error() })?;
         }
-        Ok(path)
+        self.file.commit()
     }
 }
 
