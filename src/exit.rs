@@ -28,6 +28,9 @@ pub enum Exit {
     Internal = 35,
     /// Flags that parse but do not make sense together or name something that does not exist.
     Config = 36,
+    /// SIGINT or SIGTERM stopped the command (a run ends its recording first), as shells report
+    /// a process ended by SIGINT.
+    Interrupted = 130,
 }
 
 impl From<Exit> for ExitCode {

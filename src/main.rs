@@ -5,6 +5,7 @@ mod cli;
 mod commands;
 mod exit;
 mod output;
+mod signals;
 
 use std::process::ExitCode;
 
@@ -21,6 +22,10 @@ fn main() -> ExitCode {
         }
     };
     cli::init_tracing(cli.verbose);
+    if let Err(error) = signals::install() {
+        eprintln!("cannot install the SIGINT/SIGTERM handler: {error}");
+        return exit::Exit::Internal.into();
+    }
     // A panic is a bug of ours, never the user's: report it as an internal error with its own code.
     std::panic::set_hook(Box::new(|info| {
         eprintln!("internal error (a bug in planner, please report it): {info}");

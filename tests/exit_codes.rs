@@ -188,3 +188,62 @@ fn run_refuses_to_record_over_its_own_input() {
         .stderr(predicate::str::contains("is an input"));
     assert_eq!(std::fs::read_to_string(&problem).expect("still there"), UNSOLVABLE);
 }
+
+/// A copy of the kitchen folder (demos and any learned cache included).
+fn kitchen_copy(to: &Path) {
+    fn copy(from: &Path, to: &Path) {
+        std::fs::create_dir_all(to).expect("a folder");
+        for entry in std::fs::read_dir(from).expect("the kitchen folder") {
+            let path = entry.expect("an entry").path();
+            let target = to.join(path.file_name().expect("a name"));
+            if path.is_dir() {
+                copy(&path, &target);
+            } else {
+                std::fs::copy(&path, &target).expect("a copy");
+            }
+        }
+    }
+    copy(&repo("domains/kitchen"), to);
+}
+
+#[test]
+fn sigint_stops_a_run_with_exit_130_and_a_complete_recording() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let kitchen = dir.path().join("kitchen");
+    kitchen_copy(&kitchen);
+    // A run that never ends by itself: the arm is held for good and the skill never gives up.
+    let bindings = kitchen.join("skills.yaml");
+    let text = std::fs::read_to_string(&bindings).expect("skills.yaml");
+    let text =
+        text.replace("  timeout: 30", "  timeout: 1e9").replace("  patience: 4", "  patience: 1e9");
+    std::fs::write(&bindings, text).expect("skills.yaml written");
+    let schedule = write(
+        dir.path(),
+        "hold.yaml",
+        "perturbations:\n  - when: { at: 0.5 }\n    do: { hold_end_effector: 1e8 }\n",
+    );
+    let record = dir.path().join("run.mcap");
+    let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("planner"))
+        .arg("run")
+        .arg(kitchen.join("heat_croissant.pddl"))
+        .args(["--max-time", "1e7", "--perturb"])
+        .arg(&schedule)
+        .arg("--record")
+        .arg(&record)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .expect("planner starts");
+    // Long enough for the process to install its handler and start the run.
+    std::thread::sleep(std::time::Duration::from_secs(2));
+    let killed = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .expect("kill runs");
+    assert!(killed.success());
+    let status = child.wait().expect("planner ends");
+    assert_eq!(status.code(), Some(130));
+    let bytes = std::fs::read(&record).expect("the recording is in place");
+    // A complete MCAP ends with its footer and the magic bytes, which readers need.
+    assert!(bytes.ends_with(b"\x89MCAP0\r\n"), "no footer: {} bytes", bytes.len());
+}

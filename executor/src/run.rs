@@ -4,6 +4,7 @@
 
 use std::collections::{BTreeMap, VecDeque};
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
@@ -18,6 +19,9 @@ use crate::monitor::{Ban, Effects, Step};
 use crate::observer::{MovementRecord, RunObserver, RunStart};
 use crate::report::{ActionReport, Outcome, PerturbationReport, Replan, RunReport};
 use crate::world_view::WorldView;
+
+/// Why a run that was told to stop ended.
+const STOPPED: &str = "the run was stopped (SIGINT or SIGTERM)";
 
 /// Which perturbations the world applies during a run.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -118,6 +122,8 @@ struct Run<'a> {
     perturbations: Vec<PerturbationReport>,
     steps: usize,
     observer: &'a mut dyn RunObserver,
+    /// Set from outside (a signal handler) to end the run at the next control cycle.
+    stop: &'a AtomicBool,
     /// Reused buffers for the skill's observation.
     states: BTreeMap<String, String>,
     /// Steps whose skill found no data in a state, not to be planned again in it.
@@ -127,6 +133,18 @@ struct Run<'a> {
 impl Executor {
     /// Runs the problem once in a fresh world.
     pub fn run(&self, config: &RunConfig, observer: &mut dyn RunObserver) -> Result<RunReport> {
+        self.run_until(config, observer, &AtomicBool::new(false))
+    }
+
+    /// [`Executor::run`] that ends early, at the next control cycle, once `stop` is set (by a
+    /// SIGINT handler, say): the arm is left still, the report says why, and the observers get
+    /// their `finished` event, so a recording is complete.
+    pub fn run_until(
+        &self,
+        config: &RunConfig,
+        observer: &mut dyn RunObserver,
+        stop: &AtomicBool,
+    ) -> Result<RunReport> {
         let mut world = World::new(&self.scene, config.seed);
         let schedule = match &config.perturbations {
             PerturbationSource::None => None,
@@ -173,6 +191,7 @@ impl Executor {
             perturbations: Vec::new(),
             steps: 0,
             observer,
+            stop,
             states: BTreeMap::new(),
             bans: Vec::new(),
         };
@@ -206,6 +225,9 @@ impl Run<'_> {
         let end_reason = loop {
             if self.exec.monitor.goal_holds(&self.facts) {
                 break "the goal holds".to_string();
+            }
+            if self.stop.load(Ordering::Relaxed) {
+                break STOPPED.to_string();
             }
             if self.time() >= self.config.max_time {
                 break format!("the run reached its time limit ({} s)", self.config.max_time);
@@ -560,6 +582,10 @@ impl Run<'_> {
                     Outcome::Interrupted,
                     Some(format!("the observed facts left what the rest of the plan needs: {why}")),
                 );
+                return (attempt, movements, fallback, steps);
+            }
+            if self.stop.load(Ordering::Relaxed) {
+                let attempt = Attempt::new(Outcome::Interrupted, Some(STOPPED.to_string()));
                 return (attempt, movements, fallback, steps);
             }
             // The run's own bound holds inside an action too, whatever the binding's time-out.

@@ -113,7 +113,7 @@ pub fn run(args: RunArgs) -> CommandResult {
         if args.plot.is_some() {
             observers.list.push(&mut trace);
         }
-        executor.run(&config, &mut observers)?
+        executor.run_until(&config, &mut observers, crate::signals::stop_flag())?
     };
     if let Some(r) = recorder {
         let path = r.finish()?;
@@ -134,5 +134,11 @@ pub fn run(args: RunArgs) -> CommandResult {
     } else {
         crate::output::print(format_args!("{report}"))?;
     }
-    Ok(if report.goal_reached { Exit::Success } else { Exit::Negative })
+    Ok(if crate::signals::stopped() {
+        Exit::Interrupted
+    } else if report.goal_reached {
+        Exit::Success
+    } else {
+        Exit::Negative
+    })
 }
