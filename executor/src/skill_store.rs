@@ -175,11 +175,23 @@ fn cached_or_learned(
     config: &SkillConfig,
 ) -> Result<Skill> {
     let cache = skill_cache_path(folder, skill);
-    if let Ok(cached) = Skill::load(&cache) {
-        if cached.config() == config && cached.check_demos(demos).is_ok() {
+    match Skill::load(&cache) {
+        Ok(cached) if cached.config() == config && cached.check_demos(demos).is_ok() => {
             return Ok(cached);
         }
-        tracing::info!(skill, "demonstrations or configuration changed: relearning");
+        // Said without -v: a relearn costs time and means the skill's inputs changed.
+        Ok(_) => tracing::warn!(
+            skill,
+            cache = %cache.display(),
+            "the demonstrations or the binding changed since the cached skill was learned: relearning"
+        ),
+        // No cache yet: the first run learns.
+        Err(skills::Error::Io { source, .. }) if source.kind() == std::io::ErrorKind::NotFound => {}
+        Err(e) => tracing::warn!(
+            skill,
+            cache = %cache.display(),
+            "the cached skill cannot be used ({e}): relearning"
+        ),
     }
     let learned = Skill::learn(demos, config).map_err(|e| Error::skill(skill, e))?;
     // Best effort: a read-only folder only costs the learning time of the next run.
