@@ -247,3 +247,23 @@ fn sigint_stops_a_run_with_exit_130_and_a_complete_recording() {
     // A complete MCAP ends with its footer and the magic bytes, which readers need.
     assert!(bytes.ends_with(b"\x89MCAP0\r\n"), "no footer: {} bytes", bytes.len());
 }
+
+#[test]
+fn a_missing_demos_folder_names_skills_yaml_its_line_and_the_action() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    for name in
+        ["domain.pddl", "heat_croissant.pddl", "skills.yaml", "perception.yaml", "scene.yaml"]
+    {
+        std::fs::copy(repo("domains/kitchen").join(name), dir.path().join(name)).expect("a copy");
+    }
+    let skills = std::fs::read_to_string(dir.path().join("skills.yaml")).expect("skills.yaml");
+    let line = 1 + skills.lines().position(|l| l == "  grasp:").expect("the grasp entry");
+    planner()
+        .arg("run")
+        .arg(dir.path().join("heat_croissant.pddl"))
+        .assert()
+        .code(31)
+        .stderr(predicate::str::contains(format!("skills.yaml:{line}:")))
+        .stderr(predicate::str::contains("action `grasp`"))
+        .stderr(predicate::str::contains("demos/grasp"));
+}

@@ -159,6 +159,8 @@ pub struct BindingSet {
     pub path: PathBuf,
     /// The bindings by action name.
     pub bindings: BTreeMap<String, Binding>,
+    /// The 1-based line of each action's entry, for messages (YAML values carry no spans).
+    lines: BTreeMap<String, usize>,
 }
 
 impl BindingSet {
@@ -177,11 +179,15 @@ impl BindingSet {
         actions: &BTreeMap<String, Vec<String>>,
     ) -> Result<Self> {
         let raw: RawFile = serde_yaml::from_str(text).map_err(|e| Error::yaml(path, e))?;
+        let lines: BTreeMap<String, usize> =
+            raw.actions.keys().map(|k| (k.to_lowercase(), entry_line(text, k))).collect();
         let raw_actions: BTreeMap<String, RawBinding> =
             raw.actions.into_iter().map(|(k, v)| (k.to_lowercase(), v)).collect();
+        let line = |action: &str| lines.get(action).copied().unwrap_or(0);
         if let Some(unknown) = raw_actions.keys().find(|a| !actions.contains_key(*a)) {
-            return Err(Error::config(
+            return Err(Error::config_at(
                 path,
+                line(unknown),
                 format!("`{unknown}` is bound but the domain has no such action"),
             ));
         }
@@ -193,17 +199,34 @@ impl BindingSet {
                     action: action.clone(),
                 });
             };
-            let binding = resolve(action, params, rawb, &raw.defaults)
-                .map_err(|m| Error::config(path, format!("action `{action}`: {m}")))?;
+            let binding = resolve(action, params, rawb, &raw.defaults).map_err(|m| {
+                Error::config_at(path, line(action), format!("action `{action}`: {m}"))
+            })?;
             bindings.insert(action.clone(), binding);
         }
-        Ok(Self { path: path.to_path_buf(), bindings })
+        Ok(Self { path: path.to_path_buf(), bindings, lines })
     }
 
     /// The binding of an action schema.
     pub fn get(&self, action: &str) -> Option<&Binding> {
         self.bindings.get(action)
     }
+
+    /// The 1-based line of an action's entry in `skills.yaml` (0 when not found).
+    pub fn line_of(&self, action: &str) -> usize {
+        self.lines.get(action).copied().unwrap_or(0)
+    }
+}
+
+/// The 1-based line where `key:` opens an entry of the file (indented, as under `actions:`);
+/// 0 when no line does.
+fn entry_line(text: &str, key: &str) -> usize {
+    text.lines()
+        .position(|l| {
+            let t = l.trim_start();
+            l.len() > t.len() && t.strip_prefix(key).is_some_and(|rest| rest.starts_with(':'))
+        })
+        .map_or(0, |i| i + 1)
 }
 
 /// Finds a parameter by name, written with or without its `?` (YAML flow mappings need `?f` quoted).

@@ -43,10 +43,12 @@ pub enum Error {
 
     /// A configuration file parses but says something impossible (an unknown parameter, a
     /// predicate with no rule, a negative time-out).
-    #[error("{path}: {message}")]
+    #[error("{}: {message}", at(.path, *.line))]
     Config {
         /// The file.
         path: PathBuf,
+        /// The 1-based line, 0 when the place is the whole file or unknown.
+        line: usize,
         /// What is wrong, and what was expected.
         message: String,
     },
@@ -139,6 +141,24 @@ pub enum Error {
         source: skills::Error,
     },
 
+    /// The demos folder of a binding's skill does not exist.
+    #[error(
+        "{}: action `{action}` is bound to skill `{skill}`, whose demonstrations folder {dir} \
+         does not exist (record demos there, or set `demos:` in the binding)", at(.path, *.line), dir = .dir.display()
+    )]
+    MissingDemos {
+        /// `skills.yaml`.
+        path: PathBuf,
+        /// The line of the action's entry (0 when it cannot be found).
+        line: usize,
+        /// The action.
+        action: String,
+        /// Its skill.
+        skill: String,
+        /// The folder looked for.
+        dir: PathBuf,
+    },
+
     /// A skill's demos folder holds no demonstration.
     #[error("skill `{skill}`: no demonstrations (*.mcap or *.csv) in {dir}")]
     NoDemos {
@@ -178,6 +198,11 @@ pub enum Error {
     UnknownExperiment(String),
 }
 
+/// `file:line`, or `file` when the line is unknown (0).
+fn at(path: &std::path::Path, line: usize) -> String {
+    if line == 0 { path.display().to_string() } else { format!("{}:{line}", path.display()) }
+}
+
 /// What went wrong writing a recording.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
@@ -198,7 +223,15 @@ impl Error {
     }
 
     pub(crate) fn config(path: &std::path::Path, message: impl Into<String>) -> Self {
-        Self::Config { path: path.to_path_buf(), message: message.into() }
+        Self::config_at(path, 0, message)
+    }
+
+    pub(crate) fn config_at(
+        path: &std::path::Path,
+        line: usize,
+        message: impl Into<String>,
+    ) -> Self {
+        Self::Config { path: path.to_path_buf(), line, message: message.into() }
     }
 
     pub(crate) fn skill(skill: &str, source: skills::Error) -> Self {

@@ -107,6 +107,15 @@ pub(crate) fn learning_inputs(
         ));
     };
     let dir = folder.join(demos);
+    if !dir.is_dir() {
+        return Err(Error::MissingDemos {
+            path: bindings.path.clone(),
+            line: bindings.line_of(&binding.action),
+            action: binding.action.clone(),
+            skill: skill.clone(),
+            dir,
+        });
+    }
     let demos = read_demos(skill, &dir)?;
     let reference = match demo_reference {
         Some(r) => r.clone(),
