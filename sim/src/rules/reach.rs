@@ -185,7 +185,7 @@ mod tests {
             (q - shoulder).norm() <= robot.reach + 1e-12 && q.z >= robot.radius - 1e-12
         };
         let mut rng = ChaCha8Rng::seed_from_u64(15);
-        let mut draw = |rng: &mut ChaCha8Rng| {
+        let draw = |rng: &mut ChaCha8Rng| {
             Vector3::new(
                 rng.random_range(-1.2..1.4),
                 rng.random_range(-1.4..1.2),

@@ -1,0 +1,174 @@
+//! The scripted teacher: demonstrates each skill the way a person moves the arm kinesthetically,
+//! executed in the [`World`] so that what is recorded is what the world did.
+//!
+//! A demonstration is a chain of minimum-jerk segments (x(s) = a + (b − a)(10s³ − 15s⁴ + 6s⁵))
+//! through approach points placed relative to the skill's reference object, sampled at the scene's
+//! time step (50 Hz). Each demonstration is a different "person": its own speed (0.12–0.20 m/s
+//! on average), approach heights and via-point offsets (about 1 cm), and a small tremor
+//! (low-pass filtered, about 0.5 mm). Grasp and press start from a pose drawn in the scene's
+//! start region (20–40 cm above the table, paper 4.2.3); release starts where the (unrecorded)
+//! grasp before it ended; set starts from the start region and glides down to the side along
+//! its axis; push starts where a set leaves the end-effector (at the object's side at push
+//! height, 0.5–3 cm short and up to 1.5 cm off its axis), lines up and pushes straight. In a
+//! scene with several blocks (the maze teaching scene) push and set take them in turn by
+//! demonstration index.
+//!
+//! # What is recorded
+//!
+//! Each sample holds the time, the end-effector position and every object's position as the
+//! motion capture gives them (the scene's noise; rounded to 10 µm), the gripper openness, and:
+//!
+//! - objects: every object that is not a wall, by name, plus **`target`**: the position of the
+//!   demonstrated skill's reference object (the croissant for grasp, the receiving container for
+//!   release, the button for press, the pushed block for push and set), so that one skill can be
+//!   learned from demonstrations with different reference objects (release into the pan and
+//!   into the dish);
+//! - states (kitchen-like scenes only): **`grasped`** `true`/`false` (a food is attached),
+//!   **`temperature`** `cold`/`warm`/`hot` (of the scene's first food), **`stove`** `on`/`off`
+//!   (the first stove the button controls). Scenes without food or button record no states.
+//!
+//! # Skills and effect labels
+//!
+//! | skill | reference | effect label | variants (alternating by demo index) |
+//! |---|---|---|---|
+//! | `press` | button | `pressed` | stove off -> on, then on -> off |
+//! | `grasp` | food | `from-dish`, `from-pan` | from the dish (food cold, stove off), from the pan (food hot, stove on) |
+//! | `grasp-from-dish`, `grasp-from-pan` | food | `from-dish` / `from-pan` | one variant only |
+//! | `release` | container | `into-pan`, `into-dish` | into the pan (food cold, stove on), into the dish (food hot, stove on) |
+//! | `release-into-pan`, `release-into-dish` | container | `into-pan` / `into-dish` | one variant only |
+//! | `push-left`, `push-right`, `push-far`, `push-close` | block | `pushed-left`, ... | one cell (the grid's) or 15 cm |
+//! | `set-left`, `set-right`, `set-front`, `set-back` | block | `at-left`, ... | |
+//!
+//! Directions: far +x, close −x, left +y, right −y; the front of an object is its −x side.
+//! Release lifts the food 10 cm clear of the highest rim before moving over the target.
+//!
+//! # Files
+//!
+//! One file per skill script (`press.rs`, `grasp.rs`, `release.rs`, `push.rs`, `set.rs`), each
+//! returning the [`Script`] of one demonstration; `teacher.rs` holds the person and the
+//! minimum-jerk execution, `recorder.rs` the sampling, `expected_effect.rs` the check of the
+//! outcome, `setup.rs` and `block.rs` what several scripts share.
+
+mod block;
+mod demo_skill;
+mod expected_effect;
+mod grasp;
+mod press;
+mod push;
+mod recorder;
+mod release;
+mod set;
+mod setup;
+mod teacher;
+
+use skills::Demonstration;
+
+use crate::error::Error;
+use crate::object::ObjectId;
+use crate::scene::Scene;
+use crate::world::World;
+pub use demo_skill::{DEMO_SKILLS, DemoSkill, Direction, Vessel};
+use expected_effect::ExpectedEffect;
+use recorder::Recorder;
+use teacher::{Move, Teacher, perform};
+
+/// The object name under which every sample records the skill's reference object.
+pub const TARGET: &str = "target";
+
+/// One recorded demonstration with what is needed to replay it.
+#[derive(Debug, Clone)]
+pub struct Recording {
+    /// The demonstration as recorded (origin: `<skill>-<index>`).
+    pub demonstration: Demonstration,
+    /// The world at the first sample, after the (unrecorded) setup: replaying the recorded
+    /// movement open-loop from it reproduces the demonstration.
+    pub initial: World,
+    /// The world after the last sample.
+    pub last: World,
+    /// The reference object.
+    pub reference: ObjectId,
+}
+
+/// Records `count` demonstrations of `skill` in `scene`; demonstration `i` is drawn from
+/// `seed` and `i` only, so the same arguments give the same bytes. Each is checked to have
+/// produced its effect in the world.
+///
+/// # Errors
+/// A scene that lacks what the skill needs ([`Error::Demonstrator`]), a demonstration without
+/// its effect ([`Error::DemonstrationFailed`]).
+pub fn demonstrate(
+    scene: &Scene,
+    skill: DemoSkill,
+    count: usize,
+    seed: u64,
+) -> Result<Vec<Recording>, Error> {
+    (0..count).map(|index| demonstrate_one(scene, skill, index, seed)).collect()
+}
+
+/// The file name demonstration `index` of `skill` is written to: `<skill>-<index>.mcap`.
+pub fn demo_file_name(skill: DemoSkill, index: usize) -> String {
+    format!("{}-{index}.mcap", skill.name())
+}
+
+/// A demonstration's own random stream: a SplitMix64 step over (seed, index) so that streams of
+/// neighbouring seeds or indices are unrelated.
+fn demo_seed(seed: u64, index: usize) -> u64 {
+    let mut z = seed ^ (index as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// What a skill script hands back for one demonstration, its setup done in the world: the
+/// reference object, the moves to perform and record, what they must achieve, the effect label.
+#[derive(Debug)]
+struct Script {
+    reference: ObjectId,
+    moves: Vec<Move>,
+    expected: ExpectedEffect,
+    effect: String,
+}
+
+/// What every skill script knows of the demonstration it prepares.
+#[derive(Debug, Clone, Copy)]
+struct DemoContext<'a> {
+    scene: &'a Scene,
+    skill: DemoSkill,
+    index: usize,
+}
+
+impl DemoContext<'_> {
+    /// The error of a demonstration that did not go as scripted.
+    fn failed(&self, reason: String) -> Error {
+        Error::DemonstrationFailed { skill: self.skill.name(), index: self.index, reason }
+    }
+}
+
+fn demonstrate_one(
+    scene: &Scene,
+    skill: DemoSkill,
+    index: usize,
+    seed: u64,
+) -> Result<Recording, Error> {
+    let stream = demo_seed(seed, index);
+    let mut teacher = Teacher::new(stream);
+    let mut world = World::new(scene, stream ^ 0x5EED);
+    let context = DemoContext { scene, skill, index };
+    let (w, t) = (&mut world, &mut teacher);
+    let Script { reference, moves, expected, effect } = match skill {
+        DemoSkill::Press => press::script(&context, w, t)?,
+        DemoSkill::Grasp(vessel) => grasp::script(&context, vessel, w, t)?,
+        DemoSkill::Release(vessel) => release::script(&context, vessel, w, t)?,
+        DemoSkill::Push(direction) => push::script(&context, direction, w, t)?,
+        DemoSkill::Set(direction) => set::script(&context, direction, w, t)?,
+    };
+
+    let initial = world.clone();
+    let mut recorder = Recorder::new(&world, reference);
+    recorder.sample(&mut world);
+    perform(&mut world, &mut teacher, &moves, Some(&mut recorder));
+    expected.verify(&world).map_err(|reason| context.failed(reason))?;
+    let demonstration =
+        Demonstration::new(effect, recorder.samples, format!("{}-{index}", skill.name()))?;
+    Ok(Recording { demonstration, initial, last: world, reference })
+}

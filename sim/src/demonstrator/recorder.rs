@@ -1,0 +1,85 @@
+//! The recording of a demonstration: one [`Sample`] per world step, from the world's
+//! observation.
+
+use std::collections::BTreeMap;
+
+use nalgebra::Vector3;
+use skills::Sample;
+
+use super::TARGET;
+use crate::object::{Kind, ObjectId, Temperature};
+use crate::observation::Observation;
+use crate::world::World;
+
+/// Collects samples from the world's observations.
+#[derive(Debug)]
+pub(super) struct Recorder {
+    start: f64,
+    reference: ObjectId,
+    pub(super) samples: Vec<Sample>,
+    observation: Observation,
+    food: Option<ObjectId>,
+    stove: Option<ObjectId>,
+}
+
+impl Recorder {
+    pub(super) fn new(world: &World, reference: ObjectId) -> Self {
+        let food = world.objects().iter().position(|o| o.kind() == Kind::Food);
+        let stove = world
+            .objects()
+            .iter()
+            .find(|o| o.kind() == Kind::Button && !o.controls().is_empty())
+            .map(|b| b.controls()[0]);
+        Self {
+            start: world.time(),
+            reference,
+            samples: Vec::new(),
+            observation: Observation::default(),
+            food: food.map(|i| ObjectId(i as u16)),
+            stove,
+        }
+    }
+
+    /// Records the world as observed now.
+    pub(super) fn sample(&mut self, world: &mut World) {
+        world.observe_into(&mut self.observation);
+        let obs = &self.observation;
+        let mut objects = BTreeMap::new();
+        for o in &obs.objects {
+            if o.kind != Kind::Wall {
+                objects.insert(o.name.to_string(), round_position(o.position));
+            }
+        }
+        let target = round_position(obs.objects[self.reference.index()].position);
+        objects.insert(TARGET.to_owned(), target);
+        let mut states = BTreeMap::new();
+        if let Some(food) = self.food {
+            let grasped = obs.attached.is_some_and(|a| obs.objects[a.index()].kind == Kind::Food);
+            states.insert("grasped".to_owned(), grasped.to_string());
+            let t = obs.objects[food.index()].attributes.temperature.unwrap_or(Temperature::Cold);
+            states.insert("temperature".to_owned(), t.as_str().to_owned());
+        }
+        if let Some(stove) = self.stove {
+            let lit = obs.objects[stove.index()].attributes.lit.unwrap_or(false);
+            states.insert("stove".to_owned(), if lit { "on" } else { "off" }.to_owned());
+        }
+        self.samples.push(Sample {
+            t: round_time(obs.time - self.start),
+            end_effector: round_position(obs.end_effector),
+            openness: (obs.openness * 1e3).round() / 1e3,
+            objects,
+            states,
+        });
+    }
+}
+
+/// Positions rounded to 10 µm, far below the motion capture's noise: the digits beyond carry
+/// nothing and would triple the files' size.
+fn round_position(p: Vector3<f64>) -> Vector3<f64> {
+    p.map(|v| (v * 1e5).round() / 1e5)
+}
+
+/// Times rounded to the microsecond so that steps × dt prints identically everywhere.
+fn round_time(t: f64) -> f64 {
+    (t * 1e6).round() / 1e6
+}
