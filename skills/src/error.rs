@@ -51,6 +51,17 @@ pub enum Error {
     #[error("invalid configuration: {reason}")]
     Config { reason: String },
 
+    /// Learning needs a reference object, none is given and the demonstrations record none.
+    #[error("the demonstrations record no object; nothing to learn a relation to")]
+    NoReferenceObject,
+
+    /// No reference object is given and the demonstrations record several.
+    #[error("the demonstrations record several objects ({}); name the reference one", objects.join(", "))]
+    AmbiguousReference {
+        /// The objects recorded, sorted.
+        objects: Vec<String>,
+    },
+
     /// A skill file cannot be parsed or is inconsistent.
     #[error("{}: {reason}", path.display())]
     SkillFile { path: PathBuf, reason: String },

@@ -9,6 +9,7 @@
 
 mod augmentation;
 mod config;
+mod config_from_demos;
 mod demo_event;
 mod demonstration;
 mod demonstration_csv;
@@ -21,12 +22,14 @@ mod network;
 mod rollout;
 mod skill;
 mod skill_file;
+mod skill_summary;
 mod structure;
 pub mod synthetic;
 mod translation;
 
 pub use augmentation::{GRIPPER_STATE, OPEN_THRESHOLD};
 pub use config::{SkillConfig, SkillConfigBuilder, VicinityConfig};
+pub use config_from_demos::{recorded_states, reference_object};
 pub use demo_event::{ALONG, DemoEvent, MOVED};
 pub use demonstration::{Demonstration, Sample};
 pub use demonstration_mcap::{
@@ -41,5 +44,6 @@ pub use network::{CHILD_NAMES, Network, NetworkKind, Variable};
 pub use rollout::{Perturbation, RolloutConfig, RolloutEnd, RolloutReport, rollout};
 pub use skill::{DemoSummary, Movement, Observation, Skill, Stall};
 pub use skill_file::{SKILL_FORMAT, SKILL_FORMAT_VERSION};
+pub use skill_summary::{ChildSummary, NetworkSummary, SkillSummary};
 pub use structure::{Score, Structure};
 pub use translation::{LocalTranslation, VALIDITY_BOUND, rho_max};

@@ -195,40 +195,21 @@ pub(crate) fn read_demo(path: &Path, effect: Option<&str>) -> Result<Demonstrati
     if csv { Demonstration::read_csv(path, effect) } else { Demonstration::read_mcap(path) }
 }
 
+/// The flags as a validated configuration; the reference object and the states default to what
+/// the demonstrations record (`SkillConfig::builder_for_demos`).
 fn config(args: &LearnArgs, demos: &[Demonstration]) -> Result<SkillConfig, Failure> {
-    let reference = match &args.reference {
-        Some(name) => name.clone(),
-        None => {
-            let mut objects: Vec<String> = demos.iter().flat_map(|d| d.object_names()).collect();
-            objects.sort();
-            objects.dedup();
-            match objects.as_slice() {
-                [only] => only.clone(),
-                [] => {
-                    return Err(Failure::config(
-                        "the demonstrations record no object; nothing to learn a relation to",
-                    ));
+    // `--states ''` (an empty list) parses as one empty name: no state.
+    let states: Option<Vec<String>> =
+        args.states.as_ref().map(|s| s.iter().filter(|s| !s.is_empty()).cloned().collect());
+    let builder =
+        SkillConfig::builder_for_demos(demos, args.reference.as_deref(), states.as_deref())
+            .map_err(|e| match e {
+                skills::Error::AmbiguousReference { .. } => {
+                    Failure::config(format!("{e} with --reference"))
                 }
-                many => {
-                    return Err(Failure::config(format!(
-                        "the demonstrations record several objects ({}); choose one with --reference",
-                        many.join(", ")
-                    )));
-                }
-            }
-        }
-    };
-    let states = match &args.states {
-        Some(states) => states.iter().filter(|s| !s.is_empty()).cloned().collect(),
-        None => {
-            let mut states: Vec<String> = demos.iter().flat_map(|d| d.state_names()).collect();
-            states.sort();
-            states.dedup();
-            states
-        }
-    };
-    SkillConfig::builder(reference)
-        .states(states)
+                other => skill_failure(other),
+            })?;
+    builder
         .structure(match args.structure {
             StructureFlag::Fixed => Structure::Fixed,
             StructureFlag::Learned => Structure::Learned,
@@ -254,7 +235,9 @@ fn config(args: &LearnArgs, demos: &[Demonstration]) -> Result<SkillConfig, Fail
 pub(crate) fn skill_failure(error: skills::Error) -> Failure {
     let code = match &error {
         skills::Error::SkillVersion { .. } => Exit::Unsupported,
-        skills::Error::Config { .. } => Exit::Config,
+        skills::Error::Config { .. }
+        | skills::Error::NoReferenceObject
+        | skills::Error::AmbiguousReference { .. } => Exit::Config,
         _ => Exit::Input,
     };
     Failure::new(code, miette::miette!("{error}"))

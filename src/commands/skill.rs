@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use serde::Serialize;
-use skills::{CHILD_NAMES, EvalConfig, NetworkKind, RolloutConfig, Skill, Structure};
+use skills::{EvalConfig, RolloutConfig, Skill, SkillSummary};
 
 use crate::commands::learn::skill_failure;
 use crate::exit::{CommandResult, Exit, Failure};
@@ -68,153 +68,13 @@ pub fn run(command: SkillCommand) -> CommandResult {
     }
 }
 
-#[derive(Debug, Serialize)]
-struct ChildShow {
-    child: &'static str,
-    parents: Vec<String>,
-    seen_configurations: usize,
-    configurations: usize,
-}
-
-#[derive(Debug, Serialize)]
-struct NetworkShow {
-    network: NetworkKind,
-    positions: usize,
-    side: f64,
-    distance_bin: f64,
-    distance_bins: usize,
-    orientation_bins: usize,
-    inclination_bins: usize,
-    move_distance_bin: f64,
-    move_distance_bins: usize,
-    blocks: usize,
-    children: Vec<ChildShow>,
-    /// Arcs from high-level state nodes into children.
-    state_arcs: Vec<(String, &'static str)>,
-}
-
-#[derive(Debug, Serialize)]
-struct SkillShow {
-    file: String,
-    format_version: u32,
-    reference: String,
-    states: Vec<(String, Vec<String>)>,
-    effects: Vec<String>,
-    structure: Structure,
-    demos: Vec<(String, String, String)>,
-    networks: Vec<NetworkShow>,
-}
-
 fn show(path: &PathBuf, json: bool) -> CommandResult {
     let skill = Skill::load(path).map_err(skill_failure)?;
-    let config = skill.config();
-    let networks = [NetworkKind::Coarse, NetworkKind::Fine]
-        .into_iter()
-        .map(|kind| {
-            let network = skill.network(kind);
-            let vicinity = if kind == NetworkKind::Coarse { config.coarse } else { config.fine };
-            let bins = network.bins();
-            let coverage = network.coverage();
-            let children: Vec<ChildShow> = (0..4)
-                .map(|c| ChildShow {
-                    child: CHILD_NAMES[c],
-                    parents: network.parents_of(c).into_iter().map(str::to_owned).collect(),
-                    seen_configurations: coverage[c].0,
-                    configurations: coverage[c].1,
-                })
-                .collect();
-            let state_arcs = children
-                .iter()
-                .flat_map(|c| {
-                    c.parents
-                        .iter()
-                        .filter(|p| config.states.contains(p))
-                        .map(move |p| (p.clone(), c.child))
-                })
-                .collect();
-            NetworkShow {
-                network: kind,
-                positions: vicinity.positions,
-                side: vicinity.side,
-                distance_bin: bins.distance_bin,
-                distance_bins: bins.distance_count,
-                orientation_bins: bins.orientation_count,
-                inclination_bins: bins.inclination_count,
-                move_distance_bin: bins.move_distance_bin,
-                move_distance_bins: bins.move_distance_count,
-                blocks: network.block_count(),
-                children,
-                state_arcs,
-            }
-        })
-        .collect();
-    let report = SkillShow {
-        file: path.display().to_string(),
-        format_version: skills::SKILL_FORMAT_VERSION,
-        reference: config.reference.clone(),
-        states: skill.state_values().map(|(s, v)| (s.to_owned(), v.to_vec())).collect(),
-        effects: skill.effects().to_vec(),
-        structure: config.structure,
-        demos: skill
-            .demos()
-            .iter()
-            .map(|d| (d.effect.clone(), d.origin.clone(), d.sha256.clone()))
-            .collect(),
-        networks,
-    };
+    let summary = SkillSummary::of(&skill, path);
     if json {
-        crate::output::println(format_args!("{}", to_json(&report)?))?;
-        return Ok(Exit::Success);
-    }
-    crate::output::println(format_args!(
-        "skill {} (format version {})",
-        report.file, report.format_version
-    ))?;
-    crate::output::println(format_args!("reference object: {}", report.reference))?;
-    let states: Vec<String> =
-        report.states.iter().map(|(s, v)| format!("{s} ∈ {{{}}}", v.join(", "))).collect();
-    crate::output::println(format_args!(
-        "high-level states: {}",
-        if states.is_empty() { "none".into() } else { states.join("; ") }
-    ))?;
-    crate::output::println(format_args!("effects: {}", report.effects.join(", ")))?;
-    crate::output::println(format_args!("structure: {:?}", report.structure))?;
-    crate::output::println(format_args!("demonstrations ({}):", report.demos.len()))?;
-    for (effect, origin, sha) in &report.demos {
-        crate::output::println(format_args!(
-            "  {effect:<16} {}  {origin}",
-            &sha[..sha.len().min(16)]
-        ))?;
-    }
-    for n in &report.networks {
-        crate::output::println(format_args!(
-            "{} network: P={} Q={:.2} m; distance {} bins of {:.2} cm, orientation {}, inclination {}, move length {} bins of {:.2} cm; {} blocks",
-            n.network,
-            n.positions,
-            n.side,
-            n.distance_bins,
-            n.distance_bin * 100.0,
-            n.orientation_bins,
-            n.inclination_bins,
-            n.move_distance_bins,
-            n.move_distance_bin * 100.0,
-            n.blocks
-        ))?;
-        for c in &n.children {
-            let share = 100.0 * c.seen_configurations as f64 / c.configurations.max(1) as f64;
-            crate::output::println(format_args!(
-                "  {:<14} <- {:<60} coverage {}/{} ({share:.1}%)",
-                c.child,
-                c.parents.join(", "),
-                c.seen_configurations,
-                c.configurations
-            ))?;
-        }
-        let arcs: Vec<String> = n.state_arcs.iter().map(|(s, c)| format!("{s} -> {c}")).collect();
-        crate::output::println(format_args!(
-            "  state arcs: {}",
-            if arcs.is_empty() { "none".into() } else { arcs.join(", ") }
-        ))?;
+        crate::output::println(format_args!("{}", to_json(&summary)?))?;
+    } else {
+        crate::output::print(&summary)?;
     }
     Ok(Exit::Success)
 }
