@@ -79,3 +79,39 @@ fn a_bad_scene_file_is_an_input_error_with_its_line() {
         .code(31)
         .stderr(predicate::str::contains("scene.yaml:6:").and(predicate::str::contains("colour")));
 }
+
+/// Issue 14: `-n` has a documented range (1 to 1000); beyond it the flag is refused (exit 36).
+#[test]
+fn a_demonstration_count_out_of_range_exits_36() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    for count in ["0", "2000"] {
+        planner()
+            .args(["demo", "press", "--scene", &kitchen(), "-n", count, "-o"])
+            .arg(dir.path())
+            .assert()
+            .code(36)
+            .stderr(predicate::str::contains("count"));
+    }
+}
+
+/// Issue 14: a scene whose start region is infinite is an input error (it panicked).
+#[test]
+fn a_scene_with_an_infinite_start_region_exits_31() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let scene = dir.path().join("scene.yaml");
+    std::fs::write(
+        &scene,
+        "name: t\ntable: { top: 0.0, min: [0.2, -0.5], max: [1.0, 0.5] }\n\
+         start_region: { min: [-.inf, -0.2, 0.2], max: [0.6, 0.2, 0.4] }\nobjects:\n  \
+         - { name: b, kind: button, shape: { button: { radius: 0.03, height: 0.04, travel: 0.01 } }, at: [0.5, 0.0] }\n",
+    )
+    .expect("written");
+    planner()
+        .args(["demo", "press", "--scene"])
+        .arg(&scene)
+        .arg("-o")
+        .arg(dir.path())
+        .assert()
+        .code(31)
+        .stderr(predicate::str::contains("start_region.min"));
+}

@@ -308,3 +308,88 @@ fn learn_from_a_domain_folder_refuses_unknown_actions_and_missing_demos() {
         .code(31)
         .stderr(predicate::str::contains("domain.pddl"));
 }
+
+/// Issue 14: numeric flags have upper bounds, checked by the library's config builders; a flag
+/// out of range exits 36 and names the parameter, before any work is done.
+#[test]
+fn numeric_flags_out_of_range_exit_36() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let demos = write_demos(dir.path());
+    let out = dir.path().join("never.skill.json");
+    for (flag, value, name) in [
+        ("--demo-move-weight", "4294967295", "demo_move_weight"),
+        ("--waypoints", "1000000", "waypoints"),
+        ("--neighbours", "65535", "neighbours"),
+    ] {
+        planner()
+            .arg("learn")
+            .arg("--demos")
+            .args(&demos)
+            .args([flag, value, "-o"])
+            .arg(&out)
+            .assert()
+            .code(36)
+            .stderr(predicate::str::contains(name));
+    }
+    assert!(!out.exists());
+    let skill = learn(dir.path(), &["--waypoints", "4", "--coarse-positions", "4"]);
+    for (flag, value, name) in [
+        ("--starts", "0", "starts"),
+        ("--starts", "1000000", "starts"),
+        ("--spread", "1e308", "spread"),
+        ("--max-moves", "18446744073709551615", "max_moves"),
+    ] {
+        planner()
+            .args(["skill", "eval"])
+            .arg(&skill)
+            .args([flag, value])
+            .assert()
+            .code(36)
+            .stderr(predicate::str::contains(name).and(predicate::str::contains("NaN").not()));
+    }
+}
+
+/// Issue 14: a skill file whose JSON is valid but whose values are out of range is refused with
+/// its file and field (exit 31).
+#[test]
+fn a_skill_file_with_a_value_out_of_range_is_refused() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let skill = learn(dir.path(), &["--waypoints", "4", "--coarse-positions", "4"]);
+    let text = std::fs::read_to_string(&skill).expect("read");
+    let mut value: serde_json::Value = serde_json::from_str(&text).expect("json");
+    value["demos"][0]["path_length"] = serde_json::json!(-1.0);
+    std::fs::write(&skill, serde_json::to_string(&value).expect("json")).expect("write");
+    planner().args(["skill", "show"]).arg(&skill).assert().code(31).stderr(
+        predicate::str::contains("reach.skill.json")
+            .and(predicate::str::contains("demos[0].path_length")),
+    );
+}
+
+/// Issue 14: a corrupted chunk size in an MCAP demo is an input error, not an abort.
+#[test]
+fn an_mcap_demo_with_a_corrupted_chunk_size_exits_31() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let demos = write_demos(dir.path());
+    let mut bytes = std::fs::read(&demos[0]).expect("read");
+    // The first chunk record (opcode 0x06): its uncompressed_size follows the 9-byte record
+    // prefix and two 8-byte time stamps.
+    let mut offset = 8;
+    while bytes[offset] != 0x06 {
+        let length = u64::from_le_bytes(bytes[offset + 1..offset + 9].try_into().expect("8"));
+        offset += 9 + length as usize;
+    }
+    bytes[offset + 25..offset + 33].copy_from_slice(&7_359_493_657_267_810_361u64.to_le_bytes());
+    std::fs::write(&demos[0], bytes).expect("write");
+    planner()
+        .arg("learn")
+        .arg("--demos")
+        .arg(&demos[0])
+        .arg("-o")
+        .arg(dir.path().join("never.skill.json"))
+        .assert()
+        .code(31)
+        .stderr(
+            predicate::str::contains("reach-0.mcap")
+                .and(predicate::str::contains("chunk uncompressed_size")),
+        );
+}

@@ -43,6 +43,17 @@ pub enum Error {
     #[error("no {what} named `{name}` (known: {known})")]
     UnknownName { what: &'static str, name: String, known: String },
 
+    /// A parameter given to the crate (not read from a file) is outside its documented range.
+    #[error("{parameter} = {value}, expected {expected}")]
+    OutOfRange {
+        /// The parameter (`count` of [`demonstrate`](crate::demonstrate), ...).
+        parameter: &'static str,
+        /// The value given.
+        value: String,
+        /// The range it must lie in.
+        expected: String,
+    },
+
     /// The scene lacks what a demonstration needs.
     #[error("cannot demonstrate `{skill}` in scene `{scene}`: {reason}")]
     Demonstrator { skill: String, scene: String, reason: String },

@@ -52,7 +52,8 @@ mod world;
 
 pub use command::Command;
 pub use demonstrator::{
-    DEMO_SKILLS, DemoSkill, Direction, Recording, TARGET, Vessel, demo_file_name, demonstrate,
+    DEMO_SKILLS, DemoSkill, Direction, MAX_DEMONSTRATIONS, Recording, TARGET, Vessel,
+    demo_file_name, demonstrate,
 };
 pub use end_effector::{EndEffector, OPEN_THRESHOLD};
 pub use error::Error;
@@ -62,6 +63,8 @@ pub use observation::{AttributeValue, Attributes, ObjectObservation, Observation
 pub use perturbation::{
     Perturbation, Placement, RandomPerturbations, SCHEDULE_NAMES, Schedule, Scheduled, Trigger,
 };
-pub use scene::{Grid, Heat, Robot, Scene, Sensing, StartRegion, Table};
+pub use scene::{
+    Grid, Heat, MAX_TIME_STEP, MIN_TIME_STEP, Robot, Scene, Sensing, StartRegion, Table,
+};
 pub use shape::{CONTAINER_FLOOR, Footprint, Shape};
 pub use world::World;

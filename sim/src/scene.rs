@@ -427,6 +427,12 @@ fn build(file: SceneFile, text: &str, origin: &str) -> Result<Scene, Error> {
     })
 }
 
+/// The shortest time step a scene may have, seconds: below it a run takes minutes of CPU per
+/// simulated second.
+pub const MIN_TIME_STEP: f64 = 1e-4;
+/// The longest time step a scene may have, seconds: beyond it one step spans a whole motion.
+pub const MAX_TIME_STEP: f64 = 1.0;
+
 fn check_scene_values(file: &SceneFile) -> Result<(), String> {
     let positive = |what: &str, v: f64| {
         if v.is_finite() && v > 0.0 {
@@ -436,7 +442,29 @@ fn check_scene_values(file: &SceneFile) -> Result<(), String> {
         }
     };
     positive("time_step", file.time_step)?;
+    if !(MIN_TIME_STEP..=MAX_TIME_STEP).contains(&file.time_step) {
+        return Err(format!(
+            "time_step {} s is outside [{MIN_TIME_STEP}, {MAX_TIME_STEP}] s",
+            file.time_step
+        ));
+    }
+    let finite = |what: &str, values: &[f64]| {
+        if values.iter().all(|v| v.is_finite()) {
+            Ok(())
+        } else {
+            Err(format!("{what} {values:?} must be finite"))
+        }
+    };
     let r = &file.robot;
+    finite("robot.start", &r.start)?;
+    finite("robot.shoulder", &r.shoulder)?;
+    finite("table.top", &[file.table.top])?;
+    finite("table.min", &file.table.min)?;
+    finite("table.max", &file.table.max)?;
+    if let Some(region) = &file.start_region {
+        finite("start_region.min", &region.min)?;
+        finite("start_region.max", &region.max)?;
+    }
     positive("robot.reach", r.reach)?;
     positive("robot.speed_limit", r.speed_limit)?;
     positive("robot.gripper_rate", r.gripper_rate)?;
@@ -472,6 +500,11 @@ fn check_scene_values(file: &SceneFile) -> Result<(), String> {
     }
     if start.z < t.top {
         return Err(format!("robot.start {:?} is below the table top ({} m)", r.start, t.top));
+    }
+    if let Some(region) = &file.start_region
+        && !(0..3).all(|i| (region.max[i] - region.min[i]).is_finite())
+    {
+        return Err(format!("start_region {:?}..{:?} is too wide", region.min, region.max));
     }
     if let Some(region) = &file.start_region
         && !(0..3).all(|i| region.min[i] <= region.max[i])

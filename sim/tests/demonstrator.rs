@@ -156,3 +156,14 @@ fn unknown_skills_and_scenes_without_the_objects_are_errors() {
     let err = demonstrate(&maze, DemoSkill::parse("press").unwrap(), 1, 0).unwrap_err().to_string();
     assert!(err.contains("no button"), "{err}");
 }
+
+#[test]
+fn the_demonstration_count_is_bounded() {
+    // Issue 14: `planner demo -n 2000` ran unbounded; 0 gave nothing to learn from.
+    let kitchen = scene("kitchen/scene.yaml");
+    let press = DemoSkill::parse("press").unwrap();
+    for count in [0, sim::MAX_DEMONSTRATIONS + 1] {
+        let err = demonstrate(&kitchen, press, count, 0).unwrap_err();
+        assert!(matches!(err, sim::Error::OutOfRange { parameter: "count", .. }), "{err}");
+    }
+}

@@ -122,3 +122,40 @@ fn a_missing_file_names_the_path() {
     let err = Scene::from_yaml_file("/no/such/scene.yaml").unwrap_err();
     assert!(err.to_string().contains("/no/such/scene.yaml"), "{err}");
 }
+
+/// The error of a scene with `section` (YAML lines) added to a one-block scene.
+fn refused_with(section: &str) -> String {
+    let block = "objects:\n  - { name: a, kind: block, shape: { cylinder: { radius: 0.05, height: 0.1 } }, at: [0.6, 0.0] }\n";
+    let text = format!("name: t\n{section}\n{block}");
+    let text = if section.starts_with("table:") {
+        text
+    } else {
+        format!("table: {{ top: 0.0, min: [0.2, -0.5], max: [1.0, 0.5] }}\n{text}")
+    };
+    Scene::from_yaml_str(&text, "t.yaml").unwrap_err().to_string()
+}
+
+#[test]
+fn non_finite_positions_are_errors() {
+    // Issue 14: NaN passed these checks; an infinite start region panicked the demonstrator.
+    let err = refused_with("robot: { start: [0.3, .nan, 0.3] }");
+    assert!(err.contains("robot.start"), "{err}");
+    let err = refused_with("robot: { shoulder: [.nan, 0.0, 0.3] }");
+    assert!(err.contains("robot.shoulder"), "{err}");
+    let err = refused_with("table: { top: .nan, min: [0.2, -0.5], max: [1.0, 0.5] }");
+    assert!(err.contains("table.top"), "{err}");
+    let err = refused_with("start_region: { min: [-.inf, -0.2, 0.2], max: [0.6, 0.2, 0.4] }");
+    assert!(err.contains("start_region.min"), "{err}");
+    let err = refused_with("start_region: { min: [-1e308, -0.2, 0.2], max: [1e308, 0.2, 0.4] }");
+    assert!(err.contains("too wide"), "{err}");
+}
+
+#[test]
+fn the_time_step_is_bounded() {
+    for step in ["1e-6", "1e9"] {
+        let err = refused_with(&format!("time_step: {step}"));
+        assert!(err.contains("time_step") && err.contains("outside [0.0001, 1]"), "{err}");
+    }
+    let text = format!("{HEAD}time_step: 0.001\nobjects: []\n");
+    assert_eq!(Scene::from_yaml_str(&text, "t.yaml").unwrap().time_step(), 0.001);
+}

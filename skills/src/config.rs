@@ -7,6 +7,18 @@ use crate::diffeomorphism::FitConfig;
 use crate::network::{FIRST_STATE, MAX_CARD};
 use crate::structure::{Score, Structure};
 
+/// The most waypoints per demonstration ([`SkillConfig::waypoints`]).
+pub const MAX_WAYPOINTS: usize = 1000;
+/// The largest neighbour-fallback radius, in relation bins ([`SkillConfig::neighbours`]): 8 bins
+/// already span the whole orientation circle of the default 16.
+pub const MAX_NEIGHBOURS: u16 = 16;
+/// The most extra counts of the demonstrated move ([`SkillConfig::demo_move_weight`]).
+pub const MAX_DEMO_MOVE_WEIGHT: u32 = 100;
+/// The longest vicinity side Q and fine radius, metres (twice the relation range).
+pub const MAX_LENGTH: f64 = 2.0;
+/// The largest Dirichlet pseudo-count α ([`SkillConfig::prior`]).
+pub const MAX_PRIOR: f64 = 1e6;
+
 /// The vicinity of one network: P grid values a side of length Q.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct VicinityConfig {
@@ -145,6 +157,7 @@ impl SkillConfig {
         if self.waypoints < 2 {
             return bad(format!("waypoints = {}, expected ≥ 2", self.waypoints));
         }
+        check_upper_bounds(self)?;
         if !(self.prior > 0.0 && self.prior.is_finite()) {
             return bad(format!("prior = {}, expected a finite number > 0", self.prior));
         }
@@ -156,6 +169,40 @@ impl SkillConfig {
         }
         self.fit.validate()
     }
+}
+
+/// The upper bounds that keep learning's time and memory bounded (the lower ones are checked
+/// with the rest of [`SkillConfig::validate`]).
+fn check_upper_bounds(config: &SkillConfig) -> Result<(), Error> {
+    let out_of_range = |parameter: &'static str, value: String, expected: String| {
+        Err(Error::OutOfRange { parameter, value, expected })
+    };
+    if config.waypoints > MAX_WAYPOINTS {
+        let expected = format!("2..={MAX_WAYPOINTS}");
+        return out_of_range("waypoints", config.waypoints.to_string(), expected);
+    }
+    if config.neighbours > MAX_NEIGHBOURS {
+        let expected = format!("0..={MAX_NEIGHBOURS}");
+        return out_of_range("neighbours", config.neighbours.to_string(), expected);
+    }
+    if config.demo_move_weight > MAX_DEMO_MOVE_WEIGHT {
+        let expected = format!("0..={MAX_DEMO_MOVE_WEIGHT}");
+        return out_of_range("demo_move_weight", config.demo_move_weight.to_string(), expected);
+    }
+    for (parameter, value) in [
+        ("coarse.side", config.coarse.side),
+        ("fine.side", config.fine.side),
+        ("fine_within", config.fine_within),
+        ("max_distance", config.max_distance),
+    ] {
+        if value > MAX_LENGTH {
+            return out_of_range(parameter, value.to_string(), format!("at most {MAX_LENGTH} m"));
+        }
+    }
+    if config.prior > MAX_PRIOR {
+        return out_of_range("prior", config.prior.to_string(), format!("at most {MAX_PRIOR}"));
+    }
+    Ok(())
 }
 
 /// Builds a [`SkillConfig`]; every setter keeps the others' defaults.

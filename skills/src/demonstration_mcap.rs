@@ -14,6 +14,7 @@ use nalgebra::Vector3;
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
+use crate::mcap_bounds::check_record_sizes;
 use crate::{Demonstration, Error, Sample};
 
 /// Topic of the end-effector poses (`foxglove.PoseInFrame`, frame `base`).
@@ -148,8 +149,8 @@ impl Demonstration {
         let mut metadata = BTreeMap::new();
         metadata.insert("effect".to_owned(), self.effect.clone());
         metadata.insert("format_version".to_owned(), DEMO_FORMAT_VERSION.to_owned());
-        metadata.insert("objects".to_owned(), json_string(&objects));
-        metadata.insert("states".to_owned(), json_string(&self.state_names()));
+        metadata.insert("objects".to_owned(), json_string(&objects, "objects")?);
+        metadata.insert("states".to_owned(), json_string(&self.state_names(), "states")?);
         writer
             .write_metadata(&mcap::records::Metadata { name: METADATA_NAME.to_owned(), metadata })
             .map_err(fail)?;
@@ -166,19 +167,30 @@ impl Demonstration {
                 };
                 writer.write_to_known_channel(&header, &data).map_err(fail)
             };
-            put(ee, json_bytes(&pose_message(ns, &sample.end_effector)))?;
+            let message = |topic: &'static str| move || format!("message {index} on {topic}");
+            put(
+                ee,
+                json_bytes(&pose_message(ns, &sample.end_effector), message(END_EFFECTOR_TOPIC))?,
+            )?;
             put(
                 gripper,
-                json_bytes(&GripperOpenness { timestamp: time(ns), openness: sample.openness }),
+                json_bytes(
+                    &GripperOpenness { timestamp: time(ns), openness: sample.openness },
+                    message(GRIPPER_TOPIC),
+                )?,
             )?;
             for (name, &channel) in objects.iter().zip(&object_channels) {
                 // Validation guarantees every sample names every object of the first sample.
                 let position = sample.objects.get(name).copied().unwrap_or_else(Vector3::zeros);
-                put(channel, json_bytes(&pose_message(ns, &position)))?;
+                let what = || format!("message {index} on {OBJECT_TOPIC_PREFIX}{name}");
+                put(channel, json_bytes(&pose_message(ns, &position), what)?)?;
             }
             put(
                 states,
-                json_bytes(&HighLevelStates { timestamp: time(ns), states: sample.states.clone() }),
+                json_bytes(
+                    &HighLevelStates { timestamp: time(ns), states: sample.states.clone() },
+                    message(STATES_TOPIC),
+                )?,
             )?;
         }
         writer.finish().map_err(fail)?;
@@ -204,6 +216,7 @@ impl Demonstration {
     /// Parses MCAP bytes; `path` names the source in errors.
     pub fn from_mcap_bytes(bytes: &[u8], path: &Path) -> Result<Self, Error> {
         let corrupt = |reason: String| Error::Mcap { path: path.to_owned(), reason };
+        check_record_sizes(bytes, path)?;
         let reader = mcap::read::ChunkFlattener::new_with_options(
             bytes,
             mcap::read::Options::ValidateChunkCrcs.into(),
@@ -398,11 +411,13 @@ fn parse<T: DeserializeOwned>(
     })
 }
 
-fn json_bytes<T: Serialize>(value: &T) -> Vec<u8> {
-    // Plain structs of numbers, strings and BTreeMaps always serialise.
-    serde_json::to_vec(value).unwrap_or_default()
+/// A message's JSON bytes; `what` names it in the error.
+fn json_bytes<T: Serialize>(value: &T, what: impl FnOnce() -> String) -> Result<Vec<u8>, Error> {
+    serde_json::to_vec(value).map_err(|source| Error::Serialise { what: what(), source })
 }
 
-fn json_string(names: &[String]) -> String {
-    serde_json::to_string(names).unwrap_or_default()
+/// A metadata list's JSON text; `key` names it in the error.
+fn json_string(names: &[String], key: &str) -> Result<String, Error> {
+    serde_json::to_string(names)
+        .map_err(|source| Error::Serialise { what: format!("metadata `{key}`"), source })
 }

@@ -19,6 +19,29 @@ pub enum Error {
     #[error("{}: not a valid MCAP file: {reason}", path.display())]
     Mcap { path: PathBuf, reason: String },
 
+    /// A size field of an MCAP record exceeds what the file holds (or may expand to): the file
+    /// is corrupt, and is refused before anything is allocated by that size.
+    #[error(
+        "{}: not a valid MCAP file: record {index} (opcode 0x{opcode:02x}) at byte {offset}: {field} {value} exceeds {limit}",
+        path.display()
+    )]
+    McapRecordSize {
+        /// The file.
+        path: PathBuf,
+        /// The record's index among the file's top-level records, from 0.
+        index: usize,
+        /// The record's opcode.
+        opcode: u8,
+        /// The record's byte offset in the file.
+        offset: u64,
+        /// The size field (`record length`, `chunk uncompressed_size`).
+        field: &'static str,
+        /// Its value.
+        value: u64,
+        /// The most it may be here.
+        limit: u64,
+    },
+
     /// One message of an MCAP demonstration is wrong (bad JSON, wrong fields, misaligned time).
     #[error("{}: message {index} on channel `{channel}`: {reason}", path.display())]
     McapMessage { path: PathBuf, channel: String, index: usize, reason: String },
@@ -62,13 +85,48 @@ pub enum Error {
         objects: Vec<String>,
     },
 
+    /// A parameter (of a skill, an evaluation or a rollout) is outside its documented range.
+    #[error("invalid configuration: `{parameter}` = {value}, expected {expected}")]
+    OutOfRange {
+        /// The parameter's name as the config struct spells it.
+        parameter: &'static str,
+        /// The value given, as written.
+        value: String,
+        /// The range it must lie in.
+        expected: String,
+    },
+
     /// A skill file cannot be parsed or is inconsistent.
     #[error("{}: {reason}", path.display())]
     SkillFile { path: PathBuf, reason: String },
 
+    /// A skill file parses, but a value in it is out of range: the file was edited or corrupted.
+    #[error("{}: `{field}` = {value}, expected {expected}", path.display())]
+    SkillFileValue {
+        /// The skill file.
+        path: PathBuf,
+        /// Where the value is (`demos[1].path_length`).
+        field: String,
+        /// The value found.
+        value: String,
+        /// What it must be.
+        expected: &'static str,
+    },
+
     /// A skill file was written in another format version.
     #[error("{}: skill file format version {found}, this build reads version {expected}", path.display())]
     SkillVersion { path: PathBuf, found: u32, expected: u32 },
+
+    /// A value could not be serialised to JSON (a skill file or an MCAP message); nothing was
+    /// written.
+    #[error("cannot serialise {what} to JSON: {source}")]
+    Serialise {
+        /// What was being serialised (`skill file`, `message on /gripper`, ...).
+        what: String,
+        /// serde_json's reason.
+        #[source]
+        source: serde_json::Error,
+    },
 
     /// A skill's recorded demonstration hashes do not match the demonstrations it is checked
     /// against.

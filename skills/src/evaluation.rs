@@ -29,6 +29,36 @@ pub struct EvalConfig {
     pub replay: bool,
 }
 
+/// The most rollouts per effect ([`EvalConfig::starts`]).
+pub const MAX_EVAL_STARTS: usize = 10_000;
+/// The widest start spread, metres ([`EvalConfig::spread`]): twice the relation range.
+pub const MAX_SPREAD: f64 = 1.0;
+
+impl EvalConfig {
+    /// Checks the ranges: 1 ≤ `starts` ≤ [`MAX_EVAL_STARTS`], 0 ≤ `spread` ≤ [`MAX_SPREAD`] m,
+    /// and the rollout's ([`RolloutConfig::validate`]).
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] naming the parameter.
+    pub fn validate(&self) -> Result<(), Error> {
+        if !(1..=MAX_EVAL_STARTS).contains(&self.starts) {
+            return Err(Error::OutOfRange {
+                parameter: "starts",
+                value: self.starts.to_string(),
+                expected: format!("1..={MAX_EVAL_STARTS}"),
+            });
+        }
+        if !(0.0..=MAX_SPREAD).contains(&self.spread) {
+            return Err(Error::OutOfRange {
+                parameter: "spread",
+                value: self.spread.to_string(),
+                expected: format!("a length in [0, {MAX_SPREAD}] m"),
+            });
+        }
+        self.rollout.validate()
+    }
+}
+
 impl Default for EvalConfig {
     fn default() -> Self {
         Self { starts: 100, seed: 0, spread: 0.10, rollout: RolloutConfig::default(), replay: true }
@@ -112,12 +142,11 @@ pub fn rmse_to_polyline(path: &[Vector3<f64>], reference: &[Vector3<f64>]) -> f6
 /// Runs `config.starts` rollouts for each effect of the skill, each from a demonstrated start
 /// (taken in turn) displaced within ±spread, the reference object at the origin, replaying that
 /// demonstration's events unless `config.replay` is false.
+///
+/// # Errors
+/// A parameter out of range ([`EvalConfig::validate`]).
 pub fn evaluate(skill: &Skill, config: &EvalConfig) -> Result<Vec<EvalReport>, Error> {
-    if !(config.spread >= 0.0 && config.spread.is_finite()) {
-        return Err(Error::Config {
-            reason: format!("spread {} m, expected a finite length ≥ 0", config.spread),
-        });
-    }
+    config.validate()?;
     let mut rng = ChaCha8Rng::seed_from_u64(config.seed);
     let mut reports = Vec::new();
     for effect in skill.effects() {

@@ -6,6 +6,27 @@
 //! vicinities, the diffeomorphic field's directions) -> the CPDs of a coarse and a fine network
 //! -> a [`Skill`] whose [`Skill::next_movement`] answers an [`Observation`] with a [`Movement`]
 //! or a [`Stall`]. [`rollout`] runs a skill in a closed loop over a free-space point model.
+//!
+//! Learn a skill from three synthetic reaches and ask it for the first movement:
+//!
+//! ```
+//! use skills::synthetic::{OBJECT, START, reach_demos};
+//! use skills::{Observation, Skill, SkillConfig};
+//!
+//! let demos = reach_demos(3, 7, "reached");
+//! let config = SkillConfig::builder("croissant").states(["grasped"]).build()?;
+//! let skill = Skill::learn(&demos, &config)?;
+//! let observation = Observation {
+//!     end_effector: START,
+//!     reference: OBJECT,
+//!     openness: 100.0,
+//!     states: [("grasped".to_owned(), "false".to_owned())].into_iter().collect(),
+//! };
+//! let movement = skill.next_movement(&observation, "reached").expect("a demonstrated start");
+//! // The first move heads towards the object.
+//! assert!((START + movement.displacement - OBJECT).norm() < (START - OBJECT).norm());
+//! # Ok::<(), skills::Error>(())
+//! ```
 
 mod augmentation;
 mod config;
@@ -18,6 +39,7 @@ mod diffeomorphism;
 mod discretisation;
 mod error;
 mod evaluation;
+mod mcap_bounds;
 mod network;
 mod rollout;
 mod skill;
@@ -28,7 +50,10 @@ pub mod synthetic;
 mod translation;
 
 pub use augmentation::{GRIPPER_STATE, OPEN_THRESHOLD};
-pub use config::{SkillConfig, SkillConfigBuilder, VicinityConfig};
+pub use config::{
+    MAX_DEMO_MOVE_WEIGHT, MAX_LENGTH, MAX_NEIGHBOURS, MAX_PRIOR, MAX_WAYPOINTS, SkillConfig,
+    SkillConfigBuilder, VicinityConfig,
+};
 pub use config_from_demos::{recorded_states, reference_object};
 pub use demo_event::{ALONG, DemoEvent, MOVED};
 pub use demonstration::{Demonstration, Sample};
@@ -39,9 +64,14 @@ pub use demonstration_mcap::{
 pub use diffeomorphism::{Diffeomorphism, FitConfig, FitReport, Rollout, SourceTiming};
 pub use discretisation::{Bins, Spherical};
 pub use error::Error;
-pub use evaluation::{EvalConfig, EvalReport, Summary, evaluate, rmse_to_polyline};
+pub use evaluation::{
+    EvalConfig, EvalReport, MAX_EVAL_STARTS, MAX_SPREAD, Summary, evaluate, rmse_to_polyline,
+};
 pub use network::{CHILD_NAMES, Network, NetworkKind, Variable};
-pub use rollout::{Perturbation, RolloutConfig, RolloutEnd, RolloutReport, rollout};
+pub use rollout::{
+    MAX_ROLLOUT_MOVES, MAX_TOLERANCE, Perturbation, RolloutConfig, RolloutEnd, RolloutReport,
+    rollout,
+};
 pub use skill::{DemoSummary, Movement, Observation, Skill, Stall};
 pub use skill_file::{SKILL_FORMAT, SKILL_FORMAT_VERSION};
 pub use skill_summary::{ChildSummary, NetworkSummary, SkillSummary};

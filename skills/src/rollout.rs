@@ -65,6 +65,58 @@ pub struct RolloutConfig {
     pub object_tolerance: f64,
 }
 
+/// The most moves of one rollout ([`RolloutConfig::max_moves`]).
+pub const MAX_ROLLOUT_MOVES: usize = 10_000;
+/// The widest rollout tolerance, metres ([`RolloutConfig::tolerance`] and the others).
+pub const MAX_TOLERANCE: f64 = 1.0;
+
+impl RolloutConfig {
+    /// Checks the ranges: `tolerance` in (0, [`MAX_TOLERANCE`]] m, the switch and object
+    /// tolerances in [0, [`MAX_TOLERANCE`]] m, `max_moves` ≤ [`MAX_ROLLOUT_MOVES`].
+    ///
+    /// # Errors
+    /// [`Error::Config`] for a bad tolerance (as before bounds were added), [`Error::OutOfRange`]
+    /// for one beyond its bound or too many moves.
+    pub fn validate(&self) -> Result<(), Error> {
+        if !(self.tolerance > 0.0 && self.tolerance.is_finite()) {
+            return Err(Error::Config {
+                reason: format!("rollout tolerance {}, expected a length > 0", self.tolerance),
+            });
+        }
+        for (name, value) in [
+            ("switch tolerance", self.switch_tolerance),
+            ("object tolerance", self.object_tolerance),
+        ] {
+            if !(value >= 0.0 && value.is_finite()) {
+                return Err(Error::Config {
+                    reason: format!("rollout {name} {value}, expected a finite length ≥ 0"),
+                });
+            }
+        }
+        for (parameter, value) in [
+            ("tolerance", self.tolerance),
+            ("switch_tolerance", self.switch_tolerance),
+            ("object_tolerance", self.object_tolerance),
+        ] {
+            if value > MAX_TOLERANCE {
+                return Err(Error::OutOfRange {
+                    parameter,
+                    value: value.to_string(),
+                    expected: format!("at most {MAX_TOLERANCE} m"),
+                });
+            }
+        }
+        if self.max_moves > MAX_ROLLOUT_MOVES {
+            return Err(Error::OutOfRange {
+                parameter: "max_moves",
+                value: self.max_moves.to_string(),
+                expected: format!("0..={MAX_ROLLOUT_MOVES}"),
+            });
+        }
+        Ok(())
+    }
+}
+
 impl Default for RolloutConfig {
     fn default() -> Self {
         Self {
@@ -143,8 +195,8 @@ impl RolloutReport {
 /// module documentation), the move limit, or a stall.
 ///
 /// # Errors
-/// The skill has no demonstration of `effect`, the tolerance is not a finite number > 0, or a
-/// switch or object tolerance is not a finite number ≥ 0.
+/// The skill has no demonstration of `effect`, or a parameter is out of range
+/// ([`RolloutConfig::validate`]).
 pub fn rollout(
     skill: &Skill,
     start: Vector3<f64>,
@@ -152,26 +204,12 @@ pub fn rollout(
     effect: &str,
     config: &RolloutConfig,
 ) -> Result<RolloutReport, Error> {
-    if !(config.tolerance > 0.0 && config.tolerance.is_finite()) {
-        return Err(Error::Config {
-            reason: format!("rollout tolerance {}, expected a length > 0", config.tolerance),
-        });
-    }
+    config.validate()?;
     let Some(target) = skill.end_relation(effect) else {
         return Err(Error::Config {
             reason: format!("the skill has no demonstration of `{effect}`"),
         });
     };
-    for (name, value) in [
-        ("switch tolerance", config.switch_tolerance),
-        ("object tolerance", config.object_tolerance),
-    ] {
-        if !(value >= 0.0 && value.is_finite()) {
-            return Err(Error::Config {
-                reason: format!("rollout {name} {value}, expected a finite length ≥ 0"),
-            });
-        }
-    }
     let (required, demonstrated) = requirements(&config.events);
     let mut observation = Observation {
         end_effector: start,

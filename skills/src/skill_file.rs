@@ -5,8 +5,10 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
+use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
+use crate::demo_event::DemoEvent;
 use crate::discretisation::Bins;
 use crate::network::{CHILD_NAMES, Cpd, Network, NetworkKind, Variable};
 use crate::skill::{DemoSummary, end_relations, variables};
@@ -69,7 +71,11 @@ struct RowFile {
 
 impl Skill {
     /// The skill file's JSON text (deterministic: the same skill gives the same bytes).
-    pub fn to_json(&self) -> String {
+    ///
+    /// # Errors
+    /// [`Error::Serialise`] if serde_json refuses a value (never seen with plain data; the
+    /// error keeps an empty file from being written in its place).
+    pub fn to_json(&self) -> Result<String, Error> {
         let states = self
             .config
             .states
@@ -91,8 +97,8 @@ impl Skill {
             contexts: self.context_files(),
             networks,
         };
-        // Plain data of strings, numbers, vectors and BTreeMaps always serialises.
-        serde_json::to_string_pretty(&file).unwrap_or_default()
+        serde_json::to_string_pretty(&file)
+            .map_err(|source| Error::Serialise { what: "skill file".to_owned(), source })
     }
 
     fn context_files(&self) -> Vec<ContextFile> {
@@ -114,7 +120,7 @@ impl Skill {
     /// Writes the skill file.
     pub fn save(&self, path: impl AsRef<Path>) -> Result<(), Error> {
         let path = path.as_ref();
-        std::fs::write(path, self.to_json())
+        std::fs::write(path, self.to_json()?)
             .map_err(|source| Error::Io { path: path.to_owned(), source })
     }
 
@@ -153,6 +159,14 @@ impl Skill {
         let vocabulary: Vec<Vec<String>> = file.states.into_iter().map(|v| v.values).collect();
         if vocabulary.iter().any(Vec::is_empty) || file.effects.is_empty() {
             return Err(bad("an effect list or a state's value list is empty".to_owned()));
+        }
+        for (k, demo) in file.demos.iter().enumerate() {
+            check_demo_summary(demo).map_err(|(name, value, expected)| Error::SkillFileValue {
+                path: path.to_owned(),
+                field: format!("demos[{k}].{name}"),
+                value,
+                expected,
+            })?;
         }
         let product: usize = vocabulary.iter().map(Vec::len).product();
         let mut contexts = vec![false; file.effects.len() * product];
@@ -208,6 +222,33 @@ impl Skill {
             ends,
         })
     }
+}
+
+/// The first value of a demonstration summary out of range: (field, value, expected).
+fn check_demo_summary(demo: &DemoSummary) -> Result<(), (&'static str, String, &'static str)> {
+    if !(demo.path_length >= 0.0 && demo.path_length.is_finite()) {
+        return Err(("path_length", demo.path_length.to_string(), "a finite length ≥ 0"));
+    }
+    if !(0.0..=100.0).contains(&demo.start_openness) {
+        return Err(("start_openness", demo.start_openness.to_string(), "a number in [0, 100]"));
+    }
+    if demo.relation_path.is_empty() {
+        return Err(("relation_path", "[]".to_owned(), "at least one point"));
+    }
+    if let Some(p) = demo.relation_path.iter().find(|p| !p.iter().all(|x| x.is_finite())) {
+        return Err(("relation_path", format!("{:?}", p.as_slice()), "finite points"));
+    }
+    let finite = |v: &Vector3<f64>| v.iter().all(|x| x.is_finite());
+    for event in &demo.events {
+        let vector = match event {
+            DemoEvent::States { relation, .. } | DemoEvent::CarryStart { relation, .. } => relation,
+            DemoEvent::CarryEnd { displacement } => displacement,
+        };
+        if !finite(vector) {
+            return Err(("events", format!("{:?}", vector.as_slice()), "finite vectors"));
+        }
+    }
+    Ok(())
 }
 
 fn network_file(network: &Network) -> NetworkFile {
@@ -303,8 +344,22 @@ fn load_network(
                 }
                 assignment[p] = v;
             }
+            if row.counts.iter().all(|&n| n == 0) {
+                return Err(format!(
+                    "CPD `{}` row {r}: every count is 0 (the file lists only rows with data)",
+                    cpd_file.child
+                ));
+            }
             let config_index = cpd.config(&assignment);
             cpd.counts[config_index * card..(config_index + 1) * card].copy_from_slice(&row.counts);
+        }
+        // Every block is counted once into each CPD: the counts sum to `blocks` exactly.
+        let total: u64 = cpd.counts.iter().map(|&n| u64::from(n)).sum();
+        if total != file.blocks as u64 {
+            return Err(format!(
+                "CPD `{}`: the counts sum to {total}, expected `blocks` = {}",
+                cpd_file.child, file.blocks
+            ));
         }
         cpd.refresh();
         cpds.push(cpd);

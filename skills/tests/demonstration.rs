@@ -82,7 +82,8 @@ fn corrupt_and_truncated_mcap_are_refused_with_the_file() {
     let truncated = dir.path().join("truncated.mcap");
     std::fs::write(&truncated, &bytes[..bytes.len() / 2]).expect("write");
     let err = Demonstration::read_mcap(&truncated).expect_err("truncated");
-    assert!(matches!(err, Error::Mcap { .. }), "{err}");
+    // The cut record runs past the end: refused by the size scan before the reader.
+    assert!(matches!(err, Error::McapRecordSize { field: "record length", .. }), "{err}");
     assert!(err.to_string().contains("truncated.mcap"), "{err}");
 
     let garbage = dir.path().join("garbage.mcap");

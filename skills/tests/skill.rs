@@ -146,7 +146,11 @@ fn save_load_gives_identical_inference() {
     let path = dir.path().join("reach.skill.json");
     skill.save(&path).expect("save");
     let loaded = Skill::load(&path).expect("load");
-    assert_eq!(loaded.to_json(), skill.to_json(), "same file after a round trip");
+    assert_eq!(
+        loaded.to_json().expect("json"),
+        skill.to_json().expect("json"),
+        "same file after a round trip"
+    );
     loaded.check_demos(&demos).expect("same demos");
     let mut rng = ChaCha8Rng::seed_from_u64(5);
     for _ in 0..500 {
@@ -169,14 +173,14 @@ fn save_load_gives_identical_inference() {
     }
     // Learning is deterministic: the same demos give the same file.
     let (again, _) = reach_skill();
-    assert_eq!(again.to_json(), skill.to_json());
+    assert_eq!(again.to_json().expect("json"), skill.to_json().expect("json"));
 }
 
 #[test]
 fn skill_file_errors_are_clear() {
     let (skill, demos) = reach_skill();
     let dir = tempfile::tempdir().expect("tempdir");
-    let json = skill.to_json();
+    let json = skill.to_json().expect("json");
     let path = dir.path().join("v1.json");
     std::fs::write(&path, json.replacen("\"format_version\": 2", "\"format_version\": 1", 1))
         .expect("write");

@@ -17,7 +17,7 @@ pub struct DemoArgs {
     /// A domain folder: the scene defaults to DIR/scene.yaml and the output to DIR/demos/SKILL.
     #[arg(long, value_name = "DIR")]
     pub domain: Option<PathBuf>,
-    /// How many demonstrations to record.
+    /// How many demonstrations to record (1 to 1000, `sim::MAX_DEMONSTRATIONS`).
     #[arg(short = 'n', long = "count", default_value_t = 3, value_name = "K")]
     pub count: usize,
     /// Seed of the teacher's variation and of the sensor noise.
@@ -53,9 +53,6 @@ impl DemoArgs {
             (None, Some(domain)) => domain.join("demos").join(skill.name()),
             (None, None) => return Err(Failure::config("give the output folder with -o DIR")),
         };
-        if self.count == 0 {
-            return Err(Failure::config("-n must be at least 1"));
-        }
         Ok(DemoConfig { skill, scene, count: self.count, seed: self.seed, output })
     }
 }
@@ -70,6 +67,7 @@ pub fn run(args: DemoArgs) -> CommandResult {
         sim::demonstrate(&scene, config.skill, config.count, config.seed).map_err(|e| match e {
             // The skill needs objects the scene lacks: the flags do not fit together.
             sim::Error::Demonstrator { .. } => Failure::config(e),
+            sim::Error::OutOfRange { .. } => Failure::config(format!("-n: {e}")),
             other => Failure::new(Exit::Internal, miette::miette!("{other}")),
         })?;
     std::fs::create_dir_all(&config.output)

@@ -64,38 +64,39 @@ pub struct LearnArgs {
     /// The effect label of CSV files that carry no `# effect:` line.
     #[arg(long, value_name = "LABEL")]
     pub effect: Option<String>,
-    /// Waypoints per demonstration.
+    /// Waypoints per demonstration (2 to 1000, `skills::MAX_WAYPOINTS`).
     #[arg(long, default_value_t = 10)]
     pub waypoints: usize,
-    /// The coarse vicinity: P grid values a side.
+    /// The coarse vicinity: P grid values a side (2 to 64).
     #[arg(long, default_value_t = 8, value_name = "P")]
     pub coarse_positions: usize,
-    /// The coarse vicinity's side Q, metres.
+    /// The coarse vicinity's side Q, metres (at most 2).
     #[arg(long, default_value_t = 0.40, value_name = "Q")]
     pub coarse_side: f64,
-    /// The fine vicinity: P grid values a side.
+    /// The fine vicinity: P grid values a side (2 to 64).
     #[arg(long, default_value_t = 7, value_name = "P")]
     pub fine_positions: usize,
-    /// The fine vicinity's side Q, metres.
+    /// The fine vicinity's side Q, metres (at most 2).
     #[arg(long, default_value_t = 0.20, value_name = "Q")]
     pub fine_side: f64,
-    /// Use the fine network within this distance of the reference object, metres.
+    /// Use the fine network within this distance of the reference object, metres (at most 2).
     #[arg(long, default_value_t = 0.10, value_name = "METRES")]
     pub fine_within: f64,
-    /// Movement length bins over one grid spacing.
+    /// Movement length bins over one grid spacing (1 to 64).
     #[arg(long, default_value_t = 4, value_name = "N")]
     pub move_distance_bins: usize,
-    /// The largest neighbour-fallback radius, in relation bins.
+    /// The largest neighbour-fallback radius, in relation bins (0 to 16,
+    /// `skills::MAX_NEIGHBOURS`).
     #[arg(long, default_value_t = 2, value_name = "N")]
     pub neighbours: u16,
-    /// The Dirichlet pseudo-count per CPD cell (1 = Laplace).
+    /// The Dirichlet pseudo-count per CPD cell (1 = Laplace; > 0, at most 1e6).
     #[arg(long, default_value_t = 1.0, value_name = "ALPHA")]
     pub prior: f64,
     /// Let inferred moves carry the end-effector past the demonstrated end relation.
     #[arg(long)]
     pub no_clamp: bool,
     /// Count the demonstrated move at each waypoint this many extra times (an ablation; the
-    /// authors tried 3).
+    /// authors tried 3; at most 100, `skills::MAX_DEMO_MOVE_WEIGHT`).
     #[arg(long, default_value_t = 0, value_name = "N")]
     pub demo_move_weight: u32,
 }
@@ -236,6 +237,7 @@ pub(crate) fn skill_failure(error: skills::Error) -> Failure {
     let code = match &error {
         skills::Error::SkillVersion { .. } => Exit::Unsupported,
         skills::Error::Config { .. }
+        | skills::Error::OutOfRange { .. }
         | skills::Error::NoReferenceObject
         | skills::Error::AmbiguousReference { .. } => Exit::Config,
         _ => Exit::Input,

@@ -26,27 +26,28 @@ pub enum SkillCommand {
 pub struct EvalArgs {
     /// The skill file.
     pub skill: PathBuf,
-    /// Rollouts per effect.
+    /// Rollouts per effect (1 to 10,000, `skills::MAX_EVAL_STARTS`).
     #[arg(long, default_value_t = 100)]
     pub starts: usize,
     /// Seed of the start perturbations.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// Starts are demonstrated starts displaced within ±SPREAD metres on each axis.
+    /// Starts are demonstrated starts displaced within ±SPREAD metres on each axis (0 to 1).
     #[arg(long, default_value_t = 0.10, value_name = "METRES")]
     pub spread: f64,
-    /// A rollout succeeds within this distance of the demonstrated end relation, metres.
+    /// A rollout succeeds within this distance of the demonstrated end relation, metres (at
+    /// most 1).
     #[arg(long, default_value_t = 0.01, value_name = "METRES")]
     pub tolerance: f64,
-    /// The most moves per rollout.
+    /// The most moves per rollout (at most 10,000, `skills::MAX_ROLLOUT_MOVES`).
     #[arg(long, default_value_t = 60)]
     pub max_moves: usize,
     /// A replayed state switch or carry start fires within this distance of the relation
-    /// where the demonstration had it, metres.
+    /// where the demonstration had it, metres (0 to 1).
     #[arg(long, default_value_t = 0.02, value_name = "METRES")]
     pub switch_tolerance: f64,
     /// A replayed carry ends, and its effect counts as reached, within this distance of the
-    /// demonstrated displacement of the reference object, metres.
+    /// demonstrated displacement of the reference object, metres (0 to 1).
     #[arg(long, default_value_t = 0.02, value_name = "METRES")]
     pub object_tolerance: f64,
     /// Hold the high-level states and the reference object fixed instead of replaying each

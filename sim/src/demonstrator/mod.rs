@@ -72,6 +72,10 @@ use expected_effect::ExpectedEffect;
 use recorder::Recorder;
 use teacher::{Move, Teacher, perform};
 
+/// The most demonstrations one call of [`demonstrate`] records (a skill learns from a few; the
+/// shipped ones have 4 to 12).
+pub const MAX_DEMONSTRATIONS: usize = 1000;
+
 /// The object name under which every sample records the skill's reference object.
 pub const TARGET: &str = "target";
 
@@ -94,14 +98,22 @@ pub struct Recording {
 /// produced its effect in the world.
 ///
 /// # Errors
-/// A scene that lacks what the skill needs ([`Error::Demonstrator`]), a demonstration without
-/// its effect ([`Error::DemonstrationFailed`]).
+/// `count` outside 1..=[`MAX_DEMONSTRATIONS`] ([`Error::OutOfRange`]), a scene that lacks what
+/// the skill needs ([`Error::Demonstrator`]), a demonstration without its effect
+/// ([`Error::DemonstrationFailed`]).
 pub fn demonstrate(
     scene: &Scene,
     skill: DemoSkill,
     count: usize,
     seed: u64,
 ) -> Result<Vec<Recording>, Error> {
+    if !(1..=MAX_DEMONSTRATIONS).contains(&count) {
+        return Err(Error::OutOfRange {
+            parameter: "count",
+            value: count.to_string(),
+            expected: format!("1..={MAX_DEMONSTRATIONS} demonstrations"),
+        });
+    }
     (0..count).map(|index| demonstrate_one(scene, skill, index, seed)).collect()
 }
 
