@@ -9,11 +9,14 @@ use serde::{Deserialize, Serialize};
 /// Non-finite values are ignored (no movement, openness unchanged).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Command {
+    /// The end-effector displacement wanted this step, metres (clipped by the reach rule).
     pub displacement: Vector3<f64>,
+    /// The gripper openness to drive to, 0 closed … 100 open.
     pub openness: f64,
 }
 
 impl Command {
+    /// A command to move by `displacement` with the gripper driven to `openness`.
     pub fn new(displacement: Vector3<f64>, openness: f64) -> Self {
         Self { displacement, openness }
     }

@@ -10,38 +10,98 @@ pub enum Error {
     /// A file could not be read or written.
     #[error("{}: {source}", path.display())]
     Io {
+        /// The file.
         path: PathBuf,
+        /// The operating system's error.
         #[source]
         source: std::io::Error,
     },
 
     /// The YAML does not parse, or does not have the expected fields (unknown key, wrong type).
     #[error("{origin}:{line}:{column}: {message}")]
-    Yaml { origin: String, line: usize, column: usize, message: String },
+    Yaml {
+        /// The scene or schedule file (or the name given to inline text).
+        origin: String,
+        /// The line, from 1.
+        line: usize,
+        /// The column, from 1.
+        column: usize,
+        /// What is wrong.
+        message: String,
+    },
 
     /// A value of an object (or of the scene, when `object` is empty) is impossible.
     #[error("{origin}:{line}: {}{message}", object_prefix(object))]
-    InvalidValue { origin: String, line: usize, object: String, message: String },
+    InvalidValue {
+        /// The scene or schedule file (or the name given to inline text).
+        origin: String,
+        /// The line, from 1 (0: the scene as a whole).
+        line: usize,
+        /// The object's name (empty: the scene's own values).
+        object: String,
+        /// What is wrong.
+        message: String,
+    },
 
     /// A name refers to an object the scene does not have.
     #[error(
         "{origin}:{line}: {referrer} refers to `{name}`, which the scene does not have (it has: {known})"
     )]
-    UnknownObject { origin: String, line: usize, referrer: String, name: String, known: String },
+    UnknownObject {
+        /// The scene or schedule file (or the name given to inline text).
+        origin: String,
+        /// The line, from 1.
+        line: usize,
+        /// What refers to it.
+        referrer: String,
+        /// The name not found.
+        name: String,
+        /// The names there are, comma separated.
+        known: String,
+    },
 
     /// Two objects occupy the same space.
     #[error("{origin}:{line}: object `{first}` overlaps object `{second}` (line {second_line})")]
-    Overlap { origin: String, line: usize, first: String, second: String, second_line: usize },
+    Overlap {
+        /// The scene or schedule file (or the name given to inline text).
+        origin: String,
+        /// The line, from 1.
+        line: usize,
+        /// The first object.
+        first: String,
+        /// The object it overlaps.
+        second: String,
+        /// The second object's line.
+        second_line: usize,
+    },
 
     /// An object the robot must reach lies beyond the arm's reach.
     #[error(
         "{origin}:{line}: object `{object}` is {distance:.3} m from the shoulder, beyond the arm's reach of {reach:.3} m"
     )]
-    OutOfReach { origin: String, line: usize, object: String, distance: f64, reach: f64 },
+    OutOfReach {
+        /// The scene or schedule file (or the name given to inline text).
+        origin: String,
+        /// The line, from 1.
+        line: usize,
+        /// The object's name (empty: the scene's own values).
+        object: String,
+        /// Its distance from the shoulder, metres.
+        distance: f64,
+        /// The arm's reach, metres.
+        reach: f64,
+    },
 
     /// A named perturbation schedule or demonstrated skill that does not exist.
     #[error("no {what} named `{name}` (known: {known})")]
-    UnknownName { what: &'static str, name: String, known: String },
+    UnknownName {
+        /// What kind of name (`perturbation schedule`, `demonstrable skill`).
+        what: &'static str,
+        /// The name given.
+        name: String,
+        /// The names there are, comma separated.
+        known: String,
+    },
 
     /// A parameter given to the crate (not read from a file) is outside its documented range.
     #[error("{parameter} = {value}, expected {expected}")]
@@ -56,12 +116,26 @@ pub enum Error {
 
     /// The scene lacks what a demonstration needs.
     #[error("cannot demonstrate `{skill}` in scene `{scene}`: {reason}")]
-    Demonstrator { skill: String, scene: String, reason: String },
+    Demonstrator {
+        /// The skill.
+        skill: String,
+        /// The scene's name.
+        scene: String,
+        /// What is wrong.
+        reason: String,
+    },
 
     /// A recorded demonstration failed to produce its effect in the world (a bug in the teacher or
     /// a scene the teacher cannot handle).
     #[error("demonstration {index} of `{skill}` did not produce its effect: {reason}")]
-    DemonstrationFailed { skill: String, index: usize, reason: String },
+    DemonstrationFailed {
+        /// The skill.
+        skill: String,
+        /// The demonstration's index.
+        index: usize,
+        /// What is wrong.
+        reason: String,
+    },
 
     /// The skills crate refused the recorded demonstration or could not write it.
     #[error(transparent)]

@@ -10,23 +10,59 @@ use crate::perturbation::Perturbation;
 #[serde(rename_all = "snake_case")]
 pub enum Event {
     /// Rule grasp: the closing gripper took hold of this food.
-    Attached { object: ObjectId },
+    Attached {
+        /// The object.
+        object: ObjectId,
+    },
     /// Rule grasp: the gripper closed with no food within the grasp tolerance.
     ClosedOnNothing,
     /// Rule release: the opening gripper let go of the object, which came to rest on `onto`.
-    Released { object: ObjectId, onto: Support },
+    Released {
+        /// The object.
+        object: ObjectId,
+        /// What it came to rest on.
+        onto: Support,
+    },
     /// Rule push: an object was knocked from one support to another (off a stove, out of place).
-    Displaced { object: ObjectId, from: Support, to: Support },
+    Displaced {
+        /// The object.
+        object: ObjectId,
+        /// Where it was.
+        from: Support,
+        /// Where it is now.
+        to: Support,
+    },
     /// Rule press: the end-effector pushed the button down.
-    ButtonPressed { button: ObjectId },
+    ButtonPressed {
+        /// The button.
+        button: ObjectId,
+    },
     /// Rule press: the end-effector let the button come back up.
-    ButtonReleased { button: ObjectId },
+    ButtonReleased {
+        /// The button.
+        button: ObjectId,
+    },
     /// Rule press (or a perturbation): a stove was switched.
-    StoveSwitched { stove: ObjectId, lit: bool },
+    StoveSwitched {
+        /// The stove.
+        stove: ObjectId,
+        /// Whether it is lit now.
+        lit: bool,
+    },
     /// Rule heat: a food's temperature level changed.
-    TemperatureChanged { object: ObjectId, from: Temperature, to: Temperature },
+    TemperatureChanged {
+        /// The object.
+        object: ObjectId,
+        /// Its temperature before.
+        from: Temperature,
+        /// Its temperature now.
+        to: Temperature,
+    },
     /// A perturbation was applied (from a schedule or [`crate::World::apply`]).
-    Perturbed { perturbation: Perturbation },
+    Perturbed {
+        /// The perturbation applied.
+        perturbation: Perturbation,
+    },
 }
 
 impl Event {

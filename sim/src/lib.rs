@@ -36,6 +36,8 @@
 //! # Ok::<(), sim::Error>(())
 //! ```
 
+#![warn(missing_docs)]
+
 mod command;
 mod demonstrator;
 mod end_effector;

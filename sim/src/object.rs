@@ -62,8 +62,11 @@ impl Kind {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Temperature {
+    /// Not heated, or cooled down.
     Cold,
+    /// Heated for `warm_after` seconds.
     Warm,
+    /// Heated for `hot_after` seconds more.
     Hot,
 }
 
@@ -142,10 +145,12 @@ impl Object {
         &self.name
     }
 
+    /// What kind of object it is.
     pub fn kind(&self) -> Kind {
         self.kind
     }
 
+    /// Its shape.
     pub fn shape(&self) -> &Shape {
         &self.shape
     }

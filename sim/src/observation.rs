@@ -26,13 +26,17 @@ pub struct Observation {
 /// One object as sensed.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ObjectObservation {
+    /// The object's id.
     pub id: ObjectId,
+    /// Its name.
     pub name: Arc<str>,
+    /// Its kind.
     pub kind: Kind,
     /// Centre of the object's base with sensor noise, robot base frame, metres.
     pub position: Vector3<f64>,
     /// What it rests on (or [`Support::Gripper`] when held).
     pub support: Support,
+    /// Its attributes (temperature, lit, pressed).
     pub attributes: Attributes,
 }
 
@@ -51,7 +55,9 @@ pub struct Attributes {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(untagged)]
 pub enum AttributeValue {
+    /// A yes/no attribute (lit, pressed).
     Bool(bool),
+    /// A temperature.
     Level(Temperature),
 }
 

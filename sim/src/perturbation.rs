@@ -57,15 +57,34 @@ pub enum Placement {
 #[serde(rename_all = "snake_case")]
 pub enum Perturbation {
     /// Move an object (with what rests on it); a held object is taken out of the gripper.
-    MoveObject { object: ObjectId, to: Placement },
+    MoveObject {
+        /// The object moved.
+        object: ObjectId,
+        /// Where to.
+        to: Placement,
+    },
     /// Push the end-effector by a vector (clipped to the reach and the table), held object along.
-    DisplaceEndEffector { by: Vector3<f64> },
+    DisplaceEndEffector {
+        /// The displacement, metres.
+        by: Vector3<f64>,
+    },
     /// Hold the end-effector and gripper still for this many seconds (the temporal perturbation).
-    HoldEndEffector { seconds: f64 },
+    HoldEndEffector {
+        /// How long, seconds.
+        seconds: f64,
+    },
     /// Switch a stove on or off.
-    SwitchStove { stove: ObjectId, lit: bool },
+    SwitchStove {
+        /// The stove.
+        stove: ObjectId,
+        /// Lit or not.
+        lit: bool,
+    },
     /// Set the standard deviation of the position noise, metres.
-    SetNoise { sigma: f64 },
+    SetNoise {
+        /// The new position noise σ, metres.
+        sigma: f64,
+    },
 }
 
 impl Perturbation {
@@ -101,18 +120,35 @@ impl Perturbation {
 #[serde(rename_all = "snake_case")]
 pub enum Trigger {
     /// At this time (seconds since the world started).
-    At { time: f64 },
+    At {
+        /// Seconds since the world started.
+        time: f64,
+    },
     /// When the phase (action) `phase` has run for `seconds`.
-    PhaseFor { phase: String, seconds: f64 },
+    PhaseFor {
+        /// The phase (action) name.
+        phase: String,
+        /// Seconds into it.
+        seconds: f64,
+    },
     /// When the end-effector is within `within` metres of the object's centre (during `phase`
     /// only, when given).
-    Near { object: ObjectId, within: f64, phase: Option<String> },
+    Near {
+        /// The object.
+        object: ObjectId,
+        /// The distance to its centre, metres.
+        within: f64,
+        /// Only during this phase, if given.
+        phase: Option<String>,
+    },
 }
 
 /// A perturbation and its trigger.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Scheduled {
+    /// When it fires.
     pub trigger: Trigger,
+    /// What it does.
     pub perturbation: Perturbation,
 }
 
@@ -132,6 +168,7 @@ pub struct RandomPerturbations {
     pub count: usize,
     /// They fire at times drawn uniformly in [`start`, `end`] seconds (of the phase, if given).
     pub start: f64,
+    /// The end of that window, seconds.
     pub end: f64,
     /// Measure times from the start of this phase instead of the world's start.
     pub phase: Option<String>,
@@ -157,10 +194,12 @@ impl Schedule {
         self
     }
 
+    /// The entries, in order.
     pub fn entries(&self) -> &[Scheduled] {
         &self.entries
     }
 
+    /// Whether the schedule has no entry.
     pub fn is_empty(&self) -> bool {
         self.entries.is_empty()
     }

@@ -120,7 +120,9 @@ impl Default for Sensing {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct StartRegion {
+    /// The lower corner (x, y, z), metres.
     pub min: [f64; 3],
+    /// The upper corner (x, y, z), metres.
     pub max: [f64; 3],
 }
 
@@ -134,7 +136,9 @@ pub struct Grid {
     pub corner: [f64; 2],
     /// Side of a cell, metres.
     pub cell: f64,
+    /// Rows of cells (along x).
     pub rows: usize,
+    /// Columns of cells (along y).
     pub columns: usize,
 }
 
@@ -257,18 +261,22 @@ impl Scene {
         self.time_step
     }
 
+    /// The table.
     pub fn table(&self) -> &Table {
         &self.table
     }
 
+    /// The arm.
     pub fn robot(&self) -> &Robot {
         &self.robot
     }
 
+    /// The heating times.
     pub fn heat(&self) -> &Heat {
         &self.heat
     }
 
+    /// The sensor noise.
     pub fn sensing(&self) -> &Sensing {
         &self.sensing
     }

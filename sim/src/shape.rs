@@ -14,14 +14,36 @@ use serde::{Deserialize, Serialize};
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum Shape {
     /// An upright cylinder: a stove's plate, the maze cylinder, a cake.
-    Cylinder { radius: f64, height: f64 },
+    Cylinder {
+        /// Radius, metres.
+        radius: f64,
+        /// Height, metres.
+        height: f64,
+    },
     /// An axis-aligned box of full extents `size` = [x, y, z]: a croissant, a wall.
-    Box { size: [f64; 3] },
+    Box {
+        /// Size along x, y, z, metres.
+        size: [f64; 3],
+    },
     /// A disk container with a rim (dish, pan): outer `radius`, rim `height` above its base, rim
     /// `wall` thickness. What lies within `radius - wall` of its axis is inside it.
-    Container { radius: f64, height: f64, wall: f64 },
+    Container {
+        /// Radius, metres.
+        radius: f64,
+        /// Height, metres.
+        height: f64,
+        /// Wall thickness, metres.
+        wall: f64,
+    },
     /// A push button: a cylinder of `radius` and `height` whose top sinks by `travel` when pressed.
-    Button { radius: f64, height: f64, travel: f64 },
+    Button {
+        /// Radius, metres.
+        radius: f64,
+        /// Height, metres.
+        height: f64,
+        /// How far it goes down when pressed, metres.
+        travel: f64,
+    },
 }
 
 /// The outline of a shape on the table plane, relative to the object's position.

@@ -37,13 +37,26 @@ pub const ALONG: f64 = 0.03;
 pub enum DemoEvent {
     /// The conditioning states took these values (those the demonstration records) when the
     /// relation was `relation`.
-    States { relation: Vector3<f64>, states: BTreeMap<String, String> },
+    States {
+        /// The relation Δ = end-effector − reference then, metres.
+        relation: Vector3<f64>,
+        /// The states' new values.
+        states: BTreeMap<String, String>,
+    },
     /// The reference object started to move along with the end-effector at this relation:
     /// pushed (it lay ahead of the end-effector along its displacement, so the end-effector
     /// drove it by contact) or, otherwise, carried (attached, e.g. grasped).
-    CarryStart { relation: Vector3<f64>, pushed: bool },
+    CarryStart {
+        /// The relation Δ = end-effector − reference then, metres.
+        relation: Vector3<f64>,
+        /// Whether it was pushed (else carried).
+        pushed: bool,
+    },
     /// It stopped, displaced by `displacement` from its first position, metres.
-    CarryEnd { displacement: Vector3<f64> },
+    CarryEnd {
+        /// Its displacement from its first position, metres.
+        displacement: Vector3<f64>,
+    },
 }
 
 /// The events of one demonstration, for the reference object `reference` and the conditioning

@@ -10,14 +10,21 @@ pub enum Error {
     /// A file could not be read or written.
     #[error("{}: {source}", path.display())]
     Io {
+        /// The file.
         path: PathBuf,
+        /// The operating system's error.
         #[source]
         source: std::io::Error,
     },
 
     /// The file is not a readable MCAP file (bad magic, truncated, corrupt record or chunk).
     #[error("{}: not a valid MCAP file: {reason}", path.display())]
-    Mcap { path: PathBuf, reason: String },
+    Mcap {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong.
+        reason: String,
+    },
 
     /// A size field of an MCAP record exceeds what the file holds (or may expand to): the file
     /// is corrupt, and is refused before anything is allocated by that size.
@@ -44,35 +51,85 @@ pub enum Error {
 
     /// One message of an MCAP demonstration is wrong (bad JSON, wrong fields, misaligned time).
     #[error("{}: message {index} on channel `{channel}`: {reason}", path.display())]
-    McapMessage { path: PathBuf, channel: String, index: usize, reason: String },
+    McapMessage {
+        /// The file.
+        path: PathBuf,
+        /// The channel's topic.
+        channel: String,
+        /// The message's index on its channel, from 0.
+        index: usize,
+        /// What is wrong.
+        reason: String,
+    },
 
     /// A channel (or the metadata record) a demonstration needs is absent from the MCAP file.
     #[error("{}: missing {what}", path.display())]
-    McapMissing { path: PathBuf, what: String },
+    McapMissing {
+        /// The file.
+        path: PathBuf,
+        /// The channel or metadata record.
+        what: String,
+    },
 
     /// A CSV demonstration has a malformed header or row.
     #[error("{}:{line}: {reason}", path.display())]
-    Csv { path: PathBuf, line: usize, reason: String },
+    Csv {
+        /// The file.
+        path: PathBuf,
+        /// The line, from 1.
+        line: usize,
+        /// What is wrong.
+        reason: String,
+    },
 
     /// A demonstration has fewer than two samples.
     #[error("demonstration {origin}: {count} sample(s); at least 2 are needed")]
-    TooFewSamples { origin: String, count: usize },
+    TooFewSamples {
+        /// The demonstration's origin (its file or name).
+        origin: String,
+        /// Its samples.
+        count: usize,
+    },
 
     /// A sample holds a NaN or infinite value, a negative time or a time before its predecessor.
     #[error("demonstration {origin}: sample {index}: {reason}")]
-    InvalidSample { origin: String, index: usize, reason: String },
+    InvalidSample {
+        /// The demonstration's origin (its file or name).
+        origin: String,
+        /// The sample's index, from 0.
+        index: usize,
+        /// What is wrong.
+        reason: String,
+    },
 
     /// An object (the skill's reference object, or one named in the first sample) is absent.
     #[error("demonstration {origin}: sample {index} has no position for object `{object}`")]
-    MissingObject { origin: String, index: usize, object: String },
+    MissingObject {
+        /// The demonstration's origin (its file or name).
+        origin: String,
+        /// The sample's index, from 0.
+        index: usize,
+        /// The object.
+        object: String,
+    },
 
     /// A high-level state the skill is conditioned on is absent from a sample.
     #[error("demonstration {origin}: sample {index} has no value for high-level state `{state}`")]
-    MissingState { origin: String, index: usize, state: String },
+    MissingState {
+        /// The demonstration's origin (its file or name).
+        origin: String,
+        /// The sample's index, from 0.
+        index: usize,
+        /// The state.
+        state: String,
+    },
 
     /// A parameter of a [`SkillConfig`](crate::SkillConfig) or rollout is out of range.
     #[error("invalid configuration: {reason}")]
-    Config { reason: String },
+    Config {
+        /// What is wrong.
+        reason: String,
+    },
 
     /// Learning needs a reference object, none is given and the demonstrations record none.
     #[error("the demonstrations record no object; nothing to learn a relation to")]
@@ -98,7 +155,12 @@ pub enum Error {
 
     /// A skill file cannot be parsed or is inconsistent.
     #[error("{}: {reason}", path.display())]
-    SkillFile { path: PathBuf, reason: String },
+    SkillFile {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong.
+        reason: String,
+    },
 
     /// A skill file parses, but a value in it is out of range: the file was edited or corrupted.
     #[error("{}: `{field}` = {value}, expected {expected}", path.display())]
@@ -115,7 +177,14 @@ pub enum Error {
 
     /// A skill file was written in another format version.
     #[error("{}: skill file format version {found}, this build reads version {expected}", path.display())]
-    SkillVersion { path: PathBuf, found: u32, expected: u32 },
+    SkillVersion {
+        /// The file.
+        path: PathBuf,
+        /// The file's version.
+        found: u32,
+        /// The version this build reads.
+        expected: u32,
+    },
 
     /// A value could not be serialised to JSON (a skill file or an MCAP message); nothing was
     /// written.
@@ -133,31 +202,66 @@ pub enum Error {
     #[error(
         "skill was learned from demonstrations {expected:?}, but the given ones hash to {found:?}"
     )]
-    DemoHashMismatch { expected: Vec<String>, found: Vec<String> },
+    DemoHashMismatch {
+        /// The hashes the skill records, sorted.
+        expected: Vec<String>,
+        /// The hashes of the given demonstrations, sorted.
+        found: Vec<String>,
+    },
 
     /// The vector field could not be fitted to a demonstration's end-effector path.
     #[error("demonstration {origin}: fitting the vector field failed: {reason}")]
-    FieldFit { origin: String, reason: String },
+    FieldFit {
+        /// The demonstration's origin (its file or name).
+        origin: String,
+        /// What is wrong.
+        reason: String,
+    },
 
     /// A diffeomorphism fit was given fewer than two distinct points (zero spread).
     #[error(
         "diffeomorphism fit: {distinct} distinct point(s) among {points}; at least 2 are needed"
     )]
-    DiffeomorphismTooFewPoints { points: usize, distinct: usize },
+    DiffeomorphismTooFewPoints {
+        /// The points given.
+        points: usize,
+        /// How many of them are distinct.
+        distinct: usize,
+    },
 
     /// A point or time stamp given to a diffeomorphism fit is NaN or infinite.
     #[error("diffeomorphism fit: {what} {index} is not finite")]
-    DiffeomorphismNotFinite { what: &'static str, index: usize },
+    DiffeomorphismNotFinite {
+        /// `point` or `time`.
+        what: &'static str,
+        /// Its index, from 0.
+        index: usize,
+    },
 
     /// The time stamps given to a diffeomorphism fit do not match its points or go backwards.
     #[error("diffeomorphism fit: time stamp {index}: {reason}")]
-    DiffeomorphismTimes { index: usize, reason: String },
+    DiffeomorphismTimes {
+        /// The time stamp's index, from 0.
+        index: usize,
+        /// What is wrong.
+        reason: String,
+    },
 
     /// The demonstration starts at its goal, so the straight-line source has zero length.
     #[error("diffeomorphism fit: the demonstration ({points} points) starts at its goal")]
-    DiffeomorphismStartAtGoal { points: usize },
+    DiffeomorphismStartAtGoal {
+        /// The points given.
+        points: usize,
+    },
 
     /// A parameter of a diffeomorphism fit or field rollout is out of range.
     #[error("diffeomorphism: `{name}` = {value}, expected {expected}")]
-    DiffeomorphismParameter { name: &'static str, value: f64, expected: &'static str },
+    DiffeomorphismParameter {
+        /// The parameter.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+        /// What it must be.
+        expected: &'static str,
+    },
 }

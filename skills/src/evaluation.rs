@@ -68,8 +68,11 @@ impl Default for EvalConfig {
 /// Mean, median and largest of a sample.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Summary {
+    /// The mean.
     pub mean: f64,
+    /// The median.
     pub median: f64,
+    /// The largest value.
     pub max: f64,
 }
 
@@ -90,9 +93,13 @@ impl Summary {
 /// The outcome of the rollouts of one effect.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct EvalReport {
+    /// The effect label.
     pub effect: String,
+    /// Rollouts run.
     pub starts: usize,
+    /// Rollouts that reached the effect.
     pub successes: usize,
+    /// successes / starts.
     pub success_rate: f64,
     /// ‖Δ − Δ_end‖ at the end of each rollout, m.
     pub final_error: Summary,
@@ -105,6 +112,7 @@ pub struct EvalReport {
     pub path_length_ratio: Summary,
     /// RMSE from the rollout's relation path to the demonstrated one, m (successful rollouts).
     pub path_rmse: Summary,
+    /// Moves per rollout.
     pub moves: Summary,
     /// Rollouts that ended in a stall, by reason.
     pub stalls: BTreeMap<String, usize>,

@@ -28,6 +28,8 @@
 //! # Ok::<(), skills::Error>(())
 //! ```
 
+#![warn(missing_docs)]
+
 mod augmentation;
 mod config;
 mod config_from_demos;

@@ -30,11 +30,26 @@ use crate::{DemoEvent, Error, Movement, Observation, Skill, Stall};
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Perturbation {
     /// The reference object is displaced by this vector.
-    MoveReference { at: usize, by: Vector3<f64> },
+    MoveReference {
+        /// The step (0-based) before whose move it applies.
+        at: usize,
+        /// The displacement, metres.
+        by: Vector3<f64>,
+    },
     /// The end-effector is displaced by this vector.
-    DisplaceEndEffector { at: usize, by: Vector3<f64> },
+    DisplaceEndEffector {
+        /// The step (0-based) before whose move it applies.
+        at: usize,
+        /// The displacement, metres.
+        by: Vector3<f64>,
+    },
     /// The end-effector ignores the inferred moves for `steps` steps.
-    Hold { at: usize, steps: usize },
+    Hold {
+        /// The step (0-based) before whose move it applies.
+        at: usize,
+        /// Steps held.
+        steps: usize,
+    },
 }
 
 /// Parameters of a rollout.

@@ -85,15 +85,36 @@ pub struct Movement {
 #[non_exhaustive]
 pub enum Stall {
     /// The skill was never shown this effect.
-    UnknownEffect { effect: String },
+    UnknownEffect {
+        /// The effect asked for.
+        effect: String,
+    },
     /// The observation has no value for a high-level state the skill is conditioned on.
-    MissingState { state: String },
+    MissingState {
+        /// The state not observed.
+        state: String,
+    },
     /// A state has a value no demonstration showed.
-    UnseenState { state: String, value: String },
+    UnseenState {
+        /// The state.
+        state: String,
+        /// Its observed value, never demonstrated.
+        value: String,
+    },
     /// Every state value is known, but no demonstration of this effect showed them together.
-    NoDataForStates { effect: String, states: Vec<(String, String)> },
+    NoDataForStates {
+        /// The effect asked for.
+        effect: String,
+        /// The observed (state, value) pairs.
+        states: Vec<(String, String)>,
+    },
     /// No data at or near the current relation state in either network.
-    UnseenRelation { network: NetworkKind, relation: Spherical },
+    UnseenRelation {
+        /// The network asked last.
+        network: NetworkKind,
+        /// The discretised relation.
+        relation: Spherical,
+    },
 }
 
 impl std::fmt::Display for Stall {
