@@ -29,6 +29,36 @@ pub struct EvalConfig {
     pub replay: bool,
 }
 
+/// The most rollouts per effect ([`EvalConfig::starts`]).
+pub const MAX_EVAL_STARTS: usize = 10_000;
+/// The widest start spread, metres ([`EvalConfig::spread`]): twice the relation range.
+pub const MAX_SPREAD: f64 = 1.0;
+
+impl EvalConfig {
+    /// Checks the ranges: 1 ≤ `starts` ≤ [`MAX_EVAL_STARTS`], 0 ≤ `spread` ≤ [`MAX_SPREAD`] m,
+    /// and the rollout's ([`RolloutConfig::validate`]).
+    ///
+    /// # Errors
+    /// [`Error::OutOfRange`] naming the parameter.
+    pub fn validate(&self) -> Result<(), Error> {
+        if !(1..=MAX_EVAL_STARTS).contains(&self.starts) {
+            return Err(Error::OutOfRange {
+                parameter: "starts",
+                value: self.starts.to_string(),
+                expected: format!("1..={MAX_EVAL_STARTS}"),
+            });
+        }
+        if !(0.0..=MAX_SPREAD).contains(&self.spread) {
+            return Err(Error::OutOfRange {
+                parameter: "spread",
+                value: self.spread.to_string(),
+                expected: format!("a length in [0, {MAX_SPREAD}] m"),
+            });
+        }
+        self.rollout.validate()
+    }
+}
+
 impl Default for EvalConfig {
     fn default() -> Self {
         Self { starts: 100, seed: 0, spread: 0.10, rollout: RolloutConfig::default(), replay: true }
@@ -38,8 +68,11 @@ impl Default for EvalConfig {
 /// Mean, median and largest of a sample.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Summary {
+    /// The mean.
     pub mean: f64,
+    /// The median.
     pub median: f64,
+    /// The largest value.
     pub max: f64,
 }
 
@@ -60,9 +93,13 @@ impl Summary {
 /// The outcome of the rollouts of one effect.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct EvalReport {
+    /// The effect label.
     pub effect: String,
+    /// Rollouts run.
     pub starts: usize,
+    /// Rollouts that reached the effect.
     pub successes: usize,
+    /// successes / starts.
     pub success_rate: f64,
     /// ‖Δ − Δ_end‖ at the end of each rollout, m.
     pub final_error: Summary,
@@ -75,6 +112,7 @@ pub struct EvalReport {
     pub path_length_ratio: Summary,
     /// RMSE from the rollout's relation path to the demonstrated one, m (successful rollouts).
     pub path_rmse: Summary,
+    /// Moves per rollout.
     pub moves: Summary,
     /// Rollouts that ended in a stall, by reason.
     pub stalls: BTreeMap<String, usize>,
@@ -112,12 +150,11 @@ pub fn rmse_to_polyline(path: &[Vector3<f64>], reference: &[Vector3<f64>]) -> f6
 /// Runs `config.starts` rollouts for each effect of the skill, each from a demonstrated start
 /// (taken in turn) displaced within ±spread, the reference object at the origin, replaying that
 /// demonstration's events unless `config.replay` is false.
+///
+/// # Errors
+/// A parameter out of range ([`EvalConfig::validate`]).
 pub fn evaluate(skill: &Skill, config: &EvalConfig) -> Result<Vec<EvalReport>, Error> {
-    if !(config.spread >= 0.0 && config.spread.is_finite()) {
-        return Err(Error::Config {
-            reason: format!("spread {} m, expected a finite length ≥ 0", config.spread),
-        });
-    }
+    config.validate()?;
     let mut rng = ChaCha8Rng::seed_from_u64(config.seed);
     let mut reports = Vec::new();
     for effect in skill.effects() {
