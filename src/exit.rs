@@ -82,7 +82,10 @@ fn planner_code(error: &planner::Error) -> Exit {
 fn skills_code(error: &skills::Error) -> Exit {
     match error {
         skills::Error::SkillVersion { .. } => Exit::Unsupported,
-        skills::Error::Config { .. } => Exit::Config,
+        skills::Error::Config { .. }
+        | skills::Error::OutOfRange { .. }
+        | skills::Error::NoReferenceObject
+        | skills::Error::AmbiguousReference { .. } => Exit::Config,
         _ => Exit::Input,
     }
 }

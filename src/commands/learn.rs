@@ -112,15 +112,14 @@ pub fn run(args: LearnArgs) -> CommandResult {
     let mut demos = Vec::with_capacity(args.demos.len());
     for path in &args.demos {
         progress.set_message(format!("reading {}", path.display()));
-        demos.push(read_demo(path, args.effect.as_deref()).map_err(skill_failure)?);
+        demos.push(read_demo(path, args.effect.as_deref())?);
         progress.inc(1);
     }
     let config = config(&args, &demos)?;
     progress.set_message("augmenting and counting");
-    let skill = Skill::learn_with_progress(&demos, &config, |_, _| progress.inc(1))
-        .map_err(skill_failure)?;
+    let skill = Skill::learn_with_progress(&demos, &config, |_, _| progress.inc(1))?;
     progress.finish_and_clear();
-    skill.save(&output).map_err(skill_failure)?;
+    skill.save(&output)?;
     let coarse = skill.network(skills::NetworkKind::Coarse);
     let fine = skill.network(skills::NetworkKind::Fine);
     crate::output::println(format_args!(
@@ -208,7 +207,7 @@ fn config(args: &LearnArgs, demos: &[Demonstration]) -> Result<SkillConfig, Fail
                 skills::Error::AmbiguousReference { .. } => {
                     Failure::config(format!("{e} with --reference"))
                 }
-                other => skill_failure(other),
+                other => Failure::from(other),
             })?;
     builder
         .structure(match args.structure {
@@ -230,17 +229,4 @@ fn config(args: &LearnArgs, demos: &[Demonstration]) -> Result<SkillConfig, Fail
         .demo_move_weight(args.demo_move_weight)
         .build()
         .map_err(|e| Failure::config(format!("--flags: {e}")))
-}
-
-/// The exit code of a skills error: bad input files 31, another file version 34, flags 36.
-pub(crate) fn skill_failure(error: skills::Error) -> Failure {
-    let code = match &error {
-        skills::Error::SkillVersion { .. } => Exit::Unsupported,
-        skills::Error::Config { .. }
-        | skills::Error::OutOfRange { .. }
-        | skills::Error::NoReferenceObject
-        | skills::Error::AmbiguousReference { .. } => Exit::Config,
-        _ => Exit::Input,
-    };
-    Failure::new(code, miette::miette!("{error}"))
 }

@@ -5,7 +5,6 @@ use std::path::PathBuf;
 use serde::Serialize;
 use skills::{EvalConfig, RolloutConfig, Skill, SkillSummary};
 
-use crate::commands::learn::skill_failure;
 use crate::exit::{CommandResult, Exit, Failure};
 
 #[derive(Debug, clap::Subcommand)]
@@ -70,7 +69,7 @@ pub fn run(command: SkillCommand) -> CommandResult {
 }
 
 fn show(path: &PathBuf, json: bool) -> CommandResult {
-    let skill = Skill::load(path).map_err(skill_failure)?;
+    let skill = Skill::load(path)?;
     let summary = SkillSummary::of(&skill, path);
     if json {
         crate::output::println(format_args!("{}", to_json(&summary)?))?;
@@ -88,7 +87,7 @@ fn eval(args: &EvalArgs) -> CommandResult {
             "--min-success {rate}: expected a fraction in [0, 1]"
         )));
     }
-    let skill = Skill::load(&args.skill).map_err(skill_failure)?;
+    let skill = Skill::load(&args.skill)?;
     let config = EvalConfig {
         starts: args.starts,
         seed: args.seed,
@@ -102,7 +101,7 @@ fn eval(args: &EvalArgs) -> CommandResult {
         },
         replay: !args.no_replay,
     };
-    let reports = skills::evaluate(&skill, &config).map_err(skill_failure)?;
+    let reports = skills::evaluate(&skill, &config)?;
     if args.json {
         crate::output::println(format_args!("{}", to_json(&reports)?))?;
     } else {
