@@ -8,19 +8,21 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rounds=${1:-20}
-# Every test binary that holds a `proptest!` block, as `package:test`.
-targets=$(grep -l 'proptest!' */tests/*.rs tests/*.rs 2>/dev/null \
-  | sed -E 's#^(tests)/([^/]+)\.rs$#planner-cli:\2#; s#^([^/]+)/tests/([^/]+)\.rs$#\1:\2#')
-args=()
-for t in $targets; do args+=(-p "${t%%:*}" --test "${t##*:}"); done
-cargo test --locked --quiet --no-run "${args[@]}"
+# Every test module that holds a `proptest!` block, as `package:binary:module`: each crate's
+# integration tests are one binary, `tests/all/main.rs`, with a module per file.
+targets=$(grep -l 'proptest!' */tests/all/*.rs tests/all/*.rs 2>/dev/null \
+  | sed -E 's#^tests/all/([^/]+)\.rs$#planner-cli:all:\1#; s#^([^/]+)/tests/all/([^/]+)\.rs$#\1:all:\2#')
+packages=()
+for t in $targets; do packages+=(-p "${t%%:*}"); done
+cargo test --locked --quiet --no-run "${packages[@]}" --test all
 failed=0
 for round in $(seq "$rounds"); do
   seed=$(od -An -N8 -tu8 /dev/urandom | tr -d ' ')
   for t in $targets; do
-    if ! PROPTEST_RNG_SEED=$seed cargo test --locked --quiet -p "${t%%:*}" --test "${t##*:}" \
-      > /tmp/explore-proptests.$$ 2>&1; then
-      echo "round $round: ${t##*:} FAILED with PROPTEST_RNG_SEED=$seed"
+    module=${t##*:}
+    if ! PROPTEST_RNG_SEED=$seed cargo test --locked --quiet -p "${t%%:*}" --test all -- \
+      "$module::" > /tmp/explore-proptests.$$ 2>&1; then
+      echo "round $round: $module FAILED with PROPTEST_RNG_SEED=$seed"
       grep -E 'minimal failing input|panicked' /tmp/explore-proptests.$$ | head -5
       failed=1
     fi

@@ -3,6 +3,7 @@
 
 use nalgebra::{SMatrix, SVector, Vector2, Vector3};
 use proptest::prelude::*;
+use proptest::test_runner::FileFailurePersistence;
 use skills::synthetic::lifted_reach;
 use skills::{Diffeomorphism, Error, FitConfig, LocalTranslation, VALIDITY_BOUND, rho_max};
 
@@ -391,7 +392,9 @@ fn two_points_fit_exactly() {
 }
 
 proptest! {
+    // Failures are kept beside this file (diffeomorphism.proptest-regressions).
     #![proptest_config(ProptestConfig {
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
         cases: 64,
         ..ProptestConfig::default()
     })]

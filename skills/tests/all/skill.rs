@@ -1,7 +1,7 @@
 //! Skills learned from synthetic minimum-jerk demonstrations: closed-loop reproduction, robustness
 //! to perturbed starts and a moved object, stalls, save/load, learned structure.
 
-mod common;
+use crate::common;
 
 use common::*;
 use nalgebra::Vector3;

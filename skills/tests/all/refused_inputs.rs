@@ -1,7 +1,7 @@
 //! Inputs that once crashed, hung or were taken at face value (issue 14) are refused with a typed
 //! error naming the parameter, the file and the record or field.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

@@ -1,7 +1,7 @@
 //! Learned structure (paper Fig. 5): next_openness depends on `grasped` for a grasp skill, not
 //! for a push skill.
 
-mod common;
+use crate::common;
 
 use common::{grasp_demos, push_demos};
 use skills::{NetworkKind, Skill, SkillConfig, Structure};

@@ -3,6 +3,7 @@
 
 use nalgebra::Vector3;
 use proptest::prelude::*;
+use proptest::test_runner::FileFailurePersistence;
 use skills::Bins;
 
 fn networks() -> [Bins; 2] {
@@ -10,6 +11,12 @@ fn networks() -> [Bins; 2] {
 }
 
 proptest! {
+    // Failures are kept beside this file (discretisation.proptest-regressions).
+    #![proptest_config(ProptestConfig {
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        ..ProptestConfig::default()
+    })]
+
     #[test]
     fn relation_mid_values_rebin_to_the_same_bins(
         x in -0.45f64..0.45, y in -0.45f64..0.45, z in -0.45f64..0.45,

@@ -5,6 +5,7 @@
 
 use nalgebra::Vector3;
 use proptest::prelude::*;
+use proptest::test_runner::FileFailurePersistence;
 use sim::{Command, Kind, Scene, Support, World};
 
 fn scene(file: &str) -> Scene {
@@ -33,7 +34,12 @@ fn penetration(world: &World) -> f64 {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+    // Failures are kept beside this file (invariants.proptest-regressions) and replayed first.
+    #![proptest_config(ProptestConfig {
+        cases: 24,
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn the_arm_and_the_objects_stay_consistent(

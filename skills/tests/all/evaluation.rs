@@ -1,7 +1,7 @@
 //! The evaluation's point model replays what the demonstrations did to the world: a release's
 //! state switch and a push's carried object (synthetic demonstrations).
 
-mod common;
+use crate::common;
 
 use common::*;
 use nalgebra::Vector3;
