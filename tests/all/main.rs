@@ -1,0 +1,13 @@
+//! End-to-end tests of the `planner` command: every subcommand through the CLI, runs of the paper's experiments, and the exit codes.
+//!
+//! One test binary for the whole folder, one module per topic: linking one binary instead of
+//! one per file is most of what `cargo test` spends on these tests.
+
+mod cli_demo;
+mod cli_general;
+mod cli_skills;
+mod exit_codes;
+mod run_errors;
+mod run_kitchen;
+mod run_maze;
+mod run_perturbations;
