@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates every shipped demonstration, byte for byte, with the scripted teacher of the `sim`
-# crate. Each line below is one `planner demo` call (sim/tests/shipped_demos.rs reads these lines
+# crate. Each line below is one `planner demo` call (sim/tests/all/shipped_demos.rs reads these lines
 # and checks that the library reproduces the files). Run from anywhere: ./domains/regenerate-demos.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
