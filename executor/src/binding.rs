@@ -167,8 +167,7 @@ impl BindingSet {
     /// Reads `skills.yaml` and resolves it against the domain's action schemas (name -> parameter
     /// names). Every schema must be bound; every binding must name a schema and its parameters.
     pub fn from_file(path: &Path, actions: &BTreeMap<String, Vec<String>>) -> Result<Self> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|source| Error::Read { path: path.to_path_buf(), source })?;
+        let text = crate::text_file::read_text(path)?;
         Self::from_yaml(&text, path, actions)
     }
 
@@ -179,8 +178,11 @@ impl BindingSet {
         actions: &BTreeMap<String, Vec<String>>,
     ) -> Result<Self> {
         let raw: RawFile = serde_yaml::from_str(text).map_err(|e| Error::yaml(path, e))?;
-        let lines: BTreeMap<String, usize> =
-            raw.actions.keys().map(|k| (k.to_lowercase(), entry_line(text, k))).collect();
+        let lines: BTreeMap<String, usize> = raw
+            .actions
+            .keys()
+            .map(|k| (k.to_lowercase(), crate::text_file::entry_line(text, k)))
+            .collect();
         let raw_actions: BTreeMap<String, RawBinding> =
             raw.actions.into_iter().map(|(k, v)| (k.to_lowercase(), v)).collect();
         let line = |action: &str| lines.get(action).copied().unwrap_or(0);
@@ -216,17 +218,6 @@ impl BindingSet {
     pub fn line_of(&self, action: &str) -> usize {
         self.lines.get(action).copied().unwrap_or(0)
     }
-}
-
-/// The 1-based line where `key:` opens an entry of the file (indented, as under `actions:`);
-/// 0 when no line does.
-fn entry_line(text: &str, key: &str) -> usize {
-    text.lines()
-        .position(|l| {
-            let t = l.trim_start();
-            l.len() > t.len() && t.strip_prefix(key).is_some_and(|rest| rest.starts_with(':'))
-        })
-        .map_or(0, |i| i + 1)
 }
 
 /// Finds a parameter by name, written with or without its `?` (YAML flow mappings need `?f` quoted).

@@ -18,6 +18,17 @@ pub enum Error {
         source: std::io::Error,
     },
 
+    /// A text file holds bytes that are not UTF-8.
+    #[error("{path}:{line}:{column}: not UTF-8 text")]
+    NotUtf8 {
+        /// The file.
+        path: PathBuf,
+        /// 1-based line of the first invalid byte.
+        line: usize,
+        /// 1-based column (in bytes) of the first invalid byte.
+        column: usize,
+    },
+
     /// A file could not be written.
     #[error("cannot write {path}")]
     Write {

@@ -79,7 +79,7 @@ pub struct Executor {
 }
 
 fn read(path: &Path) -> Result<String> {
-    std::fs::read_to_string(path).map_err(|source| Error::Read { path: path.to_path_buf(), source })
+    crate::text_file::read_text(path)
 }
 
 impl Executor {

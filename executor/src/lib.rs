@@ -40,6 +40,7 @@ mod report;
 mod run;
 mod skill_store;
 mod snapshot;
+mod text_file;
 mod world_view;
 
 pub use binding::{Binding, BindingKind, BindingSet, StartPose, StateSource};

@@ -267,3 +267,37 @@ fn a_missing_demos_folder_names_skills_yaml_its_line_and_the_action() {
         .stderr(predicate::str::contains("action `grasp`"))
         .stderr(predicate::str::contains("demos/grasp"));
 }
+
+#[test]
+fn perception_errors_name_their_line_and_bad_bytes_their_line_and_column() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    for name in
+        ["domain.pddl", "heat_croissant.pddl", "skills.yaml", "perception.yaml", "scene.yaml"]
+    {
+        std::fs::copy(repo("domains/kitchen").join(name), dir.path().join(name)).expect("a copy");
+    }
+    let perception = dir.path().join("perception.yaml");
+    let text = std::fs::read_to_string(&perception).expect("perception.yaml");
+    let line = 1 + text.lines().position(|l| l.starts_with("  on-stove:")).expect("on-stove");
+    std::fs::write(&perception, text.replace("tolerance: 0.02", "tolerance: -0.02"))
+        .expect("written");
+    let problem = dir.path().join("heat_croissant.pddl");
+    planner()
+        .arg("run")
+        .arg(&problem)
+        .assert()
+        .code(31)
+        .stderr(predicate::str::contains(format!("perception.yaml:{line}:")))
+        .stderr(predicate::str::contains("on-stove"));
+    std::fs::write(&perception, text).expect("written");
+    let mut bytes = b"defaults:\n  timeout: 30\n  pat".to_vec();
+    bytes.extend([0xff, 0xfe]);
+    std::fs::write(dir.path().join("skills.yaml"), bytes).expect("written");
+    planner()
+        .arg("run")
+        .arg(&problem)
+        .assert()
+        .code(31)
+        .stderr(predicate::str::contains("skills.yaml:3:6"))
+        .stderr(predicate::str::contains("UTF-8"));
+}

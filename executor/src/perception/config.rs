@@ -181,8 +181,7 @@ fn default_hold_distance() -> f64 {
 impl PerceptionConfig {
     /// Reads and checks the file; errors carry its line and column.
     pub fn from_file(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|source| Error::Read { path: path.to_path_buf(), source })?;
+        let text = crate::text_file::read_text(path)?;
         Self::from_yaml(&text, path)
     }
 
@@ -190,7 +189,10 @@ impl PerceptionConfig {
     pub fn from_yaml(text: &str, path: &Path) -> Result<Self> {
         let config: Self = serde_yaml::from_str(text).map_err(|e| Error::yaml(path, e))?;
         for (name, rule) in &config.predicates {
-            rule.check().map_err(|m| Error::config(path, format!("predicate `{name}`: {m}")))?;
+            rule.check().map_err(|m| {
+                let line = crate::text_file::entry_line(text, name);
+                Error::config_at(path, line, format!("predicate `{name}`: {m}"))
+            })?;
         }
         Ok(config)
     }
