@@ -7,6 +7,7 @@ mod cli_demo;
 mod cli_general;
 mod cli_skills;
 mod exit_codes;
+mod fuzz_inputs;
 mod run_errors;
 mod run_kitchen;
 mod run_maze;
