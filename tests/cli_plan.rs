@@ -134,6 +134,48 @@ fn timeout_exits_23() {
         .stderr(predicate::str::contains("out of time"));
 }
 
+/// `n`³ ground actions (one action over three free parameters) in a temporary folder.
+fn cube_problem(dir: &Path, n: usize) -> PathBuf {
+    std::fs::write(
+        dir.join("domain.pddl"),
+        "(define (domain cube) (:requirements :typing) (:types obj)
+           (:predicates (p ?x ?y ?z - obj))
+           (:action a :parameters (?x ?y ?z - obj) :precondition (and) :effect (p ?x ?y ?z)))",
+    )
+    .expect("writes");
+    let objects: Vec<String> = (0..n).map(|i| format!("o{i}")).collect();
+    let path = dir.join("p.pddl");
+    let problem = format!(
+        "(define (problem c) (:domain cube) (:objects {} - obj) (:init) (:goal (p o0 o0 o0)))",
+        objects.join(" ")
+    );
+    std::fs::write(&path, problem).expect("writes");
+    path
+}
+
+#[test]
+fn a_memory_bound_grounding_alone_passes_exits_22() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    planner()
+        .args(["plan", "--memory-limit", "10"])
+        .arg(cube_problem(dir.path(), 60))
+        .assert()
+        .code(22)
+        .stderr(predicate::str::contains("grounding exceeded the memory bound of 10 MiB"));
+}
+
+#[test]
+fn a_timeout_far_below_grounding_time_exits_23() {
+    // A million ground actions take seconds; the bound is 10 ms.
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    planner()
+        .args(["plan", "--timeout", "0.01"])
+        .arg(cube_problem(dir.path(), 100))
+        .assert()
+        .code(23)
+        .stderr(predicate::str::contains("during grounding"));
+}
+
 #[test]
 fn bad_input_exits_31() {
     let dir = tempfile::tempdir().expect("a temporary folder");

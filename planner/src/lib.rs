@@ -32,6 +32,7 @@ mod heuristic;
 mod limits;
 mod plan;
 mod search;
+mod solve;
 mod task;
 mod validate;
 
@@ -40,8 +41,9 @@ pub use heuristic::{HeuristicKind, evaluate as evaluate_heuristic};
 pub use limits::{DEFAULT_MEMORY_LIMIT_MB, Limits};
 pub use plan::{Outcome, Plan, PlanStep, SearchResult, SearchStats};
 pub use search::{SearchAlgorithm, SearchConfig, search};
+pub use solve::{Solution, solve, solve_files};
 pub use task::{
     ConditionalEffect, FactId, GroundAtom, Literals, OpId, Operator, State, StateMismatch,
     StepAtoms, Task,
 };
-pub use validate::{PlanFailure, PlanLine, Validation, parse_plan, validate};
+pub use validate::{PlanFailure, PlanLine, Validation, parse_plan, read_ipc_plan, validate};

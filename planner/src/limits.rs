@@ -78,6 +78,13 @@ impl LimitChecker {
         self.check_now(used_bytes())
     }
 
+    /// Whether the deadline has passed, read from the clock on every call: for the places where
+    /// one call costs far more than the clock (a heuristic evaluation), so that a slow
+    /// heuristic such as LM-cut on a large task cannot run hundreds of evaluations past it.
+    pub(crate) fn deadline_passed(&self) -> bool {
+        self.deadline.is_some_and(|d| Instant::now() >= d)
+    }
+
     /// A check right now (also done once before the search starts).
     pub(crate) fn check_now(&self, used_bytes: u64) -> Option<LimitHit> {
         if used_bytes > self.memory_bytes {

@@ -110,6 +110,13 @@ pub fn parse_plan(source: &Source) -> Result<Vec<PlanLine>, Error> {
     Ok(out)
 }
 
+/// Reads the IPC plan file `path` ([`parse_plan`]'s format): its steps, each with its line. The
+/// errors name the file: unreadable ([`Error::Io`]), not UTF-8 ([`Error::NotText`], with the
+/// byte), or not a plan ([`Error::PlanSyntax`], with line and column).
+pub fn read_ipc_plan(path: &std::path::Path) -> Result<Vec<PlanLine>, Error> {
+    parse_plan(&crate::load::read_source(path)?)
+}
+
 fn syntax(source: &Source, offset: usize, message: &str) -> Error {
     let len = source.text().len();
     let offset = offset.min(len.saturating_sub(1));

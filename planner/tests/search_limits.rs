@@ -50,3 +50,38 @@ fn ipc_output_ends_with_the_cost_line() {
     assert_eq!(text.lines().count(), plan.len() + 1);
     assert!(!t.is_unit_cost());
 }
+
+/// A blocksworld tower of `n` blocks to be rebuilt upside down: LM-cut evaluations grow with
+/// `n`, and A* needs far more of them than any timeout below allows.
+fn reversed_tower(n: usize) -> planner::Task {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../domains/blocksworld/domain.pddl");
+    let (domain, _) = planner::load_document(&path).expect("loads");
+    let blocks: Vec<String> = (1..=n).map(|i| format!("b{i}")).collect();
+    let mut init = vec!["(handempty)".to_owned(), format!("(ontable b1)"), format!("(clear b{n})")];
+    let mut goal = vec![format!("(ontable b{n})")];
+    for i in 1..n {
+        init.push(format!("(on b{} b{i})", i + 1));
+        goal.push(format!("(on b{i} b{})", i + 1));
+    }
+    let text = format!(
+        "(define (problem tower) (:domain blocksworld) (:objects {}) (:init {}) (:goal (and {})))",
+        blocks.join(" "),
+        init.join(" "),
+        goal.join(" ")
+    );
+    let problem = planner::parse_pddl(&planner::Source::new("tower.pddl", text))
+        .expect("parses")
+        .problem
+        .expect("a problem");
+    ground(&domain.domain.expect("a domain"), &problem).expect("grounds").0
+}
+
+#[test]
+fn astar_with_lmcut_stops_at_the_timeout_between_evaluations() {
+    // Checked only every 256 expansions, a timeout of 50 ms was overrun by hundreds of LM-cut
+    // evaluations; the deadline is now read after each evaluation.
+    let t = reversed_tower(60);
+    let limits = Limits::new().with_timeout(Duration::from_millis(50));
+    let r = search(&t, &SearchConfig::optimal(), &limits);
+    assert_eq!(r.outcome, Outcome::OutOfTime);
+}

@@ -3,7 +3,7 @@
 //! the plan in IPC format.
 
 use std::path::PathBuf;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use planner::{HeuristicKind, Limits, Outcome, SearchAlgorithm, SearchConfig};
 
@@ -57,7 +57,8 @@ pub struct PlanArgs {
     /// Stop after this many seconds (grounding included) with exit code 23.
     #[arg(long, value_name = "SECONDS")]
     pub timeout: Option<f64>,
-    /// Stop when the search's states and open lists exceed this many MiB, with exit code 22.
+    /// Stop when grounding's tables, or then the search's states and open lists, exceed this
+    /// many MiB, with exit code 22.
     #[arg(long, value_name = "MB", default_value_t = planner::DEFAULT_MEMORY_LIMIT_MB)]
     pub memory_limit: u64,
     /// Only look for plans cheaper than this; none found gives exit code 12.
@@ -80,7 +81,7 @@ struct Config {
     problem: PathBuf,
     domain: Option<PathBuf>,
     search: SearchConfig,
-    timeout: Option<Duration>,
+    limits: Limits,
     memory_mb: u64,
     output: Option<PathBuf>,
     json: bool,
@@ -151,7 +152,9 @@ impl Config {
             problem: args.input,
             domain: args.domain,
             search,
-            timeout,
+            limits: timeout
+                .map_or(Limits::new(), |t| Limits::new().with_timeout(t))
+                .with_memory_mb(args.memory_limit),
             memory_mb: args.memory_limit,
             output: args.output,
             json: args.json,
@@ -177,28 +180,15 @@ fn failure(error: planner::Error) -> Failure {
 
 pub fn run(args: PlanArgs) -> CommandResult {
     let config = Config::from_args(args)?;
-    let start = Instant::now();
-    let (domain, problem) =
-        planner::load(&config.problem, config.domain.as_deref()).map_err(failure)?;
-    let (task, ground_stats) = planner::ground(&domain, &problem).map_err(failure)?;
-
-    let mut limits = Limits::new().with_memory_mb(config.memory_mb);
-    let mut timed_out_grounding = false;
-    if let Some(t) = config.timeout {
-        match t.checked_sub(start.elapsed()) {
-            Some(left) if !left.is_zero() => limits = limits.with_timeout(left),
-            _ => timed_out_grounding = true,
-        }
-    }
-    let result = if timed_out_grounding {
-        planner::SearchResult {
-            outcome: Outcome::OutOfTime,
-            stats: planner::SearchStats::default(),
-        }
-    } else {
-        planner::search(&task, &config.search, &limits)
-    };
-    let total = start.elapsed();
+    let solution = planner::solve_files(
+        &config.problem,
+        config.domain.as_deref(),
+        &config.search,
+        &config.limits,
+    )
+    .map_err(failure)?;
+    let ground_stats = &solution.grounding;
+    let result = &solution.result;
     let stats = &result.stats;
 
     if config.stats {
@@ -222,7 +212,7 @@ pub fn run(args: PlanArgs) -> CommandResult {
             stats.search_time.as_secs_f64(),
             stats.peak_memory_bytes as f64 / (1024.0 * 1024.0)
         );
-        eprintln!("total time: {:.3} s", total.as_secs_f64());
+        eprintln!("total time: {:.3} s", solution.time.as_secs_f64());
     }
 
     if let (Some(plan), Some(path)) = (result.outcome.plan(), &config.output) {
@@ -241,7 +231,7 @@ pub fn run(args: PlanArgs) -> CommandResult {
             "plan": plan.map(|p| p.steps.iter().map(|s| s.label()).collect::<Vec<_>>()).unwrap_or_default(),
             "cost": plan.map(|p| p.cost),
             "length": plan.map(|p| p.len()),
-            "unit_cost": task.is_unit_cost(),
+            "unit_cost": solution.task.as_ref().map(|t| t.is_unit_cost()),
             "expanded": stats.expanded,
             "generated": stats.generated,
             "evaluated": stats.evaluated,
@@ -250,7 +240,7 @@ pub fn run(args: PlanArgs) -> CommandResult {
             "operators": ground_stats.operators,
             "grounding_time_s": ground_stats.time.as_secs_f64(),
             "search_time_s": stats.search_time.as_secs_f64(),
-            "total_time_s": total.as_secs_f64(),
+            "total_time_s": solution.time.as_secs_f64(),
             "search": config.search.algorithm.name(),
             "heuristic": config.search.heuristic.name(),
         });
@@ -273,11 +263,16 @@ pub fn run(args: PlanArgs) -> CommandResult {
             Exit::Incomplete
         }
         Outcome::OutOfTime => {
-            eprintln!("no plan: out of time after {:.3} s", total.as_secs_f64());
+            eprintln!(
+                "no plan: out of time after {:.3} s{}",
+                solution.time.as_secs_f64(),
+                if solution.stopped_in_grounding() { ", during grounding" } else { "" }
+            );
             Exit::OutOfTime
         }
         Outcome::OutOfMemory => {
-            eprintln!("no plan: the search exceeded the memory bound of {} MiB", config.memory_mb);
+            let stage = if solution.stopped_in_grounding() { "grounding" } else { "the search" };
+            eprintln!("no plan: {stage} exceeded the memory bound of {} MiB", config.memory_mb);
             Exit::OutOfMemory
         }
     })

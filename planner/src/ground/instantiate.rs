@@ -4,6 +4,7 @@
 //! duplicates removed), and the goal a conjunction of facts.
 
 use std::collections::{BTreeSet, HashMap, HashSet};
+use std::ops::ControlFlow;
 
 use super::binding::{BodyAtom, UNBOUND, filters_hold, reset, split_literals, unbound_mask, unify};
 use super::formula::{Argument, Literal};
@@ -13,26 +14,54 @@ use super::symbols::Symbols;
 use super::unsupported;
 use crate::ast::{CostExpr, Metric, Problem, Term};
 use crate::error::Error;
+use crate::limits::{LimitChecker, LimitHit};
 use crate::task::{ConditionalEffect, FactId, GroundAtom, Literals, OpId, Operator, State, Task};
 
 /// The fact id of each fluent atom (predicate, object ids).
 type FactIds = HashMap<(u32, Vec<u32>), FactId>;
 
+/// Estimated bytes of an operator while grounding: the operator and its copy in the set that
+/// removes duplicates, with their strings and fact lists.
+fn operator_bytes(op: &Operator) -> u64 {
+    const BLOCK: usize = 16; // allocator overhead per heap block
+    let strings: usize = op.args.iter().map(|a| a.len() + BLOCK).sum::<usize>() + op.name.len();
+    let lists = op.pre.pos.len() + op.pre.neg.len() + op.add.len() + op.del.len();
+    let conditional: usize = op
+        .conditional
+        .iter()
+        .map(|c| {
+            std::mem::size_of::<ConditionalEffect>()
+                + 4 * (c.condition.pos.len() + c.condition.neg.len() + c.add.len() + c.del.len())
+                + 4 * BLOCK
+        })
+        .sum();
+    let one = std::mem::size_of::<Operator>()
+        + strings
+        + 24 * op.args.len()
+        + 4 * lists
+        + 6 * BLOCK
+        + conditional;
+    2 * one as u64 + 8
+}
+
+/// Estimated bytes of a fact: its atom in the task's list and index, and its key in `fact_of`.
+fn fact_bytes(atom: &GroundAtom) -> u64 {
+    let strings: usize =
+        atom.args.iter().map(|a| a.len() + 40).sum::<usize>() + atom.predicate.len();
+    (2 * (std::mem::size_of::<GroundAtom>() + strings) + 96 + 4 * atom.args.len()) as u64
+}
+
 /// The task of the reached atoms and bindings, and the number of reachable atoms (static and
-/// type atoms included).
+/// type atoms included); `Break` when `checker` finds a bound passed on the way (checked per
+/// binding: the reachability tables stay alive while the operators are built).
 pub(super) fn build_task(
     symbols: &Symbols,
     normalised: &Normalised,
     reach: &Reachability,
     problem: &Problem,
-) -> Result<(Task, usize), Error> {
-    let reachable: usize = reach
-        .relations
-        .iter()
-        .enumerate()
-        .filter(|(p, _)| !symbols.is_internal(*p))
-        .map(|(_, r)| r.count)
-        .sum();
+    checker: &mut LimitChecker,
+) -> Result<ControlFlow<LimitHit, (Task, usize)>, Error> {
+    let reachable = reach.reached_atoms(symbols);
     // Facts: reached atoms of fluent predicates, sorted by predicate name then objects.
     let mut fact_keys: Vec<(u32, Vec<u32>)> = Vec::new();
     for p in 0..symbols.predicate_names.len() {
@@ -63,6 +92,10 @@ pub(super) fn build_task(
             args: symbols.object_names(args),
         })
         .collect();
+    let mut bytes = reach.bytes + facts.iter().map(fact_bytes).sum::<u64>();
+    if let Some(hit) = checker.check_now(bytes) {
+        return Ok(ControlFlow::Break(hit));
+    }
 
     let instantiator = Instantiator {
         symbols,
@@ -82,6 +115,9 @@ pub(super) fn build_task(
             (0..applicable.count).map(|i| applicable.tuple(i).to_vec()).collect();
         bindings.sort();
         for tuple in bindings {
+            if let Some(hit) = checker.check(|| bytes) {
+                return Ok(ControlFlow::Break(hit));
+            }
             if let Some(mut op) = instantiator.operator(schema, &tuple)? {
                 if is_goal {
                     // Reaching the goal is free; the arguments were existential variables.
@@ -89,6 +125,7 @@ pub(super) fn build_task(
                     op.args.clear();
                 }
                 if seen.insert(op.clone()) {
+                    bytes += operator_bytes(&op);
                     if is_goal {
                         goal_ops.push(OpId(operators.len() as u32));
                     }
@@ -132,7 +169,7 @@ pub(super) fn build_task(
     let mut task =
         Task::new(facts, operators, init, goal, static_atoms, unit_cost, goal_unreachable);
     task.goal_ops = goal_ops;
-    Ok((task, reachable))
+    Ok(ControlFlow::Continue((task, reachable)))
 }
 
 /// Sorts and deduplicates a conjunction's positive and negative facts.

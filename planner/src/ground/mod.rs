@@ -19,10 +19,12 @@ mod normalise;
 mod reachability;
 mod symbols;
 
+use std::ops::ControlFlow;
 use std::time::{Duration, Instant};
 
 use crate::ast::{Domain, InitFact, Problem};
 use crate::error::Error;
+use crate::limits::{LimitChecker, LimitHit, Limits};
 use crate::task::{GroundAtom, Task};
 
 use reachability::Reachability;
@@ -43,7 +45,12 @@ pub struct GroundStats {
 
 /// Grounds `problem` over `domain` into a STRIPS task.
 pub fn ground(domain: &Domain, problem: &Problem) -> Result<(Task, GroundStats), Error> {
-    let init: Vec<GroundAtom> = problem
+    ground_with_init(domain, problem, &problem_init(problem))
+}
+
+/// The atoms of the problem's `:init`.
+pub(crate) fn problem_init(problem: &Problem) -> Vec<GroundAtom> {
+    problem
         .init
         .iter()
         .filter_map(|f| match f {
@@ -53,8 +60,7 @@ pub fn ground(domain: &Domain, problem: &Problem) -> Result<(Task, GroundStats),
             }),
             InitFact::Value { .. } => None,
         })
-        .collect();
-    ground_with_init(domain, problem, &init)
+        .collect()
 }
 
 /// Grounds `problem` over `domain` with `init` as its initial atoms instead of the problem's
@@ -66,18 +72,60 @@ pub fn ground_with_init(
     init: &[GroundAtom],
 ) -> Result<(Task, GroundStats), Error> {
     let start = Instant::now();
+    let unbounded = Limits { timeout: None, memory_bytes: u64::MAX };
+    match ground_bounded(domain, problem, init, &mut LimitChecker::new(&unbounded, start))? {
+        Grounded::Task(task, stats) => Ok((*task, stats)),
+        // Not reached: neither bound can be passed.
+        Grounded::Stopped(..) => Err(Error::Grounding {
+            message: "grounding stopped at a bound it was not given".to_owned(),
+        }),
+    }
+}
+
+/// What a bounded grounding ended with.
+#[derive(Debug)]
+pub(crate) enum Grounded {
+    /// The task.
+    Task(Box<Task>, GroundStats),
+    /// A bound was passed; the figures so far (reachable atoms, time).
+    Stopped(LimitHit, GroundStats),
+}
+
+/// [`ground_with_init`] under the time and memory bounds of `checker`, checked inside the
+/// reachability fixpoint and the instantiation loops against an estimate of grounding's tables.
+pub(crate) fn ground_bounded(
+    domain: &Domain,
+    problem: &Problem,
+    init: &[GroundAtom],
+    checker: &mut LimitChecker,
+) -> Result<Grounded, Error> {
+    let start = Instant::now();
     let mut symbols = Symbols::new(domain, problem)?;
     let normalised = normalise::normalise(&mut symbols, domain, problem)?;
-    let mut reach = Reachability::new(&mut symbols, &normalised, init)?;
-    reach.fixpoint(&symbols, &normalised);
-    let (task, reachable) = instantiate::build_task(&symbols, &normalised, &reach, problem)?;
+    let stopped = |hit, reachable_atoms| {
+        let stats =
+            GroundStats { reachable_atoms, time: start.elapsed(), ..GroundStats::default() };
+        Ok(Grounded::Stopped(hit, stats))
+    };
+    let mut reach = match Reachability::new(&mut symbols, &normalised, init, checker)? {
+        Ok(reach) => reach,
+        Err(hit) => return stopped(hit, 0),
+    };
+    if let ControlFlow::Break(hit) = reach.fixpoint(&symbols, &normalised, checker) {
+        return stopped(hit, reach.reached_atoms(&symbols));
+    }
+    let (task, reachable) =
+        match instantiate::build_task(&symbols, &normalised, &reach, problem, checker)? {
+            ControlFlow::Continue(built) => built,
+            ControlFlow::Break(hit) => return stopped(hit, reach.reached_atoms(&symbols)),
+        };
     let stats = GroundStats {
         facts: task.num_facts(),
         operators: task.operators().len(),
         reachable_atoms: reachable,
         time: start.elapsed(),
     };
-    Ok((task, stats))
+    Ok(Grounded::Task(Box::new(task), stats))
 }
 
 fn unsupported(what: impl Into<String>) -> Error {

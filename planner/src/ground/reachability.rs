@@ -8,12 +8,14 @@
 //! conditions are relaxed away, except on static predicates.
 
 use std::collections::{HashMap, HashSet, VecDeque};
+use std::ops::ControlFlow;
 
 use super::binding::{BodyAtom, UNBOUND, filters_hold, reset, split_literals, unbound_mask, unify};
 use super::formula::{Argument, Literal, variables_of};
 use super::normalise::Normalised;
 use super::symbols::Symbols;
 use crate::error::Error;
+use crate::limits::{LimitChecker, LimitHit};
 use crate::task::GroundAtom;
 
 /// A Datalog rule: body atoms (joined), variables that must be bound (typed), filters (equality,
@@ -85,16 +87,34 @@ pub(super) struct Reachability {
     pub(super) applicable: Vec<u32>,
     /// The fluent atoms of the initial state.
     pub(super) init_fluent: HashSet<(u32, Vec<u32>)>,
+    /// Estimated bytes of the reached atoms (relations, indexes, the set and the queue).
+    pub(super) bytes: u64,
+}
+
+/// Estimated bytes one reached atom of `arity` costs: its entry in the reached set (a `Vec`
+/// header, its heap block and the table's slot), its queue entry while queued (another header
+/// and block), and its tuple and index entries in the relation with the vectors' spare capacity.
+/// With these figures, a bound of 100 MiB stops a 216,000-operator task at about 110 MB resident.
+pub(super) fn atom_bytes(arity: usize) -> u64 {
+    208 + 16 * arity as u64
+}
+
+/// Estimated bytes of a head produced by a join and not fired yet.
+fn head_bytes(arity: usize) -> u64 {
+    // The tuple, its heap block, and the head vector's spare capacity after a doubling.
+    2 * (32 + 32 + 4 * arity as u64)
 }
 
 impl Reachability {
     /// Builds the rules of `normalised` and queues the initial atoms `init` (and the heads of
-    /// rules without body atoms).
+    /// rules without body atoms); `Ok(Err(hit))` when the latter already pass a bound of
+    /// `checker`.
     pub(super) fn new(
         symbols: &mut Symbols,
         normalised: &Normalised,
         init: &[GroundAtom],
-    ) -> Result<Self, Error> {
+        checker: &mut LimitChecker,
+    ) -> Result<Result<Self, LimitHit>, Error> {
         let mut applicable = Vec::with_capacity(normalised.schemas.len());
         for (k, schema) in normalised.schemas.iter().enumerate() {
             let p = symbols.predicate(&format!("\u{0}app{k}"), schema.variables.len());
@@ -110,6 +130,7 @@ impl Reachability {
             static_init: Vec::new(),
             applicable,
             init_fluent: HashSet::new(),
+            bytes: 0,
         };
         for (k, s) in normalised.schemas.iter().enumerate() {
             let (body, filters) = split_literals(&s.precondition);
@@ -186,15 +207,23 @@ impl Reachability {
                 let action = reach.rules[ri].action;
                 let mut binding = vec![UNBOUND; normalised.actions[action].variables.len()];
                 let mut heads = Vec::new();
-                reach.join(symbols, normalised, ri, &[], 0, &mut binding, &mut |b| {
-                    heads.push(b.to_vec())
+                let base = reach.bytes;
+                let flow = reach.join(symbols, normalised, ri, &[], 0, &mut binding, &mut |b| {
+                    heads.push(b.to_vec());
+                    let pending = heads.len() as u64 * head_bytes(b.len());
+                    checker
+                        .check(|| base + pending)
+                        .map_or(ControlFlow::Continue(()), ControlFlow::Break)
                 });
+                if let ControlFlow::Break(hit) = flow {
+                    return Ok(Err(hit));
+                }
                 for b in heads {
                     reach.fire(ri, &b);
                 }
             }
         }
-        Ok(reach)
+        Ok(Ok(reach))
     }
 
     /// Adds `rule` with its join orders: after the trigger, greedily the atom with the most
@@ -232,8 +261,19 @@ impl Reachability {
         self.rules.push(rule);
     }
 
+    /// Reached atoms of the task's predicates (the grounder's own excluded).
+    pub(super) fn reached_atoms(&self, symbols: &Symbols) -> usize {
+        self.relations
+            .iter()
+            .enumerate()
+            .filter(|(p, _)| !symbols.is_internal(*p))
+            .map(|(_, r)| r.count)
+            .sum()
+    }
+
     fn enqueue(&mut self, p: u32, args: Vec<u32>) {
         if self.reached[p as usize].insert(args.clone()) {
+            self.bytes += atom_bytes(args.len());
             self.queue.push_back((p, args));
         }
     }
@@ -247,9 +287,19 @@ impl Reachability {
     }
 
     /// Evaluates the program to its fixpoint: every queued atom joins with the reached ones.
-    pub(super) fn fixpoint(&mut self, symbols: &Symbols, normalised: &Normalised) {
+    /// Stops when `checker` finds a bound passed (checked per atom and per joined head, as one
+    /// atom's joins alone may produce millions of heads).
+    pub(super) fn fixpoint(
+        &mut self,
+        symbols: &Symbols,
+        normalised: &Normalised,
+        checker: &mut LimitChecker,
+    ) -> ControlFlow<LimitHit> {
         let mut heads: Vec<(usize, Vec<u32>)> = Vec::new();
         while let Some((p, args)) = self.queue.pop_front() {
+            if let Some(hit) = checker.check(|| self.bytes) {
+                return ControlFlow::Break(hit);
+            }
             self.relations[p as usize].push(&args);
             let triggers = std::mem::take(&mut self.triggers[p as usize]);
             for &(ri, pos) in &triggers {
@@ -266,15 +316,24 @@ impl Reachability {
                     continue;
                 }
                 let order = rule.orders[pos].clone();
-                self.join(symbols, normalised, ri, &order, 0, &mut binding, &mut |b| {
-                    heads.push((ri, b.to_vec()))
+                let base = self.bytes;
+                let flow = self.join(symbols, normalised, ri, &order, 0, &mut binding, &mut |b| {
+                    heads.push((ri, b.to_vec()));
+                    let pending = heads.len() as u64 * head_bytes(b.len());
+                    checker
+                        .check(|| base + pending)
+                        .map_or(ControlFlow::Continue(()), ControlFlow::Break)
                 });
+                if flow.is_break() {
+                    return flow;
+                }
             }
             self.triggers[p as usize] = triggers;
             for (ri, b) in heads.drain(..) {
                 self.fire(ri, &b);
             }
         }
+        ControlFlow::Continue(())
     }
 
     /// Joins the body atoms `order[step..]` of rule `ri` against the reached atoms, then binds
@@ -288,22 +347,23 @@ impl Reachability {
         order: &[usize],
         step: usize,
         binding: &mut Vec<u32>,
-        out: &mut dyn FnMut(&[u32]),
-    ) {
+        out: &mut dyn FnMut(&[u32]) -> ControlFlow<LimitHit>,
+    ) -> ControlFlow<LimitHit> {
         let rule = &self.rules[ri];
         if step == order.len() {
-            self.bind_rest(symbols, normalised, ri, 0, binding, out);
-            return;
+            return self.bind_rest(symbols, normalised, ri, 0, binding, out);
         }
         let variables = &normalised.actions[rule.action].variables;
         let atom = &rule.body[order[step]];
         let relation = &self.relations[atom.predicate as usize];
         let fresh = unbound_mask(&atom.args, binding);
         let mut try_tuple = |id: usize, binding: &mut Vec<u32>| {
+            let mut flow = ControlFlow::Continue(());
             if unify(variables, &symbols.object_sets, &atom.args, relation.tuple(id), binding) {
-                self.join(symbols, normalised, ri, order, step + 1, binding, out);
+                flow = self.join(symbols, normalised, ri, order, step + 1, binding, out);
             }
             reset(&atom.args, fresh, binding);
+            flow
         };
         // Use the index of the first bound argument, if any.
         let key = atom.args.iter().enumerate().find_map(|(pos, t)| match *t {
@@ -315,17 +375,18 @@ impl Reachability {
         });
         match key {
             Some(k) => {
-                let Some(ids) = relation.index.get(&k) else { return };
+                let Some(ids) = relation.index.get(&k) else { return ControlFlow::Continue(()) };
                 for &id in ids {
-                    try_tuple(id as usize, binding);
+                    try_tuple(id as usize, binding)?;
                 }
             }
             None => {
                 for id in 0..relation.count {
-                    try_tuple(id, binding);
+                    try_tuple(id, binding)?;
                 }
             }
         }
+        ControlFlow::Continue(())
     }
 
     /// Binds the unbound variables of rule `ri` from `rule.variables[i..]` over their types.
@@ -336,22 +397,27 @@ impl Reachability {
         ri: usize,
         i: usize,
         binding: &mut Vec<u32>,
-        out: &mut dyn FnMut(&[u32]),
-    ) {
+        out: &mut dyn FnMut(&[u32]) -> ControlFlow<LimitHit>,
+    ) -> ControlFlow<LimitHit> {
         let rule = &self.rules[ri];
         let Some(pos) = rule.variables[i..].iter().position(|&v| binding[v as usize] == UNBOUND)
         else {
             if filters_hold(&rule.filters, binding, &symbols.fluent, &self.static_init) {
-                out(binding);
+                return out(binding);
             }
-            return;
+            return ControlFlow::Continue(());
         };
         let v = rule.variables[i + pos];
         let set = normalised.actions[rule.action].variables[v as usize].object_set;
         for &o in &symbols.object_sets[set as usize].members {
             binding[v as usize] = o;
-            self.bind_rest(symbols, normalised, ri, i + pos + 1, binding, out);
+            let flow = self.bind_rest(symbols, normalised, ri, i + pos + 1, binding, out);
+            if flow.is_break() {
+                binding[v as usize] = UNBOUND;
+                return flow;
+            }
         }
         binding[v as usize] = UNBOUND;
+        ControlFlow::Continue(())
     }
 }

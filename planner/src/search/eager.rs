@@ -9,7 +9,7 @@ use std::time::Instant;
 
 use super::space::Space;
 use super::{SearchConfig, limit_outcome};
-use crate::heuristic::{CostAdjust, Evaluator};
+use crate::heuristic::{CostAdjust, Evaluator, HeuristicKind};
 use crate::limits::Limits;
 use crate::plan::{Outcome, SearchResult};
 use crate::task::Task;
@@ -37,6 +37,8 @@ pub(crate) fn run(
 
     let key = |g: u64, h: u64| if astar { (g.saturating_add(h), h) } else { (h, 0) };
     let used = |open: &BinaryHeap<Entry>, n: usize| (n * 9) as u64 + (open.capacity() * 40) as u64;
+    // A blind evaluation costs less than the clock read of a deadline check.
+    let timed_evaluations = config.heuristic != HeuristicKind::Blind;
 
     let root = Space::ROOT;
     space.stats.evaluated += 1;
@@ -45,6 +47,9 @@ pub(crate) fn run(
         return space.finish(Outcome::Unsolvable, 0);
     };
     space.stats.initial_h = Some(h0);
+    if space.out_of_time() {
+        return space.finish(Outcome::OutOfTime, 0);
+    }
     h_of.push(h0);
     closed.push(false);
     let (k1, k2) = key(0, h0);
@@ -92,6 +97,10 @@ pub(crate) fn run(
                         h_of.push(UNKNOWN);
                         space.stats.dead_ends += 1;
                     }
+                }
+                if timed_evaluations && space.out_of_time() {
+                    let b = used(&open, closed.len());
+                    return space.finish(Outcome::OutOfTime, b);
                 }
             } else if astar && new_g < space.nodes.g[su] && h_of[su] != UNKNOWN {
                 space.nodes.g[su] = new_g;

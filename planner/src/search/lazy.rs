@@ -13,7 +13,7 @@ use std::time::Instant;
 
 use super::space::Space;
 use super::{SearchConfig, limit_outcome};
-use crate::heuristic::{CostAdjust, Evaluator};
+use crate::heuristic::{CostAdjust, Evaluator, HeuristicKind};
 use crate::limits::Limits;
 use crate::plan::{Outcome, SearchResult};
 use crate::task::{OpId, Task, apply_into};
@@ -34,6 +34,8 @@ pub(crate) fn run(
     let mut eval = Evaluator::new(task, config.heuristic, adjust);
     let use_pref = config.preferred_operators && eval.has_preferred();
     let mut space = Space::new(task, limits, start);
+    // A blind evaluation costs less than the clock read of a deadline check.
+    let timed_evaluations = config.heuristic != HeuristicKind::Blind;
 
     let mut regular: BinaryHeap<Entry> = BinaryHeap::new();
     let mut preferred_list: BinaryHeap<Entry> = BinaryHeap::new();
@@ -55,6 +57,9 @@ pub(crate) fn run(
         return space.finish(Outcome::Unsolvable, 0);
     };
     space.stats.initial_h = Some(current_h);
+    if space.out_of_time() {
+        return space.finish(Outcome::OutOfTime, 0);
+    }
 
     loop {
         // Expand `current`.
@@ -115,7 +120,12 @@ pub(crate) fn run(
                 return space.finish(outcome, b);
             }
             space.stats.evaluated += 1;
-            match eval.evaluate(&space.buf, use_pref.then_some(&mut pref)) {
+            let evaluated = eval.evaluate(&space.buf, use_pref.then_some(&mut pref));
+            if timed_evaluations && space.out_of_time() {
+                let b = used(&regular, &preferred_list);
+                return space.finish(Outcome::OutOfTime, b);
+            }
+            match evaluated {
                 Some(h) => {
                     current = id;
                     current_h = h;

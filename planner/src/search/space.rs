@@ -63,6 +63,12 @@ impl Space {
         self.checker.check(|| registry.bytes() + nodes.bytes() + extra())
     }
 
+    /// Whether the deadline has passed (a clock read on every call; see
+    /// [`LimitChecker::deadline_passed`]).
+    pub(crate) fn out_of_time(&self) -> bool {
+        self.checker.deadline_passed()
+    }
+
     /// Loads state `id` into `state` and its applicable operators into `applicable`.
     pub(crate) fn expand(&mut self, task: &Task, id: u32) {
         self.state.copy_from_slice(self.registry.get(id));

@@ -1,0 +1,111 @@
+//! One call from a domain and problem to a plan: grounding and search under one deadline and
+//! one memory bound, as `planner plan` runs them.
+
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+use crate::ast::{Domain, Problem};
+use crate::error::Error;
+use crate::ground::{GroundStats, Grounded, ground_bounded, problem_init};
+use crate::limits::{LimitChecker, LimitHit, Limits};
+use crate::plan::{Outcome, SearchResult, SearchStats};
+use crate::search::{SearchConfig, search};
+use crate::task::Task;
+
+/// What [`solve`] found.
+#[derive(Debug)]
+pub struct Solution {
+    /// The grounded task; `None` when grounding passed a bound (then the outcome says which).
+    pub task: Option<Task>,
+    /// Grounding's figures (facts and operators are 0 when it stopped early).
+    pub grounding: GroundStats,
+    /// The search's outcome and counters (default counters when grounding stopped early or
+    /// left no time).
+    pub result: SearchResult,
+    /// Wall-clock time from the start of the call (of loading, for [`solve_files`]).
+    pub time: Duration,
+}
+
+impl Solution {
+    /// Whether grounding itself ran out of time or memory, before any search.
+    pub fn stopped_in_grounding(&self) -> bool {
+        self.task.is_none()
+    }
+}
+
+/// Grounds `problem` over `domain` and searches it with `config`. `limits.timeout` covers both
+/// (the search gets what grounding leaves); `limits.memory_bytes` bounds grounding's tables and
+/// then the search's states and open lists. Running out of either is an outcome
+/// ([`Outcome::OutOfTime`], [`Outcome::OutOfMemory`]), not an error; errors are ill-defined
+/// tasks only.
+///
+/// ```
+/// use planner::{Limits, Outcome, SearchConfig, Source, parse_pddl, solve};
+///
+/// let domain = parse_pddl(&Source::new("d.pddl", "(define (domain d) (:predicates (on))
+///     (:action switch :parameters () :precondition (and) :effect (on)))"))?.domain.unwrap();
+/// let problem = parse_pddl(&Source::new("p.pddl",
+///     "(define (problem p) (:domain d) (:init) (:goal (on)))"))?.problem.unwrap();
+/// let solution = solve(&domain, &problem, &SearchConfig::optimal(), &Limits::new())?;
+/// let Outcome::Solved(plan) = &solution.result.outcome else { panic!("unsolved") };
+/// assert_eq!(plan.to_ipc(), "(switch)\n; cost = 1 (unit cost)\n");
+/// # Ok::<(), planner::Error>(())
+/// ```
+pub fn solve(
+    domain: &Domain,
+    problem: &Problem,
+    config: &SearchConfig,
+    limits: &Limits,
+) -> Result<Solution, Error> {
+    solve_since(domain, problem, config, limits, Instant::now())
+}
+
+/// [`crate::load`]s `problem` (with `domain`, or the domain found beside it) and [`solve`]s it;
+/// the timeout counts from before loading.
+pub fn solve_files(
+    problem: &Path,
+    domain: Option<&Path>,
+    config: &SearchConfig,
+    limits: &Limits,
+) -> Result<Solution, Error> {
+    let start = Instant::now();
+    let (domain, problem) = crate::load(problem, domain)?;
+    solve_since(&domain, &problem, config, limits, start)
+}
+
+fn solve_since(
+    domain: &Domain,
+    problem: &Problem,
+    config: &SearchConfig,
+    limits: &Limits,
+    start: Instant,
+) -> Result<Solution, Error> {
+    let mut checker = LimitChecker::new(limits, start);
+    let (task, grounding) =
+        match ground_bounded(domain, problem, &problem_init(problem), &mut checker)? {
+            Grounded::Task(task, stats) => (*task, stats),
+            Grounded::Stopped(hit, grounding) => {
+                return Ok(Solution {
+                    task: None,
+                    grounding,
+                    result: stopped(hit),
+                    time: start.elapsed(),
+                });
+            }
+        };
+    let result = match limits.timeout.map(|t| t.checked_sub(start.elapsed())) {
+        None => search(&task, config, limits),
+        Some(Some(left)) if !left.is_zero() => search(&task, config, &limits.with_timeout(left)),
+        Some(_) => stopped(LimitHit::Time),
+    };
+    Ok(Solution { task: Some(task), grounding, result, time: start.elapsed() })
+}
+
+/// The result of a search that never ran because a bound was passed before it.
+fn stopped(hit: LimitHit) -> SearchResult {
+    let outcome = match hit {
+        LimitHit::Time => Outcome::OutOfTime,
+        LimitHit::Memory => Outcome::OutOfMemory,
+    };
+    SearchResult { outcome, stats: SearchStats::default() }
+}
