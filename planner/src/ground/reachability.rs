@@ -94,7 +94,8 @@ pub(super) struct Reachability {
 /// Estimated bytes one reached atom of `arity` costs: its entry in the reached set (a `Vec`
 /// header, its heap block and the table's slot), its queue entry while queued (another header
 /// and block), and its tuple and index entries in the relation with the vectors' spare capacity.
-/// With these figures, a bound of 100 MiB stops a 216,000-operator task at about 110 MB resident.
+/// The estimate errs on the safe side: bounds of 100 and 50 MiB stop the 216,000-operator cube
+/// of `tests/grounding_limits.rs` at 52 and 38 MB resident (the whole process).
 pub(super) fn atom_bytes(arity: usize) -> u64 {
     208 + 16 * arity as u64
 }
