@@ -190,6 +190,21 @@ fn bad_input_exits_31() {
 }
 
 #[test]
+fn an_error_far_along_a_ten_megabyte_line_exits_31_with_a_bounded_message() {
+    // miette panicked on a caret past column 65,535 and echoed the whole line.
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let path = dir.path().join("long.pddl");
+    let pad = 10_000_000;
+    std::fs::write(&path, format!("(define (domain d) (:predicates (p)){} @)", " ".repeat(pad)))
+        .expect("writes");
+    let out = planner().arg("plan").arg(&path).arg("--domain").arg(&path).assert().code(31);
+    let stderr = String::from_utf8_lossy(&out.get_output().stderr).into_owned();
+    assert!(stderr.contains(&format!("long.pddl:1:{}", pad + 38)), "{stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert!(stderr.len() < 4_000, "{} bytes on stderr", stderr.len());
+}
+
+#[test]
 fn unsupported_requirement_exits_34() {
     let dir = tempfile::tempdir().expect("a temporary folder");
     let domain = dir.path().join("domain.pddl");

@@ -7,11 +7,21 @@ use std::fmt;
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use miette::{NamedSource, SourceSpan};
+use miette::{MietteError, MietteSpanContents, NamedSource, SourceCode, SourceSpan, SpanContents};
 
 use crate::ast::Span;
 
-/// A file's name and text, for locating errors in it.
+/// Lines longer than this many bytes are not shown whole in a diagnostic: only a window of
+/// [`WINDOW_BEFORE`] bytes before the error's place to [`WINDOW_AFTER`] bytes after it. Echoing a
+/// 10 MB line took seconds, and a caret past column 65,535 made miette panic.
+pub const MAX_SHOWN_LINE: usize = 1024;
+const WINDOW_BEFORE: usize = 120;
+const WINDOW_AFTER: usize = 200;
+/// How many bytes of a label on a long line are underlined.
+const MAX_LABEL: usize = 80;
+
+/// A file's name and text, for locating errors in it; as miette's source code, it shows a
+/// bounded window of lines longer than [`MAX_SHOWN_LINE`].
 #[derive(Debug, Clone)]
 pub struct Source {
     name: String,
@@ -84,8 +94,40 @@ impl Source {
             let last = self.text.chars().next_back().map_or(1, char::len_utf8);
             span = Span::new(len - last, len);
         }
-        span.end = span.end.min(len);
-        (Arc::new(self.named()), (span.start, span.end - span.start).into())
+        span.end = span.end.min(len).max(span.start);
+        // On a long line, underline only the start of the culprit: the window shows no more.
+        let at = span.start.min(len);
+        let (line_start, line_end) = self.line_bounds(at, at);
+        if line_end - line_start > MAX_SHOWN_LINE && span.end - span.start > MAX_LABEL {
+            span.end = self.floor_boundary(span.start + MAX_LABEL).max(span.start);
+        }
+        (Arc::new(self.clone()), (span.start, span.end - span.start).into())
+    }
+
+    /// The byte range of the lines holding `start..end`, without their line breaks.
+    fn line_bounds(&self, start: usize, end: usize) -> (usize, usize) {
+        let text = self.text.as_bytes();
+        let line_start = text[..start].iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);
+        let line_end = text[end..].iter().position(|&b| b == b'\n').map_or(text.len(), |i| end + i);
+        (line_start, line_end)
+    }
+
+    /// The largest char boundary at or before `offset` (clamped to the text).
+    fn floor_boundary(&self, offset: usize) -> usize {
+        let mut offset = offset.min(self.text.len());
+        while !self.text.is_char_boundary(offset) {
+            offset -= 1;
+        }
+        offset
+    }
+
+    /// The smallest char boundary at or after `offset` (clamped to the text).
+    fn ceil_boundary(&self, offset: usize) -> usize {
+        let mut offset = offset.min(self.text.len());
+        while !self.text.is_char_boundary(offset) {
+            offset += 1;
+        }
+        offset
     }
 
     /// The occurrence number `nth` (0-based) of `word` not inside a longer name, else the first,
@@ -117,12 +159,63 @@ impl Source {
     }
 }
 
+impl SourceCode for Source {
+    /// The lines around `span` as miette reads them, named after the file, when none of them
+    /// is longer than [`MAX_SHOWN_LINE`]; else only the span's own lines if they are short, or
+    /// else a window of the span's line around its start. The window's line and column are
+    /// the span's true ones, so miette's `file:line:column` stays right.
+    fn read_span<'a>(
+        &'a self,
+        span: &SourceSpan,
+        context_lines_before: usize,
+        context_lines_after: usize,
+    ) -> Result<Box<dyn SpanContents<'a> + 'a>, MietteError> {
+        let text: &'a str = &self.text;
+        let start = self.floor_boundary(span.offset());
+        let end = self.floor_boundary(span.offset() + span.len()).max(start);
+        let (line_start, line_end) = self.line_bounds(start, end);
+        if line_end - line_start <= MAX_SHOWN_LINE {
+            let short = |c: &dyn SpanContents<'_>| {
+                c.data().split(|&b| b == b'\n').all(|l| l.len() <= MAX_SHOWN_LINE)
+            };
+            let mut contents = text.read_span(span, context_lines_before, context_lines_after)?;
+            if !short(&*contents) {
+                contents = text.read_span(span, 0, 0)?;
+            }
+            return Ok(Box::new(MietteSpanContents::new_named(
+                self.name.clone(),
+                contents.data(),
+                *contents.span(),
+                contents.line(),
+                contents.column(),
+                contents.line_count(),
+            )));
+        }
+        let from = self.ceil_boundary(start.saturating_sub(WINDOW_BEFORE).max(line_start));
+        let to = self.floor_boundary(
+            (end.max(start + 1) + WINDOW_AFTER).min(line_end).min(from + MAX_SHOWN_LINE),
+        );
+        let to = to.max(from);
+        let line = text.as_bytes()[..from].iter().filter(|&&b| b == b'\n').count();
+        // As miette's own reader does: the column of the span's start (its header shows it).
+        let column = text[line_start..start].chars().count();
+        Ok(Box::new(MietteSpanContents::new_named(
+            self.name.clone(),
+            &text.as_bytes()[from..to],
+            (from, to - from).into(),
+            line,
+            column,
+            1,
+        )))
+    }
+}
+
 /// The source text an error points into (shared, so errors stay small).
-pub type Snippet = Arc<NamedSource<Arc<str>>>;
+pub type Snippet = Arc<Source>;
 
 /// Where `span` starts in `snippet`, as `file:line:column`.
 pub fn locate(snippet: &Snippet, span: &SourceSpan) -> Location {
-    Source::new(snippet.name(), Arc::clone(snippet.inner())).location(span.offset())
+    snippet.location(span.offset())
 }
 
 /// A place in a file: `file:line:column`, 1-based.

@@ -94,3 +94,36 @@ fn a_long_chain_of_types_is_checked_without_recursion() {
         "{error}"
     );
 }
+
+/// An error as the CLI shows it (miette's graphical handler, no colours).
+fn rendered(error: &Error) -> String {
+    let mut out = String::new();
+    miette::GraphicalReportHandler::new_themed(miette::GraphicalTheme::unicode_nocolor())
+        .render_report(&mut out, error)
+        .expect("renders");
+    out
+}
+
+#[test]
+fn an_error_far_along_a_long_line_shows_a_bounded_window_and_its_true_column() {
+    // Past column 65,535 miette's caret padding panicked, and the whole line was echoed.
+    for pad in [70_000, 10_000_000] {
+        let text = format!("(define (domain d) (:predicates (p)){} @)", " ".repeat(pad));
+        let error = planner::parse_pddl(&Source::new("long.pddl", text)).expect_err("syntax");
+        let column = pad + 38; // the `@`
+        let location = error.location().expect("located");
+        assert_eq!((location.line, location.column), (1, column));
+        let shown = rendered(&error);
+        assert!(shown.contains(&format!("long.pddl:1:{column}")), "{shown}");
+        assert!(shown.len() < 4_000, "{} bytes shown", shown.len());
+    }
+}
+
+#[test]
+fn a_long_line_beside_the_error_line_is_not_echoed() {
+    let text = format!("(define (domain d) (:predicates (p))\n; {}\n @)", "x".repeat(100_000));
+    let error = planner::parse_pddl(&Source::new("long.pddl", text)).expect_err("syntax");
+    let shown = rendered(&error);
+    assert!(shown.contains("long.pddl:3:2"), "{shown}");
+    assert!(shown.len() < 4_000, "{} bytes shown", shown.len());
+}
