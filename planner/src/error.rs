@@ -14,14 +14,14 @@ use crate::ast::Span;
 /// Lines longer than this many bytes are not shown whole in a diagnostic: only a window of
 /// [`WINDOW_BEFORE`] bytes before the error's place to [`WINDOW_AFTER`] bytes after it. Echoing a
 /// 10 MB line took seconds, and a caret past column 65,535 made miette panic.
-pub const MAX_SHOWN_LINE: usize = 1024;
+pub(crate) const MAX_SHOWN_LINE: usize = 1024;
 const WINDOW_BEFORE: usize = 120;
 const WINDOW_AFTER: usize = 200;
 /// How many bytes of a label on a long line are underlined.
 const MAX_LABEL: usize = 80;
 
 /// A file's name and text, for locating errors in it; as miette's source code, it shows a
-/// bounded window of lines longer than [`MAX_SHOWN_LINE`].
+/// bounded window of lines longer than 1,024 bytes.
 #[derive(Debug, Clone)]
 pub struct Source {
     name: String,
@@ -161,7 +161,7 @@ impl Source {
 
 impl SourceCode for Source {
     /// The lines around `span` as miette reads them, named after the file, when none of them
-    /// is longer than [`MAX_SHOWN_LINE`]; else only the span's own lines if they are short, or
+    /// is longer than 1,024 bytes; else only the span's own lines if they are short, or
     /// else a window of the span's line around its start. The window's line and column are
     /// the span's true ones, so miette's `file:line:column` stays right.
     fn read_span<'a>(

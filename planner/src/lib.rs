@@ -3,6 +3,8 @@
 //! Front end (parsing, AST, YAML, semantic checks) and back end (grounding, heuristics, search,
 //! validation) live in separate files; this file only declares modules and re-exports the public API.
 
+#![warn(missing_docs)]
+
 // Front end: AST, PDDL and YAML readers and writers, semantic checks, loading.
 mod ast;
 mod check;

@@ -114,6 +114,16 @@ pub fn domain_candidates(problem_path: &Path) -> Vec<PathBuf> {
 ///
 /// The domain is `domain_path` when given; else the domain in the problem's own file, if it
 /// holds one; else the first of [`domain_candidates`] that exists.
+///
+/// ```
+/// use std::path::Path;
+///
+/// // domain.pddl is found beside the problem.
+/// let (domain, problem) = planner::load(Path::new("../domains/kitchen/heat_croissant.pddl"), None)?;
+/// assert_eq!(domain.name, "kitchen");
+/// assert_eq!(problem.domain, "kitchen");
+/// # Ok::<(), planner::Error>(())
+/// ```
 pub fn load(problem_path: &Path, domain_path: Option<&Path>) -> Result<(Domain, Problem), Error> {
     let (document, problem_source) = load_document(problem_path)?;
     let Some(problem) = document.problem else {

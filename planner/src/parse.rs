@@ -37,6 +37,20 @@ const SUPPORTED_HELP: &str = "planner supports classical planning: :strips :typi
 const NUMERIC_HELP: &str = "numeric functions are supported only as action costs (:action-costs): (increase (total-cost) N) or (increase (total-cost) (f ?x)) with f a static function of the initial state";
 
 /// Parses PDDL text holding a domain, a problem, or both.
+///
+/// ```
+/// use planner::{Source, parse_pddl};
+///
+/// let source = Source::new("d.pddl", "(define (domain d) (:predicates (on ?x)))");
+/// let domain = parse_pddl(&source)?.domain.ok_or("no domain")?;
+/// assert_eq!(domain.name, "d");
+/// assert_eq!(domain.predicates[0].name, "on");
+///
+/// let error = parse_pddl(&Source::new("bad.pddl", "(define (domain d) (:predicates (on ?x))"))
+///     .expect_err("unclosed");
+/// assert_eq!(error.location().map(|l| (l.line, l.column)), Some((1, 1)));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn parse_pddl(source: &Source) -> Result<Document, Error> {
     if is_blank(source.text()) {
         return Err(Error::Empty { file: source.name().to_owned() });

@@ -240,6 +240,22 @@ impl Validation {
 }
 
 /// Validates `plan` for `problem` over `domain`.
+///
+/// ```
+/// use std::path::Path;
+/// use planner::{PlanFailure, Source, parse_plan, validate};
+///
+/// let (domain, problem) = planner::load(Path::new("../domains/blocksworld/p01.pddl"), None)?;
+/// let good = parse_plan(&Source::new("good.plan", "(pick-up b2)\n(stack b2 b1)\n"))?;
+/// let verdict = validate(&domain, &problem, &good)?;
+/// assert!(verdict.is_valid());
+/// assert_eq!(verdict.cost, 2);
+///
+/// let bad = parse_plan(&Source::new("bad.plan", "(stack b2 b1)\n"))?;
+/// let verdict = validate(&domain, &problem, &bad)?;
+/// assert!(matches!(verdict.failure, Some(PlanFailure::Precondition { step: 1, .. })));
+/// # Ok::<(), planner::Error>(())
+/// ```
 pub fn validate(
     domain: &Domain,
     problem: &Problem,

@@ -44,6 +44,19 @@ pub struct GroundStats {
 }
 
 /// Grounds `problem` over `domain` into a STRIPS task.
+///
+/// ```
+/// use std::path::Path;
+///
+/// let (domain, problem) = planner::load(Path::new("../domains/blocksworld/p01.pddl"), None)?;
+/// let (task, stats) = planner::ground(&domain, &problem)?;
+/// assert_eq!(stats.operators, task.operators().len());
+/// // Two blocks: pick-up and put-down of each, stack and unstack of each ordered pair (the
+/// // untyped domain does not forbid a block on itself, and relaxed reachability keeps it).
+/// assert_eq!(task.operators().len(), 12);
+/// assert!(task.fact_id("on", &["b2", "b1"]).is_some());
+/// # Ok::<(), planner::Error>(())
+/// ```
 pub fn ground(domain: &Domain, problem: &Problem) -> Result<(Task, GroundStats), Error> {
     ground_with_init(domain, problem, &problem_init(problem))
 }

@@ -127,6 +127,19 @@ impl Default for SearchConfig {
 }
 
 /// Searches `task` for a plan.
+///
+/// ```
+/// use std::path::Path;
+/// use planner::{Limits, Outcome, SearchConfig};
+///
+/// let (domain, problem) = planner::load(Path::new("../domains/kitchen/heat_croissant.pddl"), None)?;
+/// let (task, _) = planner::ground(&domain, &problem)?;
+/// let result = planner::search(&task, &SearchConfig::optimal(), &Limits::new());
+/// let Outcome::Solved(plan) = result.outcome else { panic!("the kitchen is solvable") };
+/// assert_eq!(plan.cost, 7); // the paper's seven steps
+/// assert_eq!(plan.steps[0].label(), "(press-on button stove4)");
+/// # Ok::<(), planner::Error>(())
+/// ```
 pub fn search(task: &Task, config: &SearchConfig, limits: &Limits) -> SearchResult {
     let start = Instant::now();
     let mut result = if task.goal_unreachable() {
