@@ -94,3 +94,13 @@ fn contradicting_flags_are_a_config_error() {
         .assert()
         .code(36);
 }
+
+#[test]
+fn converting_a_file_onto_itself_exits_36_and_leaves_it_intact() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let path = dir.path().join("domain.pddl");
+    std::fs::copy(repo("domains/kitchen/domain.pddl"), &path).expect("copies");
+    let before = std::fs::read(&path).expect("reads");
+    planner().args(["convert", "--to", "pddl"]).arg(&path).arg("-o").arg(&path).assert().code(36);
+    assert_eq!(std::fs::read(&path).expect("reads"), before);
+}

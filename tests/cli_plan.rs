@@ -274,6 +274,37 @@ fn an_unreachable_disjunctive_goal_exits_11() {
 }
 
 #[test]
+fn an_output_path_that_is_an_input_exits_36_and_leaves_it_intact() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let problem = kitchen_problem(dir.path(), "(hot croissant)");
+    let domain = dir.path().join("domain.pddl");
+    std::fs::copy(repo(KITCHEN_DOMAIN), &domain).expect("copies");
+    let before = std::fs::read(&problem).expect("reads");
+    // The problem itself, under another spelling of its path, and the domain found beside it.
+    let same = dir.path().join(".").join("p.pddl");
+    for output in [&problem, &same, &domain] {
+        planner()
+            .arg("plan")
+            .arg(&problem)
+            .arg("-o")
+            .arg(output)
+            .assert()
+            .code(36)
+            .stderr(predicate::str::contains("input file"));
+    }
+    assert_eq!(std::fs::read(&problem).expect("reads"), before);
+    // Another path is written, and no temporary file is left beside it.
+    let plan = dir.path().join("plan.txt");
+    planner().arg("plan").arg(&problem).arg("-o").arg(&plan).assert().code(0);
+    assert!(std::fs::read_to_string(&plan).expect("written").ends_with("(unit cost)\n"));
+    let names: Vec<String> = std::fs::read_dir(dir.path())
+        .expect("lists")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    assert!(names.iter().all(|n| !n.ends_with(".tmp")), "{names:?}");
+}
+
+#[test]
 fn contradictory_flags_exit_36() {
     let problem = repo("domains/kitchen/heat_croissant.pddl");
     for flags in [

@@ -2,7 +2,8 @@
 //! [--memory-limit MB] [--bound COST] [-o FILE] [--json] [--stats]`: ground and search, print
 //! the plan in IPC format.
 
-use std::path::PathBuf;
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 use planner::{HeuristicKind, Limits, Outcome, SearchAlgorithm, SearchConfig};
@@ -178,8 +179,47 @@ fn failure(error: planner::Error) -> Failure {
     Failure::new(code, error)
 }
 
+/// Refuses (exit 36) an output path that names one of `inputs` (the same file, however
+/// written): writing it would destroy the input. A path that does not exist names no input.
+// Shared by plan and convert; its place is src/output.rs, owned by another lane.
+pub(crate) fn refuse_overwriting_inputs(output: &Path, inputs: &[&Path]) -> Result<(), Failure> {
+    let Ok(target) = std::fs::canonicalize(output) else { return Ok(()) };
+    for input in inputs {
+        if std::fs::canonicalize(input).is_ok_and(|i| i == target) {
+            return Err(Failure::config(format!(
+                "-o {}: that is an input file; writing it would destroy it, expected another path",
+                output.display()
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Writes `text` to `path` through a temporary file in the same folder, renamed into place only
+/// once it is complete, so that a failed write never leaves a truncated or emptied `path`.
+pub(crate) fn write_atomically(path: &Path, text: &str) -> std::io::Result<()> {
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let temporary = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
+    let written = std::fs::File::create(&temporary)
+        .and_then(|mut file| file.write_all(text.as_bytes()).and_then(|()| file.sync_all()))
+        .and_then(|()| std::fs::rename(&temporary, path));
+    if written.is_err() {
+        let _ = std::fs::remove_file(&temporary); // best effort; the error reported is the write's
+    }
+    written
+}
+
 pub fn run(args: PlanArgs) -> CommandResult {
     let config = Config::from_args(args)?;
+    if let Some(output) = &config.output {
+        let mut inputs = vec![config.problem.as_path()];
+        let candidates = planner::domain_candidates(&config.problem);
+        match &config.domain {
+            Some(domain) => inputs.push(domain),
+            None => inputs.extend(candidates.iter().map(PathBuf::as_path)),
+        }
+        refuse_overwriting_inputs(output, &inputs)?;
+    }
     let solution = planner::solve_files(
         &config.problem,
         config.domain.as_deref(),
@@ -216,7 +256,7 @@ pub fn run(args: PlanArgs) -> CommandResult {
     }
 
     if let (Some(plan), Some(path)) = (result.outcome.plan(), &config.output) {
-        std::fs::write(path, plan.to_ipc()).map_err(|e| {
+        write_atomically(path, &plan.to_ipc()).map_err(|e| {
             Failure::new(
                 Exit::Input,
                 miette::miette!("cannot write the plan to {}: {e}", path.display()),
