@@ -56,7 +56,7 @@ fn a_failing_precondition_names_step_line_and_literal() {
         .assert()
         .code(1)
         .stdout(
-            predicate::str::contains("step 2 (line 3)")
+            predicate::str::contains(format!("{}: step 2 (line 3)", plan.display()))
                 .and(predicate::str::contains("(release croissant pan stove4)"))
                 .and(predicate::str::contains("(lit stove4)")),
         );
@@ -158,4 +158,18 @@ fn disjunctive_and_existential_goals_are_checked() {
         .assert()
         .code(1)
         .stdout(predicate::str::contains("goal").and(predicate::str::contains("(or")));
+}
+
+#[test]
+fn a_plan_file_that_is_not_utf8_is_named_with_its_byte() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let plan = dir.path().join("binary.plan");
+    std::fs::write(&plan, b"(grasp croissant dish)\n\xff\xfe").expect("writes");
+    planner()
+        .arg("validate")
+        .arg(repo("domains/kitchen/heat_croissant.pddl"))
+        .arg(&plan)
+        .assert()
+        .code(31)
+        .stderr(predicate::str::contains("binary.plan").and(predicate::str::contains("byte 23")));
 }

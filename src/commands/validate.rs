@@ -28,20 +28,12 @@ fn failure(error: planner::Error) -> Failure {
 pub fn run(args: ValidateArgs) -> CommandResult {
     let (domain, problem) =
         planner::load(&args.problem, args.domain.as_deref()).map_err(failure)?;
-    let text = std::fs::read(&args.plan)
-        .map_err(|source| failure(planner::Error::Io { path: args.plan.clone(), source }))?;
-    let text = String::from_utf8(text).map_err(|e| {
-        failure(planner::Error::NotText {
-            file: args.plan.display().to_string(),
-            offset: e.utf8_error().valid_up_to(),
-        })
-    })?;
-    let source = planner::Source::new(args.plan.display().to_string(), text);
-    let steps = planner::parse_plan(&source).map_err(failure)?;
+    let steps = planner::read_ipc_plan(&args.plan).map_err(failure)?;
     let verdict = planner::validate(&domain, &problem, &steps).map_err(failure)?;
     if args.json {
         let json = serde_json::json!({
             "valid": verdict.is_valid(),
+            "plan_file": args.plan.display().to_string(),
             "steps": steps.len(),
             "steps_applied": verdict.steps_applied,
             "cost": verdict.cost,
@@ -65,7 +57,8 @@ pub fn run(args: ValidateArgs) -> CommandResult {
         }
         Some(f) => {
             if !args.json {
-                crate::output::println(format_args!("Plan invalid: {f}"))?;
+                // The plan file is named: the step's line alone does not say which file it is in.
+                crate::output::println(format_args!("Plan invalid: {}: {f}", args.plan.display()))?;
             }
             Ok(Exit::Negative)
         }
