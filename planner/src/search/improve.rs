@@ -170,6 +170,13 @@ fn neighbourhood_search(
             if is_new {
                 queue.push_back(sid);
             }
+            // One expansion of a wide task registers tens of thousands of states: check per
+            // state, not only per expansion (a 216,000-operator task reached 6 GB).
+            let bytes =
+                registry.bytes() + (edges.capacity() * 8 + edge_range.capacity() * 8) as u64;
+            if checker.check(|| bytes).is_some() {
+                return None;
+            }
         }
         let idu = id as usize;
         if edge_range.len() <= idu {
