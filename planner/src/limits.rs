@@ -1,4 +1,5 @@
-//! Resource bounds of a search: a wall-clock timeout and a memory bound, checked cheaply.
+//! Resource bounds of grounding and search: a wall-clock timeout and a memory bound, checked
+//! cheaply.
 
 use std::time::{Duration, Instant};
 
@@ -9,10 +10,12 @@ pub const DEFAULT_MEMORY_LIMIT_MB: u64 = 4096;
 /// How much time and memory a search may use.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Limits {
-    /// Wall-clock time for the search (grounding excluded); `None` is unbounded.
+    /// Wall-clock time: of the search for [`crate::search`], of grounding and search together
+    /// for [`crate::solve`]; `None` is unbounded.
     pub timeout: Option<Duration>,
-    /// Bound on the search's own data (state registry, search nodes, open lists), in bytes. The
-    /// search estimates its size from what it stores and stops with an out-of-memory outcome.
+    /// Bound on the search's own data (state registry, search nodes, open lists), in bytes, and
+    /// for [`crate::solve`] on grounding's tables before it. Each estimates its size from what
+    /// it stores and stops with an out-of-memory outcome.
     pub memory_bytes: u64,
 }
 
