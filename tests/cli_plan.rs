@@ -134,6 +134,48 @@ fn timeout_exits_23() {
         .stderr(predicate::str::contains("out of time"));
 }
 
+/// `n`³ ground actions (one action over three free parameters) in a temporary folder.
+fn cube_problem(dir: &Path, n: usize) -> PathBuf {
+    std::fs::write(
+        dir.join("domain.pddl"),
+        "(define (domain cube) (:requirements :typing) (:types obj)
+           (:predicates (p ?x ?y ?z - obj))
+           (:action a :parameters (?x ?y ?z - obj) :precondition (and) :effect (p ?x ?y ?z)))",
+    )
+    .expect("writes");
+    let objects: Vec<String> = (0..n).map(|i| format!("o{i}")).collect();
+    let path = dir.join("p.pddl");
+    let problem = format!(
+        "(define (problem c) (:domain cube) (:objects {} - obj) (:init) (:goal (p o0 o0 o0)))",
+        objects.join(" ")
+    );
+    std::fs::write(&path, problem).expect("writes");
+    path
+}
+
+#[test]
+fn a_memory_bound_grounding_alone_passes_exits_22() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    planner()
+        .args(["plan", "--memory-limit", "10"])
+        .arg(cube_problem(dir.path(), 60))
+        .assert()
+        .code(22)
+        .stderr(predicate::str::contains("grounding exceeded the memory bound of 10 MiB"));
+}
+
+#[test]
+fn a_timeout_far_below_grounding_time_exits_23() {
+    // A million ground actions take seconds; the bound is 10 ms.
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    planner()
+        .args(["plan", "--timeout", "0.01"])
+        .arg(cube_problem(dir.path(), 100))
+        .assert()
+        .code(23)
+        .stderr(predicate::str::contains("during grounding"));
+}
+
 #[test]
 fn bad_input_exits_31() {
     let dir = tempfile::tempdir().expect("a temporary folder");
@@ -145,6 +187,21 @@ fn bad_input_exits_31() {
         .expect("w");
     planner().args(["plan", "--domain"]).arg(repo(KITCHEN_DOMAIN)).arg(&broken).assert().code(31);
     planner().args(["plan"]).arg(dir.path().join("missing.pddl")).assert().code(31);
+}
+
+#[test]
+fn an_error_far_along_a_ten_megabyte_line_exits_31_with_a_bounded_message() {
+    // miette panicked on a caret past column 65,535 and echoed the whole line.
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let path = dir.path().join("long.pddl");
+    let pad = 10_000_000;
+    std::fs::write(&path, format!("(define (domain d) (:predicates (p)){} @)", " ".repeat(pad)))
+        .expect("writes");
+    let out = planner().arg("plan").arg(&path).arg("--domain").arg(&path).assert().code(31);
+    let stderr = String::from_utf8_lossy(&out.get_output().stderr).into_owned();
+    assert!(stderr.contains(&format!("long.pddl:1:{}", pad + 38)), "{stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert!(stderr.len() < 4_000, "{} bytes on stderr", stderr.len());
 }
 
 #[test]
@@ -214,6 +271,37 @@ fn an_unreachable_disjunctive_goal_exits_11() {
         "(or (on-stove dish stove4) (exists (?s - stove) (and (lit ?s) (not (= ?s stove4)))))";
     let problem = kitchen_problem(dir.path(), goal);
     planner().args(["plan", "--domain"]).arg(repo(KITCHEN_DOMAIN)).arg(&problem).assert().code(11);
+}
+
+#[test]
+fn an_output_path_that_is_an_input_exits_36_and_leaves_it_intact() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let problem = kitchen_problem(dir.path(), "(hot croissant)");
+    let domain = dir.path().join("domain.pddl");
+    std::fs::copy(repo(KITCHEN_DOMAIN), &domain).expect("copies");
+    let before = std::fs::read(&problem).expect("reads");
+    // The problem itself, under another spelling of its path, and the domain found beside it.
+    let same = dir.path().join(".").join("p.pddl");
+    for output in [&problem, &same, &domain] {
+        planner()
+            .arg("plan")
+            .arg(&problem)
+            .arg("-o")
+            .arg(output)
+            .assert()
+            .code(36)
+            .stderr(predicate::str::contains("input file"));
+    }
+    assert_eq!(std::fs::read(&problem).expect("reads"), before);
+    // Another path is written, and no temporary file is left beside it.
+    let plan = dir.path().join("plan.txt");
+    planner().arg("plan").arg(&problem).arg("-o").arg(&plan).assert().code(0);
+    assert!(std::fs::read_to_string(&plan).expect("written").ends_with("(unit cost)\n"));
+    let names: Vec<String> = std::fs::read_dir(dir.path())
+        .expect("lists")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    assert!(names.iter().all(|n| !n.ends_with(".tmp")), "{names:?}");
 }
 
 #[test]

@@ -110,6 +110,13 @@ pub fn parse_plan(source: &Source) -> Result<Vec<PlanLine>, Error> {
     Ok(out)
 }
 
+/// Reads the IPC plan file `path` ([`parse_plan`]'s format): its steps, each with its line. The
+/// errors name the file: unreadable ([`Error::Io`]), not UTF-8 ([`Error::NotText`], with the
+/// byte), or not a plan ([`Error::PlanSyntax`], with line and column).
+pub fn read_ipc_plan(path: &std::path::Path) -> Result<Vec<PlanLine>, Error> {
+    parse_plan(&crate::load::read_source(path)?)
+}
+
 fn syntax(source: &Source, offset: usize, message: &str) -> Error {
     let len = source.text().len();
     let offset = offset.min(len.saturating_sub(1));
@@ -233,6 +240,22 @@ impl Validation {
 }
 
 /// Validates `plan` for `problem` over `domain`.
+///
+/// ```
+/// use std::path::Path;
+/// use planner::{PlanFailure, Source, parse_plan, validate};
+///
+/// let (domain, problem) = planner::load(Path::new("../domains/blocksworld/p01.pddl"), None)?;
+/// let good = parse_plan(&Source::new("good.plan", "(pick-up b2)\n(stack b2 b1)\n"))?;
+/// let verdict = validate(&domain, &problem, &good)?;
+/// assert!(verdict.is_valid());
+/// assert_eq!(verdict.cost, 2);
+///
+/// let bad = parse_plan(&Source::new("bad.plan", "(stack b2 b1)\n"))?;
+/// let verdict = validate(&domain, &problem, &bad)?;
+/// assert!(matches!(verdict.failure, Some(PlanFailure::Precondition { step: 1, .. })));
+/// # Ok::<(), planner::Error>(())
+/// ```
 pub fn validate(
     domain: &Domain,
     problem: &Problem,

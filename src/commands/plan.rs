@@ -2,8 +2,9 @@
 //! [--memory-limit MB] [--bound COST] [-o FILE] [--json] [--stats]`: ground and search, print
 //! the plan in IPC format.
 
-use std::path::PathBuf;
-use std::time::{Duration, Instant};
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+use std::time::Duration;
 
 use planner::{HeuristicKind, Limits, Outcome, SearchAlgorithm, SearchConfig};
 
@@ -57,7 +58,8 @@ pub struct PlanArgs {
     /// Stop after this many seconds (grounding included) with exit code 23.
     #[arg(long, value_name = "SECONDS")]
     pub timeout: Option<f64>,
-    /// Stop when the search's states and open lists exceed this many MiB, with exit code 22.
+    /// Stop when grounding's tables, or then the search's states and open lists, exceed this
+    /// many MiB, with exit code 22.
     #[arg(long, value_name = "MB", default_value_t = planner::DEFAULT_MEMORY_LIMIT_MB)]
     pub memory_limit: u64,
     /// Only look for plans cheaper than this; none found gives exit code 12.
@@ -80,7 +82,7 @@ struct Config {
     problem: PathBuf,
     domain: Option<PathBuf>,
     search: SearchConfig,
-    timeout: Option<Duration>,
+    limits: Limits,
     memory_mb: u64,
     output: Option<PathBuf>,
     json: bool,
@@ -151,7 +153,9 @@ impl Config {
             problem: args.input,
             domain: args.domain,
             search,
-            timeout,
+            limits: timeout
+                .map_or(Limits::new(), |t| Limits::new().with_timeout(t))
+                .with_memory_mb(args.memory_limit),
             memory_mb: args.memory_limit,
             output: args.output,
             json: args.json,
@@ -175,30 +179,56 @@ fn failure(error: planner::Error) -> Failure {
     Failure::new(code, error)
 }
 
-pub fn run(args: PlanArgs) -> CommandResult {
-    let config = Config::from_args(args)?;
-    let start = Instant::now();
-    let (domain, problem) =
-        planner::load(&config.problem, config.domain.as_deref()).map_err(failure)?;
-    let (task, ground_stats) = planner::ground(&domain, &problem).map_err(failure)?;
-
-    let mut limits = Limits::new().with_memory_mb(config.memory_mb);
-    let mut timed_out_grounding = false;
-    if let Some(t) = config.timeout {
-        match t.checked_sub(start.elapsed()) {
-            Some(left) if !left.is_zero() => limits = limits.with_timeout(left),
-            _ => timed_out_grounding = true,
+/// Refuses (exit 36) an output path that names one of `inputs` (the same file, however
+/// written): writing it would destroy the input. A path that does not exist names no input.
+// Shared by plan and convert; its place is src/output.rs, owned by another lane.
+pub(crate) fn refuse_overwriting_inputs(output: &Path, inputs: &[&Path]) -> Result<(), Failure> {
+    let Ok(target) = std::fs::canonicalize(output) else { return Ok(()) };
+    for input in inputs {
+        if std::fs::canonicalize(input).is_ok_and(|i| i == target) {
+            return Err(Failure::config(format!(
+                "-o {}: that is an input file; writing it would destroy it, expected another path",
+                output.display()
+            )));
         }
     }
-    let result = if timed_out_grounding {
-        planner::SearchResult {
-            outcome: Outcome::OutOfTime,
-            stats: planner::SearchStats::default(),
+    Ok(())
+}
+
+/// Writes `text` to `path` through a temporary file in the same folder, renamed into place only
+/// once it is complete, so that a failed write never leaves a truncated or emptied `path`.
+pub(crate) fn write_atomically(path: &Path, text: &str) -> std::io::Result<()> {
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let temporary = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
+    let written = std::fs::File::create(&temporary)
+        .and_then(|mut file| file.write_all(text.as_bytes()).and_then(|()| file.sync_all()))
+        .and_then(|()| std::fs::rename(&temporary, path));
+    if written.is_err() {
+        let _ = std::fs::remove_file(&temporary); // best effort; the error reported is the write's
+    }
+    written
+}
+
+pub fn run(args: PlanArgs) -> CommandResult {
+    let config = Config::from_args(args)?;
+    if let Some(output) = &config.output {
+        let mut inputs = vec![config.problem.as_path()];
+        let candidates = planner::domain_candidates(&config.problem);
+        match &config.domain {
+            Some(domain) => inputs.push(domain),
+            None => inputs.extend(candidates.iter().map(PathBuf::as_path)),
         }
-    } else {
-        planner::search(&task, &config.search, &limits)
-    };
-    let total = start.elapsed();
+        refuse_overwriting_inputs(output, &inputs)?;
+    }
+    let solution = planner::solve_files(
+        &config.problem,
+        config.domain.as_deref(),
+        &config.search,
+        &config.limits,
+    )
+    .map_err(failure)?;
+    let ground_stats = &solution.grounding;
+    let result = &solution.result;
     let stats = &result.stats;
 
     if config.stats {
@@ -222,11 +252,11 @@ pub fn run(args: PlanArgs) -> CommandResult {
             stats.search_time.as_secs_f64(),
             stats.peak_memory_bytes as f64 / (1024.0 * 1024.0)
         );
-        eprintln!("total time: {:.3} s", total.as_secs_f64());
+        eprintln!("total time: {:.3} s", solution.time.as_secs_f64());
     }
 
     if let (Some(plan), Some(path)) = (result.outcome.plan(), &config.output) {
-        std::fs::write(path, plan.to_ipc()).map_err(|e| {
+        write_atomically(path, &plan.to_ipc()).map_err(|e| {
             Failure::new(
                 Exit::Input,
                 miette::miette!("cannot write the plan to {}: {e}", path.display()),
@@ -241,7 +271,7 @@ pub fn run(args: PlanArgs) -> CommandResult {
             "plan": plan.map(|p| p.steps.iter().map(|s| s.label()).collect::<Vec<_>>()).unwrap_or_default(),
             "cost": plan.map(|p| p.cost),
             "length": plan.map(|p| p.len()),
-            "unit_cost": task.is_unit_cost(),
+            "unit_cost": solution.task.as_ref().map(|t| t.is_unit_cost()),
             "expanded": stats.expanded,
             "generated": stats.generated,
             "evaluated": stats.evaluated,
@@ -250,7 +280,7 @@ pub fn run(args: PlanArgs) -> CommandResult {
             "operators": ground_stats.operators,
             "grounding_time_s": ground_stats.time.as_secs_f64(),
             "search_time_s": stats.search_time.as_secs_f64(),
-            "total_time_s": total.as_secs_f64(),
+            "total_time_s": solution.time.as_secs_f64(),
             "search": config.search.algorithm.name(),
             "heuristic": config.search.heuristic.name(),
         });
@@ -273,11 +303,16 @@ pub fn run(args: PlanArgs) -> CommandResult {
             Exit::Incomplete
         }
         Outcome::OutOfTime => {
-            eprintln!("no plan: out of time after {:.3} s", total.as_secs_f64());
+            eprintln!(
+                "no plan: out of time after {:.3} s{}",
+                solution.time.as_secs_f64(),
+                if solution.stopped_in_grounding() { ", during grounding" } else { "" }
+            );
             Exit::OutOfTime
         }
         Outcome::OutOfMemory => {
-            eprintln!("no plan: the search exceeded the memory bound of {} MiB", config.memory_mb);
+            let stage = if solution.stopped_in_grounding() { "grounding" } else { "the search" };
+            eprintln!("no plan: {stage} exceeded the memory bound of {} MiB", config.memory_mb);
             Exit::OutOfMemory
         }
     })
