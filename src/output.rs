@@ -36,10 +36,25 @@ pub fn refuse_overwriting(output: &Path, inputs: &[&Path]) -> Result<(), Failure
     };
     match inputs.iter().find(|input| same(input)) {
         Some(input) => Err(Failure::config(format!(
-            "the output {} is an input of this command ({}); choose another file",
+            "the output {} is an input file of this command ({}); writing it would destroy it, \
+             expected another path",
             output.display(),
             input.display()
         ))),
         None => Ok(()),
     }
+}
+
+/// Writes `text` to `path` through a temporary file in the same folder, renamed into place only
+/// once it is complete, so that a failed write never leaves a truncated or emptied `path`.
+pub fn write_atomically(path: &Path, text: &str) -> std::io::Result<()> {
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let temporary = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
+    let written = std::fs::File::create(&temporary)
+        .and_then(|mut file| file.write_all(text.as_bytes()).and_then(|()| file.sync_all()))
+        .and_then(|()| std::fs::rename(&temporary, path));
+    if written.is_err() {
+        let _ = std::fs::remove_file(&temporary); // best effort; the error reported is the write's
+    }
+    written
 }

@@ -85,7 +85,7 @@ fn failure(error: planner::Error) -> Failure {
 pub fn run(args: ConvertArgs) -> CommandResult {
     let config = Config::from_args(args)?;
     if let Some(output) = &config.output {
-        super::plan::refuse_overwriting_inputs(output, &[&config.input])?;
+        crate::output::refuse_overwriting(output, &[&config.input])?;
     }
     let (document, source) = planner::load_document(&config.input).map_err(failure)?;
     // A domain is self-contained: check it, so a converted file is a valid one. A problem is
@@ -101,7 +101,7 @@ pub fn run(args: ConvertArgs) -> CommandResult {
         planner::Format::Yaml => planner::to_yaml(&document).map_err(failure)?,
     };
     match &config.output {
-        Some(path) => super::plan::write_atomically(path, &text).map_err(|error| {
+        Some(path) => crate::output::write_atomically(path, &text).map_err(|error| {
             Failure::new(Exit::Config, miette::miette!("cannot write {}: {error}", path.display()))
         })?,
         None => crate::output::print(format_args!("{text}"))?,

@@ -2,8 +2,7 @@
 //! [--memory-limit MB] [--bound COST] [-o FILE] [--json] [--stats]`: ground and search, print
 //! the plan in IPC format.
 
-use std::io::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Duration;
 
 use planner::{HeuristicKind, Limits, Outcome, SearchAlgorithm, SearchConfig};
@@ -179,36 +178,6 @@ fn failure(error: planner::Error) -> Failure {
     Failure::new(code, error)
 }
 
-/// Refuses (exit 36) an output path that names one of `inputs` (the same file, however
-/// written): writing it would destroy the input. A path that does not exist names no input.
-// Shared by plan and convert; its place is src/output.rs, owned by another lane.
-pub(crate) fn refuse_overwriting_inputs(output: &Path, inputs: &[&Path]) -> Result<(), Failure> {
-    let Ok(target) = std::fs::canonicalize(output) else { return Ok(()) };
-    for input in inputs {
-        if std::fs::canonicalize(input).is_ok_and(|i| i == target) {
-            return Err(Failure::config(format!(
-                "-o {}: that is an input file; writing it would destroy it, expected another path",
-                output.display()
-            )));
-        }
-    }
-    Ok(())
-}
-
-/// Writes `text` to `path` through a temporary file in the same folder, renamed into place only
-/// once it is complete, so that a failed write never leaves a truncated or emptied `path`.
-pub(crate) fn write_atomically(path: &Path, text: &str) -> std::io::Result<()> {
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let temporary = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
-    let written = std::fs::File::create(&temporary)
-        .and_then(|mut file| file.write_all(text.as_bytes()).and_then(|()| file.sync_all()))
-        .and_then(|()| std::fs::rename(&temporary, path));
-    if written.is_err() {
-        let _ = std::fs::remove_file(&temporary); // best effort; the error reported is the write's
-    }
-    written
-}
-
 pub fn run(args: PlanArgs) -> CommandResult {
     let config = Config::from_args(args)?;
     if let Some(output) = &config.output {
@@ -218,7 +187,7 @@ pub fn run(args: PlanArgs) -> CommandResult {
             Some(domain) => inputs.push(domain),
             None => inputs.extend(candidates.iter().map(PathBuf::as_path)),
         }
-        refuse_overwriting_inputs(output, &inputs)?;
+        crate::output::refuse_overwriting(output, &inputs)?;
     }
     let solution = planner::solve_files(
         &config.problem,
@@ -256,7 +225,7 @@ pub fn run(args: PlanArgs) -> CommandResult {
     }
 
     if let (Some(plan), Some(path)) = (result.outcome.plan(), &config.output) {
-        write_atomically(path, &plan.to_ipc()).map_err(|e| {
+        crate::output::write_atomically(path, &plan.to_ipc()).map_err(|e| {
             Failure::new(
                 Exit::Input,
                 miette::miette!("cannot write the plan to {}: {e}", path.display()),

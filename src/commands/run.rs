@@ -77,8 +77,7 @@ impl PerturbArgs {
 
 /// The steps of an IPC plan file, read by the planner's plan reader (errors name the line).
 fn read_plan(path: &std::path::Path) -> Result<Vec<String>, Failure> {
-    let source = planner::read_source(path)?;
-    Ok(planner::parse_plan(&source)?.iter().map(ToString::to_string).collect())
+    Ok(planner::read_ipc_plan(path)?.iter().map(ToString::to_string).collect())
 }
 
 pub fn run(args: RunArgs) -> CommandResult {

@@ -60,15 +60,11 @@ const PUNCTUATION: &[u8] = b"()[]{}:;,#-?\"'\n\t 0.e9";
 fn edit() -> impl Strategy<Value = Edit> {
     let at = any::<usize>();
     prop_oneof![
-        (at.clone(), 0u8..8).prop_map(|(at, bit)| Edit::Flip { at, bit }),
-        (at.clone(), any::<u8>()).prop_map(|(at, byte)| Edit::Insert { at, byte }),
-        (at.clone(), 1usize..64).prop_map(|(at, len)| Edit::Delete { at, len }),
-        (at.clone(), 1usize..64, 1usize..64).prop_map(|(at, len, times)| Edit::Repeat {
-            at,
-            len,
-            times
-        }),
-        at.clone().prop_map(|at| Edit::Truncate { at }),
+        (at, 0u8..8).prop_map(|(at, bit)| Edit::Flip { at, bit }),
+        (at, any::<u8>()).prop_map(|(at, byte)| Edit::Insert { at, byte }),
+        (at, 1usize..64).prop_map(|(at, len)| Edit::Delete { at, len }),
+        (at, 1usize..64, 1usize..64).prop_map(|(at, len, times)| Edit::Repeat { at, len, times }),
+        at.prop_map(|at| Edit::Truncate { at }),
         (at, 0..PUNCTUATION.len()).prop_map(|(at, which)| Edit::Punctuate { at, which }),
     ]
 }
@@ -195,7 +191,7 @@ fn the_bindings_and_perception_readers_never_panic() {
 #[test]
 fn the_demonstration_readers_never_panic() {
     let mcap = read("domains/kitchen/demos/grasp/grasp-0.mcap");
-    fuzz("mcap-demo", &[mcap.clone()], |bytes| {
+    fuzz("mcap-demo", std::slice::from_ref(&mcap), |bytes| {
         let _ = skills::Demonstration::from_mcap_bytes(bytes, Path::new("fuzz.mcap"));
     });
     let demo = skills::Demonstration::from_mcap_bytes(&mcap, Path::new("grasp-0.mcap"))
