@@ -3,9 +3,12 @@
 //! One test binary for the whole folder, one module per topic: linking one binary instead of
 //! one per file is most of what `cargo test` spends on these tests.
 
+mod cli_convert;
 mod cli_demo;
 mod cli_general;
+mod cli_plan;
 mod cli_skills;
+mod cli_validate;
 mod exit_codes;
 mod fuzz_inputs;
 mod run_errors;

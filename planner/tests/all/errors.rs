@@ -2,7 +2,7 @@
 //! with a caret, and what was expected. Snapshots of the rendered reports (no colours) are in
 //! `snapshots/`; `cargo insta review` updates them.
 
-mod common;
+use crate::common;
 
 use common::render;
 use planner::{Error, Source};

@@ -2,7 +2,7 @@
 //! (In YAML's flow style, `{...}` and `[...]`, a `?variable` must be quoted: `?` is an
 //! indicator there. Block style, as `planner convert` writes it, needs no quotes.)
 
-mod common;
+use crate::common;
 
 use planner::{Condition, Effect, Error, Source, TypeRef};
 

@@ -1,6 +1,6 @@
 //! `:action-costs`: `total-cost`, static cost functions, `increase`, init values, the metric.
 
-mod common;
+use crate::common;
 
 use common::{LOGISTICS, check, domain, located, parse, problem};
 use planner::{CostExpr, Effect, Error, FunctionTerm, InitFact, Metric, Term};

@@ -2,7 +2,7 @@
 //! predicate declarations, upper case, comments anywhere, any section order, a domain and a
 //! problem in one file, constants repeated as objects, `(not ...)` in the initial state.
 
-mod common;
+use crate::common;
 
 use common::{check, domain, parse, problem};
 use planner::{Atom, Condition, InitFact, Term};

@@ -1,6 +1,6 @@
 //! Typing: the hierarchy, `object` as the root, `either`, untyped names, multiple inheritance.
 
-mod common;
+use crate::common;
 
 use common::{check, domain, located, problem};
 use planner::{Error, NameKind, TypeRef};

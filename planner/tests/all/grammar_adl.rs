@@ -1,6 +1,6 @@
 //! The ADL fragment: disjunction, implication, quantifiers, equality, conditional effects.
 
-mod common;
+use crate::common;
 
 use common::{check, domain, located};
 use planner::{Atom, Condition, Effect, Error, NameKind, Term, TypeRef, TypedName};

@@ -8,6 +8,7 @@ use planner::{
 };
 use proptest::prelude::*;
 use proptest::sample::subsequence;
+use proptest::test_runner::FileFailurePersistence;
 
 /// Names that are connectives or keywords somewhere in PDDL; never valid as generated names.
 const RESERVED: &[&str] = &[
@@ -237,7 +238,12 @@ fn reparse_yaml(document: &Document) -> Document {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(256))]
+    // Failures are kept beside this file and replayed first.
+    #![proptest_config(ProptestConfig {
+        cases: 256,
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource("proptest-regressions"))),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn pddl_writer_and_parser_invert(document in document()) {

@@ -1,7 +1,7 @@
 //! Requirement flags: the supported ones parse, unsupported and unknown ones are refused by name
 //! at their location, and missing or over-declared ones are accepted (inferred from use).
 
-mod common;
+use crate::common;
 
 use common::{domain, located, parse};
 use planner::{Error, Requirement};
