@@ -12,8 +12,11 @@ if [ ! -x "$venv/bin/python" ]; then
 fi
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-cargo run --quiet --locked -- run domains/kitchen/heat_croissant.pddl --seed 1 \
+# .ci/run passes the binary its test build made (PLANNER=target/debug/planner): `cargo run`
+# resolves the features of one package, not the workspace's, and would rebuild dependencies.
+planner() { if [ -n "${PLANNER:-}" ]; then "$PLANNER" "$@"; else cargo run --quiet --locked -- "$@"; fi; }
+planner run domains/kitchen/heat_croissant.pddl --seed 1 \
   --record "$out/run.mcap" --plot "$out/run.svg" > "$out/summary.txt"
-cargo run --quiet --locked -- run domains/kitchen/cold_to_pan.pddl --seed 2 \
+planner run domains/kitchen/cold_to_pan.pddl --seed 2 \
   --perturb displaced-and-moved-twice --record "$out/perturbed.mcap" > /dev/null
 "$venv/bin/python" ci/validate_run.py "$out/run.mcap" "$out/perturbed.mcap"
