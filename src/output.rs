@@ -46,15 +46,14 @@ pub fn refuse_overwriting(output: &Path, inputs: &[&Path]) -> Result<(), Failure
 }
 
 /// Writes `text` to `path` through a temporary file in the same folder, renamed into place only
-/// once it is complete, so that a failed write never leaves a truncated or emptied `path`.
-pub fn write_atomically(path: &Path, text: &str) -> std::io::Result<()> {
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let temporary = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
-    let written = std::fs::File::create(&temporary)
+/// once it is complete ([`executor::PendingFile`], the rule recordings follow too), so that a
+/// failed write never leaves a truncated or emptied `path`. A failure exits 31, as every
+/// command's unwritable output does.
+pub fn write_atomically(path: &Path, text: &str) -> Result<(), Failure> {
+    let pending = executor::PendingFile::new(path);
+    std::fs::File::create(pending.path())
         .and_then(|mut file| file.write_all(text.as_bytes()).and_then(|()| file.sync_all()))
-        .and_then(|()| std::fs::rename(&temporary, path));
-    if written.is_err() {
-        let _ = std::fs::remove_file(&temporary); // best effort; the error reported is the write's
-    }
-    written
+        .map_err(|source| executor::Error::Write { path: path.to_path_buf(), source })?;
+    pending.commit()?;
+    Ok(())
 }

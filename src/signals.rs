@@ -10,16 +10,19 @@ static STOP: OnceLock<Arc<AtomicBool>> = OnceLock::new();
 
 /// Registers the handlers; called once, first thing in `main`.
 pub fn install() -> std::io::Result<()> {
-    let flag = STOP.get_or_init(|| Arc::new(AtomicBool::new(false)));
     for signal in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
-        signal_hook::flag::register(signal, Arc::clone(flag))?;
+        signal_hook::flag::register(signal, Arc::clone(shared_flag()))?;
     }
     Ok(())
 }
 
+fn shared_flag() -> &'static Arc<AtomicBool> {
+    STOP.get_or_init(|| Arc::new(AtomicBool::new(false)))
+}
+
 /// The flag the handlers set.
 pub fn stop_flag() -> &'static AtomicBool {
-    STOP.get_or_init(|| Arc::new(AtomicBool::new(false)))
+    shared_flag()
 }
 
 /// Whether a signal asked the command to stop.

@@ -8,6 +8,7 @@ use skills::{Demonstration, Skill, SkillConfig};
 
 use crate::binding::{BindingKind, BindingSet};
 use crate::error::{Error, Result};
+use crate::pending_file::PendingFile;
 
 /// The demonstrations of a folder, sorted by file name so learning is deterministic.
 pub(crate) fn read_demos(skill: &str, dir: &Path) -> Result<Vec<Demonstration>> {
@@ -157,20 +158,13 @@ pub fn skill_cache_path(folder: &Path, skill: &str) -> PathBuf {
 /// Writes `skill` to `path` under a unique temporary name, then renames it, so that concurrent
 /// runs never read half a file.
 pub(crate) fn write_skill(name: &str, skill: &Skill, path: &Path) -> Result<()> {
-    static COUNTER: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-    let n = COUNTER.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-    let tmp = path.with_extension(format!("tmp{}-{n}", std::process::id()));
-    let write_error = |source| Error::Write { path: path.to_path_buf(), source };
-    let written = path
-        .parent()
-        .map_or(Ok(()), std::fs::create_dir_all)
-        .map_err(write_error)
-        .and_then(|()| skill.save(&tmp).map_err(|e| Error::skill(name, e)))
-        .and_then(|()| std::fs::rename(&tmp, path).map_err(write_error));
-    if written.is_err() {
-        let _ = std::fs::remove_file(&tmp);
+    if let Some(parent) = path.parent() {
+        std::fs::create_dir_all(parent)
+            .map_err(|source| Error::Write { path: path.to_path_buf(), source })?;
     }
-    written
+    let pending = PendingFile::new(path);
+    skill.save(pending.path()).map_err(|e| Error::skill(name, e))?;
+    pending.commit().map(drop)
 }
 
 /// The skill learned from `demos` with `config`: read from `<folder>/.cache/<skill>.skill.json`

@@ -101,9 +101,7 @@ pub fn run(args: ConvertArgs) -> CommandResult {
         planner::Format::Yaml => planner::to_yaml(&document).map_err(failure)?,
     };
     match &config.output {
-        Some(path) => crate::output::write_atomically(path, &text).map_err(|error| {
-            Failure::new(Exit::Config, miette::miette!("cannot write {}: {error}", path.display()))
-        })?,
+        Some(path) => crate::output::write_atomically(path, &text)?,
         None => crate::output::print(format_args!("{text}"))?,
     }
     Ok(Exit::Success)

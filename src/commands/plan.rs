@@ -225,12 +225,7 @@ pub fn run(args: PlanArgs) -> CommandResult {
     }
 
     if let (Some(plan), Some(path)) = (result.outcome.plan(), &config.output) {
-        crate::output::write_atomically(path, &plan.to_ipc()).map_err(|e| {
-            Failure::new(
-                Exit::Input,
-                miette::miette!("cannot write the plan to {}: {e}", path.display()),
-            )
-        })?;
+        crate::output::write_atomically(path, &plan.to_ipc())?;
     }
     if config.json {
         let plan = result.outcome.plan();

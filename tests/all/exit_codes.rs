@@ -189,28 +189,10 @@ fn run_refuses_to_record_over_its_own_input() {
     assert_eq!(std::fs::read_to_string(&problem).expect("still there"), UNSOLVABLE);
 }
 
-/// A copy of the kitchen folder (demos and any learned cache included).
-fn kitchen_copy(to: &Path) {
-    fn copy(from: &Path, to: &Path) {
-        std::fs::create_dir_all(to).expect("a folder");
-        for entry in std::fs::read_dir(from).expect("the kitchen folder") {
-            let path = entry.expect("an entry").path();
-            let target = to.join(path.file_name().expect("a name"));
-            if path.is_dir() {
-                copy(&path, &target);
-            } else {
-                std::fs::copy(&path, &target).expect("a copy");
-            }
-        }
-    }
-    copy(&repo("domains/kitchen"), to);
-}
-
 #[test]
 fn sigint_stops_a_run_with_exit_130_and_a_complete_recording() {
-    let dir = tempfile::tempdir().expect("a temporary folder");
-    let kitchen = dir.path().join("kitchen");
-    kitchen_copy(&kitchen);
+    let (dir, problem) = crate::run_errors::kitchen_copy();
+    let kitchen = dir.path();
     // A run that never ends by itself: the arm is held for good and the skill never gives up.
     let bindings = kitchen.join("skills.yaml");
     let text = std::fs::read_to_string(&bindings).expect("skills.yaml");
@@ -225,7 +207,7 @@ fn sigint_stops_a_run_with_exit_130_and_a_complete_recording() {
     let record = dir.path().join("run.mcap");
     let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("planner"))
         .arg("run")
-        .arg(kitchen.join("heat_croissant.pddl"))
+        .arg(&problem)
         .args(["--max-time", "1e7", "--perturb"])
         .arg(&schedule)
         .arg("--record")

@@ -8,8 +8,8 @@ use std::path::{Path, PathBuf};
 use assert_cmd::Command;
 use executor::{Error, Executor};
 
-/// A copy of the kitchen domain folder to break.
-fn kitchen_copy() -> (tempfile::TempDir, PathBuf) {
+/// A copy of the kitchen domain folder (its files and demos) to break.
+pub(crate) fn kitchen_copy() -> (tempfile::TempDir, PathBuf) {
     let dir = tempfile::tempdir().unwrap();
     let src = Path::new("domains/kitchen");
     for entry in std::fs::read_dir(src).unwrap() {
