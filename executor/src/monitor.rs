@@ -2,7 +2,6 @@
 //! preconditions and effects, simulating the rest of a plan, and planning from them.
 
 use std::collections::BTreeSet;
-use std::fmt;
 use std::time::Duration;
 
 use planner::{
@@ -52,32 +51,9 @@ fn not_applicable(step: &Step, failing: &[String]) -> String {
     }
 }
 
-/// One plan step as the executor carries it: the action's name and its arguments.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Step {
-    /// The action's name.
-    pub name: String,
-    /// Its arguments (object names).
-    pub args: Vec<String>,
-}
-
-impl Step {
-    /// Parses `(name arg …)`.
-    pub fn parse(text: &str) -> Option<Self> {
-        let fact = Fact::parse(text)?;
-        Some(Self { name: fact.predicate, args: fact.args })
-    }
-}
-
-impl fmt::Display for Step {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "({}", self.name)?;
-        for a in &self.args {
-            write!(f, " {a}")?;
-        }
-        write!(f, ")")
-    }
-}
+/// One plan step as the executor carries it: the planner's ground action by name, which stays
+/// valid when the monitor grounds the task again (operator ids do not).
+pub type Step = planner::GroundAction;
 
 /// What a step changes when applied in a given state.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
@@ -291,11 +267,7 @@ impl Monitor {
         let limits = Limits::new().with_timeout(self.timeout);
         let result = planner::search(task, &self.search, &limits);
         match result.outcome {
-            Outcome::Solved(plan) => Ok(plan
-                .steps
-                .iter()
-                .map(|s| Step { name: s.name.clone(), args: s.args.clone() })
-                .collect()),
+            Outcome::Solved(plan) => Ok(plan.steps.iter().map(|s| s.action.clone()).collect()),
             other => Err(MonitorError::NoPlan(other)),
         }
     }

@@ -30,6 +30,7 @@ pub use yaml::{parse_yaml, to_yaml};
 
 // Back end: grounding, heuristics, search, plans, validation.
 mod ground;
+mod ground_action;
 mod heuristic;
 mod limits;
 mod plan;
@@ -39,6 +40,7 @@ mod task;
 mod validate;
 
 pub use ground::{GroundStats, ground, ground_with_init};
+pub use ground_action::GroundAction;
 pub use heuristic::{HeuristicKind, evaluate as evaluate_heuristic};
 pub use limits::{DEFAULT_MEMORY_LIMIT_MB, Limits};
 pub use plan::{Outcome, Plan, PlanStep, SearchResult, SearchStats};

@@ -5,6 +5,7 @@ use std::time::Duration;
 
 use serde::Serialize;
 
+use crate::ground_action::{GroundAction, write_call};
 use crate::task::{OpId, Task};
 
 /// One step of a plan: a ground operator.
@@ -13,27 +14,23 @@ pub struct PlanStep {
     /// The operator in the task it was found in.
     #[serde(skip)]
     pub op: OpId,
-    /// The action's name.
-    pub name: String,
-    /// Its arguments.
-    pub args: Vec<String>,
+    /// The action by name, which outlives the task.
+    #[serde(flatten)]
+    pub action: GroundAction,
 }
 
 impl PlanStep {
     /// `(name arg ...)`.
     pub fn label(&self) -> String {
-        action_label(&self.name, &self.args)
+        self.action.to_string()
     }
 }
 
 /// `(name arg ...)`: how a ground action is written in a plan, shared by plan steps and operators.
 pub(crate) fn action_label(name: &str, args: &[String]) -> String {
-    let mut out = format!("({name}");
-    for a in args {
-        out.push(' ');
-        out.push_str(a);
-    }
-    out.push(')');
+    let mut out = String::new();
+    // Writing to a String cannot fail.
+    let _ = write_call(&mut out, name, args);
     out
 }
 
@@ -57,7 +54,7 @@ impl Plan {
             .filter(|&&op| !task.is_goal_operator(op))
             .map(|&op| {
                 let o = task.operator(op);
-                PlanStep { op, name: o.name.clone(), args: o.args.clone() }
+                PlanStep { op, action: GroundAction { name: o.name.clone(), args: o.args.clone() } }
             })
             .collect();
         let cost = ops.iter().map(|&op| task.operator(op).cost).sum();

@@ -40,25 +40,14 @@ impl GroundAtom {
     /// assert!(GroundAtom::parse("(a (b))").is_none());
     /// ```
     pub fn parse(text: &str) -> Option<Self> {
-        let inner = text.trim();
-        let inner = inner.strip_prefix('(').map_or(inner, |s| s.strip_suffix(')').unwrap_or(s));
-        let mut words = inner.split_whitespace().map(str::to_lowercase);
-        let predicate = words.next()?;
-        let args: Vec<String> = words.collect();
-        if predicate.contains(['(', ')']) || args.iter().any(|a| a.contains(['(', ')'])) {
-            return None;
-        }
+        let (predicate, args) = crate::ground_action::parse_call(text)?;
         Some(Self { predicate, args })
     }
 }
 
 impl fmt::Display for GroundAtom {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "({}", self.predicate)?;
-        for arg in &self.args {
-            write!(f, " {arg}")?;
-        }
-        f.write_str(")")
+        crate::ground_action::write_call(f, &self.predicate, &self.args)
     }
 }
 

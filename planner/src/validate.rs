@@ -10,26 +10,22 @@ use serde::Serialize;
 
 use crate::ast::{Condition, CostExpr, Domain, Effect, InitFact, Metric, Problem, Term, TypeRef};
 use crate::error::{Error, Source};
+use crate::ground_action::GroundAction;
 use crate::task::GroundAtom;
 
 /// One action of a plan file.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
 pub struct PlanLine {
-    /// The action's name (lower case).
-    pub name: String,
-    /// Its arguments (lower case).
-    pub args: Vec<String>,
+    /// The action by name, lower case.
+    #[serde(flatten)]
+    pub action: GroundAction,
     /// The 1-based line it is written on.
     pub line: usize,
 }
 
 impl fmt::Display for PlanLine {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "({}", self.name)?;
-        for a in &self.args {
-            write!(f, " {a}")?;
-        }
-        f.write_str(")")
+        self.action.fmt(f)
     }
 }
 
@@ -102,7 +98,10 @@ pub fn parse_plan(source: &Source) -> Result<Vec<PlanLine>, Error> {
                     "an empty step `()`: expected `(action arg ...)`",
                 ));
             };
-            out.push(PlanLine { name, args: words.collect(), line: i + 1 });
+            out.push(PlanLine {
+                action: GroundAction { name, args: words.collect() },
+                line: i + 1,
+            });
             pos += close + 1;
             rest = &rest[close + 1..];
         }
@@ -283,29 +282,34 @@ pub fn validate(
     };
     for (i, step) in plan.iter().enumerate() {
         let n = i + 1;
-        let Some(action) = domain.actions.iter().find(|a| a.name.eq_ignore_ascii_case(&step.name))
+        let Some(action) =
+            domain.actions.iter().find(|a| a.name.eq_ignore_ascii_case(&step.action.name))
         else {
             return Ok(verdict(
-                PlanFailure::UnknownAction { step: n, line: step.line, name: step.name.clone() },
+                PlanFailure::UnknownAction {
+                    step: n,
+                    line: step.line,
+                    name: step.action.name.clone(),
+                },
                 i,
                 cost,
             ));
         };
-        if action.parameters.len() != step.args.len() {
+        if action.parameters.len() != step.action.args.len() {
             return Ok(verdict(
                 PlanFailure::WrongArity {
                     step: n,
                     line: step.line,
-                    name: step.name.clone(),
+                    name: step.action.name.clone(),
                     expected: action.parameters.len(),
-                    found: step.args.len(),
+                    found: step.action.args.len(),
                 },
                 i,
                 cost,
             ));
         }
         let mut binding: Vec<(String, String)> = Vec::new();
-        for (p, a) in action.parameters.iter().zip(&step.args) {
+        for (p, a) in action.parameters.iter().zip(&step.action.args) {
             if !world.types.contains_key(a) {
                 return Ok(verdict(
                     PlanFailure::UnknownObject { step: n, line: step.line, object: a.clone() },
