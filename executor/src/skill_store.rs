@@ -92,8 +92,8 @@ pub(crate) fn load_skills(
 }
 
 /// The demonstrations of a skill binding and the configuration `planner run` learns it with: the
-/// reference object named by `demo_reference` (else `target`, as the demonstrator records it, or
-/// the demonstrations' only object), the binding's states and fine radius.
+/// reference object named by `demo_reference`, else the one the demonstrations imply
+/// ([`skills::reference_object`]), the binding's states and fine radius.
 pub(crate) fn learning_inputs(
     folder: &Path,
     bindings: &BindingSet,
@@ -120,27 +120,19 @@ pub(crate) fn learning_inputs(
     let demos = read_demos(skill, &dir)?;
     let reference = match demo_reference {
         Some(r) => r.clone(),
-        None => {
-            let names: BTreeSet<String> = demos.iter().flat_map(|d| d.object_names()).collect();
-            if names.contains(sim::TARGET) {
-                // The demonstrator records the reference object as `target` in every
-                // sample, whatever its name in the scene.
-                sim::TARGET.to_string()
-            } else if names.len() == 1 {
-                names.into_iter().next().unwrap_or_default()
-            } else {
-                return Err(Error::BindingMismatch {
-                    path: bindings.path.clone(),
-                    action: binding.action.clone(),
-                    skill: skill.clone(),
-                    message: format!(
-                        "its demonstrations show several objects ({}); name the reference one \
-                         with `demo_reference:`",
-                        names.into_iter().collect::<Vec<_>>().join(", ")
-                    ),
-                });
-            }
-        }
+        None => skills::reference_object(&demos).map_err(|e| match e {
+            skills::Error::AmbiguousReference { objects } => Error::BindingMismatch {
+                path: bindings.path.clone(),
+                action: binding.action.clone(),
+                skill: skill.clone(),
+                message: format!(
+                    "its demonstrations show several objects ({}); name the reference one \
+                     with `demo_reference:`",
+                    objects.join(", ")
+                ),
+            },
+            other => Error::skill(skill, other),
+        })?,
     };
     let mut builder = SkillConfig::builder(reference).states(states.keys().cloned());
     if let Some(metres) = fine_within {

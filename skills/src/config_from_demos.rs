@@ -6,11 +6,17 @@ use crate::Error;
 use crate::config::{SkillConfig, SkillConfigBuilder};
 use crate::demonstration::Demonstration;
 
-/// The reference object of `demos`: the only object their first samples record.
+/// The object name under which a demonstration records the skill's reference object when its
+/// samples also record other objects: the simulator's demonstrator writes `/objects/target` beside
+/// every object of the scene, and a user's recordings may do the same.
+pub const REFERENCE_OBJECT: &str = "target";
+
+/// The reference object of `demos`: [`REFERENCE_OBJECT`] when their first samples record it,
+/// else the only object they record.
 ///
 /// # Errors
 /// [`Error::NoReferenceObject`] when they record none, [`Error::AmbiguousReference`] (with the
-/// sorted names) when they record several.
+/// sorted names) when they record several and none is [`REFERENCE_OBJECT`].
 ///
 /// ```
 /// let demos = skills::synthetic::grasp_demos(2, 1);
@@ -21,6 +27,9 @@ pub fn reference_object(demos: &[Demonstration]) -> Result<String, Error> {
     let mut objects: Vec<String> = demos.iter().flat_map(Demonstration::object_names).collect();
     objects.sort();
     objects.dedup();
+    if objects.iter().any(|o| o == REFERENCE_OBJECT) {
+        return Ok(REFERENCE_OBJECT.to_owned());
+    }
     match <[String; 1]>::try_from(objects) {
         Ok([only]) => Ok(only),
         Err(objects) if objects.is_empty() => Err(Error::NoReferenceObject),

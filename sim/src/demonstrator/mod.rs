@@ -76,8 +76,9 @@ use teacher::{Move, Teacher, perform};
 /// shipped ones have 4 to 12).
 pub const MAX_DEMONSTRATIONS: usize = 1000;
 
-/// The object name under which every sample records the skill's reference object.
-pub const TARGET: &str = "target";
+/// The object name under which every sample records the skill's reference object, beside the
+/// scene's objects: the skills' convention, [`skills::REFERENCE_OBJECT`].
+pub const TARGET: &str = skills::REFERENCE_OBJECT;
 
 /// One recorded demonstration with what is needed to replay it.
 #[derive(Debug, Clone)]
