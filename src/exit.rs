@@ -63,9 +63,18 @@ impl Failure {
         Self::new(Exit::Input, report)
     }
 
-    /// Flags that do not make sense.
+    /// Flags that do not make sense, said in words.
     pub fn config(message: impl std::fmt::Display) -> Self {
         Self::new(Exit::Config, miette::miette!("{message}"))
+    }
+
+    /// Flags that do not make sense, as a library error found it: printed with its causes,
+    /// `context` first (the flag it came from).
+    pub fn config_error(
+        context: impl std::fmt::Display + Send + Sync + 'static,
+        error: impl std::error::Error + Send + Sync + 'static,
+    ) -> Self {
+        Self::new(Exit::Config, miette::Report::from_err(error).wrap_err(context))
     }
 }
 
@@ -85,6 +94,8 @@ fn skills_code(error: &skills::Error) -> Exit {
         skills::Error::Config { .. }
         | skills::Error::OutOfRange { .. }
         | skills::Error::NoReferenceObject
+        | skills::Error::NoDemonstrations
+        | skills::Error::UnknownEffect { .. }
         | skills::Error::AmbiguousReference { .. } => Exit::Config,
         _ => Exit::Input,
     }

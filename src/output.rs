@@ -23,7 +23,10 @@ fn failure(error: std::io::Error) -> Failure {
     if error.kind() == std::io::ErrorKind::BrokenPipe {
         Failure::quiet(Exit::Success)
     } else {
-        Failure::new(Exit::Internal, miette::miette!("cannot write to standard output: {error}"))
+        Failure::new(
+            Exit::Internal,
+            miette::Report::from_err(error).wrap_err("cannot write to standard output"),
+        )
     }
 }
 

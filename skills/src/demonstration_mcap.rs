@@ -113,9 +113,9 @@ impl Demonstration {
     /// gives the same bytes.
     pub fn to_mcap_bytes(&self) -> Result<Vec<u8>, Error> {
         self.validate()?;
-        let fail = |e: mcap::McapError| Error::Mcap {
+        let fail = |source: mcap::McapError| Error::McapFormat {
             path: PathBuf::from(self.origin()),
-            reason: e.to_string(),
+            source,
         };
         let options = mcap::WriteOptions::new()
             .compression(Some(mcap::Compression::Zstd))
@@ -216,19 +216,20 @@ impl Demonstration {
     /// Parses MCAP bytes; `path` names the source in errors.
     pub fn from_mcap_bytes(bytes: &[u8], path: &Path) -> Result<Self, Error> {
         let corrupt = |reason: String| Error::Mcap { path: path.to_owned(), reason };
+        let format_error = |source| Error::McapFormat { path: path.to_owned(), source };
         check_record_sizes(bytes, path)?;
         let reader = mcap::read::ChunkFlattener::new_with_options(
             bytes,
             mcap::read::Options::ValidateChunkCrcs.into(),
         )
-        .map_err(|e| corrupt(e.to_string()))?;
+        .map_err(format_error)?;
         let mut schemas: BTreeMap<u16, String> = BTreeMap::new();
         let mut topics: BTreeMap<u16, String> = BTreeMap::new();
         let mut by_topic: BTreeMap<String, Vec<TimedMessage<'_>>> = BTreeMap::new();
         let mut metadata = None;
         let mut footer = false;
         for record in reader {
-            let record = record.map_err(|e| corrupt(e.to_string()))?;
+            let record = record.map_err(format_error)?;
             match record {
                 mcap::records::Record::Schema { header, .. } => {
                     schemas.insert(header.id, header.name);
@@ -298,13 +299,15 @@ impl Demonstration {
             )));
         }
         let effect = meta_field("effect")?.clone();
-        let objects: Vec<String> = serde_json::from_str(meta_field("objects")?).map_err(|e| {
-            corrupt(format!("metadata field `objects` is not a JSON list of names: {e}"))
-        })?;
-        let state_names: Vec<String> =
-            serde_json::from_str(meta_field("states")?).map_err(|e| {
-                corrupt(format!("metadata field `states` is not a JSON list of names: {e}"))
-            })?;
+        let names = |field: &str| -> Result<Vec<String>, Error> {
+            serde_json::from_str(meta_field(field)?).map_err(|source| Error::McapJson {
+                path: path.to_owned(),
+                what: format!("metadata field `{field}` (a list of names)"),
+                source,
+            })
+        };
+        let objects = names("objects")?;
+        let state_names = names("states")?;
 
         let channel =
             |topic: &str| by_topic.get(topic).ok_or_else(|| missing(format!("channel `{topic}`")));
@@ -403,11 +406,10 @@ fn parse<T: DeserializeOwned>(
     index: usize,
     data: &[u8],
 ) -> Result<T, Error> {
-    serde_json::from_slice(data).map_err(|e| Error::McapMessage {
+    serde_json::from_slice(data).map_err(|source| Error::McapJson {
         path: path.to_owned(),
-        channel: topic.to_owned(),
-        index,
-        reason: format!("bad JSON message: {e}"),
+        what: format!("message {index} on channel `{topic}`"),
+        source,
     })
 }
 

@@ -26,6 +26,29 @@ pub enum Error {
         reason: String,
     },
 
+    /// The mcap crate cannot read or write the file (bad magic, truncated, corrupt record or
+    /// chunk, CRC mismatch).
+    #[error("{}: not a valid MCAP file", path.display())]
+    McapFormat {
+        /// The file (or the demonstration's origin when writing).
+        path: PathBuf,
+        /// The mcap crate's error.
+        #[source]
+        source: mcap::McapError,
+    },
+
+    /// A JSON value in an MCAP demonstration (a message or a metadata field) does not parse.
+    #[error("{}: {what} is not valid JSON", path.display())]
+    McapJson {
+        /// The file.
+        path: PathBuf,
+        /// Which value (`message 3 on channel /gripper`, `metadata field objects`).
+        what: String,
+        /// serde_json's error.
+        #[source]
+        source: serde_json::Error,
+    },
+
     /// A size field of an MCAP record exceeds what the file holds (or may expand to): the file
     /// is corrupt, and is refused before anything is allocated by that size.
     #[error(
@@ -131,6 +154,19 @@ pub enum Error {
         reason: String,
     },
 
+    /// Learning was given no demonstrations.
+    #[error("no demonstrations to learn from")]
+    NoDemonstrations,
+
+    /// A rollout or evaluation asks for an effect the skill has no demonstration of.
+    #[error("the skill has no demonstration of `{effect}` (it knows {})", known.join(", "))]
+    UnknownEffect {
+        /// The effect asked for.
+        effect: String,
+        /// The effects the skill was demonstrated with.
+        known: Vec<String>,
+    },
+
     /// Learning needs a reference object, none is given and the demonstrations record none.
     #[error("the demonstrations record no object; nothing to learn a relation to")]
     NoReferenceObject,
@@ -160,6 +196,28 @@ pub enum Error {
         path: PathBuf,
         /// What is wrong.
         reason: String,
+    },
+
+    /// A skill file is not valid JSON of the skill file's shape.
+    #[error("{}: {what}", path.display())]
+    SkillFileJson {
+        /// The file.
+        path: PathBuf,
+        /// What was expected (`a skill file (format and format_version)`, `the skill's fields`).
+        what: &'static str,
+        /// serde_json's error, with line and column.
+        #[source]
+        source: serde_json::Error,
+    },
+
+    /// A skill file's configuration is out of range.
+    #[error("{}: the skill's `config` is invalid", path.display())]
+    SkillFileConfig {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong in it.
+        #[source]
+        source: Box<Error>,
     },
 
     /// A skill file parses, but a value in it is out of range: the file was edited or corrupted.

@@ -90,34 +90,19 @@ impl RolloutConfig {
     /// tolerances in [0, [`MAX_TOLERANCE`]] m, `max_moves` ≤ [`MAX_ROLLOUT_MOVES`].
     ///
     /// # Errors
-    /// [`Error::Config`] for a bad tolerance (as before bounds were added), [`Error::OutOfRange`]
-    /// for one beyond its bound or too many moves.
+    /// [`Error::OutOfRange`] for a tolerance out of its range (NaN included) or too many moves.
     pub fn validate(&self) -> Result<(), Error> {
-        if !(self.tolerance > 0.0 && self.tolerance.is_finite()) {
-            return Err(Error::Config {
-                reason: format!("rollout tolerance {}, expected a length > 0", self.tolerance),
-            });
-        }
-        for (name, value) in [
-            ("switch tolerance", self.switch_tolerance),
-            ("object tolerance", self.object_tolerance),
+        for (parameter, value, least) in [
+            ("tolerance", self.tolerance, "> 0"),
+            ("switch_tolerance", self.switch_tolerance, "≥ 0"),
+            ("object_tolerance", self.object_tolerance, "≥ 0"),
         ] {
-            if !(value >= 0.0 && value.is_finite()) {
-                return Err(Error::Config {
-                    reason: format!("rollout {name} {value}, expected a finite length ≥ 0"),
-                });
-            }
-        }
-        for (parameter, value) in [
-            ("tolerance", self.tolerance),
-            ("switch_tolerance", self.switch_tolerance),
-            ("object_tolerance", self.object_tolerance),
-        ] {
-            if value > MAX_TOLERANCE {
+            let above_least = if least == "> 0" { value > 0.0 } else { value >= 0.0 };
+            if !(above_least && value <= MAX_TOLERANCE) {
                 return Err(Error::OutOfRange {
                     parameter,
                     value: value.to_string(),
-                    expected: format!("at most {MAX_TOLERANCE} m"),
+                    expected: format!("a length {least} and at most {MAX_TOLERANCE} m"),
                 });
             }
         }
@@ -221,8 +206,9 @@ pub fn rollout(
 ) -> Result<RolloutReport, Error> {
     config.validate()?;
     let Some(target) = skill.end_relation(effect) else {
-        return Err(Error::Config {
-            reason: format!("the skill has no demonstration of `{effect}`"),
+        return Err(Error::UnknownEffect {
+            effect: effect.to_owned(),
+            known: skill.effects().to_vec(),
         });
     };
     let (required, demonstrated) = requirements(&config.events);

@@ -174,7 +174,7 @@ impl Skill {
     ) -> Result<Skill, Error> {
         config.validate()?;
         if demos.is_empty() {
-            return Err(Error::Config { reason: "no demonstrations to learn from".to_owned() });
+            return Err(Error::NoDemonstrations);
         }
         for demo in demos {
             demo.validate()?;

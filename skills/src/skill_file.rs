@@ -135,9 +135,10 @@ impl Skill {
     /// Parses a skill file's text; `path` names it in errors.
     pub fn from_json(text: &str, path: &Path) -> Result<Skill, Error> {
         let bad = |reason: String| Error::SkillFile { path: path.to_owned(), reason };
-        let header: Header = serde_json::from_str(text).map_err(|e| {
-            bad(format!("not a skill file (expected `format` and `format_version`): {e}"))
-        })?;
+        let json =
+            |what| move |source| Error::SkillFileJson { path: path.to_owned(), what, source };
+        let header: Header = serde_json::from_str(text)
+            .map_err(json("not a skill file (expected `format` and `format_version`)"))?;
         if header.format != SKILL_FORMAT {
             return Err(bad(format!("format `{}`, expected `{SKILL_FORMAT}`", header.format)));
         }
@@ -148,8 +149,11 @@ impl Skill {
                 expected: SKILL_FORMAT_VERSION,
             });
         }
-        let file: SkillFile = serde_json::from_str(text).map_err(|e| bad(e.to_string()))?;
-        file.config.validate().map_err(|e| bad(format!("config: {e}")))?;
+        let file: SkillFile =
+            serde_json::from_str(text).map_err(json("not a skill file of this format version"))?;
+        file.config
+            .validate()
+            .map_err(|e| Error::SkillFileConfig { path: path.to_owned(), source: Box::new(e) })?;
         let config = file.config;
         if file.states.len() != config.states.len()
             || file.states.iter().zip(&config.states).any(|(v, name)| v.name != *name)

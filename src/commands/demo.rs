@@ -60,22 +60,24 @@ impl DemoArgs {
 pub fn run(args: DemoArgs) -> CommandResult {
     let config = args.validate()?;
     let scene = sim::Scene::from_yaml_file(&config.scene).map_err(|e| match e {
-        sim::Error::Io { .. } => Failure::config(e),
-        other => Failure::input(miette::miette!("{other}")),
+        // --scene names a file that cannot be read.
+        sim::Error::Io { .. } => Failure::config_error("--scene", e),
+        other => Failure::from(other),
     })?;
     let recordings =
         sim::demonstrate(&scene, config.skill, config.count, config.seed).map_err(|e| match e {
             // The skill needs objects the scene lacks: the flags do not fit together.
-            sim::Error::Demonstrator { .. } => Failure::config(e),
-            sim::Error::OutOfRange { .. } => Failure::config(format!("-n: {e}")),
-            other => Failure::new(Exit::Internal, miette::miette!("{other}")),
+            sim::Error::Demonstrator { .. } => Failure::config_error("--skill and --scene", e),
+            sim::Error::OutOfRange { .. } => Failure::config_error("-n", e),
+            other => Failure::new(Exit::Internal, miette::Report::from_err(other)),
         })?;
+    // An output that cannot be written exits 31, as in every command.
     std::fs::create_dir_all(&config.output)
-        .map_err(|e| Failure::config(format!("cannot create {}: {e}", config.output.display())))?;
+        .map_err(|source| executor::Error::Write { path: config.output.clone(), source })?;
     for (index, recording) in recordings.iter().enumerate() {
         let path = config.output.join(sim::demo_file_name(config.skill, index));
         let demo = &recording.demonstration;
-        demo.write_mcap(&path).map_err(|e| Failure::config(e.to_string()))?;
+        demo.write_mcap(&path)?;
         crate::output::println(format_args!(
             "{}  {} samples, {:.2} s, effect {}",
             path.display(),

@@ -138,7 +138,7 @@ pub fn run(args: LearnArgs) -> CommandResult {
 /// `--domain`: every skill the bindings learn from demos (or the one of `action`).
 fn run_domain(dir: &Path, action: Option<&str>, out_dir: Option<&Path>) -> CommandResult {
     let jobs = executor::domain_skill_jobs(dir, action).map_err(|e| match e {
-        executor::Error::UnknownAction { .. } => Failure::config(e.to_string()),
+        executor::Error::UnknownAction { .. } => Failure::config_error("--action", e),
         other => Failure::from(other),
     })?;
     if jobs.is_empty() {
@@ -205,7 +205,7 @@ fn config(args: &LearnArgs, demos: &[Demonstration]) -> Result<SkillConfig, Fail
         SkillConfig::builder_for_demos(demos, args.reference.as_deref(), states.as_deref())
             .map_err(|e| match e {
                 skills::Error::AmbiguousReference { .. } => {
-                    Failure::config(format!("{e} with --reference"))
+                    Failure::config_error("give the reference object with --reference", e)
                 }
                 other => Failure::from(other),
             })?;
@@ -228,5 +228,5 @@ fn config(args: &LearnArgs, demos: &[Demonstration]) -> Result<SkillConfig, Fail
         .clamp_to_end(!args.no_clamp)
         .demo_move_weight(args.demo_move_weight)
         .build()
-        .map_err(|e| Failure::config(format!("--flags: {e}")))
+        .map_err(|e| Failure::config_error("the learning flags", e))
 }

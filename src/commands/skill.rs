@@ -145,6 +145,7 @@ fn eval(args: &EvalArgs) -> CommandResult {
 }
 
 fn to_json<T: Serialize>(value: &T) -> Result<String, Failure> {
-    serde_json::to_string_pretty(value)
-        .map_err(|e| Failure::new(Exit::Internal, miette::miette!("cannot print JSON: {e}")))
+    serde_json::to_string_pretty(value).map_err(|e| {
+        Failure::new(Exit::Internal, miette::Report::from_err(e).wrap_err("cannot print JSON"))
+    })
 }

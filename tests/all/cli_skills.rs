@@ -218,7 +218,7 @@ fn eval_replays_the_demonstrations_state_switches() {
         .arg("--switch-tolerance=-1")
         .assert()
         .failure()
-        .stderr(predicate::str::contains("switch tolerance"));
+        .stderr(predicate::str::contains("switch_tolerance"));
 }
 
 /// A copy of the kitchen domain folder (its files and demos, no cache) in a temporary folder.

@@ -191,8 +191,9 @@ fn skill_file_errors_are_clear() {
     let path = dir.path().join("cut.json");
     std::fs::write(&path, &json[..json.len() / 2]).expect("write");
     let err = Skill::load(&path).expect_err("truncated");
-    assert!(matches!(err, skills::Error::SkillFile { .. }), "{err}");
-    assert!(err.to_string().contains("line"), "{err}");
+    let skills::Error::SkillFileJson { source, .. } = &err else { panic!("{err}") };
+    assert!(source.to_string().contains("line"), "{source}");
+    assert!(err.to_string().contains("cut.json"), "{err}");
 
     let mut other = demos.clone();
     other[0].samples[3].end_effector.x += 0.001;
