@@ -177,6 +177,7 @@ impl BindingSet {
         path: &Path,
         actions: &BTreeMap<String, Vec<String>>,
     ) -> Result<Self> {
+        Error::check_yaml_nesting(path, text)?;
         let raw: RawFile = serde_yaml::from_str(text).map_err(|e| Error::yaml(path, e))?;
         let lines: BTreeMap<String, usize> = raw
             .actions

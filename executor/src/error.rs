@@ -52,6 +52,16 @@ pub enum Error {
         source: serde_yaml::Error,
     },
 
+    /// A YAML file nests flow collections deeper than any of its shapes can hold; refused before
+    /// parsing, which would take time quadratic in the depth.
+    #[error("{path}:{}:{}: refused before parsing", .source.line, .source.column)]
+    YamlNesting {
+        /// The file.
+        path: PathBuf,
+        /// Where and how deep.
+        source: yaml_nesting::TooDeep,
+    },
+
     /// A configuration file parses but says something impossible (an unknown parameter, a
     /// predicate with no rule, a negative time-out).
     #[error("{}: {message}", at(.path, *.line))]
@@ -227,6 +237,12 @@ pub enum RecordError {
 }
 
 impl Error {
+    /// Refuses YAML nested too deeply for the parser to read in bounded time.
+    pub(crate) fn check_yaml_nesting(path: &std::path::Path, text: &str) -> Result<(), Self> {
+        yaml_nesting::check(text, yaml_nesting::MAX_DEPTH)
+            .map_err(|source| Self::YamlNesting { path: path.to_path_buf(), source })
+    }
+
     /// Maps a YAML error to its file, line and column.
     pub(crate) fn yaml(path: &std::path::Path, source: serde_yaml::Error) -> Self {
         let (line, column) = source.location().map_or((0, 0), |l| (l.line(), l.column()));

@@ -20,6 +20,10 @@ pub fn parse_yaml(source: &Source) -> Result<Document, Error> {
     }) {
         return Err(Error::Empty { file: source.name().to_owned() });
     }
+    if let Err(deep) = yaml_nesting::check(source.text(), yaml_nesting::MAX_DEPTH) {
+        let (src, span) = source.at(Span::new(deep.offset, deep.offset + 1), "");
+        return Err(Error::Yaml { message: deep.to_string(), src, span });
+    }
     let deserializer = serde_yaml::Deserializer::from_str(source.text());
     let mut document: Document =
         serde_yaml::with::singleton_map_recursive::deserialize(deserializer)

@@ -147,6 +147,16 @@ fn object_prefix(object: &str) -> String {
 }
 
 impl Error {
+    /// Refuses YAML nested too deeply for the parser to read in bounded time.
+    pub(crate) fn check_yaml_nesting(origin: &str, text: &str) -> Result<(), Self> {
+        yaml_nesting::check(text, yaml_nesting::MAX_DEPTH).map_err(|deep| Error::Yaml {
+            origin: origin.to_owned(),
+            line: deep.line,
+            column: deep.column,
+            message: deep.to_string(),
+        })
+    }
+
     /// A YAML error from the parser, located in `origin`.
     pub(crate) fn yaml(origin: &str, err: &serde_yaml::Error) -> Self {
         let (line, column) = err.location().map(|l| (l.line(), l.column())).unwrap_or((0, 0));

@@ -366,6 +366,7 @@ impl Schedule {
 
     /// Parses a schedule from YAML text (`origin` names it in errors).
     pub fn from_yaml_str(text: &str, origin: &str, scene: &Scene) -> Result<Schedule, Error> {
+        Error::check_yaml_nesting(origin, text)?;
         let file: ScheduleFile = serde_yaml::from_str(text).map_err(|e| Error::yaml(origin, &e))?;
         let entry_lines: Vec<usize> = text
             .lines()

@@ -242,6 +242,7 @@ impl Scene {
 
     /// Parses and validates a scene from YAML text; `origin` (a file name) prefixes errors.
     pub fn from_yaml_str(text: &str, origin: &str) -> Result<Scene, Error> {
+        Error::check_yaml_nesting(origin, text)?;
         let file: SceneFile = serde_yaml::from_str(text).map_err(|e| Error::yaml(origin, &e))?;
         build(file, text, origin)
     }

@@ -15,3 +15,4 @@ mod run_errors;
 mod run_kitchen;
 mod run_maze;
 mod run_perturbations;
+mod yaml_nesting;

@@ -187,6 +187,7 @@ impl PerceptionConfig {
 
     /// Parses YAML text; `path` is only used in messages.
     pub fn from_yaml(text: &str, path: &Path) -> Result<Self> {
+        Error::check_yaml_nesting(path, text)?;
         let config: Self = serde_yaml::from_str(text).map_err(|e| Error::yaml(path, e))?;
         for (name, rule) in &config.predicates {
             rule.check().map_err(|m| {
