@@ -328,6 +328,45 @@ fn known_names(objects: &[Object]) -> String {
     objects.iter().map(|o| o.name()).collect::<Vec<_>>().join(", ")
 }
 
+/// The 1-based line of the dotted key `key` (`robot.reach`) in block-style YAML: each part is
+/// looked for below its parent, more indented; where a part is written in flow style
+/// (`robot: {reach: 1}`), its parent's line. 0 when not even the first part is found.
+fn key_line(text: &str, key: &str) -> usize {
+    let mut found = 0;
+    // (indent of the parent, index of its line): the top level has no parent.
+    let mut parent: Option<(usize, usize)> = None;
+    let lines: Vec<&str> = text.lines().collect();
+    for part in key.split('.') {
+        let start = parent.map_or(0, |(_, at)| at + 1);
+        let mut hit = None;
+        for (at, line) in lines.iter().enumerate().skip(start) {
+            let content = line.trim_start();
+            if content.is_empty() || content.starts_with('#') {
+                continue;
+            }
+            let indent = line.len() - content.len();
+            if parent.is_some_and(|(parent_indent, _)| indent <= parent_indent) {
+                break;
+            }
+            let is_key =
+                content.strip_prefix(part).is_some_and(|rest| rest.trim_start().starts_with(':'));
+            let level = parent.map_or(indent == 0, |(parent_indent, _)| indent > parent_indent);
+            if is_key && level {
+                hit = Some((indent, at));
+                break;
+            }
+        }
+        match hit {
+            Some(h) => {
+                found = h.1 + 1;
+                parent = Some(h);
+            }
+            None => break,
+        }
+    }
+    found
+}
+
 /// The 1-based line of the `name: NAME` key of an object's entry, block or flow style (0 when
 /// not found).
 fn line_of(text: &str, name: &str) -> usize {
@@ -355,7 +394,8 @@ fn invalid(origin: &str, line: usize, object: &str, message: impl Into<String>) 
 
 fn build(file: SceneFile, text: &str, origin: &str) -> Result<Scene, Error> {
     let scene_invalid = |message: String| invalid(origin, 0, "", message);
-    check_scene_values(&file).map_err(scene_invalid)?;
+    check_scene_values(&file)
+        .map_err(|(key, message)| invalid(origin, key_line(text, key), "", message))?;
     if file.objects.len() > usize::from(u16::MAX) {
         return Err(scene_invalid(format!("{} objects; at most {}", file.objects.len(), u16::MAX)));
     }
@@ -442,26 +482,33 @@ pub const MIN_TIME_STEP: f64 = 1e-4;
 /// The longest time step a scene may have, seconds: beyond it one step spans a whole motion.
 pub const MAX_TIME_STEP: f64 = 1.0;
 
-fn check_scene_values(file: &SceneFile) -> Result<(), String> {
-    let positive = |what: &str, v: f64| {
+/// A scene value out of range: the dotted key it is written under (`robot.reach`), which
+/// [`key_line`] finds in the text, and what is wrong.
+type ValueError = (&'static str, String);
+
+fn check_scene_values(file: &SceneFile) -> Result<(), ValueError> {
+    let positive = |what: &'static str, v: f64| {
         if v.is_finite() && v > 0.0 {
             Ok(())
         } else {
-            Err(format!("{what} must be positive, not {v}"))
+            Err((what, format!("{what} must be positive, not {v}")))
         }
     };
     positive("time_step", file.time_step)?;
     if !(MIN_TIME_STEP..=MAX_TIME_STEP).contains(&file.time_step) {
-        return Err(format!(
-            "time_step {} s is outside [{MIN_TIME_STEP}, {MAX_TIME_STEP}] s",
-            file.time_step
+        return Err((
+            "time_step",
+            format!(
+                "time_step {} s is outside [{MIN_TIME_STEP}, {MAX_TIME_STEP}] s",
+                file.time_step
+            ),
         ));
     }
-    let finite = |what: &str, values: &[f64]| {
+    let finite = |what: &'static str, values: &[f64]| {
         if values.iter().all(|v| v.is_finite()) {
             Ok(())
         } else {
-            Err(format!("{what} {values:?} must be finite"))
+            Err((what, format!("{what} {values:?} must be finite")))
         }
     };
     let r = &file.robot;
@@ -480,7 +527,10 @@ fn check_scene_values(file: &SceneFile) -> Result<(), String> {
     positive("robot.radius", r.radius)?;
     positive("robot.grasp_tolerance", r.grasp_tolerance)?;
     if !(0.0..=100.0).contains(&r.openness) {
-        return Err(format!("robot.openness {} is not in [0, 100]", r.openness));
+        return Err((
+            "robot.openness",
+            format!("robot.openness {} is not in [0, 100]", r.openness),
+        ));
     }
     let h = &file.heat;
     positive("heat.warm_after", h.warm_after)?;
@@ -488,42 +538,57 @@ fn check_scene_values(file: &SceneFile) -> Result<(), String> {
     positive("heat.cool_after", h.cool_after)?;
     let noise = file.sensing.position_noise;
     if !noise.is_finite() || noise < 0.0 {
-        return Err(format!("sensing.position_noise must be ≥ 0, not {noise}"));
+        return Err((
+            "sensing.position_noise",
+            format!("sensing.position_noise must be ≥ 0, not {noise}"),
+        ));
     }
     let t = &file.table;
     if !(t.min[0] < t.max[0] && t.min[1] < t.max[1]) {
-        return Err(format!(
-            "table.min {:?} is not below table.max {:?} on both axes",
-            t.min, t.max
+        return Err((
+            "table.min",
+            format!("table.min {:?} is not below table.max {:?} on both axes", t.min, t.max),
         ));
     }
     let start = Vector3::from(r.start);
     let shoulder = Vector3::from(r.shoulder);
     if (start - shoulder).norm() > r.reach {
-        return Err(format!(
-            "robot.start {:?} is {:.3} m from the shoulder, beyond the reach of {} m",
-            r.start,
-            (start - shoulder).norm(),
-            r.reach
+        return Err((
+            "robot.start",
+            format!(
+                "robot.start {:?} is {:.3} m from the shoulder, beyond the reach of {} m",
+                r.start,
+                (start - shoulder).norm(),
+                r.reach
+            ),
         ));
     }
     if start.z < t.top {
-        return Err(format!("robot.start {:?} is below the table top ({} m)", r.start, t.top));
+        return Err((
+            "robot.start",
+            format!("robot.start {:?} is below the table top ({} m)", r.start, t.top),
+        ));
     }
     if let Some(region) = &file.start_region
         && !(0..3).all(|i| (region.max[i] - region.min[i]).is_finite())
     {
-        return Err(format!("start_region {:?}..{:?} is too wide", region.min, region.max));
+        return Err((
+            "start_region",
+            format!("start_region {:?}..{:?} is too wide", region.min, region.max),
+        ));
     }
     if let Some(region) = &file.start_region
         && !(0..3).all(|i| region.min[i] <= region.max[i])
     {
-        return Err(format!("start_region.min {:?} is not below max {:?}", region.min, region.max));
+        return Err((
+            "start_region.min",
+            format!("start_region.min {:?} is not below max {:?}", region.min, region.max),
+        ));
     }
     if let Some(grid) = &file.grid {
         positive("grid.cell", grid.cell)?;
         if grid.rows == 0 || grid.columns == 0 {
-            return Err("grid needs at least one row and one column".to_owned());
+            return Err(("grid", "grid needs at least one row and one column".to_owned()));
         }
     }
     Ok(())

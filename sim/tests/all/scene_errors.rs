@@ -159,3 +159,28 @@ fn the_time_step_is_bounded() {
     let text = format!("{HEAD}time_step: 0.001\nobjects: []\n");
     assert_eq!(Scene::from_yaml_str(&text, "t.yaml").unwrap().time_step(), 0.001);
 }
+
+#[test]
+fn the_scenes_own_values_are_reported_at_their_line() {
+    // Issue 14: these were reported at `scene.yaml:0`.
+    let kitchen = std::fs::read_to_string(format!(
+        "{}/../domains/kitchen/scene.yaml",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
+    let line_of = |needle: &str| kitchen.lines().position(|l| l.starts_with(needle)).unwrap() + 1;
+    for (from, to, key) in [
+        ("time_step: 0.02", "time_step: 5", "time_step:"),
+        ("  reach: 0.95", "  reach: -1", "  reach:"),
+        ("  top: 0.0", "  top: .nan", "  top:"),
+        ("  position_noise: 0.001", "  position_noise: -1", "  position_noise:"),
+    ] {
+        let text = kitchen.replacen(from, to, 1);
+        let err = Scene::from_yaml_str(&text, "scene.yaml").unwrap_err();
+        let Error::InvalidValue { line, .. } = err else { panic!("{err}") };
+        assert_eq!(line, line_of(key), "{to}: {err}");
+    }
+    // Flow style: the line of the part written in block style.
+    let err = refused_with("robot: { start: [0.3, .nan, 0.3] }");
+    assert!(err.starts_with("t.yaml:3:"), "{err}");
+}
