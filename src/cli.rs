@@ -40,6 +40,8 @@ pub enum Command {
     Run(commands::run::RunArgs),
     /// Run one of the paper's experiments over many seeds and print its table.
     Experiment(commands::experiment::ExperimentArgs),
+    /// Print the JSON Schema of a YAML file kind (scene, skills, perturbation) for editors.
+    Schema(commands::schema::SchemaArgs),
 }
 
 pub fn init_tracing(verbose: u8) {

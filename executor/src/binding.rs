@@ -29,51 +29,86 @@ use crate::error::{Error, Result};
 use crate::facts::{Fact, FactSet};
 use crate::snapshot::{AttrValue, Snapshot};
 
-#[derive(Debug, Clone, Deserialize)]
+/// A domain folder's `skills.yaml`: which skill carries out each action of the domain, or that
+/// the action only waits.
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
+#[schemars(title = "skills.yaml")]
 struct RawFile {
+    /// Values for every action that does not give its own.
     #[serde(default)]
     defaults: RawDefaults,
+    /// One entry per action schema of the domain, by name; every action needs one.
     actions: BTreeMap<String, RawBinding>,
 }
 
-#[derive(Debug, Clone, Default, Deserialize)]
+/// Defaults of every binding.
+#[derive(Debug, Clone, Default, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 struct RawDefaults {
+    /// Simulated seconds after which an action counts as stalled (default 30).
     timeout: Option<f64>,
+    /// Simulated seconds without progress after which an action counts as stalled (default 4).
     patience: Option<f64>,
 }
 
-#[derive(Debug, Clone, Deserialize)]
+/// How one action is carried out: `skill: NAME` with its `reference`, or `wait: true`.
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 struct RawBinding {
+    /// The skill's name: learned from `demos/<skill>/` on first use and cached in
+    /// `.cache/<skill>.skill.json`.
     skill: Option<String>,
+    /// A learned skill file to use instead (`planner learn -o`), relative to the domain folder.
     file: Option<PathBuf>,
+    /// The demonstrations folder, relative to the domain folder (default `demos/<skill>`).
     demos: Option<PathBuf>,
+    /// The action parameter (`?f`) naming the skill's reference object: the relation state is
+    /// the end-effector's position minus this object's.
     reference: Option<String>,
+    /// The reference object's name in the demonstrations, when they record several objects and
+    /// none as `target` (the simulator's demonstrator records it as `target`).
     demo_reference: Option<String>,
+    /// The demonstrated effect label that ends the skill, with arguments substituted
+    /// (`from-{?c}`; default the skill's name).
     effect: Option<String>,
+    /// The high-level states the skill's network is conditioned on, by the name the
+    /// demonstrations record them under.
     #[serde(default)]
     states: BTreeMap<String, StateSource>,
+    /// `true`: the action moves nothing; the executor waits until its effects are observed (a
+    /// croissant heating). Give no `skill` then.
     #[serde(default)]
     wait: bool,
+    /// Simulated seconds after which the action counts as stalled (default: `defaults.timeout`).
     timeout: Option<f64>,
+    /// Simulated seconds without progress after which the action counts as stalled (default:
+    /// `defaults.patience`).
     patience: Option<f64>,
+    /// Where the end-effector starts the action from.
     #[serde(default)]
     start: Option<RawStart>,
+    /// Distance to the reference object, metres, within which the fine network answers (default
+    /// 0.10).
     fine_within: Option<f64>,
 }
 
 /// `start: current | random | { lift: H }`.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
 #[serde(untagged)]
 enum RawStart {
+    /// `current` (wherever the previous action left it) or `random` (a random pose 20-40 cm
+    /// above the table, as in the paper's experiment 3).
     Name(String),
-    Lift { lift: f64 },
+    /// Straight up by `lift` metres first, in (0, 1).
+    Lift {
+        /// Metres.
+        lift: f64,
+    },
 }
 
 /// Where the value of a high-level state comes from.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
 #[serde(untagged)]
 pub enum StateSource {
     /// `"(holding ?f)"`: `true` when the fact (arguments substituted) is observed, else `false`.
@@ -90,6 +125,12 @@ pub enum StateSource {
         /// Renames of the attribute's values to the demonstrations' vocabulary.
         values: BTreeMap<String, String>,
     },
+}
+
+/// The JSON Schema of `skills.yaml`, generated from the types the loader reads.
+/// `planner schema skills` prints it.
+pub fn skills_schema() -> serde_json::Value {
+    schemars::schema_for!(RawFile).to_value()
 }
 
 /// Where the end-effector starts an action from.

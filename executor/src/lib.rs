@@ -43,7 +43,7 @@ mod snapshot;
 mod text_file;
 mod world_view;
 
-pub use binding::{Binding, BindingKind, BindingSet, StartPose, StateSource};
+pub use binding::{Binding, BindingKind, BindingSet, StartPose, StateSource, skills_schema};
 pub use cycle::ActionCycle;
 pub use error::{Error, RecordError, Result};
 pub use executor::{DomainFiles, Executor};

@@ -64,9 +64,11 @@ pub use object::{Kind, Object, ObjectId, Support, Temperature};
 pub use observation::{AttributeValue, Attributes, ObjectObservation, Observation};
 pub use perturbation::{
     Perturbation, Placement, RandomPerturbations, SCHEDULE_NAMES, Schedule, Scheduled, Trigger,
+    perturbation_schema,
 };
 pub use scene::{
     Grid, Heat, MAX_TIME_STEP, MIN_TIME_STEP, Robot, Scene, Sensing, StartRegion, Table,
+    scene_schema,
 };
 pub use shape::{CONTAINER_FLOOR, Footprint, Shape};
 pub use world::World;

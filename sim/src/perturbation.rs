@@ -500,49 +500,83 @@ fn within_support(scene: &Scene, container: &Object, rng: &mut ChaCha8Rng) -> Pl
     }
 }
 
-#[derive(Debug, Deserialize)]
+/// A perturbation schedule file (`planner run --perturb FILE`): entries fire in order, each once,
+/// when its trigger holds after the one before it fired.
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
+#[schemars(title = "perturbation schedule")]
 struct ScheduleFile {
+    /// The entries, in the order they fire.
     perturbations: Vec<Entry>,
 }
 
-#[derive(Debug, Deserialize)]
+/// One perturbation and its trigger.
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 struct Entry {
+    /// When it fires: `at` alone, `phase` with `after`, or `near` with `within` (and optionally
+    /// `phase`).
     when: When,
+    /// What it does, as a one-key mapping (`move: {object: croissant, onto: stove2}`).
     #[serde(rename = "do", with = "serde_yaml::with::singleton_map")]
+    #[schemars(with = "Action")] // externally tagged: the one-key mapping singleton_map reads
     action: Action,
 }
 
-#[derive(Debug, Deserialize)]
+/// A trigger; which keys go together is in [`Entry::when`].
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 struct When {
+    /// Simulated time since the run started, seconds.
     at: Option<f64>,
+    /// An action (phase) by name, such as `grasp`.
     phase: Option<String>,
+    /// Seconds the phase has run.
     after: Option<f64>,
+    /// An object: fires when the end-effector comes within `within` of its centre.
     near: Option<String>,
+    /// The distance for `near`, metres.
     within: Option<f64>,
 }
 
-#[derive(Debug, Deserialize)]
+/// A perturbation.
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 enum Action {
+    /// Moves an object: `onto` another (centred on it), `at` a place [x, y], or `by` an offset
+    /// [dx, dy], metres; give one.
     Move {
+        /// The object moved.
         object: String,
+        /// The object it is put on or in.
         #[serde(default)]
         onto: Option<String>,
+        /// Where it is put, [x, y], metres.
         #[serde(default)]
         at: Option<[f64; 2]>,
+        /// How far it is shifted, [dx, dy], metres.
         #[serde(default)]
         by: Option<[f64; 2]>,
     },
+    /// Pushes the end-effector by [dx, dy, dz], metres (clipped to the arm's workspace).
     DisplaceEndEffector([f64; 3]),
+    /// Holds the end-effector still for this many seconds, whatever it is commanded.
     HoldEndEffector(f64),
+    /// Switches a stove on or off.
     SwitchStove {
+        /// The stove.
         stove: String,
+        /// Lit or not.
         lit: bool,
     },
+    /// Sets the standard deviation of the sensor noise, metres.
     SetNoise(f64),
+}
+
+/// The JSON Schema of perturbation schedule files, generated from the types the loader reads.
+/// `planner schema perturbation` prints it.
+pub fn perturbation_schema() -> serde_json::Value {
+    schemars::schema_for!(ScheduleFile).to_value()
 }
 
 /// A schedule installed in a world: which entry is next, and whether the running phase is the one

@@ -32,7 +32,7 @@ use crate::object::{Kind, Object, ObjectId, Support, Temperature};
 use crate::shape::Shape;
 
 /// The table: its top's height and its extent on the table plane (robot base frame, metres).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Table {
     /// Height of the table top.
@@ -44,7 +44,7 @@ pub struct Table {
 }
 
 /// The arm: where it starts, how fast and how far it moves, how it grips.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct Robot {
     /// End-effector start position.
@@ -82,7 +82,7 @@ impl Default for Robot {
 }
 
 /// How food heats on a lit stove and cools off it (rule `heat`).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct Heat {
     /// Seconds heated to go from cold to warm.
@@ -102,7 +102,7 @@ impl Default for Heat {
 }
 
 /// Sensing: the motion-capture noise on observed positions.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct Sensing {
     /// Standard deviation of the Gaussian noise on each observed coordinate, metres.
@@ -117,7 +117,7 @@ impl Default for Sensing {
 
 /// The box start poses are drawn from (the demonstrator, and executors that randomise starts):
 /// by default 20–40 cm above the table over the objects' area, as in the paper.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct StartRegion {
     /// The lower corner (x, y, z), metres.
@@ -129,7 +129,7 @@ pub struct StartRegion {
 /// A square grid laid over a maze (`domains/maze/README.md`): rows count along +x (row 0 nearest
 /// the robot), columns along +y (column 0 the rightmost seen from the robot); cell `(r, c)` is
 /// named `c<r>_<c>` and spans `corner + (r, c) × cell` to `corner + (r + 1, c + 1) × cell`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Grid {
     /// The grid's corner with the smallest x and y, [x, y], metres.
@@ -188,23 +188,36 @@ pub struct Scene {
     pub(crate) objects: Vec<Object>,
 }
 
-#[derive(Debug, Deserialize)]
+/// A scene file (`scene.yaml`): the table, the arm, the rules' parameters and the objects, in
+/// the robot base frame (metres: x away from the robot, y to its left, z up).
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
+#[schemars(title = "scene.yaml")]
 struct SceneFile {
+    /// The scene's name (`kitchen`, `maze1`).
     name: String,
+    /// The simulation's fixed time step, seconds, in [1e-4, 1] (default 0.02: 50 Hz, as the
+    /// demonstrations are sampled).
     #[serde(default = "default_time_step")]
     time_step: f64,
+    /// The table the objects stand on.
     table: Table,
+    /// The arm (defaults: Baxter's right arm in the kitchen).
     #[serde(default)]
     robot: Robot,
+    /// How food heats and cools.
     #[serde(default)]
     heat: Heat,
+    /// The motion-capture noise.
     #[serde(default)]
     sensing: Sensing,
+    /// Where random start poses are drawn (default: 20-40 cm above the objects' area).
     #[serde(default)]
     start_region: Option<StartRegion>,
+    /// A maze's grid, which names its cells.
     #[serde(default)]
     grid: Option<Grid>,
+    /// The objects, each named once.
     objects: Vec<ObjectEntry>,
 }
 
@@ -212,23 +225,40 @@ fn default_time_step() -> f64 {
     0.02
 }
 
-#[derive(Debug, Deserialize)]
+/// One object of the scene. Give exactly one of `at` and `on`.
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 struct ObjectEntry {
+    /// Its name, as the PDDL problem's objects name it.
     name: String,
+    /// What it is, which decides the rules that act on it.
     kind: Kind,
+    /// Its shape, as a one-key mapping (`cylinder: {radius: 0.1, height: 0.02}`).
     #[serde(with = "serde_yaml::with::singleton_map")]
+    #[schemars(with = "Shape")] // externally tagged: the one-key mapping singleton_map reads
     shape: Shape,
+    /// The centre of its base on the table, [x, y], metres.
     #[serde(default)]
     at: Option<[f64; 2]>,
+    /// The object it stands on or lies in, centred on it.
     #[serde(default)]
     on: Option<String>,
+    /// A food's temperature at the start (default cold).
     #[serde(default)]
     temperature: Option<Temperature>,
+    /// Whether a stove is lit at the start (default false).
     #[serde(default)]
     lit: Option<bool>,
+    /// The stoves a button switches.
     #[serde(default)]
     controls: Option<Vec<String>>,
+}
+
+/// The JSON Schema of scene files (`scene.yaml`), generated from the types the loader reads, so
+/// it accepts what [`Scene::from_yaml_str`] parses (its range checks, such as `time_step` in
+/// [1e-4, 1], are in the descriptions). `planner schema scene` prints it.
+pub fn scene_schema() -> serde_json::Value {
+    schemars::schema_for!(SceneFile).to_value()
 }
 
 impl Scene {

@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 
 /// An object's shape. Every length is in metres; the object's position is the centre of its
 /// base (the bottom face), so it stands on whatever supports it at that height.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum Shape {
     /// An upright cylinder: a stove's plate, the maze cylinder, a cake.

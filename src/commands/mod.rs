@@ -7,6 +7,7 @@ pub mod experiment;
 pub mod learn;
 pub mod plan;
 pub mod run;
+pub mod schema;
 pub mod skill;
 pub mod validate;
 
@@ -23,5 +24,6 @@ pub fn dispatch(command: Command) -> CommandResult {
         Command::Demo(args) => demo::run(args),
         Command::Run(args) => run::run(args),
         Command::Experiment(args) => experiment::run(args),
+        Command::Schema(args) => schema::run(args),
     }
 }

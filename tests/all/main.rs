@@ -15,4 +15,5 @@ mod run_errors;
 mod run_kitchen;
 mod run_maze;
 mod run_perturbations;
+mod schemas;
 mod yaml_nesting;
