@@ -119,7 +119,16 @@ pub(crate) fn learning_inputs(
     }
     let demos = read_demos(skill, &dir)?;
     let reference = match demo_reference {
-        Some(r) => r.clone(),
+        Some(r) => {
+            if let Some(doubt) = skills::check_reference(&demos, r) {
+                tracing::warn!(
+                    skills_yaml = %bindings.path.display(),
+                    action = %binding.action,
+                    "demo_reference: {r}: {doubt}"
+                );
+            }
+            r.clone()
+        }
         None => skills::reference_object(&demos).map_err(|e| match e {
             skills::Error::AmbiguousReference { objects } => Error::BindingMismatch {
                 path: bindings.path.clone(),

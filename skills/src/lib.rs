@@ -56,7 +56,9 @@ pub use config::{
     MAX_DEMO_MOVE_WEIGHT, MAX_LENGTH, MAX_NEIGHBOURS, MAX_PRIOR, MAX_WAYPOINTS, SkillConfig,
     SkillConfigBuilder, VicinityConfig,
 };
-pub use config_from_demos::{REFERENCE_OBJECT, recorded_states, reference_object};
+pub use config_from_demos::{
+    REFERENCE_OBJECT, ReferenceDoubt, check_reference, recorded_states, reference_object,
+};
 pub use demo_event::{ALONG, DemoEvent, MOVED};
 pub use demonstration::{Demonstration, Sample};
 pub use demonstration_mcap::{

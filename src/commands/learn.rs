@@ -116,6 +116,11 @@ pub fn run(args: LearnArgs) -> CommandResult {
         progress.inc(1);
     }
     let config = config(&args, &demos)?;
+    if args.reference.is_some()
+        && let Some(doubt) = skills::check_reference(&demos, &config.reference)
+    {
+        progress.suspend(|| tracing::warn!("--reference {}: {doubt}", config.reference));
+    }
     progress.set_message("augmenting and counting");
     let skill = Skill::learn_with_progress(&demos, &config, |_, _| progress.inc(1))?;
     progress.finish_and_clear();

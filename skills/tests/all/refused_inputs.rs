@@ -154,3 +154,38 @@ fn a_skill_file_with_impossible_counts_is_refused() {
     });
     assert!(err.to_string().contains("row 0"), "{err}");
 }
+
+#[test]
+fn recorded_target_is_the_reference_among_several_objects() {
+    let mut demos = reach_demos(1, 1, "reached");
+    for sample in &mut demos[0].samples {
+        let croissant = sample.objects["croissant"];
+        sample.objects.insert(skills::REFERENCE_OBJECT.to_owned(), croissant);
+    }
+    assert_eq!(skills::reference_object(&demos).expect("target recorded"), "target");
+}
+
+#[test]
+fn a_reference_the_demonstrations_do_not_end_at_is_doubted() {
+    // The croissant stands somewhere else in each demonstration (the whole demonstration moved
+    // with it); a stove stays put. The grasps end at the croissant, not at a fixed place.
+    let stove = nalgebra::Vector3::new(0.7, 0.3, 0.0);
+    let mut demos = skills::synthetic::grasp_demos(4, 3);
+    for (k, demo) in demos.iter_mut().enumerate() {
+        let shift = nalgebra::Vector3::new(0.05 * k as f64, -0.04 * k as f64, 0.0);
+        for sample in &mut demo.samples {
+            sample.end_effector += shift;
+            for position in sample.objects.values_mut() {
+                *position += shift;
+            }
+            sample.objects.insert("stove".to_owned(), stove);
+        }
+    }
+    assert_eq!(skills::check_reference(&demos, "croissant"), None);
+    let doubt = skills::check_reference(&demos, "stove").expect("the stove is doubted");
+    assert_eq!(doubt.likely, "croissant");
+    assert!(doubt.given_spread > 0.05 && doubt.likely_spread < 0.01, "{doubt}");
+    assert!(doubt.to_string().contains("probably `croissant`"), "{doubt}");
+    // A single demonstration per effect cannot tell.
+    assert_eq!(skills::check_reference(&demos[..1], "stove"), None);
+}
