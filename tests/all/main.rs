@@ -16,4 +16,5 @@ mod run_kitchen;
 mod run_maze;
 mod run_perturbations;
 mod schemas;
+mod tutorial;
 mod yaml_nesting;

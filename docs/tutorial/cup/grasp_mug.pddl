@@ -1,0 +1,5 @@
+(define (problem grasp-mug)
+  (:domain cups)
+  (:objects mug - cup)
+  (:init (hand-empty))
+  (:goal (holding mug)))

@@ -1,0 +1,3 @@
+predicates:
+  holding: { rule: holding }       # the gripper's sensor reports the mug attached
+  hand-empty: { rule: hand-empty }
