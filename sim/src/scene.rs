@@ -844,8 +844,11 @@ fn check_overlaps(objects: &[Object], origin: &str) -> Result<(), Error> {
 fn check_reach(objects: &[Object], robot: &Robot, origin: &str) -> Result<(), Error> {
     let shoulder = Vector3::from(robot.shoulder);
     for o in objects {
-        if matches!(o.kind, Kind::Stove | Kind::Wall) {
-            continue; // never touched by the gripper
+        // Walls are never touched. Stoves are checked although the gripper never touches them:
+        // containers and food are put onto them, and an unreachable stove only showed as a run
+        // that stalled on every attempt (issue 12).
+        if o.kind == Kind::Wall {
+            continue;
         }
         let distance = (o.centre() - shoulder).norm();
         if distance > robot.reach {

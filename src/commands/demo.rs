@@ -61,14 +61,16 @@ pub fn run(args: DemoArgs) -> CommandResult {
     let config = args.validate()?;
     let scene = sim::Scene::from_yaml_file(&config.scene).map_err(|e| match e {
         // --scene names a file that cannot be read.
-        sim::Error::Io { .. } => Failure::config_error("--scene", e),
+        sim::Error::Io { .. } => Failure::config_error("--scene cannot be read", e),
         other => Failure::from(other),
     })?;
     let recordings =
         sim::demonstrate(&scene, config.skill, config.count, config.seed).map_err(|e| match e {
             // The skill needs objects the scene lacks: the flags do not fit together.
-            sim::Error::Demonstrator { .. } => Failure::config_error("--skill and --scene", e),
-            sim::Error::OutOfRange { .. } => Failure::config_error("-n", e),
+            sim::Error::Demonstrator { .. } => {
+                Failure::config_error("the skill and --scene do not fit together", e)
+            }
+            sim::Error::OutOfRange { .. } => Failure::config_error("-n is out of range", e),
             other => Failure::new(Exit::Internal, miette::Report::from_err(other)),
         })?;
     // An output that cannot be written exits 31, as in every command.

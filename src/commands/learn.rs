@@ -143,7 +143,9 @@ pub fn run(args: LearnArgs) -> CommandResult {
 /// `--domain`: every skill the bindings learn from demos (or the one of `action`).
 fn run_domain(dir: &Path, action: Option<&str>, out_dir: Option<&Path>) -> CommandResult {
     let jobs = executor::domain_skill_jobs(dir, action).map_err(|e| match e {
-        executor::Error::UnknownAction { .. } => Failure::config_error("--action", e),
+        executor::Error::UnknownAction { .. } => {
+            Failure::config_error("ACTION names no action of the domain", e)
+        }
         other => Failure::from(other),
     })?;
     if jobs.is_empty() {
@@ -233,5 +235,5 @@ fn config(args: &LearnArgs, demos: &[Demonstration]) -> Result<SkillConfig, Fail
         .clamp_to_end(!args.no_clamp)
         .demo_move_weight(args.demo_move_weight)
         .build()
-        .map_err(|e| Failure::config_error("the learning flags", e))
+        .map_err(|e| Failure::config_error("a learning flag is out of range", e))
 }

@@ -42,9 +42,8 @@ fn the_readme_tutorial_runs_as_written() {
     let planner = assert_cmd::cargo::cargo_bin("planner");
     let bin = planner.parent().expect("the binary's folder");
     let path = std::env::join_paths(
-        std::iter::once(bin.to_path_buf()).chain(std::env::split_paths(
-            &std::env::var_os("PATH").unwrap_or_default(),
-        )),
+        std::iter::once(bin.to_path_buf())
+            .chain(std::env::split_paths(&std::env::var_os("PATH").unwrap_or_default())),
     )
     .expect("PATH");
     let out = Command::new("bash")

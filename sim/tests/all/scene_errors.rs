@@ -115,6 +115,10 @@ fn objects_beyond_the_arms_reach_are_errors() {
         "{err:?}"
     );
     assert!(err.to_string().contains("beyond the arm's reach"), "{err}");
+    // A stove is a place things are put on: out of reach, it is refused too.
+    let text = text.replace("kind: block", "kind: stove");
+    let err = Scene::from_yaml_str(&text, "t.yaml").unwrap_err();
+    assert!(matches!(&err, Error::OutOfReach { object, .. } if object == "far"), "{err:?}");
 }
 
 #[test]
