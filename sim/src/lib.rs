@@ -43,6 +43,7 @@ mod demonstrator;
 mod end_effector;
 mod error;
 mod event;
+mod kitchen_layout;
 mod noise;
 mod object;
 mod observation;
@@ -60,6 +61,7 @@ pub use demonstrator::{
 pub use end_effector::{EndEffector, OPEN_THRESHOLD};
 pub use error::Error;
 pub use event::Event;
+pub use kitchen_layout::KitchenLayout;
 pub use object::{Kind, Object, ObjectId, Support, Temperature};
 pub use observation::{AttributeValue, Attributes, ObjectObservation, Observation};
 pub use perturbation::{

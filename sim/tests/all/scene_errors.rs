@@ -188,3 +188,31 @@ fn the_scenes_own_values_are_reported_at_their_line() {
     let err = refused_with("robot: { start: [0.3, .nan, 0.3] }");
     assert!(err.starts_with("t.yaml:3:"), "{err}");
 }
+
+#[test]
+fn generated_kitchen_layouts_load_and_the_shipped_one_is_the_kitchen() {
+    // The generator's shipped layout is domains/kitchen/scene.yaml, object for object.
+    let generated =
+        Scene::from_yaml_str(&sim::KitchenLayout::shipped().scene_yaml(), "shipped").unwrap();
+    let kitchen = shipped("kitchen/scene.yaml");
+    assert_eq!(generated.objects().len(), kitchen.objects().len());
+    for object in kitchen.objects() {
+        let id = generated.object_id(object.name()).unwrap();
+        let twin = &generated.objects()[id.index()];
+        assert!((twin.position() - object.position()).norm() < 1e-9, "{}", object.name());
+        assert_eq!(twin.kind(), object.kind(), "{}", object.name());
+    }
+    assert_eq!(generated.robot(), kitchen.robot());
+    // Every drawn layout is a valid scene, each seed its own, the same seed the same.
+    let mut distinct = std::collections::BTreeSet::new();
+    for seed in 1..=50 {
+        let layout = sim::KitchenLayout::random(seed);
+        assert_eq!(layout, sim::KitchenLayout::random(seed));
+        let scene = Scene::from_yaml_str(&layout.scene_yaml(), &layout.name()).unwrap();
+        let pan = &scene.objects()[scene.object_id("pan").unwrap().index()];
+        let stove = scene.object_id(&format!("stove{}", layout.pan_stove)).unwrap();
+        assert_eq!(pan.support(), Support::Object(stove), "seed {seed}");
+        distinct.insert((layout.dish_stove, layout.pan_stove, layout.mirrored));
+    }
+    assert!(distinct.len() > 12, "50 draws give {} arrangements", distinct.len());
+}
