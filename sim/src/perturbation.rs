@@ -214,8 +214,11 @@ impl Schedule {
     ///   croissant to go in (the PDDL's cookware rule), so it moves on its stove.
     /// - `displaced-and-moved-twice` (Figure 9b), all during `grasp`: within 12 cm of the croissant
     ///   it is moved onto stove 3; within 15 cm the end-effector is pushed 15 cm away (and 5 cm
-    ///   up); within 12 cm the croissant is moved into the pan (stove 4); within 15 cm the
-    ///   end-effector is pushed 25 cm to the left; within 15 cm it is pushed back 8 cm and up 8 cm.
+    ///   up); within 12 cm the croissant is moved onto stove 2; within 15 cm the end-effector is
+    ///   pushed 25 cm to the left; within 15 cm it is pushed back 8 cm and up 8 cm. In the paper
+    ///   the second move went to stove 4, which holds the pan here: a croissant put into the pan
+    ///   reached `cold_to_pan`'s goal without any grasp (issue 11), so it goes to the bare stove 2,
+    ///   and the test's problem is the grasp itself (`grasp_croissant.pddl`).
     pub fn named(name: &str, scene: &Scene) -> Result<Schedule, Error> {
         let id = |n: &str| scene.require(n, &format!("schedule `{name}`"), 0);
         let near = |object, within, phase: &str| Trigger::Near {
@@ -256,7 +259,10 @@ impl Schedule {
                 s.push(near(croissant, 0.15, "grasp"), displace(0.15, 0.0, 0.05));
                 s.push(
                     near(croissant, 0.12, "grasp"),
-                    Perturbation::MoveObject { object: croissant, to: Placement::Onto(id("pan")?) },
+                    Perturbation::MoveObject {
+                        object: croissant,
+                        to: Placement::Onto(id("stove2")?),
+                    },
                 );
                 s.push(near(croissant, 0.15, "grasp"), displace(0.0, 0.25, 0.0));
                 s.push(near(croissant, 0.15, "grasp"), displace(-0.08, 0.0, 0.08));

@@ -16,8 +16,11 @@ fn absorbed(report: &executor::RunReport) -> bool {
     report.replans.iter().all(|r| !r.cause.contains("(grasp") && !r.cause.contains("(release"))
 }
 
-fn run_test(schedule: &str) -> executor::RunReport {
-    let executor = Executor::load(Path::new("domains/kitchen/cold_to_pan.pddl"), None).unwrap();
+/// The paper's test under `schedule`: test 1 takes the croissant to the pan (`cold_to_pan`),
+/// test 2 grasps it (`grasp_croissant`), so that only a completed grasp reaches its goal.
+fn run_test(problem: &str, schedule: &str) -> executor::RunReport {
+    let path = format!("domains/kitchen/{problem}.pddl");
+    let executor = Executor::load(Path::new(&path), None).unwrap();
     let config = RunConfig {
         seed: 2,
         perturbations: PerturbationSource::Named(schedule.to_string()),
@@ -28,7 +31,7 @@ fn run_test(schedule: &str) -> executor::RunReport {
 
 #[test]
 fn croissant_moved_during_the_grasp_and_pan_moved_during_the_release() {
-    let report = run_test("croissant-and-pan-moved");
+    let report = run_test("cold_to_pan", "croissant-and-pan-moved");
     assert_eq!(report.perturbations.len(), 2, "{:#?}", report.perturbations);
     assert!(report.goal_reached, "{}", report.end_reason);
     assert!(absorbed(&report), "absorbed by the skills: {:#?}", report.replans);
@@ -37,12 +40,13 @@ fn croissant_moved_during_the_grasp_and_pan_moved_during_the_release() {
 
 #[test]
 fn end_effector_displaced_and_croissant_moved_twice_during_one_grasp() {
-    let report = run_test("displaced-and-moved-twice");
+    let report = run_test("grasp_croissant", "displaced-and-moved-twice");
     assert_eq!(report.perturbations.len(), 5, "{:#?}", report.perturbations);
     assert!(report.goal_reached, "{}", report.end_reason);
     assert!(absorbed(&report), "absorbed by the skills: {:#?}", report.replans);
     let grasp = report.actions.iter().find(|a| a.name == "(grasp croissant dish)").unwrap();
     assert_eq!(grasp.outcome, executor::Outcome::Done);
+    assert!(report.final_facts.contains(&"(holding croissant)".to_string()));
 }
 
 /// Runs the heat-croissant problem under a schedule file written from `yaml`.

@@ -165,7 +165,7 @@ fn croissant_and_pan_moved_fires_during_the_grasp_and_the_release() {
 fn displaced_and_moved_twice_moves_the_croissant_twice_and_the_arm_three_times() {
     let scene = kitchen();
     let mut world = World::new(&scene, 4);
-    let [croissant, pan, stove3] = ["croissant", "pan", "stove3"].map(|n| id(&scene, n));
+    let [croissant, stove2, stove3] = ["croissant", "stove2", "stove3"].map(|n| id(&scene, n));
     world.set_schedule(Schedule::named("displaced-and-moved-twice", &scene).unwrap());
     world.set_phase(Some("grasp"));
     let fired = head_for(&mut world, croissant, Vector3::zeros(), true, 5000);
@@ -180,11 +180,13 @@ fn displaced_and_moved_twice_moves_the_croissant_twice_and_the_arm_three_times()
     );
     assert_eq!(
         moves[1].1,
-        Perturbation::MoveObject { object: croissant, to: Placement::Onto(pan) }
+        Perturbation::MoveObject { object: croissant, to: Placement::Onto(stove2) }
     );
     assert_eq!(pushes, 3);
-    assert_eq!(world.end_effector().attached(), Some(croissant), "grasped in the end (in the pan)");
-    assert!(fired.windows(2).all(|w| w[0].0 < w[1].0), "one per step, in order");
+    assert_eq!(world.end_effector().attached(), Some(croissant), "grasped in the end (on stove 2)");
+    // In order; the second move and the push that follows may fire in one step, since the
+    // croissant lands within the push's 15 cm of the hand.
+    assert!(fired.windows(2).all(|w| w[0].0 <= w[1].0), "in order");
 }
 
 #[test]
