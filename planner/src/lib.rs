@@ -36,6 +36,7 @@ mod limits;
 mod plan;
 mod search;
 mod solve;
+mod stale_twin;
 mod task;
 mod validate;
 
@@ -46,6 +47,7 @@ pub use limits::{DEFAULT_MEMORY_LIMIT_MB, Limits};
 pub use plan::{Outcome, Plan, PlanStep, SearchResult, SearchStats};
 pub use search::{SearchAlgorithm, SearchConfig, search};
 pub use solve::{Solution, solve, solve_files};
+pub use stale_twin::{StaleTwin, stale_twin};
 pub use task::{
     ConditionalEffect, FactId, GroundAtom, Literals, OpId, Operator, State, StateMismatch,
     StepAtoms, Task,

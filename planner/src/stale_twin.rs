@@ -1,0 +1,58 @@
+//! A domain or problem file with a newer twin in the other format beside it (`domain.yaml`
+//! older than `domain.pddl`): `planner convert` wrote the twin once, the user edited one of
+//! them, and a problem in the other format would still load the old one without a word.
+
+use std::path::{Path, PathBuf};
+use std::time::SystemTime;
+
+use crate::load::Format;
+
+/// `path` and a twin of it in the other format, modified later.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct StaleTwin {
+    /// The file that is read.
+    pub used: PathBuf,
+    /// Its newer twin.
+    pub newer: PathBuf,
+}
+
+impl std::fmt::Display for StaleTwin {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} is older than {} beside it and may be stale: it is the one read; convert the newer \
+             one again (`planner convert {} -o {}`) or delete one of them",
+            self.used.display(),
+            self.newer.display(),
+            self.newer.display(),
+            self.used.display()
+        )
+    }
+}
+
+/// The newer twin of `path` (same folder and stem, the other format's extension: `.pddl` for a
+/// `.yaml` or `.yml`, and the reverse), when there is one.
+///
+/// ```
+/// # let dir = tempfile::tempdir()?;
+/// let yaml = dir.path().join("domain.yaml");
+/// let pddl = dir.path().join("domain.pddl");
+/// std::fs::write(&yaml, "domain: {}")?;
+/// std::fs::write(&pddl, "(define (domain d))")?;
+/// let old = std::time::SystemTime::now() - std::time::Duration::from_secs(60);
+/// std::fs::File::options().write(true).open(&yaml)?.set_modified(old)?;
+/// assert_eq!(planner::stale_twin(&yaml).map(|t| t.newer), Some(pddl.clone()));
+/// assert_eq!(planner::stale_twin(&pddl), None);
+/// # Ok::<(), std::io::Error>(())
+/// ```
+pub fn stale_twin(path: &Path) -> Option<StaleTwin> {
+    let others: &[&str] = match Format::from_extension(path)? {
+        Format::Pddl => &["yaml", "yml"],
+        Format::Yaml => &["pddl"],
+    };
+    let modified = |p: &Path| -> Option<SystemTime> { std::fs::metadata(p).ok()?.modified().ok() };
+    let used_at = modified(path)?;
+    others.iter().map(|ext| path.with_extension(ext)).find_map(|twin| {
+        (modified(&twin)? > used_at).then(|| StaleTwin { used: path.to_owned(), newer: twin })
+    })
+}
