@@ -107,7 +107,7 @@ fn eval(args: &EvalArgs) -> CommandResult {
     } else {
         for r in &reports {
             crate::output::println(format_args!(
-                "{}: {}/{} succeeded ({:.1}%); final error median {:.2} cm, max {:.2} cm; path length ratio median {:.2}; path RMSE median {:.2} cm; moves median {:.0}, max {:.0}; move limit {}; stalls {}; fallback moves {}",
+                "{}: {}/{} succeeded ({:.1}%); final error median {:.2} cm, max {:.2} cm; path length ratio median {:.2}; path RMSE median {:.2} cm; moves median {:.0}, max {:.0}; {} ran out of moves (limit {}); {} stalled; {} moves from the neighbour fallback",
                 r.effect,
                 r.successes,
                 r.starts,
@@ -119,6 +119,7 @@ fn eval(args: &EvalArgs) -> CommandResult {
                 r.moves.median,
                 r.moves.max,
                 r.move_limit,
+                config.rollout.max_moves,
                 r.stalls.values().sum::<usize>(),
                 r.fallback_moves
             ))?;
