@@ -14,7 +14,7 @@ use nalgebra::Vector3;
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
-use crate::mcap_bounds::check_record_sizes;
+use crate::mcap_bounds::{check_record_sizes, read_records};
 use crate::{Demonstration, Error, Sample};
 
 /// Topic of the end-effector poses (`foxglove.PoseInFrame`, frame `base`).
@@ -218,18 +218,13 @@ impl Demonstration {
         let corrupt = |reason: String| Error::Mcap { path: path.to_owned(), reason };
         let format_error = |source| Error::McapFormat { path: path.to_owned(), source };
         check_record_sizes(bytes, path)?;
-        let reader = mcap::read::ChunkFlattener::new_with_options(
-            bytes,
-            mcap::read::Options::ValidateChunkCrcs.into(),
-        )
-        .map_err(format_error)?;
+        let records = read_records(bytes).map_err(format_error)?;
         let mut schemas: BTreeMap<u16, String> = BTreeMap::new();
         let mut topics: BTreeMap<u16, String> = BTreeMap::new();
         let mut by_topic: BTreeMap<String, Vec<TimedMessage<'_>>> = BTreeMap::new();
         let mut metadata = None;
         let mut footer = false;
-        for record in reader {
-            let record = record.map_err(format_error)?;
+        for record in records {
             match record {
                 mcap::records::Record::Schema { header, .. } => {
                     schemas.insert(header.id, header.name);

@@ -1,9 +1,14 @@
-//! A scan of an MCAP file's top-level records that checks every size field against the bytes
-//! there are, before the `mcap` crate reads the file: its chunk flattener trusts a chunk's
-//! `uncompressed_size` and allocates that much for decompression, so a corrupted field
-//! (7e18 bytes) would abort the process instead of returning an error.
+//! Reading an MCAP file with every size bounded. The `mcap` crate's chunk flattener trusts a
+//! chunk's `uncompressed_size`, and the length of each record inside a decompressed chunk, and
+//! allocates that much: a corrupted field (7e18 bytes at the top level, 5.6e14 inside a chunk,
+//! both found by fuzzing) would abort the process instead of returning an error. So a scan checks
+//! the top-level sizes against the bytes there are, and the records are read with the crate's
+//! sans-io reader under a record length limit, which bounds the records inside chunks too.
 
 use std::path::Path;
+
+use mcap::records::Record;
+use mcap::sans_io::{LinearReadEvent, LinearReader, LinearReaderOptions};
 
 use crate::Error;
 
@@ -70,6 +75,34 @@ pub(crate) fn check_record_sizes(bytes: &[u8], path: &Path) -> Result<(), Error>
         index += 1;
     }
     Ok(())
+}
+
+/// Every record of `bytes` (an MCAP file), chunks flattened and their CRCs checked, with no
+/// record longer than the file could expand to ([`MAX_CHUNK_EXPANSION`] times its length, at
+/// most [`MAX_CHUNK_BYTES`]); call [`check_record_sizes`] first.
+pub(crate) fn read_records(bytes: &[u8]) -> Result<Vec<Record<'static>>, mcap::McapError> {
+    let limit = (bytes.len() as u64).saturating_mul(MAX_CHUNK_EXPANSION).min(MAX_CHUNK_BYTES);
+    let options = LinearReaderOptions::default()
+        .with_validate_chunk_crcs(true)
+        // At most 1 GiB: the cast is exact on every target with 64-bit or 32-bit usize.
+        .with_record_length_limit(usize::try_from(limit).unwrap_or(usize::MAX));
+    let mut reader = LinearReader::new_with_options(options);
+    let mut fed = 0;
+    let mut records = Vec::new();
+    while let Some(event) = reader.next_event() {
+        match event? {
+            LinearReadEvent::ReadRequest(wanted) => {
+                let n = wanted.min(bytes.len() - fed);
+                reader.insert(n).copy_from_slice(&bytes[fed..fed + n]);
+                reader.notify_read(n);
+                fed += n;
+            }
+            LinearReadEvent::Record { data, opcode } => {
+                records.push(mcap::parse_record(opcode, data)?.into_owned());
+            }
+        }
+    }
+    Ok(records)
 }
 
 /// The little-endian u64 at `at` (the caller checked the 8 bytes are there).

@@ -89,7 +89,7 @@ fn corrupt_and_truncated_mcap_are_refused_with_the_file() {
     let garbage = dir.path().join("garbage.mcap");
     std::fs::write(&garbage, b"this is not an mcap file at all").expect("write");
     let err = Demonstration::read_mcap(&garbage).expect_err("garbage");
-    assert!(matches!(err, Error::Mcap { .. }), "{err}");
+    assert!(matches!(err, Error::McapFormat { .. }), "{err}");
 
     // Flip bytes near the end of the compressed chunk (its CRC no longer matches).
     let summary = mcap::Summary::read(&bytes).expect("summary").expect("has summary");
@@ -187,10 +187,8 @@ fn bad_message_is_named_by_channel_and_index() {
     ];
     let err = Demonstration::from_mcap_bytes(&handmade_mcap(true, &bad), Path::new("nan.mcap"))
         .expect_err("null x");
-    assert!(
-        matches!(err, Error::McapMessage { index: 2, ref channel, .. } if channel == "/end_effector"),
-        "{err}"
-    );
+    assert!(matches!(err, Error::McapJson { .. }), "{err}");
+    assert!(err.to_string().contains("message 2 on channel `/end_effector`"), "{err}");
     assert!(err.to_string().contains("nan.mcap"), "{err}");
 
     let wrong_schema = [
@@ -285,4 +283,36 @@ fn csv_errors_name_the_line() {
     }
     let err = Demonstration::read_csv("does/not/exist.csv", Some("e")).expect_err("absent");
     assert!(matches!(err, Error::Io { .. }), "{err}");
+}
+
+/// The file `handmade_mcap` writes, with uncompressed chunks and the length field of the first
+/// message record inside them set to `length`.
+fn mcap_with_inner_record_length(length: u64) -> Vec<u8> {
+    let channels = [("/end_effector", "foxglove.PoseInFrame", POSE)];
+    let mut writer = mcap::WriteOptions::new()
+        .compression(None)
+        .create(std::io::Cursor::new(Vec::new()))
+        .expect("writer");
+    let schema = writer.add_schema(channels[0].1, "jsonschema", b"{}").expect("schema");
+    let id = writer.add_channel(schema, channels[0].0, "json", &BTreeMap::new()).expect("channel");
+    let header =
+        mcap::records::MessageHeader { channel_id: id, sequence: 0, log_time: 0, publish_time: 0 };
+    writer.write_to_known_channel(&header, POSE.as_bytes()).expect("message");
+    writer.finish().expect("finish");
+    let mut bytes = writer.into_inner().into_inner();
+    // The message record: opcode 0x05, its length, then channel id, sequence, times and data.
+    let data_at = bytes.windows(POSE.len()).position(|w| w == POSE.as_bytes()).expect("data");
+    let record_at = data_at - (1 + 8 + 2 + 4 + 8 + 8);
+    assert_eq!(bytes[record_at], 0x05, "a message record");
+    bytes[record_at + 1..record_at + 9].copy_from_slice(&length.to_le_bytes());
+    bytes
+}
+
+#[test]
+fn a_huge_record_length_inside_a_chunk_is_refused_without_allocating_it() {
+    // Found by fuzzing: 5.6e14 bytes requested for one record inside a chunk aborted the process.
+    let bytes = mcap_with_inner_record_length(0x0002_0000_0000_0003);
+    let err = Demonstration::from_mcap_bytes(&bytes, Path::new("huge.mcap")).expect_err("huge");
+    assert!(matches!(err, Error::McapFormat { .. }), "{err}");
+    assert!(err.to_string().contains("huge.mcap"), "{err}");
 }
