@@ -285,34 +285,67 @@ fn csv_errors_name_the_line() {
     assert!(matches!(err, Error::Io { .. }), "{err}");
 }
 
-/// The file `handmade_mcap` writes, with uncompressed chunks and the length field of the first
-/// message record inside them set to `length`.
+/// An MCAP file with one message whose record, inside a zstd-compressed chunk, claims `length`
+/// bytes: written with uncompressed chunks, the length patched, and the chunk's records
+/// compressed again (the summary offsets go stale, which a linear read does not consult).
 fn mcap_with_inner_record_length(length: u64) -> Vec<u8> {
-    let channels = [("/end_effector", "foxglove.PoseInFrame", POSE)];
     let mut writer = mcap::WriteOptions::new()
         .compression(None)
         .create(std::io::Cursor::new(Vec::new()))
         .expect("writer");
-    let schema = writer.add_schema(channels[0].1, "jsonschema", b"{}").expect("schema");
-    let id = writer.add_channel(schema, channels[0].0, "json", &BTreeMap::new()).expect("channel");
+    let schema = writer.add_schema("foxglove.PoseInFrame", "jsonschema", b"{}").expect("schema");
+    let id =
+        writer.add_channel(schema, "/end_effector", "json", &BTreeMap::new()).expect("channel");
     let header =
         mcap::records::MessageHeader { channel_id: id, sequence: 0, log_time: 0, publish_time: 0 };
     writer.write_to_known_channel(&header, POSE.as_bytes()).expect("message");
     writer.finish().expect("finish");
-    let mut bytes = writer.into_inner().into_inner();
-    // The message record: opcode 0x05, its length, then channel id, sequence, times and data.
-    let data_at = bytes.windows(POSE.len()).position(|w| w == POSE.as_bytes()).expect("data");
+    let bytes = writer.into_inner().into_inner();
+    let u64_at = |at: usize| u64::from_le_bytes(bytes[at..at + 8].try_into().expect("8 bytes"));
+    // The chunk: opcode 0x06, length, start and end time, uncompressed size and CRC, the
+    // compression name (empty here), then the length of its records and the records.
+    let mut at = 8;
+    while bytes[at] != 0x06 {
+        at += 9 + usize::try_from(u64_at(at + 1)).expect("length");
+    }
+    let chunk_end = at + 9 + usize::try_from(u64_at(at + 1)).expect("length");
+    let records_at = at + 9 + 8 + 8 + 8 + 4 + 4;
+    let mut records = bytes[records_at + 8..chunk_end].to_vec();
+    // The message record inside: opcode 0x05, its length, channel id, sequence, times, data.
+    let data_at = records.windows(POSE.len()).position(|w| w == POSE.as_bytes()).expect("data");
     let record_at = data_at - (1 + 8 + 2 + 4 + 8 + 8);
-    assert_eq!(bytes[record_at], 0x05, "a message record");
-    bytes[record_at + 1..record_at + 9].copy_from_slice(&length.to_le_bytes());
-    bytes
+    assert_eq!(records[record_at], 0x05, "a message record");
+    records[record_at + 1..record_at + 9].copy_from_slice(&length.to_le_bytes());
+    let compressed = zstd::encode_all(records.as_slice(), 3).expect("zstd");
+    let mut content = bytes[at + 9..at + 9 + 16].to_vec(); // start and end time
+    content.extend((records.len() as u64).to_le_bytes()); // uncompressed size
+    content.extend(0u32.to_le_bytes()); // CRC 0: not checked
+    content.extend(4u32.to_le_bytes());
+    content.extend(b"zstd");
+    content.extend((compressed.len() as u64).to_le_bytes());
+    content.extend(compressed);
+    let mut out = bytes[..at].to_vec();
+    out.push(0x06);
+    out.extend((content.len() as u64).to_le_bytes());
+    out.extend(content);
+    out.extend(&bytes[chunk_end..]);
+    out
 }
 
 #[test]
 fn a_huge_record_length_inside_a_chunk_is_refused_without_allocating_it() {
-    // Found by fuzzing: 5.6e14 bytes requested for one record inside a chunk aborted the process.
+    // Found by fuzzing: 5.6e14 bytes requested for one record inside a compressed chunk
+    // aborted the process (the mcap crate's chunk flattener reserved them).
     let bytes = mcap_with_inner_record_length(0x0002_0000_0000_0003);
     let err = Demonstration::from_mcap_bytes(&bytes, Path::new("huge.mcap")).expect_err("huge");
     assert!(matches!(err, Error::McapFormat { .. }), "{err}");
     assert!(err.to_string().contains("huge.mcap"), "{err}");
+    // The same file with a sane length reads: the construction itself is sound.
+    let sane =
+        mcap_with_inner_record_length(u64::try_from(2 + 4 + 8 + 8 + POSE.len()).expect("len"));
+    for record in mcap::read::ChunkFlattener::new(&sane).expect("reader") {
+        if let Err(e) = record {
+            panic!("{e:?}");
+        }
+    }
 }
