@@ -28,6 +28,9 @@ pub enum Exit {
     Internal = 35,
     /// Flags that parse but do not make sense together or name something that does not exist.
     Config = 36,
+    /// The robot failed during a run (an observation lost, stale or impossible, its transport
+    /// down); the arm was told to stop first.
+    Robot = 40,
     /// SIGINT or SIGTERM stopped the command (a run ends its recording first), as shells report
     /// a process ended by SIGINT.
     Interrupted = 130,
@@ -137,6 +140,7 @@ impl From<executor::Error> for Failure {
             // Inside a domain folder a skill's configuration comes from skills.yaml: a bad file.
             Error::Skill { source: skills::Error::SkillVersion { .. }, .. } => Exit::Unsupported,
             Error::UnknownAction { .. } | Error::UnknownExperiment(_) => Exit::Config,
+            Error::Robot(_) => Exit::Robot,
             _ => Exit::Input,
         };
         Self::new(code, miette::Report::from_err(error))

@@ -8,7 +8,6 @@
 use std::collections::BTreeMap;
 
 use nalgebra::Vector3;
-use sim::{Command, World};
 use skills::{Movement, Skill, Stall};
 
 use crate::binding::{Binding, BindingKind};
@@ -16,8 +15,26 @@ use crate::error::{Error, Result};
 use crate::executor::Executor;
 use crate::facts::FactSet;
 use crate::monitor::Step;
+use crate::robot::{ArmLimits, Robot, RobotError, SimulatedRobot, clip_displacement, limits_of};
 use crate::snapshot::Snapshot;
-use crate::world_view::WorldView;
+
+/// Why one hand-stepped cycle moved nothing.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum CycleError {
+    /// The skill inferred no movement (the robot was not commanded).
+    #[error("{0}")]
+    Stall(Stall),
+    /// The robot could not observe or obey.
+    #[error(transparent)]
+    Robot(#[from] RobotError),
+}
+
+impl From<Stall> for CycleError {
+    fn from(stall: Stall) -> Self {
+        Self::Stall(stall)
+    }
+}
 
 /// A movement as the executor commands it.
 #[derive(Debug, Clone)]
@@ -35,7 +52,7 @@ pub(crate) struct InferInput<'a> {
     pub reference: Vector3<f64>,
     pub facts: &'a FactSet,
     pub snapshot: &'a Snapshot,
-    pub robot: &'a sim::Robot,
+    pub limits: &'a ArmLimits,
     pub time_step: f64,
 }
 
@@ -57,10 +74,10 @@ pub(crate) fn infer(
     let answer = skill.next_movement(&observation, input.effect);
     *states = observation.states;
     let movement = answer?;
-    let max_step = input.robot.speed_limit * input.time_step;
+    let max_step = input.limits.speed_limit * input.time_step;
     let guarded = crate::guard::keep_clear_of_rims(
         snapshot,
-        input.robot.radius,
+        input.limits.radius,
         max_step,
         input.reference,
         movement.displacement,
@@ -72,17 +89,19 @@ pub(crate) fn infer(
     })
 }
 
-/// The perception-action cycle of one plan step, stepped by hand ([`Executor::action_cycle`]).
+/// The perception-action cycle of one plan step, stepped by hand ([`Executor::action_cycle`]),
+/// on the simulator or any other [`Robot`].
 #[derive(Debug, Clone)]
-pub struct ActionCycle<'a> {
+pub struct ActionCycle<'a, R: Robot = SimulatedRobot> {
     exec: &'a Executor,
     binding: &'a Binding,
     skill: &'a Skill,
     step: Step,
     reference: String,
     effect: String,
-    world: World,
-    view: WorldView,
+    robot: R,
+    snapshot: Snapshot,
+    limits: ArmLimits,
     bits: Vec<bool>,
     facts: FactSet,
     states: BTreeMap<String, String>,
@@ -93,6 +112,15 @@ impl Executor {
     /// scene (`seed` seeds its sensor noise). The step must be bound to a skill and applicable
     /// in the observed facts.
     pub fn action_cycle(&self, step: &str, seed: u64) -> Result<ActionCycle<'_>> {
+        self.action_cycle_on(SimulatedRobot::new(&self.scene, seed, None), step)
+    }
+
+    /// [`Executor::action_cycle`] on `robot`.
+    pub fn action_cycle_on<R: Robot>(
+        &self,
+        mut robot: R,
+        step: &str,
+    ) -> Result<ActionCycle<'_, R>> {
         let parsed = Step::parse(step)
             .ok_or_else(|| Error::step(step, "not a plan step `(action arg …)`"))?;
         let binding = self
@@ -112,19 +140,19 @@ impl Executor {
         else {
             return Err(Error::step(&parsed, "lacks its reference argument"));
         };
-        let mut world = World::new(&self.scene, seed);
-        let view = WorldView::new(&mut world);
-        if view.snapshot().object(&reference).is_none() {
+        let mut snapshot = Snapshot::empty();
+        robot.observe(&mut snapshot)?;
+        if snapshot.object(&reference).is_none() {
             return Err(Error::step(
                 &parsed,
                 format!("the reference object `{reference}` is not in the scene"),
             ));
         }
         let mut bits = Vec::new();
-        self.perception.evaluate(view.snapshot(), &mut bits);
+        self.perception.evaluate(&snapshot, &mut bits);
         let facts = self.perception.facts_of(&bits);
         self.monitor.check_step(&facts, &parsed)?;
-        world.set_phase(Some(&parsed.name));
+        robot.set_phase(Some(&parsed.name));
         Ok(ActionCycle {
             exec: self,
             binding,
@@ -132,8 +160,9 @@ impl Executor {
             step: parsed,
             reference,
             effect,
-            world,
-            view,
+            robot,
+            snapshot,
+            limits: limits_of(&self.scene),
             bits,
             facts,
             states: BTreeMap::new(),
@@ -141,12 +170,14 @@ impl Executor {
     }
 }
 
-impl ActionCycle<'_> {
+impl<R: Robot> ActionCycle<'_, R> {
     /// One cycle: observe (fresh sensor noise), abstract into facts, value the high-level
     /// states, infer the movement and step the world with it. Returns the commanded
-    /// displacement, or why the skill inferred none (the world is not stepped then).
-    pub fn cycle(&mut self) -> std::result::Result<Vector3<f64>, Stall> {
-        let snapshot = self.view.refresh(&mut self.world);
+    /// displacement (clipped to the speed limit), or why the skill inferred none (the world is
+    /// not stepped then) or the robot failed.
+    pub fn cycle(&mut self) -> std::result::Result<Vector3<f64>, CycleError> {
+        self.robot.observe(&mut self.snapshot)?;
+        let snapshot = &self.snapshot;
         if self.exec.perception.evaluate(snapshot, &mut self.bits) {
             self.facts = self.exec.perception.facts_of(&self.bits);
         }
@@ -157,12 +188,17 @@ impl ActionCycle<'_> {
             reference,
             facts: &self.facts,
             snapshot,
-            robot: self.exec.scene.robot(),
-            time_step: self.world.time_step(),
+            limits: &self.limits,
+            time_step: self.robot.period(),
         };
         let inferred = infer(self.skill, self.binding, &input, &mut self.states)?;
-        self.world.step(&Command::new(inferred.displacement, inferred.movement.openness));
-        Ok(inferred.displacement)
+        let max = self.limits.speed_limit * self.robot.period();
+        let displacement = clip_displacement(inferred.displacement, max);
+        self.robot.move_end_effector(displacement)?;
+        self.robot.drive_gripper(inferred.movement.openness)?;
+        // The cycle reports no perturbations: the world it is built on has no schedule.
+        self.robot.advance(&mut Vec::new())?;
+        Ok(displacement)
     }
 
     /// The facts observed at the last cycle.
@@ -172,6 +208,6 @@ impl ActionCycle<'_> {
 
     /// Simulated seconds since the world was built.
     pub fn time(&self) -> f64 {
-        self.world.time()
+        self.robot.time()
     }
 }

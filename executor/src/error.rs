@@ -202,6 +202,10 @@ pub enum Error {
         message: String,
     },
 
+    /// The robot could not observe or obey during a run (the arm was told to stop).
+    #[error(transparent)]
+    Robot(#[from] crate::robot::RobotError),
+
     /// `planner experiment NAME` names no experiment.
     #[error(
         "unknown experiment `{0}` (expected heat-croissant, maze1, maze2 or perturbation-tests)"

@@ -162,10 +162,10 @@ impl Executor {
     /// The scene must hold every object the perception rules read, and its observed facts must
     /// be the problem's `:init` (for the perceived predicates).
     fn check_scene(&self) -> Result<()> {
-        let mut world = sim::World::new(&self.scene, 0);
-        let view = crate::world_view::WorldView::new(&mut world);
-        let snapshot = view.snapshot();
-        self.check_facts(snapshot, &self.perception.perceive(snapshot))
+        let mut robot = crate::robot::SimulatedRobot::new(&self.scene, 0, None);
+        let mut snapshot = Snapshot::empty();
+        crate::robot::Robot::observe(&mut robot, &mut snapshot)?;
+        self.check_facts(&snapshot, &self.perception.perceive(&snapshot))
     }
 
     pub(crate) fn check_facts(&self, snapshot: &Snapshot, observed: &FactSet) -> Result<()> {

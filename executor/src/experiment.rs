@@ -5,6 +5,7 @@
 
 use std::fmt;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use rayon::prelude::*;
 use serde::Serialize;
@@ -36,15 +37,33 @@ pub fn run_seeds(
     runs: usize,
     done: &(dyn Fn() + Sync),
 ) -> Result<Vec<RunReport>> {
-    (0..runs as u64)
+    run_seeds_until(executor, config, seed, runs, done, &AtomicBool::new(false))
+}
+
+/// [`run_seeds`] that ends early once `stop` is set (by a SIGINT handler): the runs under way
+/// stop at their next control cycle ([`Executor::run_until`]) and report it, the runs not yet
+/// started are left out. Reports come back in seed order.
+pub fn run_seeds_until(
+    executor: &Executor,
+    config: &RunConfig,
+    seed: u64,
+    runs: usize,
+    done: &(dyn Fn() + Sync),
+    stop: &AtomicBool,
+) -> Result<Vec<RunReport>> {
+    let reports: Vec<Option<RunReport>> = (0..runs as u64)
         .into_par_iter()
         .map(|i| {
+            if stop.load(Ordering::Relaxed) {
+                return Ok(None);
+            }
             let config = RunConfig { seed: seed + i, ..config.clone() };
-            let report = executor.run(&config, &mut ());
+            let report = executor.run_until(&config, &mut (), stop);
             done();
-            report
+            report.map(Some)
         })
-        .collect()
+        .collect::<Result<_>>()?;
+    Ok(reports.into_iter().flatten().collect())
 }
 
 /// The summary of many runs of one problem.

@@ -37,17 +37,19 @@ mod perception;
 mod plot;
 mod record;
 mod report;
+mod robot;
 mod run;
 mod skill_store;
 mod snapshot;
 mod text_file;
-mod world_view;
 
 pub use binding::{Binding, BindingKind, BindingSet, StartPose, StateSource};
-pub use cycle::ActionCycle;
+pub use cycle::{ActionCycle, CycleError};
 pub use error::{Error, RecordError, Result};
 pub use executor::{DomainFiles, Executor};
-pub use experiment::{Experiment, Summary, maze_final_error, run_seeds, wilson_interval};
+pub use experiment::{
+    Experiment, Summary, maze_final_error, run_seeds, run_seeds_until, wilson_interval,
+};
 pub use facts::{Fact, FactDiff, FactSet, format_facts};
 pub use learn::{SkillJob, domain_skill_jobs};
 pub use monitor::{MonitorError, Step};
@@ -59,6 +61,7 @@ pub use perception::{
 pub use plot::RunTrace;
 pub use record::RunRecorder;
 pub use report::{ActionReport, Outcome, PerturbationReport, Replan, RunReport};
+pub use robot::{ArmState, Robot, RobotError, SimulatedRobot};
 pub use run::{PerturbationSource, RunConfig};
 pub use skill_store::skill_cache_path;
 pub use snapshot::{AttrValue, ObjectView, ShapeKind, Snapshot};

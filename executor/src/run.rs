@@ -9,7 +9,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use sim::{Command, Event, Perturbation, RandomPerturbations, Schedule, World};
+use sim::{RandomPerturbations, Schedule};
 
 use crate::binding::{Binding, BindingKind, StartPose};
 use crate::error::{Error, Result};
@@ -18,12 +18,14 @@ use crate::facts::FactSet;
 use crate::monitor::{Ban, Effects, Step};
 use crate::observer::{MovementRecord, RunObserver, RunStart};
 use crate::report::{ActionReport, Outcome, PerturbationReport, Replan, RunReport};
-use crate::world_view::WorldView;
+use crate::robot::{ArmLimits, Robot, RobotError, SimulatedRobot, clip_displacement};
+use crate::snapshot::Snapshot;
 
 /// Why a run that was told to stop ended.
 const STOPPED: &str = "the run was stopped (SIGINT or SIGTERM)";
 
-/// Which perturbations the world applies during a run.
+/// Which perturbations the simulated world applies during a run (a real robot is perturbed by
+/// the world itself).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub enum PerturbationSource {
     #[default]
@@ -42,7 +44,7 @@ pub enum PerturbationSource {
 pub struct RunConfig {
     /// Seeds the sensor noise, the random start poses and random perturbations.
     pub seed: u64,
-    /// Which perturbations the world applies.
+    /// Which perturbations the simulator applies ([`Executor::simulated_robot`]).
     pub perturbations: PerturbationSource,
     /// Replans allowed before the run gives up.
     pub max_replans: usize,
@@ -52,7 +54,7 @@ pub struct RunConfig {
     /// Execute this plan first instead of planning (to force an action early, as the paper
     /// forced the grasp of a still-cold croissant). Its steps are checked, not trusted.
     pub forced_plan: Option<Vec<String>>,
-    /// The run ends after this many simulated seconds.
+    /// The run ends after this many seconds on the robot's clock.
     pub max_time: f64,
 }
 
@@ -112,8 +114,14 @@ impl Attempt {
 struct Run<'a> {
     exec: &'a Executor,
     config: &'a RunConfig,
-    world: World,
-    view: WorldView,
+    robot: &'a mut dyn Robot,
+    /// What the robot observed last.
+    snapshot: Snapshot,
+    limits: ArmLimits,
+    /// The first error the robot gave: the run ends at the next check, then fails with it.
+    fault: Option<RobotError>,
+    /// Reused buffer for the perturbations of one period.
+    perturbed: Vec<PerturbationReport>,
     rng: ChaCha8Rng,
     bits: Vec<bool>,
     facts: FactSet,
@@ -130,8 +138,16 @@ struct Run<'a> {
     bans: Vec<Ban>,
 }
 
+/// What one run drives and reports to.
+struct Drive<'a> {
+    robot: &'a mut dyn Robot,
+    config: &'a RunConfig,
+    observer: &'a mut dyn RunObserver,
+    stop: &'a AtomicBool,
+}
+
 impl Executor {
-    /// Runs the problem once in a fresh world.
+    /// Runs the problem once in a fresh simulated world.
     pub fn run(&self, config: &RunConfig, observer: &mut dyn RunObserver) -> Result<RunReport> {
         self.run_until(config, observer, &AtomicBool::new(false))
     }
@@ -145,22 +161,44 @@ impl Executor {
         observer: &mut dyn RunObserver,
         stop: &AtomicBool,
     ) -> Result<RunReport> {
-        let mut world = World::new(&self.scene, config.seed);
+        let mut robot = self.simulated_robot(config)?;
+        self.run_on(&mut robot, config, observer, stop)
+    }
+
+    /// The scene's simulated world for a run of `config`: its seed drives the sensor noise, its
+    /// perturbations are scheduled in the world.
+    pub fn simulated_robot(&self, config: &RunConfig) -> Result<SimulatedRobot> {
         let schedule = match &config.perturbations {
             PerturbationSource::None => None,
-            PerturbationSource::Named(name) => {
-                Some(Schedule::named(name, &self.scene).map_err(|e| Error::Sim(Box::new(e)))?)
-            }
-            PerturbationSource::File(path) => Some(
-                Schedule::from_yaml_file(path, &self.scene).map_err(|e| Error::Sim(Box::new(e)))?,
-            ),
+            PerturbationSource::Named(name) => Some(Schedule::named(name, &self.scene)?),
+            PerturbationSource::File(path) => Some(Schedule::from_yaml_file(path, &self.scene)?),
             PerturbationSource::Random(spec) => {
                 Some(Schedule::random(&self.scene, config.seed ^ 0x5eed_cafe, spec))
             }
         };
-        if let Some(s) = schedule {
-            world.set_schedule(s);
-        }
+        Ok(SimulatedRobot::new(&self.scene, config.seed, schedule))
+    }
+
+    /// Runs the problem once on `robot`, as [`Executor::run_until`] does on the simulator:
+    /// observe, check the observed facts against `:init`, plan, execute with replanning. Every
+    /// way the run ends (the goal, a give-up, `stop`, an error) ends with [`Robot::stop`]; an
+    /// error of the robot's ends the run (observers finished) and is returned.
+    /// `config.perturbations` is not read: it is the simulator's ([`Executor::simulated_robot`]).
+    pub fn run_on(
+        &self,
+        robot: &mut dyn Robot,
+        config: &RunConfig,
+        observer: &mut dyn RunObserver,
+        stop: &AtomicBool,
+    ) -> Result<RunReport> {
+        let result = self.drive(Drive { robot: &mut *robot, config, observer, stop });
+        let stopped = robot.stop();
+        let report = result?;
+        stopped?;
+        Ok(report)
+    }
+
+    fn drive(&self, Drive { robot, config, observer, stop }: Drive<'_>) -> Result<RunReport> {
         let forced: Option<Vec<Step>> = match &config.forced_plan {
             None => None,
             Some(lines) => Some(
@@ -173,16 +211,20 @@ impl Executor {
                     .collect::<Result<_>>()?,
             ),
         };
-        let view = WorldView::new(&mut world);
+        let mut snapshot = Snapshot::empty();
+        robot.observe(&mut snapshot)?;
         let mut bits = Vec::new();
-        self.perception.evaluate(view.snapshot(), &mut bits);
+        self.perception.evaluate(&snapshot, &mut bits);
         let facts = self.perception.facts_of(&bits);
-        self.check_facts(view.snapshot(), &facts)?;
+        self.check_facts(&snapshot, &facts)?;
         let mut run = Run {
             exec: self,
             config,
-            world,
-            view,
+            robot,
+            snapshot,
+            limits: crate::robot::limits_of(&self.scene),
+            fault: None,
+            perturbed: Vec::new(),
             rng: ChaCha8Rng::seed_from_u64(config.seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) ^ 1),
             bits,
             facts,
@@ -195,13 +237,31 @@ impl Executor {
             states: BTreeMap::new(),
             bans: Vec::new(),
         };
-        run.execute(forced)
+        let report = run.execute(forced)?;
+        match run.fault.take() {
+            Some(fault) => Err(fault.into()),
+            None => Ok(report),
+        }
     }
 }
 
 impl Run<'_> {
     fn time(&self) -> f64 {
-        self.world.time()
+        self.robot.time()
+    }
+
+    /// Why the run must end now, if it must: a stop request or a robot error.
+    fn halted(&self) -> Option<String> {
+        if let Some(fault) = &self.fault {
+            return Some(format!("the robot failed: {fault}"));
+        }
+        self.stop.load(Ordering::Relaxed).then(|| STOPPED.to_string())
+    }
+
+    /// Keeps the robot's first error; the run ends at its next check.
+    fn fail(&mut self, error: RobotError) {
+        tracing::warn!(%error, "the robot failed");
+        self.fault.get_or_insert(error);
     }
 
     fn execute(&mut self, forced: Option<Vec<Step>>) -> Result<RunReport> {
@@ -217,7 +277,7 @@ impl Run<'_> {
             domain_text: &self.exec.domain_text,
             plan: &initial_labels,
             facts: &self.facts,
-            world: self.view.snapshot(),
+            world: &self.snapshot,
         });
         let mut queue: VecDeque<Step> = initial.into();
         // A forced plan is checked step by step but not against the goal: it is meant to be wrong.
@@ -226,8 +286,8 @@ impl Run<'_> {
             if self.exec.monitor.goal_holds(&self.facts) {
                 break "the goal holds".to_string();
             }
-            if self.stop.load(Ordering::Relaxed) {
-                break STOPPED.to_string();
+            if let Some(why) = self.halted() {
+                break why;
             }
             if self.time() >= self.config.max_time {
                 break format!("the run reached its time limit ({} s)", self.config.max_time);
@@ -258,6 +318,10 @@ impl Run<'_> {
                     }
                 },
             };
+            // Nothing is replanned for a run told to stop or a robot that failed.
+            if let Some(why) = self.halted() {
+                break why;
+            }
             if self.time() >= self.config.max_time {
                 break format!(
                     "{cause}; the run reached its time limit ({} s)",
@@ -310,8 +374,7 @@ impl Run<'_> {
             perturbations: std::mem::take(&mut self.perturbations),
             final_facts: self.facts.iter().map(ToString::to_string).collect(),
             final_positions: self
-                .view
-                .snapshot()
+                .snapshot
                 .objects
                 .iter()
                 .map(|(n, o)| (n.clone(), o.position.into()))
@@ -348,79 +411,76 @@ impl Run<'_> {
 
     /// Observes and abstracts; returns whether the facts changed.
     fn observe(&mut self) -> bool {
-        let snapshot = self.view.refresh(&mut self.world);
-        if self.exec.perception.evaluate(snapshot, &mut self.bits) {
+        if !self.look() {
+            return false;
+        }
+        if self.exec.perception.evaluate(&self.snapshot, &mut self.bits) {
             let facts = self.exec.perception.facts_of(&self.bits);
             if facts != self.facts {
                 tracing::debug!(
-                    t = self.world.time(),
+                    t = self.robot.time(),
                     facts = %crate::facts::format_facts(&facts),
-                    ee = ?self.view.snapshot().end_effector.as_slice(),
+                    ee = ?self.snapshot.end_effector.as_slice(),
                     "facts changed"
                 );
                 self.facts = facts;
-                self.observer.facts_changed(self.world.time(), &self.facts);
+                self.observer.facts_changed(self.robot.time(), &self.facts);
                 return true;
             }
         }
         false
     }
 
-    /// One world step under `command`; reports the perturbations it applied. Returns whether a
-    /// perturbation fired.
+    /// Observes into the snapshot without abstracting; false when the robot failed.
+    fn look(&mut self) -> bool {
+        match self.robot.observe(&mut self.snapshot) {
+            Ok(()) => true,
+            Err(e) => {
+                self.fail(e);
+                false
+            }
+        }
+    }
+
+    /// One control period: the end-effector commanded to move by `displacement` (clipped to the
+    /// speed limit) and the gripper towards `openness`; reports the perturbations the robot
+    /// saw. Returns whether a perturbation fired.
     fn step(
         &mut self,
-        command: &Command,
+        displacement: Vector3<f64>,
+        openness: f64,
         action: usize,
         movement: Option<&MovementRecord>,
     ) -> bool {
-        let before_ee = self.world.end_effector().position();
-        let before: Vec<Vector3<f64>> = self.world.objects().iter().map(|o| o.position()).collect();
-        let fired: Vec<Perturbation> = self
-            .world
-            .step(command)
-            .iter()
-            .filter_map(|e| match e {
-                Event::Perturbed { perturbation } => Some(*perturbation),
-                _ => None,
-            })
-            .collect();
+        if self.fault.is_some() {
+            return false;
+        }
+        let max = self.limits.speed_limit * self.robot.period();
+        let displacement = clip_displacement(displacement, max);
+        let sent = self
+            .robot
+            .move_end_effector(displacement)
+            .and_then(|()| self.robot.drive_gripper(openness))
+            .and_then(|()| self.robot.advance(&mut self.perturbed));
+        if let Err(e) = sent {
+            self.fail(e);
+            return false;
+        }
         self.steps += 1;
-        self.observer.step(self.view.snapshot(), action, movement);
-        for p in &fired {
-            let description = p.describe(self.world.objects());
-            let (target, from, to) = match p {
-                Perturbation::MoveObject { object, .. } => {
-                    let o = self.world.object(*object);
-                    let from = before.get(object.index()).copied().unwrap_or(o.position());
-                    (Some(o.name().to_string()), Some(from.into()), Some(o.position().into()))
-                }
-                Perturbation::DisplaceEndEffector { .. } => (
-                    Some("end-effector".to_string()),
-                    Some(before_ee.into()),
-                    Some(self.world.end_effector().position().into()),
-                ),
-                Perturbation::HoldEndEffector { .. } => {
-                    (Some("end-effector".to_string()), None, None)
-                }
-                Perturbation::SwitchStove { stove, .. } => {
-                    (Some(self.world.object(*stove).name().to_string()), None, None)
-                }
-                _ => (None, None, None),
-            };
-            let report =
-                PerturbationReport { time: self.world.time(), description, target, from, to };
+        self.observer.step(&self.snapshot, action, movement);
+        let fired = !self.perturbed.is_empty();
+        for report in self.perturbed.drain(..) {
             self.observer.perturbed(&report);
             self.perturbations.push(report);
         }
-        !fired.is_empty()
+        fired
     }
 
     /// Drives the end-effector to a random start pose: up first, across, then to the height.
     fn go_to_random_start(&mut self, action: usize, label: &str) -> usize {
-        let region = self.exec.scene.start_region();
+        let (min, max) = (self.limits.start_min, self.limits.start_max);
         let mut draw = |k: usize| {
-            let (lo, hi) = (region.min[k], region.max[k]);
+            let (lo, hi) = (min[k], max[k]);
             if hi > lo { self.rng.random_range(lo..=hi) } else { lo }
         };
         let target = Vector3::new(draw(0), draw(1), draw(2));
@@ -430,11 +490,14 @@ impl Run<'_> {
     /// Drives the end-effector to `target` at its speed limit, up first when it must rise (so
     /// nothing on the table is swept), holding the gripper as it is.
     fn go_to(&mut self, target: Vector3<f64>, action: usize, label: &str) -> usize {
-        let openness = self.world.end_effector().openness();
-        let step_len = self.exec.scene.robot().speed_limit * self.world.time_step();
+        let openness = self.robot.arm().openness;
+        let step_len = self.limits.speed_limit * self.robot.period();
         let mut steps = 0;
         for _ in 0..2000 {
-            let at = self.world.end_effector().position();
+            if self.halted().is_some() {
+                break;
+            }
+            let at = self.robot.arm().position;
             let waypoint = if at.z < target.z - 0.005 && (at.xy() - target.xy()).norm() > 0.005 {
                 Vector3::new(at.x, at.y, target.z)
             } else {
@@ -452,13 +515,13 @@ impl Run<'_> {
                 displacement: d.into(),
                 openness,
             };
-            self.view.refresh(&mut self.world);
-            self.step(&Command::new(d, openness), action, Some(&record));
+            self.look();
+            self.step(d, openness, action, Some(&record));
             steps += 1;
             // Blocked by the reach limit: start from here. Held still by someone (a temporal
             // perturbation): wait it out, as the arm's controller feels the hold.
-            let held = self.world.time() < self.world.end_effector().held_until();
-            if self.world.end_effector().position() == at && d.norm() > 1e-6 && !held {
+            let arm = self.robot.arm();
+            if arm.position == at && d.norm() > 1e-6 && !arm.held {
                 break;
             }
         }
@@ -490,7 +553,7 @@ impl Run<'_> {
             );
             return Some(why);
         };
-        self.world.set_phase(Some(&step.name));
+        self.robot.set_phase(Some(&step.name));
         self.observer.action_started(start, index, &label);
         let mut steps = 0;
         match binding.start {
@@ -498,7 +561,7 @@ impl Run<'_> {
                 steps += self.go_to_random_start(index, &label);
             }
             StartPose::Lift(height) => {
-                let target = self.world.end_effector().position() + Vector3::new(0.0, 0.0, height);
+                let target = self.robot.arm().position + Vector3::new(0.0, 0.0, height);
                 steps += self.go_to(target, index, &label);
             }
             _ => {}
@@ -506,7 +569,7 @@ impl Run<'_> {
         let (attempt, movements, fallback, more) =
             self.cycle(binding, step, effects, rest, check_goal, index);
         steps += more;
-        self.world.set_phase(None);
+        self.robot.set_phase(None);
         if attempt.no_data {
             self.bans.push(Ban { step: step.clone(), facts: self.facts.clone() });
         }
@@ -584,8 +647,8 @@ impl Run<'_> {
                 );
                 return (attempt, movements, fallback, steps);
             }
-            if self.stop.load(Ordering::Relaxed) {
-                let attempt = Attempt::new(Outcome::Interrupted, Some(STOPPED.to_string()));
+            if let Some(why) = self.halted() {
+                let attempt = Attempt::new(Outcome::Interrupted, Some(why));
                 return (attempt, movements, fallback, steps);
             }
             // The run's own bound holds inside an action too, whatever the binding's time-out.
@@ -605,13 +668,13 @@ impl Run<'_> {
                 let why = format!("no progress for {} s", binding.patience);
                 return (Attempt::new(Outcome::Stalled, Some(why)), movements, fallback, steps);
             }
-            let snapshot = self.view.snapshot();
+            let snapshot = &self.snapshot;
             if gripper_target.is_some_and(|t| (snapshot.openness - t).abs() < 0.5) {
                 gripper_target = None;
             }
             let (command, record) = match (&skill_parts, gripper_target) {
-                (Some(_), Some(target)) => (Command::hold(target), None),
-                (None, _) => (Command::hold(snapshot.openness), None),
+                (Some(_), Some(target)) => ((Vector3::zeros(), target), None),
+                (None, _) => ((Vector3::zeros(), snapshot.openness), None),
                 (Some((skill, reference, effect)), None) => {
                     let Some(reference_pos) = snapshot.object(reference).map(|o| o.position) else {
                         let why = format!("the reference object `{reference}` is not observed");
@@ -628,8 +691,8 @@ impl Run<'_> {
                         reference: reference_pos,
                         facts: &self.facts,
                         snapshot,
-                        robot: self.exec.scene.robot(),
-                        time_step: self.world.time_step(),
+                        limits: &self.limits,
+                        time_step: self.robot.period(),
                     };
                     match crate::cycle::infer(skill, binding, &input, &mut self.states) {
                         Err(stall) => {
@@ -678,12 +741,13 @@ impl Run<'_> {
                                 displacement: inferred.displacement.into(),
                                 openness: m.openness,
                             };
-                            (Command::new(inferred.displacement, m.openness), Some(record))
+                            ((inferred.displacement, m.openness), Some(record))
                         }
                     }
                 }
             };
-            if self.step(&command, index, record.as_ref()) {
+            let (displacement, openness) = command;
+            if self.step(displacement, openness, index, record.as_ref()) {
                 progress.reset(self.time());
             }
             steps += 1;

@@ -95,7 +95,7 @@ pub struct ObjectView {
 /// The world at one instant.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Snapshot {
-    /// Simulated time, seconds since the world was built.
+    /// The robot's clock, seconds since it was opened.
     pub time: f64,
     /// `world_from_gripper` translation: where the end-effector is.
     pub end_effector: Vector3<f64>,
@@ -111,6 +111,18 @@ pub struct Snapshot {
 }
 
 impl Snapshot {
+    /// A snapshot with nothing observed yet, for [`crate::Robot::observe`] to fill.
+    pub fn empty() -> Self {
+        Self {
+            time: 0.0,
+            end_effector: Vector3::zeros(),
+            openness: 0.0,
+            held: None,
+            held_known: true,
+            objects: BTreeMap::new(),
+        }
+    }
+
     /// Whether the gripper counts as open (openness ≥ `skills::OPEN_THRESHOLD`).
     pub fn gripper_open(&self) -> bool {
         self.openness >= skills::OPEN_THRESHOLD

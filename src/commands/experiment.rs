@@ -1,10 +1,11 @@
 //! `planner experiment`: one of the paper's experiments over many seeds, in parallel, with a
 //! progress bar, printing the paper's table (or `--json`). Exit 0 when every run of every
-//! problem reached its goal, 1 otherwise.
+//! problem reached its goal, 1 otherwise, 130 when SIGINT or SIGTERM stopped it (the runs under
+//! way stop at their next control cycle; the table covers the runs made).
 
 use std::path::PathBuf;
 
-use executor::{Executor, Experiment, RunConfig, Summary, maze_final_error, run_seeds};
+use executor::{Executor, Experiment, RunConfig, Summary, maze_final_error, run_seeds_until};
 
 use crate::commands::run::PerturbArgs;
 use crate::exit::{CommandResult, Exit, Failure};
@@ -49,6 +50,9 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
     }
     let mut summaries = Vec::new();
     for (name, problem, perturbation) in problems {
+        if crate::signals::stopped() {
+            break;
+        }
         bar.set_message(name.clone());
         let executor = Executor::load(&problem, None)?;
         let config = RunConfig {
@@ -56,7 +60,9 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
             max_replans: args.max_replans,
             ..RunConfig::default()
         };
-        let reports = run_seeds(&executor, &config, args.seed, args.runs, &|| bar.inc(1))?;
+        let stop = crate::signals::stop_flag();
+        let reports =
+            run_seeds_until(&executor, &config, args.seed, args.runs, &|| bar.inc(1), stop)?;
         let errors = if matches!(experiment, Experiment::Maze(_)) {
             reports.iter().filter_map(|r| maze_final_error(&executor, r)).collect()
         } else {
@@ -75,5 +81,11 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
         }
     }
     let all = summaries.iter().all(|s| s.successes == s.runs);
-    Ok(if all { Exit::Success } else { Exit::Negative })
+    Ok(if crate::signals::stopped() {
+        Exit::Interrupted
+    } else if all {
+        Exit::Success
+    } else {
+        Exit::Negative
+    })
 }

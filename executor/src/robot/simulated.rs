@@ -1,0 +1,205 @@
+//! The simulator as a [`Robot`]: a [`sim::World`] seen through the executor's [`Snapshot`]
+//! (shapes read once, positions and attributes refreshed in place), its perturbation schedules
+//! applied and reported. The adapter lives here so that `sim` knows nothing of the executor.
+
+use std::collections::BTreeMap;
+
+use nalgebra::Vector3;
+use sim::{Command, Event, Observation, Perturbation, Schedule, Shape, World};
+
+use super::{ArmLimits, ArmState, Robot, RobotError};
+use crate::report::PerturbationReport;
+use crate::snapshot::{AttrValue, ObjectView, ShapeKind, Snapshot};
+
+/// A simulated table-top world driven as a robot.
+#[derive(Debug, Clone)]
+pub struct SimulatedRobot {
+    world: World,
+    /// The commands the next [`Robot::advance`] steps the world with.
+    command: Command,
+    observation: Observation,
+    /// Object names in scene order (`observation.objects[i]`).
+    names: Vec<String>,
+}
+
+impl SimulatedRobot {
+    /// The scene's world in its initial state; `seed` drives the sensor noise, `schedule` the
+    /// perturbations.
+    pub fn new(scene: &sim::Scene, seed: u64, schedule: Option<Schedule>) -> Self {
+        let mut world = World::new(scene, seed);
+        if let Some(s) = schedule {
+            world.set_schedule(s);
+        }
+        let names = world.objects().iter().map(|o| o.name().to_string()).collect();
+        let command = Command::hold(world.end_effector().openness());
+        Self { world, command, observation: Observation::default(), names }
+    }
+
+    /// The simulated world, for what a robot cannot tell (true positions, events).
+    pub fn world(&self) -> &World {
+        &self.world
+    }
+
+    /// The end-effector displacement the robot was last told to make.
+    pub fn last_displacement(&self) -> Vector3<f64> {
+        self.command.displacement
+    }
+}
+
+/// The limits the loop honours on the scene's arm.
+pub(crate) fn limits_of(scene: &sim::Scene) -> ArmLimits {
+    let robot = scene.robot();
+    let region = scene.start_region();
+    ArmLimits {
+        speed_limit: robot.speed_limit,
+        radius: robot.radius,
+        start_min: region.min.into(),
+        start_max: region.max.into(),
+    }
+}
+
+/// The executor's geometry of a simulator object.
+fn object_view(shape: &Shape, position: Vector3<f64>) -> ObjectView {
+    let (kind, radius, inner_radius, size) = match *shape {
+        Shape::Cylinder { radius, height } => {
+            (ShapeKind::Cylinder, radius, radius, [2.0 * radius, 2.0 * radius, height])
+        }
+        Shape::Box { size } => {
+            (ShapeKind::Box, shape.bounding_radius(), size[0].min(size[1]) / 2.0, size)
+        }
+        Shape::Container { radius, height, wall } => {
+            (ShapeKind::Container, radius, radius - wall, [2.0 * radius, 2.0 * radius, height])
+        }
+        Shape::Button { radius, height, .. } => {
+            (ShapeKind::Button, radius, radius, [2.0 * radius, 2.0 * radius, height])
+        }
+    };
+    ObjectView {
+        kind,
+        position,
+        radius,
+        inner_radius,
+        height: shape.height(),
+        size,
+        attributes: BTreeMap::new(),
+    }
+}
+
+impl Robot for SimulatedRobot {
+    fn time(&self) -> f64 {
+        self.world.time()
+    }
+
+    fn period(&self) -> f64 {
+        self.world.time_step()
+    }
+
+    /// Draws fresh sensor noise, as each motion-capture frame has its own.
+    fn observe(&mut self, snapshot: &mut Snapshot) -> Result<(), RobotError> {
+        self.world.observe_into(&mut self.observation);
+        let obs = &self.observation;
+        snapshot.time = obs.time;
+        snapshot.end_effector = obs.end_effector;
+        snapshot.openness = obs.openness;
+        snapshot.held_known = true;
+        let held = obs.attached.and_then(|id| self.names.get(id.index()));
+        if snapshot.held.as_ref() != held {
+            snapshot.held = held.cloned();
+        }
+        for ((o, name), truth) in obs.objects.iter().zip(&self.names).zip(self.world.objects()) {
+            let view = match snapshot.objects.get_mut(name) {
+                Some(view) => view,
+                None => snapshot
+                    .objects
+                    .entry(name.clone())
+                    .or_insert_with(|| object_view(truth.shape(), o.position)),
+            };
+            view.position = o.position;
+            for (key, value) in o.attributes.iter() {
+                let same = match (view.attributes.get(key), value) {
+                    (Some(AttrValue::Bool(a)), sim::AttributeValue::Bool(b)) => *a == b,
+                    (Some(AttrValue::Text(a)), sim::AttributeValue::Level(t)) => a == t.as_str(),
+                    _ => false,
+                };
+                if !same {
+                    let value = match value {
+                        sim::AttributeValue::Bool(b) => AttrValue::Bool(b),
+                        sim::AttributeValue::Level(t) => AttrValue::Text(t.as_str().to_string()),
+                    };
+                    view.attributes.insert(key.to_string(), value);
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn arm(&self) -> ArmState {
+        let ee = self.world.end_effector();
+        ArmState {
+            position: ee.position(),
+            openness: ee.openness(),
+            held: self.world.time() < ee.held_until(),
+        }
+    }
+
+    fn move_end_effector(&mut self, displacement: Vector3<f64>) -> Result<(), RobotError> {
+        self.command.displacement = displacement;
+        Ok(())
+    }
+
+    fn drive_gripper(&mut self, openness: f64) -> Result<(), RobotError> {
+        self.command.openness = openness;
+        Ok(())
+    }
+
+    /// Steps the world once and reports the scheduled perturbations that fired, with where
+    /// their target was and went.
+    fn advance(&mut self, perturbed: &mut Vec<PerturbationReport>) -> Result<(), RobotError> {
+        let before_ee = self.world.end_effector().position();
+        let before: Vec<Vector3<f64>> = self.world.objects().iter().map(|o| o.position()).collect();
+        let fired: Vec<Perturbation> = self
+            .world
+            .step(&self.command)
+            .iter()
+            .filter_map(|e| match e {
+                Event::Perturbed { perturbation } => Some(*perturbation),
+                _ => None,
+            })
+            .collect();
+        let world = &self.world;
+        for p in &fired {
+            let description = p.describe(world.objects());
+            let (target, from, to) = match p {
+                Perturbation::MoveObject { object, .. } => {
+                    let o = world.object(*object);
+                    let from = before.get(object.index()).copied().unwrap_or(o.position());
+                    (Some(o.name().to_string()), Some(from.into()), Some(o.position().into()))
+                }
+                Perturbation::DisplaceEndEffector { .. } => (
+                    Some("end-effector".to_string()),
+                    Some(before_ee.into()),
+                    Some(world.end_effector().position().into()),
+                ),
+                Perturbation::HoldEndEffector { .. } => {
+                    (Some("end-effector".to_string()), None, None)
+                }
+                Perturbation::SwitchStove { stove, .. } => {
+                    (Some(world.object(*stove).name().to_string()), None, None)
+                }
+                _ => (None, None, None),
+            };
+            perturbed.push(PerturbationReport {
+                time: world.time(),
+                description,
+                target,
+                from,
+                to,
+            });
+        }
+        Ok(())
+    }
+
+    fn set_phase(&mut self, label: Option<&str>) {
+        self.world.set_phase(label);
+    }
+}
