@@ -189,12 +189,11 @@ fn run_refuses_to_record_over_its_own_input() {
     assert_eq!(std::fs::read_to_string(&problem).expect("still there"), UNSOLVABLE);
 }
 
-#[test]
-fn sigint_stops_a_run_with_exit_130_and_a_complete_recording() {
+/// A kitchen copy whose runs never end by themselves: the arm is held for good (the returned
+/// perturbation schedule) and the skills never give up.
+fn endless_kitchen() -> (tempfile::TempDir, PathBuf, PathBuf) {
     let (dir, problem) = crate::run_errors::kitchen_copy();
-    let kitchen = dir.path();
-    // A run that never ends by itself: the arm is held for good and the skill never gives up.
-    let bindings = kitchen.join("skills.yaml");
+    let bindings = dir.path().join("skills.yaml");
     let text = std::fs::read_to_string(&bindings).expect("skills.yaml");
     let text =
         text.replace("  timeout: 30", "  timeout: 1e9").replace("  patience: 4", "  patience: 1e9");
@@ -204,6 +203,22 @@ fn sigint_stops_a_run_with_exit_130_and_a_complete_recording() {
         "hold.yaml",
         "perturbations:\n  - when: { at: 0.5 }\n    do: { hold_end_effector: 1e8 }\n",
     );
+    (dir, problem, schedule)
+}
+
+/// Sends SIGINT to `child` once it has had long enough to install its handler and start.
+fn interrupt(child: &std::process::Child) {
+    std::thread::sleep(std::time::Duration::from_secs(2));
+    let killed = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .expect("kill runs");
+    assert!(killed.success());
+}
+
+#[test]
+fn sigint_stops_a_run_with_exit_130_and_a_complete_recording() {
+    let (dir, problem, schedule) = endless_kitchen();
     let record = dir.path().join("run.mcap");
     let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("planner"))
         .arg("run")
@@ -216,13 +231,7 @@ fn sigint_stops_a_run_with_exit_130_and_a_complete_recording() {
         .stderr(std::process::Stdio::null())
         .spawn()
         .expect("planner starts");
-    // Long enough for the process to install its handler and start the run.
-    std::thread::sleep(std::time::Duration::from_secs(2));
-    let killed = std::process::Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
-        .status()
-        .expect("kill runs");
-    assert!(killed.success());
+    interrupt(&child);
     let status = child.wait().expect("planner ends");
     assert_eq!(status.code(), Some(130));
     let bytes = std::fs::read(&record).expect("the recording is in place");
@@ -282,4 +291,28 @@ fn perception_errors_name_their_line_and_bad_bytes_their_line_and_column() {
         .code(31)
         .stderr(predicate::str::contains("skills.yaml:3:6"))
         .stderr(predicate::str::contains("UTF-8"));
+}
+
+#[test]
+fn sigint_stops_an_experiment_with_exit_130_and_the_table_of_the_runs_made() {
+    // Runs that never end by themselves, many more than the cores.
+    let (dir, _, schedule) = endless_kitchen();
+    // `planner experiment` reads `<domains>/kitchen/`.
+    let domains = tempfile::tempdir().expect("a temporary folder");
+    std::os::unix::fs::symlink(dir.path(), domains.path().join("kitchen")).expect("a symlink");
+    let child = std::process::Command::new(assert_cmd::cargo::cargo_bin("planner"))
+        .args(["experiment", "heat-croissant", "--runs", "1000", "--perturb"])
+        .arg(&schedule)
+        .arg("--domains")
+        .arg(domains.path())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .expect("planner starts");
+    interrupt(&child);
+    let output = child.wait_with_output().expect("planner ends");
+    assert_eq!(output.status.code(), Some(130));
+    let table = String::from_utf8_lossy(&output.stdout);
+    assert!(table.contains("heat-croissant: "), "no table: {table}");
+    assert!(!table.contains("1000 runs"), "the runs not started are left out: {table}");
 }
