@@ -1,0 +1,31 @@
+//! ROS 2 for the planner, kept out of the core crates so that a user who never touches ROS
+//! compiles no DDS. This first part is the messages: the standard types the robot interface reads
+//! and writes (poses, transforms, twists, joint states, ROSPlan-style attribute topics, gripper
+//! commands), with their ROS 2 names and their CDR encoding as ROS 2 puts them on the wire
+//! (XCDR1, little-endian, after the 4-byte encapsulation header).
+//!
+//! ```
+//! use planner_ros2::{Message, decode, encode};
+//! use planner_ros2::msg::geometry_msgs::{Twist, TwistStamped, Vector3};
+//! use planner_ros2::msg::std_msgs::Header;
+//!
+//! // A zero twist, as the executor sends it to stop the arm.
+//! let stop = TwistStamped { header: Header::default(), twist: Twist::default() };
+//! let bytes = encode(&stop)?;
+//! assert_eq!(&bytes[..4], &[0x00, 0x01, 0x00, 0x00]); // CDR_LE
+//! assert_eq!(decode::<TwistStamped>(&bytes)?, stop);
+//! assert_eq!(TwistStamped::DDS_TYPE, "geometry_msgs::msg::dds_::TwistStamped_");
+//! // Hostile bytes give a typed error, never a panic.
+//! assert!(decode::<TwistStamped>(&bytes[..bytes.len() - 1]).is_err());
+//! # let _ = Vector3::default();
+//! # Ok::<(), planner_ros2::CdrError>(())
+//! ```
+
+#![warn(missing_docs)]
+
+mod cdr;
+mod error;
+pub mod msg;
+
+pub use cdr::{CDR_BE, CDR_LE, Message, decode, encode};
+pub use error::CdrError;

@@ -1,0 +1,32 @@
+//! `builtin_interfaces`: time stamps.
+
+use serde::{Deserialize, Serialize};
+
+use super::message;
+
+/// `builtin_interfaces/msg/Time`: seconds and nanoseconds since the clock's epoch.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Time {
+    /// Whole seconds.
+    pub sec: i32,
+    /// Nanoseconds within the second, 0 … 999 999 999.
+    pub nanosec: u32,
+}
+message!("builtin_interfaces", Time);
+
+impl Time {
+    /// The stamp of `seconds` (rounded down to the nanosecond; negative times and times past
+    /// 2038 saturate, as `i32` seconds must).
+    pub fn from_seconds(seconds: f64) -> Self {
+        let whole = seconds.floor();
+        let sec = whole.clamp(f64::from(i32::MIN), f64::from(i32::MAX));
+        let nanosec = ((seconds - whole) * 1e9).clamp(0.0, 999_999_999.0);
+        // Both are clamped into their type's range first, so the casts are exact conversions.
+        Self { sec: sec as i32, nanosec: nanosec as u32 }
+    }
+
+    /// The stamp in seconds.
+    pub fn seconds(&self) -> f64 {
+        f64::from(self.sec) + f64::from(self.nanosec) * 1e-9
+    }
+}
