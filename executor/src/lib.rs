@@ -6,7 +6,8 @@
 //! skills learned from `demos/`), observe and abstract the world, check it against `:init`, plan,
 //! then run each step's bound skill in a closed loop until its effects are observed, replanning
 //! from observed facts when a skill stalls or the world leaves what the plan needs
-//! ([`Executor::run`]).
+//! ([`Executor::run`]). The loop reaches the world only through the [`Robot`] trait: the
+//! simulator is [`SimulatedRobot`], any other robot goes to [`Executor::run_on`].
 //!
 //! ```
 //! use executor::{Executor, RunConfig};

@@ -15,8 +15,19 @@ pub struct Time {
 message!("builtin_interfaces", Time);
 
 impl Time {
-    /// The stamp of `seconds` (rounded down to the nanosecond; negative times and times past
-    /// 2038 saturate, as `i32` seconds must).
+    /// The stamp of `seconds` (rounded down to the nanosecond; times beyond `i32` seconds
+    /// saturate, NaN is 0). Negative times count back whole seconds, as ROS 2 does: −1.5 s is
+    /// −2 s plus 0.5 s.
+    ///
+    /// ```
+    /// use planner_ros2::msg::builtin_interfaces::Time;
+    ///
+    /// assert_eq!(Time::from_seconds(2.25), Time { sec: 2, nanosec: 250_000_000 });
+    /// assert_eq!(Time::from_seconds(-1.5), Time { sec: -2, nanosec: 500_000_000 });
+    /// assert_eq!(Time::from_seconds(f64::NAN), Time::default());
+    /// assert_eq!(Time::from_seconds(1e12).sec, i32::MAX);
+    /// assert!((Time { sec: -2, nanosec: 500_000_000 }.seconds() + 1.5).abs() < 1e-12);
+    /// ```
     pub fn from_seconds(seconds: f64) -> Self {
         let whole = seconds.floor();
         let sec = whole.clamp(f64::from(i32::MIN), f64::from(i32::MAX));
