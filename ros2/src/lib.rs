@@ -2,7 +2,8 @@
 //! compiles no DDS. This first part is the messages: the standard types the robot interface reads
 //! and writes (poses, transforms, twists, joint states, ROSPlan-style attribute topics, gripper
 //! commands), with their ROS 2 names and their CDR encoding as ROS 2 puts them on the wire
-//! (XCDR1, little-endian, after the 4-byte encapsulation header).
+//! (XCDR1, little-endian, after the 4-byte encapsulation header). With the `dds` feature,
+//! [`dds`] carries them over RTPS (rustdds), on the topic names ROS 2 uses on the wire.
 //!
 //! ```
 //! use planner_ros2::{Message, decode, encode};
@@ -24,8 +25,12 @@
 #![warn(missing_docs)]
 
 mod cdr;
+#[cfg(feature = "dds")]
+pub mod dds;
 mod error;
 pub mod msg;
+mod topic;
 
 pub use cdr::{CDR_BE, CDR_LE, Message, decode, encode};
 pub use error::CdrError;
+pub use topic::dds_topic_name;

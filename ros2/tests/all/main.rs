@@ -1,5 +1,8 @@
-//! The ros2 crate's tests, one binary: CDR against an independent peer, and hostile bytes.
+//! The ros2 crate's tests, one binary: CDR against an independent peer, hostile bytes, and
+//! (with the `dds` feature) the DDS transport on loopback.
 
 mod cdr_peer;
+#[cfg(feature = "dds")]
+mod dds_loopback;
 mod hostile;
 mod samples;
