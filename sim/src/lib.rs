@@ -56,7 +56,7 @@ mod world;
 pub use command::Command;
 pub use demonstrator::{
     DEMO_SKILLS, DemoSkill, Direction, MAX_DEMONSTRATIONS, Recording, TARGET, Vessel,
-    demo_file_name, demonstrate,
+    demo_file_name, demonstrate, demonstrate_from,
 };
 pub use end_effector::{EndEffector, OPEN_THRESHOLD};
 pub use error::Error;

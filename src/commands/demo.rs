@@ -1,5 +1,6 @@
-//! `planner demo SKILL --scene FILE [-n K] [--seed S] -o DIR`: record K demonstrations of a skill
-//! with the scripted teacher in a simulated scene, as MCAP files `DIR/<skill>-<i>.mcap`.
+//! `planner demo SKILL --scene FILE [-n K] [--seed S] [--first-index N] -o DIR`: record K
+//! demonstrations of a skill with the scripted teacher in a simulated scene, as MCAP files
+//! `DIR/<skill>-<i>.mcap`, i from N.
 
 use std::path::PathBuf;
 
@@ -23,6 +24,10 @@ pub struct DemoArgs {
     /// Seed of the teacher's variation and of the sensor noise.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    /// Number the demonstrations from N (`<skill>-N.mcap` on), to add to a folder that already
+    /// holds 0..N, e.g. ones recorded in another scene.
+    #[arg(long, default_value_t = 0, value_name = "N")]
+    pub first_index: usize,
     /// The folder to write the MCAP files to (created if missing).
     #[arg(short = 'o', long = "output", value_name = "DIR")]
     pub output: Option<PathBuf>,
@@ -34,6 +39,7 @@ struct DemoConfig {
     skill: sim::DemoSkill,
     scene: PathBuf,
     count: usize,
+    first_index: usize,
     seed: u64,
     output: PathBuf,
 }
@@ -53,7 +59,14 @@ impl DemoArgs {
             (None, Some(domain)) => domain.join("demos").join(skill.name()),
             (None, None) => return Err(Failure::config("give the output folder with -o DIR")),
         };
-        Ok(DemoConfig { skill, scene, count: self.count, seed: self.seed, output })
+        Ok(DemoConfig {
+            skill,
+            scene,
+            count: self.count,
+            first_index: self.first_index,
+            seed: self.seed,
+            output,
+        })
     }
 }
 
@@ -65,18 +78,21 @@ pub fn run(args: DemoArgs) -> CommandResult {
         other => Failure::from(other),
     })?;
     let recordings =
-        sim::demonstrate(&scene, config.skill, config.count, config.seed).map_err(|e| match e {
-            // The skill needs objects the scene lacks: the flags do not fit together.
-            sim::Error::Demonstrator { .. } => {
-                Failure::config_error("the skill and --scene do not fit together", e)
-            }
-            sim::Error::OutOfRange { .. } => Failure::config_error("-n is out of range", e),
-            other => Failure::new(Exit::Internal, miette::Report::from_err(other)),
-        })?;
+        sim::demonstrate_from(&scene, config.skill, config.first_index, config.count, config.seed)
+            .map_err(|e| match e {
+                // The skill needs objects the scene lacks: the flags do not fit together.
+                sim::Error::Demonstrator { .. } => {
+                    Failure::config_error("the skill and --scene do not fit together", e)
+                }
+                sim::Error::OutOfRange { .. } => {
+                    Failure::config_error("-n or --first-index is out of range", e)
+                }
+                other => Failure::new(Exit::Internal, miette::Report::from_err(other)),
+            })?;
     // An output that cannot be written exits 31, as in every command.
     std::fs::create_dir_all(&config.output)
         .map_err(|source| executor::Error::Write { path: config.output.clone(), source })?;
-    for (index, recording) in recordings.iter().enumerate() {
+    for (index, recording) in (config.first_index..).zip(&recordings) {
         let path = config.output.join(sim::demo_file_name(config.skill, index));
         let demo = &recording.demonstration;
         demo.write_mcap(&path)?;

@@ -108,6 +108,23 @@ pub fn demonstrate(
     count: usize,
     seed: u64,
 ) -> Result<Vec<Recording>, Error> {
+    demonstrate_from(scene, skill, 0, count, seed)
+}
+
+/// As [`demonstrate`], numbering the demonstrations from `first`: demonstration `first + k` is
+/// what it would be in a longer call from 0 with the same seed (each index has its own random
+/// stream), so more demonstrations can be added to a folder, in another scene too, without
+/// renaming the ones there.
+///
+/// # Errors
+/// As [`demonstrate`]; `first + count` may be at most [`MAX_DEMONSTRATIONS`] too.
+pub fn demonstrate_from(
+    scene: &Scene,
+    skill: DemoSkill,
+    first: usize,
+    count: usize,
+    seed: u64,
+) -> Result<Vec<Recording>, Error> {
     if !(1..=MAX_DEMONSTRATIONS).contains(&count) {
         return Err(Error::OutOfRange {
             parameter: "count",
@@ -115,7 +132,14 @@ pub fn demonstrate(
             expected: format!("1..={MAX_DEMONSTRATIONS} demonstrations"),
         });
     }
-    (0..count).map(|index| demonstrate_one(scene, skill, index, seed)).collect()
+    if first.saturating_add(count) > MAX_DEMONSTRATIONS {
+        return Err(Error::OutOfRange {
+            parameter: "first index",
+            value: first.to_string(),
+            expected: format!("first index + count at most {MAX_DEMONSTRATIONS}"),
+        });
+    }
+    (first..first + count).map(|index| demonstrate_one(scene, skill, index, seed)).collect()
 }
 
 /// The file name demonstration `index` of `skill` is written to: `<skill>-<index>.mcap`.

@@ -7,18 +7,19 @@
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
-use sim::{DemoSkill, Scene, demo_file_name, demonstrate};
+use sim::{DemoSkill, Scene, demo_file_name, demonstrate_from};
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
-/// One `demo SKILL --scene FILE -n K --seed S -o DIR` line of the script.
+/// One `demo SKILL --scene FILE -n K --seed S [--first-index N] -o DIR` line of the script.
 #[derive(Debug)]
 struct Call {
     skill: String,
     scene: PathBuf,
     count: usize,
+    first: usize,
     seed: u64,
     output: PathBuf,
 }
@@ -30,14 +31,13 @@ fn calls() -> Vec<Call> {
         .filter_map(|line| line.strip_prefix("demo "))
         .map(|args| {
             let words: Vec<&str> = args.split_whitespace().collect();
-            let flag = |name: &str| {
-                let i = words.iter().position(|w| *w == name).unwrap();
-                words[i + 1]
-            };
+            let optional = |name: &str| words.iter().position(|w| *w == name).map(|i| words[i + 1]);
+            let flag = |name: &str| optional(name).unwrap();
             Call {
                 skill: words[0].to_owned(),
                 scene: root().join(flag("--scene")),
                 count: flag("-n").parse().unwrap(),
+                first: optional("--first-index").map_or(0, |n| n.parse().unwrap()),
                 seed: flag("--seed").parse().unwrap(),
                 output: root().join(flag("-o")),
             }
@@ -53,8 +53,9 @@ fn every_shipped_demo_regenerates_byte_for_byte() {
     for call in &calls {
         let scene = Scene::from_yaml_file(&call.scene).unwrap();
         let skill = DemoSkill::parse(&call.skill).unwrap();
-        let recordings = demonstrate(&scene, skill, call.count, call.seed).unwrap();
-        for (i, recording) in recordings.iter().enumerate() {
+        let recordings =
+            demonstrate_from(&scene, skill, call.first, call.count, call.seed).unwrap();
+        for (i, recording) in (call.first..).zip(&recordings) {
             let path = call.output.join(demo_file_name(skill, i));
             let shipped = std::fs::read(&path).unwrap_or_else(|e| {
                 panic!("{}: {e}; run domains/regenerate-demos.sh", path.display())
@@ -68,10 +69,14 @@ fn every_shipped_demo_regenerates_byte_for_byte() {
             expected_files.insert(path.canonicalize().unwrap());
         }
     }
-    // No stale files beside them.
+    // No stale files beside them (a README beside the skill folders says how they were made).
     for dir in ["domains/kitchen/demos", "domains/maze/demos"] {
         for skill_dir in std::fs::read_dir(root().join(dir)).unwrap() {
-            for file in std::fs::read_dir(skill_dir.unwrap().path()).unwrap() {
+            let skill_dir = skill_dir.unwrap().path();
+            if !skill_dir.is_dir() {
+                continue;
+            }
+            for file in std::fs::read_dir(skill_dir).unwrap() {
                 let path = file.unwrap().path().canonicalize().unwrap();
                 assert!(
                     expected_files.contains(&path),
