@@ -30,6 +30,14 @@ fn failure(error: std::io::Error) -> Failure {
     }
 }
 
+/// `value` as pretty JSON, for `--json` output. serde_json fails only on a value it cannot
+/// represent (a map with non-string keys): a bug, exit 35.
+pub fn json<T: serde::Serialize>(value: &T) -> Result<String, Failure> {
+    serde_json::to_string_pretty(value).map_err(|e| {
+        Failure::new(Exit::Internal, miette::Report::from_err(e).wrap_err("cannot print JSON"))
+    })
+}
+
 /// Refuses an output path that names one of the command's inputs (exit 36): `planner run P
 /// --record P` must not destroy the problem it runs.
 pub fn refuse_overwriting(output: &Path, inputs: &[&Path]) -> Result<(), Failure> {

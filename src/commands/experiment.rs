@@ -35,7 +35,7 @@ pub struct ExperimentArgs {
 }
 
 pub fn run(args: ExperimentArgs) -> CommandResult {
-    let experiment = Experiment::parse(&args.input).map_err(|e| Failure::config(e.to_string()))?;
+    let experiment = Experiment::parse(&args.input)?;
     if args.runs == 0 {
         return Err(Failure::config("--runs must be at least 1"));
     }
@@ -72,8 +72,7 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
     }
     bar.finish_and_clear();
     if args.json {
-        let text = serde_json::to_string_pretty(&summaries)
-            .map_err(|e| Failure::new(Exit::Internal, miette::miette!("{e}")))?;
+        let text = crate::output::json(&summaries)?;
         crate::output::println(format_args!("{text}"))?;
     } else {
         for s in &summaries {

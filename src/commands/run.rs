@@ -127,8 +127,7 @@ pub fn run(args: RunArgs) -> CommandResult {
         }
     }
     if args.json {
-        let text = serde_json::to_string_pretty(&report)
-            .map_err(|e| Failure::new(Exit::Internal, miette::miette!("{e}")))?;
+        let text = crate::output::json(&report)?;
         crate::output::println(format_args!("{text}"))?;
     } else {
         crate::output::print(format_args!("{report}"))?;

@@ -2,7 +2,6 @@
 
 use std::path::PathBuf;
 
-use serde::Serialize;
 use skills::{EvalConfig, RolloutConfig, Skill, SkillSummary};
 
 use crate::exit::{CommandResult, Exit, Failure};
@@ -72,7 +71,7 @@ fn show(path: &PathBuf, json: bool) -> CommandResult {
     let skill = Skill::load(path)?;
     let summary = SkillSummary::of(&skill, path);
     if json {
-        crate::output::println(format_args!("{}", to_json(&summary)?))?;
+        crate::output::println(format_args!("{}", crate::output::json(&summary)?))?;
     } else {
         crate::output::print(&summary)?;
     }
@@ -103,7 +102,7 @@ fn eval(args: &EvalArgs) -> CommandResult {
     };
     let reports = skills::evaluate(&skill, &config)?;
     if args.json {
-        crate::output::println(format_args!("{}", to_json(&reports)?))?;
+        crate::output::println(format_args!("{}", crate::output::json(&reports)?))?;
     } else {
         for r in &reports {
             crate::output::println(format_args!(
@@ -143,10 +142,4 @@ fn eval(args: &EvalArgs) -> CommandResult {
     }
     let below = args.min_success.is_some_and(|m| reports.iter().any(|r| r.success_rate < m));
     Ok(if below { Exit::Negative } else { Exit::Success })
-}
-
-fn to_json<T: Serialize>(value: &T) -> Result<String, Failure> {
-    serde_json::to_string_pretty(value).map_err(|e| {
-        Failure::new(Exit::Internal, miette::Report::from_err(e).wrap_err("cannot print JSON"))
-    })
 }
