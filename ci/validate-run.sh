@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Records one kitchen run with `planner run --record` (the dev build the tests use, so CI builds
 # nothing more) and validates every message of it against its channel's JSON Schema with the
-# Python `mcap` and `jsonschema` packages; then validates the shipped scene and skills files
-# against docs/schema/ (`ruamel.yaml`, YAML 1.2 as the loaders read it). The packages come from
+# Python `mcap` and `jsonschema` packages; then validates the shipped scene, skills and perception
+# files against docs/schema/ (`ruamel.yaml`, YAML 1.2 as the loaders read it). The packages come from
 # PyPI into a local virtual environment (ci/.venv). Run from anywhere.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Validates the shipped YAML files against the JSON Schemas in docs/schema/ with the Python
 `jsonschema` and `ruamel.yaml` packages, written independently of the Rust loaders: every shipped
-scene and skills.yaml must validate, and a copy with an unknown key or a wrong type must not.
+scene, skills.yaml and perception.yaml (and the tutorial's) must validate, and a copy with an unknown key or a wrong type must not.
 
 Usage: validate_schemas.py   (from the repository root)
 """
@@ -23,9 +23,9 @@ def schema(kind):
 
 def files(kind):
     domains = ROOT / "domains"
-    if kind == "scene":
-        return sorted(domains.glob("*/scene.yaml")) + sorted(domains.glob("*/*.scene.yaml"))
-    return sorted(domains.glob("*/skills.yaml"))
+    tutorial = ROOT / "docs" / "tutorial" / "cup" / f"{kind}.yaml"
+    own_scenes = sorted(domains.glob("*/*.scene.yaml")) if kind == "scene" else []
+    return sorted(domains.glob(f"*/{kind}.yaml")) + own_scenes + [tutorial]
 
 
 # YAML 1.2, as the Rust loaders read it (PyYAML's 1.1 would read the key `on:` as true).
@@ -35,7 +35,7 @@ YAML_1_2 = YAML(typ="safe", pure=True)
 def main():
     failures = []
     checked = 0
-    for kind in ["scene", "skills"]:
+    for kind in ["scene", "skills", "perception"]:
         validator = jsonschema.Draft202012Validator(schema(kind))
         for path in files(kind):
             document = YAML_1_2.load(path.read_text(encoding="utf-8"))
@@ -47,8 +47,10 @@ def main():
             wrong = copy.deepcopy(document)
             if kind == "scene":
                 wrong["time_step"] = "fast"
-            else:
+            elif kind == "skills":
                 wrong["actions"] = ["not", "a", "mapping"]
+            else:
+                wrong["predicates"] = {"in": {"rule": "no-such-rule"}}
             for name, bad in [("an unknown key", unknown), ("a wrong type", wrong)]:
                 if validator.is_valid(bad):
                     failures.append(f"{path.relative_to(ROOT)} with {name} validates")

@@ -40,7 +40,7 @@ pub enum Command {
     Run(commands::run::RunArgs),
     /// Run one of the paper's experiments over many seeds and print its table.
     Experiment(commands::experiment::ExperimentArgs),
-    /// Print the JSON Schema of a YAML file kind (scene, skills, perturbation) for editors.
+    /// Print the JSON Schema of a YAML file kind (scene, skills, perception, perturbation) for editors.
     Schema(commands::schema::SchemaArgs),
 }
 

@@ -18,6 +18,8 @@ pub enum SchemaKind {
     Scene,
     /// `skills.yaml`: which skill carries out each action.
     Skills,
+    /// `perception.yaml`: the rule that perceives each predicate.
+    Perception,
     /// A perturbation schedule (`planner run --perturb FILE`).
     Perturbation,
 }
@@ -28,6 +30,7 @@ impl SchemaKind {
         let schema = match self {
             SchemaKind::Scene => sim::scene_schema(),
             SchemaKind::Skills => executor::skills_schema(),
+            SchemaKind::Perception => executor::PerceptionConfig::schema(),
             SchemaKind::Perturbation => sim::perturbation_schema(),
         };
         serde_json::to_string_pretty(&schema)

@@ -11,15 +11,16 @@ use crate::error::{Error, Result};
 use crate::snapshot::AttrValue;
 
 /// The whole file: `predicates: { NAME: RULE, … }`.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
+#[schemars(title = "perception.yaml")]
 pub struct PerceptionConfig {
     /// The rule of each perceived predicate.
     pub predicates: BTreeMap<String, RuleConfig>,
 }
 
 /// A built-in rule, chosen by its `rule:` key. Argument order follows the predicate's parameters.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
 #[serde(tag = "rule", rename_all = "kebab-case", deny_unknown_fields)]
 pub enum RuleConfig {
     /// `(P ?inner ?container)`: the inner object's base lies within the container's rim
@@ -142,7 +143,7 @@ pub enum RuleConfig {
 }
 
 /// A side of an object, in the robot base frame.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum Side {
     /// +y.
@@ -179,6 +180,12 @@ fn default_hold_distance() -> f64 {
 }
 
 impl PerceptionConfig {
+    /// The JSON Schema of `perception.yaml`, generated from these types.
+    /// `planner schema perception` prints it.
+    pub fn schema() -> serde_json::Value {
+        schemars::schema_for!(PerceptionConfig).to_value()
+    }
+
     /// Reads and checks the file; errors carry its line and column.
     pub fn from_file(path: &Path) -> Result<Self> {
         let text = crate::text_file::read_text(path)?;
