@@ -88,6 +88,12 @@ impl Executor {
     /// the problem's `:init`.
     pub fn load(problem: &Path, domain: Option<&Path>) -> Result<Self> {
         let files = DomainFiles::locate(problem, domain)?;
+        // Said without -v: a stale twin means the run plans with what the user did not edit.
+        for file in [&files.problem, &files.domain] {
+            if let Some(stale) = planner::stale_twin(file) {
+                tracing::warn!("{stale}");
+            }
+        }
         let (domain, problem) = planner::load(&files.problem, domain)?;
         let problem_text = read(&files.problem)?;
         let domain_text =

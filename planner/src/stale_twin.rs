@@ -31,18 +31,21 @@ impl std::fmt::Display for StaleTwin {
 }
 
 /// The newer twin of `path` (same folder and stem, the other format's extension: `.pddl` for a
-/// `.yaml` or `.yml`, and the reverse), when there is one.
+/// `.yaml` or `.yml`, and the reverse) when there is one and it holds another domain or problem
+/// (a twin that is only newer, as after a fresh checkout, is not stale).
 ///
 /// ```
 /// # let dir = tempfile::tempdir()?;
 /// let yaml = dir.path().join("domain.yaml");
 /// let pddl = dir.path().join("domain.pddl");
-/// std::fs::write(&yaml, "domain: {}")?;
-/// std::fs::write(&pddl, "(define (domain d))")?;
+/// std::fs::write(&yaml, "domain: {name: d}")?;
+/// std::fs::write(&pddl, "(define (domain e))")?;
 /// let old = std::time::SystemTime::now() - std::time::Duration::from_secs(60);
 /// std::fs::File::options().write(true).open(&yaml)?.set_modified(old)?;
 /// assert_eq!(planner::stale_twin(&yaml).map(|t| t.newer), Some(pddl.clone()));
-/// assert_eq!(planner::stale_twin(&pddl), None);
+/// assert_eq!(planner::stale_twin(&pddl), None); // the YAML twin is older
+/// std::fs::write(&pddl, "(define (domain d))")?; // the same domain again
+/// assert_eq!(planner::stale_twin(&yaml), None);
 /// # Ok::<(), std::io::Error>(())
 /// ```
 pub fn stale_twin(path: &Path) -> Option<StaleTwin> {
@@ -53,6 +56,13 @@ pub fn stale_twin(path: &Path) -> Option<StaleTwin> {
     let modified = |p: &Path| -> Option<SystemTime> { std::fs::metadata(p).ok()?.modified().ok() };
     let used_at = modified(path)?;
     others.iter().map(|ext| path.with_extension(ext)).find_map(|twin| {
-        (modified(&twin)? > used_at).then(|| StaleTwin { used: path.to_owned(), newer: twin })
+        // Times alone would warn on every fresh clone (checkout order sets them); only a twin
+        // that says something else counts.
+        let differs = || match (crate::load_document(path), crate::load_document(&twin)) {
+            (Ok((a, _)), Ok((b, _))) => a != b,
+            _ => true,
+        };
+        (modified(&twin)? > used_at && differs())
+            .then(|| StaleTwin { used: path.to_owned(), newer: twin })
     })
 }

@@ -94,3 +94,25 @@ fn planner_run_prints_the_run_and_exits_zero_on_the_goal() {
         assert!(json.get(key).is_some(), "{key} missing from {json}");
     }
 }
+
+#[test]
+fn a_stale_yaml_domain_beside_an_edited_pddl_one_is_reported() {
+    let (dir, _) = kitchen_copy();
+    let problem = dir.path().join("heat_croissant.yaml");
+    let run = || Command::cargo_bin("planner").unwrap().arg("run").arg(&problem).assert().success();
+    // A fresh copy: the twins say the same, whatever their times.
+    let quiet = run();
+    let stderr = String::from_utf8_lossy(&quiet.get_output().stderr).to_string();
+    assert!(!stderr.contains("stale"), "{stderr}");
+    // domain.pddl edited afterwards (one more predicate): the YAML one that is read is stale.
+    std::thread::sleep(std::time::Duration::from_millis(20));
+    let pddl = dir.path().join("domain.pddl");
+    let text = std::fs::read_to_string(&pddl).unwrap();
+    std::fs::write(&pddl, text.replacen("(hand-empty)", "(hand-empty)\n    (spare)", 1)).unwrap();
+    let warned = run();
+    let stderr = String::from_utf8_lossy(&warned.get_output().stderr).to_string();
+    assert!(
+        stderr.contains("domain.yaml is older than") && stderr.contains("domain.pddl"),
+        "{stderr}"
+    );
+}
