@@ -174,7 +174,7 @@ impl fmt::Display for Summary {
     }
 }
 
-/// One of the paper's experiments.
+/// One of the paper's experiments, the kitchen in generated layouts, or any problem file.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Experiment {
     /// Experiment 3: `domains/kitchen/heat_croissant.pddl`.
@@ -184,28 +184,66 @@ pub enum Experiment {
     /// Experiment 2: the two perturbation tests, on `domains/kitchen/cold_to_pan.pddl` and
     /// `grasp_croissant.pddl`.
     PerturbationTests,
+    /// Experiment 3 in `count` kitchens laid out differently ([`sim::KitchenLayout`], seeds 1 to
+    /// `count`), with the skills of `domains/kitchen` (issue 11).
+    KitchenLayouts {
+        /// How many layouts.
+        count: u64,
+    },
+    /// Any problem file, with its domain folder's skills, scene and perception.
+    Problem(PathBuf),
+}
+
+/// One problem an experiment runs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExperimentProblem {
+    /// Its name in the table.
+    pub name: String,
+    /// The problem file.
+    pub problem: PathBuf,
+    /// The domain file, when it is not found beside the problem (a generated layout's problem
+    /// lies in a scratch folder, its domain in `domains/kitchen`).
+    pub domain: Option<PathBuf>,
+    /// The perturbations it gets (`None`: the caller's).
+    pub perturbation: Option<PerturbationSource>,
 }
 
 impl Experiment {
-    /// The experiment named on the command line (`heat-croissant`, `maze1`, `maze2`, `perturbation-tests`).
-    pub fn parse(name: &str) -> Result<Self> {
+    /// The experiment named on the command line: `heat-croissant`, `maze1`, `maze2`,
+    /// `perturbation-tests`, `kitchen-layouts` (with `layouts` layouts), or a problem file
+    /// (`.pddl`, `.yaml`, `.yml`).
+    pub fn parse(name: &str, layouts: u64) -> Result<Self> {
         match name {
             "heat-croissant" => Ok(Self::HeatCroissant),
             "maze1" => Ok(Self::Maze(1)),
             "maze2" => Ok(Self::Maze(2)),
             "perturbation-tests" => Ok(Self::PerturbationTests),
+            "kitchen-layouts" => Ok(Self::KitchenLayouts { count: layouts }),
+            other if planner::Format::from_extension(Path::new(other)).is_some() => {
+                Ok(Self::Problem(PathBuf::from(other)))
+            }
             other => Err(Error::UnknownExperiment(other.to_string())),
         }
     }
 
-    /// The problems it runs, with the perturbations each one gets (`None`: the caller's).
-    pub fn problems(&self, domains: &Path) -> Vec<(String, PathBuf, Option<PerturbationSource>)> {
-        match self {
+    /// The problems it runs. `scratch` is a folder the caller keeps until the runs are done:
+    /// the kitchen layouts write their problems and scenes there.
+    ///
+    /// # Errors
+    /// [`Error::Write`] when a layout cannot be written to `scratch`.
+    pub fn problems(&self, domains: &Path, scratch: &Path) -> Result<Vec<ExperimentProblem>> {
+        let plain = |name: String, problem: PathBuf| ExperimentProblem {
+            name,
+            problem,
+            domain: None,
+            perturbation: None,
+        };
+        Ok(match self {
             Self::HeatCroissant => {
-                vec![("heat-croissant".into(), domains.join("kitchen/heat_croissant.pddl"), None)]
+                vec![plain("heat-croissant".into(), domains.join("kitchen/heat_croissant.pddl"))]
             }
             Self::Maze(n) => {
-                vec![(format!("maze{n}"), domains.join(format!("maze/maze{n}.pddl")), None)]
+                vec![plain(format!("maze{n}"), domains.join(format!("maze/maze{n}.pddl")))]
             }
             // Test 1 takes the croissant to the pan; test 2 is the grasp alone (Figure 9b), so
             // that only a completed grasp reaches its goal.
@@ -214,15 +252,37 @@ impl Experiment {
                 ("displaced-and-moved-twice", "kitchen/grasp_croissant.pddl"),
             ]
             .into_iter()
-            .map(|(name, problem)| {
-                (
-                    format!("test {name}"),
-                    domains.join(problem),
-                    Some(PerturbationSource::Named(name.to_string())),
-                )
+            .map(|(name, problem)| ExperimentProblem {
+                perturbation: Some(PerturbationSource::Named(name.to_string())),
+                ..plain(format!("test {name}"), domains.join(problem))
             })
             .collect(),
-        }
+            Self::KitchenLayouts { count } => (1..=*count)
+                .map(|seed| {
+                    let layout = sim::KitchenLayout::random(seed);
+                    let name = layout.name();
+                    let problem = scratch.join(format!("{name}.pddl"));
+                    let scene = scratch.join(format!("{name}.scene.yaml"));
+                    for (path, text) in
+                        [(&problem, layout.problem_pddl()), (&scene, layout.scene_yaml())]
+                    {
+                        std::fs::write(path, text)
+                            .map_err(|source| Error::Write { path: path.clone(), source })?;
+                    }
+                    Ok(ExperimentProblem {
+                        domain: Some(domains.join("kitchen/domain.pddl")),
+                        ..plain(name, problem)
+                    })
+                })
+                .collect::<Result<_>>()?,
+            Self::Problem(path) => {
+                let name = path.file_stem().map_or_else(
+                    || path.display().to_string(),
+                    |s| s.to_string_lossy().into_owned(),
+                );
+                vec![plain(name, path.clone())]
+            }
+        })
     }
 }
 

@@ -49,7 +49,8 @@ pub use cycle::{ActionCycle, CycleError};
 pub use error::{Error, RecordError, Result};
 pub use executor::{DomainFiles, Executor};
 pub use experiment::{
-    Experiment, Summary, maze_final_error, run_seeds, run_seeds_until, wilson_interval,
+    Experiment, ExperimentProblem, Summary, maze_final_error, run_seeds, run_seeds_until,
+    wilson_interval,
 };
 pub use facts::{Fact, FactDiff, FactSet, format_facts};
 pub use learn::{SkillJob, domain_skill_jobs};

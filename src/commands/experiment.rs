@@ -5,7 +5,9 @@
 
 use std::path::PathBuf;
 
-use executor::{Executor, Experiment, RunConfig, Summary, maze_final_error, run_seeds_until};
+use executor::{
+    Executor, Experiment, ExperimentProblem, RunConfig, Summary, maze_final_error, run_seeds_until,
+};
 
 use crate::commands::run::PerturbArgs;
 use crate::exit::{CommandResult, Exit, Failure};
@@ -13,8 +15,12 @@ use crate::exit::{CommandResult, Exit, Failure};
 #[derive(Debug, clap::Args)]
 pub struct ExperimentArgs {
     /// heat-croissant (experiment 3), maze1 or maze2 (experiment 1), perturbation-tests
-    /// (experiment 2).
+    /// (experiment 2), kitchen-layouts (experiment 3 in generated kitchens), or a problem file
+    /// (PDDL or YAML) of any domain folder.
     pub input: String,
+    /// kitchen-layouts: how many layouts (seeds 1 to N of sim::KitchenLayout), 1 to 1000.
+    #[arg(long, default_value_t = 20, value_name = "N")]
+    pub layouts: u64,
     /// Runs (seeds) per problem.
     #[arg(long, default_value_t = 10)]
     pub runs: usize,
@@ -35,11 +41,17 @@ pub struct ExperimentArgs {
 }
 
 pub fn run(args: ExperimentArgs) -> CommandResult {
-    let experiment = Experiment::parse(&args.input)?;
+    let experiment = Experiment::parse(&args.input, args.layouts)?;
     if args.runs == 0 {
         return Err(Failure::config("--runs must be at least 1"));
     }
-    let problems = experiment.problems(&args.domains);
+    if !(1..=1000).contains(&args.layouts) {
+        return Err(Failure::config(format!("--layouts {}: expected 1 to 1000", args.layouts)));
+    }
+    // The generated layouts' problems and scenes live here until the runs are done.
+    let scratch = tempfile::tempdir()
+        .map_err(|source| executor::Error::Write { path: std::env::temp_dir(), source })?;
+    let problems = experiment.problems(&args.domains, scratch.path())?;
     let bar = indicatif::ProgressBar::new((args.runs * problems.len()) as u64);
     bar.set_style(
         indicatif::ProgressStyle::with_template("{msg:24} [{bar:40}] {pos}/{len} runs ({elapsed})")
@@ -49,12 +61,12 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
         bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
     }
     let mut summaries = Vec::new();
-    for (name, problem, perturbation) in problems {
+    for ExperimentProblem { name, problem, domain, perturbation } in problems {
         if crate::signals::stopped() {
             break;
         }
         bar.set_message(name.clone());
-        let executor = Executor::load(&problem, None)?;
+        let executor = Executor::load(&problem, domain.as_deref())?;
         let config = RunConfig {
             perturbations: perturbation.unwrap_or_else(|| args.perturb.source()),
             max_replans: args.max_replans,
@@ -77,6 +89,17 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
     } else {
         for s in &summaries {
             crate::output::print(format_args!("{s}"))?;
+        }
+        if summaries.len() > 1 {
+            let runs: usize = summaries.iter().map(|s| s.runs).sum();
+            let successes: usize = summaries.iter().map(|s| s.successes).sum();
+            let (low, high) = executor::wilson_interval(successes, runs);
+            crate::output::println(format_args!(
+                "all {} problems: {successes}/{runs} runs reached the goal (95% Wilson interval {:.1}%–{:.1}%)",
+                summaries.len(),
+                100.0 * low,
+                100.0 * high
+            ))?;
         }
     }
     let all = summaries.iter().all(|s| s.successes == s.runs);

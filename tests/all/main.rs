@@ -10,6 +10,7 @@ mod cli_plan;
 mod cli_skills;
 mod cli_validate;
 mod exit_codes;
+mod experiments;
 mod fuzz_inputs;
 mod run_errors;
 mod run_kitchen;

@@ -1,0 +1,45 @@
+//! `planner experiment` beyond the paper's named experiments: any problem file, and the kitchen
+//! in generated layouts (issue 11), with the same table, JSON and exit codes.
+
+use assert_cmd::Command;
+
+fn planner() -> Command {
+    Command::cargo_bin("planner").expect("the planner binary is built by cargo test")
+}
+
+#[test]
+fn a_problem_file_is_an_experiment() {
+    let out = planner()
+        .args(["experiment", "domains/kitchen/cold_to_pan.pddl", "--runs", "2", "--json"])
+        .output()
+        .expect("run");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let summaries: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(summaries[0]["name"], "cold_to_pan");
+    assert_eq!(summaries[0]["runs"], 2);
+    assert_eq!(summaries[0]["successes"], 2);
+    // A problem file that is not there is a bad input, named.
+    planner()
+        .args(["experiment", "domains/kitchen/no_such_problem.pddl", "--runs", "1"])
+        .assert()
+        .code(31)
+        .stderr(predicates::str::contains("no_such_problem.pddl"));
+}
+
+#[test]
+fn kitchen_layouts_run_in_generated_kitchens_and_total_their_runs() {
+    let out = planner()
+        .args(["experiment", "kitchen-layouts", "--layouts", "2", "--runs", "1", "--seed", "1"])
+        .output()
+        .expect("run");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{stdout}{}", String::from_utf8_lossy(&out.stderr));
+    assert!(stdout.contains("layout-1: 1 runs") && stdout.contains("layout-2: 1 runs"), "{stdout}");
+    assert!(stdout.contains("all 2 problems: 2/2 runs reached the goal"), "{stdout}");
+    for layouts in ["0", "1001"] {
+        planner()
+            .args(["experiment", "kitchen-layouts", "--layouts", layouts, "--runs", "1"])
+            .assert()
+            .code(36);
+    }
+}
