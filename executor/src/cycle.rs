@@ -102,7 +102,7 @@ pub struct ActionCycle<'a, R: Robot = SimulatedRobot> {
     robot: R,
     snapshot: Snapshot,
     limits: ArmLimits,
-    bits: Vec<bool>,
+    bits: crate::perception::FactBits,
     facts: FactSet,
     states: BTreeMap<String, String>,
 }
@@ -148,7 +148,7 @@ impl Executor {
                 format!("the reference object `{reference}` is not in the scene"),
             ));
         }
-        let mut bits = Vec::new();
+        let mut bits = crate::perception::FactBits::default();
         self.perception.evaluate(&snapshot, &mut bits);
         let facts = self.perception.facts_of(&bits);
         self.monitor.check_step(&facts, &parsed)?;

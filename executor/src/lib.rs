@@ -58,7 +58,8 @@ pub use monitor::{MonitorError, Step};
 pub use observer::{MovementRecord, Observers, RunObserver, RunStart};
 pub use pending_file::PendingFile;
 pub use perception::{
-    Perceive, Perception, PerceptionBuilder, PerceptionConfig, RuleConfig, Side, Universe,
+    DEFAULT_SETTLE_CYCLES, MAX_SETTLE_CYCLES, Perceive, Perception, PerceptionBuilder,
+    PerceptionConfig, RuleConfig, Side, Universe,
 };
 pub use plot::RunTrace;
 pub use record::RunRecorder;

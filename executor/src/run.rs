@@ -123,7 +123,7 @@ struct Run<'a> {
     /// Reused buffer for the perturbations of one period.
     perturbed: Vec<PerturbationReport>,
     rng: ChaCha8Rng,
-    bits: Vec<bool>,
+    bits: crate::perception::FactBits,
     facts: FactSet,
     actions: Vec<ActionReport>,
     replans: Vec<Replan>,
@@ -213,7 +213,7 @@ impl Executor {
         };
         let mut snapshot = Snapshot::empty();
         robot.observe(&mut snapshot)?;
-        let mut bits = Vec::new();
+        let mut bits = crate::perception::FactBits::default();
         self.perception.evaluate(&snapshot, &mut bits);
         let facts = self.perception.facts_of(&bits);
         self.check_facts(&snapshot, &facts)?;

@@ -17,6 +17,24 @@ use crate::snapshot::AttrValue;
 pub struct PerceptionConfig {
     /// The rule of each perceived predicate.
     pub predicates: BTreeMap<String, RuleConfig>,
+    /// Control cycles a perceived fact must read the same before it changes (default
+    /// [`DEFAULT_SETTLE_CYCLES`], 1 to [`MAX_SETTLE_CYCLES`]): a measurement at a rule's
+    /// threshold then does not flicker the fact with the sensor noise. 1 changes facts at once.
+    #[serde(default = "default_settle_cycles")]
+    pub settle_cycles: u32,
+}
+
+/// Cycles a fact must read the same before it changes, unless `settle_cycles` says otherwise:
+/// 1, at once. Measured with 3 (60 ms at 50 Hz): the mazes fail every run, because a push stops
+/// when its cell facts are observed and two more cycles push the object past the cell's centre;
+/// the kitchen's random-perturbation runs lose one of 1,000. So settling is for a domain whose
+/// rules sit at the noise level, set in its perception.yaml.
+pub const DEFAULT_SETTLE_CYCLES: u32 = 1;
+/// The most `settle_cycles` may be (2 s at 50 Hz).
+pub const MAX_SETTLE_CYCLES: u32 = 100;
+
+fn default_settle_cycles() -> u32 {
+    DEFAULT_SETTLE_CYCLES
 }
 
 /// A built-in rule, chosen by its `rule:` key. Argument order follows the predicate's parameters.
@@ -196,6 +214,19 @@ impl PerceptionConfig {
     pub fn from_yaml(text: &str, path: &Path) -> Result<Self> {
         Error::check_yaml_nesting(path, text)?;
         let config: Self = serde_yaml::from_str(text).map_err(|e| Error::yaml(path, e))?;
+        if !(1..=MAX_SETTLE_CYCLES).contains(&config.settle_cycles) {
+            // A top-level key, written at the start of its line.
+            let line =
+                text.lines().position(|l| l.starts_with("settle_cycles")).map_or(0, |i| i + 1);
+            return Err(Error::config_at(
+                path,
+                line,
+                format!(
+                    "settle_cycles: {}, expected 1 to {MAX_SETTLE_CYCLES} control cycles",
+                    config.settle_cycles
+                ),
+            ));
+        }
         for (name, rule) in &config.predicates {
             rule.check().map_err(|m| {
                 let line = crate::text_file::entry_line(text, name);

@@ -9,7 +9,7 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::fmt;
 use std::path::Path;
 
-pub use config::{PerceptionConfig, RuleConfig, Side};
+pub use config::{DEFAULT_SETTLE_CYCLES, MAX_SETTLE_CYCLES, PerceptionConfig, RuleConfig, Side};
 
 pub use perceive::Perceive;
 
@@ -57,6 +57,7 @@ pub struct PerceptionBuilder {
     universe: Universe,
     rules: BTreeMap<String, Box<dyn Perceive>>,
     static_facts: FactSet,
+    settle_cycles: u32,
 }
 
 impl fmt::Debug for PerceptionBuilder {
@@ -71,11 +72,17 @@ impl fmt::Debug for PerceptionBuilder {
 impl PerceptionBuilder {
     /// A builder over the problem's objects and predicates.
     pub fn new(universe: Universe) -> Self {
-        Self { universe, rules: BTreeMap::new(), static_facts: FactSet::new() }
+        Self {
+            universe,
+            rules: BTreeMap::new(),
+            static_facts: FactSet::new(),
+            settle_cycles: config::DEFAULT_SETTLE_CYCLES,
+        }
     }
 
     /// Adds every rule of a perception file, checking each predicate exists with the rule's arity.
     pub fn config(mut self, config: &PerceptionConfig, path: &Path) -> Result<Self> {
+        self.settle_cycles = config.settle_cycles;
         for (name, rule) in &config.predicates {
             let name = name.to_lowercase();
             let Some(params) = self.universe.predicates.get(&name) else {
@@ -136,7 +143,7 @@ impl PerceptionBuilder {
             let candidates = self.universe.candidates(&params);
             entries.push(Entry { predicate, candidates, rule });
         }
-        Ok(Perception { entries, static_facts })
+        Ok(Perception { entries, static_facts, settle_cycles: self.settle_cycles.max(1) })
     }
 }
 
@@ -150,6 +157,15 @@ struct Entry {
 pub struct Perception {
     entries: Vec<Entry>,
     static_facts: FactSet,
+    settle_cycles: u32,
+}
+
+/// The perceived facts as the control loop holds them between cycles: one bit per candidate
+/// atom, and for each how many cycles in a row the world has read otherwise.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct FactBits {
+    held: Vec<bool>,
+    disagreeing: Vec<u32>,
 }
 
 impl fmt::Debug for Perception {
@@ -176,18 +192,30 @@ impl Perception {
     }
 
     /// Evaluates every candidate atom into `bits` (one per candidate, in a fixed order) and says
-    /// whether any changed: the control loop rebuilds the fact set only then.
-    pub(crate) fn evaluate(&self, world: &Snapshot, bits: &mut Vec<bool>) -> bool {
+    /// whether any changed: the control loop rebuilds the fact set only then. A fact changes
+    /// once the world has read otherwise for `settle_cycles` cycles in a row; the first
+    /// evaluation (empty `bits`) takes the world as it reads.
+    pub(crate) fn evaluate(&self, world: &Snapshot, bits: &mut FactBits) -> bool {
         let total: usize = self.entries.iter().map(|e| e.candidates.len()).sum();
-        let mut changed = bits.len() != total;
-        bits.resize(total, false);
+        let first = bits.held.len() != total;
+        if first {
+            bits.held = vec![false; total];
+            bits.disagreeing = vec![0; total];
+        }
+        let mut changed = first;
         let mut i = 0;
         for entry in &self.entries {
             for args in &entry.candidates {
                 let holds = entry.rule.holds(args, world);
-                if bits[i] != holds {
-                    bits[i] = holds;
-                    changed = true;
+                if bits.held[i] == holds {
+                    bits.disagreeing[i] = 0;
+                } else {
+                    bits.disagreeing[i] += 1;
+                    if first || bits.disagreeing[i] >= self.settle_cycles {
+                        bits.held[i] = holds;
+                        bits.disagreeing[i] = 0;
+                        changed = true;
+                    }
                 }
                 i += 1;
             }
@@ -196,7 +224,8 @@ impl Perception {
     }
 
     /// The fact set of evaluated `bits`, static facts included.
-    pub(crate) fn facts_of(&self, bits: &[bool]) -> FactSet {
+    pub(crate) fn facts_of(&self, bits: &FactBits) -> FactSet {
+        let bits = &bits.held;
         let mut facts = self.static_facts.clone();
         let mut i = 0;
         for entry in &self.entries {
@@ -218,5 +247,73 @@ impl Perception {
     /// The static facts (from the problem's `:init`).
     pub fn static_facts(&self) -> &FactSet {
         &self.static_facts
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `(high)`: the end-effector above 10 cm, a threshold a noisy height crosses back and forth.
+    #[derive(Debug)]
+    struct High;
+    impl Perceive for High {
+        fn holds(&self, _: &[String], world: &Snapshot) -> bool {
+            world.end_effector.z > 0.10
+        }
+    }
+
+    fn perception(settle_cycles: u32) -> Perception {
+        let mut universe = Universe::default();
+        universe.predicates.insert("high".into(), Vec::new());
+        let mut builder = PerceptionBuilder::new(universe).rule("high", Box::new(High));
+        builder.settle_cycles = settle_cycles;
+        builder.build(&BTreeSet::from(["high".to_owned()]), Path::new("perception.yaml")).unwrap()
+    }
+
+    /// The facts after each height, evaluated one control cycle each.
+    fn facts_over(perception: &Perception, heights: &[f64]) -> Vec<bool> {
+        let mut bits = FactBits::default();
+        let mut world = Snapshot::empty();
+        heights
+            .iter()
+            .map(|&z| {
+                world.end_effector.z = z;
+                perception.evaluate(&world, &mut bits);
+                perception.facts_of(&bits).iter().any(|f| f.predicate == "high")
+            })
+            .collect()
+    }
+
+    #[test]
+    fn settling_holds_a_fact_through_noise_at_its_threshold() {
+        // Noise at the threshold, then a clear rise.
+        let heights = [0.099, 0.101, 0.099, 0.101, 0.099, 0.12, 0.12, 0.12, 0.12];
+        let at_once = facts_over(&perception(1), &heights);
+        assert_eq!(at_once, [false, true, false, true, false, true, true, true, true]);
+        let settled = facts_over(&perception(3), &heights);
+        assert_eq!(settled, [false, false, false, false, false, false, false, true, true]);
+    }
+
+    #[test]
+    fn the_first_evaluation_takes_the_world_as_it_reads() {
+        assert_eq!(facts_over(&perception(5), &[0.2, 0.2]), [true, true]);
+    }
+
+    #[test]
+    fn settle_cycles_is_bounded_and_named_with_its_line() {
+        let path = Path::new("perception.yaml");
+        let text =
+            |n: u32| format!("predicates:\n  holding: {{ rule: holding }}\nsettle_cycles: {n}\n");
+        assert_eq!(PerceptionConfig::from_yaml(&text(3), path).unwrap().settle_cycles, 3);
+        for n in [0, MAX_SETTLE_CYCLES + 1] {
+            let err = PerceptionConfig::from_yaml(&text(n), path).unwrap_err().to_string();
+            assert!(
+                err.starts_with("perception.yaml:3:") && err.contains("settle_cycles"),
+                "{err}"
+            );
+        }
+        let default = "predicates:\n  holding: { rule: holding }\n";
+        assert_eq!(PerceptionConfig::from_yaml(default, path).unwrap().settle_cycles, 1);
     }
 }
