@@ -54,6 +54,8 @@ pub(crate) struct InferInput<'a> {
     pub snapshot: &'a Snapshot,
     pub limits: &'a ArmLimits,
     pub time_step: f64,
+    /// Whether the rim guard may replace the movement.
+    pub rim_guard: bool,
 }
 
 /// The skill's next movement for the observed world; `states` is a reused buffer.
@@ -75,13 +77,17 @@ pub(crate) fn infer(
     *states = observation.states;
     let movement = answer?;
     let max_step = input.limits.speed_limit * input.time_step;
-    let guarded = crate::guard::keep_clear_of_rims(
-        snapshot,
-        input.limits.radius,
-        max_step,
-        input.reference,
-        movement.displacement,
-    );
+    let guarded = if input.rim_guard {
+        crate::guard::keep_clear_of_rims(
+            snapshot,
+            input.limits.radius,
+            max_step,
+            input.reference,
+            movement.displacement,
+        )
+    } else {
+        None
+    };
     Ok(Inferred {
         displacement: guarded.unwrap_or(movement.displacement),
         guarded: guarded.is_some(),
@@ -189,6 +195,7 @@ impl<R: Robot> ActionCycle<'_, R> {
             facts: &self.facts,
             snapshot,
             limits: &self.limits,
+            rim_guard: true,
             time_step: self.robot.period(),
         };
         let inferred = infer(self.skill, self.binding, &input, &mut self.states)?;

@@ -65,6 +65,6 @@ pub use plot::RunTrace;
 pub use record::RunRecorder;
 pub use report::{ActionReport, Outcome, PerturbationReport, Replan, RunReport};
 pub use robot::{ArmState, Robot, RobotError, SimulatedRobot};
-pub use run::{PerturbationSource, RunConfig};
+pub use run::{Execution, PerturbationSource, RunConfig};
 pub use skill_store::skill_cache_path;
 pub use snapshot::{AttrValue, ObjectView, ShapeKind, Snapshot};

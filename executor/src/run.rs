@@ -56,6 +56,29 @@ pub struct RunConfig {
     pub forced_plan: Option<Vec<String>>,
     /// The run ends after this many seconds on the robot's clock.
     pub max_time: f64,
+    /// How inferred movements are executed.
+    pub execution: Execution,
+}
+
+/// How the loop executes the skill's inferred movements (issue 11's ablation).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Execution {
+    /// Infer again every control cycle and command the movement clipped to one cycle's reach
+    /// (the speed limit), with the rim guard under it.
+    #[default]
+    PerCycle,
+    /// Infer again every control cycle, without the rim guard.
+    PerCycleUnguarded,
+    /// As the paper does it: execute each inferred movement in full, cycle by cycle at the
+    /// speed limit, before the next inference; no rim guard.
+    Paper,
+}
+
+impl Execution {
+    /// Whether the rim guard runs under the skill.
+    pub fn rim_guard(self) -> bool {
+        self == Self::PerCycle
+    }
 }
 
 impl Default for RunConfig {
@@ -67,6 +90,7 @@ impl Default for RunConfig {
             random_starts: true,
             forced_plan: None,
             max_time: 600.0,
+            execution: Execution::PerCycle,
         }
     }
 }
@@ -626,6 +650,9 @@ impl Run<'_> {
         // it interrupts: the skill's own movement makes facts about the end-effector flicker.
         const SETTLE: f64 = 0.5;
         let mut violation: Option<(f64, String)> = None;
+        // Execution::Paper: what is left of the movement being executed, and its openness.
+        let mut unexecuted: Option<(Vector3<f64>, f64)> = None;
+        let max_step = self.limits.speed_limit * self.robot.period();
         loop {
             if changed {
                 if effects.hold_in(&self.facts) {
@@ -672,9 +699,17 @@ impl Run<'_> {
             if gripper_target.is_some_and(|t| (snapshot.openness - t).abs() < 0.5) {
                 gripper_target = None;
             }
+            let rest_of_movement = unexecuted.filter(|(d, _)| d.norm() > 1e-9);
             let (command, record) = match (&skill_parts, gripper_target) {
                 (Some(_), Some(target)) => ((Vector3::zeros(), target), None),
                 (None, _) => ((Vector3::zeros(), snapshot.openness), None),
+                // The paper's execution: the inferred movement goes on until it is done.
+                (Some(_), None) if rest_of_movement.is_some() => {
+                    let (remaining, openness) = rest_of_movement.unwrap_or_default();
+                    let now_step = clip_displacement(remaining, max_step);
+                    unexecuted = Some((remaining - now_step, openness));
+                    ((now_step, openness), None)
+                }
                 (Some((skill, reference, effect)), None) => {
                     let Some(reference_pos) = snapshot.object(reference).map(|o| o.position) else {
                         let why = format!("the reference object `{reference}` is not observed");
@@ -693,6 +728,7 @@ impl Run<'_> {
                         snapshot,
                         limits: &self.limits,
                         time_step: self.robot.period(),
+                        rim_guard: self.config.execution.rim_guard(),
                     };
                     match crate::cycle::infer(skill, binding, &input, &mut self.states) {
                         Err(stall) => {
@@ -741,7 +777,13 @@ impl Run<'_> {
                                 displacement: inferred.displacement.into(),
                                 openness: m.openness,
                             };
-                            ((inferred.displacement, m.openness), Some(record))
+                            let mut displacement = inferred.displacement;
+                            if self.config.execution == Execution::Paper {
+                                let now_step = clip_displacement(displacement, max_step);
+                                unexecuted = Some((displacement - now_step, m.openness));
+                                displacement = now_step;
+                            }
+                            ((displacement, m.openness), Some(record))
                         }
                     }
                 }

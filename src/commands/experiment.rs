@@ -32,6 +32,9 @@ pub struct ExperimentArgs {
     /// The folder holding the domain folders (kitchen/, maze/).
     #[arg(long, default_value = "domains")]
     pub domains: PathBuf,
+    /// How the skills' movements are executed (issue 11's ablation).
+    #[arg(long, value_enum, default_value_t = crate::commands::run::ExecutionFlag::PerCycle)]
+    pub execution: crate::commands::run::ExecutionFlag,
     /// Replans allowed per run.
     #[arg(long, default_value_t = 5, value_name = "K")]
     pub max_replans: usize,
@@ -70,6 +73,7 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
         let config = RunConfig {
             perturbations: perturbation.unwrap_or_else(|| args.perturb.source()),
             max_replans: args.max_replans,
+            execution: args.execution.into(),
             ..RunConfig::default()
         };
         let stop = crate::signals::stop_flag();

@@ -45,6 +45,32 @@ pub struct RunArgs {
     /// End the run after this many simulated seconds.
     #[arg(long, default_value_t = 600.0, value_name = "SECONDS")]
     pub max_time: f64,
+    /// How the skills' movements are executed (issue 11's ablation).
+    #[arg(long, value_enum, default_value_t = ExecutionFlag::PerCycle)]
+    pub execution: ExecutionFlag,
+}
+
+/// `--execution`, shared by `planner run` and `planner experiment`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum ExecutionFlag {
+    /// Infer every control cycle, each movement clipped to one cycle, the rim guard on.
+    #[default]
+    PerCycle,
+    /// Infer every control cycle, without the rim guard.
+    Unguarded,
+    /// As the paper: each inferred movement executed in full before the next inference, no
+    /// rim guard.
+    Paper,
+}
+
+impl From<ExecutionFlag> for executor::Execution {
+    fn from(flag: ExecutionFlag) -> Self {
+        match flag {
+            ExecutionFlag::PerCycle => Self::PerCycle,
+            ExecutionFlag::Unguarded => Self::PerCycleUnguarded,
+            ExecutionFlag::Paper => Self::Paper,
+        }
+    }
 }
 
 /// `--perturb` and `--random-count`, shared by `planner run` and `planner experiment`.
@@ -94,6 +120,7 @@ pub fn run(args: RunArgs) -> CommandResult {
         random_starts: !args.no_random_starts,
         forced_plan: args.force_plan.as_deref().map(read_plan).transpose()?,
         max_time: args.max_time,
+        execution: args.execution.into(),
     };
     let executor = Executor::load(&args.input, args.domain.as_deref())?;
     let files = executor.files();

@@ -43,3 +43,32 @@ fn kitchen_layouts_run_in_generated_kitchens_and_total_their_runs() {
             .code(36);
     }
 }
+
+/// The kitchen run's report under `--execution MODE`, and its inferences per control cycle.
+fn kitchen_run(mode: &str) -> (serde_json::Value, f64) {
+    let out = planner()
+        .args(["run", "domains/kitchen/heat_croissant.pddl", "--execution", mode, "--json"])
+        .output()
+        .expect("run");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    let actions = report["actions"].as_array().expect("actions");
+    let sum = |key: &str| actions.iter().map(|a| a[key].as_u64().expect(key)).sum::<u64>() as f64;
+    let rate = sum("movements") / sum("steps");
+    (report, rate)
+}
+
+#[test]
+fn the_papers_execution_runs_the_kitchen_inferring_less_often() {
+    // Each inferred movement executed in full, no rim guard: still the paper's task, with
+    // fewer inferences per control cycle than re-inferring every cycle.
+    let (paper, paper_rate) = kitchen_run("paper");
+    let (per_cycle, per_cycle_rate) = kitchen_run("per-cycle");
+    assert_eq!(paper["goal_reached"], true);
+    assert_eq!(per_cycle["goal_reached"], true);
+    assert!(paper_rate < 0.75 * per_cycle_rate, "{paper_rate} vs {per_cycle_rate}");
+    planner()
+        .args(["run", "domains/kitchen/heat_croissant.pddl", "--execution", "fast"])
+        .assert()
+        .code(2);
+}
