@@ -114,6 +114,7 @@ const QUICK: RunConfig = RunConfig {
     random_starts: true,
     forced_plan: None,
     max_time: 30.0,
+    execution: crate::run::Execution::PerCycle,
 };
 
 #[test]
