@@ -5,9 +5,10 @@
 //! ```
 //!
 //! Writes `DIR/domain.pddl` and `K` problems `DIR/p01.pddl ...` of growing size, the last of size
-//! `size` (blocks, balls, packages or portables), sizes spread evenly from `size / K`. Domains:
-//! blocksworld, gripper, logistics, transport (action costs), briefcase (ADL). Same seed, same
-//! files, byte for byte.
+//! `size` (blocks, balls, packages, portables, grid side, passengers or children), sizes spread
+//! evenly from `size / K`. Domains: blocksworld, gripper, logistics, transport (action costs),
+//! briefcase (ADL), visitall (grid tour), elevators (action costs), childsnack (tight
+//! resources). Same seed, same files, byte for byte.
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -17,15 +18,18 @@ use rand::seq::SliceRandom;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-const DOMAINS: [(&str, &str); 5] = [
+const DOMAINS: [(&str, &str); 8] = [
     ("blocksworld", include_str!("../../domains/blocksworld/domain.pddl")),
     ("gripper", include_str!("../../domains/gripper/domain.pddl")),
     ("logistics", include_str!("../../domains/logistics/domain.pddl")),
     ("transport", include_str!("../../domains/transport/domain.pddl")),
     ("briefcase", include_str!("../../domains/briefcase/domain.pddl")),
+    ("visitall", include_str!("../../domains/visitall/domain.pddl")),
+    ("elevators", include_str!("../../domains/elevators/domain.pddl")),
+    ("childsnack", include_str!("../../domains/childsnack/domain.pddl")),
 ];
 
-const USAGE: &str = "usage: generate <blocksworld|gripper|logistics|transport|briefcase> <size> [--count K] [--seed S] -o DIR";
+const USAGE: &str = "usage: generate <blocksworld|gripper|logistics|transport|briefcase|visitall|elevators|childsnack> <size> [--count K] [--seed S] -o DIR";
 
 struct Args {
     domain: String,
@@ -100,6 +104,9 @@ fn write_all(args: &Args) -> std::io::Result<()> {
             "gripper" => gripper(&name, size),
             "logistics" => logistics(&name, size, &mut rng),
             "transport" => transport(&name, size, &mut rng),
+            "visitall" => visitall(&name, size, &mut rng),
+            "elevators" => elevators(&name, size, &mut rng),
+            "childsnack" => childsnack(&name, size, &mut rng),
             _ => briefcase(&name, size, &mut rng),
         };
         std::fs::write(args.out.join(format!("{name}.pddl")), text)?;
@@ -211,11 +218,7 @@ fn logistics(name: &str, n: usize, rng: &mut ChaCha8Rng) -> String {
         let _ = write!(s, "\n    (at pkg{p} {})", loc(from.0, from.1));
         goals.push(format!("(at pkg{p} {})", loc(to.0, to.1)));
     }
-    s.push_str(")\n  (:goal (and");
-    for g in goals {
-        let _ = write!(s, "\n    {g}");
-    }
-    s.push_str(")))\n");
+    goal_and_end(&mut s, &goals, false);
     s
 }
 
@@ -289,11 +292,7 @@ fn transport(name: &str, n: usize, rng: &mut ChaCha8Rng) -> String {
         let _ = write!(s, "\n    (at package-{p} city-loc-{from})");
         goals.push(format!("(at package-{p} city-loc-{to})"));
     }
-    s.push_str(")\n  (:goal (and");
-    for g in goals {
-        let _ = write!(s, "\n    {g}");
-    }
-    s.push_str("))\n  (:metric minimize (total-cost)))\n");
+    goal_and_end(&mut s, &goals, true);
     s
 }
 
@@ -326,5 +325,161 @@ fn briefcase(name: &str, n: usize, rng: &mut ChaCha8Rng) -> String {
         let _ = write!(s, "\n    {g}");
     }
     s.push_str("\n    (forall (?x - portable) (not (in ?x))))))\n");
+    s
+}
+
+/// The goal section `(:goal (and ...))` and the end of a problem, with an optional metric.
+fn goal_and_end(s: &mut String, goals: &[String], metric: bool) {
+    s.push_str(")\n  (:goal (and");
+    for g in goals {
+        let _ = write!(s, "\n    {g}");
+    }
+    s.push_str(if metric { "))\n  (:metric minimize (total-cost)))\n" } else { ")))\n" });
+}
+
+/// A `side` x `side` grid (at least 2 x 2), the robot on a random cell: visit every cell.
+fn visitall(name: &str, side: usize, rng: &mut ChaCha8Rng) -> String {
+    let side = side.max(2);
+    let cell = |x: usize, y: usize| format!("c{x}-{y}");
+    let mut s = format!("(define (problem visitall-{name})\n  (:domain visitall)\n  (:objects");
+    for y in 0..side {
+        s.push_str("\n   ");
+        for x in 0..side {
+            let _ = write!(s, " {}", cell(x, y));
+        }
+    }
+    s.push_str(" - cell)\n  (:init");
+    let (sx, sy) = (rng.random_range(0..side), rng.random_range(0..side));
+    let _ = write!(s, "\n    (robot-at {c}) (visited {c})", c = cell(sx, sy));
+    for y in 0..side {
+        for x in 0..side {
+            if x + 1 < side {
+                let (a, b) = (cell(x, y), cell(x + 1, y));
+                let _ = write!(s, "\n    (adjacent {a} {b}) (adjacent {b} {a})");
+            }
+            if y + 1 < side {
+                let (a, b) = (cell(x, y), cell(x, y + 1));
+                let _ = write!(s, "\n    (adjacent {a} {b}) (adjacent {b} {a})");
+            }
+        }
+    }
+    let goals: Vec<String> =
+        (0..side).flat_map(|y| (0..side).map(move |x| format!("(visited c{x}-{y})"))).collect();
+    goal_and_end(&mut s, &goals, false);
+    s
+}
+
+/// `n` passengers in a building of `4 + n` floors: slow elevators (capacity 2, cost 4 + 2 per
+/// floor) serve zones of 5 consecutive floors sharing their end floors, fast ones (capacity 3,
+/// cost 8 + 1 per floor) every even floor.
+fn elevators(name: &str, n: usize, rng: &mut ChaCha8Rng) -> String {
+    let floors = 4 + n;
+    let zone = 4; // floors per zone, plus the first floor of the next zone
+    let zones = (floors - 1).div_ceil(zone);
+    let fast = 1 + floors / 12;
+    let mut lifts: Vec<(String, Vec<usize>, u64, u64, usize)> = Vec::new();
+    for z in 0..zones {
+        let served: Vec<usize> = (z * zone..=((z + 1) * zone).min(floors - 1)).collect();
+        lifts.push((format!("slow{z}"), served, 4, 2, 2));
+    }
+    for f in 0..fast {
+        let served: Vec<usize> = (0..floors).step_by(2).collect();
+        lifts.push((format!("fast{f}"), served, 8, 1, 3));
+    }
+    let mut s = format!("(define (problem elevators-{name})\n  (:domain elevators)\n  (:objects");
+    s.push_str("\n   ");
+    for f in 0..floors {
+        let _ = write!(s, " f{f}");
+    }
+    s.push_str(" - floor\n    n0 n1 n2 n3 - level\n   ");
+    for (lift, ..) in &lifts {
+        let _ = write!(s, " {lift}");
+    }
+    s.push_str(" - elevator\n   ");
+    for p in 1..=n {
+        let _ = write!(s, " p{p}");
+    }
+    s.push_str(" - passenger)\n  (:init\n    (= (total-cost) 0)\n    (succ n0 n1) (succ n1 n2) (succ n2 n3)");
+    for (lift, served, stop, per_floor, capacity) in &lifts {
+        let at = served[rng.random_range(0..served.len())];
+        let _ = write!(s, "\n    (lift-at {lift} f{at}) (load {lift} n0)");
+        for c in 0..=*capacity {
+            let _ = write!(s, " (can-hold {lift} n{c})");
+        }
+        for &a in served {
+            for &b in served {
+                if a != b {
+                    let cost = stop + per_floor * a.abs_diff(b) as u64;
+                    let _ = write!(
+                        s,
+                        "\n    (connects {lift} f{a} f{b}) (= (travel-cost {lift} f{a} f{b}) {cost})"
+                    );
+                }
+            }
+        }
+    }
+    let mut goals = Vec::new();
+    for p in 1..=n {
+        let from = rng.random_range(0..floors);
+        let mut to = from;
+        while to == from {
+            to = rng.random_range(0..floors);
+        }
+        let _ = write!(s, "\n    (at p{p} f{from})");
+        goals.push(format!("(at p{p} f{to})"));
+    }
+    goal_and_end(&mut s, &goals, true);
+    s
+}
+
+/// `n` children (about a third allergic) at `1 + n / 5` tables, `1 + n / 8` trays, exactly one
+/// sandwich, bread and filling per child, and exactly as many gluten-free breads and fillings as
+/// allergic children.
+fn childsnack(name: &str, n: usize, rng: &mut ChaCha8Rng) -> String {
+    let tables = 1 + n / 5;
+    let trays = 1 + n / 8;
+    let allergic: Vec<bool> = (0..n).map(|_| rng.random_bool(0.35)).collect();
+    let gluten_free = allergic.iter().filter(|&&a| a).count();
+    let mut s = format!("(define (problem childsnack-{name})\n  (:domain childsnack)\n  (:objects");
+    let objects = |s: &mut String, prefix: &str, count: usize, kind: &str| {
+        s.push_str("\n   ");
+        for i in 1..=count {
+            let _ = write!(s, " {prefix}{i}");
+        }
+        let _ = write!(s, " - {kind}");
+    };
+    objects(&mut s, "child", n, "child");
+    objects(&mut s, "bread", n, "bread");
+    objects(&mut s, "filling", n, "filling");
+    objects(&mut s, "sandwich", n, "sandwich");
+    objects(&mut s, "tray", trays, "tray");
+    objects(&mut s, "table", tables, "place");
+    s.push_str(")\n  (:init");
+    for i in 1..=n {
+        let _ = write!(
+            s,
+            "\n    (bread-in-kitchen bread{i}) (filling-in-kitchen filling{i}) (unmade sandwich{i})"
+        );
+    }
+    // Gluten-free breads and fillings are random ones, so they are not told apart by number.
+    let mut breads: Vec<usize> = (1..=n).collect();
+    let mut fillings: Vec<usize> = (1..=n).collect();
+    breads.shuffle(rng);
+    fillings.shuffle(rng);
+    for (&b, &f) in breads.iter().zip(&fillings).take(gluten_free) {
+        let _ = write!(s, "\n    (gluten-free-bread bread{b}) (gluten-free-filling filling{f})");
+    }
+    for t in 1..=trays {
+        let _ = write!(s, "\n    (tray-at tray{t} kitchen)");
+    }
+    let mut goals = Vec::new();
+    for (i, &a) in allergic.iter().enumerate() {
+        let c = i + 1;
+        let kind = if a { "allergic" } else { "not-allergic" };
+        let table = rng.random_range(1..=tables);
+        let _ = write!(s, "\n    ({kind} child{c}) (waiting child{c} table{table})");
+        goals.push(format!("(served child{c})"));
+    }
+    goal_and_end(&mut s, &goals, false);
     s
 }
