@@ -31,6 +31,7 @@ pub use yaml::{parse_yaml, to_yaml};
 // Back end: grounding, heuristics, search, plans, validation.
 mod ground;
 mod heuristic;
+mod landmarks;
 mod limits;
 mod plan;
 mod search;
@@ -39,11 +40,12 @@ mod task;
 mod validate;
 
 pub use ground::{GroundStats, ground, ground_with_init};
-pub use heuristic::{HeuristicKind, evaluate as evaluate_heuristic};
+pub use heuristic::{HeuristicKind, evaluate as evaluate_heuristic, initial_landmark_count};
+pub use landmarks::{Landmark, LandmarkFact, Landmarks, landmarks};
 pub use limits::{DEFAULT_MEMORY_LIMIT_MB, Limits};
 pub use plan::{Outcome, Plan, PlanStep, SearchResult, SearchStats};
-pub use search::{SearchAlgorithm, SearchConfig, search};
-pub use solve::{Solution, solve, solve_files};
+pub use search::{SearchAlgorithm, SearchConfig, search, search_reporting};
+pub use solve::{Solution, solve, solve_files, solve_files_reporting};
 pub use task::{
     ConditionalEffect, FactId, GroundAtom, Literals, OpId, Operator, State, StateMismatch,
     StepAtoms, Task,

@@ -88,6 +88,11 @@ impl LimitChecker {
         self.deadline.is_some_and(|d| Instant::now() >= d)
     }
 
+    /// The deadline, if there is a timeout.
+    pub(crate) fn deadline(&self) -> Option<Instant> {
+        self.deadline
+    }
+
     /// A check right now (also done once before the search starts).
     pub(crate) fn check_now(&self, used_bytes: u64) -> Option<LimitHit> {
         if used_bytes > self.memory_bytes {

@@ -8,8 +8,8 @@ use crate::ast::{Domain, Problem};
 use crate::error::Error;
 use crate::ground::{GroundStats, Grounded, ground_bounded, problem_init};
 use crate::limits::{LimitChecker, LimitHit, Limits};
-use crate::plan::{Outcome, SearchResult, SearchStats};
-use crate::search::{SearchConfig, search};
+use crate::plan::{Outcome, Plan, SearchResult, SearchStats};
+use crate::search::{SearchConfig, search_reporting};
 use crate::task::Task;
 
 /// What [`solve`] found.
@@ -57,7 +57,7 @@ pub fn solve(
     config: &SearchConfig,
     limits: &Limits,
 ) -> Result<Solution, Error> {
-    solve_since(domain, problem, config, limits, Instant::now())
+    solve_since(domain, problem, config, limits, Instant::now(), &mut |_| {})
 }
 
 /// [`crate::load`]s `problem` (with `domain`, or the domain found beside it) and [`solve`]s it;
@@ -68,9 +68,21 @@ pub fn solve_files(
     config: &SearchConfig,
     limits: &Limits,
 ) -> Result<Solution, Error> {
+    solve_files_reporting(problem, domain, config, limits, &mut |_| {})
+}
+
+/// [`solve_files`], calling `report` with each plan as the search finds it (the first one, and
+/// with [`SearchConfig::anytime`] each cheaper one; see [`crate::search_reporting`]).
+pub fn solve_files_reporting(
+    problem: &Path,
+    domain: Option<&Path>,
+    config: &SearchConfig,
+    limits: &Limits,
+    report: &mut dyn FnMut(&Plan),
+) -> Result<Solution, Error> {
     let start = Instant::now();
     let (domain, problem) = crate::load(problem, domain)?;
-    solve_since(&domain, &problem, config, limits, start)
+    solve_since(&domain, &problem, config, limits, start, report)
 }
 
 fn solve_since(
@@ -79,6 +91,7 @@ fn solve_since(
     config: &SearchConfig,
     limits: &Limits,
     start: Instant,
+    report: &mut dyn FnMut(&Plan),
 ) -> Result<Solution, Error> {
     let mut checker = LimitChecker::new(limits, start);
     let (task, grounding) =
@@ -94,8 +107,10 @@ fn solve_since(
             }
         };
     let result = match limits.timeout.map(|t| t.checked_sub(start.elapsed())) {
-        None => search(&task, config, limits),
-        Some(Some(left)) if !left.is_zero() => search(&task, config, &limits.with_timeout(left)),
+        None => search_reporting(&task, config, limits, report),
+        Some(Some(left)) if !left.is_zero() => {
+            search_reporting(&task, config, &limits.with_timeout(left), report)
+        }
         Some(_) => stopped(LimitHit::Time),
     };
     Ok(Solution { task: Some(task), grounding, result, time: start.elapsed() })

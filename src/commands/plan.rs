@@ -1,6 +1,6 @@
-//! `planner plan PROBLEM [--domain D] [--optimal | --search ...] [--heuristic ...] [--timeout S]
-//! [--memory-limit MB] [--bound COST] [-o FILE] [--json] [--stats]`: ground and search, print
-//! the plan in IPC format.
+//! `planner plan PROBLEM [--domain D] [--optimal | --search ...] [--heuristic ...] [--anytime]
+//! [--timeout S] [--memory-limit MB] [--bound COST] [-o FILE] [--json] [--stats]`: ground and
+//! search, print the plan in IPC format.
 
 use std::path::PathBuf;
 use std::time::Duration;
@@ -12,7 +12,11 @@ use crate::exit::{CommandResult, Exit, Failure};
 /// The search asked for with `--search`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum SearchFlag {
-    /// Lazy greedy best-first search with preferred operators (the default).
+    /// LAMA's first search: lazy greedy best-first search alternating h_FF and landmark-count
+    /// queues with preferred operators (the default).
+    Lama,
+    /// Lazy greedy best-first search with one heuristic and preferred operators (the default
+    /// when --heuristic is given).
     Gbfs,
     /// Eager greedy best-first search.
     EagerGbfs,
@@ -48,13 +52,19 @@ pub struct PlanArgs {
     /// Find a cost-optimal plan: A* with LM-cut (or --heuristic hmax|blind).
     #[arg(long)]
     pub optimal: bool,
-    /// The search algorithm. Default: gbfs, or astar with --optimal.
+    /// The search algorithm. Default: lama, gbfs when --heuristic is given, astar with --optimal.
     #[arg(long, value_enum)]
     pub search: Option<SearchFlag>,
     /// The heuristic. Default: ff for greedy searches, lmcut for A*.
     #[arg(long, value_enum)]
     pub heuristic: Option<HeuristicFlag>,
-    /// Stop after this many seconds (grounding included) with exit code 23.
+    /// After the first plan, keep searching for cheaper ones (restarting weighted A* with weights
+    /// 5, 3, 2, 1 on the real costs) until --timeout or a proof of optimality, printing each
+    /// better plan's cost and length on stderr; the best plan is the output.
+    #[arg(long)]
+    pub anytime: bool,
+    /// Stop after this many seconds (grounding included) with exit code 23 (with a plan found,
+    /// --anytime stops there and succeeds).
     #[arg(long, value_name = "SECONDS")]
     pub timeout: Option<f64>,
     /// Stop when grounding's tables, or then the search's states and open lists, exceed this
@@ -98,7 +108,8 @@ impl Config {
                     search_name(other)
                 )));
             }
-            (false, None) => SearchAlgorithm::Gbfs,
+            (false, None) if args.heuristic.is_some() => SearchAlgorithm::Gbfs,
+            (false, None | Some(SearchFlag::Lama)) => SearchAlgorithm::Lama,
             (false, Some(SearchFlag::Gbfs)) => SearchAlgorithm::Gbfs,
             (false, Some(SearchFlag::EagerGbfs)) => SearchAlgorithm::EagerGbfs,
             (false, Some(SearchFlag::Astar)) => SearchAlgorithm::Astar,
@@ -108,9 +119,16 @@ impl Config {
             None => match algorithm {
                 SearchAlgorithm::Astar => HeuristicKind::LmCut,
                 SearchAlgorithm::Bfs => HeuristicKind::Blind,
-                SearchAlgorithm::Gbfs | SearchAlgorithm::EagerGbfs => HeuristicKind::Ff,
+                SearchAlgorithm::Lama | SearchAlgorithm::Gbfs | SearchAlgorithm::EagerGbfs => {
+                    HeuristicKind::Ff
+                }
             },
             Some(h) => {
+                if algorithm == SearchAlgorithm::Lama {
+                    return Err(Failure::config(
+                        "--search lama uses h_FF and landmarks; drop --heuristic or choose --search gbfs",
+                    ));
+                }
                 if algorithm == SearchAlgorithm::Bfs {
                     return Err(Failure::config(
                         "breadth-first search uses no heuristic; drop --heuristic or choose another --search",
@@ -139,6 +157,11 @@ impl Config {
                 )));
             }
         };
+        if args.anytime && !matches!(algorithm, SearchAlgorithm::Lama | SearchAlgorithm::Gbfs) {
+            return Err(Failure::config(
+                "--anytime improves the plan of a satisficing search (lama or gbfs); drop --optimal or --search",
+            ));
+        }
         if args.memory_limit == 0 {
             return Err(Failure::config("--memory-limit 0: expected a positive number of MiB"));
         }
@@ -147,6 +170,7 @@ impl Config {
             heuristic,
             preferred_operators: heuristic == HeuristicKind::Ff,
             bound: args.bound,
+            anytime: args.anytime,
         };
         Ok(Self {
             problem: args.input,
@@ -165,6 +189,7 @@ impl Config {
 
 fn search_name(s: SearchFlag) -> &'static str {
     match s {
+        SearchFlag::Lama => "lama",
         SearchFlag::Gbfs => "gbfs",
         SearchFlag::EagerGbfs => "eager-gbfs",
         SearchFlag::Astar => "astar",
@@ -189,11 +214,24 @@ pub fn run(args: PlanArgs) -> CommandResult {
         }
         crate::output::refuse_overwriting(output, &inputs)?;
     }
-    let solution = planner::solve_files(
+    let started = std::time::Instant::now();
+    let anytime = config.search.anytime;
+    let mut report = |plan: &planner::Plan| {
+        if anytime {
+            eprintln!(
+                "plan: cost {}, {} steps, at {:.3} s",
+                plan.cost,
+                plan.len(),
+                started.elapsed().as_secs_f64()
+            );
+        }
+    };
+    let solution = planner::solve_files_reporting(
         &config.problem,
         config.domain.as_deref(),
         &config.search,
         &config.limits,
+        &mut report,
     )
     .map_err(failure)?;
     let ground_stats = &solution.grounding;

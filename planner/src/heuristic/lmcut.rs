@@ -12,6 +12,8 @@
 //! action several times. Subtracting a cut's cost once per ground operator keeps the result a
 //! cost partitioning over ground operators, hence admissible.
 
+use std::time::Instant;
+
 use super::additive::INF;
 use super::queue::MinQueue;
 use super::relaxed::{NONE, RelaxedTask};
@@ -34,7 +36,14 @@ pub(crate) struct LmCutState {
     action_seen: Vec<bool>,
     /// The ground operators whose cost the last cut lowered.
     lowered: Vec<u32>,
+    /// When set, an evaluation past it stops cutting and returns the cuts so far (a smaller,
+    /// still admissible value): one evaluation on a large task takes many cuts, each a pass over
+    /// the task, and the search can only check its time bound between evaluations.
+    pub(crate) deadline: Option<Instant>,
 }
+
+/// Cuts between two clock reads: a cut costs far more than a clock read, but not on tiny tasks.
+const CUTS_PER_CLOCK_READ: u32 = 8;
 
 impl LmCutState {
     pub(crate) fn new(rt: &RelaxedTask) -> Self {
@@ -51,6 +60,7 @@ impl LmCutState {
             in_cut: vec![false; rt.num_ops()],
             action_seen: vec![false; rt.action_cost.len()],
             lowered: Vec::new(),
+            deadline: None,
         }
     }
 
@@ -59,7 +69,14 @@ impl LmCutState {
         self.costs.copy_from_slice(&rt.action_cost);
         let mut h = 0u64;
         let mut first = true;
+        let mut cuts = 0u32;
         loop {
+            cuts = cuts.wrapping_add(1);
+            if cuts.is_multiple_of(CUTS_PER_CLOCK_READ)
+                && self.deadline.is_some_and(|d| Instant::now() >= d)
+            {
+                return Some(h);
+            }
             let hg = if first { self.hmax_run(rt, words) } else { self.hmax_update(rt) };
             first = false;
             if hg == INF {

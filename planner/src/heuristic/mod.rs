@@ -3,9 +3,10 @@
 //! h_FF and h_add guide the satisficing search.
 
 mod additive;
+pub(crate) mod landmark_count;
 mod lmcut;
 mod queue;
-mod relaxed;
+pub(crate) mod relaxed;
 
 use std::fmt;
 use std::str::FromStr;
@@ -80,6 +81,14 @@ pub(crate) enum CostAdjust {
     PlusOne,
 }
 
+impl CostAdjust {
+    /// What the greedy searches count, as LAMA does: real costs on unit-cost tasks (one per
+    /// action either way), cost plus one under action costs.
+    pub(crate) fn satisficing(task: &Task) -> Self {
+        if task.is_unit_cost() { CostAdjust::Real } else { CostAdjust::PlusOne }
+    }
+}
+
 /// A heuristic bound to a task, with its buffers.
 #[derive(Debug)]
 pub(crate) struct Evaluator {
@@ -113,6 +122,14 @@ impl Evaluator {
         Self { rt, costs, kind: imp }
     }
 
+    /// Lets a slow heuristic (LM-cut) cut one evaluation short at `deadline`, returning a
+    /// weaker but still admissible value: the caller checks the deadline right after and stops.
+    pub(crate) fn set_deadline(&mut self, deadline: Option<std::time::Instant>) {
+        if let Imp::LmCut(lm) = &mut self.kind {
+            lm.deadline = deadline;
+        }
+    }
+
     /// Whether this heuristic computes preferred operators.
     pub(crate) fn has_preferred(&self) -> bool {
         matches!(self.kind, Imp::Ff(_))
@@ -144,4 +161,14 @@ impl Evaluator {
 /// For tests and tools; the search keeps its evaluator and buffers instead.
 pub fn evaluate(task: &Task, kind: HeuristicKind, state: &crate::task::State) -> Option<u64> {
     Evaluator::new(task, kind, CostAdjust::Real).evaluate(state.words(), None)
+}
+
+/// The landmark-count heuristic's value in the initial state of `task`, with real costs: the
+/// summed cheapest achiever cost of the landmarks that do not hold initially (their number under
+/// unit costs). For tests and tools; the default search tracks landmarks along its paths.
+pub fn initial_landmark_count(task: &Task) -> u64 {
+    let mut lm = landmark_count::LandmarkCount::new(task, CostAdjust::Real, &mut || false);
+    let init = task.initial_state().words();
+    lm.push_root(init);
+    lm.evaluate(0, init, &[], &mut Vec::new())
 }

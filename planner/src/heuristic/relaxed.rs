@@ -203,6 +203,31 @@ impl RelaxedTask {
         &self.ach[self.ach_start[f] as usize..self.ach_start[f + 1] as usize]
     }
 
+    /// Whether relaxed fact `f` holds in the packed task state `words` (a complement fact holds
+    /// when its task fact does not).
+    #[inline]
+    pub(crate) fn holds(&self, words: &[u64], f: u32) -> bool {
+        // Complement ids are allocated in order after the task's facts.
+        let first_complement = self.num_rfacts - self.complements.len();
+        let fu = f as usize;
+        if fu < first_complement {
+            bit(words, fu)
+        } else {
+            !bit(words, self.complements[fu - first_complement].0 as usize)
+        }
+    }
+
+    /// The task fact behind relaxed fact `f`, and whether `f` is its complement ("not").
+    pub(crate) fn task_fact(&self, f: u32) -> (u32, bool) {
+        let first_complement = self.num_rfacts - self.complements.len();
+        let fu = f as usize;
+        if fu < first_complement {
+            (f, false)
+        } else {
+            (self.complements[fu - first_complement].0, true)
+        }
+    }
+
     /// Calls `f` with every relaxed fact true in the packed task state `words`.
     #[inline]
     pub(crate) fn for_each_init(&self, words: &[u64], mut f: impl FnMut(u32)) {

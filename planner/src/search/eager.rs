@@ -1,4 +1,5 @@
-//! Eager best-first search: A* (key g + h, ties on lower h, then first in) and greedy best-first
+//! Eager best-first search: A* (key g + w·h, weight w = 1 unless weighted, ties on lower h, then
+//! first in) and greedy best-first
 //! (key h, then first in). Successors are evaluated when generated. A* reopens a state reached
 //! again more cheaply, so it stays optimal with admissible but inconsistent heuristics; the
 //! greedy search never reopens.
@@ -26,16 +27,20 @@ pub(crate) fn run(
     limits: &Limits,
     start: Instant,
     astar: bool,
+    weight: u64,
 ) -> SearchResult {
     let adjust = if astar || task.is_unit_cost() { CostAdjust::Real } else { CostAdjust::PlusOne };
     let mut eval = Evaluator::new(task, config.heuristic, adjust);
     let mut space = Space::new(task, limits, start);
+    eval.set_deadline(space.deadline());
     let mut h_of: Vec<u64> = Vec::new();
     let mut closed: Vec<bool> = Vec::new();
     let mut open: BinaryHeap<Entry> = BinaryHeap::new();
     let mut seq = 0u64;
 
-    let key = |g: u64, h: u64| if astar { (g.saturating_add(h), h) } else { (h, 0) };
+    let key = |g: u64, h: u64| {
+        if astar { (g.saturating_add(h.saturating_mul(weight)), h) } else { (h, 0) }
+    };
     let used = |open: &BinaryHeap<Entry>, n: usize| (n * 9) as u64 + (open.capacity() * 40) as u64;
     // A blind evaluation costs less than the clock read of a deadline check.
     let timed_evaluations = config.heuristic != HeuristicKind::Blind;

@@ -16,7 +16,7 @@ use super::{SearchConfig, limit_outcome};
 use crate::heuristic::{CostAdjust, Evaluator, HeuristicKind};
 use crate::limits::Limits;
 use crate::plan::{Outcome, SearchResult};
-use crate::task::{OpId, Task, apply_into};
+use crate::task::{OpId, Task};
 
 /// How much a new best h favours the preferred open list (Fast Downward's default).
 const BOOST: i64 = 1000;
@@ -30,7 +30,7 @@ pub(crate) fn run(
     limits: &Limits,
     start: Instant,
 ) -> SearchResult {
-    let adjust = if task.is_unit_cost() { CostAdjust::Real } else { CostAdjust::PlusOne };
+    let adjust = CostAdjust::satisficing(task);
     let mut eval = Evaluator::new(task, config.heuristic, adjust);
     let use_pref = config.preferred_operators && eval.has_preferred();
     let mut space = Space::new(task, limits, start);
@@ -72,14 +72,12 @@ pub(crate) fn run(
         }
         let g = space.nodes.g[current as usize];
         space.expand(task, current);
-        for &op in &space.applicable {
-            let cost = task.operators[op.index()].cost;
-            if config.bound.is_some_and(|b| g.saturating_add(cost) >= b) {
-                space.pruned = true;
+        for i in 0..space.applicable.len() {
+            let op = space.applicable[i];
+            if !space.admit_lazy(task, op, g, config.bound) {
                 continue;
             }
             seq += 1;
-            space.stats.generated += 1;
             regular.push(Reverse((current_h, seq, current, op.0)));
             if use_pref && pref.binary_search(&op).is_ok() {
                 preferred_list.push(Reverse((current_h, seq, current, op.0)));
@@ -106,14 +104,9 @@ pub(crate) fn run(
                 return space.finish(outcome, b);
             };
             priority[pick] += 1;
-            let o = &task.operators[op as usize];
-            apply_into(o, space.registry.get(parent), &mut space.buf);
-            let (id, is_new) = space.registry.insert(&space.buf);
-            if !is_new {
+            let Some(id) = space.open_lazy(task, parent, op) else {
                 continue;
-            }
-            let g = space.nodes.g[parent as usize] + o.cost;
-            space.nodes.push(parent, op, g);
+            };
             if task.goal.holds_in(&space.buf) {
                 let b = used(&regular, &preferred_list);
                 let outcome = space.solved(task, id);

@@ -1,15 +1,18 @@
-//! Search over the grounded task: greedy best-first search with lazy evaluation and preferred
-//! operators (the default, as in LAMA's first iteration) followed by plan improvement (action
-//! elimination and plan neighbourhood graph search), eager greedy best-first, A* (with an
-//! admissible heuristic, cost-optimal) and breadth-first search.
+//! Search over the grounded task: LAMA's first search (the default: lazy greedy best-first search
+//! alternating h_FF and landmark-count queues with preferred operators) followed by plan
+//! improvement (action elimination and plan neighbourhood graph search) and, on request, anytime
+//! restarts of weighted A*; lazy greedy best-first search with one heuristic, eager greedy
+//! best-first, A* (with an admissible heuristic, cost-optimal) and breadth-first search.
 //!
 //! Every search stores states once, bit-packed, in a [`registry::Registry`], breaks ties
 //! deterministically (lower h, then first in), checks its time and memory bounds every few
 //! hundred steps, and ends with an [`Outcome`].
 
+mod anytime;
 mod bfs;
 mod eager;
 mod improve;
+mod lama;
 mod lazy;
 mod registry;
 mod space;
@@ -27,6 +30,11 @@ use crate::task::{OpId, Task};
 /// The search algorithm.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum SearchAlgorithm {
+    /// LAMA's first search: lazy greedy best-first search alternating between h_FF and the
+    /// landmark-count heuristic, each with a preferred-operator queue boosted on progress, costs
+    /// counted plus one; its first plan is then improved as with [`SearchAlgorithm::Gbfs`]. The
+    /// heuristic of the [`SearchConfig`] is not used.
+    Lama,
     /// Greedy best-first search, lazy (deferred) evaluation, with a preferred-operator queue
     /// boosted on progress, like Fast Downward's `lazy_greedy` in LAMA's first iteration; its
     /// first plan is then improved by action elimination and plan neighbourhood graph search
@@ -44,6 +52,7 @@ impl SearchAlgorithm {
     /// The flag name.
     pub fn name(self) -> &'static str {
         match self {
+            SearchAlgorithm::Lama => "lama",
             SearchAlgorithm::Gbfs => "gbfs",
             SearchAlgorithm::EagerGbfs => "eager-gbfs",
             SearchAlgorithm::Astar => "astar",
@@ -62,12 +71,13 @@ impl FromStr for SearchAlgorithm {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         match s.to_ascii_lowercase().as_str() {
+            "lama" | "lama-first" => Ok(SearchAlgorithm::Lama),
             "gbfs" | "lazy-gbfs" | "greedy" => Ok(SearchAlgorithm::Gbfs),
             "eager-gbfs" => Ok(SearchAlgorithm::EagerGbfs),
             "astar" | "a*" => Ok(SearchAlgorithm::Astar),
             "bfs" | "breadth-first" => Ok(SearchAlgorithm::Bfs),
             other => Err(format!(
-                "unknown search `{other}`: expected one of gbfs, eager-gbfs, astar, bfs"
+                "unknown search `{other}`: expected one of lama, gbfs, eager-gbfs, astar, bfs"
             )),
         }
     }
@@ -85,17 +95,22 @@ pub struct SearchConfig {
     /// Only plans cheaper than this are searched for; a search that runs out of states under the
     /// bound ends [`Outcome::Incomplete`].
     pub bound: Option<u64>,
+    /// After the first plan of a satisficing search ([`SearchAlgorithm::Lama`] or
+    /// [`SearchAlgorithm::Gbfs`]), keep looking for cheaper plans with restarting weighted A*
+    /// (weights 5, 3, 2, 1, real costs) until a limit or a proof of optimality.
+    pub anytime: bool,
 }
 
 impl SearchConfig {
-    /// The default satisficing planner: lazy greedy best-first search with h_FF and preferred
-    /// operators.
+    /// The default satisficing planner: LAMA's first search (h_FF and landmarks, preferred
+    /// operators), then plan improvement.
     pub fn satisficing() -> Self {
         Self {
-            algorithm: SearchAlgorithm::Gbfs,
+            algorithm: SearchAlgorithm::Lama,
             heuristic: HeuristicKind::Ff,
             preferred_operators: true,
             bound: None,
+            anytime: false,
         }
     }
 
@@ -106,6 +121,7 @@ impl SearchConfig {
             heuristic: HeuristicKind::LmCut,
             preferred_operators: false,
             bound: None,
+            anytime: false,
         }
     }
 
@@ -116,6 +132,7 @@ impl SearchConfig {
             heuristic: HeuristicKind::Blind,
             preferred_operators: false,
             bound: None,
+            anytime: false,
         }
     }
 }
@@ -141,18 +158,58 @@ impl Default for SearchConfig {
 /// # Ok::<(), planner::Error>(())
 /// ```
 pub fn search(task: &Task, config: &SearchConfig, limits: &Limits) -> SearchResult {
+    search_reporting(task, config, limits, &mut |_| {})
+}
+
+/// [`search`], calling `report` with each plan as it is found: the first plan (after plan
+/// improvement) and, with [`SearchConfig::anytime`], every cheaper one after it. The result holds
+/// the last (cheapest) one.
+///
+/// ```
+/// use std::path::Path;
+/// use planner::{Limits, SearchConfig};
+///
+/// let (domain, problem) = planner::load(Path::new("../domains/transport/p01.pddl"), None)?;
+/// let (task, _) = planner::ground(&domain, &problem)?;
+/// let config = SearchConfig { anytime: true, ..SearchConfig::satisficing() };
+/// let mut costs = Vec::new();
+/// let result = planner::search_reporting(&task, &config, &Limits::new(), &mut |p| costs.push(p.cost));
+/// let plan = result.outcome.plan().expect("transport p01 is solvable");
+/// assert_eq!(costs.last(), Some(&plan.cost));
+/// assert!(costs.windows(2).all(|w| w[1] < w[0])); // each report is cheaper
+/// # Ok::<(), planner::Error>(())
+/// ```
+pub fn search_reporting(
+    task: &Task,
+    config: &SearchConfig,
+    limits: &Limits,
+    report: &mut dyn FnMut(&Plan),
+) -> SearchResult {
     let start = Instant::now();
     let mut result = if task.goal_unreachable() {
         SearchResult { outcome: Outcome::Unsolvable, stats: SearchStats::default() }
     } else {
-        match config.algorithm {
+        let first = match config.algorithm {
+            SearchAlgorithm::Lama => {
+                let first = lama::run(task, config, limits, start);
+                improve_plan(task, first, limits, start)
+            }
             SearchAlgorithm::Gbfs => {
                 let first = lazy::run(task, config, limits, start);
                 improve_plan(task, first, limits, start)
             }
-            SearchAlgorithm::EagerGbfs => eager::run(task, config, limits, start, false),
-            SearchAlgorithm::Astar => eager::run(task, config, limits, start, true),
+            SearchAlgorithm::EagerGbfs => eager::run(task, config, limits, start, false, 1),
+            SearchAlgorithm::Astar => eager::run(task, config, limits, start, true, 1),
             SearchAlgorithm::Bfs => bfs::run(task, config, limits, start),
+        };
+        if let Some(plan) = first.outcome.plan() {
+            report(plan);
+        }
+        let satisficing = matches!(config.algorithm, SearchAlgorithm::Lama | SearchAlgorithm::Gbfs);
+        if config.anytime && satisficing {
+            anytime::improve(task, first, limits, start, report)
+        } else {
+            first
         }
     };
     result.stats.search_time = start.elapsed();

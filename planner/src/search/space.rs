@@ -69,6 +69,11 @@ impl Space {
         self.checker.deadline_passed()
     }
 
+    /// The deadline of the time bound, if any (for heuristics that check it themselves).
+    pub(crate) fn deadline(&self) -> Option<Instant> {
+        self.checker.deadline()
+    }
+
     /// Loads state `id` into `state` and its applicable operators into `applicable`.
     pub(crate) fn expand(&mut self, task: &Task, id: u32) {
         self.state.copy_from_slice(self.registry.get(id));
@@ -95,6 +100,32 @@ impl Space {
         self.stats.generated += 1;
         let (sid, is_new) = self.registry.insert(&self.buf);
         Some((sid, is_new, new_g))
+    }
+
+    /// Whether a lazy search may queue the entry (state `g` away, operator `op`): not when it
+    /// would reach `bound` (then `pruned` is set). Counts the entry as generated.
+    pub(crate) fn admit_lazy(&mut self, task: &Task, op: OpId, g: u64, bound: Option<u64>) -> bool {
+        let cost = task.operator(op).cost;
+        if bound.is_some_and(|b| g.saturating_add(cost) >= b) {
+            self.pruned = true;
+            return false;
+        }
+        self.stats.generated += 1;
+        true
+    }
+
+    /// A lazy search's entry taken out: generates the successor of `parent` by `op` into `buf`
+    /// and, when it is new, registers it with its node and returns its id.
+    pub(crate) fn open_lazy(&mut self, task: &Task, parent: u32, op: u32) -> Option<u32> {
+        let o = &task.operators[op as usize];
+        apply_into(o, self.registry.get(parent), &mut self.buf);
+        let (id, is_new) = self.registry.insert(&self.buf);
+        if !is_new {
+            return None;
+        }
+        let g = self.nodes.g[parent as usize] + o.cost;
+        self.nodes.push(parent, op, g);
+        Some(id)
     }
 
     /// The solved outcome for the path to `id`.

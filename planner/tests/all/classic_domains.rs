@@ -58,6 +58,7 @@ fn optimal_searches_agree_on_small_problems() {
                     heuristic: h,
                     preferred_operators: false,
                     bound: None,
+                    anytime: false,
                 };
                 let result = search(&task, &config, &Limits::default());
                 let plan = result.outcome.plan().expect("solved");

@@ -17,6 +17,7 @@ mod ground_adl;
 mod ground_order;
 mod grounding_limits;
 mod kitchen_plan;
+mod landmarks;
 mod plan_improvement;
 mod proptest_search;
 mod roundtrip_domains;

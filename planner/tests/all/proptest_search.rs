@@ -95,6 +95,7 @@ fn config(algorithm: SearchAlgorithm, heuristic: HeuristicKind) -> SearchConfig 
         heuristic,
         preferred_operators: heuristic == HeuristicKind::Ff,
         bound: None,
+        anytime: false,
     }
 }
 
@@ -116,6 +117,7 @@ fn run_all(seed: u64, costs: bool) -> Result<(), TestCaseError> {
         config(SearchAlgorithm::Astar, HeuristicKind::Max),
         config(SearchAlgorithm::Astar, HeuristicKind::LmCut),
         config(SearchAlgorithm::Gbfs, HeuristicKind::Ff),
+        config(SearchAlgorithm::Lama, HeuristicKind::Ff),
         config(SearchAlgorithm::EagerGbfs, HeuristicKind::Add),
     ];
     let results: Vec<Outcome> = configs.iter().map(|c| search(&task, c, &limits).outcome).collect();

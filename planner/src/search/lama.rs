@@ -1,0 +1,156 @@
+//! LAMA's first search (Richter & Westphal 2010): lazy greedy best-first search alternating
+//! between h_FF and the landmark-count heuristic h_LM, each with a regular open list and one of
+//! successors reached by preferred operators (the union of both heuristics' preferred
+//! operators). The four lists take turns by priority (each pick costs its list 1); whenever
+//! either heuristic reaches a better value than ever before, both preferred lists gain
+//! [`BOOST`] picks. Ties are first in, first out; states already seen are not reopened.
+//!
+//! Evaluation is deferred as in [`super::lazy`]: entries are (parent, operator) keyed by the
+//! parent's h; the successor is generated, its landmarks accepted and both heuristics evaluated
+//! when the entry is taken out. Under action costs the heuristics count cost + 1 per action.
+
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+use std::time::Instant;
+
+use super::space::Space;
+use super::{SearchConfig, limit_outcome};
+use crate::heuristic::landmark_count::LandmarkCount;
+use crate::heuristic::{CostAdjust, Evaluator, HeuristicKind};
+use crate::limits::Limits;
+use crate::plan::{Outcome, SearchResult};
+use crate::task::{OpId, Task};
+
+/// How many picks a new best h gives the preferred lists (LAMA's and Fast Downward's value).
+const BOOST: i64 = 1000;
+
+/// (h of the parent, insertion order, parent id, operator).
+type Entry = Reverse<(u64, u64, u32, u32)>;
+
+/// The open lists: h_FF all, h_FF preferred, h_LM all, h_LM preferred.
+type Lists = [BinaryHeap<Entry>; 4];
+
+/// The preferred lists, which a boost favours.
+const PREFERRED: [usize; 2] = [1, 3];
+
+pub(crate) fn run(
+    task: &Task,
+    config: &SearchConfig,
+    limits: &Limits,
+    start: Instant,
+) -> SearchResult {
+    let mut space = Space::new(task, limits, start);
+    let adjust = CostAdjust::satisficing(task);
+    let init = task.initial_state().words();
+    if task.goal.holds_in(init) {
+        let outcome = space.solved(task, Space::ROOT);
+        return space.finish(outcome, 0);
+    }
+    let mut ff = Evaluator::new(task, HeuristicKind::Ff, adjust);
+    let mut lm = LandmarkCount::new(task, adjust, &mut || space.out_of_time());
+    if space.out_of_time() {
+        return space.finish(Outcome::OutOfTime, 0);
+    }
+    lm.push_root(init);
+    let mut lists: Lists = Default::default();
+    let mut priority = [0i64; 4];
+    let mut seq = 0u64;
+    let mut best = [u64::MAX; 2];
+    let mut pref_ff: Vec<OpId> = Vec::new();
+    let mut pref_lm: Vec<OpId> = Vec::new();
+    let used = |lists: &Lists, lm: &LandmarkCount| {
+        let entries: usize = lists.iter().map(BinaryHeap::capacity).sum();
+        (entries * std::mem::size_of::<Entry>()) as u64 + lm.bytes()
+    };
+
+    // `current` is the state to expand next: its h values, preferred operators, and (in
+    // `space.applicable`) its applicable operators are loaded.
+    let mut current = Space::ROOT;
+    space.stats.evaluated += 1;
+    let Some(h_ff) = ff.evaluate(init, Some(&mut pref_ff)) else {
+        space.stats.dead_ends += 1;
+        return space.finish(Outcome::Unsolvable, 0);
+    };
+    space.expand(task, current);
+    let h_lm = lm.evaluate(current, &space.state, &space.applicable, &mut pref_lm);
+    let mut h = [h_ff, h_lm];
+    space.stats.initial_h = Some(h_ff);
+    if space.out_of_time() {
+        return space.finish(Outcome::OutOfTime, used(&lists, &lm));
+    }
+
+    loop {
+        space.stats.expanded += 1;
+        let mut progress = false;
+        for (b, &v) in best.iter_mut().zip(&h) {
+            if v < *b {
+                *b = v;
+                progress = true;
+            }
+        }
+        if progress {
+            for p in PREFERRED {
+                priority[p] -= BOOST;
+            }
+        }
+        let g = space.nodes.g[current as usize];
+        for i in 0..space.applicable.len() {
+            let op = space.applicable[i];
+            if !space.admit_lazy(task, op, g, config.bound) {
+                continue;
+            }
+            seq += 1;
+            let preferred =
+                pref_ff.binary_search(&op).is_ok() || pref_lm.binary_search(&op).is_ok();
+            for (list, &hv) in [0, 2].iter().zip(&h) {
+                lists[*list].push(Reverse((hv, seq, current, op.0)));
+                if preferred {
+                    lists[list + 1].push(Reverse((hv, seq, current, op.0)));
+                }
+            }
+        }
+
+        // Fetch the next new state that is not a dead end.
+        loop {
+            if let Some(hit) = space.check(|| used(&lists, &lm)) {
+                let b = used(&lists, &lm);
+                return space.finish(limit_outcome(hit), b);
+            }
+            // The non-empty list with the lowest priority; ties go to the lower index.
+            let pick = (0..4).filter(|&l| !lists[l].is_empty()).min_by_key(|&l| (priority[l], l));
+            let Some(pick) = pick else {
+                let b = used(&lists, &lm);
+                let outcome = space.exhausted();
+                return space.finish(outcome, b);
+            };
+            priority[pick] += 1;
+            let Some(Reverse((_, _, parent, op))) = lists[pick].pop() else {
+                continue; // cannot happen: the list was not empty
+            };
+            let Some(id) = space.open_lazy(task, parent, op) else {
+                continue;
+            };
+            lm.push_child(parent, &space.buf);
+            if task.goal.holds_in(&space.buf) {
+                let b = used(&lists, &lm);
+                let outcome = space.solved(task, id);
+                return space.finish(outcome, b);
+            }
+            space.stats.evaluated += 1;
+            let evaluated = ff.evaluate(&space.buf, Some(&mut pref_ff));
+            if space.out_of_time() {
+                let b = used(&lists, &lm);
+                return space.finish(Outcome::OutOfTime, b);
+            }
+            let Some(h_ff) = evaluated else {
+                space.stats.dead_ends += 1;
+                continue;
+            };
+            space.expand(task, id);
+            let h_lm = lm.evaluate(id, &space.state, &space.applicable, &mut pref_lm);
+            current = id;
+            h = [h_ff, h_lm];
+            break;
+        }
+    }
+}
