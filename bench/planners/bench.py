@@ -107,8 +107,9 @@ def main():
           "parsing and (for Fast Downward) the Python translator.\n")
     print("| domain | n | coverage planner / lama-first / pyperplan | invalid plans | "
           "median s planner | median s lama-first | median s pyperplan | "
-          "median ratio lama/planner | median ratio pyperplan/planner | mean cost planner/lama |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+          "median ratio lama/planner | median ratio lama/planner where lama-first > 1 s (n) | "
+          "median ratio pyperplan/planner | mean cost planner/lama |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     domains = sorted({r["domain"] for r in results})
     all_rows = {"lama": [], "pyp": [], "cost": []}
     cov_total = {"planner": 0, "lama-first": 0, "pyperplan": 0}
@@ -124,6 +125,9 @@ def main():
         both_pyp = [r for r in rows if "pyperplan" in r and r["planner"]["solved"]
                     and r["pyperplan"]["solved"]]
         lama_ratio = [r["lama-first"]["time"] / r["planner"]["time"] for r in both_lama]
+        # Above 1 s, lama-first's Python start-up no longer dominates the ratio.
+        slow_ratio = [r["lama-first"]["time"] / r["planner"]["time"] for r in both_lama
+                      if r["lama-first"]["time"] > 1.0]
         pyp_ratio = [r["pyperplan"]["time"] / r["planner"]["time"] for r in both_pyp]
         cost_ratio = [r["planner"]["cost"] / r["lama-first"]["cost"] for r in both_lama
                       if r["lama-first"]["cost"]]
@@ -132,7 +136,8 @@ def main():
               f"{median([r['planner']['time'] for r in both_lama]):.3f} | "
               f"{median([r['lama-first']['time'] for r in both_lama]):.3f} | "
               f"{median([r['pyperplan']['time'] for r in both_pyp]):.3f} | "
-              f"{median(lama_ratio):.1f}x | {median(pyp_ratio):.1f}x | "
+              f"{median(lama_ratio):.1f}x | {median(slow_ratio):.1f}x ({len(slow_ratio)}) | "
+              f"{median(pyp_ratio):.1f}x | "
               f"{(statistics.mean(cost_ratio) if cost_ratio else float('nan')):.3f} |")
     print("\nPer instance (seconds; cost):\n")
     print("| domain | problem | planner | lama-first | pyperplan |")

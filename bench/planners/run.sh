@@ -14,7 +14,7 @@ TARGET=${CARGO_TARGET_DIR:-$ROOT/target}
 WORK=${BENCH_WORK:-$TARGET/bench-planners}
 TIME_LIMIT=${TIME_LIMIT:-60}
 SEED=${SEED:-2026}
-INSTANCES=${INSTANCES:-"blocksworld:30:5 gripper:30:5 logistics:25:5 transport:25:4 briefcase:16:4"}
+INSTANCES=${INSTANCES:-"blocksworld:30:5 gripper:30:5 logistics:50:5 transport:25:4 briefcase:16:4 visitall:20:4 elevators:24:4 childsnack:20:4"}
 VENV=$WORK/venv
 
 mkdir -p "$WORK"
