@@ -44,7 +44,7 @@ pub use heuristic::{HeuristicKind, evaluate as evaluate_heuristic, initial_landm
 pub use landmarks::{Landmark, LandmarkFact, Landmarks, landmarks};
 pub use limits::{DEFAULT_MEMORY_LIMIT_MB, Limits};
 pub use plan::{Outcome, Plan, PlanStep, SearchResult, SearchStats};
-pub use search::{SearchAlgorithm, SearchConfig, search, search_reporting};
+pub use search::{CostType, SearchAlgorithm, SearchConfig, search, search_reporting};
 pub use solve::{Solution, solve, solve_files, solve_files_reporting};
 pub use task::{
     ConditionalEffect, FactId, GroundAtom, Literals, OpId, Operator, State, StateMismatch,

@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 use std::time::Duration;
 
-use planner::{HeuristicKind, Limits, Outcome, SearchAlgorithm, SearchConfig};
+use planner::{CostType, HeuristicKind, Limits, Outcome, SearchAlgorithm, SearchConfig};
 
 use crate::exit::{CommandResult, Exit, Failure};
 
@@ -24,6 +24,17 @@ pub enum SearchFlag {
     Astar,
     /// Breadth-first search (shortest plan in steps).
     Bfs,
+}
+
+/// The cost type asked for with `--cost-type`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum CostTypeFlag {
+    /// One per action.
+    One,
+    /// Cost plus one.
+    Plusone,
+    /// The real costs.
+    Normal,
 }
 
 /// The heuristic asked for with `--heuristic`.
@@ -63,6 +74,10 @@ pub struct PlanArgs {
     /// better plan's cost and length on stderr; the best plan is the output.
     #[arg(long)]
     pub anytime: bool,
+    /// What the greedy searches' heuristics count per action under action costs: one (as
+    /// lama-first), plusone (cost + 1, as LAMA 2011's first search) or normal (real costs).
+    #[arg(long, value_enum, default_value_t = CostTypeFlag::One)]
+    pub cost_type: CostTypeFlag,
     /// Stop after this many seconds (grounding included) with exit code 23 (with a plan found,
     /// --anytime stops there and succeeds).
     #[arg(long, value_name = "SECONDS")]
@@ -171,6 +186,11 @@ impl Config {
             preferred_operators: heuristic == HeuristicKind::Ff,
             bound: args.bound,
             anytime: args.anytime,
+            cost_type: match args.cost_type {
+                CostTypeFlag::One => CostType::One,
+                CostTypeFlag::Plusone => CostType::PlusOne,
+                CostTypeFlag::Normal => CostType::Normal,
+            },
         };
         Ok(Self {
             problem: args.input,

@@ -47,13 +47,7 @@ impl LandmarkCount {
     ) -> Self {
         let rt = RelaxedTask::new(task);
         let graph = extract(task, &rt, task.initial_state().words(), out_of_time);
-        let action_cost = |a: u32| {
-            let c = rt.action_cost[a as usize];
-            match adjust {
-                CostAdjust::Real => c,
-                CostAdjust::PlusOne => c.saturating_add(1),
-            }
-        };
+        let action_cost = |a: u32| adjust.apply(rt.action_cost[a as usize]);
         let mut of_fact: Vec<Vec<u32>> = vec![Vec::new(); rt.num_rfacts];
         let mut cost = Vec::with_capacity(graph.len());
         for (l, facts) in graph.facts.iter().enumerate() {

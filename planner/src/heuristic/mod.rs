@@ -79,13 +79,30 @@ pub(crate) enum CostAdjust {
     Real,
     /// Real cost plus one, as LAMA does: zero-cost actions still count, and short plans win ties.
     PlusOne,
+    /// One per action, whatever its cost (lama-first's `cost_type=one`).
+    One,
 }
 
 impl CostAdjust {
-    /// What the greedy searches count, as LAMA does: real costs on unit-cost tasks (one per
-    /// action either way), cost plus one under action costs.
-    pub(crate) fn satisficing(task: &Task) -> Self {
-        if task.is_unit_cost() { CostAdjust::Real } else { CostAdjust::PlusOne }
+    /// The cost a heuristic counts for an action of cost `c`.
+    pub(crate) fn apply(self, c: u64) -> u64 {
+        match self {
+            CostAdjust::Real => c,
+            CostAdjust::PlusOne => c.saturating_add(1),
+            CostAdjust::One => 1,
+        }
+    }
+
+    /// What the greedy searches count under `cost_type`: on unit-cost tasks the real costs
+    /// whatever was asked (one per action either way).
+    pub(crate) fn satisficing(task: &Task, cost_type: crate::search::CostType) -> Self {
+        use crate::search::CostType;
+        match cost_type {
+            _ if task.is_unit_cost() => CostAdjust::Real,
+            CostType::Normal => CostAdjust::Real,
+            CostType::One => CostAdjust::One,
+            CostType::PlusOne => CostAdjust::PlusOne,
+        }
     }
 }
 
@@ -108,10 +125,7 @@ enum Imp {
 impl Evaluator {
     pub(crate) fn new(task: &Task, kind: HeuristicKind, adjust: CostAdjust) -> Self {
         let rt = RelaxedTask::new(task);
-        let costs: Vec<u64> = match adjust {
-            CostAdjust::Real => rt.action_cost.clone(),
-            CostAdjust::PlusOne => rt.action_cost.iter().map(|c| c.saturating_add(1)).collect(),
-        };
+        let costs: Vec<u64> = rt.action_cost.iter().map(|&c| adjust.apply(c)).collect();
         let imp = match kind {
             HeuristicKind::Ff => Imp::Ff(FfState::new(&rt)),
             HeuristicKind::Add => Imp::Explore(Exploration::new(&rt), Combine::Sum),

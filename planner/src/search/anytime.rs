@@ -8,7 +8,7 @@
 use std::time::Instant;
 
 use super::improve::eliminate_actions;
-use super::{SearchAlgorithm, SearchConfig, eager};
+use super::{CostType, SearchAlgorithm, SearchConfig, eager};
 use crate::heuristic::HeuristicKind;
 use crate::limits::Limits;
 use crate::plan::{Outcome, Plan, SearchResult};
@@ -38,6 +38,7 @@ pub(crate) fn improve(
             preferred_operators: false,
             bound: Some(best.cost),
             anytime: false,
+            cost_type: CostType::Normal,
         };
         let result = eager::run(task, &config, limits, start, true, weight);
         let s = &result.stats;

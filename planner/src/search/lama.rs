@@ -7,7 +7,8 @@
 //!
 //! Evaluation is deferred as in [`super::lazy`]: entries are (parent, operator) keyed by the
 //! parent's h; the successor is generated, its landmarks accepted and both heuristics evaluated
-//! when the entry is taken out. Under action costs the heuristics count cost + 1 per action.
+//! when the entry is taken out. Under action costs the heuristics count what
+//! [`super::SearchConfig::cost_type`] says: one per action by default, as lama-first does.
 
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
@@ -40,7 +41,7 @@ pub(crate) fn run(
     start: Instant,
 ) -> SearchResult {
     let mut space = Space::new(task, limits, start);
-    let adjust = CostAdjust::satisficing(task);
+    let adjust = CostAdjust::satisficing(task, config.cost_type);
     let init = task.initial_state().words();
     if task.goal.holds_in(init) {
         let outcome = space.solved(task, Space::ROOT);

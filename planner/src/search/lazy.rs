@@ -30,7 +30,7 @@ pub(crate) fn run(
     limits: &Limits,
     start: Instant,
 ) -> SearchResult {
-    let adjust = CostAdjust::satisficing(task);
+    let adjust = CostAdjust::satisficing(task, config.cost_type);
     let mut eval = Evaluator::new(task, config.heuristic, adjust);
     let use_pref = config.preferred_operators && eval.has_preferred();
     let mut space = Space::new(task, limits, start);

@@ -83,6 +83,33 @@ impl FromStr for SearchAlgorithm {
     }
 }
 
+/// What the greedy searches' heuristics count per action under action costs (Fast Downward's
+/// `cost_type`); the plan's cost, plan improvement and `anytime` always use the real costs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum CostType {
+    /// One per action, as lama-first does: a greedy search on distances finds a first plan
+    /// fastest (elevators and transport instances in `bench/planners` are solved 4-40 times
+    /// faster than with cost plus one), and improvement then lowers its cost.
+    #[default]
+    One,
+    /// Real cost plus one, as LAMA 2011's first search: zero-cost actions still count.
+    PlusOne,
+    /// The real costs.
+    Normal,
+}
+
+impl FromStr for CostType {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s.to_ascii_lowercase().as_str() {
+            "one" => Ok(CostType::One),
+            "plusone" | "plus-one" => Ok(CostType::PlusOne),
+            "normal" | "real" => Ok(CostType::Normal),
+            other => Err(format!("unknown cost type `{other}`: expected one, plusone or normal")),
+        }
+    }
+}
+
 /// What to search with.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct SearchConfig {
@@ -99,6 +126,9 @@ pub struct SearchConfig {
     /// [`SearchAlgorithm::Gbfs`]), keep looking for cheaper plans with restarting weighted A*
     /// (weights 5, 3, 2, 1, real costs) until a limit or a proof of optimality.
     pub anytime: bool,
+    /// What the greedy searches ([`SearchAlgorithm::Lama`], [`SearchAlgorithm::Gbfs`]) count
+    /// per action in their heuristics.
+    pub cost_type: CostType,
 }
 
 impl SearchConfig {
@@ -111,6 +141,7 @@ impl SearchConfig {
             preferred_operators: true,
             bound: None,
             anytime: false,
+            cost_type: CostType::One,
         }
     }
 
@@ -122,6 +153,7 @@ impl SearchConfig {
             preferred_operators: false,
             bound: None,
             anytime: false,
+            cost_type: CostType::One,
         }
     }
 
@@ -133,6 +165,7 @@ impl SearchConfig {
             preferred_operators: false,
             bound: None,
             anytime: false,
+            cost_type: CostType::One,
         }
     }
 }

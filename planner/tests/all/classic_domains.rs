@@ -59,6 +59,7 @@ fn optimal_searches_agree_on_small_problems() {
                     preferred_operators: false,
                     bound: None,
                     anytime: false,
+                    cost_type: planner::CostType::PlusOne,
                 };
                 let result = search(&task, &config, &Limits::default());
                 let plan = result.outcome.plan().expect("solved");

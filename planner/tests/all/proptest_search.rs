@@ -96,6 +96,7 @@ fn config(algorithm: SearchAlgorithm, heuristic: HeuristicKind) -> SearchConfig 
         preferred_operators: heuristic == HeuristicKind::Ff,
         bound: None,
         anytime: false,
+        cost_type: planner::CostType::PlusOne,
     }
 }
 
