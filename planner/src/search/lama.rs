@@ -1,7 +1,7 @@
 //! LAMA's first search (Richter & Westphal 2010): lazy greedy best-first search alternating
 //! between h_FF and the landmark-count heuristic h_LM, each with a regular open list and one of
-//! successors reached by preferred operators (the union of both heuristics' preferred
-//! operators). The four lists take turns by priority (each pick costs its list 1); whenever
+//! successors reached by that heuristic's preferred operators (h_LM's achieve a next landmark,
+//! and fall back to h_FF's when none does). The four lists take turns by priority (each pick costs its list 1); whenever
 //! either heuristic reaches a better value than ever before, both preferred lists gain
 //! [`BOOST`] picks. Ties are first in, first out; states already seen are not reopened.
 //!
@@ -101,12 +101,15 @@ pub(crate) fn run(
                 continue;
             }
             seq += 1;
+            // Each preferred list takes its own heuristic's preferred operators; the landmark
+            // one falls back to h_FF's when no operator achieves a next landmark.
+            let lm_preferred = if pref_lm.is_empty() { &pref_ff } else { &pref_lm };
             let preferred =
-                pref_ff.binary_search(&op).is_ok() || pref_lm.binary_search(&op).is_ok();
-            for (list, &hv) in [0, 2].iter().zip(&h) {
-                lists[*list].push(Reverse((hv, seq, current, op.0)));
-                if preferred {
-                    lists[list + 1].push(Reverse((hv, seq, current, op.0)));
+                [pref_ff.binary_search(&op).is_ok(), lm_preferred.binary_search(&op).is_ok()];
+            for (k, &hv) in h.iter().enumerate() {
+                lists[2 * k].push(Reverse((hv, seq, current, op.0)));
+                if preferred[k] {
+                    lists[2 * k + 1].push(Reverse((hv, seq, current, op.0)));
                 }
             }
         }
