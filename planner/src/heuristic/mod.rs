@@ -3,9 +3,10 @@
 //! h_FF and h_add guide the satisficing search.
 
 mod additive;
+pub(crate) mod landmark_count;
 mod lmcut;
 mod queue;
-mod relaxed;
+pub(crate) mod relaxed;
 
 use std::fmt;
 use std::str::FromStr;
@@ -78,6 +79,31 @@ pub(crate) enum CostAdjust {
     Real,
     /// Real cost plus one, as LAMA does: zero-cost actions still count, and short plans win ties.
     PlusOne,
+    /// One per action, whatever its cost (lama-first's `cost_type=one`).
+    One,
+}
+
+impl CostAdjust {
+    /// The cost a heuristic counts for an action of cost `c`.
+    pub(crate) fn apply(self, c: u64) -> u64 {
+        match self {
+            CostAdjust::Real => c,
+            CostAdjust::PlusOne => c.saturating_add(1),
+            CostAdjust::One => 1,
+        }
+    }
+
+    /// What the greedy searches count under `cost_type`: on unit-cost tasks the real costs
+    /// whatever was asked (one per action either way).
+    pub(crate) fn satisficing(task: &Task, cost_type: crate::search::CostType) -> Self {
+        use crate::search::CostType;
+        match cost_type {
+            _ if task.is_unit_cost() => CostAdjust::Real,
+            CostType::Normal => CostAdjust::Real,
+            CostType::One => CostAdjust::One,
+            CostType::PlusOne => CostAdjust::PlusOne,
+        }
+    }
 }
 
 /// A heuristic bound to a task, with its buffers.
@@ -99,10 +125,7 @@ enum Imp {
 impl Evaluator {
     pub(crate) fn new(task: &Task, kind: HeuristicKind, adjust: CostAdjust) -> Self {
         let rt = RelaxedTask::new(task);
-        let costs: Vec<u64> = match adjust {
-            CostAdjust::Real => rt.action_cost.clone(),
-            CostAdjust::PlusOne => rt.action_cost.iter().map(|c| c.saturating_add(1)).collect(),
-        };
+        let costs: Vec<u64> = rt.action_cost.iter().map(|&c| adjust.apply(c)).collect();
         let imp = match kind {
             HeuristicKind::Ff => Imp::Ff(FfState::new(&rt)),
             HeuristicKind::Add => Imp::Explore(Exploration::new(&rt), Combine::Sum),
@@ -111,6 +134,14 @@ impl Evaluator {
             HeuristicKind::Blind => Imp::Blind,
         };
         Self { rt, costs, kind: imp }
+    }
+
+    /// Lets a slow heuristic (LM-cut) cut one evaluation short at `deadline`, returning a
+    /// weaker but still admissible value: the caller checks the deadline right after and stops.
+    pub(crate) fn set_deadline(&mut self, deadline: Option<std::time::Instant>) {
+        if let Imp::LmCut(lm) = &mut self.kind {
+            lm.deadline = deadline;
+        }
     }
 
     /// Whether this heuristic computes preferred operators.
@@ -144,4 +175,14 @@ impl Evaluator {
 /// For tests and tools; the search keeps its evaluator and buffers instead.
 pub fn evaluate(task: &Task, kind: HeuristicKind, state: &crate::task::State) -> Option<u64> {
     Evaluator::new(task, kind, CostAdjust::Real).evaluate(state.words(), None)
+}
+
+/// The landmark-count heuristic's value in the initial state of `task`, with real costs: the
+/// summed cheapest achiever cost of the landmarks that do not hold initially (their number under
+/// unit costs). For tests and tools; the default search tracks landmarks along its paths.
+pub fn initial_landmark_count(task: &Task) -> u64 {
+    let mut lm = landmark_count::LandmarkCount::new(task, CostAdjust::Real, &mut || false);
+    let init = task.initial_state().words();
+    lm.push_root(init);
+    lm.evaluate(0, init, &[], &mut Vec::new())
 }
