@@ -24,6 +24,10 @@ pub struct Solution {
     pub result: SearchResult,
     /// Wall-clock time from the start of the call (of loading, for [`solve_files`]).
     pub time: Duration,
+    /// The memory bound the search ran under, bytes: the caller's bound less the grounded
+    /// task's estimated size, which stays in memory while the search runs (0 when grounding
+    /// stopped early).
+    pub search_memory_bytes: u64,
 }
 
 impl Solution {
@@ -35,7 +39,7 @@ impl Solution {
 
 /// Grounds `problem` over `domain` and searches it with `config`. `limits.timeout` covers both
 /// (the search gets what grounding leaves); `limits.memory_bytes` bounds grounding's tables and
-/// then the search's states and open lists. Running out of either is an outcome
+/// then the grounded task and the search's states and open lists together. Running out of either is an outcome
 /// ([`Outcome::OutOfTime`], [`Outcome::OutOfMemory`]), not an error; errors are ill-defined
 /// tasks only.
 ///
@@ -103,17 +107,29 @@ fn solve_since(
                     grounding,
                     result: stopped(hit),
                     time: start.elapsed(),
+                    search_memory_bytes: 0,
                 });
             }
         };
+    // The task stays in memory while the search runs: the search gets what it leaves of the
+    // bound (without this, task and search together overshot --memory-limit by up to 18%).
+    let left_for_search = limits.memory_bytes.saturating_sub(crate::ground::task_bytes(&task));
+    let search_limits = Limits { memory_bytes: left_for_search, ..limits.clone() };
     let result = match limits.timeout.map(|t| t.checked_sub(start.elapsed())) {
-        None => search_reporting(&task, config, limits, report),
+        _ if left_for_search == 0 => stopped(LimitHit::Memory),
+        None => search_reporting(&task, config, &search_limits, report),
         Some(Some(left)) if !left.is_zero() => {
-            search_reporting(&task, config, &limits.with_timeout(left), report)
+            search_reporting(&task, config, &search_limits.with_timeout(left), report)
         }
         Some(_) => stopped(LimitHit::Time),
     };
-    Ok(Solution { task: Some(task), grounding, result, time: start.elapsed() })
+    Ok(Solution {
+        task: Some(task),
+        grounding,
+        result,
+        time: start.elapsed(),
+        search_memory_bytes: left_for_search,
+    })
 }
 
 /// The result of a search that never ran because a bound was passed before it.

@@ -44,6 +44,14 @@ fn operator_bytes(op: &Operator) -> u64 {
     2 * one as u64 + 8
 }
 
+/// Estimated bytes the grounded task keeps once grounding is done: each operator and fact once
+/// (grounding's estimates count a second copy for its duplicate set and index).
+pub(crate) fn task_bytes(task: &Task) -> u64 {
+    let operators: u64 = task.operators().iter().map(operator_bytes).sum();
+    let facts: u64 = task.atoms().iter().map(fact_bytes).sum();
+    (operators + facts) / 2
+}
+
 /// Estimated bytes of a fact: its atom in the task's list and index, and its key in `fact_of`.
 fn fact_bytes(atom: &GroundAtom) -> u64 {
     let strings: usize =

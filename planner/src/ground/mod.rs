@@ -27,6 +27,7 @@ use crate::error::Error;
 use crate::limits::{LimitChecker, LimitHit, Limits};
 use crate::task::{GroundAtom, Task};
 
+pub(crate) use instantiate::task_bytes;
 use reachability::Reachability;
 use symbols::Symbols;
 

@@ -50,3 +50,21 @@ fn within_its_bounds_solve_grounds_and_searches() {
     assert_eq!(solution.grounding.operators, 64);
     assert_eq!(solution.result.outcome.plan().map(|plan| plan.cost), Some(1));
 }
+
+#[test]
+fn the_grounded_task_counts_against_the_searchs_memory_bound() {
+    // The task stays in memory while the search runs, so the search gets the bound less the
+    // task's size (without this, a process overshot --memory-limit by up to 41%). A bigger task
+    // leaves the search less.
+    let limits = Limits::new().with_memory_mb(100);
+    let left = |n| {
+        let (d, p) = cube(n);
+        let solution = solve(&d, &p, &SearchConfig::satisficing(), &limits).expect("well-defined");
+        assert!(!solution.stopped_in_grounding());
+        solution.search_memory_bytes
+    };
+    let (small, large) = (left(4), left(30));
+    assert!(large < small && small < limits.memory_bytes, "{large} < {small} < bound");
+    // 27,000 operators, each over 100 bytes of the task.
+    assert!(limits.memory_bytes - large > 27_000 * 100, "{large}");
+}
