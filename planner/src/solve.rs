@@ -114,7 +114,7 @@ fn solve_since(
     // The task stays in memory while the search runs: the search gets what it leaves of the
     // bound (without this, task and search together overshot --memory-limit by up to 18%).
     let left_for_search = limits.memory_bytes.saturating_sub(crate::ground::task_bytes(&task));
-    let search_limits = Limits { memory_bytes: left_for_search, ..limits.clone() };
+    let search_limits = Limits { memory_bytes: left_for_search, ..*limits };
     let result = match limits.timeout.map(|t| t.checked_sub(start.elapsed())) {
         _ if left_for_search == 0 => stopped(LimitHit::Memory),
         None => search_reporting(&task, config, &search_limits, report),
