@@ -72,3 +72,23 @@ fn the_papers_execution_runs_the_kitchen_inferring_less_often() {
         .assert()
         .code(2);
 }
+
+#[test]
+fn an_experiment_whose_runs_miss_the_goal_exits_1_with_its_table() {
+    // The pan is carried off the table in every run: the croissant can never be heated.
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let schedule = dir.path().join("pan_away.yaml");
+    std::fs::write(
+        &schedule,
+        "perturbations:\n  - when: { at: 1.0 }\n    do: { move: { object: pan, at: [-5, 3] } }\n",
+    )
+    .expect("write");
+    let out = planner()
+        .args(["experiment", "heat-croissant", "--runs", "2", "--perturb"])
+        .arg(&schedule)
+        .output()
+        .expect("run");
+    assert_eq!(out.status.code(), Some(1), "{}", String::from_utf8_lossy(&out.stderr));
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains("full task: 0/2"), "{stdout}");
+}
