@@ -36,10 +36,7 @@ impl DomainFiles {
         let folder = problem.parent().map(Path::to_path_buf).unwrap_or_default();
         let domain = match domain {
             Some(d) => d.to_path_buf(),
-            None => planner::domain_candidates(problem)
-                .into_iter()
-                .find(|p| p.is_file())
-                .unwrap_or_else(|| problem.to_path_buf()),
+            None => planner::locate_domain(problem).unwrap_or_else(|| problem.to_path_buf()),
         };
         let dir = domain.parent().map(Path::to_path_buf).unwrap_or_else(|| folder.clone());
         // Scenes are known by name, never guessed from their text: the problem's own

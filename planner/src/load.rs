@@ -110,6 +110,12 @@ pub fn domain_candidates(problem_path: &Path) -> Vec<PathBuf> {
     out
 }
 
+/// The domain file a problem without its own domain uses: the first of [`domain_candidates`]
+/// that exists.
+pub fn locate_domain(problem_path: &Path) -> Option<PathBuf> {
+    domain_candidates(problem_path).into_iter().find(|p| p.is_file())
+}
+
 /// Loads a problem and its domain, and checks both.
 ///
 /// The domain is `domain_path` when given; else the domain in the problem's own file, if it
@@ -140,15 +146,13 @@ pub fn load(problem_path: &Path, domain_path: Option<&Path>) -> Result<(Domain, 
     let (domain, domain_source) = match (domain_path, document.domain) {
         (Some(path), _) => domain_from(path)?,
         (None, Some(domain)) => (domain, problem_source.clone()),
-        (None, None) => {
-            let tried = domain_candidates(problem_path);
-            match tried.iter().find(|p| p.is_file()) {
-                Some(path) => domain_from(path)?,
-                None => {
-                    return Err(Error::DomainNotFound { problem: problem_path.to_owned(), tried });
-                }
+        (None, None) => match locate_domain(problem_path) {
+            Some(path) => domain_from(&path)?,
+            None => {
+                let tried = domain_candidates(problem_path);
+                return Err(Error::DomainNotFound { problem: problem_path.to_owned(), tried });
             }
-        }
+        },
     };
     check_domain(&domain, &domain_source)?;
     check_problem(&domain, &problem, &problem_source)?;

@@ -234,6 +234,13 @@ pub fn run(args: PlanArgs) -> CommandResult {
         }
         crate::output::refuse_overwriting(output, &inputs)?;
     }
+    // Said without -v: a stale twin means the plan is for what the user did not edit.
+    let domain = config.domain.clone().or_else(|| planner::locate_domain(&config.problem));
+    for file in std::iter::once(&config.problem).chain(domain.as_ref()) {
+        if let Some(stale) = planner::stale_twin(file) {
+            tracing::warn!("{stale}");
+        }
+    }
     let started = std::time::Instant::now();
     let anytime = config.search.anytime;
     let mut report = |plan: &planner::Plan| {

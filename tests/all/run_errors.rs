@@ -115,4 +115,9 @@ fn a_stale_yaml_domain_beside_an_edited_pddl_one_is_reported() {
         stderr.contains("domain.yaml is older than") && stderr.contains("domain.pddl"),
         "{stderr}"
     );
+    // planner plan says the same.
+    let planned =
+        Command::cargo_bin("planner").unwrap().arg("plan").arg(&problem).assert().success();
+    let stderr = String::from_utf8_lossy(&planned.get_output().stderr).to_string();
+    assert!(stderr.contains("domain.yaml is older than"), "{stderr}");
 }
