@@ -56,6 +56,8 @@ pub(crate) struct InferInput<'a> {
     pub time_step: f64,
     /// Whether the rim guard may replace the movement.
     pub rim_guard: bool,
+    /// Whether the skill may answer from neighbouring configurations.
+    pub neighbour_fallback: bool,
 }
 
 /// The skill's next movement for the observed world; `states` is a reused buffer.
@@ -73,7 +75,7 @@ pub(crate) fn infer(
         openness: snapshot.openness,
         states: std::mem::take(states),
     };
-    let answer = skill.next_movement(&observation, input.effect);
+    let answer = skill.next_movement_with(&observation, input.effect, input.neighbour_fallback);
     *states = observation.states;
     let movement = answer?;
     let max_step = input.limits.speed_limit * input.time_step;
@@ -196,6 +198,7 @@ impl<R: Robot> ActionCycle<'_, R> {
             snapshot,
             limits: &self.limits,
             rim_guard: true,
+            neighbour_fallback: true,
             time_step: self.robot.period(),
         };
         let inferred = infer(self.skill, self.binding, &input, &mut self.states)?;

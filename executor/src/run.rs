@@ -58,6 +58,9 @@ pub struct RunConfig {
     pub max_time: f64,
     /// How inferred movements are executed.
     pub execution: Execution,
+    /// Whether a skill may answer from neighbouring configurations when the observed one has
+    /// no data ([`skills::Skill::next_movement_with`]); off for the ablation.
+    pub neighbour_fallback: bool,
 }
 
 /// How the loop executes the skill's inferred movements (issue 11's ablation).
@@ -91,6 +94,7 @@ impl Default for RunConfig {
             forced_plan: None,
             max_time: 600.0,
             execution: Execution::PerCycle,
+            neighbour_fallback: true,
         }
     }
 }
@@ -729,6 +733,7 @@ impl Run<'_> {
                         limits: &self.limits,
                         time_step: self.robot.period(),
                         rim_guard: self.config.execution.rim_guard(),
+                        neighbour_fallback: self.config.neighbour_fallback,
                     };
                     match crate::cycle::infer(skill, binding, &input, &mut self.states) {
                         Err(stall) => {

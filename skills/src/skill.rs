@@ -349,6 +349,18 @@ impl Skill {
         observation: &Observation,
         effect: &str,
     ) -> Result<Movement, Stall> {
+        self.next_movement_with(observation, effect, true)
+    }
+
+    /// [`Skill::next_movement`], with the neighbour fallback on or off: off, a configuration
+    /// the demonstrations never visited answers nothing from its neighbours, and the lookup goes
+    /// on to the other network, then stalls (the ablation of issue 11).
+    pub fn next_movement_with(
+        &self,
+        observation: &Observation,
+        effect: &str,
+        neighbour_fallback: bool,
+    ) -> Result<Movement, Stall> {
         let Some(effect_index) = self.effects.iter().position(|e| e == effect) else {
             return Err(Stall::UnknownEffect { effect: effect.to_owned() });
         };
@@ -375,9 +387,10 @@ impl Skill {
             if delta.norm() < self.config.fine_within { &self.fine } else { &self.coarse };
         let secondary = if primary.kind == NetworkKind::Fine { &self.coarse } else { &self.fine };
         let n = FIRST_STATE + self.config.states.len();
-        let found = self
-            .infer(primary, &delta, &mut assignment, n, false)
-            .or_else(|| self.infer(secondary, &delta, &mut assignment, n, true));
+        let found =
+            self.infer(primary, &delta, &mut assignment, n, false, neighbour_fallback).or_else(
+                || self.infer(secondary, &delta, &mut assignment, n, true, neighbour_fallback),
+            );
         if let Some(mut m) = found {
             if self.config.clamp_to_end {
                 let remaining = (self.ends[effect_index] - delta).norm();
@@ -400,6 +413,7 @@ impl Skill {
         assignment: &mut [u16; 16],
         n: usize,
         switched: bool,
+        neighbour_fallback: bool,
     ) -> Option<Movement> {
         let relation = network.relation(delta);
         assignment[1..4].copy_from_slice(&relation);
@@ -408,6 +422,7 @@ impl Skill {
         for (child, value) in values.iter_mut().enumerate() {
             match network.lookup(child, &assignment[..n]) {
                 Lookup::Exact(v) => *value = v,
+                Lookup::Pooled(..) if !neighbour_fallback => return None,
                 Lookup::Pooled(v, r) => {
                     *value = v;
                     fallback = Some(fallback.map_or(r, |f| f.max(r)));

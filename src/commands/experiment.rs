@@ -35,6 +35,10 @@ pub struct ExperimentArgs {
     /// How the skills' movements are executed (issue 11's ablation).
     #[arg(long, value_enum, default_value_t = crate::commands::run::ExecutionFlag::PerCycle)]
     pub execution: crate::commands::run::ExecutionFlag,
+    /// Skills answer only from configurations the demonstrations visited, never from their
+    /// neighbours (issue 11's ablation).
+    #[arg(long)]
+    pub no_fallback: bool,
     /// Replans allowed per run.
     #[arg(long, default_value_t = 5, value_name = "K")]
     pub max_replans: usize,
@@ -74,6 +78,7 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
             perturbations: perturbation.unwrap_or_else(|| args.perturb.source()),
             max_replans: args.max_replans,
             execution: args.execution.into(),
+            neighbour_fallback: !args.no_fallback,
             ..RunConfig::default()
         };
         let stop = crate::signals::stop_flag();

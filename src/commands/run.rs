@@ -48,6 +48,10 @@ pub struct RunArgs {
     /// How the skills' movements are executed (issue 11's ablation).
     #[arg(long, value_enum, default_value_t = ExecutionFlag::PerCycle)]
     pub execution: ExecutionFlag,
+    /// Skills answer only from configurations the demonstrations visited, never from their
+    /// neighbours (issue 11's ablation).
+    #[arg(long)]
+    pub no_fallback: bool,
 }
 
 /// `--execution`, shared by `planner run` and `planner experiment`.
@@ -121,6 +125,7 @@ pub fn run(args: RunArgs) -> CommandResult {
         forced_plan: args.force_plan.as_deref().map(read_plan).transpose()?,
         max_time: args.max_time,
         execution: args.execution.into(),
+        neighbour_fallback: !args.no_fallback,
     };
     let executor = Executor::load(&args.input, args.domain.as_deref())?;
     let files = executor.files();

@@ -92,3 +92,17 @@ fn an_experiment_whose_runs_miss_the_goal_exits_1_with_its_table() {
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(stdout.contains("full task: 0/2"), "{stdout}");
 }
+
+#[test]
+fn without_the_neighbour_fallback_a_skill_stalls_where_no_demonstration_was() {
+    // The ablation switch: the press from a random start lies outside what the demonstrations
+    // visited, so the skill infers nothing there and the run ends without its goal.
+    let out = planner()
+        .args(["run", "domains/kitchen/heat_croissant.pddl", "--no-fallback", "--json"])
+        .output()
+        .expect("run");
+    assert_eq!(out.status.code(), Some(1), "{}", String::from_utf8_lossy(&out.stderr));
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    let reason = report["end_reason"].as_str().expect("end_reason");
+    assert!(reason.contains("inferred no movement"), "{reason}");
+}
