@@ -260,18 +260,12 @@ impl Experiment {
             Self::KitchenLayouts { count } => (1..=*count)
                 .map(|seed| {
                     let layout = sim::KitchenLayout::random(seed);
-                    let name = layout.name();
-                    let problem = scratch.join(format!("{name}.pddl"));
-                    let scene = scratch.join(format!("{name}.scene.yaml"));
-                    for (path, text) in
-                        [(&problem, layout.problem_pddl()), (&scene, layout.scene_yaml())]
-                    {
-                        std::fs::write(path, text)
-                            .map_err(|source| Error::Write { path: path.clone(), source })?;
-                    }
+                    let problem = layout
+                        .write_to(scratch)
+                        .map_err(|(path, source)| Error::Write { path, source })?;
                     Ok(ExperimentProblem {
                         domain: Some(domains.join("kitchen/domain.pddl")),
-                        ..plain(name, problem)
+                        ..plain(layout.name(), problem)
                     })
                 })
                 .collect::<Result<_>>()?,

@@ -657,6 +657,11 @@ impl Run<'_> {
         // Execution::Paper: what is left of the movement being executed, and its openness.
         let mut unexecuted: Option<(Vector3<f64>, f64)> = None;
         let max_step = self.limits.speed_limit * self.robot.period();
+        // One cycle's part of a movement, and what is left of it.
+        let split = |d: Vector3<f64>| {
+            let now = clip_displacement(d, max_step);
+            (now, d - now)
+        };
         loop {
             if changed {
                 if effects.hold_in(&self.facts) {
@@ -704,17 +709,16 @@ impl Run<'_> {
                 gripper_target = None;
             }
             let rest_of_movement = unexecuted.filter(|(d, _)| d.norm() > 1e-9);
-            let (command, record) = match (&skill_parts, gripper_target) {
-                (Some(_), Some(target)) => ((Vector3::zeros(), target), None),
-                (None, _) => ((Vector3::zeros(), snapshot.openness), None),
+            let (command, record) = match (&skill_parts, gripper_target, rest_of_movement) {
+                (Some(_), Some(target), _) => ((Vector3::zeros(), target), None),
+                (None, _, _) => ((Vector3::zeros(), snapshot.openness), None),
                 // The paper's execution: the inferred movement goes on until it is done.
-                (Some(_), None) if rest_of_movement.is_some() => {
-                    let (remaining, openness) = rest_of_movement.unwrap_or_default();
-                    let now_step = clip_displacement(remaining, max_step);
-                    unexecuted = Some((remaining - now_step, openness));
-                    ((now_step, openness), None)
+                (Some(_), None, Some((remaining, openness))) => {
+                    let (now, rest) = split(remaining);
+                    unexecuted = Some((rest, openness));
+                    ((now, openness), None)
                 }
-                (Some((skill, reference, effect)), None) => {
+                (Some((skill, reference, effect)), None, None) => {
                     let Some(reference_pos) = snapshot.object(reference).map(|o| o.position) else {
                         let why = format!("the reference object `{reference}` is not observed");
                         return (
@@ -784,9 +788,9 @@ impl Run<'_> {
                             };
                             let mut displacement = inferred.displacement;
                             if self.config.execution == Execution::Paper {
-                                let now_step = clip_displacement(displacement, max_step);
-                                unexecuted = Some((displacement - now_step, m.openness));
-                                displacement = now_step;
+                                let (now, rest) = split(displacement);
+                                unexecuted = Some((rest, m.openness));
+                                displacement = now;
                             }
                             ((displacement, m.openness), Some(record))
                         }

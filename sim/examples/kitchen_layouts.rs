@@ -24,18 +24,13 @@ fn main() -> ExitCode {
     let folder = PathBuf::from(folder);
     for seed in first_seed..first_seed + count {
         let layout = sim::KitchenLayout::random(seed);
-        let name = layout.name();
-        let written =
-            std::fs::write(folder.join(format!("{name}.scene.yaml")), layout.scene_yaml())
-                .and_then(|()| {
-                    std::fs::write(folder.join(format!("{name}.pddl")), layout.problem_pddl())
-                });
-        if let Err(e) = written {
-            eprintln!("{}: {e}", folder.display());
+        if let Err((path, e)) = layout.write_to(&folder) {
+            eprintln!("{}: {e}", path.display());
             return ExitCode::from(31);
         }
         println!(
-            "{name}: dish on stove{}, pan on stove{}, button at [{:.2}, {:.2}], row x {:.2}{}",
+            "{}: dish on stove{}, pan on stove{}, button at [{:.2}, {:.2}], row x {:.2}{}",
+            layout.name(),
             layout.dish_stove,
             layout.pan_stove,
             layout.button_position()[0],

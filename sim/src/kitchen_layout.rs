@@ -151,6 +151,23 @@ impl KitchenLayout {
         out
     }
 
+    /// Writes the problem and its scene into `folder` as `<name>.pddl` and `<name>.scene.yaml`,
+    /// the names `planner run` pairs them by; returns the problem's path.
+    ///
+    /// # Errors
+    /// The file and the operating system's error, when one cannot be written.
+    pub fn write_to(
+        &self,
+        folder: &std::path::Path,
+    ) -> Result<std::path::PathBuf, (std::path::PathBuf, std::io::Error)> {
+        let problem = folder.join(format!("{}.pddl", self.name()));
+        let scene = folder.join(format!("{}.scene.yaml", self.name()));
+        for (path, text) in [(&problem, self.problem_pddl()), (&scene, self.scene_yaml())] {
+            std::fs::write(path, text).map_err(|e| (path.clone(), e))?;
+        }
+        Ok(problem)
+    }
+
     /// The paper's experiment 3 in this kitchen, for `domains/kitchen/domain.pddl`: heat the
     /// croissant in the pan, bring it back to the dish, switch the stove off.
     pub fn problem_pddl(&self) -> String {

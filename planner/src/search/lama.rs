@@ -14,6 +14,7 @@ use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 use std::time::Instant;
 
+use super::lazy::{BOOST, Entry};
 use super::space::Space;
 use super::{SearchConfig, limit_outcome};
 use crate::heuristic::landmark_count::LandmarkCount;
@@ -21,12 +22,6 @@ use crate::heuristic::{CostAdjust, Evaluator, HeuristicKind};
 use crate::limits::Limits;
 use crate::plan::{Outcome, SearchResult};
 use crate::task::{OpId, Task};
-
-/// How many picks a new best h gives the preferred lists (LAMA's and Fast Downward's value).
-const BOOST: i64 = 1000;
-
-/// (h of the parent, insertion order, parent id, operator).
-type Entry = Reverse<(u64, u64, u32, u32)>;
 
 /// The open lists: h_FF all, h_FF preferred, h_LM all, h_LM preferred.
 type Lists = [BinaryHeap<Entry>; 4];

@@ -18,11 +18,13 @@ use crate::limits::Limits;
 use crate::plan::{Outcome, SearchResult};
 use crate::task::{OpId, Task};
 
-/// How much a new best h favours the preferred open list (Fast Downward's default).
-const BOOST: i64 = 1000;
+/// How many picks a new best h gives the preferred open lists (Fast Downward's and LAMA's
+/// value); also [`super::lama`]'s.
+pub(super) const BOOST: i64 = 1000;
 
-/// (h of the parent, insertion order, parent id, operator).
-type Entry = Reverse<(u64, u64, u32, u32)>;
+/// A lazy open-list entry: (h of the parent, insertion order, parent id, operator); also
+/// [`super::lama`]'s.
+pub(super) type Entry = Reverse<(u64, u64, u32, u32)>;
 
 pub(crate) fn run(
     task: &Task,
