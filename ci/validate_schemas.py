@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Validates the shipped YAML files against the JSON Schemas in docs/schema/ with the Python
 `jsonschema` and `ruamel.yaml` packages, written independently of the Rust loaders: every shipped
-scene, skills.yaml and perception.yaml (and the tutorial's) must validate, and a copy with an unknown key or a wrong type must not.
+scene, skills.yaml, perception.yaml and teaching file (and the tutorial's) must validate, and a copy with an unknown key or a wrong type must not.
 
 Usage: validate_schemas.py   (from the repository root)
 """
@@ -23,6 +23,8 @@ def schema(kind):
 
 def files(kind):
     domains = ROOT / "domains"
+    if kind == "teach":
+        return sorted(domains.glob("*/demos/*/teach.yaml"))
     tutorial = ROOT / "docs" / "tutorial" / "cup" / f"{kind}.yaml"
     own_scenes = sorted(domains.glob("*/*.scene.yaml")) if kind == "scene" else []
     return sorted(domains.glob(f"*/{kind}.yaml")) + own_scenes + [tutorial]
@@ -35,7 +37,7 @@ YAML_1_2 = YAML(typ="safe", pure=True)
 def main():
     failures = []
     checked = 0
-    for kind in ["scene", "skills", "perception"]:
+    for kind in ["scene", "skills", "perception", "teach"]:
         validator = jsonschema.Draft202012Validator(schema(kind))
         for path in files(kind):
             document = YAML_1_2.load(path.read_text(encoding="utf-8"))
@@ -49,6 +51,8 @@ def main():
                 wrong["time_step"] = "fast"
             elif kind == "skills":
                 wrong["actions"] = ["not", "a", "mapping"]
+            elif kind == "teach":
+                wrong["moves"] = [{"to": [0, 0, "high"]}]
             else:
                 wrong["predicates"] = {"in": {"rule": "no-such-rule"}}
             for name, bad in [("an unknown key", unknown), ("a wrong type", wrong)]:

@@ -9,7 +9,7 @@ demo() { cargo run --quiet --release -- demo "$@"; }
 # Kitchen (experiments 2 and 3): press the button, grasp from the dish and the pan, release into
 # the pan and the dish; the release also in the kitchen mirrored left to right, so that it has
 # carried food in both directions (kitchens with the pan left of the dish, issue 11).
-demo press --scene domains/kitchen/scene.yaml -n 4 --seed 1 -o domains/kitchen/demos/press
+demo press --domain domains/kitchen -n 4 --seed 1
 demo grasp --scene domains/kitchen/scene.yaml -n 4 --seed 2 -o domains/kitchen/demos/grasp
 demo release --scene domains/kitchen/scene.yaml -n 4 --seed 3 -o domains/kitchen/demos/release
 demo release --scene domains/kitchen/mirrored.scene.yaml -n 4 --seed 3 --first-index 4 -o domains/kitchen/demos/release

@@ -55,8 +55,10 @@ mod world;
 
 pub use command::Command;
 pub use demonstrator::{
-    DEMO_SKILLS, DemoSkill, Direction, MAX_DEMONSTRATIONS, Recording, TARGET, Vessel,
-    demo_file_name, demonstrate, demonstrate_from,
+    Amount, DEMO_SKILLS, DemoSkill, Direction, Expect, GripperName, GripperSpec,
+    MAX_DEMONSTRATIONS, Person, PointFrame, Put, Recording, RestsOn, SetupStep, StartName,
+    StartSpec, Switch, TARGET, TaughtMove, TeachFile, Teaching, Variant, Vessel, demo_file_name,
+    demonstrate, demonstrate_from, demonstrate_taught, teach_schema,
 };
 pub use end_effector::{EndEffector, OPEN_THRESHOLD};
 pub use error::Error;

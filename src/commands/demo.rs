@@ -1,6 +1,8 @@
-//! `planner demo SKILL --scene FILE [-n K] [--seed S] [--first-index N] -o DIR`: record K
-//! demonstrations of a skill with the scripted teacher in a simulated scene, as MCAP files
-//! `DIR/<skill>-<i>.mcap`, i from N.
+//! `planner demo SKILL --scene FILE [-n K] [--seed S] [--first-index N] [--teach FILE] -o DIR`:
+//! record K demonstrations of a skill with the scripted teacher in a simulated scene, as MCAP
+//! files `DIR/<skill>-<i>.mcap`, i from N. A skill with a teaching file (`--teach FILE`, or
+//! `DIR/demos/SKILL/teach.yaml` with `--domain DIR`) is performed as that file says; the
+//! shipped skills without one have their scripts built in.
 
 use std::path::PathBuf;
 
@@ -8,10 +10,14 @@ use crate::exit::{CommandResult, Exit, Failure};
 
 #[derive(Debug, clap::Args)]
 pub struct DemoArgs {
-    /// The skill to demonstrate: press, grasp, grasp-from-dish, grasp-from-pan, release,
-    /// release-into-pan, release-into-dish, push-{left,right,far,close},
-    /// set-{left,right,front,back}.
+    /// The skill to demonstrate: any skill with a teaching file, or a built-in one: press,
+    /// grasp, grasp-from-dish, grasp-from-pan, release, release-into-pan, release-into-dish,
+    /// push-{left,right,far,close}, set-{left,right,front,back}.
     pub skill: String,
+    /// The skill's teaching file (default: DIR/demos/SKILL/teach.yaml with --domain DIR, when
+    /// it exists).
+    #[arg(long, value_name = "FILE")]
+    pub teach: Option<PathBuf>,
     /// The scene file (YAML), e.g. domains/kitchen/scene.yaml. Default: scene.yaml in --domain.
     #[arg(long, value_name = "FILE")]
     pub scene: Option<PathBuf>,
@@ -33,10 +39,20 @@ pub struct DemoArgs {
     pub output: Option<PathBuf>,
 }
 
+/// How the teacher knows the skill.
+#[derive(Debug)]
+enum Source {
+    /// A script built into `sim`.
+    BuiltIn(sim::DemoSkill),
+    /// A teaching file.
+    Taught(PathBuf),
+}
+
 /// The flags, validated.
 #[derive(Debug)]
 struct DemoConfig {
-    skill: sim::DemoSkill,
+    skill: String,
+    source: Source,
     scene: PathBuf,
     count: usize,
     first_index: usize,
@@ -46,7 +62,25 @@ struct DemoConfig {
 
 impl DemoArgs {
     fn validate(self) -> Result<DemoConfig, Failure> {
-        let skill = sim::DemoSkill::parse(&self.skill).map_err(Failure::config)?;
+        let found =
+            self.domain.as_ref().map(|d| d.join("demos").join(&self.skill).join("teach.yaml"));
+        let source = match (self.teach, found) {
+            (Some(file), _) => Source::Taught(file),
+            (None, Some(file)) if file.is_file() => Source::Taught(file),
+            (None, found) => match sim::DemoSkill::parse(&self.skill) {
+                Ok(skill) => Source::BuiltIn(skill),
+                Err(e) => {
+                    let hint = found.map_or_else(
+                        || "give its teaching file with --teach FILE".to_owned(),
+                        |f| format!("write its teaching file {} or give --teach FILE", f.display()),
+                    );
+                    return Err(Failure::config_error(
+                        format!("`{}` has no teaching file: {hint}", self.skill),
+                        e,
+                    ));
+                }
+            },
+        };
         let scene = match (self.scene, &self.domain) {
             (Some(scene), _) => scene,
             (None, Some(domain)) => domain.join("scene.yaml"),
@@ -56,11 +90,12 @@ impl DemoArgs {
         };
         let output = match (self.output, &self.domain) {
             (Some(output), _) => output,
-            (None, Some(domain)) => domain.join("demos").join(skill.name()),
+            (None, Some(domain)) => domain.join("demos").join(&self.skill),
             (None, None) => return Err(Failure::config("give the output folder with -o DIR")),
         };
         Ok(DemoConfig {
-            skill,
+            skill: self.skill,
+            source,
             scene,
             count: self.count,
             first_index: self.first_index,
@@ -77,23 +112,33 @@ pub fn run(args: DemoArgs) -> CommandResult {
         sim::Error::Io { .. } => Failure::config_error("--scene cannot be read", e),
         other => Failure::from(other),
     })?;
-    let recordings =
-        sim::demonstrate_from(&scene, config.skill, config.first_index, config.count, config.seed)
-            .map_err(|e| match e {
-                // The skill needs objects the scene lacks: the flags do not fit together.
-                sim::Error::Demonstrator { .. } => {
-                    Failure::config_error("the skill and --scene do not fit together", e)
-                }
-                sim::Error::OutOfRange { .. } => {
-                    Failure::config_error("-n or --first-index is out of range", e)
-                }
-                other => Failure::new(Exit::Internal, miette::Report::from_err(other)),
-            })?;
+    let (first, count, seed) = (config.first_index, config.count, config.seed);
+    let recordings = match &config.source {
+        Source::BuiltIn(skill) => {
+            sim::demonstrate_from(&scene, *skill, first, count, seed).map_err(demo_failure)?
+        }
+        Source::Taught(file) => {
+            let teaching = sim::Teaching::from_yaml_file(file, &config.skill, &scene).map_err(
+                |e| match e {
+                    sim::Error::Io { .. } => Failure::config_error("--teach cannot be read", e),
+                    other => Failure::from(other),
+                },
+            )?;
+            sim::demonstrate_taught(&scene, &teaching, first, count, seed).map_err(|e| match e {
+                // The teaching file's moves do not do what it expects: the file is wrong.
+                sim::Error::DemonstrationFailed { .. } => Failure::input(
+                    miette::Report::from_err(e)
+                        .wrap_err(format!("{}: the moves do not achieve `expect`", file.display())),
+                ),
+                other => demo_failure(other),
+            })?
+        }
+    };
     // An output that cannot be written exits 31, as in every command.
     std::fs::create_dir_all(&config.output)
         .map_err(|source| executor::Error::Write { path: config.output.clone(), source })?;
     for (index, recording) in (config.first_index..).zip(&recordings) {
-        let path = config.output.join(sim::demo_file_name(config.skill, index));
+        let path = config.output.join(sim::demo_file_name(&config.skill, index));
         let demo = &recording.demonstration;
         demo.write_mcap(&path)?;
         crate::output::println(format_args!(
@@ -105,4 +150,18 @@ pub fn run(args: DemoArgs) -> CommandResult {
         ))?;
     }
     Ok(Exit::Success)
+}
+
+/// A demonstrator error that is not the teaching file's: flags that do not fit, or a bug.
+fn demo_failure(e: sim::Error) -> Failure {
+    match e {
+        // The skill needs objects the scene lacks: the flags do not fit together.
+        sim::Error::Demonstrator { .. } => {
+            Failure::config_error("the skill and --scene do not fit together", e)
+        }
+        sim::Error::OutOfRange { .. } => {
+            Failure::config_error("-n or --first-index is out of range", e)
+        }
+        other => Failure::new(Exit::Internal, miette::Report::from_err(other)),
+    }
 }

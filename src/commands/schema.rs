@@ -22,6 +22,8 @@ pub enum SchemaKind {
     Perception,
     /// A perturbation schedule (`planner run --perturb FILE`).
     Perturbation,
+    /// A teaching file (`demos/<skill>/teach.yaml`): how `planner demo` teaches a skill.
+    Teach,
 }
 
 impl SchemaKind {
@@ -32,6 +34,7 @@ impl SchemaKind {
             SchemaKind::Skills => executor::skills_schema(),
             SchemaKind::Perception => executor::PerceptionConfig::schema(),
             SchemaKind::Perturbation => sim::perturbation_schema(),
+            SchemaKind::Teach => sim::teach_schema(),
         };
         serde_json::to_string_pretty(&schema)
             .map(|text| text + "\n")

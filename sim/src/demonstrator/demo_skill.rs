@@ -6,8 +6,7 @@ use nalgebra::Vector2;
 use crate::error::Error;
 
 /// The skills the teacher can demonstrate (see [`DemoSkill::parse`] for their names).
-pub const DEMO_SKILLS: [&str; 15] = [
-    "press",
+pub const DEMO_SKILLS: [&str; 14] = [
     "grasp",
     "grasp-from-dish",
     "grasp-from-pan",
@@ -90,8 +89,6 @@ impl Vessel {
 /// A skill to demonstrate.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum DemoSkill {
-    /// Press the button (alternately switching its stove on and off).
-    Press,
     /// Grasp the food from this container, or alternately from the dish and the pan.
     Grasp(Option<Vessel>),
     /// Release the held food into this container, or alternately into the pan and the dish.
@@ -113,7 +110,6 @@ impl DemoSkill {
             _ => None,
         };
         let skill = match name {
-            "press" => Some(DemoSkill::Press),
             "grasp" => Some(DemoSkill::Grasp(None)),
             "grasp-from-dish" => Some(DemoSkill::Grasp(Some(Vessel::Dish))),
             "grasp-from-pan" => Some(DemoSkill::Grasp(Some(Vessel::Pan))),
@@ -144,7 +140,6 @@ impl DemoSkill {
     /// The skill's name, as [`DemoSkill::parse`] reads it.
     pub fn name(&self) -> String {
         match self {
-            DemoSkill::Press => "press".to_owned(),
             DemoSkill::Grasp(None) => "grasp".to_owned(),
             DemoSkill::Grasp(Some(v)) => format!("grasp-from-{}", v.name()),
             DemoSkill::Release(None) => "release".to_owned(),

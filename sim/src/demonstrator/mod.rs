@@ -5,7 +5,7 @@
 //! through approach points placed relative to the skill's reference object, sampled at the scene's
 //! time step (50 Hz). Each demonstration is a different "person": its own speed (0.12–0.20 m/s
 //! on average), approach heights and via-point offsets (about 1 cm), and a small tremor
-//! (low-pass filtered, about 0.5 mm). Grasp and press start from a pose drawn in the scene's
+//! (low-pass filtered, about 0.5 mm). Grasp starts from a pose drawn in the scene's
 //! start region (20–40 cm above the table, paper 4.2.3); release starts where the (unrecorded)
 //! grasp before it ended; set starts from the start region and glides down to the side along
 //! its axis; push starts where a set leaves the end-effector (at the object's side at push
@@ -31,7 +31,7 @@
 //!
 //! | skill | reference | effect label | variants (alternating by demo index) |
 //! |---|---|---|---|
-//! | `press` | button | `pressed` | stove off -> on, then on -> off |
+//! | `press` (taught: `domains/kitchen/demos/press/teach.yaml`) | button | `pressed` | stove off -> on, then on -> off |
 //! | `grasp` | food | `from-dish`, `from-pan` | from the dish (food cold, stove off), from the pan (food hot, stove on) |
 //! | `grasp-from-dish`, `grasp-from-pan` | food | `from-dish` / `from-pan` | one variant only |
 //! | `release` | container | `into-pan`, `into-dish` | into the pan (food cold, stove on), into the dish (food hot, stove on) |
@@ -44,8 +44,12 @@
 //!
 //! # Files
 //!
-//! One file per skill script (`press.rs`, `grasp.rs`, `release.rs`, `push.rs`, `set.rs`), each
-//! returning the [`Script`] of one demonstration; `teacher.rs` holds the person and the
+//! A skill can also be taught by a teaching file (`teach_file.rs`, performed by `taught.rs`): a
+//! new skill needs no Rust, and the press skill is taught that way (its file reproduces the
+//! script it replaced byte for byte). The built-in scripts compute their points from the
+//! scene's shapes (rim heights, free maze cells), which a file cannot say: one file per skill
+//! script (`grasp.rs`, `release.rs`, `push.rs`, `set.rs`), each returning the [`Script`] of
+//! one demonstration; `teacher.rs` holds the person and the
 //! minimum-jerk execution, `recorder.rs` the sampling, `expected_effect.rs` the check of the
 //! outcome, `setup.rs` and `block.rs` what several scripts share.
 
@@ -53,12 +57,13 @@ mod block;
 mod demo_skill;
 mod expected_effect;
 mod grasp;
-mod press;
 mod push;
 mod recorder;
 mod release;
 mod set;
 mod setup;
+mod taught;
+mod teach_file;
 mod teacher;
 
 use skills::Demonstration;
@@ -70,6 +75,10 @@ use crate::world::World;
 pub use demo_skill::{DEMO_SKILLS, DemoSkill, Direction, Vessel};
 use expected_effect::ExpectedEffect;
 use recorder::Recorder;
+pub use teach_file::{
+    Amount, Expect, GripperName, GripperSpec, Person, PointFrame, Put, RestsOn, SetupStep,
+    StartName, StartSpec, Switch, TaughtMove, TeachFile, Teaching, Variant, teach_schema,
+};
 use teacher::{Move, Teacher, perform};
 
 /// The most demonstrations one call of [`demonstrate`] records (a skill learns from a few; the
@@ -125,6 +134,12 @@ pub fn demonstrate_from(
     count: usize,
     seed: u64,
 ) -> Result<Vec<Recording>, Error> {
+    check_count(first, count)?;
+    (first..first + count).map(|index| demonstrate_one(scene, skill, index, seed)).collect()
+}
+
+/// `count` demonstrations numbered from `first` are within [`MAX_DEMONSTRATIONS`].
+fn check_count(first: usize, count: usize) -> Result<(), Error> {
     if !(1..=MAX_DEMONSTRATIONS).contains(&count) {
         return Err(Error::OutOfRange {
             parameter: "count",
@@ -139,12 +154,12 @@ pub fn demonstrate_from(
             expected: format!("first index + count at most {MAX_DEMONSTRATIONS}"),
         });
     }
-    (first..first + count).map(|index| demonstrate_one(scene, skill, index, seed)).collect()
+    Ok(())
 }
 
 /// The file name demonstration `index` of `skill` is written to: `<skill>-<index>.mcap`.
-pub fn demo_file_name(skill: DemoSkill, index: usize) -> String {
-    format!("{}-{index}.mcap", skill.name())
+pub fn demo_file_name(skill: &str, index: usize) -> String {
+    format!("{skill}-{index}.mcap")
 }
 
 /// A demonstration's own random stream: a SplitMix64 step over (seed, index) so that streams of
@@ -192,20 +207,60 @@ fn demonstrate_one(
     let mut world = World::new(scene, stream ^ 0x5EED);
     let context = DemoContext { scene, skill, index };
     let (w, t) = (&mut world, &mut teacher);
-    let Script { reference, moves, expected, effect } = match skill {
-        DemoSkill::Press => press::script(&context, w, t)?,
+    let script = match skill {
         DemoSkill::Grasp(vessel) => grasp::script(&context, vessel, w, t)?,
         DemoSkill::Release(vessel) => release::script(&context, vessel, w, t)?,
         DemoSkill::Push(direction) => push::script(&context, direction, w, t)?,
         DemoSkill::Set(direction) => set::script(&context, direction, w, t)?,
     };
 
+    record(world, teacher, script, &skill.name(), index)
+}
+
+/// Records demonstrations `first..first + count` of a taught skill ([`Teaching`], read from its
+/// teaching file): as [`demonstrate_from`], each from `seed` and its index only.
+///
+/// # Errors
+/// `count` or `first` out of range ([`Error::OutOfRange`]), a demonstration without its
+/// expected effect ([`Error::DemonstrationFailed`]).
+pub fn demonstrate_taught(
+    scene: &Scene,
+    teaching: &Teaching,
+    first: usize,
+    count: usize,
+    seed: u64,
+) -> Result<Vec<Recording>, Error> {
+    check_count(first, count)?;
+    (first..first + count)
+        .map(|index| {
+            let stream = demo_seed(seed, index);
+            let mut teacher = Teacher::with_person(stream, teaching.person);
+            let mut world = World::new(scene, stream ^ 0x5EED);
+            let script = taught::script(scene, teaching, index, &mut world, &mut teacher)?;
+            record(world, teacher, script, teaching.skill(), index)
+        })
+        .collect()
+}
+
+/// Performs `script` from `world` as it is after the setup, recording every step, and checks
+/// its effect.
+fn record(
+    mut world: World,
+    mut teacher: Teacher,
+    script: Script,
+    skill: &str,
+    index: usize,
+) -> Result<Recording, Error> {
+    let Script { reference, moves, expected, effect } = script;
     let initial = world.clone();
     let mut recorder = Recorder::new(&world, reference);
     recorder.sample(&mut world);
     perform(&mut world, &mut teacher, &moves, Some(&mut recorder));
-    expected.verify(&world).map_err(|reason| context.failed(reason))?;
-    let demonstration =
-        Demonstration::new(effect, recorder.samples, format!("{}-{index}", skill.name()))?;
+    expected.verify(&world).map_err(|reason| Error::DemonstrationFailed {
+        skill: skill.to_owned(),
+        index,
+        reason,
+    })?;
+    let demonstration = Demonstration::new(effect, recorder.samples, format!("{skill}-{index}"))?;
     Ok(Recording { demonstration, initial, last: world, reference })
 }

@@ -6,6 +6,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use super::recorder::Recorder;
+use super::teach_file::Person;
 use crate::command::Command;
 use crate::noise::standard_normal;
 use crate::world::World;
@@ -22,10 +23,16 @@ pub(super) struct Teacher {
 }
 
 impl Teacher {
+    /// A person of the shipped skills' kind: 0.12-0.20 m/s, 0.3-0.7 mm of tremor.
     pub(super) fn new(seed: u64) -> Self {
+        Self::with_person(seed, Person::default())
+    }
+
+    /// A person drawn from `person`'s ranges (checked to be ordered by the teaching file).
+    pub(super) fn with_person(seed: u64, person: Person) -> Self {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        let speed = rng.random_range(0.12..=0.20);
-        let tremor = rng.random_range(0.0003..=0.0007);
+        let speed = rng.random_range(person.speed[0]..=person.speed[1]);
+        let tremor = rng.random_range(person.tremor[0]..=person.tremor[1]);
         Self { rng, speed, tremor, tremor_state: Vector3::zeros() }
     }
 

@@ -4,7 +4,7 @@
 #![allow(clippy::unwrap_used)] // test helpers outside #[test] functions
 
 use nalgebra::Vector3;
-use sim::{Command, DemoSkill, Recording, Scene, TARGET, World, demonstrate};
+use sim::{Command, DemoSkill, Recording, Scene, TARGET, Teaching, World, demonstrate};
 use skills::Demonstration;
 
 fn scene(path: &str) -> Scene {
@@ -34,8 +34,15 @@ fn kitchen_ids(world: &World) -> [sim::ObjectId; 4] {
 fn kitchen_skills_replay_open_loop_to_their_effects() {
     let kitchen = scene("kitchen/scene.yaml");
     for name in ["press", "grasp", "release"] {
-        let skill = DemoSkill::parse(name).unwrap();
-        let recordings = demonstrate(&kitchen, skill, 4, 11).unwrap();
+        let recordings = if name == "press" {
+            // Press is taught by its teaching file.
+            let file =
+                format!("{}/../domains/kitchen/demos/press/teach.yaml", env!("CARGO_MANIFEST_DIR"));
+            let teaching = Teaching::from_yaml_file(file, name, &kitchen).unwrap();
+            sim::demonstrate_taught(&kitchen, &teaching, 0, 4, 11).unwrap()
+        } else {
+            demonstrate(&kitchen, DemoSkill::parse(name).unwrap(), 4, 11).unwrap()
+        };
         for (i, recording) in recordings.iter().enumerate() {
             let (world, demo) = replay(recording);
             let [croissant, dish, pan, stove4] = kitchen_ids(&world);
@@ -153,17 +160,17 @@ fn unknown_skills_and_scenes_without_the_objects_are_errors() {
     let err = DemoSkill::parse("juggle").unwrap_err().to_string();
     assert!(err.contains("juggle") && err.contains("push-far"), "{err}");
     let maze = scene("maze/maze1.scene.yaml");
-    let err = demonstrate(&maze, DemoSkill::parse("press").unwrap(), 1, 0).unwrap_err().to_string();
-    assert!(err.contains("no button"), "{err}");
+    let err = demonstrate(&maze, DemoSkill::parse("grasp").unwrap(), 1, 0).unwrap_err().to_string();
+    assert!(err.contains("no food"), "{err}");
 }
 
 #[test]
 fn the_demonstration_count_is_bounded() {
     // Issue 14: `planner demo -n 2000` ran unbounded; 0 gave nothing to learn from.
     let kitchen = scene("kitchen/scene.yaml");
-    let press = DemoSkill::parse("press").unwrap();
+    let grasp = DemoSkill::parse("grasp").unwrap();
     for count in [0, sim::MAX_DEMONSTRATIONS + 1] {
-        let err = demonstrate(&kitchen, press, count, 0).unwrap_err();
+        let err = demonstrate(&kitchen, grasp, count, 0).unwrap_err();
         assert!(matches!(err, sim::Error::OutOfRange { parameter: "count", .. }), "{err}");
     }
 }

@@ -11,3 +11,4 @@ mod perturbations;
 mod rules;
 mod scene_errors;
 mod shipped_demos;
+mod teaching;

@@ -1,19 +1,23 @@
 //! The demonstrations shipped in `domains/*/demos/` are exactly what `domains/regenerate-demos.sh`
 //! produces: every `demo ...` line of the script is re-run through the library and compared byte
-//! for byte with the files, and every shipped file is accounted for.
+//! for byte with the files, and every shipped file is accounted for. A skill with a teaching
+//! file (`--domain DIR` and `DIR/demos/SKILL/teach.yaml`) is performed from that file, as
+//! `planner demo` does; the press skill's file was written to replace its built-in script, and
+//! this test is what shows it records the same bytes.
 
 #![allow(clippy::unwrap_used)] // test helpers outside #[test] functions
 
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
-use sim::{DemoSkill, Scene, demo_file_name, demonstrate_from};
+use sim::{DemoSkill, Scene, Teaching, demo_file_name, demonstrate_from, demonstrate_taught};
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
-/// One `demo SKILL --scene FILE -n K --seed S [--first-index N] -o DIR` line of the script.
+/// One `demo SKILL (--scene FILE -o DIR | --domain DIR) -n K --seed S [--first-index N]` line
+/// of the script.
 #[derive(Debug)]
 struct Call {
     skill: String,
@@ -22,6 +26,7 @@ struct Call {
     first: usize,
     seed: u64,
     output: PathBuf,
+    teaching: Option<PathBuf>,
 }
 
 fn calls() -> Vec<Call> {
@@ -33,13 +38,22 @@ fn calls() -> Vec<Call> {
             let words: Vec<&str> = args.split_whitespace().collect();
             let optional = |name: &str| words.iter().position(|w| *w == name).map(|i| words[i + 1]);
             let flag = |name: &str| optional(name).unwrap();
+            let skill = words[0].to_owned();
+            let domain = optional("--domain").map(|d| root().join(d));
+            let (scene, output) = match &domain {
+                Some(d) => (d.join("scene.yaml"), d.join("demos").join(&skill)),
+                None => (root().join(flag("--scene")), root().join(flag("-o"))),
+            };
+            let teaching =
+                Some(output.join("teach.yaml")).filter(|t| domain.is_some() && t.is_file());
             Call {
-                skill: words[0].to_owned(),
-                scene: root().join(flag("--scene")),
+                skill,
+                scene,
                 count: flag("-n").parse().unwrap(),
                 first: optional("--first-index").map_or(0, |n| n.parse().unwrap()),
                 seed: flag("--seed").parse().unwrap(),
-                output: root().join(flag("-o")),
+                output,
+                teaching,
             }
         })
         .collect()
@@ -52,11 +66,19 @@ fn every_shipped_demo_regenerates_byte_for_byte() {
     let mut expected_files = BTreeSet::new();
     for call in &calls {
         let scene = Scene::from_yaml_file(&call.scene).unwrap();
-        let skill = DemoSkill::parse(&call.skill).unwrap();
-        let recordings =
-            demonstrate_from(&scene, skill, call.first, call.count, call.seed).unwrap();
+        let recordings = match &call.teaching {
+            Some(file) => {
+                expected_files.insert(file.canonicalize().unwrap());
+                let teaching = Teaching::from_yaml_file(file, &call.skill, &scene).unwrap();
+                demonstrate_taught(&scene, &teaching, call.first, call.count, call.seed).unwrap()
+            }
+            None => {
+                let skill = DemoSkill::parse(&call.skill).unwrap();
+                demonstrate_from(&scene, skill, call.first, call.count, call.seed).unwrap()
+            }
+        };
         for (i, recording) in (call.first..).zip(&recordings) {
-            let path = call.output.join(demo_file_name(skill, i));
+            let path = call.output.join(demo_file_name(&call.skill, i));
             let shipped = std::fs::read(&path).unwrap_or_else(|e| {
                 panic!("{}: {e}; run domains/regenerate-demos.sh", path.display())
             });
