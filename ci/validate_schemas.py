@@ -24,10 +24,12 @@ def schema(kind):
 def files(kind):
     domains = ROOT / "domains"
     if kind == "teach":
-        return sorted(domains.glob("*/demos/*/teach.yaml"))
-    tutorial = ROOT / "docs" / "tutorial" / "cup" / f"{kind}.yaml"
+        return sorted(domains.glob("*/demos/*/teach.yaml")) + sorted(
+            (ROOT / "docs" / "tutorial").glob("*/demos/*/teach.yaml")
+        )
+    tutorials = [ROOT / "docs" / "tutorial" / t / f"{kind}.yaml" for t in ["cup", "place"]]
     own_scenes = sorted(domains.glob("*/*.scene.yaml")) if kind == "scene" else []
-    return sorted(domains.glob(f"*/{kind}.yaml")) + own_scenes + [tutorial]
+    return sorted(domains.glob(f"*/{kind}.yaml")) + own_scenes + tutorials
 
 
 # YAML 1.2, as the Rust loaders read it (PyYAML's 1.1 would read the key `on:` as true).

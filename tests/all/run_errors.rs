@@ -121,3 +121,39 @@ fn a_stale_yaml_domain_beside_an_edited_pddl_one_is_reported() {
     let stderr = String::from_utf8_lossy(&planned.get_output().stderr).to_string();
     assert!(stderr.contains("domain.yaml is older than"), "{stderr}");
 }
+
+/// Issue 12: a predicate written as an expression rule in perception.yaml, no Rust: the kitchen's
+/// `on-stove` as a test reaches the goal as the built-in `on` rule does, and a typo in a test is
+/// an input error at its line and column before anything moves.
+#[test]
+fn an_expression_rule_perceives_a_predicate_and_its_typos_are_located() {
+    let (dir, problem) = kitchen_copy();
+    let perception = dir.path().join("perception.yaml");
+    let text = std::fs::read_to_string(&perception).unwrap();
+    let builtin = "  on-stove: { rule: on, tolerance: 0.02 }\n";
+    assert!(text.contains(builtin), "the kitchen's on-stove rule");
+    let rule = "  on-stove:\n    rule: expression\n    args: [c, s]\n    \
+                test: \"horizontal(c, s) <= radius(s) and abs(z(c) - top(s)) <= 0.02\"\n";
+    std::fs::write(&perception, text.replace(builtin, rule)).unwrap();
+    Command::cargo_bin("planner")
+        .unwrap()
+        .arg("run")
+        .arg(&problem)
+        .assert()
+        .success()
+        .stdout(predicates::str::contains("goal reached"));
+    let typo = text.replace(builtin, &rule.replace("radius(s)", "radius(s"));
+    std::fs::write(&perception, typo).unwrap();
+    let line = text.lines().position(|l| l.starts_with("  on-stove")).unwrap() + 1;
+    Command::cargo_bin("planner")
+        .unwrap()
+        .arg("run")
+        .arg(&problem)
+        .assert()
+        .code(31)
+        .stderr(predicates::str::contains(format!("perception.yaml:{line}")))
+        .stderr(predicates::str::contains("predicate `on-stove`: test, column 30:"))
+        .stderr(predicates::str::contains(
+            "`radius` takes 1 argument(s): expected `)`, found `and`",
+        ));
+}

@@ -158,6 +158,15 @@ pub enum RuleConfig {
         /// Metres above the object's base.
         max_height: f64,
     },
+    /// `(P ?a …)`: a test written in the file, over the arguments named by `args` (positions,
+    /// sizes, distances, attributes, the gripper; see the `expression` module for the language),
+    /// e.g. `horizontal(f, s) <= radius(s) and z(f) - top(s) < 0.02 and not held(f)`.
+    Expression {
+        /// The predicate's parameters, in order, as the test names them.
+        args: Vec<String>,
+        /// The test, true when the fact holds.
+        test: String,
+    },
 }
 
 /// A side of an object, in the robot base frame.
@@ -242,6 +251,7 @@ impl RuleConfig {
     pub fn arity(&self) -> usize {
         match self {
             Self::HandEmpty { .. } => 0,
+            Self::Expression { args, .. } => args.len(),
             Self::Holding { .. }
             | Self::Attribute { .. }
             | Self::CellFree { .. }
@@ -269,6 +279,7 @@ impl RuleConfig {
             Self::CellFree { .. } => "cell-free",
             Self::CellCentred { .. } => "cell-centred",
             Self::EndEffectorAt { .. } => "end-effector-at",
+            Self::Expression { .. } => "expression",
         }
     }
 
@@ -291,6 +302,11 @@ impl RuleConfig {
                 if margin.is_finite() { Ok(()) } else { Err("`margin` must be finite".into()) }
             }
             Self::Near { distance } => finite_nonneg("distance", *distance),
+            Self::Expression { args, test } => {
+                crate::perception::expression::Expression::compile(args, test)
+                    .map(|_| ())
+                    .map_err(|e| format!("test, {e}"))
+            }
             Self::Above { margin } => {
                 if margin.is_finite() {
                     Ok(())

@@ -2,6 +2,7 @@
 //! predicate (see [`PerceptionConfig`]) or written in Rust (see [`Perceive`]).
 
 mod config;
+mod expression;
 mod perceive;
 mod rules;
 
@@ -103,7 +104,9 @@ impl PerceptionBuilder {
                 ));
             }
             let objects: Vec<String> = self.universe.objects.keys().cloned().collect();
-            self.rules.insert(name, rules::build(rule, &objects));
+            let built = rules::build(rule, &objects)
+                .map_err(|e| Error::config(path, format!("predicate `{name}`: test, {e}")))?;
+            self.rules.insert(name, built);
         }
         Ok(self)
     }

@@ -1,13 +1,17 @@
 //! The built-in perception rules, one per geometric or attribute relation (see [`RuleConfig`]).
 
 use crate::perception::config::{RuleConfig, Side};
+use crate::perception::expression::{Expression, ExpressionError};
 use crate::perception::perceive::Perceive;
 use crate::snapshot::{AttrValue, ObjectView, Snapshot};
 
 /// Builds the rule object for a configured built-in; `objects` are the problem's objects (what
 /// `cell-free` looks for).
-pub(crate) fn build(rule: &RuleConfig, objects: &[String]) -> Box<dyn Perceive> {
-    match rule.clone() {
+pub(crate) fn build(
+    rule: &RuleConfig,
+    objects: &[String],
+) -> Result<Box<dyn Perceive>, ExpressionError> {
+    Ok(match rule.clone() {
         RuleConfig::Inside { margin, below, above } => Box::new(Inside { margin, below, above }),
         RuleConfig::On { margin, tolerance } => Box::new(On { margin, tolerance }),
         RuleConfig::Near { distance } => Box::new(Near { distance }),
@@ -34,7 +38,8 @@ pub(crate) fn build(rule: &RuleConfig, objects: &[String]) -> Box<dyn Perceive> 
             };
             Box::new(EndEffectorAt { u, max_distance, across, max_height })
         }
-    }
+        RuleConfig::Expression { args, test } => Box::new(Expression::compile(&args, &test)?),
+    })
 }
 
 fn two<'a>(args: &[String], world: &'a Snapshot) -> Option<(&'a ObjectView, &'a ObjectView)> {
@@ -49,7 +54,7 @@ fn horizontal(a: &ObjectView, b: &ObjectView) -> f64 {
 }
 
 /// Whether the gripper holds `name`: by its sensor when it has one, else by geometry.
-fn held(world: &Snapshot, name: &str, max_distance: f64) -> bool {
+pub(crate) fn held(world: &Snapshot, name: &str, max_distance: f64) -> bool {
     if world.held_known {
         return world.held.as_deref() == Some(name);
     }
@@ -319,7 +324,7 @@ impl CellPattern {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use std::collections::BTreeMap;
 
     use nalgebra::Vector3;
@@ -327,7 +332,8 @@ mod tests {
     use super::*;
     use crate::snapshot::ShapeKind;
 
-    fn object(kind: ShapeKind, p: [f64; 3], radius: f64, height: f64) -> ObjectView {
+    /// A round object of `kind` with its base centred at `p`.
+    pub(crate) fn object(kind: ShapeKind, p: [f64; 3], radius: f64, height: f64) -> ObjectView {
         ObjectView {
             kind,
             position: Vector3::from(p),
@@ -359,7 +365,7 @@ mod tests {
     }
 
     fn build_one(rule: &RuleConfig) -> Box<dyn Perceive> {
-        build(rule, &[])
+        build(rule, &[]).expect("a built-in rule builds")
     }
 
     fn args(a: &[&str]) -> Vec<String> {

@@ -1,0 +1,5 @@
+(define (problem place-croissant)
+  (:domain corner)
+  (:objects croissant - food dish - container stove - stove)
+  (:init (in croissant dish) (hand-empty) (bare stove))
+  (:goal (on-burner croissant stove)))
