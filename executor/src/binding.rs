@@ -15,6 +15,8 @@
 //!       temperature: { attribute: temperature, of: f }   # `?` optional (quote it in {…})
 //!     start: random               # from a random pose 20–40 cm above the table (paper 4.2.3)
 //!     fine_within: 0.2            # fine network within 20 cm of the reference (default 0.10)
+//!     fine: { positions: 11, side: 0.36 }   # its vicinity: P positions over Q m (default 7, 0.20)
+//!     waypoints: 20               # waypoints per demonstration (default 10)
 //!   heat:
 //!     wait: true                  # no movement: hands off until the effects are observed
 //!     timeout: 60
@@ -91,6 +93,23 @@ struct RawBinding {
     /// Distance to the reference object, metres, within which the fine network answers (default
     /// 0.10).
     fine_within: Option<f64>,
+    /// The fine network's vicinity: `positions` relation positions per axis over a cube of
+    /// `side` metres around the reference (default 7 over 0.20 m). A skill that ends farther
+    /// than `side / 2` from its reference (a container taken by its handle) needs a larger one.
+    fine: Option<RawVicinity>,
+    /// Waypoints per demonstration, shared among its phases (default 10, 2 to 100): long
+    /// demonstrations (a container carried across the table) need more.
+    waypoints: Option<usize>,
+}
+
+/// `fine: { positions: P, side: Q }`.
+#[derive(Debug, Clone, Copy, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+struct RawVicinity {
+    /// Relation positions per axis (3 to 15).
+    positions: usize,
+    /// The cube's side, metres.
+    side: f64,
 }
 
 /// `start: current | random | { lift: H }`.
@@ -167,13 +186,25 @@ pub enum BindingKind {
         effect: String,
         /// High-level state name -> its source, parameters by index.
         states: BTreeMap<String, StateSource>,
-        /// `fine_within: 0.2`: the fine network answers within this distance of the reference
-        /// object (the skill's default 0.10 m otherwise), for a skill whose demonstrations
-        /// end farther from it than the fine network's usual reach.
-        fine_within: Option<f64>,
+        /// What the binding changes of the skill's default learning settings (boxed: most
+        /// bindings change nothing).
+        learning: Box<LearningSettings>,
     },
     /// No movement: keep still, hands off, until the action's effects are observed.
     Wait,
+}
+
+/// The learning settings a binding may give; `None` keeps the skill's default.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct LearningSettings {
+    /// `fine_within: 0.2`: the fine network answers within this distance of the reference
+    /// object (0.10 m otherwise), for a skill whose demonstrations end farther from it than the
+    /// fine network's usual reach.
+    pub fine_within: Option<f64>,
+    /// `fine: { positions, side }`: the fine network's vicinity.
+    pub fine: Option<(usize, f64)>,
+    /// `waypoints: N`: waypoints per demonstration.
+    pub waypoints: Option<usize>,
 }
 
 /// One action schema's binding, resolved against the domain.
@@ -360,12 +391,7 @@ fn resolve(
                         (name.clone(), source)
                     })
                     .collect(),
-                fine_within: match raw.fine_within {
-                    Some(f) if !(f.is_finite() && f > 0.0) => {
-                        return Err(format!("`fine_within` must be a distance > 0, got {f}"));
-                    }
-                    f => f,
-                },
+                learning: Box::new(learning_settings(raw)?),
             }
         }
     };
@@ -380,6 +406,32 @@ fn resolve(
 }
 
 /// Every `{?x}` in a template must name a parameter.
+/// The learning settings `raw` gives, checked.
+fn learning_settings(raw: &RawBinding) -> std::result::Result<LearningSettings, String> {
+    if let Some(f) = raw.fine_within
+        && !(f.is_finite() && f > 0.0)
+    {
+        return Err(format!("`fine_within` must be a distance > 0, got {f}"));
+    }
+    if let Some(RawVicinity { positions, side }) = raw.fine
+        && !((3..=15).contains(&positions) && side.is_finite() && side > 0.0)
+    {
+        return Err(format!(
+            "`fine` needs 3 to 15 positions over a side > 0 m, got {positions} over {side}"
+        ));
+    }
+    if let Some(n) = raw.waypoints
+        && !(2..=100).contains(&n)
+    {
+        return Err(format!("`waypoints` must be 2 to 100, got {n}"));
+    }
+    Ok(LearningSettings {
+        fine_within: raw.fine_within,
+        fine: raw.fine.map(|v| (v.positions, v.side)),
+        waypoints: raw.waypoints,
+    })
+}
+
 fn check_template(template: &str, params: &[String]) -> std::result::Result<(), String> {
     let mut rest = template;
     while let Some(open) = rest.find('{') {

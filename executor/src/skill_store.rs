@@ -99,8 +99,7 @@ pub(crate) fn learning_inputs(
     bindings: &BindingSet,
     binding: &crate::binding::Binding,
 ) -> Result<(Vec<Demonstration>, SkillConfig)> {
-    let BindingKind::Skill { skill, demos, demo_reference, states, fine_within, .. } =
-        &binding.kind
+    let BindingKind::Skill { skill, demos, demo_reference, states, learning, .. } = &binding.kind
     else {
         return Err(Error::config(
             &bindings.path,
@@ -144,8 +143,14 @@ pub(crate) fn learning_inputs(
         })?,
     };
     let mut builder = SkillConfig::builder(reference).states(states.keys().cloned());
-    if let Some(metres) = fine_within {
-        builder = builder.fine_within(*metres);
+    if let Some(metres) = learning.fine_within {
+        builder = builder.fine_within(metres);
+    }
+    if let Some((positions, side)) = learning.fine {
+        builder = builder.fine(positions, side);
+    }
+    if let Some(count) = learning.waypoints {
+        builder = builder.waypoints(count);
     }
     let config = builder.build().map_err(|e| Error::skill(skill, e))?;
     Ok((demos, config))

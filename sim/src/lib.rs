@@ -55,7 +55,7 @@ mod world;
 
 pub use command::Command;
 pub use demonstrator::{
-    Amount, DEMO_SKILLS, DemoSkill, Direction, Expect, GripperName, GripperSpec,
+    Amount, DEMO_SKILLS, DemoSkill, Direction, Expect, GripperName, GripperSpec, HoldSpec,
     MAX_DEMONSTRATIONS, Person, PointFrame, Put, Recording, RestsOn, SetupStep, StartName,
     StartSpec, Switch, TARGET, TaughtMove, TeachFile, Teaching, Variant, Vessel, demo_file_name,
     demonstrate, demonstrate_from, demonstrate_taught, teach_schema,
@@ -74,5 +74,5 @@ pub use scene::{
     Grid, Heat, MAX_TIME_STEP, MIN_TIME_STEP, Robot, Scene, Sensing, StartRegion, Table,
     scene_schema,
 };
-pub use shape::{CONTAINER_FLOOR, Footprint, Shape};
+pub use shape::{CONTAINER_FLOOR, Footprint, HANDLE_REACH, Shape};
 pub use world::World;

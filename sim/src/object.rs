@@ -170,7 +170,13 @@ impl Object {
         self.position + Vector3::new(0.0, 0.0, self.shape.height() / 2.0)
     }
 
-    /// The height of the object's top, metres.
+    /// Where a gripper takes it by its handle (a container's, see [`Shape::handle`]), if it
+    /// has one.
+    pub fn handle(&self) -> Option<Vector3<f64>> {
+        self.shape.handle().map(|offset| self.position + offset)
+    }
+
+    /// The height of the object's top.
     pub fn top(&self) -> f64 {
         self.position.z + self.shape.height()
     }

@@ -287,11 +287,11 @@ impl Schedule {
     /// - displacing the end-effector (up to `max_displacement`), holding it still (0.5–2 s),
     ///   switching a random stove, or setting the noise (0–5 mm).
     ///
-    /// Containers stay on their support because nothing in the world can carry one back: the
-    /// gripper grasps food only and a pushed container is stopped by the stoves' edges, so a pan
-    /// knocked off its stove would make the task unrecoverable by construction rather than test
-    /// the executor (food knocked out of its container can be picked up again). Kinds the scene
-    /// has no objects for are not drawn.
+    /// Containers stay on their support because no shipped skill carries one back (the gripper
+    /// can take a container by its handle, but a learned set-down did not work yet: see the
+    /// README's known limits), so a pan knocked off its stove would make the task unrecoverable
+    /// by construction rather than test the executor (food knocked out of its container can be
+    /// picked up again). Kinds the scene has no objects for are not drawn.
     pub fn random(scene: &Scene, seed: u64, spec: &RandomPerturbations) -> Schedule {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let ids = |kinds: &[Kind]| -> Vec<ObjectId> {

@@ -5,7 +5,7 @@
 //! a box is axis-aligned in the robot base frame and every footprint is a circle or an
 //! axis-aligned rectangle.
 
-use nalgebra::Vector2;
+use nalgebra::{Vector2, Vector3};
 use serde::{Deserialize, Serialize};
 
 /// An object's shape. Every length is in metres; the object's position is the centre of its
@@ -58,6 +58,11 @@ pub enum Footprint {
 /// How thick the floor of a container is: contents rest this far above its base.
 pub const CONTAINER_FLOOR: f64 = 0.004;
 
+/// How far a container's handle sticks out beyond its rim, metres. The handle points towards the
+/// robot (−x) at rim height, so that a gripper closing on it stays clear of the wall (by this
+/// less the gripper's radius) and the rim guard lets it come down beside the container.
+pub const HANDLE_REACH: f64 = 0.03;
+
 impl Shape {
     /// The height of the top above the base.
     pub fn height(&self) -> f64 {
@@ -93,6 +98,18 @@ impl Shape {
         match *self {
             Shape::Container { .. } => CONTAINER_FLOOR,
             _ => self.height(),
+        }
+    }
+
+    /// Where a gripper takes the object by its handle, relative to the object's position: a
+    /// container's handle, [`HANDLE_REACH`] beyond its rim towards the robot, at rim height.
+    /// Other shapes have none.
+    pub fn handle(&self) -> Option<Vector3<f64>> {
+        match *self {
+            Shape::Container { radius, height, .. } => {
+                Some(Vector3::new(-(radius + HANDLE_REACH), 0.0, height))
+            }
+            _ => None,
         }
     }
 

@@ -224,10 +224,13 @@ impl World {
         }
     }
 
-    /// The held object follows the end-effector rigidly.
+    /// The held object follows the end-effector rigidly, with what rests in it (a carried pan's
+    /// croissant).
     pub(crate) fn carry_attached(&mut self) {
         if let Some(id) = self.ee.attached {
-            self.objects[id.index()].position = self.ee.position + self.ee.attached_offset;
+            let delta =
+                self.ee.position + self.ee.attached_offset - self.objects[id.index()].position;
+            self.translate_with_contents(id, delta);
         }
     }
 

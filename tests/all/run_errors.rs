@@ -157,3 +157,26 @@ fn an_expression_rule_perceives_a_predicate_and_its_typos_are_located() {
             "`radius` takes 1 argument(s): expected `)`, found `and`",
         ));
 }
+
+/// A skill's learning settings in skills.yaml (`fine_within`, `fine`, `waypoints`) are checked
+/// when the file is read: an impossible value names the action and what is allowed.
+#[test]
+fn impossible_learning_settings_in_a_binding_are_refused() {
+    for (setting, expected) in [
+        ("fine_within: -1", "`fine_within` must be a distance > 0"),
+        ("fine: { positions: 40, side: 0.3 }", "`fine` needs 3 to 15 positions"),
+        ("fine: { positions: 9, side: 0 }", "`fine` needs 3 to 15 positions over a side > 0 m"),
+        ("waypoints: 1", "`waypoints` must be 2 to 100"),
+    ] {
+        let (dir, problem) = kitchen_copy();
+        let bindings = dir.path().join("skills.yaml");
+        let text = std::fs::read_to_string(&bindings).unwrap();
+        let text = text.replace(
+            "    start: { lift: 0.10 }\n",
+            &format!("    start: {{ lift: 0.10 }}\n    {setting}\n"),
+        );
+        std::fs::write(&bindings, text).unwrap();
+        let err = Executor::load(&problem, None).unwrap_err().to_string();
+        assert!(err.contains(expected) && err.contains("release"), "{setting}: {err}");
+    }
+}

@@ -76,8 +76,9 @@ pub use demo_skill::{DEMO_SKILLS, DemoSkill, Direction, Vessel};
 use expected_effect::ExpectedEffect;
 use recorder::Recorder;
 pub use teach_file::{
-    Amount, Expect, GripperName, GripperSpec, Person, PointFrame, Put, RestsOn, SetupStep,
-    StartName, StartSpec, Switch, TaughtMove, TeachFile, Teaching, Variant, teach_schema,
+    Amount, Expect, GripperName, GripperSpec, HoldSpec, Person, PointFrame, Put, RestsOn,
+    SetupStep, StartName, StartSpec, Switch, TaughtMove, TeachFile, Teaching, Variant,
+    teach_schema,
 };
 use teacher::{Move, Teacher, perform};
 

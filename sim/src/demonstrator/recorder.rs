@@ -54,7 +54,8 @@ impl Recorder {
         objects.insert(TARGET.to_owned(), target);
         let mut states = BTreeMap::new();
         if let Some(food) = self.food {
-            let grasped = obs.attached.is_some_and(|a| obs.objects[a.index()].kind == Kind::Food);
+            // Anything in the gripper: the food, or a container taken by its handle.
+            let grasped = obs.attached.is_some();
             states.insert("grasped".to_owned(), grasped.to_string());
             let t = obs.objects[food.index()].attributes.temperature.unwrap_or(Temperature::Cold);
             states.insert("temperature".to_owned(), t.as_str().to_owned());

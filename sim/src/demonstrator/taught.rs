@@ -34,11 +34,15 @@ pub(super) fn script(
     let reference = variant.reference;
     for step in &variant.setup {
         match *step {
-            Setup::Hold(food) => hold(world, teacher, food).map_err(failed)?,
+            Setup::Hold(object, off) => {
+                let off = draw_point(teacher, off);
+                hold(world, teacher, object, off).map_err(failed)?;
+            }
             Setup::PutOnto(object, onto) => {
                 world.apply(&Perturbation::MoveObject { object, to: Placement::Onto(onto) });
             }
             Setup::PutAt(object, [x, y]) => {
+                let (x, y) = (draw(teacher, x), draw(teacher, y));
                 let to = Placement::At(nalgebra::Vector2::new(x, y));
                 world.apply(&Perturbation::MoveObject { object, to });
             }
@@ -57,6 +61,10 @@ pub(super) fn script(
                     StartSpec::At(p) => draw_point(teacher, p),
                     StartSpec::Above { above } => {
                         top_of(world, reference) + draw_point(teacher, above)
+                    }
+                    StartSpec::Lift { lift } => {
+                        world.end_effector().position()
+                            + Vector3::new(0.0, 0.0, draw(teacher, lift))
                     }
                 };
                 place_end_effector(world, at);
@@ -86,6 +94,18 @@ pub(super) fn script(
                     PointFrame::Top => top_of(world, reference),
                     PointFrame::Centre => world.object(reference).centre(),
                     PointFrame::Base => world.object(reference).position(),
+                    // Checked when the file was read: the reference is a container.
+                    PointFrame::Handle => world.object(reference).handle().unwrap_or_default(),
+                    PointFrame::HeldBase => {
+                        let Some(held) = world.end_effector().attached() else {
+                            return Err(failed(
+                                "a move is `from: held_base`, but the setup leaves nothing held"
+                                    .to_owned(),
+                            ));
+                        };
+                        let ee = world.end_effector().position();
+                        top_of(world, reference) + (ee - world.object(held).position())
+                    }
                     PointFrame::World => Vector3::zeros(),
                 };
                 openness = o.unwrap_or(openness);
@@ -107,15 +127,22 @@ pub(super) fn script(
     Ok(Script { reference, moves, expected, effect: variant.effect.clone() })
 }
 
-/// The unrecorded grasp of a setup's `hold`: the end-effector at the food's centre, the gripper
-/// open, then closing there.
-fn hold(world: &mut World, teacher: &mut Teacher, food: ObjectId) -> Result<(), String> {
+/// The unrecorded grasp of a setup's `hold`: the end-effector at the food's centre (a
+/// container's handle) shifted by `off`, the gripper open, then closing there.
+fn hold(
+    world: &mut World,
+    teacher: &mut Teacher,
+    food: ObjectId,
+    off: Vector3<f64>,
+) -> Result<(), String> {
     if world.end_effector().attached() == Some(food) {
         return Ok(());
     }
     let open = [Move::Dwell(0.25, 100.0)];
     perform(world, teacher, &open, None);
-    place_end_effector(world, world.object(food).centre());
+    let object = world.object(food);
+    let at = object.handle().unwrap_or_else(|| object.centre());
+    place_end_effector(world, at + off);
     perform(world, teacher, &[Move::Dwell(0.4, 0.0)], None);
     if world.end_effector().attached() == Some(food) {
         Ok(())

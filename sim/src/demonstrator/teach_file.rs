@@ -25,10 +25,18 @@
 //!   - { setup: [ { switch: { stove: stove4, lit: true } }, { hold: croissant }, { start: random } ] }
 //! ```
 //!
-//! Every setup step: `hold: FOOD` (the end-effector is put at the food's centre and the gripper
-//! closes there, unrecorded), `put: { object: X, onto: Y }` or `put: { object: X, at: [x, y] }`,
-//! `switch: { stove: S, lit: true }`, `wait: SECONDS` (the world runs on, the arm still, e.g. to
-//! heat food on a lit stove), `start: ...` (the end-effector jumps there, a held object along).
+//! Every setup step: `hold: X` (the end-effector is put at the food's centre, or at a
+//! container's handle, and the gripper closes there, unrecorded; `hold: { object: X, off: [x, y,
+//! z] }` takes it that far off, up to 2 cm, as a person's grip varies), `put: { object: X, onto:
+//! Y }` or `put: { object: X, at: [x, y] }` (ranges allowed), `switch: { stove: S, lit: true }`,
+//! `wait: SECONDS` (the world runs on, the arm still, e.g. to heat food on a lit stove), `start:
+//! random | [x, y, z] | { above: [x, y, z] } | { lift: H }` (the end-effector jumps there, a held
+//! object along).
+//!
+//! A point is measured `from:` the reference's `top` centre (the default), its `centre`, its
+//! `base`, its `handle` (a container's, 3 cm beyond its rim towards the robot, at rim height),
+//! `held_base` (where the end-effector must be for the held object's base to be at the point:
+//! one file sets down a dish and a pan alike) or `world` (absolute).
 //!
 //! Values drawn per demonstration come from its own random stream, in this order: the person
 //! (speed, tremor), the setup's start pose, then each move's values in file order (the three
@@ -103,6 +111,11 @@ pub enum StartSpec {
         /// The offset, metres.
         above: [Amount; 3],
     },
+    /// `{ lift: H }`: this many metres straight up from where the end-effector is.
+    Lift {
+        /// The lift, metres.
+        lift: Amount,
+    },
 }
 
 /// The named start poses.
@@ -122,9 +135,25 @@ pub struct Put {
     /// Centred on this object (into it, for a container).
     #[serde(default)]
     pub onto: Option<String>,
-    /// At this point of the table plane `[x, y]`, resting on what lies there.
+    /// At this point of the table plane `[x, y]` (each may be a range), resting on what lies
+    /// there.
     #[serde(default)]
-    pub at: Option<[f64; 2]>,
+    pub at: Option<[Amount; 2]>,
+}
+
+/// `hold`: an object's name, or `{ object: X, off: [x, y, z] }`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+#[serde(untagged)]
+pub enum HoldSpec {
+    /// Taken exactly at its centre (a food) or handle (a container).
+    Exact(String),
+    /// Taken this far from there, metres (each may be a range).
+    Off {
+        /// The object.
+        object: String,
+        /// The grip's offset from the centre or handle.
+        off: [Amount; 3],
+    },
 }
 
 /// `switch`: a stove switched on or off before the demonstration.
@@ -141,8 +170,9 @@ pub struct Switch {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum SetupStep {
-    /// The gripper closes on this food where it lies (the end-effector is put at its centre).
-    Hold(String),
+    /// The gripper closes on this object where it lies: a food at its centre, a container by its
+    /// handle, or that point shifted by `off` (a person's grip is not exact).
+    Hold(HoldSpec),
     /// An object is moved.
     Put(Put),
     /// A stove is switched.
@@ -166,6 +196,11 @@ pub enum PointFrame {
     Centre,
     /// The centre of the reference's base.
     Base,
+    /// The reference's handle (a container's, `HANDLE_REACH` beyond its rim towards the robot).
+    Handle,
+    /// Where the end-effector must be for the held object's base centre to be at this offset
+    /// from the reference's top centre (to set a carried pan down on a stove, whatever its size).
+    HeldBase,
     /// The robot's base frame (absolute coordinates).
     World,
 }
@@ -236,7 +271,7 @@ pub struct RestsOn {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum Expect {
-    /// The gripper holds this food.
+    /// The gripper holds this object (a food, or a container by its handle).
     Holding(String),
     /// The object rests on (or in) the other.
     RestsOn(RestsOn),
@@ -298,9 +333,9 @@ pub fn teach_schema() -> serde_json::Value {
 /// A setup step with its objects found in the scene.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) enum Setup {
-    Hold(ObjectId),
+    Hold(ObjectId, [Amount; 3]),
     PutOnto(ObjectId, ObjectId),
-    PutAt(ObjectId, [f64; 2]),
+    PutAt(ObjectId, [Amount; 2]),
     Switch(ObjectId, bool),
     Wait(f64),
     Start(StartSpec),
@@ -390,7 +425,8 @@ impl Teaching {
             serde_yaml::Deserializer::from_str(text),
         )
         .map_err(|e| Error::yaml(origin, &e))?;
-        let checker = Checker { text, origin, scene };
+        let uses_handle = file.moves.iter().any(|m| m.from == PointFrame::Handle);
+        let checker = Checker { text, origin, scene, uses_handle };
         checker.teaching(file, skill)
     }
 
@@ -405,6 +441,8 @@ struct Checker<'a> {
     text: &'a str,
     origin: &'a str,
     scene: &'a Scene,
+    /// Some move is `from: handle`: every variant's reference must be a container.
+    uses_handle: bool,
 }
 
 impl Checker<'_> {
@@ -512,12 +550,20 @@ impl Checker<'_> {
             return Err(self.invalid("reference", "a variant lacks a key the file must give"));
         };
         let reference_id = self.object(&reference, "reference")?;
+        let kind = self.scene.objects()[reference_id.index()].kind();
+        if kind != Kind::Container && self.uses_handle {
+            return Err(self.invalid_at(
+                &reference,
+                &format!(
+                    "a move is `from: handle`, but `{reference}` is a {}, not a container",
+                    kind.as_str()
+                ),
+            ));
+        }
         let effect = effect.replace("{reference}", &reference);
         let setup = setup.iter().map(|s| self.setup(s)).collect::<Result<Vec<_>, _>>()?;
         let expect = match &expect {
-            Expect::Holding(food) => {
-                Expected::Holding(self.object_of(food, Kind::Food, "expect")?)
-            }
+            Expect::Holding(object) => Expected::Holding(self.graspable(object, "expect")?),
             Expect::RestsOn(r) => {
                 Expected::RestsOn(self.object(&r.object, "expect")?, self.object(&r.on, "expect")?)
             }
@@ -530,14 +576,24 @@ impl Checker<'_> {
 
     fn setup(&self, step: &SetupStep) -> Result<Setup, Error> {
         Ok(match step {
-            SetupStep::Hold(food) => Setup::Hold(self.object_of(food, Kind::Food, "hold")?),
+            SetupStep::Hold(HoldSpec::Exact(object)) => {
+                Setup::Hold(self.graspable(object, "hold")?, [Amount::Fixed(0.0); 3])
+            }
+            SetupStep::Hold(HoldSpec::Off { object, off }) => {
+                if !off.iter().all(|a| a.is_valid() && a.within(-0.02, 0.02)) {
+                    return Err(self.invalid_at(
+                        object,
+                        "hold: `off` is at most 2 cm along each axis (the gripper's tolerance is \
+                         2.5 cm)",
+                    ));
+                }
+                Setup::Hold(self.graspable(object, "hold")?, *off)
+            }
             SetupStep::Put(put) => {
                 let object = self.object(&put.object, "put")?;
                 match (&put.onto, put.at) {
                     (Some(onto), None) => Setup::PutOnto(object, self.object(onto, "put")?),
-                    (None, Some(at)) if at.iter().all(|v| v.is_finite()) => {
-                        Setup::PutAt(object, at)
-                    }
+                    (None, Some(at)) if at.iter().all(Amount::is_valid) => Setup::PutAt(object, at),
                     _ => {
                         return Err(self.invalid_at(
                             &put.object,
@@ -556,11 +612,14 @@ impl Checker<'_> {
                 Setup::Wait(*seconds)
             }
             SetupStep::Start(spec) => {
-                let coordinates = match spec {
-                    StartSpec::Named(StartName::Random) => None,
-                    StartSpec::At(p) | StartSpec::Above { above: p } => Some(p),
+                let valid = match spec {
+                    StartSpec::Named(StartName::Random) => true,
+                    StartSpec::At(p) | StartSpec::Above { above: p } => {
+                        p.iter().all(Amount::is_valid)
+                    }
+                    StartSpec::Lift { lift } => lift.is_valid(),
                 };
-                if coordinates.is_some_and(|p| !p.iter().all(Amount::is_valid)) {
+                if !valid {
                     return Err(self.invalid("start", "a start coordinate must be finite"));
                 }
                 Setup::Start(*spec)
@@ -587,6 +646,22 @@ impl Checker<'_> {
             return Err(self.invalid_at(
                 name,
                 &format!("{referrer} needs a {}, `{name}` is a {}", kind.as_str(), actual.as_str()),
+            ));
+        }
+        Ok(id)
+    }
+
+    /// The scene's object `name`, which the gripper can take: a food or a container.
+    fn graspable(&self, name: &str, referrer: &str) -> Result<ObjectId, Error> {
+        let id = self.object(name, referrer)?;
+        let kind = self.scene.objects()[id.index()].kind();
+        if !matches!(kind, Kind::Food | Kind::Container) {
+            return Err(self.invalid_at(
+                name,
+                &format!(
+                    "{referrer} needs a food or a container (by its handle), `{name}` is a {}",
+                    kind.as_str()
+                ),
             ));
         }
         Ok(id)

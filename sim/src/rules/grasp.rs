@@ -1,7 +1,8 @@
-//! Rule grasp: when the gripper closes (its openness falls below 50), the food whose centre is
-//! nearest the end-effector, if within the robot's `grasp_tolerance`, is attached: from then on it
-//! moves rigidly with the end-effector, keeping the offset it had. Closing elsewhere grips nothing
-//! ([`Event::ClosedOnNothing`]).
+//! Rule grasp: when the gripper closes (its openness falls below 50), the nearest graspable point
+//! within the robot's `grasp_tolerance` of the end-effector is taken: a food's centre, or a
+//! container's handle ([`crate::Shape::handle`]). The object is attached: from then on it moves
+//! rigidly with the end-effector, keeping the offset it had, and what rests in it moves along.
+//! Closing elsewhere grips nothing ([`Event::ClosedOnNothing`]).
 
 use crate::event::Event;
 use crate::object::{Kind, ObjectId, Support};
@@ -17,8 +18,11 @@ pub(crate) fn close(world: &mut World) {
         .objects
         .iter()
         .enumerate()
-        .filter(|(_, o)| o.kind == Kind::Food)
-        .map(|(i, o)| (i, (o.centre() - p).norm()))
+        .filter_map(|(i, o)| match o.kind {
+            Kind::Food => Some((i, (o.centre() - p).norm())),
+            Kind::Container => o.handle().map(|h| (i, (h - p).norm())),
+            _ => None,
+        })
         .filter(|(_, d)| *d <= tolerance)
         .min_by(|a, b| a.1.total_cmp(&b.1));
     match nearest {

@@ -237,3 +237,42 @@ fn reach_and_speed_clip_the_movement() {
     world.step(&Command::new(Vector3::new(f64::NAN, 0.0, 0.0), f64::INFINITY));
     assert_eq!(world.end_effector().position(), p);
 }
+
+#[test]
+fn a_container_taken_by_its_handle_carries_its_contents_and_is_set_down_on_a_stove() {
+    let scene = kitchen();
+    let mut world = World::new(&scene, 3);
+    let (dish, croissant, stove1, stove2) =
+        (id(&world, "dish"), id(&world, "croissant"), id(&world, "stove1"), id(&world, "stove2"));
+    // Knocked off its stove, the dish stands on the table, its croissant in it.
+    world.apply(&Perturbation::MoveObject {
+        object: dish,
+        to: Placement::At(nalgebra::Vector2::new(0.42, 0.20)),
+    });
+    assert_eq!(world.object(dish).support(), Support::Table);
+    let handle = world.object(dish).handle().expect("a container has a handle");
+    assert!((handle - Vector3::new(0.42 - 0.085 - sim::HANDLE_REACH, 0.20, 0.025)).norm() < 1e-9);
+    // Closing 1 cm off the handle takes the dish, not the croissant.
+    go_to(&mut world, handle + Vector3::new(0.0, 0.0, 0.08), 100.0);
+    go_to(&mut world, handle + Vector3::new(0.005, 0.005, 0.008), 100.0);
+    let events = hold(&mut world, 20, 0.0);
+    assert!(events.contains(&Event::Attached { object: dish }), "{events:?}");
+    // Lifted and carried over stove 2, the croissant comes along.
+    let offset = world.end_effector().position() - world.object(dish).position();
+    let lifted = world.end_effector().position() + Vector3::new(0.0, 0.0, 0.12);
+    go_to(&mut world, lifted, 0.0);
+    let over = world.object(stove2).position() + offset + Vector3::new(0.0, 0.0, 0.06);
+    go_to(&mut world, over, 0.0);
+    let inside = world.object(croissant).position() - world.object(dish).position();
+    assert!(inside.xy().norm() < 0.01 && (inside.z - sim::CONTAINER_FLOOR).abs() < 1e-9);
+    assert_eq!(world.object(croissant).support(), Support::Object(dish));
+    // Lowered until its base is 1 cm above the stove and let go, it rests on stove 2.
+    go_to(&mut world, over - Vector3::new(0.0, 0.0, 0.045), 0.0);
+    let base = world.object(dish).position().z;
+    assert!((base - 0.015).abs() < 0.002, "the dish's base is lowered to {base}");
+    let events = hold(&mut world, 20, 100.0);
+    assert!(events.iter().any(|e| matches!(e, Event::Released { object, .. } if *object == dish)));
+    assert_eq!(world.object(dish).support(), Support::Object(stove2));
+    assert!(world.rests_on(croissant, dish));
+    assert_ne!(world.object(dish).support(), Support::Object(stove1));
+}

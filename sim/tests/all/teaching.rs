@@ -106,8 +106,8 @@ fn each_mistake_is_reported_at_its_line() {
         ),
         // An object of the wrong kind.
         (
-            PLACE.replace("hold: croissant", "hold: pan"),
-            "teach.yaml:5: hold needs a food, `pan` is a container",
+            PLACE.replace("hold: croissant", "hold: stove3"),
+            "teach.yaml:5: hold needs a food or a container (by its handle), `stove3` is a stove",
         ),
         // A move that is neither a point nor a dwell, at its item.
         (
@@ -128,4 +128,70 @@ fn each_mistake_is_reported_at_its_line() {
         let error = place(&text).unwrap_err().to_string();
         assert!(error.starts_with(expected), "expected `{expected}`, got `{error}`");
     }
+}
+
+/// Containers by their handle: `from: handle` points, a `hold` a little off the handle, a
+/// `lift`, and `from: held_base` points that set the carried dish's base down on a stove.
+const CARRY: &str = "\
+reference: stove2
+effect: set-down
+setup:
+  - put: { object: dish, at: [[0.38, 0.45], [0.0, 0.2]] }
+  - hold: { object: dish, off: [[-0.01, 0.01], 0, 0.01] }
+  - start: { lift: [0.10, 0.12] }
+moves:
+  - to: [0, 0, 0.08]
+    from: held_base
+  - to: [0, 0, 0.012]
+    from: held_base
+  - { dwell: 0.4, gripper: open }
+  - to: [0, 0, 0.10]
+    from: held_base
+expect: { rests_on: { object: dish, on: stove2 } }
+";
+
+#[test]
+fn a_container_is_taught_by_its_handle_and_set_down_where_its_base_is_placed() {
+    let scene = kitchen();
+    let carry = Teaching::from_yaml_str(CARRY, "teach.yaml", "carry", &scene).expect("valid");
+    let demos = demonstrate_taught(&scene, &carry, 0, 3, 2).expect("recorded");
+    let (dish, croissant) =
+        (scene.object_id("dish").expect("dish"), scene.object_id("croissant").expect("croissant"));
+    for recording in &demos {
+        // Carried from the table by its handle, with the croissant in it, onto stove 2.
+        assert_eq!(recording.demonstration.samples[0].states["grasped"], "true");
+        assert!(recording.last.rests_on(croissant, dish));
+        // Held from the first sample, off its stove where the setup put it.
+        assert_eq!(recording.initial.end_effector().attached(), Some(dish));
+        assert!(recording.initial.object(dish).position().x < 0.46);
+    }
+    // Taking it: over the handle, down onto it, close.
+    let fetch = "reference: dish\neffect: fetched\nsetup: [ { put: { object: dish, at: [0.42, 0.1] } }, { start: random } ]\n\
+                 moves:\n  - { to: [0, 0, 0.1], from: handle, gripper: open }\n  - { to: [0, 0, 0], from: handle }\n  - { dwell: 0.4, gripper: closed }\n\
+                 expect: { holding: dish }\n";
+    let fetch = Teaching::from_yaml_str(fetch, "teach.yaml", "fetch", &scene).expect("valid");
+    let demo = demonstrate_taught(&scene, &fetch, 0, 1, 2).expect("recorded");
+    assert_eq!(demo[0].last.end_effector().attached(), Some(dish));
+    // A handle needs a container; a held_base point needs something held.
+    let error = Teaching::from_yaml_str(
+        &CARRY.replace("reference: stove2", "reference: stove2\n# x").replace(
+            "from: held_base\n  - to: [0, 0, 0.012]",
+            "from: handle\n  - to: [0, 0, 0.012]",
+        ),
+        "teach.yaml",
+        "carry",
+        &scene,
+    )
+    .unwrap_err();
+    assert!(error.to_string().contains("`from: handle`, but `stove2` is a stove"), "{error}");
+    let nothing_held =
+        CARRY.replace("  - hold: { object: dish, off: [[-0.01, 0.01], 0, 0.01] }\n", "");
+    let teaching =
+        Teaching::from_yaml_str(&nothing_held, "teach.yaml", "carry", &scene).expect("valid");
+    let error = demonstrate_taught(&scene, &teaching, 0, 1, 2).unwrap_err();
+    assert!(error.to_string().contains("leaves nothing held"), "{error}");
+    // A grip more than 2 cm off is refused.
+    let far = CARRY.replace("off: [[-0.01, 0.01], 0, 0.01]", "off: [0.05, 0, 0]");
+    let error = Teaching::from_yaml_str(&far, "teach.yaml", "carry", &scene).unwrap_err();
+    assert!(error.to_string().contains("at most 2 cm"), "{error}");
 }
