@@ -29,13 +29,19 @@ fi
 
 echo "building planner (release)" >&2
 (cd "$ROOT" && cargo build --release --quiet -p planner-cli && cargo build --release --quiet -p planner --example generate)
+# The run uses copies, so a rebuild while it runs (it can take an hour) does not change what it
+# measures half-way.
+mkdir -p "$WORK/bin"
+cp "$TARGET/release/planner" "$TARGET/release/examples/generate" "$WORK/bin/"
+echo "commit $(cd "$ROOT" && git rev-parse --short HEAD), $(date -u '+%F %T UTC'), load average $(cut -d' ' -f1-3 /proc/loadavg)" >&2
 
 rm -rf "$WORK/instances"
 for spec in $INSTANCES; do
   IFS=: read -r domain size count <<<"$spec"
-  "$TARGET/release/examples/generate" "$domain" "$size" --count "$count" --seed "$SEED" -o "$WORK/instances/$domain"
+  "$WORK/bin/generate" "$domain" "$size" --count "$count" --seed "$SEED" -o "$WORK/instances/$domain"
 done
 
 "$VENV/bin/python" "$ROOT/bench/planners/bench.py" \
-  --planner "$TARGET/release/planner" --venv "$VENV" --instances "$WORK/instances" \
+  --planner "$WORK/bin/planner" --venv "$VENV" --instances "$WORK/instances" \
   --time-limit "$TIME_LIMIT" --results "$WORK/results.json"
+echo "finished $(date -u '+%F %T UTC'), load average $(cut -d' ' -f1-3 /proc/loadavg)" >&2
