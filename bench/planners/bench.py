@@ -1,10 +1,13 @@
 """Runs planner, Fast Downward lama-first and pyperplan on the instances, validates every plan
-with `planner validate`, and prints a Markdown table (see run.sh)."""
+with `planner validate`, and prints a Markdown table (see run.sh). With `--optimal PROBLEM...`,
+runs `planner plan --optimal` (A* with LM-cut) and Fast Downward's `astar(lmcut())` on those
+problems instead and compares expansions per second of search."""
 
 import argparse
 import glob
 import json
 import os
+import re
 import shutil
 import statistics
 import subprocess
@@ -47,8 +50,7 @@ def run_one(name, args, domain, problem, work):
         cmd = [args.planner, "plan", "--domain", domain, problem, "-o", plan,
                "--timeout", str(limit)]
     elif name == "lama-first":
-        fd = glob.glob(os.path.join(args.venv, "lib", "python*", "site-packages",
-                                    "up_fast_downward", "downward", "fast-downward.py"))[0]
+        fd = fast_downward(args.venv)
         cmd = [os.path.join(args.venv, "bin", "python"), fd, "--overall-time-limit",
                f"{limit:g}s", "--plan-file", plan, "--alias", "lama-first", domain, problem]
     else:
@@ -69,6 +71,95 @@ def run_one(name, args, domain, problem, work):
     return seconds, True, valid, cost
 
 
+def fast_downward(venv):
+    return glob.glob(os.path.join(venv, "lib", "python*", "site-packages", "up_fast_downward",
+                                  "downward", "fast-downward.py"))[0]
+
+
+def run_optimal(name, args, domain, problem, work):
+    """A* with LM-cut: wall seconds, search seconds, expansions, evaluations, valid, cost."""
+    plan = os.path.join(work, "plan.txt")
+    if os.path.exists(plan):
+        os.remove(plan)
+    limit = args.time_limit
+    if name == "planner":
+        cmd = [args.planner, "plan", "--domain", domain, problem, "-o", plan, "--optimal",
+               "--stats", "--timeout", str(limit)]
+    else:
+        cmd = [os.path.join(args.venv, "bin", "python"), fast_downward(args.venv),
+               "--overall-time-limit", f"{limit:g}s", "--plan-file", plan, domain, problem,
+               "--search", "astar(lmcut())"]
+    start = time.perf_counter()
+    try:
+        proc = subprocess.run(cmd, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                              timeout=limit + 5, text=True)
+        code, out = proc.returncode, proc.stdout
+    except subprocess.TimeoutExpired:
+        code, out = None, ""
+    wall = time.perf_counter() - start
+    row = {"time": wall, "solved": code == 0 and os.path.exists(plan) and wall <= limit}
+    if name == "planner":
+        m = re.search(r"search \(astar with lmcut\): (\d+) expanded, \d+ generated, (\d+) "
+                      r"evaluated.*?, ([0-9.]+) s,", out)
+        if m:
+            row.update(expanded=int(m[1]), evaluated=int(m[2]), search=float(m[3]))
+    else:
+        exp = re.findall(r"Expanded (\d+) state", out)
+        ev = re.findall(r"Evaluated (\d+) state", out)
+        st = re.findall(r"Search time: ([0-9.]+)s", out)
+        if exp and ev and st:
+            row.update(expanded=int(exp[-1]), evaluated=int(ev[-1]), search=float(st[-1]))
+    row["valid"], row["cost"] = (validate(args.planner, domain, problem, plan)
+                                 if row["solved"] else (False, None))
+    return row
+
+
+def optimal_main(args):
+    work = tempfile.mkdtemp(prefix="bench-optimal-")
+    results = []
+    for problem in args.optimal:
+        problem = os.path.abspath(problem)
+        domain = os.path.join(os.path.dirname(problem), "domain.pddl")
+        name = os.path.join(os.path.basename(os.path.dirname(problem)), os.path.basename(problem))
+        row = {"problem": name}
+        for planner in ["planner", "astar(lmcut())"]:
+            row[planner] = run_optimal(planner, args, domain, problem, work)
+            print(f"{name} {planner}: {row[planner]}", file=sys.stderr, flush=True)
+        results.append(row)
+    shutil.rmtree(work, ignore_errors=True)
+    with open(args.results, "w") as f:
+        json.dump(results, f, indent=1)
+    print(f"\nA* with LM-cut, time limit {args.time_limit:g} s per run. Search s: the search alone "
+          "(Fast Downward's `Search time`, planner's `--stats` search line); expansions/s = "
+          "expanded / search s.\n")
+    print("| problem | cost planner / FD | expanded planner / FD | search s planner / FD | "
+          "wall s planner / FD | expansions/s planner / FD | ratio |")
+    print("|---|---|---|---|---|---|---|")
+    rates = []
+    for r in results:
+        p, f = r["planner"], r["astar(lmcut())"]
+
+        def cell(x, k, fmt="{}"):
+            return fmt.format(x[k]) if x.get("solved") and k in x else "-"
+
+        def rate(x):
+            return x["expanded"] / x["search"] if x.get("solved") and x.get("search") else None
+        rp, rf = rate(p), rate(f)
+        ratio = rp / rf if rp and rf else None
+        if ratio:
+            rates.append(ratio)
+        invalid = "" if (not p["solved"] or p["valid"]) and (not f["solved"] or f["valid"]) \
+            else " INVALID"
+        print(f"| {r['problem']}{invalid} | {cell(p, 'cost')} / {cell(f, 'cost')} | "
+              f"{cell(p, 'expanded')} / {cell(f, 'expanded')} | "
+              f"{cell(p, 'search', '{:.3f}')} / {cell(f, 'search', '{:.3f}')} | "
+              f"{p['time']:.3f} / {f['time']:.3f} | "
+              f"{(f'{rp:.0f}' if rp else '-')} / {(f'{rf:.0f}' if rf else '-')} | "
+              f"{(f'{ratio:.1f}x' if ratio else '-')} |")
+    print(f"\nMedian ratio of expansions/s (planner / Fast Downward): {median(rates):.1f}x "
+          f"over {len(rates)} problems both solve.")
+
+
 def median(xs):
     return statistics.median(xs) if xs else float("nan")
 
@@ -80,7 +171,12 @@ def main():
     ap.add_argument("--instances", required=True)
     ap.add_argument("--time-limit", type=float, default=60)
     ap.add_argument("--results", required=True)
+    ap.add_argument("--optimal", nargs="*", metavar="PROBLEM",
+                    help="compare A* with LM-cut on these problems (domain.pddl beside each)")
     args = ap.parse_args()
+    if args.optimal:
+        optimal_main(args)
+        return
 
     results = []
     work = tempfile.mkdtemp(prefix="bench-planners-")

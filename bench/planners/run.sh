@@ -7,6 +7,11 @@
 #   TIME_LIMIT=60 INSTANCES="logistics:40:8" bench/planners/run.sh
 #
 # INSTANCES is a list of domain:largest-size:count (see planner/examples/generate.rs).
+#
+#   OPTIMAL="domains/logistics/p04.pddl domains/transport/p02.pddl" bench/planners/run.sh
+#
+# compares A* with LM-cut (`planner plan --optimal` and Fast Downward's `astar(lmcut())`) on
+# those problems instead: expansions per second of search, side by side.
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
@@ -34,6 +39,15 @@ echo "building planner (release)" >&2
 mkdir -p "$WORK/bin"
 cp "$TARGET/release/planner" "$TARGET/release/examples/generate" "$WORK/bin/"
 echo "commit $(cd "$ROOT" && git rev-parse --short HEAD), $(date -u '+%F %T UTC'), load average $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+
+if [ -n "${OPTIMAL:-}" ]; then
+  # shellcheck disable=SC2086 # a list of paths
+  (cd "$ROOT" && "$VENV/bin/python" "$ROOT/bench/planners/bench.py" \
+    --planner "$WORK/bin/planner" --venv "$VENV" --instances "$WORK/instances" \
+    --time-limit "$TIME_LIMIT" --results "$WORK/results-optimal.json" --optimal $OPTIMAL)
+  echo "finished $(date -u '+%F %T UTC'), load average $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+  exit 0
+fi
 
 rm -rf "$WORK/instances"
 for spec in $INSTANCES; do

@@ -15,6 +15,7 @@
 use std::time::Instant;
 
 use super::additive::INF;
+use super::cut_store::CutStore;
 use super::queue::MinQueue;
 use super::relaxed::{NONE, RelaxedTask};
 
@@ -25,6 +26,13 @@ pub(crate) struct LmCutState {
     hmax: Vec<u64>,
     /// Per relaxed operator: its precondition with the largest h_max (its justification).
     supp: Vec<u32>,
+    /// The justification graph as lists: per fact, the first operator it justifies
+    /// (`supp[o] == f`), and per operator the next and previous on its fact's list. The forward
+    /// search of a cut and the h_max update walk these instead of every operator a fact is a
+    /// precondition of.
+    justified_head: Vec<u32>,
+    justified_next: Vec<u32>,
+    justified_prev: Vec<u32>,
     unsat: Vec<u32>,
     costs: Vec<u64>,
     queue: MinQueue,
@@ -40,6 +48,17 @@ pub(crate) struct LmCutState {
     /// still admissible value): one evaluation on a large task takes many cuts, each a pass over
     /// the task, and the search can only check its time bound between evaluations.
     pub(crate) deadline: Option<Instant>,
+    /// The landmarks of the evaluated states.
+    store: CutStore,
+    /// The landmarks of the last [`Self::set_parent`], the costs they leave and their sum
+    /// (`None`: no parent, or a dead end).
+    parent: Vec<u32>,
+    parent_costs: Vec<u64>,
+    parent_h: Option<u64>,
+    /// The landmark ids of the state being evaluated.
+    found: Vec<u32>,
+    /// Bytes the store may grow to; a state evaluated beyond them stores nothing.
+    pub(crate) store_budget: u64,
 }
 
 /// Cuts between two clock reads: a cut costs far more than a clock read, but not on tiny tasks.
@@ -50,6 +69,9 @@ impl LmCutState {
         Self {
             hmax: vec![INF; rt.num_rfacts],
             supp: vec![NONE; rt.num_ops()],
+            justified_head: vec![NONE; rt.num_rfacts],
+            justified_next: vec![NONE; rt.num_ops()],
+            justified_prev: vec![NONE; rt.num_ops()],
             unsat: vec![0; rt.num_ops()],
             costs: rt.action_cost.clone(),
             queue: MinQueue::default(),
@@ -61,13 +83,113 @@ impl LmCutState {
             action_seen: vec![false; rt.action_cost.len()],
             lowered: Vec::new(),
             deadline: None,
+            store: CutStore::default(),
+            parent: Vec::new(),
+            parent_costs: Vec::new(),
+            parent_h: None,
+            found: Vec::new(),
+            store_budget: u64::MAX,
         }
     }
 
     /// The LM-cut value of the packed state `words`, or `None` for a dead end.
     pub(crate) fn evaluate(&mut self, rt: &RelaxedTask, words: &[u64]) -> Option<u64> {
         self.costs.copy_from_slice(&rt.action_cost);
-        let mut h = 0u64;
+        self.cut_all(rt, words, 0, false)
+    }
+
+    /// Makes state `id` (packed `words`) the parent of the next [`Self::evaluate_state`] calls:
+    /// loads its stored landmarks and the costs they leave, or computes them when none are
+    /// stored (a state evaluated some other way).
+    pub(crate) fn set_parent(&mut self, rt: &RelaxedTask, id: u32, words: &[u64]) {
+        self.parent.clear();
+        self.costs.copy_from_slice(&rt.action_cost);
+        if let Some(lms) = self.store.of_state(id) {
+            self.parent.extend_from_slice(lms);
+            let mut h = 0u64;
+            for &l in &self.parent {
+                let c = self.store.cost(l);
+                h = h.saturating_add(c);
+                for &a in self.store.members(l) {
+                    // A state's landmarks are a cost partitioning: never more than the cost.
+                    debug_assert!(self.costs[a as usize] >= c);
+                    self.costs[a as usize] = self.costs[a as usize].saturating_sub(c);
+                }
+            }
+            self.parent_h = Some(h);
+        } else {
+            self.found.clear();
+            self.parent_h = self.cut_all(rt, words, 0, true);
+            self.parent.extend_from_slice(&self.found);
+        }
+        self.parent_costs.clone_from(&self.costs);
+    }
+
+    /// The value of state `id` (packed `words`), and its landmarks stored for its expansion.
+    /// With `via = Some(op)`, the state is reached by ground operator `op` from the state of the
+    /// last [`Self::set_parent`], and LM-cut is incremental (Pommerening & Helmert 2013): every
+    /// landmark of the parent without `op` is a landmark of this state (a plan from here, after
+    /// `op`, is a plan from the parent, so it uses one of the landmark's operators, and not `op`).
+    /// Those keep their costs; LM-cut then runs on the costs they leave and adds its cuts. The
+    /// sum is a cost partitioning, hence admissible, and takes a few cuts instead of one per
+    /// unit of the estimate. With `via = None`, plain LM-cut.
+    pub(crate) fn evaluate_state(
+        &mut self,
+        rt: &RelaxedTask,
+        id: u32,
+        words: &[u64],
+        via: Option<u32>,
+    ) -> Option<u64> {
+        self.found.clear();
+        let inherited = match (via, self.parent_h) {
+            (Some(op), Some(parent_h)) => {
+                self.costs.copy_from_slice(&self.parent_costs);
+                let mut inherited = parent_h;
+                for &l in &self.parent {
+                    let members = self.store.members(l);
+                    if members.contains(&op) {
+                        let c = self.store.cost(l);
+                        inherited -= c;
+                        for &a in members {
+                            self.costs[a as usize] += c;
+                        }
+                    } else {
+                        self.found.push(l);
+                    }
+                }
+                inherited
+            }
+            _ => {
+                self.costs.copy_from_slice(&rt.action_cost);
+                0
+            }
+        };
+        // Past the budget, new states keep nothing: their expansion computes them again.
+        let keep = self.store.bytes() < self.store_budget;
+        let h = self.cut_all(rt, words, inherited, keep);
+        if keep {
+            if h.is_none() {
+                self.found.clear();
+            }
+            self.store.set_state(id, &self.found);
+        }
+        h
+    }
+
+    /// Bytes held by the stored landmarks (they grow with the states evaluated).
+    pub(crate) fn bytes(&self) -> u64 {
+        self.store.bytes()
+    }
+
+    /// Cuts landmarks in `words` under the current `costs` until h_max is 0, adding their costs
+    /// to `h`; with `record`, stores each landmark and appends its id to `found`.
+    fn cut_all(
+        &mut self,
+        rt: &RelaxedTask,
+        words: &[u64],
+        mut h: u64,
+        record: bool,
+    ) -> Option<u64> {
         let mut first = true;
         let mut cuts = 0u32;
         loop {
@@ -109,6 +231,10 @@ impl LmCutState {
                 self.action_seen[rt.action[o as usize] as usize] = false;
                 self.in_cut[o as usize] = false;
             }
+            if record {
+                let l = self.store.push_landmark(&self.lowered, cut_cost);
+                self.found.push(l);
+            }
         }
     }
 
@@ -117,6 +243,7 @@ impl LmCutState {
         self.hmax.fill(INF);
         self.unsat.copy_from_slice(&rt.pre_count);
         self.supp.fill(NONE);
+        self.justified_head.fill(NONE);
         self.queue.clear();
         {
             let (hmax, queue) = (&mut self.hmax, &mut self.queue);
@@ -137,6 +264,7 @@ impl LmCutState {
                 if self.unsat[ou] == 0 {
                     // Popped in non-decreasing order: the last precondition is a maximal one.
                     self.supp[ou] = f;
+                    self.link(ou as u32, f);
                     let total = c.saturating_add(self.costs[rt.action[ou] as usize]);
                     self.reach(rt, ou, total);
                 }
@@ -163,12 +291,12 @@ impl LmCutState {
             }
         }
         while let Some((c, f)) = self.pop_settled() {
-            let fu = f as usize;
-            for &o in rt.ops_with_pre(fu) {
+            // Only the operators f justifies can get cheaper; one may move to another list
+            // below, so the next one is read first.
+            let mut o = self.justified_head[f as usize];
+            while o != NONE {
                 let ou = o as usize;
-                if self.supp[ou] != f || self.unsat[ou] != 0 {
-                    continue; // f is not what o's cost hangs on
-                }
+                let next = self.justified_next[ou];
                 // f got cheaper: o's largest precondition may now be another, cheaper one.
                 let (mut best, mut best_cost) = (f, c);
                 for &q in rt.pre_of_op(ou) {
@@ -178,12 +306,43 @@ impl LmCutState {
                         best_cost = qc;
                     }
                 }
-                self.supp[ou] = best;
+                if best != f {
+                    self.unlink(o, f);
+                    self.supp[ou] = best;
+                    self.link(o, best);
+                }
                 let total = best_cost.saturating_add(self.costs[rt.action[ou] as usize]);
                 self.reach(rt, ou, total);
+                o = next;
             }
         }
         self.goal_hmax(rt)
+    }
+
+    /// Puts operator `o` on the list of the operators fact `f` justifies.
+    #[inline]
+    fn link(&mut self, o: u32, f: u32) {
+        let head = self.justified_head[f as usize];
+        self.justified_next[o as usize] = head;
+        self.justified_prev[o as usize] = NONE;
+        if head != NONE {
+            self.justified_prev[head as usize] = o;
+        }
+        self.justified_head[f as usize] = o;
+    }
+
+    /// Takes operator `o` off the list of fact `f`.
+    #[inline]
+    fn unlink(&mut self, o: u32, f: u32) {
+        let (prev, next) = (self.justified_prev[o as usize], self.justified_next[o as usize]);
+        if prev == NONE {
+            self.justified_head[f as usize] = next;
+        } else {
+            self.justified_next[prev as usize] = next;
+        }
+        if next != NONE {
+            self.justified_prev[next as usize] = prev;
+        }
     }
 
     #[inline]
@@ -265,16 +424,15 @@ impl LmCutState {
             self.cross(rt, o);
         }
         while let Some(f) = self.stack.pop() {
-            for &o in rt.ops_with_pre(f as usize) {
-                let ou = o as usize;
-                if self.supp[ou] == f && self.enabled(rt, ou) {
-                    self.cross(rt, ou);
-                }
+            let mut o = self.justified_head[f as usize];
+            while o != NONE {
+                self.cross(rt, o as usize);
+                o = self.justified_next[o as usize];
             }
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn cross(&mut self, rt: &RelaxedTask, o: usize) {
         for &e in rt.eff_of_op(o) {
             let eu = e as usize;
@@ -288,5 +446,100 @@ impl LmCutState {
                 self.stack.push(e);
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::LmCutState;
+    use crate::heuristic::additive::{Combine, Exploration, INF};
+    use crate::heuristic::relaxed::RelaxedTask;
+    use crate::task::{Task, apply_into};
+    use crate::{Source, ground, parse_pddl};
+
+    fn task(domain: &str, problem: &str) -> Task {
+        let d = parse_pddl(&Source::new("domain.pddl", domain)).expect("parses").domain;
+        let p = parse_pddl(&Source::new("p.pddl", problem)).expect("parses").problem;
+        ground(&d.expect("a domain"), &p.expect("a problem")).expect("grounds").0
+    }
+
+    /// The landmarks state `id` stored: their costs sum to `h`, they never charge an operator
+    /// more than its cost, and each is a landmark of `words` (without its operators, the goal is
+    /// unreachable in the relaxation).
+    fn check_stored(lm: &LmCutState, rt: &RelaxedTask, id: u32, words: &[u64], h: u64) {
+        let lms = lm.store.of_state(id).expect("stored");
+        let mut charged = vec![0u64; rt.action_cost.len()];
+        let mut sum = 0;
+        let mut ex = Exploration::new(rt);
+        for &l in lms {
+            sum += lm.store.cost(l);
+            let mut costs = rt.action_cost.clone();
+            for &a in lm.store.members(l) {
+                charged[a as usize] += lm.store.cost(l);
+                costs[a as usize] = INF;
+            }
+            assert_eq!(ex.run(rt, words, &costs, Combine::Max), INF, "state {id}: not a landmark");
+        }
+        assert_eq!(sum, h, "state {id}: landmark costs");
+        for (a, &c) in charged.iter().enumerate() {
+            assert!(c <= rt.action_cost[a], "state {id}: operator {a} charged {c}");
+        }
+    }
+
+    #[test]
+    fn inherited_landmarks_stay_landmarks_along_a_walk() {
+        let cases = [
+            (
+                include_str!("../../../domains/logistics/domain.pddl"),
+                include_str!("../../../domains/logistics/p01.pddl"),
+            ),
+            (
+                include_str!("../../../domains/transport/domain.pddl"),
+                include_str!("../../../domains/transport/p01.pddl"),
+            ),
+            (
+                include_str!("../../../domains/elevators/domain.pddl"),
+                include_str!("../../../domains/elevators/p01.pddl"),
+            ),
+        ];
+        for (d, p) in cases {
+            let task = task(d, p);
+            let rt = RelaxedTask::new(&task);
+            let mut lm = LmCutState::new(&rt);
+            let mut state = task.initial_state().words().to_vec();
+            let mut next = state.clone();
+            let h0 = lm.evaluate_state(&rt, 0, &state, None).expect("solvable");
+            check_stored(&lm, &rt, 0, &state, h0);
+            for step in 1..=40u32 {
+                lm.set_parent(&rt, step - 1, &state);
+                let applicable: Vec<usize> = (0..task.operators().len())
+                    .filter(|&o| task.operators()[o].pre.holds_in(&state))
+                    .collect();
+                // A fixed walk: no seed needed, every run takes the same steps.
+                let op = applicable[(step as usize * 7919) % applicable.len()];
+                apply_into(&task.operators()[op], &state, &mut next);
+                let h = lm.evaluate_state(&rt, step, &next, Some(op as u32)).expect("no dead ends");
+                check_stored(&lm, &rt, step, &next, h);
+                std::mem::swap(&mut state, &mut next);
+            }
+        }
+    }
+
+    #[test]
+    fn past_the_budget_nothing_is_stored_and_the_parent_is_computed_again() {
+        let task = task(
+            include_str!("../../../domains/logistics/domain.pddl"),
+            include_str!("../../../domains/logistics/p01.pddl"),
+        );
+        let rt = RelaxedTask::new(&task);
+        let init = task.initial_state().words().to_vec();
+        let mut lm = LmCutState::new(&rt);
+        lm.store_budget = 0;
+        let h = lm.evaluate_state(&rt, 0, &init, None);
+        assert!(lm.store.of_state(0).is_none());
+        // The parent's landmarks are then those of plain LM-cut.
+        lm.set_parent(&rt, 0, &init);
+        assert_eq!(lm.parent_h, h);
+        assert_eq!(lm.parent_h, LmCutState::new(&rt).evaluate(&rt, &init));
     }
 }

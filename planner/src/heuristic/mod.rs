@@ -3,6 +3,7 @@
 //! h_FF and h_add guide the satisficing search.
 
 mod additive;
+mod cut_store;
 pub(crate) mod landmark_count;
 mod lmcut;
 mod queue;
@@ -118,7 +119,8 @@ pub(crate) struct Evaluator {
 enum Imp {
     Ff(FfState),
     Explore(Exploration, Combine),
-    LmCut(LmCutState),
+    // Boxed: its buffers make it twice the size of the others.
+    LmCut(Box<LmCutState>),
     Blind,
 }
 
@@ -130,7 +132,7 @@ impl Evaluator {
             HeuristicKind::Ff => Imp::Ff(FfState::new(&rt)),
             HeuristicKind::Add => Imp::Explore(Exploration::new(&rt), Combine::Sum),
             HeuristicKind::Max => Imp::Explore(Exploration::new(&rt), Combine::Max),
-            HeuristicKind::LmCut => Imp::LmCut(LmCutState::new(&rt)),
+            HeuristicKind::LmCut => Imp::LmCut(Box::new(LmCutState::new(&rt))),
             HeuristicKind::Blind => Imp::Blind,
         };
         Self { rt, costs, kind: imp }
@@ -141,6 +143,14 @@ impl Evaluator {
     pub(crate) fn set_deadline(&mut self, deadline: Option<std::time::Instant>) {
         if let Imp::LmCut(lm) = &mut self.kind {
             lm.deadline = deadline;
+        }
+    }
+
+    /// Bounds what the heuristic keeps per state (LM-cut's landmarks for its successors) to
+    /// `bytes`; past it, the heuristic computes again what it would have kept.
+    pub(crate) fn set_store_budget(&mut self, bytes: u64) {
+        if let Imp::LmCut(lm) = &mut self.kind {
+            lm.store_budget = bytes;
         }
     }
 
@@ -167,6 +177,39 @@ impl Evaluator {
                 lm.evaluate(&self.rt, words)
             }
             Imp::Blind => Some(0),
+        }
+    }
+
+    /// Makes state `id` (packed `words`) the parent of the next [`Self::evaluate_state`]
+    /// calls. LM-cut loads the landmarks it found there (incremental LM-cut); the others keep
+    /// nothing.
+    pub(crate) fn set_parent(&mut self, id: u32, words: &[u64]) {
+        if let Imp::LmCut(lm) = &mut self.kind {
+            lm.set_parent(&self.rt, id, words);
+        }
+    }
+
+    /// The estimate for state `id` (packed `words`), reached by `via` from the state of the
+    /// last [`Self::set_parent`] (`None`: the initial state); as [`Self::evaluate`], except that
+    /// LM-cut starts from the parent's landmarks and keeps this state's.
+    pub(crate) fn evaluate_state(
+        &mut self,
+        id: u32,
+        words: &[u64],
+        via: Option<OpId>,
+        preferred: Option<&mut Vec<OpId>>,
+    ) -> Option<u64> {
+        match &mut self.kind {
+            Imp::LmCut(lm) => lm.evaluate_state(&self.rt, id, words, via.map(|o| o.0)),
+            _ => self.evaluate(words, preferred),
+        }
+    }
+
+    /// Bytes the heuristic holds that grow with the search (LM-cut's stored landmarks).
+    pub(crate) fn bytes(&self) -> u64 {
+        match &self.kind {
+            Imp::LmCut(lm) => lm.bytes(),
+            _ => 0,
         }
     }
 }

@@ -33,6 +33,9 @@ pub(crate) fn run(
     let mut eval = Evaluator::new(task, config.heuristic, adjust);
     let mut space = Space::new(task, limits, start);
     eval.set_deadline(space.deadline());
+    // A quarter of the memory bound for the heuristic's per-state landmarks: beyond it the
+    // search gets slower, not killed.
+    eval.set_store_budget(limits.memory_bytes / 4);
     let mut h_of: Vec<u64> = Vec::new();
     let mut closed: Vec<bool> = Vec::new();
     let mut open: BinaryHeap<Entry> = BinaryHeap::new();
@@ -41,13 +44,16 @@ pub(crate) fn run(
     let key = |g: u64, h: u64| {
         if astar { (g.saturating_add(h.saturating_mul(weight)), h) } else { (h, 0) }
     };
-    let used = |open: &BinaryHeap<Entry>, n: usize| (n * 9) as u64 + (open.capacity() * 40) as u64;
+    // The open list, the per-state h and closed flags, and what the heuristic keeps per state.
+    let used = |open: &BinaryHeap<Entry>, n: usize, eval: &Evaluator| {
+        (n * 9) as u64 + (open.capacity() * 40) as u64 + eval.bytes()
+    };
     // A blind evaluation costs less than the clock read of a deadline check.
     let timed_evaluations = config.heuristic != HeuristicKind::Blind;
 
     let root = Space::ROOT;
     space.stats.evaluated += 1;
-    let Some(h0) = eval.evaluate(task.initial_state().words(), None) else {
+    let Some(h0) = eval.evaluate_state(root, task.initial_state().words(), None, None) else {
         space.stats.dead_ends += 1;
         return space.finish(Outcome::Unsolvable, 0);
     };
@@ -62,8 +68,8 @@ pub(crate) fn run(
 
     while let Some(Reverse((_, _, _, g, id))) = open.pop() {
         let n = closed.len();
-        if let Some(hit) = space.check(|| used(&open, n)) {
-            let b = used(&open, n);
+        if let Some(hit) = space.check(|| used(&open, n, &eval)) {
+            let b = used(&open, n, &eval);
             return space.finish(limit_outcome(hit), b);
         }
         let idu = id as usize;
@@ -74,13 +80,14 @@ pub(crate) fn run(
             space.stats.reopened += 1;
         }
         if task.goal.holds_in(space.registry.get(id)) {
-            let b = used(&open, n);
+            let b = used(&open, n, &eval);
             let outcome = space.solved(task, id);
             return space.finish(outcome, b);
         }
         closed[idu] = true;
         space.stats.expanded += 1;
         space.expand(task, id);
+        eval.set_parent(id, &space.state);
         for i in 0..space.applicable.len() {
             let op = space.applicable[i];
             let Some((sid, is_new, new_g)) = space.generate(task, op, g, config.bound) else {
@@ -91,7 +98,7 @@ pub(crate) fn run(
                 space.nodes.push(id, op.0, new_g);
                 closed.push(false);
                 space.stats.evaluated += 1;
-                match eval.evaluate(&space.buf, None) {
+                match eval.evaluate_state(sid, &space.buf, Some(op), None) {
                     Some(h) => {
                         h_of.push(h);
                         seq += 1;
@@ -104,7 +111,7 @@ pub(crate) fn run(
                     }
                 }
                 if timed_evaluations && space.out_of_time() {
-                    let b = used(&open, closed.len());
+                    let b = used(&open, closed.len(), &eval);
                     return space.finish(Outcome::OutOfTime, b);
                 }
             } else if astar && new_g < space.nodes.g[su] && h_of[su] != UNKNOWN {
@@ -118,7 +125,7 @@ pub(crate) fn run(
         }
     }
     let n = closed.len();
-    let b = used(&open, n);
+    let b = used(&open, n, &eval);
     let outcome = space.exhausted();
     space.finish(outcome, b)
 }
