@@ -160,6 +160,66 @@ def optimal_main(args):
           f"over {len(rates)} problems both solve.")
 
 
+def run_anytime(name, args, domain, problem, work):
+    """The cheapest valid plan either anytime planner has at the time limit: (cost, wall s)."""
+    for old in glob.glob(os.path.join(work, "plan*")):
+        os.remove(old)
+    plan = os.path.join(work, "plan")
+    limit = args.time_limit
+    if name == "planner":
+        cmd = [args.planner, "plan", "--domain", domain, problem, "-o", plan, "--anytime",
+               "--timeout", str(limit)]
+    else:
+        cmd = [os.path.join(args.venv, "bin", "python"), fast_downward(args.venv),
+               "--overall-time-limit", f"{limit:g}s", "--plan-file", plan, "--alias", "lama",
+               domain, problem]
+    seconds, _ = timed(cmd, work, limit)
+    # Fast Downward's lama writes plan.1, plan.2, ... (each cheaper); planner writes `plan`.
+    files = sorted(glob.glob(os.path.join(work, "plan*")),
+                   key=lambda f: int(f.rsplit(".", 1)[1]) if "." in os.path.basename(f) else 0)
+    best = None
+    for f in files:
+        valid, cost = validate(args.planner, domain, problem, f)
+        if not valid:
+            return {"time": seconds, "cost": None, "invalid": True}
+        best = cost if best is None else min(best, cost)
+    return {"time": seconds, "cost": best, "invalid": False}
+
+
+def anytime_main(args):
+    work = tempfile.mkdtemp(prefix="bench-anytime-")
+    results = []
+    for domain_dir in sorted(glob.glob(os.path.join(args.instances, "*"))):
+        dname = os.path.basename(domain_dir)
+        domain = os.path.join(domain_dir, "domain.pddl")
+        for problem in sorted(glob.glob(os.path.join(domain_dir, "p*.pddl"))):
+            row = {"domain": dname, "problem": os.path.basename(problem)}
+            for name in ["planner", "lama"]:
+                row[name] = run_anytime(name, args, domain, problem, work)
+                print(f"{dname} {row['problem']} {name}: {row[name]}", file=sys.stderr,
+                      flush=True)
+            results.append(row)
+    shutil.rmtree(work, ignore_errors=True)
+    with open(args.results, "w") as f:
+        json.dump(results, f, indent=1)
+    print(f"\nAnytime: `planner plan --anytime` and Fast Downward `--alias lama`, {args.time_limit:g} s "
+          "each; the cheapest valid plan each wrote by then.\n")
+    print("| domain | n | solved planner / lama | invalid | mean cost planner/lama |")
+    print("|---|---|---|---|---|")
+    for d in sorted({r["domain"] for r in results}) + ["all"]:
+        rows = [r for r in results if d == "all" or r["domain"] == d]
+        ratios = [r["planner"]["cost"] / r["lama"]["cost"] for r in rows
+                  if r["planner"]["cost"] and r["lama"]["cost"]]
+        solved = {k: sum(1 for r in rows if r[k]["cost"] is not None) for k in ["planner", "lama"]}
+        invalid = sum(1 for r in rows for k in ["planner", "lama"] if r[k]["invalid"])
+        mean = statistics.mean(ratios) if ratios else float("nan")
+        print(f"| {d} | {len(rows)} | {solved['planner']} / {solved['lama']} | {invalid} | "
+              f"{mean:.3f} |")
+    print("\n| domain | problem | cost planner | cost lama |\n|---|---|---|---|")
+    for r in results:
+        print(f"| {r['domain']} | {r['problem']} | {r['planner']['cost']} | {r['lama']['cost']} |")
+
+
 def median(xs):
     return statistics.median(xs) if xs else float("nan")
 
@@ -173,7 +233,12 @@ def main():
     ap.add_argument("--results", required=True)
     ap.add_argument("--optimal", nargs="*", metavar="PROBLEM",
                     help="compare A* with LM-cut on these problems (domain.pddl beside each)")
+    ap.add_argument("--anytime", action="store_true",
+                    help="compare --anytime with Fast Downward's lama alias on the instances")
     args = ap.parse_args()
+    if args.anytime:
+        anytime_main(args)
+        return
     if args.optimal:
         optimal_main(args)
         return

@@ -11,7 +11,9 @@
 #   OPTIMAL="domains/logistics/p04.pddl domains/transport/p02.pddl" bench/planners/run.sh
 #
 # compares A* with LM-cut (`planner plan --optimal` and Fast Downward's `astar(lmcut())`) on
-# those problems instead: expansions per second of search, side by side.
+# those problems instead: expansions per second of search, side by side. ANYTIME=1 compares
+# `planner plan --anytime` with Fast Downward's `lama` alias on the generated INSTANCES (the
+# cheapest plan each has at TIME_LIMIT).
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
@@ -57,5 +59,5 @@ done
 
 "$VENV/bin/python" "$ROOT/bench/planners/bench.py" \
   --planner "$WORK/bin/planner" --venv "$VENV" --instances "$WORK/instances" \
-  --time-limit "$TIME_LIMIT" --results "$WORK/results.json"
+  --time-limit "$TIME_LIMIT" --results "$WORK/results${ANYTIME:+-anytime}.json" ${ANYTIME:+--anytime}
 echo "finished $(date -u '+%F %T UTC'), load average $(cut -d' ' -f1-3 /proc/loadavg)" >&2
