@@ -7,6 +7,13 @@
 #   TIME_LIMIT=60 INSTANCES="logistics:40:8" bench/planners/run.sh
 #
 # INSTANCES is a list of domain:largest-size:count (see planner/examples/generate.rs).
+#
+#   OPTIMAL="domains/logistics/p04.pddl domains/transport/p02.pddl" bench/planners/run.sh
+#
+# compares A* with LM-cut (`planner plan --optimal` and Fast Downward's `astar(lmcut())`) on
+# those problems instead: expansions per second of search, side by side. ANYTIME=1 compares
+# `planner plan --anytime` with Fast Downward's `lama` alias on the generated INSTANCES (the
+# cheapest plan each has at TIME_LIMIT).
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
@@ -29,13 +36,28 @@ fi
 
 echo "building planner (release)" >&2
 (cd "$ROOT" && cargo build --release --quiet -p planner-cli && cargo build --release --quiet -p planner --example generate)
+# The run uses copies, so a rebuild while it runs (it can take an hour) does not change what it
+# measures half-way.
+mkdir -p "$WORK/bin"
+cp "$TARGET/release/planner" "$TARGET/release/examples/generate" "$WORK/bin/"
+echo "commit $(cd "$ROOT" && git rev-parse --short HEAD), $(date -u '+%F %T UTC'), load average $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+
+if [ -n "${OPTIMAL:-}" ]; then
+  # shellcheck disable=SC2086 # a list of paths
+  (cd "$ROOT" && "$VENV/bin/python" "$ROOT/bench/planners/bench.py" \
+    --planner "$WORK/bin/planner" --venv "$VENV" --instances "$WORK/instances" \
+    --time-limit "$TIME_LIMIT" --results "$WORK/results-optimal.json" --optimal $OPTIMAL)
+  echo "finished $(date -u '+%F %T UTC'), load average $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+  exit 0
+fi
 
 rm -rf "$WORK/instances"
 for spec in $INSTANCES; do
   IFS=: read -r domain size count <<<"$spec"
-  "$TARGET/release/examples/generate" "$domain" "$size" --count "$count" --seed "$SEED" -o "$WORK/instances/$domain"
+  "$WORK/bin/generate" "$domain" "$size" --count "$count" --seed "$SEED" -o "$WORK/instances/$domain"
 done
 
 "$VENV/bin/python" "$ROOT/bench/planners/bench.py" \
-  --planner "$TARGET/release/planner" --venv "$VENV" --instances "$WORK/instances" \
-  --time-limit "$TIME_LIMIT" --results "$WORK/results.json"
+  --planner "$WORK/bin/planner" --venv "$VENV" --instances "$WORK/instances" \
+  --time-limit "$TIME_LIMIT" --results "$WORK/results${ANYTIME:+-anytime}.json" ${ANYTIME:+--anytime}
+echo "finished $(date -u '+%F %T UTC'), load average $(cut -d' ' -f1-3 /proc/loadavg)" >&2
