@@ -36,12 +36,16 @@ pub enum Command {
     Skill(commands::skill::SkillCommand),
     /// Record demonstrations of a skill with the scripted teacher in a simulated scene.
     Demo(commands::demo::DemoArgs),
-    /// Plan, then execute the plan with IS²L skills in the simulated world, replanning on stalls.
+    /// Plan, then execute the plan with IS²L skills in the simulated world or on a ROS 2 robot
+    /// (--robot ros2), replanning on stalls.
     Run(commands::run::RunArgs),
     /// Run one of the paper's experiments over many seeds and print its table.
     Experiment(commands::experiment::ExperimentArgs),
-    /// Print the JSON Schema of a YAML file kind (scene, skills, perception, perturbation) for editors.
+    /// Print the JSON Schema of a YAML file kind (scene, skills, perception, perturbation, robot) for editors.
     Schema(commands::schema::SchemaArgs),
+    /// The simulator as a ROS 2 robot (`planner sim serve SCENE`).
+    #[command(subcommand)]
+    Sim(commands::sim::SimCommand),
 }
 
 pub fn init_tracing(verbose: u8) {
@@ -51,6 +55,8 @@ pub fn init_tracing(verbose: u8) {
         2 => "debug",
         _ => "trace",
     };
+    // rustdds warns of every datagram it splits (loopback's MTU): below the default's interest.
+    let level = if verbose < 2 { format!("{level},rustdds=error") } else { level.to_string() };
     let filter = tracing_subscriber::EnvFilter::try_from_default_env()
         .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new(level));
     // Colours only on a terminal: logs piped to a file stay plain text.

@@ -27,8 +27,8 @@ use nalgebra::Vector3;
 use crate::report::PerturbationReport;
 use crate::snapshot::Snapshot;
 
-pub use simulated::SimulatedRobot;
 pub(crate) use simulated::limits_of;
+pub use simulated::{SimulatedRobot, object_view};
 
 /// What the arm's own sensors (joint encoders, the gripper's) say, as opposed to what motion
 /// capture observes: exact where observations are noisy, so the loop drives start poses by it.

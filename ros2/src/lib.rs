@@ -29,8 +29,22 @@ mod cdr;
 pub mod dds;
 mod error;
 pub mod msg;
+#[cfg(feature = "dds")]
+mod robot;
+mod robot_config;
+#[cfg(feature = "dds")]
+mod serve;
 mod topic;
 
 pub use cdr::{CDR_BE, CDR_LE, Message, decode, encode};
 pub use error::CdrError;
+#[cfg(feature = "dds")]
+pub use robot::Ros2Robot;
+pub use robot_config::{
+    AttributeKind, AttributeTopic, GripperCommandConfig, GripperCommandTopic, GripperConfig,
+    ObjectTopic, PoseConfig, PoseDefault, PoseTopic, RobotConfig, RobotConfigError, RobotFile,
+    TfGroup, Topic, TopicMap,
+};
+#[cfg(feature = "dds")]
+pub use serve::{Pacing, ServeError, SimServer};
 pub use topic::dds_topic_name;

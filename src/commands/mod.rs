@@ -8,6 +8,7 @@ pub mod learn;
 pub mod plan;
 pub mod run;
 pub mod schema;
+pub mod sim;
 pub mod skill;
 pub mod validate;
 
@@ -25,5 +26,6 @@ pub fn dispatch(command: Command) -> CommandResult {
         Command::Run(args) => run::run(args),
         Command::Experiment(args) => experiment::run(args),
         Command::Schema(args) => schema::run(args),
+        Command::Sim(command) => sim::run(command),
     }
 }

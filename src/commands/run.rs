@@ -1,8 +1,9 @@
-//! `planner run`: plan, then execute the plan with IS²L skills in the simulated world, replanning
-//! when a skill stalls. Exit 0 when the goal is observed at the end, 1 when the run ended without
-//! it; a failure before the run exits with its code from `src/exit.rs` (31 for a bad input file,
-//! 34 for an unsupported feature, 11 when no plan reaches the goal from the observed start, 36
-//! for flags that make no sense).
+//! `planner run`: plan, then execute the plan with IS²L skills in the simulated world (or on a ROS
+//! 2 robot, `--robot ros2`), replanning when a skill stalls. Exit 0 when the goal is observed at
+//! the end, 1 when the run ended without it; a failure exits with its code from `src/exit.rs` (31
+//! for a bad input file, robot.yaml included, 34 for an unsupported feature, 11 when no plan
+//! reaches the goal from the observed start, 36 for flags that make no sense, 40 when the robot
+//! failed: a topic lost, a pose stale or impossible).
 
 use std::path::PathBuf;
 
@@ -52,6 +53,24 @@ pub struct RunArgs {
     /// neighbours (issue 11's ablation).
     #[arg(long)]
     pub no_fallback: bool,
+    /// The world to run in: the simulator of scene.yaml, or a ROS 2 robot over DDS on the
+    /// topics of robot.yaml (try it with `planner sim serve` in another terminal).
+    #[arg(long, value_enum, default_value_t = RobotFlag::Sim)]
+    pub robot: RobotFlag,
+    /// The ROS 2 topic map for --robot ros2 (default: robot.yaml beside the problem, else the
+    /// documented defaults).
+    #[arg(long, value_name = "FILE")]
+    pub robot_config: Option<PathBuf>,
+}
+
+/// `--robot`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum RobotFlag {
+    /// The simulator, built from scene.yaml.
+    #[default]
+    Sim,
+    /// A ROS 2 robot over DDS (robot.yaml).
+    Ros2,
 }
 
 /// `--execution`, shared by `planner run` and `planner experiment`.
@@ -117,6 +136,15 @@ pub fn run(args: RunArgs) -> CommandResult {
             args.max_time
         )));
     }
+    if args.robot != RobotFlag::Ros2 {
+        if args.robot_config.is_some() {
+            return Err(Failure::config("--robot-config is for --robot ros2"));
+        }
+    } else if args.perturb.perturb.is_some() {
+        return Err(Failure::config(
+            "--perturb schedules are the simulator's; on a ROS 2 robot the world perturbs itself",
+        ));
+    }
     let config = RunConfig {
         seed: args.seed,
         perturbations: args.perturb.source(),
@@ -144,7 +172,26 @@ pub fn run(args: RunArgs) -> CommandResult {
         if args.plot.is_some() {
             observers.list.push(&mut trace);
         }
-        executor.run_until(&config, &mut observers, crate::signals::stop_flag())?
+        match args.robot {
+            RobotFlag::Sim => {
+                executor.run_until(&config, &mut observers, crate::signals::stop_flag())
+            }
+            RobotFlag::Ros2 => run_ros2(&executor, &args, &config, &mut observers)?,
+        }
+    };
+    // A run the robot ended still leaves its recording (the observers saw it finish).
+    let report = match report {
+        Ok(report) => report,
+        Err(error) => {
+            if let Some(r) = recorder {
+                let path = r.finish()?;
+                eprintln!("recorded {}", path.display());
+            }
+            if crate::signals::stopped() {
+                return Err(Failure::new(Exit::Interrupted, miette::Report::from_err(error)));
+            }
+            return Err(error.into());
+        }
     };
     if let Some(r) = recorder {
         let path = r.finish()?;
@@ -171,4 +218,32 @@ pub fn run(args: RunArgs) -> CommandResult {
     } else {
         Exit::Negative
     })
+}
+
+/// The run on a ROS 2 robot: the topic map checked before anything connects (a bad robot.yaml
+/// exits 31), the robot's own failures end the run with 40.
+#[cfg(feature = "ros2")]
+fn run_ros2(
+    executor: &Executor,
+    args: &RunArgs,
+    config: &RunConfig,
+    observers: &mut Observers<'_>,
+) -> Result<executor::Result<executor::RunReport>, Failure> {
+    let folder = executor.files().folder();
+    let map = super::sim::topic_map(args.robot_config.as_deref(), &folder, executor.scene())?;
+    let stop = crate::signals::stop_flag();
+    let robot = planner_ros2::Ros2Robot::connect(map, executor.scene())
+        .map_err(|e| Failure::new(Exit::Robot, miette::Report::from_err(e)))?;
+    let mut robot = robot.with_interrupt(stop);
+    Ok(executor.run_on(&mut robot, config, observers, stop))
+}
+
+#[cfg(not(feature = "ros2"))]
+fn run_ros2(
+    _executor: &Executor,
+    _args: &RunArgs,
+    _config: &RunConfig,
+    _observers: &mut Observers<'_>,
+) -> Result<executor::Result<executor::RunReport>, Failure> {
+    Err(Failure::config("this planner was built without ROS 2 (the `ros2` feature)"))
 }

@@ -22,6 +22,8 @@ pub enum SchemaKind {
     Perception,
     /// A perturbation schedule (`planner run --perturb FILE`).
     Perturbation,
+    /// `robot.yaml`: the ROS 2 topics of a real robot (`planner run --robot ros2`).
+    Robot,
 }
 
 impl SchemaKind {
@@ -32,6 +34,7 @@ impl SchemaKind {
             SchemaKind::Skills => executor::skills_schema(),
             SchemaKind::Perception => executor::PerceptionConfig::schema(),
             SchemaKind::Perturbation => sim::perturbation_schema(),
+            SchemaKind::Robot => planner_ros2::RobotConfig::schema(),
         };
         serde_json::to_string_pretty(&schema)
             .map(|text| text + "\n")

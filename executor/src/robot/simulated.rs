@@ -58,8 +58,9 @@ pub(crate) fn limits_of(scene: &sim::Scene) -> ArmLimits {
     }
 }
 
-/// The executor's geometry of a simulator object.
-fn object_view(shape: &Shape, position: Vector3<f64>) -> ObjectView {
+/// The executor's geometry of a scene object at `position`, as every robot of a scene reports it
+/// (a real robot's motion capture gives positions only; the shapes come from `scene.yaml`).
+pub fn object_view(shape: &Shape, position: Vector3<f64>) -> ObjectView {
     let (kind, radius, inner_radius, size) = match *shape {
         Shape::Cylinder { radius, height } => {
             (ShapeKind::Cylinder, radius, radius, [2.0 * radius, 2.0 * radius, height])

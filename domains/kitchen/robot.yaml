@@ -1,0 +1,32 @@
+# The kitchen's robot on ROS 2 (`planner run heat_croissant.pddl --robot ros2`): which topics carry
+# the world, and the bounds the robot is held to. Every value here is the default; a robot whose
+# drivers publish elsewhere changes only what differs. `planner sim serve scene.yaml` serves the
+# simulated kitchen on these same topics. Schema: `planner schema robot` (docs/schema/).
+domain_id: 0                 # ROS_DOMAIN_ID
+base_frame: base_link        # every pose, transform and twist is in this frame (checked)
+max_pose_age: 0.1            # s by the stamps: an older object pose stops the arm
+lost_timeout: 1.0            # s of wall time without an end-effector pose: the publisher is lost
+connect_timeout: 30.0        # s of wall time for every topic's first message
+# Objects without an entry under `objects` publish geometry_msgs/msg/PoseStamped on /<object>/pose,
+# as motion-capture drivers do; `poses: tf2_msgs/msg/TFMessage` reads them all from /tf instead.
+poses: geometry_msgs/msg/PoseStamped
+objects: {}
+  # croissant: {type: tf2_msgs/msg/TFMessage, topic: /tf, child_frame_id: croissant}
+end_effector:
+  type: geometry_msgs/msg/PoseStamped
+  topic: /end_effector/pose
+gripper:
+  state_topic: /joint_states # sensor_msgs/msg/JointState
+  joint: gripper_joint
+  closed: 0.0                # joint position at openness 0
+  open: 0.04                 # joint position at openness 100
+  command:
+    type: std_msgs/msg/Float64   # or control_msgs/msg/GripperCommand (with max_effort)
+    topic: /gripper/command
+# Attributes come ROSPlan style, one topic per attribute of the scene: std_msgs/msg/Bool for
+# `lit` and `pressed` (/stove4/lit, /button/pressed), std_msgs/msg/String for `temperature`
+# (/croissant/temperature). Other topics go here, by object and attribute.
+attributes: {}
+  # croissant: {temperature: /kitchen/croissant_temperature}
+twist_topic: /servo_node/delta_twist_cmds   # geometry_msgs/msg/TwistStamped, MoveIt Servo's default
+# held: /gripper/held        # std_msgs/msg/String naming the object held (empty: none); unset: geometry decides

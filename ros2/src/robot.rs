@@ -1,0 +1,482 @@
+//! A ROS 2 arm as an [`executor::Robot`]: the world read from the topics of a [`TopicMap`]
+//! (poses, the gripper's joint, attribute topics) and commanded on them (a `TwistStamped` for
+//! the end-effector, the gripper's command), over one DDS participant.
+//!
+//! Its clock is the end-effector pose's stamps, counted from the first one; one
+//! [`Robot::advance`] waits until a pose stamped a control period later arrives. What it checks,
+//! each with the arm told to stop (a zero twist) before the error returns: every pose in the base
+//! frame and finite ([`RobotError::Invalid`]), no object pose older than `max_pose_age` by the
+//! stamps ([`RobotError::Stale`]), an end-effector pose at least every `lost_timeout` of wall time
+//! and every topic heard from within `connect_timeout` ([`RobotError::Lost`]). Dropping the robot
+//! sends a last zero twist too.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+use executor::{ArmState, AttrValue, ObjectView, Robot, RobotError, Snapshot};
+use nalgebra::Vector3;
+
+use crate::dds::{DdsError, Node, Publication, Subscription};
+use crate::msg::builtin_interfaces::Time;
+use crate::msg::control_msgs::GripperCommand;
+use crate::msg::geometry_msgs::{self, PoseStamped, Twist, TwistStamped};
+use crate::msg::sensor_msgs::JointState;
+use crate::msg::std_msgs::{self, Float64, Header};
+use crate::msg::tf2_msgs::TFMessage;
+use crate::robot_config::{AttributeKind, GripperCommandTopic, TfGroup, TopicMap};
+
+/// How long a wait sleeps between polls of the readers: short against the 20 ms period.
+const POLL: Duration = Duration::from_micros(200);
+
+/// The wait for the first messages was cut short by a stop request (Ctrl-C).
+#[derive(Debug, thiserror::Error)]
+#[error("interrupted while waiting for the robot's topics")]
+pub struct Interrupted;
+
+/// A position as of a stamp (seconds, the publisher's clock).
+#[derive(Debug, Clone, Copy)]
+struct Stamped {
+    stamp: f64,
+    position: Vector3<f64>,
+}
+
+/// The gripper command's publication.
+#[derive(Debug)]
+enum GripperPublication {
+    Float64(Publication<Float64>),
+    Command(Publication<GripperCommand>, f64),
+}
+
+/// A ROS 2 robot over DDS (see the module).
+pub struct Ros2Robot {
+    map: TopicMap,
+    period: f64,
+    speed_limit: f64,
+    /// One view per scene object, in scene order, whose positions [`Robot::observe`] refreshes.
+    views: Vec<(String, ObjectView)>,
+    /// Pose sources: 0 the end-effector, `1 + i` the scene's object `i`.
+    poses: Vec<Option<Stamped>>,
+    pose_subs: Vec<(Subscription<PoseStamped>, usize)>,
+    tf_subs: Vec<(Subscription<TFMessage>, TfGroup)>,
+    joint: Subscription<JointState>,
+    openness: Option<Stamped>,
+    bool_subs: Vec<(Subscription<std_msgs::Bool>, usize)>,
+    text_subs: Vec<(Subscription<std_msgs::String>, usize)>,
+    attributes: Vec<Option<AttrValue>>,
+    held_sub: Option<Subscription<std_msgs::String>>,
+    held: Option<Option<String>>,
+    twist: Publication<TwistStamped>,
+    gripper: GripperPublication,
+    /// The first end-effector stamp: the clock's zero.
+    origin: Option<f64>,
+    /// When the last end-effector pose arrived.
+    heard: Instant,
+    interrupt: Option<&'static AtomicBool>,
+    // Last: dropped after every reader and writer made from it.
+    node: Node,
+}
+
+impl std::fmt::Debug for Ros2Robot {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Ros2Robot").field("node", &self.node).field("time", &self.time()).finish()
+    }
+}
+
+fn transport(error: DdsError) -> RobotError {
+    RobotError::Transport(Box::new(error))
+}
+
+fn invalid(source: &str, why: String) -> RobotError {
+    RobotError::Invalid { source_name: source.to_string(), why }
+}
+
+/// `position` if the pose is in `base_frame` and finite.
+fn checked(
+    source: &str,
+    frame_id: &str,
+    base_frame: &str,
+    p: &geometry_msgs::Vector3,
+    q: &geometry_msgs::Quaternion,
+) -> Result<Vector3<f64>, RobotError> {
+    if frame_id != base_frame {
+        return Err(invalid(source, format!("frame id `{frame_id}`, expected `{base_frame}`")));
+    }
+    let values = [p.x, p.y, p.z, q.x, q.y, q.z, q.w];
+    if !values.iter().all(|v| v.is_finite()) {
+        return Err(invalid(source, format!("a pose that is not finite: {values:?}")));
+    }
+    Ok(Vector3::new(p.x, p.y, p.z))
+}
+
+impl Ros2Robot {
+    /// Joins the map's DDS domain and opens every subscription and publication for a robot of
+    /// `scene` (its objects' shapes, its control period and speed limit). Nothing is waited for:
+    /// the first [`Robot::observe`] waits for every topic's first message.
+    pub fn connect(map: TopicMap, scene: &sim::Scene) -> Result<Self, RobotError> {
+        let node = Node::new(map.domain_id).map_err(transport)?;
+        let mut pose_subs = Vec::new();
+        for (topic, index) in map.pose_stamped_topics() {
+            pose_subs.push((node.subscription(topic).map_err(transport)?, index));
+        }
+        let mut tf_subs = Vec::new();
+        for group in map.tf_groups() {
+            tf_subs.push((node.subscription(&group.topic).map_err(transport)?, group));
+        }
+        let mut bool_subs = Vec::new();
+        let mut text_subs = Vec::new();
+        for (index, a) in map.attributes.iter().enumerate() {
+            match a.kind {
+                AttributeKind::Bool => {
+                    bool_subs.push((node.subscription(&a.topic).map_err(transport)?, index));
+                }
+                AttributeKind::Text => {
+                    text_subs.push((node.subscription(&a.topic).map_err(transport)?, index));
+                }
+            }
+        }
+        let held_sub = map.held.as_deref().map(|t| node.subscription(t)).transpose();
+        let gripper = match &map.gripper_command {
+            GripperCommandTopic::Float64(topic) => {
+                GripperPublication::Float64(node.publication(topic).map_err(transport)?)
+            }
+            GripperCommandTopic::GripperCommand(topic, effort) => {
+                GripperPublication::Command(node.publication(topic).map_err(transport)?, *effort)
+            }
+        };
+        let views = scene
+            .objects()
+            .iter()
+            .map(|o| (o.name().to_string(), executor::object_view(o.shape(), o.position())))
+            .collect();
+        Ok(Self {
+            period: scene.time_step(),
+            speed_limit: scene.robot().speed_limit,
+            views,
+            poses: vec![None; 1 + map.objects.len()],
+            pose_subs,
+            tf_subs,
+            joint: node.subscription(&map.gripper_state_topic).map_err(transport)?,
+            openness: None,
+            bool_subs,
+            text_subs,
+            attributes: vec![None; map.attributes.len()],
+            held_sub: held_sub.map_err(transport)?,
+            held: None,
+            twist: node.publication(&map.twist_topic).map_err(transport)?,
+            gripper,
+            origin: None,
+            heard: Instant::now(),
+            interrupt: None,
+            map,
+            node,
+        })
+    }
+
+    /// Ends waits early once `flag` is set (by a SIGINT handler).
+    pub fn with_interrupt(mut self, flag: &'static AtomicBool) -> Self {
+        self.interrupt = Some(flag);
+        self
+    }
+
+    fn interrupted(&self) -> bool {
+        self.interrupt.is_some_and(|f| f.load(Ordering::Relaxed))
+    }
+
+    /// The name of pose source `index`, for messages.
+    fn source_name(&self, index: usize) -> String {
+        match index {
+            0 => format!("the end-effector pose {}", self.map.end_effector.describe()),
+            i => {
+                let o = &self.map.objects[i - 1];
+                format!("`{}`'s pose {}", o.name, o.source.describe())
+            }
+        }
+    }
+
+    /// The end-effector's latest stamp, the clock before its origin is taken off.
+    fn stamp(&self) -> f64 {
+        self.poses[0].map_or(0.0, |p| p.stamp)
+    }
+
+    fn set_pose(&mut self, index: usize, stamp: f64, position: Vector3<f64>) {
+        if index == 0 {
+            self.heard = Instant::now();
+            self.origin.get_or_insert(stamp);
+        }
+        let newer = self.poses[index].is_none_or(|p| p.stamp <= stamp);
+        if newer {
+            self.poses[index] = Some(Stamped { stamp, position });
+        }
+    }
+
+    /// Takes every message waiting on every subscription, keeping the latest of each source.
+    fn pump(&mut self) -> Result<(), RobotError> {
+        let base = self.map.base_frame.clone();
+        for s in 0..self.pose_subs.len() {
+            while let Some(m) = self.pose_subs[s].0.take().map_err(transport)? {
+                let index = self.pose_subs[s].1;
+                let p = &m.pose.position;
+                let point = geometry_msgs::Vector3 { x: p.x, y: p.y, z: p.z };
+                let name = self.source_name(index);
+                let at = checked(&name, &m.header.frame_id, &base, &point, &m.pose.orientation)?;
+                self.set_pose(index, m.header.stamp.seconds(), at);
+            }
+        }
+        for s in 0..self.tf_subs.len() {
+            while let Some(m) = self.tf_subs[s].0.take().map_err(transport)? {
+                for t in &m.transforms {
+                    let found =
+                        self.tf_subs[s].1.frames.iter().find(|(f, _)| *f == t.child_frame_id);
+                    let Some(&(_, index)) = found else { continue };
+                    let name = self.source_name(index);
+                    let tr = &t.transform;
+                    let at =
+                        checked(&name, &t.header.frame_id, &base, &tr.translation, &tr.rotation)?;
+                    self.set_pose(index, t.header.stamp.seconds(), at);
+                }
+            }
+        }
+        while let Some(m) = self.joint.take().map_err(transport)? {
+            // Other publishers on /joint_states (the arm's joints) leave the gripper's out.
+            let Some(i) = m.name.iter().position(|n| *n == self.map.gripper_joint) else {
+                continue;
+            };
+            let topic = &self.map.gripper_state_topic;
+            let Some(&position) = m.position.get(i) else {
+                return Err(invalid(topic, format!("joint `{}` has no position", m.name[i])));
+            };
+            if !position.is_finite() {
+                return Err(invalid(topic, format!("joint `{}` at {position}", m.name[i])));
+            }
+            let openness = self.map.openness_of(position);
+            let stamp = m.header.stamp.seconds();
+            self.openness = Some(Stamped { stamp, position: Vector3::new(openness, 0.0, 0.0) });
+        }
+        for (sub, index) in &mut self.bool_subs {
+            while let Some(m) = sub.take().map_err(transport)? {
+                self.attributes[*index] = Some(AttrValue::Bool(m.data));
+            }
+        }
+        for (sub, index) in &mut self.text_subs {
+            while let Some(m) = sub.take().map_err(transport)? {
+                self.attributes[*index] = Some(AttrValue::Text(m.data));
+            }
+        }
+        if let Some(sub) = &mut self.held_sub {
+            while let Some(m) = sub.take().map_err(transport)? {
+                let held = (!m.data.is_empty()).then_some(m.data);
+                if let Some(name) =
+                    held.as_ref().filter(|n| !self.views.iter().any(|(v, _)| v == *n))
+                {
+                    let topic = self.map.held.clone().unwrap_or_default();
+                    return Err(invalid(&topic, format!("holds `{name}`, not a scene object")));
+                }
+                self.held = Some(held);
+            }
+        }
+        Ok(())
+    }
+
+    /// The topics nothing has been heard from yet.
+    fn missing(&self) -> Vec<String> {
+        let mut missing: Vec<String> = (0..self.poses.len())
+            .filter(|&i| self.poses[i].is_none())
+            .map(|i| self.source_name(i))
+            .collect();
+        if self.openness.is_none() {
+            missing.push(format!("the gripper joint on {}", self.map.gripper_state_topic));
+        }
+        for (a, value) in self.map.attributes.iter().zip(&self.attributes) {
+            if value.is_none() {
+                missing.push(a.topic.clone());
+            }
+        }
+        if let (Some(topic), None) = (&self.map.held, &self.held) {
+            missing.push(topic.clone());
+        }
+        missing
+    }
+
+    /// Waits until every source has sent a message, at most `connect_timeout`.
+    fn connect_wait(&mut self) -> Result<(), RobotError> {
+        let deadline = Instant::now() + Duration::from_secs_f64(self.map.connect_timeout);
+        loop {
+            self.pump()?;
+            let missing = self.missing();
+            if missing.is_empty() {
+                return Ok(());
+            }
+            if self.interrupted() {
+                return Err(RobotError::Transport(Box::new(Interrupted)));
+            }
+            if Instant::now() >= deadline {
+                return Err(RobotError::Lost {
+                    source_name: format!(
+                        "{} (nothing within connect_timeout, {} s)",
+                        missing.join(", "),
+                        self.map.connect_timeout
+                    ),
+                    after: 0.0,
+                });
+            }
+            std::thread::sleep(POLL);
+        }
+    }
+
+    /// Sends a zero twist, then returns `error`: no error leaves the arm moving.
+    fn halt(&mut self, error: RobotError) -> RobotError {
+        if let Err(e) = self.stop() {
+            tracing::warn!(error = %e, "the zero twist after a robot error was not sent");
+        }
+        error
+    }
+
+    fn publish_twist(&self, velocity: Vector3<f64>) -> Result<(), RobotError> {
+        let twist = TwistStamped {
+            header: Header {
+                stamp: Time::from_seconds(self.stamp()),
+                frame_id: self.map.base_frame.clone(),
+            },
+            twist: Twist {
+                linear: geometry_msgs::Vector3 { x: velocity.x, y: velocity.y, z: velocity.z },
+                angular: geometry_msgs::Vector3::default(),
+            },
+        };
+        self.twist.publish(twist).map_err(transport)
+    }
+
+    fn check_ages(&self) -> Result<(), RobotError> {
+        let now = self.stamp();
+        let max_age = self.map.max_pose_age;
+        for i in 1..self.poses.len() {
+            if let Some(p) = self.poses[i].filter(|p| now - p.stamp > max_age) {
+                let source_name = self.source_name(i);
+                return Err(RobotError::Stale { source_name, age: now - p.stamp, max_age });
+            }
+        }
+        if let Some(g) = self.openness.filter(|g| now - g.stamp > max_age) {
+            let source_name = format!("the gripper joint on {}", self.map.gripper_state_topic);
+            return Err(RobotError::Stale { source_name, age: now - g.stamp, max_age });
+        }
+        Ok(())
+    }
+}
+
+impl Robot for Ros2Robot {
+    fn time(&self) -> f64 {
+        self.origin.map_or(0.0, |o| self.stamp() - o)
+    }
+
+    fn period(&self) -> f64 {
+        self.period
+    }
+
+    fn observe(&mut self, snapshot: &mut Snapshot) -> Result<(), RobotError> {
+        let read = if self.origin.is_none() { self.connect_wait() } else { self.pump() };
+        if let Err(e) = read.and_then(|()| self.check_ages()) {
+            return Err(self.halt(e));
+        }
+        snapshot.time = self.time();
+        snapshot.end_effector = self.poses[0].map_or(Vector3::zeros(), |p| p.position);
+        snapshot.openness = self.openness.map_or(0.0, |g| g.position.x);
+        snapshot.held_known = self.held_sub.is_some();
+        snapshot.held = self.held.clone().flatten();
+        for (i, (name, view)) in self.views.iter_mut().enumerate() {
+            if let Some(p) = self.poses[1 + i] {
+                view.position = p.position;
+            }
+            for (a, value) in self.map.attributes.iter().zip(&self.attributes) {
+                if let Some(v) = value.as_ref().filter(|_| a.object == *name) {
+                    view.attributes.insert(a.attribute.clone(), v.clone());
+                }
+            }
+            match snapshot.objects.get_mut(name) {
+                Some(seen) => {
+                    seen.position = view.position;
+                    if seen.attributes != view.attributes {
+                        seen.attributes.clone_from(&view.attributes);
+                    }
+                }
+                None => {
+                    snapshot.objects.insert(name.clone(), view.clone());
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn arm(&self) -> ArmState {
+        ArmState {
+            position: self.poses[0].map_or(Vector3::zeros(), |p| p.position),
+            openness: self.openness.map_or(0.0, |g| g.position.x),
+            held: false,
+        }
+    }
+
+    /// Publishes `displacement / period` as the twist, stamped with the pose it answers, and
+    /// clipped to the scene's speed limit once more (the loop clips it already).
+    fn move_end_effector(&mut self, displacement: Vector3<f64>) -> Result<(), RobotError> {
+        let mut velocity = displacement / self.period;
+        if !velocity.iter().all(|v| v.is_finite()) {
+            velocity = Vector3::zeros();
+        }
+        let speed = velocity.norm();
+        if speed > self.speed_limit {
+            velocity *= self.speed_limit / speed;
+        }
+        self.publish_twist(velocity)
+    }
+
+    fn drive_gripper(&mut self, openness: f64) -> Result<(), RobotError> {
+        let position = self.map.position_of(openness);
+        let sent = match &self.gripper {
+            GripperPublication::Float64(p) => p.publish(Float64 { data: position }),
+            GripperPublication::Command(p, max_effort) => {
+                p.publish(GripperCommand { position, max_effort: *max_effort })
+            }
+        };
+        sent.map_err(transport)
+    }
+
+    /// Waits for the end-effector pose one period on; a publisher silent for `lost_timeout`
+    /// ends the run.
+    fn advance(
+        &mut self,
+        _perturbed: &mut Vec<executor::PerturbationReport>,
+    ) -> Result<(), RobotError> {
+        let target = self.stamp() + self.period / 2.0;
+        loop {
+            if let Err(e) = self.pump() {
+                return Err(self.halt(e));
+            }
+            if self.stamp() >= target || self.interrupted() {
+                return Ok(());
+            }
+            if self.heard.elapsed().as_secs_f64() > self.map.lost_timeout {
+                let lost = RobotError::Lost {
+                    source_name: format!(
+                        "{} (nothing for lost_timeout, {} s)",
+                        self.source_name(0),
+                        self.map.lost_timeout
+                    ),
+                    after: self.time(),
+                };
+                return Err(self.halt(lost));
+            }
+            std::thread::sleep(POLL);
+        }
+    }
+
+    fn stop(&mut self) -> Result<(), RobotError> {
+        self.publish_twist(Vector3::zeros())
+    }
+}
+
+impl Drop for Ros2Robot {
+    /// The last word to the arm is a zero twist, however the robot goes away.
+    fn drop(&mut self) {
+        if let Err(e) = self.publish_twist(Vector3::zeros()) {
+            tracing::warn!(error = %e, "the final zero twist was not sent");
+        }
+    }
+}

@@ -1,0 +1,720 @@
+//! `robot.yaml`: which ROS 2 topics carry the world a domain's robot works in, and the bounds the
+//! robot is held to. Every key has a default that follows ROS conventions, so an empty file (or
+//! none) is a valid map:
+//!
+//! | what                  | default message and topic                                        |
+//! |-----------------------|------------------------------------------------------------------|
+//! | each object's pose    | `geometry_msgs/msg/PoseStamped` on `/<object>/pose` (motion capture drivers' one topic per rigid body), or `tf2_msgs/msg/TFMessage` on `/tf` with `poses: tf2_msgs/msg/TFMessage` |
+//! | the end-effector pose | `geometry_msgs/msg/PoseStamped` on `/end_effector/pose`           |
+//! | the gripper's state   | `sensor_msgs/msg/JointState` on `/joint_states`, joint `gripper_joint` from `closed: 0.0` to `open: 0.04` (openness 0 … 100) |
+//! | attributes            | per scene attribute, ROSPlan style: `std_msgs/msg/Bool` (`lit`, `pressed`) or `std_msgs/msg/String` (`temperature`) on `/<object>/<attribute>` |
+//! | what the gripper holds| not read (perception falls back to geometry); `held: /gripper/held` reads a `std_msgs/msg/String` (empty: nothing) |
+//! | end-effector command  | `geometry_msgs/msg/TwistStamped` on `/servo_node/delta_twist_cmds` (MoveIt Servo's default) |
+//! | gripper command       | `std_msgs/msg/Float64` on `/gripper/command` (the joint position), or `control_msgs/msg/GripperCommand` |
+//!
+//! Poses and transforms must be in `base_frame` (default `base_link`); a pose older than
+//! `max_pose_age` seconds (by the message stamps, default 0.1) stops the arm; no end-effector
+//! pose for `lost_timeout` seconds of wall time (default 1) ends the run as a lost publisher; the
+//! first message of every topic must arrive within `connect_timeout` seconds (default 30).
+//! Unknown keys, message types, objects and attributes are errors at their line and column.
+//!
+//! ```
+//! use planner_ros2::{PoseTopic, RobotConfig, RobotFile};
+//!
+//! let scene = sim::Scene::from_yaml_file("../domains/kitchen/scene.yaml")?;
+//! let text = "base_frame: world\nobjects:\n  croissant:\n    type: tf2_msgs/msg/TFMessage\n";
+//! let map = RobotConfig::from_yaml(text, "robot.yaml".as_ref())?.resolve(&scene)?;
+//! // No file at all is the defaults.
+//! assert_eq!(RobotFile::defaults().resolve(&scene)?.end_effector.topic(), "/end_effector/pose");
+//! assert_eq!(map.base_frame, "world");
+//! let croissant = map.objects.iter().find(|o| o.name == "croissant").expect("in the scene");
+//! assert_eq!(croissant.source, PoseTopic::Tf { topic: "/tf".into(), child_frame_id: "croissant".into() });
+//! let pan = map.objects.iter().find(|o| o.name == "pan").expect("in the scene");
+//! assert_eq!(pan.source, PoseTopic::PoseStamped { topic: "/pan/pose".into() });
+//! assert!(map.attributes.iter().any(|a| a.topic == "/stove4/lit"));
+//! assert_eq!(map.twist_topic, "/servo_node/delta_twist_cmds");
+//!
+//! // An object the scene does not have is an error at its line.
+//! let err = RobotConfig::from_yaml("objects:\n  bagel: {type: tf2_msgs/msg/TFMessage}\n", "robot.yaml".as_ref())?
+//!     .resolve(&scene)
+//!     .expect_err("no bagel");
+//! assert!(err.to_string().contains("robot.yaml:2:3"), "{err}");
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+/// A ROS 2 topic name as `robot.yaml` gives it: `/`-separated tokens of letters, digits and `_`,
+/// none starting with a digit (ROS 2's rules, without `~` and `{}` substitutions).
+#[derive(Debug, Clone, PartialEq, Eq, Deserialize, schemars::JsonSchema)]
+#[serde(try_from = "String")]
+pub struct Topic(
+    #[schemars(regex(pattern = r"^/?[A-Za-z_][A-Za-z0-9_]*(/[A-Za-z_][A-Za-z0-9_]*)*$"))] String,
+);
+
+impl Topic {
+    /// The name, as written.
+    pub fn as_str(&self) -> &str {
+        &self.0
+    }
+}
+
+impl TryFrom<String> for Topic {
+    type Error = String;
+
+    fn try_from(name: String) -> Result<Self, String> {
+        if is_topic_name(&name) {
+            Ok(Self(name))
+        } else {
+            Err(format!(
+                "`{name}` is not a ROS 2 topic name (`/`-separated tokens of letters, digits and \
+                 `_`, none starting with a digit)"
+            ))
+        }
+    }
+}
+
+/// Where a topic name [`Topic::try_from`] refused is written: the parser places conversion
+/// errors at the enclosing mapping, so the name is looked up in the text.
+fn bad_topic_place(text: &str, error: &serde_yaml::Error) -> Option<(usize, usize)> {
+    let message = error.to_string();
+    let name = message.strip_prefix('`')?.split_once("` is not a ROS 2 topic name")?.0;
+    text.lines().enumerate().find_map(|(i, l)| {
+        let at = l.find(name).filter(|&at| l[..at].contains(':'))?;
+        Some((i + 1, l[..at].chars().count() + 1))
+    })
+}
+
+/// Whether `name` is a topic name ROS 2 accepts (absolute or relative, no substitutions).
+fn is_topic_name(name: &str) -> bool {
+    let tokens = name.strip_prefix('/').unwrap_or(name);
+    !tokens.is_empty()
+        && tokens.split('/').all(|t| {
+            t.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+                && t.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+        })
+}
+
+/// Where a pose comes from, by its message type.
+#[derive(Debug, Clone, PartialEq, Eq, Deserialize, schemars::JsonSchema)]
+#[serde(tag = "type", deny_unknown_fields)]
+pub enum PoseConfig {
+    /// One topic per rigid body, as motion-capture drivers (`mocap4r2`, `vrpn_mocap`) publish.
+    #[serde(rename = "geometry_msgs/msg/PoseStamped")]
+    PoseStamped {
+        /// Default `/<object>/pose` (`/end_effector/pose` for the end-effector).
+        #[serde(default)]
+        topic: Option<Topic>,
+    },
+    /// A transform from `base_frame` to `child_frame_id` on a TF topic.
+    #[serde(rename = "tf2_msgs/msg/TFMessage")]
+    Tf {
+        /// Default `/tf`.
+        #[serde(default)]
+        topic: Option<Topic>,
+        /// Default the object's name (`end_effector` for the end-effector).
+        #[serde(default)]
+        child_frame_id: Option<String>,
+    },
+}
+
+/// How objects without an entry under `objects` publish their poses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, schemars::JsonSchema)]
+pub enum PoseDefault {
+    /// `geometry_msgs/msg/PoseStamped` on `/<object>/pose`.
+    #[default]
+    #[serde(rename = "geometry_msgs/msg/PoseStamped")]
+    PoseStamped,
+    /// `tf2_msgs/msg/TFMessage` on `/tf`, child frame the object's name.
+    #[serde(rename = "tf2_msgs/msg/TFMessage")]
+    Tf,
+}
+
+/// The gripper: its joint in `sensor_msgs/msg/JointState`, and how it is commanded.
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields, default)]
+pub struct GripperConfig {
+    /// The `sensor_msgs/msg/JointState` topic (default `/joint_states`).
+    pub state_topic: Topic,
+    /// The gripper's joint among the message's names (default `gripper_joint`).
+    pub joint: String,
+    /// The joint position when closed, openness 0 (default 0.0).
+    pub closed: f64,
+    /// The joint position when open, openness 100 (default 0.04, metres).
+    pub open: f64,
+    /// The command (default `std_msgs/msg/Float64` on `/gripper/command`).
+    pub command: GripperCommandConfig,
+}
+
+impl Default for GripperConfig {
+    fn default() -> Self {
+        Self {
+            state_topic: Topic("/joint_states".into()),
+            joint: "gripper_joint".into(),
+            closed: 0.0,
+            open: 0.04,
+            command: GripperCommandConfig::default(),
+        }
+    }
+}
+
+/// The gripper command's message: the target joint position, `closed` … `open`.
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
+#[serde(tag = "type", deny_unknown_fields)]
+pub enum GripperCommandConfig {
+    /// The position alone (a position controller's command topic).
+    #[serde(rename = "std_msgs/msg/Float64")]
+    Float64 {
+        /// Default `/gripper/command`.
+        #[serde(default)]
+        topic: Option<Topic>,
+    },
+    /// `control_msgs/msg/GripperCommand`: the position and an effort limit.
+    #[serde(rename = "control_msgs/msg/GripperCommand")]
+    GripperCommand {
+        /// Default `/gripper/command`.
+        #[serde(default)]
+        topic: Option<Topic>,
+        /// The effort limit; 0 (the default) for none.
+        #[serde(default)]
+        max_effort: f64,
+    },
+}
+
+impl Default for GripperCommandConfig {
+    fn default() -> Self {
+        Self::Float64 { topic: None }
+    }
+}
+
+/// `robot.yaml`. See the module's table for every default.
+#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields, default)]
+#[schemars(title = "robot.yaml")]
+pub struct RobotConfig {
+    /// The DDS domain (`ROS_DOMAIN_ID`), 0 … 232.
+    pub domain_id: u16,
+    /// The frame every pose, transform and twist is in (default `base_link`).
+    pub base_frame: String,
+    /// Poses older than this, seconds by the stamps, stop the arm (default 0.1).
+    pub max_pose_age: f64,
+    /// Wall-clock seconds without an end-effector pose after which the publisher counts as
+    /// vanished (default 1).
+    pub lost_timeout: f64,
+    /// Wall-clock seconds within which every topic must have sent its first message (default 30).
+    pub connect_timeout: f64,
+    /// How objects without an entry under `objects` publish their poses.
+    pub poses: PoseDefault,
+    /// Per-object pose sources, by the scene's object names.
+    pub objects: BTreeMap<String, PoseConfig>,
+    /// The end-effector's pose.
+    pub end_effector: PoseConfig,
+    /// The gripper.
+    pub gripper: GripperConfig,
+    /// Attribute topics other than `/<object>/<attribute>`: object name, then attribute name.
+    pub attributes: BTreeMap<String, BTreeMap<String, Topic>>,
+    /// The end-effector velocity command's `geometry_msgs/msg/TwistStamped` topic.
+    pub twist_topic: Topic,
+    /// A `std_msgs/msg/String` topic naming the object held (empty: none); default: not read.
+    pub held: Option<Topic>,
+}
+
+impl Default for RobotConfig {
+    fn default() -> Self {
+        Self {
+            domain_id: 0,
+            base_frame: "base_link".into(),
+            max_pose_age: 0.1,
+            lost_timeout: 1.0,
+            connect_timeout: 30.0,
+            poses: PoseDefault::PoseStamped,
+            objects: BTreeMap::new(),
+            end_effector: PoseConfig::PoseStamped { topic: None },
+            gripper: GripperConfig::default(),
+            attributes: BTreeMap::new(),
+            twist_topic: Topic("/servo_node/delta_twist_cmds".into()),
+            held: None,
+        }
+    }
+}
+
+/// Why `robot.yaml` cannot be used.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum RobotConfigError {
+    /// The file could not be read.
+    #[error("cannot read {}", path.display())]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// The OS's error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// Flow collections nest too deep to parse in bounded time.
+    #[error("{}:{}:{}: too deeply nested", path.display(), source.line, source.column)]
+    Nesting {
+        /// The file.
+        path: PathBuf,
+        /// Where.
+        #[source]
+        source: yaml_nesting::TooDeep,
+    },
+    /// Not YAML, or not a `robot.yaml` (an unknown key or message type, a wrong value).
+    #[error("{}:{line}:{column}: not a valid robot.yaml", path.display())]
+    Yaml {
+        /// The file.
+        path: PathBuf,
+        /// From 1 (0: unknown).
+        line: usize,
+        /// From 1 (0: unknown).
+        column: usize,
+        /// The parser's error, which says what was expected.
+        #[source]
+        source: serde_yaml::Error,
+    },
+    /// A value the types allow but the robot cannot use (an object the scene lacks, a
+    /// negative timeout, two objects on one topic).
+    #[error("{}:{line}:{column}: {message}", path.display())]
+    Invalid {
+        /// The file.
+        path: PathBuf,
+        /// From 1 (0: unknown).
+        line: usize,
+        /// From 1 (0: unknown).
+        column: usize,
+        /// What is wrong and what was expected.
+        message: String,
+    },
+}
+
+/// A resolved pose source.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum PoseTopic {
+    /// `geometry_msgs/msg/PoseStamped` on `topic`.
+    PoseStamped {
+        /// The topic.
+        topic: String,
+    },
+    /// `tf2_msgs/msg/TFMessage` on `topic`, the transform `base_frame` to `child_frame_id`.
+    Tf {
+        /// The topic.
+        topic: String,
+        /// The child frame.
+        child_frame_id: String,
+    },
+}
+
+impl PoseTopic {
+    /// The topic it is read from.
+    pub fn topic(&self) -> &str {
+        match self {
+            Self::PoseStamped { topic } | Self::Tf { topic, .. } => topic,
+        }
+    }
+
+    /// How a message names it: the topic, plus the child frame on a TF topic.
+    pub fn describe(&self) -> String {
+        match self {
+            Self::PoseStamped { topic } => topic.clone(),
+            Self::Tf { topic, child_frame_id } => format!("{topic} ({child_frame_id})"),
+        }
+    }
+}
+
+/// One object's pose source.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ObjectTopic {
+    /// The scene's name of the object.
+    pub name: String,
+    /// Where its pose comes from.
+    pub source: PoseTopic,
+}
+
+/// The kind of an attribute's message.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AttributeKind {
+    /// `std_msgs/msg/Bool`.
+    Bool,
+    /// `std_msgs/msg/String`.
+    Text,
+}
+
+/// One attribute's topic.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct AttributeTopic {
+    /// The object.
+    pub object: String,
+    /// The attribute (`lit`).
+    pub attribute: String,
+    /// Its message type.
+    pub kind: AttributeKind,
+    /// The topic.
+    pub topic: String,
+}
+
+/// The gripper command as resolved.
+#[derive(Debug, Clone, PartialEq)]
+pub enum GripperCommandTopic {
+    /// `std_msgs/msg/Float64` on the topic.
+    Float64(String),
+    /// `control_msgs/msg/GripperCommand` on the topic, with the effort limit.
+    GripperCommand(String, f64),
+}
+
+/// `robot.yaml` resolved against a scene: every topic the robot reads and writes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TopicMap {
+    /// The DDS domain.
+    pub domain_id: u16,
+    /// The frame every pose must be in.
+    pub base_frame: String,
+    /// Seconds, by the stamps.
+    pub max_pose_age: f64,
+    /// Wall-clock seconds.
+    pub lost_timeout: f64,
+    /// Wall-clock seconds.
+    pub connect_timeout: f64,
+    /// The end-effector's pose.
+    pub end_effector: PoseTopic,
+    /// Every scene object's pose, in scene order.
+    pub objects: Vec<ObjectTopic>,
+    /// Every scene attribute's topic, in scene order.
+    pub attributes: Vec<AttributeTopic>,
+    /// The gripper's `sensor_msgs/msg/JointState` topic.
+    pub gripper_state_topic: String,
+    /// The gripper's joint.
+    pub gripper_joint: String,
+    /// Its position when closed.
+    pub gripper_closed: f64,
+    /// Its position when open.
+    pub gripper_open: f64,
+    /// The gripper command.
+    pub gripper_command: GripperCommandTopic,
+    /// The `geometry_msgs/msg/TwistStamped` topic.
+    pub twist_topic: String,
+    /// The `std_msgs/msg/String` topic of what is held, if read.
+    pub held: Option<String>,
+}
+
+/// The pose sources one TF topic carries: child frame and source index (0 the end-effector,
+/// `1 + i` the scene's object `i`).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct TfGroup {
+    /// The TF topic.
+    pub topic: String,
+    /// Child frame and pose source index.
+    pub frames: Vec<(String, usize)>,
+}
+
+impl TopicMap {
+    /// Every pose source, the end-effector first (index 0), then the objects in scene order.
+    pub fn pose_sources(&self) -> impl Iterator<Item = &PoseTopic> {
+        std::iter::once(&self.end_effector).chain(self.objects.iter().map(|o| &o.source))
+    }
+
+    /// The `PoseStamped` sources, as (topic, source index).
+    pub fn pose_stamped_topics(&self) -> Vec<(&str, usize)> {
+        let stamped = self.pose_sources().enumerate().filter_map(|(i, s)| match s {
+            PoseTopic::PoseStamped { topic } => Some((topic.as_str(), i)),
+            PoseTopic::Tf { .. } => None,
+        });
+        stamped.collect()
+    }
+
+    /// The TF sources, grouped by topic.
+    pub fn tf_groups(&self) -> Vec<TfGroup> {
+        let mut groups: Vec<TfGroup> = Vec::new();
+        for (index, source) in self.pose_sources().enumerate() {
+            if let PoseTopic::Tf { topic, child_frame_id } = source {
+                let frame = (child_frame_id.clone(), index);
+                match groups.iter_mut().find(|g| g.topic == *topic) {
+                    Some(g) => g.frames.push(frame),
+                    None => groups.push(TfGroup { topic: topic.clone(), frames: vec![frame] }),
+                }
+            }
+        }
+        groups
+    }
+
+    /// Openness 0 … 100 of a gripper joint position (clamped).
+    pub fn openness_of(&self, position: f64) -> f64 {
+        let span = self.gripper_open - self.gripper_closed;
+        ((position - self.gripper_closed) / span * 100.0).clamp(0.0, 100.0)
+    }
+
+    /// The gripper joint position of openness 0 … 100.
+    pub fn position_of(&self, openness: f64) -> f64 {
+        let span = self.gripper_open - self.gripper_closed;
+        self.gripper_closed + openness.clamp(0.0, 100.0) / 100.0 * span
+    }
+}
+
+impl RobotConfig {
+    /// The JSON Schema of `robot.yaml`, from these types; `planner schema robot` prints it.
+    pub fn schema() -> serde_json::Value {
+        schemars::schema_for!(RobotConfig).to_value()
+    }
+
+    /// Reads `path`; errors name its line and column.
+    pub fn from_file(path: &Path) -> Result<RobotFile, RobotConfigError> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|source| RobotConfigError::Read { path: path.to_path_buf(), source })?;
+        Self::from_yaml(&text, path)
+    }
+
+    /// Parses `text`; `path` names it in errors. An empty text is the defaults.
+    pub fn from_yaml(text: &str, path: &Path) -> Result<RobotFile, RobotConfigError> {
+        yaml_nesting::check(text, yaml_nesting::MAX_DEPTH)
+            .map_err(|source| RobotConfigError::Nesting { path: path.to_path_buf(), source })?;
+        let config: Self = if text.trim().lines().all(|l| l.trim_start().starts_with('#')) {
+            Self::default()
+        } else {
+            serde_yaml::from_str(text).map_err(|source| {
+                let (line, column) = source.location().map_or((0, 0), |l| (l.line(), l.column()));
+                let (line, column) = bad_topic_place(text, &source).unwrap_or((line, column));
+                RobotConfigError::Yaml { path: path.to_path_buf(), line, column, source }
+            })?
+        };
+        Ok(RobotFile { config, path: path.to_path_buf(), text: text.to_string() })
+    }
+}
+
+/// A `robot.yaml` as read, with its text for the places of errors found after parsing.
+#[derive(Debug, Clone)]
+pub struct RobotFile {
+    /// What it says.
+    pub config: RobotConfig,
+    path: PathBuf,
+    text: String,
+}
+
+/// The 1-based line and column where `key:` opens an entry, searching from line `after`
+/// (YAML values keep no spans after parsing); (0, 0) when no line does.
+fn key_place(text: &str, key: &str, after: usize) -> (usize, usize) {
+    let found = text.lines().enumerate().skip(after.saturating_sub(1)).find_map(|(i, l)| {
+        let t = l.trim_start().trim_start_matches("- ");
+        let t = t.trim_start_matches(['"', '\'']);
+        t.strip_prefix(key)
+            .is_some_and(|rest| rest.trim_start_matches(['"', '\'']).starts_with(':'))
+            .then(|| (i + 1, l.len() - l.trim_start().len() + 1))
+    });
+    found.unwrap_or((0, 0))
+}
+
+impl RobotFile {
+    /// The defaults, for a domain folder without `robot.yaml`.
+    pub fn defaults() -> Self {
+        Self { config: RobotConfig::default(), path: "robot.yaml".into(), text: String::new() }
+    }
+
+    /// The file's path.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    fn invalid(&self, key: &[&str], message: String) -> RobotConfigError {
+        let mut place = (0, 0);
+        for k in key {
+            let found = key_place(&self.text, k, place.0);
+            if found.0 == 0 {
+                break;
+            }
+            place = found;
+        }
+        RobotConfigError::Invalid {
+            path: self.path.clone(),
+            line: place.0,
+            column: place.1,
+            message,
+        }
+    }
+
+    /// Every topic of the robot of `scene`: the defaults filled in, object and attribute names
+    /// checked against the scene, bounds checked, no topic read as two things.
+    pub fn resolve(&self, scene: &sim::Scene) -> Result<TopicMap, RobotConfigError> {
+        let c = &self.config;
+        if c.domain_id > 232 {
+            return Err(self.invalid(
+                &["domain_id"],
+                format!("domain_id {} is past 232, the last DDS domain ROS 2 can use", c.domain_id),
+            ));
+        }
+        for (key, value) in [
+            ("max_pose_age", c.max_pose_age),
+            ("lost_timeout", c.lost_timeout),
+            ("connect_timeout", c.connect_timeout),
+        ] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(self.invalid(
+                    &[key],
+                    format!("{key}: {value}, expected a positive number of seconds"),
+                ));
+            }
+        }
+        if c.base_frame.is_empty() {
+            return Err(self.invalid(&["base_frame"], "base_frame is empty".into()));
+        }
+        let g = &c.gripper;
+        if !(g.closed.is_finite() && g.open.is_finite() && g.closed != g.open) {
+            return Err(self.invalid(
+                &["gripper"],
+                format!(
+                    "gripper: closed {} and open {} must be two different finite joint positions",
+                    g.closed, g.open
+                ),
+            ));
+        }
+        let names: Vec<&str> = scene.objects().iter().map(|o| o.name()).collect();
+        for name in c.objects.keys().chain(c.attributes.keys()) {
+            if !names.contains(&name.as_str()) {
+                let section = if c.objects.contains_key(name) { "objects" } else { "attributes" };
+                return Err(self.invalid(
+                    &[section, name],
+                    format!("`{name}` is not an object of the scene (it has {})", names.join(", ")),
+                ));
+            }
+        }
+        let default_topic = |name: &str, suffix: &str, key: &[&str]| {
+            Topic::try_from(format!("/{name}/{suffix}")).map(|t| t.0).map_err(|why| {
+                self.invalid(key, format!("{why}: give `{name}` a topic of its own in robot.yaml"))
+            })
+        };
+        let pose = |config: Option<&PoseConfig>, name: &str, suffix: &str, key: &[&str]| {
+            Ok(match config {
+                None if c.poses == PoseDefault::Tf => {
+                    PoseTopic::Tf { topic: "/tf".into(), child_frame_id: name.to_string() }
+                }
+                None | Some(PoseConfig::PoseStamped { topic: None }) => {
+                    PoseTopic::PoseStamped { topic: default_topic(name, suffix, key)? }
+                }
+                Some(PoseConfig::PoseStamped { topic: Some(t) }) => {
+                    PoseTopic::PoseStamped { topic: t.0.clone() }
+                }
+                Some(PoseConfig::Tf { topic, child_frame_id }) => PoseTopic::Tf {
+                    topic: topic.as_ref().map_or("/tf".to_string(), |t| t.0.clone()),
+                    child_frame_id: child_frame_id.clone().unwrap_or_else(|| name.to_string()),
+                },
+            })
+        };
+        let end_effector = pose(Some(&c.end_effector), "end_effector", "pose", &["end_effector"])?;
+        let mut objects = Vec::new();
+        for name in &names {
+            let source = pose(c.objects.get(*name), name, "pose", &["objects", name])?;
+            objects.push(ObjectTopic { name: name.to_string(), source });
+        }
+        let mut world = sim::World::new(scene, 0);
+        let observed = world.observe();
+        let mut attributes = Vec::new();
+        for (object, name) in observed.objects.iter().zip(&names) {
+            let given = c.attributes.get(*name);
+            for (attribute, value) in object.attributes.iter() {
+                let kind = match value {
+                    sim::AttributeValue::Bool(_) => AttributeKind::Bool,
+                    sim::AttributeValue::Level(_) => AttributeKind::Text,
+                };
+                let topic = match given.and_then(|g| g.get(attribute)) {
+                    Some(t) => t.0.clone(),
+                    None => default_topic(name, attribute, &["attributes", name])?,
+                };
+                attributes.push(AttributeTopic {
+                    object: name.to_string(),
+                    attribute: attribute.to_string(),
+                    kind,
+                    topic,
+                });
+            }
+            for attribute in given.into_iter().flat_map(|g| g.keys()) {
+                if !object.attributes.iter().any(|(a, _)| a == attribute) {
+                    let has: Vec<&str> = object.attributes.iter().map(|(a, _)| a).collect();
+                    return Err(self.invalid(
+                        &["attributes", name, attribute],
+                        format!(
+                            "`{name}` has no attribute `{attribute}` in the scene (it has: {})",
+                            if has.is_empty() { "none".to_string() } else { has.join(", ") }
+                        ),
+                    ));
+                }
+            }
+        }
+        let command_topic =
+            |t: &Option<Topic>| t.as_ref().map_or("/gripper/command".into(), |t| t.0.clone());
+        let gripper_command = match &g.command {
+            GripperCommandConfig::Float64 { topic } => {
+                GripperCommandTopic::Float64(command_topic(topic))
+            }
+            GripperCommandConfig::GripperCommand { topic, max_effort } => {
+                GripperCommandTopic::GripperCommand(command_topic(topic), *max_effort)
+            }
+        };
+        let map = TopicMap {
+            domain_id: c.domain_id,
+            base_frame: c.base_frame.clone(),
+            max_pose_age: c.max_pose_age,
+            lost_timeout: c.lost_timeout,
+            connect_timeout: c.connect_timeout,
+            end_effector,
+            objects,
+            attributes,
+            gripper_state_topic: g.state_topic.0.clone(),
+            gripper_joint: g.joint.clone(),
+            gripper_closed: g.closed,
+            gripper_open: g.open,
+            gripper_command,
+            twist_topic: c.twist_topic.0.clone(),
+            held: c.held.as_ref().map(|t| t.0.clone()),
+        };
+        self.check_unique(&map)?;
+        Ok(map)
+    }
+
+    /// No topic carries two things: a `PoseStamped` topic is one body's, each other topic has
+    /// one type; TF topics carry many frames, each child frame one body's.
+    fn check_unique(&self, map: &TopicMap) -> Result<(), RobotConfigError> {
+        let mut uses: BTreeMap<String, (String, &'static str)> = BTreeMap::new();
+        let mut frames: BTreeMap<(String, String), String> = BTreeMap::new();
+        let poses = std::iter::once(("the end-effector".to_string(), &map.end_effector))
+            .chain(map.objects.iter().map(|o| (format!("`{}`", o.name), &o.source)));
+        let mut claim =
+            |topic: &str, what: String, kind: &'static str| -> Result<(), RobotConfigError> {
+                match uses.get(topic) {
+                    Some((other, other_kind)) if kind != "tf" || *other_kind != "tf" => Err(self
+                        .invalid(&[], format!("{topic} is the topic of both {other} and {what}"))),
+                    _ => {
+                        uses.insert(topic.to_string(), (what, kind));
+                        Ok(())
+                    }
+                }
+            };
+        for (what, source) in poses {
+            match source {
+                PoseTopic::PoseStamped { topic } => claim(topic, what, "pose")?,
+                PoseTopic::Tf { topic, child_frame_id } => {
+                    let key = (topic.clone(), child_frame_id.clone());
+                    if let Some(other) = frames.insert(key, what.clone()) {
+                        return Err(self.invalid(&[], format!(
+                            "{topic}: the frame `{child_frame_id}` is the pose of both {other} and {what}"
+                        )));
+                    }
+                    claim(topic, what, "tf")?;
+                }
+            }
+        }
+        for a in &map.attributes {
+            claim(&a.topic, format!("`{}`'s {}", a.object, a.attribute), "attribute")?;
+        }
+        claim(&map.gripper_state_topic, "the gripper's state".into(), "joint state")?;
+        let command = match &map.gripper_command {
+            GripperCommandTopic::Float64(t) | GripperCommandTopic::GripperCommand(t, _) => t,
+        };
+        claim(command, "the gripper command".into(), "gripper command")?;
+        claim(&map.twist_topic, "the twist command".into(), "twist")?;
+        if let Some(held) = &map.held {
+            claim(held, "what is held".into(), "held")?;
+        }
+        Ok(())
+    }
+}

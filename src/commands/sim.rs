@@ -1,0 +1,97 @@
+//! `planner sim serve SCENE`: the simulated world as a ROS 2 robot, on the topics of
+//! `robot.yaml`, for `planner run PROBLEM --robot ros2` (or any ROS 2 controller) in another
+//! process. Also where both commands find and check `robot.yaml`.
+//!
+//! ```text
+//! planner sim serve domains/kitchen/scene.yaml --lockstep      # terminal 1
+//! planner run domains/kitchen/heat_croissant.pddl --robot ros2  # terminal 2
+//! ```
+
+use std::path::{Path, PathBuf};
+
+use crate::exit::{CommandResult, Failure};
+
+#[derive(Debug, clap::Subcommand)]
+pub enum SimCommand {
+    /// Publish a simulated scene on the ROS 2 topics of robot.yaml and obey the commands sent
+    /// on them, at the scene's control rate, until Ctrl-C.
+    Serve(ServeArgs),
+}
+
+#[derive(Debug, clap::Args)]
+pub struct ServeArgs {
+    /// The scene file (scene.yaml), or a domain folder holding one.
+    pub scene: PathBuf,
+    /// The topic map (default: robot.yaml beside the scene, else the documented defaults).
+    #[arg(long, value_name = "FILE")]
+    pub robot_config: Option<PathBuf>,
+    /// Seed of the motion-capture noise.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Step once per received twist instead of once per control period of wall time: a run
+    /// takes as long as its computation.
+    #[arg(long)]
+    pub lockstep: bool,
+    /// Stop serving after this many simulated seconds.
+    #[arg(long, default_value_t = 3600.0, value_name = "SECONDS")]
+    pub max_time: f64,
+}
+
+/// The topic map of a robot of `scene`: `explicit` (`--robot-config`), else `robot.yaml` in
+/// `folder`, else the defaults; checked against the scene. A bad file exits 31.
+pub fn topic_map(
+    explicit: Option<&Path>,
+    folder: &Path,
+    scene: &sim::Scene,
+) -> Result<planner_ros2::TopicMap, Failure> {
+    let beside = folder.join("robot.yaml");
+    let file = match explicit {
+        Some(path) => planner_ros2::RobotConfig::from_file(path),
+        None if beside.is_file() => planner_ros2::RobotConfig::from_file(&beside),
+        None => Ok(planner_ros2::RobotFile::defaults()),
+    };
+    let map = file.and_then(|f| f.resolve(scene));
+    map.map_err(|e| Failure::input(miette::Report::from_err(e)))
+}
+
+pub fn run(command: SimCommand) -> CommandResult {
+    match command {
+        SimCommand::Serve(args) => serve(args),
+    }
+}
+
+#[cfg(feature = "ros2")]
+fn serve(args: ServeArgs) -> CommandResult {
+    use crate::exit::Exit;
+
+    if !(args.max_time.is_finite() && args.max_time > 0.0) {
+        return Err(Failure::config(format!(
+            "--max-time must be a positive number of seconds, got {}",
+            args.max_time
+        )));
+    }
+    let path = if args.scene.is_dir() { args.scene.join("scene.yaml") } else { args.scene };
+    let scene = sim::Scene::from_yaml_file(&path)?;
+    let folder = path.parent().unwrap_or(Path::new("."));
+    let map = topic_map(args.robot_config.as_deref(), folder, &scene)?;
+    let pacing =
+        if args.lockstep { planner_ros2::Pacing::Lockstep } else { planner_ros2::Pacing::RealTime };
+    eprintln!(
+        "serving {} over ROS 2 (domain {}): end-effector {}, twists on {}",
+        scene.name(),
+        map.domain_id,
+        map.end_effector.describe(),
+        map.twist_topic
+    );
+    let robot =
+        |e: planner_ros2::ServeError| Failure::new(Exit::Robot, miette::Report::from_err(e));
+    let mut server = planner_ros2::SimServer::new(&scene, map, args.seed).map_err(robot)?;
+    let steps = server.run(pacing, args.max_time, crate::signals::stop_flag()).map_err(robot)?;
+    eprintln!("served {steps} steps ({:.2} s simulated)", server.world().time());
+    Ok(if crate::signals::stopped() { Exit::Interrupted } else { Exit::Success })
+}
+
+#[cfg(not(feature = "ros2"))]
+fn serve(_args: ServeArgs) -> CommandResult {
+    Err(Failure::config("this planner was built without ROS 2 (the `ros2` feature)"))
+}
