@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Validates the shipped YAML files against the JSON Schemas in docs/schema/ with the Python
 `jsonschema` and `ruamel.yaml` packages, written independently of the Rust loaders: every shipped
-scene, skills.yaml and perception.yaml (and the tutorial's) must validate, and a copy with an unknown key or a wrong type must not.
+scene, skills.yaml, perception.yaml and robot.yaml (and the tutorial's) must validate, and a copy with an unknown key or a wrong type must not.
 
 Usage: validate_schemas.py   (from the repository root)
 """
@@ -25,7 +25,8 @@ def files(kind):
     domains = ROOT / "domains"
     tutorial = ROOT / "docs" / "tutorial" / "cup" / f"{kind}.yaml"
     own_scenes = sorted(domains.glob("*/*.scene.yaml")) if kind == "scene" else []
-    return sorted(domains.glob(f"*/{kind}.yaml")) + own_scenes + [tutorial]
+    tutorials = [tutorial] if tutorial.exists() else []
+    return sorted(domains.glob(f"*/{kind}.yaml")) + own_scenes + tutorials
 
 
 # YAML 1.2, as the Rust loaders read it (PyYAML's 1.1 would read the key `on:` as true).
@@ -35,7 +36,7 @@ YAML_1_2 = YAML(typ="safe", pure=True)
 def main():
     failures = []
     checked = 0
-    for kind in ["scene", "skills", "perception"]:
+    for kind in ["scene", "skills", "perception", "robot"]:
         validator = jsonschema.Draft202012Validator(schema(kind))
         for path in files(kind):
             document = YAML_1_2.load(path.read_text(encoding="utf-8"))
@@ -49,6 +50,8 @@ def main():
                 wrong["time_step"] = "fast"
             elif kind == "skills":
                 wrong["actions"] = ["not", "a", "mapping"]
+            elif kind == "robot":
+                wrong["end_effector"] = {"type": "geometry_msgs/msg/PointStamped"}
             else:
                 wrong["predicates"] = {"in": {"rule": "no-such-rule"}}
             for name, bad in [("an unknown key", unknown), ("a wrong type", wrong)]:

@@ -145,6 +145,20 @@ impl<M: Message> Publication<M> {
             .write(message, None)
             .map_err(|e| DdsError::Write { topic: self.topic.clone(), source: e.forget_data() })
     }
+
+    /// Publishes `message` and waits, at most `max_wait`, until every matched reader has
+    /// acknowledged it: for a last message (a stop command) that must not die with the process.
+    /// Whether all acknowledged in time.
+    pub fn publish_acknowledged(
+        &self,
+        message: M,
+        max_wait: std::time::Duration,
+    ) -> Result<bool, DdsError> {
+        self.publish(message)?;
+        self.writer
+            .wait_for_acknowledgments(max_wait)
+            .map_err(|e| DdsError::Write { topic: self.topic.clone(), source: e.forget_data() })
+    }
 }
 
 /// Receives one message type on one topic.

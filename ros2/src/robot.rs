@@ -28,6 +28,9 @@ use crate::robot_config::{AttributeKind, GripperCommandTopic, TfGroup, TopicMap}
 /// How long a wait sleeps between polls of the readers: short against the 20 ms period.
 const POLL: Duration = Duration::from_micros(200);
 
+/// How long a stop command waits for the arm's acknowledgement.
+const STOP_WAIT: Duration = Duration::from_millis(200);
+
 /// The wait for the first messages was cut short by a stop request (Ctrl-C).
 #[derive(Debug, thiserror::Error)]
 #[error("interrupted while waiting for the robot's topics")]
@@ -332,7 +335,23 @@ impl Ros2Robot {
     }
 
     fn publish_twist(&self, velocity: Vector3<f64>) -> Result<(), RobotError> {
-        let twist = TwistStamped {
+        self.twist.publish(self.twist_of(velocity)).map_err(transport)
+    }
+
+    /// A zero twist the arm has acknowledged (or `STOP_WAIT` passed): the process may end now.
+    fn publish_stop(&self) -> Result<(), RobotError> {
+        let acknowledged = self
+            .twist
+            .publish_acknowledged(self.twist_of(Vector3::zeros()), STOP_WAIT)
+            .map_err(transport)?;
+        if !acknowledged {
+            tracing::warn!("the arm did not acknowledge the zero twist within {STOP_WAIT:?}");
+        }
+        Ok(())
+    }
+
+    fn twist_of(&self, velocity: Vector3<f64>) -> TwistStamped {
+        TwistStamped {
             header: Header {
                 stamp: Time::from_seconds(self.stamp()),
                 frame_id: self.map.base_frame.clone(),
@@ -341,8 +360,7 @@ impl Ros2Robot {
                 linear: geometry_msgs::Vector3 { x: velocity.x, y: velocity.y, z: velocity.z },
                 angular: geometry_msgs::Vector3::default(),
             },
-        };
-        self.twist.publish(twist).map_err(transport)
+        }
     }
 
     fn check_ages(&self) -> Result<(), RobotError> {
@@ -467,16 +485,20 @@ impl Robot for Ros2Robot {
         }
     }
 
+    /// A zero twist, waited on until acknowledged (at most `STOP_WAIT`).
     fn stop(&mut self) -> Result<(), RobotError> {
-        self.publish_twist(Vector3::zeros())
+        self.publish_stop()
     }
 }
 
 impl Drop for Ros2Robot {
     /// The last word to the arm is a zero twist, however the robot goes away.
     fn drop(&mut self) {
-        if let Err(e) = self.publish_twist(Vector3::zeros()) {
+        if let Err(e) = self.publish_stop() {
             tracing::warn!(error = %e, "the final zero twist was not sent");
         }
+        // rustdds can count a sample as acknowledged before its datagram has left; a reader
+        // that missed it asks again within a heartbeat, which this participant must outlive.
+        std::thread::sleep(STOP_WAIT);
     }
 }

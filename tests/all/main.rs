@@ -12,6 +12,8 @@ mod cli_validate;
 mod exit_codes;
 mod experiments;
 mod fuzz_inputs;
+#[cfg(feature = "ros2")]
+mod ros2_robot;
 mod run_errors;
 mod run_kitchen;
 mod run_maze;

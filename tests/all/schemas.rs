@@ -11,7 +11,7 @@ fn planner() -> Command {
 
 #[test]
 fn the_committed_schemas_are_the_generated_ones() {
-    for kind in ["scene", "skills", "perception", "perturbation"] {
+    for kind in ["scene", "skills", "perception", "perturbation", "robot"] {
         let out = planner().args(["schema", kind]).output().expect("run");
         assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
         let generated = String::from_utf8(out.stdout).expect("UTF-8");
