@@ -13,6 +13,8 @@ mod exit_codes;
 mod experiments;
 mod fuzz_inputs;
 #[cfg(feature = "ros2")]
+mod ros2_peer;
+#[cfg(feature = "ros2")]
 mod ros2_robot;
 mod run_errors;
 mod run_kitchen;

@@ -29,9 +29,9 @@ const SETUP: &str = "ip link set lo up && ip link set lo multicast on && \
 /// No test's process runs longer than this.
 const DEADLINE: Duration = Duration::from_secs(120);
 
-/// True inside the namespace (do the work); outside, re-runs test `name` in a new one and
-/// asserts that it passed (or says why it cannot and skips), then returns false.
-fn in_private_network(name: &str) -> bool {
+/// True inside the namespace (do the work); outside, re-runs test `module::name` in a new one
+/// and asserts that it passed (or says why it cannot and skips), then returns false.
+pub(crate) fn in_private_network(module: &str, name: &str) -> bool {
     if std::env::var_os(INSIDE).is_some() {
         return true;
     }
@@ -43,7 +43,7 @@ fn in_private_network(name: &str) -> bool {
     let status = Command::new("unshare")
         .args(["-n", "sh", "-c", SETUP])
         .arg(std::env::current_exe().unwrap())
-        .args(["--exact", &format!("ros2_robot::{name}"), "--nocapture"])
+        .args(["--exact", &format!("{module}::{name}"), "--nocapture"])
         .env(INSIDE, "1")
         .status()
         .unwrap();
@@ -158,6 +158,7 @@ fn report(process: &Process) -> serde_json::Value {
 #[test]
 fn the_kitchen_reaches_its_goal_over_ros2_with_the_simulators_plan_and_channels() {
     if !in_private_network(
+        "ros2_robot",
         "the_kitchen_reaches_its_goal_over_ros2_with_the_simulators_plan_and_channels",
     ) {
         return;
@@ -191,7 +192,7 @@ fn the_kitchen_reaches_its_goal_over_ros2_with_the_simulators_plan_and_channels(
 
 /// A second driver publishing `/croissant/pose` as `pose` gives, while the served kitchen runs.
 fn faulty_driver(name: &str, pose: PoseStamped, expected: &str) {
-    if !in_private_network(name) {
+    if !in_private_network("ros2_robot", name) {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
@@ -242,7 +243,10 @@ fn a_nan_pose_ends_the_run_with_40_and_the_arm_stopped() {
 
 #[test]
 fn a_server_killed_mid_run_ends_the_run_with_40_and_the_arm_stopped() {
-    if !in_private_network("a_server_killed_mid_run_ends_the_run_with_40_and_the_arm_stopped") {
+    if !in_private_network(
+        "ros2_robot",
+        "a_server_killed_mid_run_ends_the_run_with_40_and_the_arm_stopped",
+    ) {
         return;
     }
     let dir = tempfile::tempdir().unwrap();

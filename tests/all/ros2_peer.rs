@@ -1,0 +1,142 @@
+//! The kitchen task against an independent robot: `ros2/tests/fake_robot.py`, a fake arm written
+//! in Python on CycloneDDS (PyPI `cyclonedds`, the DDS of ROS 2's rmw_cyclonedds) that publishes
+//! the poses, the gripper's joint and the attributes on robot.yaml's default topics and integrates
+//! the twists it receives, with the kitchen's rules in a few lines each (its docstring). So
+//! `planner run --robot ros2` reaches the goal over a DDS stack and a world model that share no
+//! code with ours. Runs in a private network namespace (see `ros2_robot`); skips, saying why,
+//! where namespaces or Python's venv and pip are missing. The venv is the CDR peer's, under
+//! `target/`.
+
+#![allow(clippy::unwrap_used)] // test helpers unwrap like the tests they serve
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+use super::ros2_robot::in_private_network;
+
+const PLANNER: &str = env!("CARGO_BIN_EXE_planner");
+/// The CDR peer's pinned CycloneDDS (ros2/tests/all/cdr_peer.rs), in the same venv.
+const CYCLONEDDS: &str = "cyclonedds==11.0.1";
+
+/// The venv's Python with CycloneDDS importable, made as needed; or why not.
+fn peer_python() -> Result<PathBuf, String> {
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("target"), PathBuf::from);
+    let python = target.join("cdr-peer-venv/bin/python");
+    let ok = |c: &mut Command| c.output().is_ok_and(|o| o.status.success());
+    if !python.is_file()
+        && !ok(Command::new("python3").args(["-m", "venv"]).arg(python.join("../..")))
+    {
+        return Err("python3 -m venv failed".into());
+    }
+    if !ok(Command::new(&python).args(["-c", "import cyclonedds.idl"]))
+        && !ok(Command::new(&python).args(["-m", "pip", "install", "--quiet", CYCLONEDDS]))
+    {
+        return Err(format!("pip install {CYCLONEDDS} failed"));
+    }
+    Ok(python)
+}
+
+/// The kitchen's initial state and rule parameters, for the fake robot.
+fn scene_json() -> serde_json::Value {
+    let scene = sim::Scene::from_yaml_file("domains/kitchen/scene.yaml").unwrap();
+    let world = sim::World::new(&scene, 0);
+    let name = |id: sim::ObjectId| world.object(id).name().to_string();
+    let objects: Vec<serde_json::Value> = world
+        .objects()
+        .iter()
+        .map(|o| {
+            let travel = match o.shape() {
+                sim::Shape::Button { travel, .. } => *travel,
+                _ => 0.0,
+            };
+            let on = match o.support() {
+                sim::Support::Object(id) => Some(name(id)),
+                _ => None,
+            };
+            let kind = o.kind();
+            serde_json::json!({
+                "name": o.name(),
+                "kind": kind.as_str(),
+                "position": [o.position().x, o.position().y, o.position().z],
+                "height": o.shape().height(),
+                "radius": o.shape().bounding_radius(),
+                "support_height": o.shape().support_height(),
+                "travel": travel,
+                "on": on,
+                "temperature": o.temperature().map(|t| t.as_str()),
+                "lit": (kind == sim::Kind::Stove).then_some(o.is_lit()),
+                "pressed": (kind == sim::Kind::Button).then_some(o.is_pressed()),
+                "controls": o.controls().iter().map(|&id| name(id)).collect::<Vec<_>>(),
+            })
+        })
+        .collect();
+    let r = scene.robot();
+    serde_json::json!({
+        "time_step": scene.time_step(),
+        "robot": {
+            "start": r.start, "openness": r.openness, "speed_limit": r.speed_limit,
+            "gripper_rate": r.gripper_rate, "radius": r.radius,
+            "grasp_tolerance": r.grasp_tolerance,
+            "warm_after": scene.heat().warm_after, "hot_after": scene.heat().hot_after,
+        },
+        "objects": objects,
+    })
+}
+
+#[test]
+fn the_kitchen_reaches_its_goal_against_a_cyclonedds_fake_robot() {
+    // The venv first, outside: pip needs the network the namespace does not have.
+    let python = match peer_python() {
+        Ok(python) => python,
+        Err(why) => {
+            eprintln!("SKIPPED: no CycloneDDS peer (needs python3 with venv and pip): {why}");
+            return;
+        }
+    };
+    if !in_private_network(
+        "ros2_peer",
+        "the_kitchen_reaches_its_goal_against_a_cyclonedds_fake_robot",
+    ) {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("scene.json");
+    std::fs::write(&scene, scene_json().to_string()).unwrap();
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("ros2/tests/fake_robot.py");
+    let peer_err = dir.path().join("peer.err");
+    let mut peer = Command::new(&python)
+        .arg(&script)
+        .arg(&scene)
+        .stdout(Stdio::null())
+        .stderr(std::fs::File::create(&peer_err).unwrap())
+        .spawn()
+        .unwrap();
+    let mut run = Command::new(PLANNER)
+        .args(["run", "domains/kitchen/heat_croissant.pddl", "--robot", "ros2", "--json"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let started = Instant::now();
+    let finished = loop {
+        if run.try_wait().unwrap().is_some() {
+            break true;
+        }
+        if started.elapsed() > Duration::from_secs(180) || peer.try_wait().unwrap().is_some() {
+            break false;
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    let _ = run.kill();
+    let _ = peer.kill();
+    let _ = peer.wait();
+    let out = run.wait_with_output().unwrap();
+    let peer_err = std::fs::read_to_string(&peer_err).unwrap();
+    assert!(finished, "the run did not finish; the peer says: {peer_err}");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout)
+        .unwrap_or_else(|e| panic!("no JSON report ({e}): {stderr}\npeer: {peer_err}"));
+    assert_eq!(report["goal_reached"], true, "{}\npeer: {peer_err}", report["end_reason"]);
+}
