@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Validates the shipped YAML files against the JSON Schemas in docs/schema/ with the Python
 `jsonschema` and `ruamel.yaml` packages, written independently of the Rust loaders: every shipped
-scene, skills.yaml, perception.yaml and teaching file (and the tutorial's) must validate, and a copy with an unknown key or a wrong type must not.
+scene, skills.yaml, perception.yaml, robot.yaml and teaching file (and the tutorial's) must validate, and a copy with an unknown key or a wrong type must not.
 
 Usage: validate_schemas.py   (from the repository root)
 """
@@ -28,6 +28,7 @@ def files(kind):
             (ROOT / "docs" / "tutorial").glob("*/demos/*/teach.yaml")
         )
     tutorials = [ROOT / "docs" / "tutorial" / t / f"{kind}.yaml" for t in ["cup", "place"]]
+    tutorials = [t for t in tutorials if t.exists()]
     own_scenes = sorted(domains.glob("*/*.scene.yaml")) if kind == "scene" else []
     return sorted(domains.glob(f"*/{kind}.yaml")) + own_scenes + tutorials
 
@@ -39,7 +40,7 @@ YAML_1_2 = YAML(typ="safe", pure=True)
 def main():
     failures = []
     checked = 0
-    for kind in ["scene", "skills", "perception", "teach"]:
+    for kind in ["scene", "skills", "perception", "teach", "robot"]:
         validator = jsonschema.Draft202012Validator(schema(kind))
         for path in files(kind):
             document = YAML_1_2.load(path.read_text(encoding="utf-8"))
@@ -55,6 +56,8 @@ def main():
                 wrong["actions"] = ["not", "a", "mapping"]
             elif kind == "teach":
                 wrong["moves"] = [{"to": [0, 0, "high"]}]
+            elif kind == "robot":
+                wrong["end_effector"] = {"type": "geometry_msgs/msg/PointStamped"}
             else:
                 wrong["predicates"] = {"in": {"rule": "no-such-rule"}}
             for name, bad in [("an unknown key", unknown), ("a wrong type", wrong)]:

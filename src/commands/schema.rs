@@ -24,6 +24,8 @@ pub enum SchemaKind {
     Perturbation,
     /// A teaching file (`demos/<skill>/teach.yaml`): how `planner demo` teaches a skill.
     Teach,
+    /// `robot.yaml`: the ROS 2 topics of a real robot (`planner run --robot ros2`).
+    Robot,
 }
 
 impl SchemaKind {
@@ -35,6 +37,7 @@ impl SchemaKind {
             SchemaKind::Perception => executor::PerceptionConfig::schema(),
             SchemaKind::Perturbation => sim::perturbation_schema(),
             SchemaKind::Teach => sim::teach_schema(),
+            SchemaKind::Robot => planner_ros2::RobotConfig::schema(),
         };
         serde_json::to_string_pretty(&schema)
             .map(|text| text + "\n")
