@@ -41,6 +41,7 @@ mod diffeomorphism;
 mod discretisation;
 mod error;
 mod evaluation;
+mod fine_switch;
 mod mcap_bounds;
 mod network;
 mod rollout;
@@ -71,6 +72,7 @@ pub use error::Error;
 pub use evaluation::{
     EvalConfig, EvalReport, MAX_EVAL_STARTS, MAX_SPREAD, Summary, evaluate, rmse_to_polyline,
 };
+pub use fine_switch::{FINE_WITHIN_CANDIDATES, FineSwitchChoice, FineSwitchTrial};
 pub use network::{CHILD_NAMES, Network, NetworkKind, Variable};
 pub use rollout::{
     MAX_ROLLOUT_MOVES, MAX_TOLERANCE, Perturbation, RolloutConfig, RolloutEnd, RolloutReport,

@@ -154,6 +154,9 @@ pub struct Skill {
     pub(crate) fine: Network,
     /// The demonstrated final relation of each effect (mean over its demonstrations).
     pub(crate) ends: Vec<Vector3<f64>>,
+    /// How `config.fine_within` was chosen from the data, if it was
+    /// ([`Skill::choose_fine_within`]).
+    pub(crate) fine_switch: Option<crate::FineSwitchChoice>,
 }
 
 impl Skill {
@@ -296,6 +299,7 @@ impl Skill {
             demos: summaries,
             contexts,
             ends,
+            fine_switch: None,
         })
     }
 

@@ -37,6 +37,9 @@ struct SkillFile {
     /// The (effect, states) combinations some demonstration showed.
     contexts: Vec<ContextFile>,
     networks: BTreeMap<NetworkKind, NetworkFile>,
+    /// How `config.fine_within` was chosen from the data; absent when it was set.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    fine_switch: Option<crate::FineSwitchChoice>,
 }
 
 #[derive(Debug, Serialize, Deserialize)]
@@ -96,6 +99,7 @@ impl Skill {
             demos: self.demos.clone(),
             contexts: self.context_files(),
             networks,
+            fine_switch: self.fine_switch.clone(),
         };
         serde_json::to_string_pretty(&file)
             .map_err(|source| Error::Serialise { what: "skill file".to_owned(), source })
@@ -224,6 +228,7 @@ impl Skill {
             coarse,
             fine,
             ends,
+            fine_switch: file.fine_switch,
         })
     }
 }

@@ -44,6 +44,10 @@ pub struct SkillSummary {
     pub demos: Vec<(String, String, String)>,
     /// The coarse network, then the fine one.
     pub networks: Vec<NetworkSummary>,
+    /// The distance to the reference under which the fine network answers, metres.
+    pub fine_within: f64,
+    /// How it was chosen from the data (`None`: set by hand or by default).
+    pub fine_switch: Option<crate::FineSwitchChoice>,
 }
 
 /// The summary of one network of a skill.
@@ -146,6 +150,8 @@ impl SkillSummary {
                 .map(|d| (d.effect.clone(), d.origin.clone(), d.sha256.clone()))
                 .collect(),
             networks,
+            fine_within: config.fine_within,
+            fine_switch: skill.fine_switch().cloned(),
         }
     }
 }
@@ -168,6 +174,24 @@ impl fmt::Display for SkillSummary {
         writeln!(f, "demonstrations ({}):", self.demos.len())?;
         for (effect, origin, sha) in &self.demos {
             writeln!(f, "  {effect:<16} {}  {origin}", &sha[..sha.len().min(16)])?;
+        }
+        match &self.fine_switch {
+            None => writeln!(f, "fine network within: {:.3} m (set)", self.fine_within)?,
+            Some(choice) => {
+                let trials: Vec<String> = choice
+                    .trials
+                    .iter()
+                    .map(|t| format!("{:.3} m {}/{}", t.fine_within, t.successes, t.rollouts))
+                    .collect();
+                writeln!(
+                    f,
+                    "fine network within: {:.3} m, chosen by evaluation ({} starts per effect, seed {}): {}",
+                    choice.chosen,
+                    choice.starts,
+                    choice.seed,
+                    trials.join(", ")
+                )?;
+            }
         }
         for n in &self.networks {
             writeln!(

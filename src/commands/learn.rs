@@ -79,9 +79,11 @@ pub struct LearnArgs {
     /// The fine vicinity's side Q, metres (at most 2).
     #[arg(long, default_value_t = 0.20, value_name = "Q")]
     pub fine_side: f64,
-    /// Use the fine network within this distance of the reference object, metres (at most 2).
-    #[arg(long, default_value_t = 0.10, value_name = "METRES")]
-    pub fine_within: f64,
+    /// Use the fine network within this distance of the reference object, metres (at most 2),
+    /// or `auto`: the candidate (0.05 to 0.20 m) whose `skill eval` rollouts (100 starts, seed
+    /// 0) succeed most often, kept in the skill file and shown by `planner skill show`.
+    #[arg(long, default_value = "0.10", value_name = "METRES|auto", value_parser = parse_fine_within)]
+    pub fine_within: FineWithin,
     /// Movement length bins over one grid spacing (1 to 64).
     #[arg(long, default_value_t = 4, value_name = "N")]
     pub move_distance_bins: usize,
@@ -122,7 +124,11 @@ pub fn run(args: LearnArgs) -> CommandResult {
         progress.suspend(|| tracing::warn!("--reference {}: {doubt}", config.reference));
     }
     progress.set_message("augmenting and counting");
-    let skill = Skill::learn_with_progress(&demos, &config, |_, _| progress.inc(1))?;
+    let mut skill = Skill::learn_with_progress(&demos, &config, |_, _| progress.inc(1))?;
+    if args.fine_within == FineWithin::Auto {
+        progress.set_message("choosing fine_within by evaluation");
+        skill.choose_fine_within(&skills::EvalConfig::default())?;
+    }
     progress.finish_and_clear();
     skill.save(&output)?;
     let coarse = skill.network(skills::NetworkKind::Coarse);
@@ -228,7 +234,11 @@ fn config(args: &LearnArgs, demos: &[Demonstration]) -> Result<SkillConfig, Fail
         .waypoints(args.waypoints)
         .coarse(args.coarse_positions, args.coarse_side)
         .fine(args.fine_positions, args.fine_side)
-        .fine_within(args.fine_within)
+        .fine_within(match args.fine_within {
+            FineWithin::Metres(metres) => metres,
+            // Learned with the default; chosen after learning.
+            FineWithin::Auto => skills::SkillConfig::default().fine_within,
+        })
         .move_distance_bins(args.move_distance_bins)
         .neighbours(args.neighbours)
         .prior(args.prior)
@@ -236,4 +246,22 @@ fn config(args: &LearnArgs, demos: &[Demonstration]) -> Result<SkillConfig, Fail
         .demo_move_weight(args.demo_move_weight)
         .build()
         .map_err(|e| Failure::config_error("a learning flag is out of range", e))
+}
+
+/// `--fine-within`: a distance, or chosen from the data.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FineWithin {
+    /// This many metres.
+    Metres(f64),
+    /// Chosen by evaluating the candidates ([`Skill::choose_fine_within`]).
+    Auto,
+}
+
+fn parse_fine_within(text: &str) -> Result<FineWithin, String> {
+    if text == "auto" {
+        return Ok(FineWithin::Auto);
+    }
+    text.parse::<f64>()
+        .map(FineWithin::Metres)
+        .map_err(|_| format!("`{text}` is neither a distance in metres nor `auto`"))
 }

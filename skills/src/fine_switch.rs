@@ -1,0 +1,107 @@
+//! The coarse/fine switch chosen from the data: instead of a hand-set `fine_within`, the skill
+//! is evaluated ([`crate::evaluate`]: closed-loop rollouts from starts around its
+//! demonstrations) with each candidate distance under which the fine network answers, and
+//! keeps the one with the most successes. The trials are kept in the skill file, so `planner
+//! skill show` says what was chosen and why.
+//!
+//! ```
+//! # fn main() -> Result<(), skills::Error> {
+//! let demos = skills::synthetic::grasp_demos(3, 1);
+//! let config = skills::SkillConfig::builder("croissant").states(["grasped"]).build()?;
+//! let mut skill = skills::Skill::learn(&demos, &config)?;
+//! let eval = skills::EvalConfig { starts: 20, ..skills::EvalConfig::default() };
+//! let choice = skill.choose_fine_within(&eval)?.clone();
+//! assert_eq!(choice.trials.len(), skills::FINE_WITHIN_CANDIDATES.len());
+//! assert_eq!(skill.config().fine_within, choice.chosen);
+//! // No candidate did better than the one chosen.
+//! let best = choice.trials.iter().map(|t| t.successes).max();
+//! assert_eq!(best, choice.trials.iter().find(|t| t.fine_within == choice.chosen).map(|t| t.successes));
+//! # Ok(())
+//! # }
+//! ```
+
+use serde::{Deserialize, Serialize};
+
+use crate::{Error, EvalConfig, Skill, evaluate};
+
+/// The distances, metres, under which the fine network may be chosen to answer: from half the
+/// default to twice it (the maze's set skills needed 0.20 by hand).
+pub const FINE_WITHIN_CANDIDATES: [f64; 6] = [0.05, 0.075, 0.10, 0.125, 0.15, 0.20];
+
+/// The default `fine_within`, preferred among candidates that tie.
+const DEFAULT_FINE_WITHIN: f64 = 0.10;
+
+/// One candidate's evaluation.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FineSwitchTrial {
+    /// The candidate `fine_within`, metres.
+    pub fine_within: f64,
+    /// Rollouts that reached their effect, over every effect.
+    pub successes: usize,
+    /// Rollouts run, over every effect.
+    pub rollouts: usize,
+}
+
+/// The `fine_within` chosen from the data, with the evaluation of every candidate.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FineSwitchChoice {
+    /// The distance chosen, metres (also the skill's `config.fine_within`).
+    pub chosen: f64,
+    /// Rollouts per effect of each trial.
+    pub starts: usize,
+    /// The seed of the trials' start perturbations.
+    pub seed: u64,
+    /// Every candidate, in [`FINE_WITHIN_CANDIDATES`] order.
+    pub trials: Vec<FineSwitchTrial>,
+}
+
+impl Skill {
+    /// Evaluates the skill with each of [`FINE_WITHIN_CANDIDATES`] as its `fine_within` and keeps
+    /// the one whose rollouts succeed most often (ties: the nearest to the default 0.10 m, then
+    /// the smaller). The networks do not change; only the distance at which the executor and
+    /// the rollouts switch from the coarse to the fine one.
+    ///
+    /// # Errors
+    /// An invalid `eval` configuration ([`Error::OutOfRange`]).
+    pub fn choose_fine_within(&mut self, eval: &EvalConfig) -> Result<&FineSwitchChoice, Error> {
+        let mut trials = Vec::with_capacity(FINE_WITHIN_CANDIDATES.len());
+        for candidate in FINE_WITHIN_CANDIDATES {
+            self.config.fine_within = candidate;
+            let reports = evaluate(self, eval)?;
+            trials.push(FineSwitchTrial {
+                fine_within: candidate,
+                successes: reports.iter().map(|r| r.successes).sum(),
+                rollouts: reports.iter().map(|r| r.starts).sum(),
+            });
+        }
+        let preference = |t: &FineSwitchTrial| {
+            let off_default = (t.fine_within - DEFAULT_FINE_WITHIN).abs();
+            (
+                t.successes,
+                std::cmp::Reverse(ordered(off_default)),
+                std::cmp::Reverse(ordered(t.fine_within)),
+            )
+        };
+        let chosen = trials
+            .iter()
+            .max_by_key(|t| preference(t))
+            .map_or(DEFAULT_FINE_WITHIN, |t| t.fine_within);
+        self.config.fine_within = chosen;
+        Ok(self.fine_switch.insert(FineSwitchChoice {
+            chosen,
+            starts: eval.starts,
+            seed: eval.seed,
+            trials,
+        }))
+    }
+
+    /// How `fine_within` was chosen, when it was chosen from the data.
+    pub fn fine_switch(&self) -> Option<&FineSwitchChoice> {
+        self.fine_switch.as_ref()
+    }
+}
+
+/// A distance as a totally ordered key (micrometres; candidates are far apart).
+fn ordered(metres: f64) -> i64 {
+    (metres * 1e6).round() as i64
+}
