@@ -393,3 +393,36 @@ fn an_mcap_demo_with_a_corrupted_chunk_size_exits_31() {
                 .and(predicate::str::contains("chunk uncompressed_size")),
         );
 }
+
+/// Issue 11: `--fine-within auto` chooses the coarse/fine switch by evaluation; the skill file
+/// keeps every candidate's result and `skill show` reports them; a set value says it was set.
+#[test]
+fn fine_within_auto_is_chosen_by_evaluation_and_shown() {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let skill = learn(dir.path(), &["--fine-within", "auto"]);
+    let show = planner().args(["skill", "show"]).arg(&skill).output().expect("run");
+    let text = String::from_utf8_lossy(&show.stdout);
+    assert!(
+        text.contains("fine network within: ") && text.contains("chosen by evaluation"),
+        "{text}"
+    );
+    for candidate in ["0.050 m", "0.075 m", "0.100 m", "0.125 m", "0.150 m", "0.200 m"] {
+        assert!(text.contains(candidate), "{candidate} missing: {text}");
+    }
+    let json = planner().args(["skill", "show", "--json"]).arg(&skill).output().expect("run");
+    let json: serde_json::Value = serde_json::from_slice(&json.stdout).expect("JSON");
+    let chosen = json["fine_switch"]["chosen"].as_f64().expect("a chosen distance");
+    assert_eq!(json["fine_within"].as_f64(), Some(chosen));
+    let set = learn(dir.path(), &["--fine-within", "0.12"]);
+    let show = planner().args(["skill", "show"]).arg(&set).output().expect("run");
+    assert!(String::from_utf8_lossy(&show.stdout).contains("fine network within: 0.120 m (set)"));
+    planner()
+        .arg("learn")
+        .arg("--demos")
+        .args(write_demos(dir.path()))
+        .args(["--fine-within", "near", "-o"])
+        .arg(dir.path().join("x.json"))
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("neither a distance in metres nor `auto`"));
+}
