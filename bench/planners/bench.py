@@ -9,6 +9,7 @@ import json
 import os
 import re
 import shutil
+import signal
 import statistics
 import subprocess
 import sys
@@ -20,14 +21,20 @@ PYPERPLAN_DOMAINS = {"blocksworld", "gripper", "logistics"}
 
 
 def timed(cmd, cwd, limit):
+    """(wall seconds, exit code or None on a kill, output). The command runs in its own
+    process group, killed whole at the limit: Fast Downward's driver bounds its search process
+    by CPU time, so under load the search outlived a killed driver and ran beside later runs."""
     start = time.perf_counter()
+    proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            text=True, start_new_session=True)
     try:
-        proc = subprocess.run(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                              timeout=limit + 5)
+        out, _ = proc.communicate(timeout=limit + 5)
         code = proc.returncode
     except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        out, _ = proc.communicate()
         code = None
-    return time.perf_counter() - start, code
+    return time.perf_counter() - start, code, out
 
 
 def validate(planner, domain, problem, plan):
@@ -61,7 +68,7 @@ def run_one(name, args, domain, problem, work):
         if os.path.exists(p + ".soln"):
             os.remove(p + ".soln")
         cmd = [os.path.join(args.venv, "bin", "pyperplan"), "-H", "hff", "-s", "gbf", d, p]
-    seconds, code = timed(cmd, work, limit)
+    seconds, code, _ = timed(cmd, work, limit)
     if name == "pyperplan" and os.path.exists(os.path.join(work, "problem.pddl.soln")):
         shutil.move(os.path.join(work, "problem.pddl.soln"), plan)
     solved = code == 0 and os.path.exists(plan) and seconds <= limit
@@ -89,14 +96,7 @@ def run_optimal(name, args, domain, problem, work):
         cmd = [os.path.join(args.venv, "bin", "python"), fast_downward(args.venv),
                "--overall-time-limit", f"{limit:g}s", "--plan-file", plan, domain, problem,
                "--search", "astar(lmcut())"]
-    start = time.perf_counter()
-    try:
-        proc = subprocess.run(cmd, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                              timeout=limit + 5, text=True)
-        code, out = proc.returncode, proc.stdout
-    except subprocess.TimeoutExpired:
-        code, out = None, ""
-    wall = time.perf_counter() - start
+    wall, code, out = timed(cmd, work, limit)
     row = {"time": wall, "solved": code == 0 and os.path.exists(plan) and wall <= limit}
     if name == "planner":
         m = re.search(r"search \(astar with lmcut\): (\d+) expanded, \d+ generated, (\d+) "
@@ -173,7 +173,7 @@ def run_anytime(name, args, domain, problem, work):
         cmd = [os.path.join(args.venv, "bin", "python"), fast_downward(args.venv),
                "--overall-time-limit", f"{limit:g}s", "--plan-file", plan, "--alias", "lama",
                domain, problem]
-    seconds, _ = timed(cmd, work, limit)
+    seconds, _, _ = timed(cmd, work, limit)
     # Fast Downward's lama writes plan.1, plan.2, ... (each cheaper); planner writes `plan`.
     files = sorted(glob.glob(os.path.join(work, "plan*")),
                    key=lambda f: int(f.rsplit(".", 1)[1]) if "." in os.path.basename(f) else 0)

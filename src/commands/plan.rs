@@ -243,7 +243,16 @@ pub fn run(args: PlanArgs) -> CommandResult {
     }
     let started = std::time::Instant::now();
     let anytime = config.search.anytime;
+    // Each plan goes to -o as it is found, so the file holds the best plan so far whatever ends
+    // the run (a bound during improvement, a kill); the first error is returned after.
+    let mut write_error = None;
     let mut report = |plan: &planner::Plan| {
+        if let Some(path) = &config.output
+            && write_error.is_none()
+            && let Err(e) = crate::output::write_atomically(path, &plan.to_ipc())
+        {
+            write_error = Some(e);
+        }
         if anytime {
             eprintln!(
                 "plan: cost {}, {} steps, at {:.3} s",
@@ -261,6 +270,9 @@ pub fn run(args: PlanArgs) -> CommandResult {
         &mut report,
     )
     .map_err(failure)?;
+    if let Some(e) = write_error {
+        return Err(e);
+    }
     let ground_stats = &solution.grounding;
     let result = &solution.result;
     let stats = &result.stats;

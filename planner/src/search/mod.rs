@@ -194,9 +194,9 @@ pub fn search(task: &Task, config: &SearchConfig, limits: &Limits) -> SearchResu
     search_reporting(task, config, limits, &mut |_| {})
 }
 
-/// [`search`], calling `report` with each plan as it is found: the first plan (after plan
-/// improvement) and, with [`SearchConfig::anytime`], every cheaper one after it. The result holds
-/// the last (cheapest) one.
+/// [`search`], calling `report` with each plan as it is found: the first plan, the one plan
+/// improvement makes of it when cheaper and, with [`SearchConfig::anytime`], every cheaper one
+/// after it. The result holds the last (cheapest) one.
 ///
 /// ```
 /// use std::path::Path;
@@ -223,22 +223,28 @@ pub fn search_reporting(
         SearchResult { outcome: Outcome::Unsolvable, stats: SearchStats::default() }
     } else {
         let first = match config.algorithm {
-            SearchAlgorithm::Lama => {
-                let first = lama::run(task, config, limits, start);
-                improve_plan(task, first, limits, start)
-            }
-            SearchAlgorithm::Gbfs => {
-                let first = lazy::run(task, config, limits, start);
-                improve_plan(task, first, limits, start)
-            }
-            SearchAlgorithm::EagerGbfs => eager::run(task, config, limits, start, false, 1),
-            SearchAlgorithm::Astar => eager::run(task, config, limits, start, true, 1),
+            SearchAlgorithm::Lama => lama::run(task, config, limits, start),
+            SearchAlgorithm::Gbfs => lazy::run(task, config, limits, start),
+            SearchAlgorithm::EagerGbfs => eager::run(task, config, limits, start, false, 1, None),
+            SearchAlgorithm::Astar => eager::run(task, config, limits, start, true, 1, None),
             SearchAlgorithm::Bfs => bfs::run(task, config, limits, start),
         };
+        // The first plan is reported before improvement starts, so a caller that keeps each
+        // report (the CLI writes it to -o) has it however improvement ends.
         if let Some(plan) = first.outcome.plan() {
             report(plan);
         }
         let satisficing = matches!(config.algorithm, SearchAlgorithm::Lama | SearchAlgorithm::Gbfs);
+        let first = if satisficing {
+            let cost = first.outcome.plan().map(|p| p.cost);
+            let improved = improve_plan(task, first, limits, start);
+            if let Some(plan) = improved.outcome.plan().filter(|p| Some(p.cost) < cost) {
+                report(plan);
+            }
+            improved
+        } else {
+            first
+        };
         if config.anytime && satisficing {
             anytime::improve(task, first, limits, start, report)
         } else {

@@ -4,7 +4,9 @@
 
 use std::path::PathBuf;
 
-use planner::{Limits, SearchConfig, Source, ground, load, parse_plan, search, validate};
+use planner::{
+    Limits, SearchConfig, Source, ground, load, parse_plan, search, search_reporting, validate,
+};
 
 const DOMAINS: [&str; 5] = ["blocksworld", "gripper", "logistics", "transport", "briefcase"];
 
@@ -34,6 +36,32 @@ fn improved_plans_are_valid_never_dearer_and_sometimes_cheaper() {
         }
     }
     assert!(improved.len() >= 3, "only {improved:?} improved");
+}
+
+#[test]
+fn the_first_plan_is_reported_before_improvement_then_the_cheaper_one() {
+    // A caller keeping each report (the CLI writes it to -o) has the first plan even when
+    // improvement never returns; the improved plan follows only when it is cheaper.
+    let mut seen_improvement = false;
+    for domain in DOMAINS {
+        for i in 1..=3 {
+            let (d, p) = load(&problem(domain, i), None).expect("loads");
+            let (task, _) = ground(&d, &p).expect("grounds");
+            let mut costs = Vec::new();
+            let result = search_reporting(
+                &task,
+                &SearchConfig::satisficing(),
+                &Limits::default(),
+                &mut |plan| costs.push(plan.cost),
+            );
+            let plan = result.outcome.plan().expect("solved");
+            let first = result.stats.first_plan_cost.expect("improved");
+            let expected = if plan.cost < first { vec![first, plan.cost] } else { vec![first] };
+            assert_eq!(costs, expected, "{domain} p{i:02}");
+            seen_improvement |= costs.len() == 2;
+        }
+    }
+    assert!(seen_improvement, "no problem was improved, so the second report went untested");
 }
 
 #[test]
