@@ -69,9 +69,10 @@ pub struct PlanArgs {
     /// The heuristic. Default: ff for greedy searches, lmcut for A*.
     #[arg(long, value_enum)]
     pub heuristic: Option<HeuristicFlag>,
-    /// After the first plan, keep searching for cheaper ones (restarting weighted A* with weights
-    /// 5, 3, 2, 1 on the real costs) until --timeout or a proof of optimality, printing each
-    /// better plan's cost and length on stderr; the best plan is the output.
+    /// After the first plan, keep searching for cheaper ones (rounds of plan neighbourhood
+    /// search and weighted A* with weights 5, 3, 2, 1 on the real costs, budgets doubling each
+    /// round) until --timeout or a proof of optimality, printing each better plan's cost and
+    /// length on stderr; the best plan is the output (with -o, written as each is found).
     #[arg(long)]
     pub anytime: bool,
     /// What the greedy searches' heuristics count per action under action costs: one (as

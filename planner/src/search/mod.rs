@@ -1,7 +1,7 @@
 //! Search over the grounded task: LAMA's first search (the default: lazy greedy best-first search
 //! alternating h_FF and landmark-count queues with preferred operators) followed by plan
 //! improvement (action elimination and plan neighbourhood graph search) and, on request, anytime
-//! restarts of weighted A*; lazy greedy best-first search with one heuristic, eager greedy
+//! rounds of neighbourhood search and weighted A*; lazy greedy best-first search with one heuristic, eager greedy
 //! best-first, A* (with an admissible heuristic, cost-optimal) and breadth-first search.
 //!
 //! Every search stores states once, bit-packed, in a [`registry::Registry`], breaks ties
@@ -123,8 +123,9 @@ pub struct SearchConfig {
     /// bound ends [`Outcome::Incomplete`].
     pub bound: Option<u64>,
     /// After the first plan of a satisficing search ([`SearchAlgorithm::Lama`] or
-    /// [`SearchAlgorithm::Gbfs`]), keep looking for cheaper plans with restarting weighted A*
-    /// (weights 5, 3, 2, 1, real costs) until a limit or a proof of optimality.
+    /// [`SearchAlgorithm::Gbfs`]), keep looking for cheaper plans in rounds of plan
+    /// neighbourhood graph search and weighted A* (weights 5, 3, 2, 1, real costs), with
+    /// budgets doubling each round, until a limit or a proof of optimality.
     pub anytime: bool,
     /// What the greedy searches ([`SearchAlgorithm::Lama`], [`SearchAlgorithm::Gbfs`]) count
     /// per action in their heuristics.
