@@ -2,9 +2,10 @@
 //! proof of optimality or the memory bound, each better plan reported as it is found.
 //!
 //! A round runs plan neighbourhood graph search around the best plan (see [`super::improve`]),
-//! then weighted A* with h_FF over the real costs and each of the weights [`WEIGHTS`] (LAMA
-//! 2011's after its greedy first search), each pruning every path at least as dear as the best
-//! plan so far, so each plan it finds is cheaper. Each round doubles both budgets (successors
+//! then LAMA 2011's later searches, lazy weighted A* alternating h_FF and landmarks with
+//! preferred operators, costs plus one, with each of the weights [`WEIGHTS`], then eager weighted
+//! A* with h_FF over the real costs and the same weights, each pruning every path at least as
+//! dear as the best plan so far, so each plan it finds is cheaper. Each round doubles both budgets (successors
 //! for the neighbourhood search, expansions for weighted A*). Budgets, not seconds, so that no
 //! single search eats the whole time bound while cheaper plans are near the best one (LAMA's
 //! restarts searched for a full minute on a small elevators task without a better plan), and a
@@ -15,7 +16,7 @@
 use std::time::Instant;
 
 use super::improve::{eliminate_actions, improve as neighbourhood};
-use super::{CostType, SearchAlgorithm, SearchConfig, eager};
+use super::{CostType, SearchAlgorithm, SearchConfig, eager, lama};
 use crate::heuristic::HeuristicKind;
 use crate::limits::{LimitChecker, Limits};
 use crate::plan::{Outcome, Plan, SearchResult};
@@ -71,10 +72,23 @@ pub(crate) fn improve(
         if checker.deadline_passed() {
             break;
         }
-        for weight in WEIGHTS {
-            let cap = FIRST_EXPANSION_BUDGET * doubling;
-            let result =
-                eager::run(task, &config(best.cost), limits, start, true, weight, Some(cap));
+        let cap = FIRST_EXPANSION_BUDGET * doubling;
+        // LAMA's later searches first (lazy, both heuristics, preferred operators, cost plus
+        // one), then eager weighted A*, whose weight 1 can prove the best plan optimal.
+        let searches =
+            WEIGHTS.iter().map(|&w| (true, w)).chain(WEIGHTS.iter().map(|&w| (false, w)));
+        for (is_lazy, weight) in searches {
+            let result = if is_lazy {
+                let lazy = SearchConfig {
+                    algorithm: SearchAlgorithm::Lama,
+                    preferred_operators: true,
+                    cost_type: CostType::PlusOne,
+                    ..config(best.cost)
+                };
+                lama::run_weighted(task, &lazy, limits, start, Some((weight, cap)))
+            } else {
+                eager::run(task, &config(best.cost), limits, start, true, weight, Some(cap))
+            };
             let s = &result.stats;
             stats.expanded += s.expanded;
             stats.generated += s.generated;
@@ -87,8 +101,8 @@ pub(crate) fn improve(
                 Outcome::Solved(plan) => {
                     better(plan.steps.iter().map(|s| s.op).collect(), &mut best, report);
                 }
-                // Exhausted under the bound with weight 1: nothing cheaper exists.
-                Outcome::Unsolvable | Outcome::Incomplete if weight == 1 => {
+                // Eager A* exhausted under the bound with weight 1: nothing cheaper exists.
+                Outcome::Unsolvable | Outcome::Incomplete if weight == 1 && !is_lazy => {
                     return SearchResult { outcome: Outcome::Solved(best), stats };
                 }
                 Outcome::Unsolvable | Outcome::Incomplete => {}

@@ -35,6 +35,20 @@ pub(crate) fn run(
     limits: &Limits,
     start: Instant,
 ) -> SearchResult {
+    run_weighted(task, config, limits, start, None)
+}
+
+/// With `weighted = Some((w, cap))`, LAMA's later searches (lazy weighted A*): entries are keyed
+/// by the successor's g (real costs) plus `w` times the parent's h, and the search gives up
+/// after `cap` expansions with [`Outcome::OutOfTime`] (the anytime rounds tell the two apart).
+/// States are not reopened, so running out of states proves nothing about cheaper plans.
+pub(crate) fn run_weighted(
+    task: &Task,
+    config: &SearchConfig,
+    limits: &Limits,
+    start: Instant,
+    weighted: Option<(u64, u64)>,
+) -> SearchResult {
     let mut space = Space::new(task, limits, start);
     let adjust = CostAdjust::satisficing(task, config.cost_type);
     let init = task.initial_state().words();
@@ -76,6 +90,10 @@ pub(crate) fn run(
     }
 
     loop {
+        if weighted.is_some_and(|(_, cap)| space.stats.expanded >= cap) {
+            let b = used(&lists, &lm);
+            return space.finish(Outcome::OutOfTime, b);
+        }
         space.stats.expanded += 1;
         let mut progress = false;
         for (b, &v) in best.iter_mut().zip(&h) {
@@ -101,10 +119,15 @@ pub(crate) fn run(
             let lm_preferred = if pref_lm.is_empty() { &pref_ff } else { &pref_lm };
             let preferred =
                 [pref_ff.binary_search(&op).is_ok(), lm_preferred.binary_search(&op).is_ok()];
+            let g_child = g.saturating_add(task.operator(op).cost);
             for (k, &hv) in h.iter().enumerate() {
-                lists[2 * k].push(Reverse((hv, seq, current, op.0)));
+                let key = match weighted {
+                    Some((w, _)) => g_child.saturating_add(w.saturating_mul(hv)),
+                    None => hv,
+                };
+                lists[2 * k].push(Reverse((key, seq, current, op.0)));
                 if preferred[k] {
-                    lists[2 * k + 1].push(Reverse((hv, seq, current, op.0)));
+                    lists[2 * k + 1].push(Reverse((key, seq, current, op.0)));
                 }
             }
         }
