@@ -123,5 +123,9 @@ fn anytime_plans_are_valid_and_end_no_dearer_than_the_first() {
         for plan in &reported {
             assert!(valid(&d, &p, plan), "{name} p{i:02}: invalid plan of cost {}", plan.cost);
         }
+        // Without a timeout only a proof ends the rounds: the best plan is then optimal.
+        let optimal = search(&task, &SearchConfig::optimal(), &Limits::default());
+        let optimal = optimal.outcome.plan().expect("solvable").cost;
+        assert_eq!(best.cost, optimal, "{name} p{i:02}: anytime ended above the optimum");
     }
 }
