@@ -32,6 +32,20 @@ impl CutStore {
         (self.cost.len() - 1) as u32
     }
 
+    /// The number of landmarks stored.
+    pub(crate) fn num_landmarks(&self) -> usize {
+        self.cost.len()
+    }
+
+    /// Drops the landmarks from id `n` on (no state may hold them).
+    pub(crate) fn truncate_landmarks(&mut self, n: usize) {
+        if n < self.cost.len() {
+            self.cost.truncate(n);
+            self.start.truncate(n + 1);
+            self.members.truncate(self.start[n] as usize);
+        }
+    }
+
     /// The ground operators of landmark `l`.
     #[inline]
     pub(crate) fn members(&self, l: u32) -> &[u32] {
@@ -93,5 +107,12 @@ mod tests {
         assert_eq!((s.cost(a), s.cost(b)), (2, 1));
         s.set_state(1, &[]);
         assert_eq!(s.of_state(1), Some(&[][..]));
+        let c = s.push_landmark(&[1, 2, 4], 3);
+        assert_eq!(s.num_landmarks(), 3);
+        s.truncate_landmarks(2);
+        assert_eq!(s.num_landmarks(), 2);
+        assert_eq!(s.push_landmark(&[9], 1), c, "the id is given again");
+        assert_eq!(s.members(c), &[9]);
+        assert_eq!(s.members(b), &[7]);
     }
 }

@@ -59,6 +59,8 @@ pub(crate) struct LmCutState {
     found: Vec<u32>,
     /// Bytes the store may grow to; a state evaluated beyond them stores nothing.
     pub(crate) store_budget: u64,
+    /// Past the budget: where the landmarks of parents computed again start in the store.
+    scratch_from: Option<usize>,
 }
 
 /// Cuts between two clock reads: a cut costs far more than a clock read, but not on tiny tasks.
@@ -89,6 +91,7 @@ impl LmCutState {
             parent_h: None,
             found: Vec::new(),
             store_budget: u64::MAX,
+            scratch_from: None,
         }
     }
 
@@ -118,6 +121,14 @@ impl LmCutState {
             }
             self.parent_h = Some(h);
         } else {
+            // Past the budget no state holds the landmarks of the last parent computed here, so
+            // they are dropped before this one's are added: the store stops growing.
+            if self.store.bytes() >= self.store_budget {
+                match self.scratch_from {
+                    Some(n) => self.store.truncate_landmarks(n),
+                    None => self.scratch_from = Some(self.store.num_landmarks()),
+                }
+            }
             self.found.clear();
             self.parent_h = self.cut_all(rt, words, 0, true);
             self.parent.extend_from_slice(&self.found);
@@ -541,5 +552,10 @@ mod tests {
         lm.set_parent(&rt, 0, &init);
         assert_eq!(lm.parent_h, h);
         assert_eq!(lm.parent_h, LmCutState::new(&rt).evaluate(&rt, &init));
+        // Computing a parent again replaces the last one's landmarks: the store does not grow.
+        let stored = lm.store.num_landmarks();
+        lm.set_parent(&rt, 0, &init);
+        assert_eq!(lm.store.num_landmarks(), stored);
+        assert_eq!(lm.parent_h, h);
     }
 }

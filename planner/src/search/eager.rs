@@ -28,7 +28,7 @@ pub(crate) fn run(
     start: Instant,
     astar: bool,
     weight: u64,
-    max_expansions: Option<u64>,
+    max_evaluations: Option<u64>,
 ) -> SearchResult {
     let adjust = if astar || task.is_unit_cost() { CostAdjust::Real } else { CostAdjust::PlusOne };
     let mut eval = Evaluator::new(task, config.heuristic, adjust);
@@ -85,7 +85,7 @@ pub(crate) fn run(
             let outcome = space.solved(task, id);
             return space.finish(outcome, b);
         }
-        if max_expansions.is_some_and(|m| space.stats.expanded >= m) {
+        if max_evaluations.is_some_and(|m| space.stats.evaluated >= m) {
             // The caller's budget (anytime rounds), reported as a time bound it tells apart.
             let b = used(&open, n, &eval);
             return space.finish(Outcome::OutOfTime, b);

@@ -40,7 +40,7 @@ pub(crate) fn run(
 
 /// With `weighted = Some((w, cap))`, LAMA's later searches (lazy weighted A*): entries are keyed
 /// by the successor's g (real costs) plus `w` times the parent's h, and the search gives up
-/// after `cap` expansions with [`Outcome::OutOfTime`] (the anytime rounds tell the two apart).
+/// after `cap` evaluated states with [`Outcome::OutOfTime`] (the anytime rounds tell the two apart).
 /// States are not reopened, so running out of states proves nothing about cheaper plans.
 pub(crate) fn run_weighted(
     task: &Task,
@@ -90,7 +90,7 @@ pub(crate) fn run_weighted(
     }
 
     loop {
-        if weighted.is_some_and(|(_, cap)| space.stats.expanded >= cap) {
+        if weighted.is_some_and(|(_, cap)| space.stats.evaluated >= cap) {
             let b = used(&lists, &lm);
             return space.finish(Outcome::OutOfTime, b);
         }
