@@ -69,9 +69,10 @@ pub struct PlanArgs {
     /// The heuristic. Default: ff for greedy searches, lmcut for A*.
     #[arg(long, value_enum)]
     pub heuristic: Option<HeuristicFlag>,
-    /// After the first plan, keep searching for cheaper ones (restarting weighted A* with weights
-    /// 5, 3, 2, 1 on the real costs) until --timeout or a proof of optimality, printing each
-    /// better plan's cost and length on stderr; the best plan is the output.
+    /// After the first plan, keep searching for cheaper ones (rounds of plan neighbourhood
+    /// search and weighted A* with weights 5, 3, 2, 1 on the real costs, budgets doubling each
+    /// round) until --timeout or a proof of optimality, printing each better plan's cost and
+    /// length on stderr; the best plan is the output (with -o, written as each is found).
     #[arg(long)]
     pub anytime: bool,
     /// What the greedy searches' heuristics count per action under action costs: one (as
@@ -243,7 +244,16 @@ pub fn run(args: PlanArgs) -> CommandResult {
     }
     let started = std::time::Instant::now();
     let anytime = config.search.anytime;
+    // Each plan goes to -o as it is found, so the file holds the best plan so far whatever ends
+    // the run (a bound during improvement, a kill); the first error is returned after.
+    let mut write_error = None;
     let mut report = |plan: &planner::Plan| {
+        if let Some(path) = &config.output
+            && write_error.is_none()
+            && let Err(e) = crate::output::write_atomically(path, &plan.to_ipc())
+        {
+            write_error = Some(e);
+        }
         if anytime {
             eprintln!(
                 "plan: cost {}, {} steps, at {:.3} s",
@@ -261,6 +271,9 @@ pub fn run(args: PlanArgs) -> CommandResult {
         &mut report,
     )
     .map_err(failure)?;
+    if let Some(e) = write_error {
+        return Err(e);
+    }
     let ground_stats = &solution.grounding;
     let result = &solution.result;
     let stats = &result.stats;
