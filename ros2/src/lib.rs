@@ -24,6 +24,7 @@
 
 #![warn(missing_docs)]
 
+mod bag;
 mod cdr;
 #[cfg(feature = "dds")]
 pub mod dds;
@@ -36,6 +37,7 @@ mod robot_config;
 mod serve;
 mod topic;
 
+pub use bag::{BagError, is_rosbag, read_bag};
 pub use cdr::{CDR_BE, CDR_LE, Message, decode, encode};
 pub use error::CdrError;
 #[cfg(feature = "dds")]

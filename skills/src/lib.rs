@@ -71,6 +71,7 @@ pub use error::Error;
 pub use evaluation::{
     EvalConfig, EvalReport, MAX_EVAL_STARTS, MAX_SPREAD, Summary, evaluate, rmse_to_polyline,
 };
+pub use mcap_bounds::bounded_records;
 pub use network::{CHILD_NAMES, Network, NetworkKind, Variable};
 pub use rollout::{
     MAX_ROLLOUT_MOVES, MAX_TOLERANCE, Perturbation, RolloutConfig, RolloutEnd, RolloutReport,

@@ -35,6 +35,13 @@ const MAX_CHUNK_BYTES: u64 = 1 << 30;
 /// # Errors
 /// [`Error::McapRecordSize`] naming the record (index from 0, opcode, byte offset), the field
 /// and its value against its limit.
+/// The records of MCAP `bytes` with every size bounded (see the module), for readers of other
+/// MCAP profiles (rosbag2's) that must not trust the sizes either.
+pub fn bounded_records(bytes: &[u8], path: &Path) -> Result<Vec<Record<'static>>, Error> {
+    check_record_sizes(bytes, path)?;
+    read_records(bytes).map_err(|source| Error::McapFormat { path: path.to_owned(), source })
+}
+
 pub(crate) fn check_record_sizes(bytes: &[u8], path: &Path) -> Result<(), Error> {
     if !bytes.starts_with(MAGIC) {
         return Ok(());

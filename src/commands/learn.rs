@@ -1,5 +1,5 @@
 //! `planner learn --demos FILE... -o SKILL [--reference NAME] [--states A,B] [--structure
-//! fixed|learned] [...]`: read demonstrations (MCAP or CSV), learn an IS²L skill (coarse and fine
+//! fixed|learned] [...]`: read demonstrations (MCAP, ROS 2 bags in MCAP storage, or CSV), learn an IS²L skill (coarse and fine
 //! Bayesian networks), write the skill file.
 //!
 //! `planner learn [ACTION] --domain DIR [-o OUT_DIR]`: learn every skill the domain
@@ -33,7 +33,8 @@ pub enum ScoreFlag {
 
 #[derive(Debug, clap::Args)]
 pub struct LearnArgs {
-    /// Demonstration files: MCAP (`.mcap`, as `planner demo` writes) or CSV (`.csv`).
+    /// Demonstration files: MCAP (`.mcap`, as `planner demo` writes, or a rosbag2 MCAP with
+    /// --effect), or CSV (`.csv`).
     #[arg(long, required_unless_present = "domain", num_args = 1.., value_name = "FILE")]
     pub demos: Vec<PathBuf>,
     /// Learn the skills a domain folder's `skills.yaml` binds, from its `demos/`, as `planner
@@ -61,9 +62,12 @@ pub struct LearnArgs {
     /// The score of structure learning.
     #[arg(long, value_enum, default_value = "bic")]
     pub score: ScoreFlag,
-    /// The effect label of CSV files that carry no `# effect:` line.
+    /// The effect label of CSV files that carry no `# effect:` line, and of ROS 2 bags.
     #[arg(long, value_name = "LABEL")]
     pub effect: Option<String>,
+    /// The topic map of ROS 2 bags among the demos (default: robot.yaml's defaults).
+    #[arg(long, value_name = "FILE", conflicts_with = "domain")]
+    pub robot_config: Option<std::path::PathBuf>,
     /// Waypoints per demonstration (2 to 1000, `skills::MAX_WAYPOINTS`).
     #[arg(long, default_value_t = 10)]
     pub waypoints: usize,
@@ -112,7 +116,11 @@ pub fn run(args: LearnArgs) -> CommandResult {
     let mut demos = Vec::with_capacity(args.demos.len());
     for path in &args.demos {
         progress.set_message(format!("reading {}", path.display()));
-        demos.push(read_demo(path, args.effect.as_deref())?);
+        demos.push(super::bag::read_demo(
+            path,
+            args.effect.as_deref(),
+            args.robot_config.as_deref(),
+        )?);
         progress.inc(1);
     }
     let config = config(&args, &demos)?;

@@ -1,6 +1,7 @@
 //! One file per subcommand: its raw flags (clap), their validation into a config, and the call
 //! into the library crates.
 
+pub mod bag;
 pub mod convert;
 pub mod demo;
 pub mod experiment;

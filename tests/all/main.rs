@@ -12,6 +12,7 @@ mod cli_validate;
 mod exit_codes;
 mod experiments;
 mod fuzz_inputs;
+mod ros2_bag;
 #[cfg(feature = "ros2")]
 mod ros2_peer;
 #[cfg(feature = "ros2")]
