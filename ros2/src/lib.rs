@@ -1,9 +1,12 @@
 //! ROS 2 for the planner, kept out of the core crates so that a user who never touches ROS
-//! compiles no DDS. This first part is the messages: the standard types the robot interface reads
-//! and writes (poses, transforms, twists, joint states, ROSPlan-style attribute topics, gripper
-//! commands), with their ROS 2 names and their CDR encoding as ROS 2 puts them on the wire
-//! (XCDR1, little-endian, after the 4-byte encapsulation header). With the `dds` feature,
-//! [`dds`] carries them over RTPS (rustdds), on the topic names ROS 2 uses on the wire.
+//! compiles no DDS. The messages: the standard types the robot interface reads and writes
+//! (poses, transforms, twists, joint states, ROSPlan-style attribute topics, gripper commands),
+//! with their ROS 2 names and their CDR encoding as ROS 2 puts them on the wire (XCDR1,
+//! little-endian, after the 4-byte encapsulation header). `robot.yaml` ([`RobotConfig`], resolved
+//! against a scene into a [`TopicMap`]) says which topics carry the world; [`read_bag`] reads a
+//! rosbag2 MCAP recording through it as a demonstration. With the `dds` feature, [`dds`] carries
+//! the messages over RTPS (rustdds), [`Ros2Robot`] is an `executor::Robot` on those topics and
+//! [`SimServer`] serves the simulator on them.
 //!
 //! ```
 //! use planner_ros2::{Message, decode, encode};

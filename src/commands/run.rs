@@ -179,11 +179,12 @@ pub fn run(args: RunArgs) -> CommandResult {
             RobotFlag::Ros2 => run_ros2(&executor, &args, &config, &mut observers)?,
         }
     };
-    // A run the robot ended still leaves its recording (the observers saw it finish).
+    // A run the robot ended still leaves its recording (the observers saw it finish); any
+    // other failure leaves none, and the file that was there stays.
     let report = match report {
         Ok(report) => report,
         Err(error) => {
-            if let Some(r) = recorder {
+            if let (Some(r), executor::Error::Robot(_)) = (recorder, &error) {
                 let path = r.finish()?;
                 eprintln!("recorded {}", path.display());
             }

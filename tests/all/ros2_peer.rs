@@ -115,6 +115,8 @@ fn the_kitchen_reaches_its_goal_against_a_cyclonedds_fake_robot() {
         .unwrap();
     let mut run = Command::new(PLANNER)
         .args(["run", "domains/kitchen/heat_croissant.pddl", "--robot", "ros2", "--json"])
+        .arg("--robot-config")
+        .arg(super::ros2_robot::patient_robot_yaml(dir.path()))
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()

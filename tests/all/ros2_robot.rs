@@ -51,6 +51,14 @@ pub(crate) fn in_private_network(module: &str, name: &str) -> bool {
     false
 }
 
+/// A robot.yaml of the defaults with a 5 s `lost_timeout`: a test machine under load must not
+/// lose a publisher that is only slow (the kill test then waits 5 s for the loss).
+pub(crate) fn patient_robot_yaml(dir: &Path) -> String {
+    let path = dir.join("robot.yaml");
+    std::fs::write(&path, "lost_timeout: 5\n").unwrap();
+    path.to_str().unwrap().to_string()
+}
+
 /// A child process killed when dropped; its output goes to files (a pipe could fill and block it).
 struct Process {
     child: Child,
@@ -167,13 +175,24 @@ fn the_kitchen_reaches_its_goal_over_ros2_with_the_simulators_plan_and_channels(
     let started = Instant::now();
     let mut watch = ArmWatch::new(Node::new(0).unwrap());
     let _server = Process::start(dir.path(), "serve", &["sim", "serve", SCENE, "--lockstep"]);
+    let patient = patient_robot_yaml(dir.path());
     let ros_mcap = dir.path().join("ros2.mcap");
     let sim_mcap = dir.path().join("sim.mcap");
     let ros_record = ros_mcap.to_str().unwrap();
     let mut run = Process::start(
         dir.path(),
         "run",
-        &["run", PROBLEM, "--robot", "ros2", "--json", "--record", ros_record],
+        &[
+            "run",
+            PROBLEM,
+            "--robot",
+            "ros2",
+            "--json",
+            "--record",
+            ros_record,
+            "--robot-config",
+            &patient,
+        ],
     );
     let status = run.wait(started, || watch.take());
     assert!(status.success(), "{status}: {}", run.stderr());
@@ -201,7 +220,9 @@ fn faulty_driver(name: &str, pose: PoseStamped, expected: &str) {
     let faulty: Publication<PoseStamped> = node.publication("/croissant/pose").unwrap();
     let mut watch = ArmWatch::new(node);
     let _server = Process::start(dir.path(), "serve", &["sim", "serve", SCENE, "--lockstep"]);
-    let mut run = Process::start(dir.path(), "run", &["run", PROBLEM, "--robot", "ros2"]);
+    let patient = patient_robot_yaml(dir.path());
+    let args = ["run", PROBLEM, "--robot", "ros2", "--robot-config", &patient];
+    let mut run = Process::start(dir.path(), "run", &args);
     let mut last = Instant::now();
     let status = run.wait(started, || {
         watch.take();
@@ -254,7 +275,9 @@ fn a_server_killed_mid_run_ends_the_run_with_40_and_the_arm_stopped() {
     let mut watch = ArmWatch::new(Node::new(0).unwrap());
     // In real time, so that the run is still going when the server dies.
     let mut server = Process::start(dir.path(), "serve", &["sim", "serve", SCENE]);
-    let mut run = Process::start(dir.path(), "run", &["run", PROBLEM, "--robot", "ros2"]);
+    let patient = patient_robot_yaml(dir.path());
+    let args = ["run", PROBLEM, "--robot", "ros2", "--robot-config", &patient];
+    let mut run = Process::start(dir.path(), "run", &args);
     let mut killed = false;
     let status = run.wait(started, || {
         watch.take();
