@@ -51,11 +51,12 @@ pub(crate) fn in_private_network(module: &str, name: &str) -> bool {
     false
 }
 
-/// A robot.yaml of the defaults with a 5 s `lost_timeout`: a test machine under load must not
-/// lose a publisher that is only slow (the kill test then waits 5 s for the loss).
+/// A robot.yaml of the defaults with a 5 s `lost_timeout` and a 1 s `max_pose_age`: a test
+/// machine under load must not lose a publisher that is only slow, nor find a topic that arrives
+/// a few periods late stale (the kill test then waits 5 s for the loss).
 pub(crate) fn patient_robot_yaml(dir: &Path) -> String {
     let path = dir.join("robot.yaml");
-    std::fs::write(&path, "lost_timeout: 5\n").unwrap();
+    std::fs::write(&path, "lost_timeout: 5\nmax_pose_age: 1\n").unwrap();
     path.to_str().unwrap().to_string()
 }
 
