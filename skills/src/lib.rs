@@ -73,6 +73,7 @@ pub use evaluation::{
     EvalConfig, EvalReport, MAX_EVAL_STARTS, MAX_SPREAD, Summary, evaluate, rmse_to_polyline,
 };
 pub use fine_switch::{FINE_WITHIN_CANDIDATES, FineSwitchChoice, FineSwitchTrial};
+pub use mcap_bounds::bounded_records;
 pub use network::{CHILD_NAMES, Network, NetworkKind, Variable};
 pub use rollout::{
     MAX_ROLLOUT_MOVES, MAX_TOLERANCE, Perturbation, RolloutConfig, RolloutEnd, RolloutReport,

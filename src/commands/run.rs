@@ -179,8 +179,8 @@ pub fn run(args: RunArgs) -> CommandResult {
             RobotFlag::Ros2 => run_ros2(&executor, &args, &config, &mut observers)?,
         }
     };
-    // A run the robot ended still leaves its recording (the observers saw it finish); any other
-    // error comes before the run moved anything, and an existing file at --record is kept.
+    // A run the robot ended still leaves its recording (the observers saw it finish); any
+    // other failure leaves none, and the file that was there stays.
     let report = match report {
         Ok(report) => report,
         Err(error) => {
