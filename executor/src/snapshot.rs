@@ -36,11 +36,16 @@ impl AttrValue {
     }
 }
 
+/// The truth value a text names, case-insensitively, without allocating (perception compares
+/// attributes every control cycle).
 fn text_bool(text: &str) -> Option<bool> {
-    match text.to_ascii_lowercase().as_str() {
-        "true" | "on" | "yes" => Some(true),
-        "false" | "off" | "no" => Some(false),
-        _ => None,
+    let is = |words: [&str; 3]| words.iter().any(|w| text.eq_ignore_ascii_case(w));
+    if is(["true", "on", "yes"]) {
+        Some(true)
+    } else if is(["false", "off", "no"]) {
+        Some(false)
+    } else {
+        None
     }
 }
 

@@ -104,14 +104,10 @@ impl Expression {
 
 impl Perceive for Expression {
     fn holds(&self, args: &[String], world: &Snapshot) -> bool {
-        let mut objects = Vec::with_capacity(args.len());
-        for name in args {
-            match world.object(name) {
-                Some(o) => objects.push((name.as_str(), o)),
-                None => return false,
-            }
+        if !args.iter().all(|name| world.object(name).is_some()) {
+            return false;
         }
-        let context = Context { objects: &objects, world };
+        let context = Context { args, world };
         matches!(context.eval(&self.test), Value::Bool(true))
     }
 }
@@ -212,7 +208,9 @@ enum BinOp {
 enum Expr {
     Num(f64),
     Bool(bool),
-    Text(String),
+    /// Always [`AttrValue::Text`]: built once, so comparing it with an attribute allocates
+    /// nothing in the control loop.
+    Text(AttrValue),
     Arg(usize),
     Call(Func, Vec<Expr>),
     Neg(Box<Expr>),
@@ -490,7 +488,7 @@ impl Parser<'_> {
         self.at += 1;
         match token {
             TokenKind::Number(n) => Ok((Expr::Num(n), Type::Num)),
-            TokenKind::Text(t) => Ok((Expr::Text(t), Type::Text)),
+            TokenKind::Text(t) => Ok((Expr::Text(AttrValue::Text(t)), Type::Text)),
             TokenKind::Symbol("(") => {
                 let inner = self.or()?;
                 if !self.eat_symbol(")") {
@@ -566,14 +564,15 @@ impl Parser<'_> {
 enum Value<'a> {
     Num(f64),
     Bool(bool),
-    Text(&'a str),
+    Text(&'a AttrValue),
     Object(usize),
     /// An attribute the object may lack.
     Attribute(Option<&'a AttrValue>),
 }
 
+/// The atom's arguments, every one present in the snapshot (checked before evaluating).
 struct Context<'a> {
-    objects: &'a [(&'a str, &'a ObjectView)],
+    args: &'a [String],
     world: &'a Snapshot,
 }
 
@@ -587,7 +586,7 @@ impl<'a> Context<'a> {
 
     fn object(&self, e: &'a Expr) -> Option<&'a ObjectView> {
         match self.eval(e) {
-            Value::Object(i) => self.objects.get(i).map(|(_, o)| *o),
+            Value::Object(i) => self.args.get(i).and_then(|name| self.world.object(name)),
             _ => None,
         }
     }
@@ -655,14 +654,14 @@ impl<'a> Context<'a> {
             })),
             Func::Held => {
                 let name = args.first().and_then(|a| match self.eval(a) {
-                    Value::Object(i) => self.objects.get(i).map(|(n, _)| *n),
+                    Value::Object(i) => self.args.get(i).map(String::as_str),
                     _ => None,
                 });
                 Value::Bool(name.is_some_and(|n| held(self.world, n, HOLD_DISTANCE)))
             }
             Func::Attribute => {
                 let key = match args.get(1).map(|a| self.eval(a)) {
-                    Some(Value::Text(t)) => Some(t),
+                    Some(Value::Text(AttrValue::Text(t))) => Some(t.as_str()),
                     _ => None,
                 };
                 Value::Attribute(first().zip(key).and_then(|(o, k)| o.attributes.get(k)))
@@ -680,23 +679,20 @@ impl<'a> Context<'a> {
     }
 }
 
+/// `==` as the `attribute` rule compares ([`AttrValue::matches`]); numbers exactly.
 fn equal(a: &Value<'_>, b: &Value<'_>) -> bool {
-    let literal = |v: &Value<'_>| match v {
-        Value::Num(n) => Some(AttrValue::Number(*n)),
-        Value::Bool(b) => Some(AttrValue::Bool(*b)),
-        Value::Text(t) => Some(AttrValue::Text((*t).to_owned())),
-        _ => None,
-    };
     match (a, b) {
         (Value::Attribute(attr), other) | (other, Value::Attribute(attr)) => {
-            match (attr, literal(other)) {
-                (Some(attr), Some(value)) => attr.matches(&value),
+            attr.is_some_and(|attr| match other {
+                Value::Num(n) => attr.matches(&AttrValue::Number(*n)),
+                Value::Bool(x) => attr.matches(&AttrValue::Bool(*x)),
+                Value::Text(t) => attr.matches(t),
                 _ => false,
-            }
+            })
         }
         (Value::Num(x), Value::Num(y)) => x == y,
         (Value::Bool(x), Value::Bool(y)) => x == y,
-        (Value::Text(x), Value::Text(y)) => x.eq_ignore_ascii_case(y),
+        (Value::Text(x), Value::Text(y)) => x.matches(y),
         _ => false,
     }
 }
