@@ -75,6 +75,13 @@ pub struct SkillConfig {
     pub demo_move_weight: u32,
     /// The diffeomorphism fit.
     pub fit: FitConfig,
+    /// The recorded object the relation state is measured from instead of the end-effector
+    /// (`None`: from the end-effector): Δ = tool point − reference, the tool point being that
+    /// object's position at a demonstration's start carried along with the end-effector
+    /// (`tool_point.rs`). A caller of [`crate::Skill::next_movement`] then passes the tool
+    /// point as the observation's `end_effector`. Absent from files that have none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tool: Option<String>,
 }
 
 impl Default for SkillConfig {
@@ -99,6 +106,7 @@ impl Default for SkillConfig {
             clamp_to_end: true,
             demo_move_weight: 0,
             fit: FitConfig { iterations: 20, tolerance: 1e-3, ..FitConfig::default() },
+            tool: None,
         }
     }
 }
@@ -116,6 +124,11 @@ impl SkillConfig {
         let bad = |reason: String| Err(Error::Config { reason });
         if self.reference.is_empty() {
             return bad("no reference object".to_owned());
+        }
+        if let Some(tool) = &self.tool
+            && (tool.is_empty() || *tool == self.reference)
+        {
+            return bad(format!("tool object `{tool}` is empty or the reference object"));
         }
         if self.states.len() > 16 - FIRST_STATE {
             return bad(format!("{} states; at most {}", self.states.len(), 16 - FIRST_STATE));
@@ -299,6 +312,12 @@ impl SkillConfigBuilder {
     /// The diffeomorphism fit parameters.
     pub fn fit(mut self, fit: FitConfig) -> Self {
         self.config.fit = fit;
+        self
+    }
+
+    /// The recorded object the relation state is measured from ([`SkillConfig::tool`]).
+    pub fn tool(mut self, object: impl Into<String>) -> Self {
+        self.config.tool = Some(object.into());
         self
     }
 

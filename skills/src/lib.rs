@@ -50,6 +50,7 @@ mod skill_file;
 mod skill_summary;
 mod structure;
 pub mod synthetic;
+mod tool_point;
 mod translation;
 
 pub use augmentation::{GRIPPER_STATE, OPEN_THRESHOLD};
@@ -83,4 +84,5 @@ pub use skill::{DemoSummary, Movement, Observation, Skill, Stall};
 pub use skill_file::{SKILL_FORMAT, SKILL_FORMAT_VERSION};
 pub use skill_summary::{ChildSummary, NetworkSummary, SkillSummary};
 pub use structure::{Score, Structure};
+pub use tool_point::{TOOL_OBJECT, from_tool_point, tool_offset};
 pub use translation::{LocalTranslation, VALIDITY_BOUND, rho_max};

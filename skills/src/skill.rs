@@ -188,6 +188,21 @@ impl Skill {
                 }
             }
         }
+        // Measured from the tool point, a demonstration is the same recording with the
+        // end-effector moved by a constant offset; the summaries keep the recorded files'
+        // hashes, which is what a cache is checked against.
+        let from_tool: Vec<Demonstration>;
+        let recorded = demos;
+        let demos = match &config.tool {
+            None => demos,
+            Some(tool) => {
+                from_tool = demos
+                    .iter()
+                    .map(|d| crate::tool_point::from_tool_point(d, tool))
+                    .collect::<Result<_, _>>()?;
+                &from_tool[..]
+            }
+        };
         let mut effects: Vec<String> = demos.iter().map(|d| d.effect.clone()).collect();
         effects.sort();
         effects.dedup();
@@ -278,7 +293,12 @@ impl Skill {
                 }
                 contexts[effect * states_product + index] = true;
             }
-            summaries.push(summarise(demo, &config.reference, &config.states));
+            summaries.push(summarise(
+                demo,
+                recorded[k].sha256(),
+                &config.reference,
+                &config.states,
+            ));
             progress(k + 1, demos.len());
         }
         let make = |kind, bins: Bins, blocks: Blocks| {
@@ -478,7 +498,12 @@ pub(crate) fn end_relations(effects: &[String], demos: &[DemoSummary]) -> Vec<Ve
         .collect()
 }
 
-fn summarise(demo: &Demonstration, reference: &str, states: &[String]) -> DemoSummary {
+fn summarise(
+    demo: &Demonstration,
+    sha256: String,
+    reference: &str,
+    states: &[String],
+) -> DemoSummary {
     let n = demo.samples.len();
     let keep = n.min(200);
     let relation_path = (0..keep)
@@ -490,7 +515,7 @@ fn summarise(demo: &Demonstration, reference: &str, states: &[String]) -> DemoSu
         .collect();
     let path = demo.end_effector_path();
     DemoSummary {
-        sha256: demo.sha256(),
+        sha256,
         effect: demo.effect.clone(),
         origin: demo.origin().to_owned(),
         relation_path,
