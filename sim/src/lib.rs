@@ -48,6 +48,7 @@ mod noise;
 mod object;
 mod observation;
 mod perturbation;
+mod reference_point;
 mod rules;
 mod scene;
 mod shape;
@@ -55,7 +56,7 @@ mod world;
 
 pub use command::Command;
 pub use demonstrator::{
-    Amount, DEMO_SKILLS, DemoSkill, Direction, Expect, GripperName, GripperSpec, HoldSpec,
+    Amount, DEMO_SKILLS, DemoSkill, Direction, Expect, GripperName, GripperSpec, HELD, HoldSpec,
     MAX_DEMONSTRATIONS, Person, PointFrame, Put, Recording, RestsOn, SetupStep, StartName,
     StartSpec, Switch, TARGET, TaughtMove, TeachFile, Teaching, Variant, Vessel, demo_file_name,
     demonstrate, demonstrate_from, demonstrate_taught, teach_schema,
@@ -70,6 +71,7 @@ pub use perturbation::{
     Perturbation, Placement, RandomPerturbations, SCHEDULE_NAMES, Schedule, Scheduled, Trigger,
     perturbation_schema,
 };
+pub use reference_point::ReferencePoint;
 pub use scene::{
     Grid, Heat, MAX_TIME_STEP, MIN_TIME_STEP, Robot, Scene, Sensing, StartRegion, Table,
     scene_schema,

@@ -9,6 +9,7 @@ use super::teacher::{Move, Teacher};
 use super::{DemoContext, Script};
 use crate::error::Error;
 use crate::object::{Kind, ObjectId};
+use crate::reference_point::ReferencePoint;
 use crate::world::World;
 
 /// Demonstration `context.index` of `grasp`: from the dish (food cold) on even indices and from
@@ -27,6 +28,8 @@ pub(super) fn script(
     place_end_effector(world, random_start(scene, teacher));
     let moves = grasp_moves(world, teacher, food);
     Ok(Script {
+        reference_point: ReferencePoint::Base,
+        held: None,
         reference: food,
         moves,
         expected: ExpectedEffect::Holding(food),

@@ -22,7 +22,9 @@
 //!   demonstrated skill's reference object (the croissant for grasp, the receiving container for
 //!   release, the button for press, the pushed block for push and set), so that one skill can be
 //!   learned from demonstrations with different reference objects (release into the pan and
-//!   into the dish);
+//!   into the dish); and **`held`** in the demonstrations of a taught skill whose setup holds an
+//!   object: that object's position, from which a skill bound with `tool:` measures its
+//!   relation (`skills::TOOL_OBJECT`);
 //! - states (kitchen-like scenes only): **`grasped`** `true`/`false` (a food is attached),
 //!   **`temperature`** `cold`/`warm`/`hot` (of the scene's first food), **`stove`** `on`/`off`
 //!   (the first stove the button controls). Scenes without food or button record no states.
@@ -70,6 +72,7 @@ use skills::Demonstration;
 
 use crate::error::Error;
 use crate::object::ObjectId;
+use crate::reference_point::ReferencePoint;
 use crate::scene::Scene;
 use crate::world::World;
 pub use demo_skill::{DEMO_SKILLS, DemoSkill, Direction, Vessel};
@@ -89,6 +92,10 @@ pub const MAX_DEMONSTRATIONS: usize = 1000;
 /// The object name under which every sample records the skill's reference object, beside the
 /// scene's objects: the skills' convention, [`skills::REFERENCE_OBJECT`].
 pub const TARGET: &str = skills::REFERENCE_OBJECT;
+
+/// The object name under which the samples of a taught skill whose setup holds an object record
+/// that object: the skills' tool-point convention, [`skills::TOOL_OBJECT`].
+pub const HELD: &str = skills::TOOL_OBJECT;
 
 /// One recorded demonstration with what is needed to replay it.
 #[derive(Debug, Clone)]
@@ -177,6 +184,11 @@ fn demo_seed(seed: u64, index: usize) -> u64 {
 #[derive(Debug)]
 struct Script {
     reference: ObjectId,
+    /// The point of the reference recorded as [`TARGET`].
+    reference_point: ReferencePoint,
+    /// The object in the hand when the recording starts, recorded as [`HELD`] (taught skills
+    /// whose setup holds one; the built-in scripts record none, so their files stay as shipped).
+    held: Option<ObjectId>,
     moves: Vec<Move>,
     expected: ExpectedEffect,
     effect: String,
@@ -252,9 +264,9 @@ fn record(
     skill: &str,
     index: usize,
 ) -> Result<Recording, Error> {
-    let Script { reference, moves, expected, effect } = script;
+    let Script { reference, reference_point, held, moves, expected, effect } = script;
     let initial = world.clone();
-    let mut recorder = Recorder::new(&world, reference);
+    let mut recorder = Recorder::new(&world, reference, reference_point, held);
     recorder.sample(&mut world);
     perform(&mut world, &mut teacher, &moves, Some(&mut recorder));
     expected.verify(&world).map_err(|reason| Error::DemonstrationFailed {

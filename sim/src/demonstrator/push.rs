@@ -11,6 +11,7 @@ use super::teacher::{Move, Teacher};
 use super::{DemoContext, Script};
 use crate::error::Error;
 use crate::perturbation::{Perturbation, Placement};
+use crate::reference_point::ReferencePoint;
 use crate::world::World;
 
 /// Demonstration `context.index` of `push-<direction>`, the block in a free cell of the grid.
@@ -53,6 +54,8 @@ pub(super) fn script(
     ];
     let before = world.object(block).position();
     Ok(Script {
+        reference_point: ReferencePoint::Base,
+        held: None,
         reference: block,
         moves,
         expected: ExpectedEffect::Moved(block, before, direction.unit() * amount),

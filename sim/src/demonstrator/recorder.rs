@@ -6,9 +6,10 @@ use std::collections::BTreeMap;
 use nalgebra::Vector3;
 use skills::Sample;
 
-use super::TARGET;
+use super::{HELD, TARGET};
 use crate::object::{Kind, ObjectId, Temperature};
 use crate::observation::Observation;
+use crate::reference_point::ReferencePoint;
 use crate::world::World;
 
 /// Collects samples from the world's observations.
@@ -16,6 +17,9 @@ use crate::world::World;
 pub(super) struct Recorder {
     start: f64,
     reference: ObjectId,
+    /// From the reference's position to the point recorded as `target`.
+    target_offset: Vector3<f64>,
+    held: Option<ObjectId>,
     pub(super) samples: Vec<Sample>,
     observation: Observation,
     food: Option<ObjectId>,
@@ -23,7 +27,15 @@ pub(super) struct Recorder {
 }
 
 impl Recorder {
-    pub(super) fn new(world: &World, reference: ObjectId) -> Self {
+    /// A recorder of `reference` at `point` (checked by the script: a handle is a container's)
+    /// and of `held`, the object in the hand.
+    pub(super) fn new(
+        world: &World,
+        reference: ObjectId,
+        point: ReferencePoint,
+        held: Option<ObjectId>,
+    ) -> Self {
+        let target_offset = point.offset(world.object(reference).shape()).unwrap_or_default();
         let food = world.objects().iter().position(|o| o.kind() == Kind::Food);
         let stove = world
             .objects()
@@ -33,6 +45,8 @@ impl Recorder {
         Self {
             start: world.time(),
             reference,
+            target_offset,
+            held,
             samples: Vec::new(),
             observation: Observation::default(),
             food: food.map(|i| ObjectId(i as u16)),
@@ -50,8 +64,12 @@ impl Recorder {
                 objects.insert(o.name.to_string(), round_position(o.position));
             }
         }
-        let target = round_position(obs.objects[self.reference.index()].position);
+        let target =
+            round_position(obs.objects[self.reference.index()].position + self.target_offset);
         objects.insert(TARGET.to_owned(), target);
+        if let Some(held) = self.held {
+            objects.insert(HELD.to_owned(), round_position(obs.objects[held.index()].position));
+        }
         let mut states = BTreeMap::new();
         if let Some(food) = self.food {
             // Anything in the gripper: the food, or a container taken by its handle.

@@ -14,6 +14,7 @@ use super::{DemoContext, Script};
 use crate::error::Error;
 use crate::object::{Kind, ObjectId};
 use crate::perturbation::Perturbation;
+use crate::reference_point::ReferencePoint;
 use crate::world::World;
 
 /// Demonstration `context.index` of `release`: into the pan (food cold, from the dish) on even
@@ -47,6 +48,8 @@ pub(super) fn script(
     }
     let moves = release_moves(world, teacher, food, into);
     Ok(Script {
+        reference_point: ReferencePoint::Base,
+        held: None,
         reference: into,
         moves,
         expected: ExpectedEffect::RestsIn(food, into),

@@ -12,6 +12,7 @@ use super::{DemoContext, Script};
 use crate::error::Error;
 use crate::object::ObjectId;
 use crate::perturbation::{Perturbation, Placement};
+use crate::reference_point::ReferencePoint;
 use crate::world::World;
 
 /// Demonstration `context.index` of `set-<side>`, the block in a free cell of the grid.
@@ -42,6 +43,8 @@ pub(super) fn script(
     ];
     let before = world.object(block).position();
     Ok(Script {
+        reference_point: ReferencePoint::Base,
+        held: None,
         reference: block,
         moves,
         expected: ExpectedEffect::AtSide(block, before, Vector3::new(side.x, side.y, height)),

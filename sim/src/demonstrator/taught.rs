@@ -124,7 +124,19 @@ pub(super) fn script(
             ExpectedEffect::Toggled(Some(stove), Some(world.object(stove).is_lit()))
         }
     };
-    Ok(Script { reference, moves, expected, effect: variant.effect.clone() })
+    let held = if variant.setup.iter().any(|s| matches!(s, Setup::Hold(..))) {
+        world.end_effector().attached()
+    } else {
+        None
+    };
+    Ok(Script {
+        reference,
+        reference_point: teaching.reference_point,
+        held,
+        moves,
+        expected,
+        effect: variant.effect.clone(),
+    })
 }
 
 /// The unrecorded grasp of a setup's `hold`: the end-effector at the food's centre (a

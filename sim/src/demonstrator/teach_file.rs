@@ -38,6 +38,11 @@
 //! `held_base` (where the end-effector must be for the held object's base to be at the point:
 //! one file sets down a dish and a pan alike) or `world` (absolute).
 //!
+//! `reference_point: handle` (default `base`) records `target` at the reference's handle instead
+//! of its position, for a skill bound with the same key in `skills.yaml` (the kitchen's `fetch`).
+//! A demonstration whose setup holds an object also records that object as `held`, which a
+//! skill bound with `tool:` measures its relation from (the kitchen's `set-on`).
+//!
 //! Values drawn per demonstration come from its own random stream, in this order: the person
 //! (speed, tremor), the setup's start pose, then each move's values in file order (the three
 //! coordinates; at the first point, the aim; the jitter; the dwell), then the tremor while it
@@ -51,6 +56,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
 use crate::object::{Kind, ObjectId};
+use crate::reference_point::ReferencePoint;
 use crate::scene::Scene;
 
 /// A number, or a `[low, high]` range drawn uniformly for each demonstration.
@@ -304,6 +310,11 @@ pub struct Variant {
 pub struct TeachFile {
     /// The object the points are measured from; every sample records its position as `target`.
     pub reference: String,
+    /// The point of the reference that `target` records: `base` (its position, the default) or
+    /// `handle` (a container's handle, for a skill that takes it there); bind the skill with
+    /// the same `reference_point` in skills.yaml.
+    #[serde(default)]
+    pub reference_point: ReferencePoint,
     /// The effect label of the demonstrations; `{reference}` stands for the reference's name.
     pub effect: String,
     /// How the persons who demonstrate differ.
@@ -372,6 +383,7 @@ pub struct Teaching {
     pub(super) origin: String,
     pub(super) person: Person,
     pub(super) aim: Option<Amount>,
+    pub(super) reference_point: ReferencePoint,
     pub(super) steps: Vec<Step>,
     /// At least one: the file's own keys when it has no variants.
     pub(super) variants: Vec<TaughtVariant>,
@@ -425,7 +437,8 @@ impl Teaching {
             serde_yaml::Deserializer::from_str(text),
         )
         .map_err(|e| Error::yaml(origin, &e))?;
-        let uses_handle = file.moves.iter().any(|m| m.from == PointFrame::Handle);
+        let uses_handle = file.reference_point == ReferencePoint::Handle
+            || file.moves.iter().any(|m| m.from == PointFrame::Handle);
         let checker = Checker { text, origin, scene, uses_handle };
         checker.teaching(file, skill)
     }
@@ -494,6 +507,7 @@ impl Checker<'_> {
             origin: self.origin.to_owned(),
             person,
             aim: file.aim,
+            reference_point: file.reference_point,
             steps,
             variants,
         })
@@ -555,7 +569,8 @@ impl Checker<'_> {
             return Err(self.invalid_at(
                 &reference,
                 &format!(
-                    "a move is `from: handle`, but `{reference}` is a {}, not a container",
+                    "a move is `from: handle` or the reference point is its handle, but \
+                     `{reference}` is a {}, not a container",
                     kind.as_str()
                 ),
             ));

@@ -150,6 +150,15 @@ moves:
 expect: { rests_on: { object: dish, on: stove2 } }
 ";
 
+/// Taking the dish by its handle, with `target` recorded at the handle.
+fn fetch_text_at_handle() -> String {
+    "reference: dish\nreference_point: handle\neffect: fetched\n\
+     setup: [ { put: { object: dish, at: [0.42, 0.1] } }, { start: random } ]\n\
+     moves:\n  - { to: [0, 0, 0.1], from: handle, gripper: open }\n  - { to: [0, 0, 0], from: handle }\n  - { dwell: 0.4, gripper: closed }\n\
+     expect: { holding: dish }\n"
+        .to_owned()
+}
+
 #[test]
 fn a_container_is_taught_by_its_handle_and_set_down_where_its_base_is_placed() {
     let scene = kitchen();
@@ -172,6 +181,30 @@ fn a_container_is_taught_by_its_handle_and_set_down_where_its_base_is_placed() {
     let fetch = Teaching::from_yaml_str(fetch, "teach.yaml", "fetch", &scene).expect("valid");
     let demo = demonstrate_taught(&scene, &fetch, 0, 1, 2).expect("recorded");
     assert_eq!(demo[0].last.end_effector().attached(), Some(dish));
+    // A carry records the container in the hand as `held`, from the first sample on, where
+    // the world has it; a skill bound with `tool:` measures its relation from it.
+    for recording in &demos {
+        for (k, sample) in recording.demonstration.samples.iter().enumerate().step_by(25) {
+            let (held, own) = (sample.objects[sim::HELD], sample.objects["dish"]);
+            assert!((held - own).norm() < 1e-9, "sample {k}: held {held} is the dish {own}");
+        }
+    }
+    assert!(!demo[0].demonstration.samples[0].objects.contains_key(sim::HELD), "nothing held");
+    // `reference_point: handle` records `target` at the handle: where the fetch closes.
+    let at_handle = fetch_text_at_handle();
+    let fetch = Teaching::from_yaml_str(&at_handle, "teach.yaml", "fetch", &scene).expect("valid");
+    let demo = demonstrate_taught(&scene, &fetch, 0, 1, 2).expect("recorded");
+    let samples = &demo[0].demonstration.samples;
+    let handle = demo[0].initial.object(dish).handle().expect("a container's handle");
+    assert!((samples[0].objects[sim::TARGET] - handle).norm() < 0.005);
+    let closed = samples.iter().find(|s| s.openness < 50.0).expect("the gripper closes");
+    assert!((closed.end_effector - closed.objects[sim::TARGET]).norm() < 0.01);
+    // Without a move `from: handle`, the reference point alone needs a container.
+    let on_food = at_handle
+        .replace("reference: dish", "reference: croissant")
+        .replace("from: handle", "from: centre");
+    let error = Teaching::from_yaml_str(&on_food, "teach.yaml", "fetch", &scene).unwrap_err();
+    assert!(error.to_string().contains("the reference point is its handle"), "{error}");
     // A handle needs a container; a held_base point needs something held.
     let error = Teaching::from_yaml_str(
         &CARRY.replace("reference: stove2", "reference: stove2\n# x").replace(
@@ -183,7 +216,7 @@ fn a_container_is_taught_by_its_handle_and_set_down_where_its_base_is_placed() {
         &scene,
     )
     .unwrap_err();
-    assert!(error.to_string().contains("`from: handle`, but `stove2` is a stove"), "{error}");
+    assert!(error.to_string().contains("but `stove2` is a stove, not a container"), "{error}");
     let nothing_held =
         CARRY.replace("  - hold: { object: dish, off: [[-0.01, 0.01], 0, 0.01] }\n", "");
     let teaching =
