@@ -281,17 +281,14 @@ impl Schedule {
     /// A schedule drawn from `seed`: `count` perturbations at sorted random times, each one of
     ///
     /// - moving an object: a food or block onto a random stove or to a random point of the
-    ///   scene's start region (on what lies there); a **container within its support**: to a
-    ///   random point within 60% of the radius of what it stands on in the scene (its stove),
-    ///   or slid up to 5 cm when it stands on the table;
+    ///   scene's start region (on what lies there); a **container anywhere it fits**: to a
+    ///   random spot of the table within the arm's reach where it touches nothing of the scene
+    ///   as laid out (no stove: a kitchen domain's `fetch` and `set-on` carry it back by its
+    ///   handle), or within 60% of the radius of its support when 100 draws find no such spot;
     /// - displacing the end-effector (up to `max_displacement`), holding it still (0.5–2 s),
     ///   switching a random stove, or setting the noise (0–5 mm).
     ///
-    /// Containers stay on their support because no shipped skill carries one back (the gripper
-    /// can take a container by its handle, but a learned set-down did not work yet: see the
-    /// README's known limits), so a pan knocked off its stove would make the task unrecoverable
-    /// by construction rather than test the executor (food knocked out of its container can be
-    /// picked up again). Kinds the scene has no objects for are not drawn.
+    /// Kinds the scene has no objects for are not drawn.
     pub fn random(scene: &Scene, seed: u64, spec: &RandomPerturbations) -> Schedule {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let ids = |kinds: &[Kind]| -> Vec<ObjectId> {
@@ -311,6 +308,8 @@ impl Schedule {
             .collect();
         times.sort_by(f64::total_cmp);
         let mut s = Schedule::new();
+        // Where this schedule has put containers so far: a later one must not land on them.
+        let mut placed: Vec<(ObjectId, Vector2<f64>)> = Vec::new();
         for time in times {
             let perturbation = loop {
                 match rng.random_range(0..5) {
@@ -318,7 +317,12 @@ impl Schedule {
                         let object = movable[rng.random_range(0..movable.len())];
                         let o = &scene.objects()[object.index()];
                         let to = if o.kind() == Kind::Container {
-                            within_support(scene, o, &mut rng)
+                            let spot = anywhere_it_fits(scene, object, &placed, &mut rng);
+                            placed.retain(|(id, _)| *id != object);
+                            if let Some(Placement::At(xy)) = spot {
+                                placed.push((object, xy));
+                            }
+                            spot.unwrap_or_else(|| within_support(scene, o, &mut rng))
                         } else if !stoves.is_empty() && rng.random_bool(0.5) {
                             Placement::Onto(stoves[rng.random_range(0..stoves.len())])
                         } else {
@@ -483,8 +487,56 @@ impl Schedule {
     }
 }
 
-/// Where a random move puts a container: a random point within 60% of the supporting radius of
-/// what it stands on in the scene (so it stays there), or a slide of up to 5 cm on the table.
+/// Clearance a randomly placed container keeps from every other object, metres.
+const PLACEMENT_CLEARANCE: f64 = 0.01;
+
+/// A random spot of the table for container `id`: its footprint (grown by
+/// [`PLACEMENT_CLEARANCE`]) overlaps no other object of the scene but its contents, nor another
+/// container where the schedule has `placed` it; its centre and its handle are within the arm's
+/// reach less 5 cm, and the handle is over the table. `None` when 100 draws find none.
+fn anywhere_it_fits(
+    scene: &Scene,
+    id: ObjectId,
+    placed: &[(ObjectId, Vector2<f64>)],
+    rng: &mut ChaCha8Rng,
+) -> Option<Placement> {
+    let objects = scene.objects();
+    let container = &objects[id.index()];
+    let radius = container.shape().bounding_radius();
+    let footprint = crate::shape::Footprint::Circle(radius + PLACEMENT_CLEARANCE);
+    let handle = container.shape().handle().unwrap_or_default();
+    let (table, robot) = (scene.table(), scene.robot());
+    let shoulder = Vector3::from(robot.shoulder);
+    let (x_min, x_max) = (table.min[0] - handle.x, table.max[0] - radius);
+    let (y_min, y_max) = (table.min[1] + radius, table.max[1] - radius);
+    if x_min >= x_max || y_min >= y_max {
+        return None;
+    }
+    let within_reach = |p: Vector3<f64>| (p - shoulder).norm() <= robot.reach - 0.05;
+    (0..100).find_map(|_| {
+        let xy = Vector2::new(rng.random_range(x_min..=x_max), rng.random_range(y_min..=y_max));
+        let centre = Vector3::new(xy.x, xy.y, table.top);
+        let fits = within_reach(centre)
+            && within_reach(centre + handle)
+            && objects.iter().enumerate().all(|(j, other)| {
+                j == id.index()
+                    || other.support() == Support::Object(id)
+                    || footprint.separation(xy, &other.shape().footprint(), other.xy()).is_none()
+            })
+            && placed.iter().all(|&(j, at)| {
+                j == id
+                    || (at - xy).norm()
+                        > radius
+                            + objects[j.index()].shape().bounding_radius()
+                            + PLACEMENT_CLEARANCE
+            });
+        fits.then_some(Placement::At(xy))
+    })
+}
+
+/// Where a random move puts a container when it fits nowhere else: a random point within 60% of
+/// the supporting radius of what it stands on in the scene (so it stays there), or a slide of up
+/// to 5 cm on the table.
 fn within_support(scene: &Scene, container: &Object, rng: &mut ChaCha8Rng) -> Placement {
     let mut in_disc = |radius: f64| {
         // Uniform over the disc: the square root of a uniform radius fraction.
@@ -685,7 +737,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn random_moves_keep_containers_on_their_support_and_move_food_anywhere() {
+    fn random_moves_put_containers_where_they_fit_and_food_anywhere() {
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../domains/kitchen/scene.yaml");
         let scene = Scene::from_yaml_file(path).unwrap();
         let spec = RandomPerturbations { count: 6, ..RandomPerturbations::default() };
@@ -699,8 +751,25 @@ mod tests {
                 match before.kind() {
                     Kind::Container => {
                         containers += 1;
-                        assert_eq!(after.support(), before.support(), "{:?}", entry.perturbation);
-                        assert!((after.xy() - before.xy()).norm() <= 0.6 * 0.085 + 1e-9);
+                        // On the table, clear of every stove, the button and the other
+                        // container, its handle over the table and within reach.
+                        assert_eq!(after.support(), Support::Table, "{:?}", entry.perturbation);
+                        let r = after.shape().bounding_radius();
+                        for other in world.objects() {
+                            if other.name() == after.name()
+                                || other.support() == Support::Object(object)
+                            {
+                                continue;
+                            }
+                            let gap = (other.xy() - after.xy()).norm()
+                                - other.shape().bounding_radius()
+                                - r;
+                            assert!(gap > 0.0, "{} touches {}", after.name(), other.name());
+                        }
+                        let handle = after.handle().unwrap();
+                        assert!(handle.x >= scene.table().min[0]);
+                        let shoulder = Vector3::from(scene.robot().shoulder);
+                        assert!((handle - shoulder).norm() <= scene.robot().reach);
                     }
                     Kind::Food => food_off += usize::from(after.support() != before.support()),
                     _ => {}
