@@ -78,10 +78,13 @@ fn reversed_tower(n: usize) -> planner::Task {
 
 #[test]
 fn astar_with_lmcut_stops_at_the_timeout_between_evaluations() {
-    // Checked only every 256 expansions, a timeout of 50 ms was overrun by hundreds of LM-cut
-    // evaluations; the deadline is now read after each evaluation.
+    // Checked only every 256 expansions, a timeout was overrun by hundreds of LM-cut
+    // evaluations; the deadline is now read after each evaluation. A deadline that has passed
+    // before the search starts must stop it at its first check, however fast the machine (with
+    // 50 ms the incremental LM-cut sometimes solved the 60-block tower in time).
     let t = reversed_tower(60);
-    let limits = Limits::new().with_timeout(Duration::from_millis(50));
+    let limits = Limits::new().with_timeout(Duration::from_nanos(1));
     let r = search(&t, &SearchConfig::optimal(), &limits);
     assert_eq!(r.outcome, Outcome::OutOfTime);
+    assert!(r.stats.expanded <= 1, "stopped at its first check: {:?}", r.stats);
 }
