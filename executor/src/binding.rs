@@ -17,6 +17,14 @@
 //!     fine_within: 0.2            # fine network within 20 cm of the reference (default 0.10)
 //!     fine: { positions: 11, side: 0.36 }   # its vicinity: P positions over Q m (default 7, 0.20)
 //!     waypoints: 20               # waypoints per demonstration (default 10)
+//!   fetch:
+//!     skill: fetch
+//!     reference: c
+//!     reference_point: handle     # δ to the container's handle, where the hand closes
+//!   set-on:
+//!     skill: set-on
+//!     reference: s
+//!     tool: c                     # δ from the carried container, not the hand (tool_point.rs)
 //!   heat:
 //!     wait: true                  # no movement: hands off until the effects are observed
 //!     timeout: 60
@@ -71,6 +79,18 @@ struct RawBinding {
     /// The reference object's name in the demonstrations, when they record several objects and
     /// none as `target` (the simulator's demonstrator records it as `target`).
     demo_reference: Option<String>,
+    /// The point of the reference object the relation is measured to: `base` (its position,
+    /// the default) or `handle` (a container's handle). Where the hand ends is where the
+    /// networks resolve the relation finest; the demonstrations must record `target` at the
+    /// same point (a teaching file's `reference_point`).
+    #[serde(default)]
+    reference_point: sim::ReferencePoint,
+    /// The action parameter (`?c`) naming an object the end-effector holds when the action
+    /// starts: the relation state is then measured from that object (the tool point: where it
+    /// is at the start, moved with the end-effector) instead of from the end-effector, so a
+    /// skill that carries something brings the object, not the hand, to its place. The
+    /// demonstrations record the held object as `held`.
+    tool: Option<String>,
     /// The demonstrated effect label that ends the skill, with arguments substituted
     /// (`from-{?c}`; default the skill's name).
     effect: Option<String>,
@@ -182,6 +202,11 @@ pub enum BindingKind {
         /// The reference object's name in the demonstrations (`None`: `target`, as the
         /// demonstrator records it, or the demonstrations' only object).
         demo_reference: Option<String>,
+        /// The point of the reference object the relation is measured to.
+        reference_point: sim::ReferencePoint,
+        /// Index of the parameter naming the held object the relation is measured from
+        /// (`None`: from the end-effector).
+        tool: Option<usize>,
         /// The effect label, `{?x}` standing for the action's arguments.
         effect: String,
         /// High-level state name -> its source, parameters by index.
@@ -339,10 +364,12 @@ fn resolve(
                 || !raw.states.is_empty()
                 || raw.effect.is_some()
                 || raw.demo_reference.is_some()
+                || raw.tool.is_some()
+                || raw.reference_point != sim::ReferencePoint::Base
             {
-                return Err(
-                    "a `wait` binding moves nothing: drop `reference`, `effect`, `states`".into()
-                );
+                return Err("a `wait` binding moves nothing: drop `reference`, \
+                            `reference_point`, `effect`, `states`, `tool`"
+                    .into());
             }
             BindingKind::Wait
         }
@@ -351,6 +378,14 @@ fn resolve(
                 "needs `reference: ?param` (the object the skill's relation is measured to)",
             )?;
             let reference = param_index(params, reference)?;
+            let tool = raw
+                .tool
+                .as_deref()
+                .map(|t| param_index(params, t).map_err(|m| format!("`tool`: {m}")))
+                .transpose()?;
+            if tool == Some(reference) {
+                return Err("`tool` names the reference: the relation would always be zero".into());
+            }
             let effect = raw.effect.clone().unwrap_or_else(|| skill.clone());
             check_template(&effect, params)?;
             for (name, source) in &raw.states {
@@ -373,6 +408,8 @@ fn resolve(
                 demos: raw.demos.clone().unwrap_or_else(|| PathBuf::from("demos").join(skill)),
                 reference,
                 demo_reference: raw.demo_reference.clone(),
+                reference_point: raw.reference_point,
+                tool,
                 effect,
                 states: raw
                     .states
@@ -458,6 +495,42 @@ impl Binding {
         match &self.kind {
             BindingKind::Skill { reference, .. } => args.get(*reference).map(String::as_str),
             BindingKind::Wait => None,
+        }
+    }
+
+    /// The position of this action instance's reference point in `snapshot`: the reference
+    /// object's position, or its handle's with `reference_point: handle`. `Err` says why there
+    /// is none (the object is not observed, or has no handle).
+    pub fn reference_position(
+        &self,
+        args: &[String],
+        snapshot: &Snapshot,
+    ) -> std::result::Result<nalgebra::Vector3<f64>, String> {
+        let BindingKind::Skill { reference, reference_point, .. } = &self.kind else {
+            return Err(format!("action `{}` waits: it has no reference object", self.action));
+        };
+        let Some(name) = args.get(*reference) else {
+            return Err(format!("action `{}` lacks its reference argument", self.action));
+        };
+        let Some(object) = snapshot.object(name) else {
+            return Err(format!("the reference object `{name}` is not observed"));
+        };
+        match reference_point {
+            sim::ReferencePoint::Base => Ok(object.position),
+            sim::ReferencePoint::Handle => {
+                object.handle.map(|h| object.position + h).ok_or_else(|| {
+                    format!("the reference object `{name}` has no handle (reference_point: handle)")
+                })
+            }
+        }
+    }
+
+    /// The held object this action instance measures its relation from, for skill bindings
+    /// with a `tool`.
+    pub fn tool<'a>(&self, args: &'a [String]) -> Option<&'a str> {
+        match &self.kind {
+            BindingKind::Skill { tool: Some(tool), .. } => args.get(*tool).map(String::as_str),
+            _ => None,
         }
     }
 
@@ -601,5 +674,70 @@ actions:
         let text = "actions:\n  grasp: { skill: grasp, reference: f, colour: red }\n";
         let err = BindingSet::from_yaml(text, Path::new("s.yaml"), &actions()).unwrap_err();
         assert!(matches!(err, Error::Yaml { line: 2, .. }), "{err:?}");
+    }
+
+    /// `tool` names a parameter other than the reference; `reference_point` is `base` or
+    /// `handle`; a `wait` binding takes neither.
+    #[test]
+    fn tool_and_reference_point_are_checked() {
+        let binding = |extra: &str| {
+            format!(
+                "actions:\n  grasp: {{ skill: grasp, reference: f, {extra} }}\n  heat: {{ wait: true }}\n"
+            )
+        };
+        let set = BindingSet::from_yaml(
+            &binding("tool: c, reference_point: handle"),
+            Path::new("s.yaml"),
+            &actions(),
+        )
+        .unwrap();
+        let grasp = set.get("grasp").unwrap();
+        let args = vec!["croissant".to_string(), "pan".to_string()];
+        assert_eq!(grasp.tool(&args), Some("pan"));
+        let BindingKind::Skill { reference_point, .. } = &grasp.kind else { panic!("a skill") };
+        assert_eq!(*reference_point, sim::ReferencePoint::Handle);
+        for (extra, expected) in [
+            ("tool: f", "`tool` names the reference"),
+            ("tool: x", "`tool`: `?x` is not one of the action's parameters"),
+        ] {
+            let err = BindingSet::from_yaml(&binding(extra), Path::new("s.yaml"), &actions())
+                .unwrap_err()
+                .to_string();
+            assert!(err.contains(expected), "{extra}: {err}");
+        }
+        let err = BindingSet::from_yaml(
+            &binding("reference_point: rim"),
+            Path::new("s.yaml"),
+            &actions(),
+        )
+        .unwrap_err();
+        assert!(matches!(err, Error::Yaml { line: 2, .. }), "{err:?}");
+        let text =
+            "actions:\n  grasp: { skill: grasp, reference: f }\n  heat: { wait: true, tool: c }\n";
+        let err = BindingSet::from_yaml(text, Path::new("s.yaml"), &actions()).unwrap_err();
+        assert!(err.to_string().contains("drop `reference`, `reference_point`"), "{err}");
+    }
+
+    /// With `reference_point: handle` the relation is measured to the reference's handle; an
+    /// object without one says so.
+    #[test]
+    fn the_reference_point_is_the_handle_when_bound_so() {
+        let text = "actions:\n  grasp: { skill: grasp, reference: c, reference_point: handle }\n  heat: { wait: true }\n";
+        let set = BindingSet::from_yaml(text, Path::new("s.yaml"), &actions()).unwrap();
+        let grasp = set.get("grasp").unwrap();
+        let mut snapshot = Snapshot::empty();
+        let pan = sim::Shape::Container { radius: 0.095, height: 0.05, wall: 0.008 };
+        let at = nalgebra::Vector3::new(0.6, -0.3, 0.01);
+        snapshot.objects.insert("pan".into(), crate::object_view(&pan, at));
+        let food = sim::Shape::Cylinder { radius: 0.03, height: 0.04 };
+        snapshot.objects.insert("croissant".into(), crate::object_view(&food, at));
+        let handle = grasp
+            .reference_position(&["croissant".to_string(), "pan".to_string()], &snapshot)
+            .unwrap();
+        assert!((handle - (at + pan.handle().unwrap())).norm() < 1e-12);
+        let err = grasp
+            .reference_position(&["pan".to_string(), "croissant".to_string()], &snapshot)
+            .unwrap_err();
+        assert!(err.contains("`croissant` has no handle"), "{err}");
     }
 }

@@ -50,6 +50,9 @@ pub(crate) struct InferInput<'a> {
     pub args: &'a [String],
     pub effect: &'a str,
     pub reference: Vector3<f64>,
+    /// From the end-effector to the point the relation is measured from (zero without a
+    /// binding `tool`).
+    pub tool_offset: Vector3<f64>,
     pub facts: &'a FactSet,
     pub snapshot: &'a Snapshot,
     pub limits: &'a ArmLimits,
@@ -70,7 +73,7 @@ pub(crate) fn infer(
     let snapshot = input.snapshot;
     binding.states_into(input.args, input.facts, snapshot, states);
     let observation = skills::Observation {
-        end_effector: snapshot.end_effector,
+        end_effector: snapshot.end_effector + input.tool_offset,
         reference: input.reference,
         openness: snapshot.openness,
         states: std::mem::take(states),
@@ -105,7 +108,8 @@ pub struct ActionCycle<'a, R: Robot = SimulatedRobot> {
     binding: &'a Binding,
     skill: &'a Skill,
     step: Step,
-    reference: String,
+    /// From the end-effector to the binding's tool point, measured when the cycle was made.
+    tool_offset: Vector3<f64>,
     effect: String,
     robot: R,
     snapshot: Snapshot,
@@ -143,19 +147,25 @@ impl Executor {
             .skills
             .get(skill)
             .ok_or_else(|| Error::step(&parsed, format!("its skill `{skill}` is not loaded")))?;
-        let (Some(reference), Some(effect)) =
-            (binding.reference(&parsed.args).map(str::to_string), binding.effect(&parsed.args))
-        else {
-            return Err(Error::step(&parsed, "lacks its reference argument"));
+        let Some(effect) = binding.effect(&parsed.args) else {
+            return Err(Error::step(&parsed, "is a `wait` action: no skill moves"));
         };
         let mut snapshot = Snapshot::empty();
         robot.observe(&mut snapshot)?;
-        if snapshot.object(&reference).is_none() {
-            return Err(Error::step(
-                &parsed,
-                format!("the reference object `{reference}` is not in the scene"),
-            ));
+        if let Err(why) = binding.reference_position(&parsed.args, &snapshot) {
+            return Err(Error::step(&parsed, why));
         }
+        let tool_offset = match binding.tool(&parsed.args) {
+            None => Vector3::zeros(),
+            Some(tool) => match snapshot.object(tool) {
+                Some(o) => o.position - snapshot.end_effector,
+                None => {
+                    let why =
+                        format!("the held object `{tool}` (the binding's tool) is not observed");
+                    return Err(Error::step(&parsed, why));
+                }
+            },
+        };
         let mut bits = crate::perception::FactBits::default();
         self.perception.evaluate(&snapshot, &mut bits);
         let facts = self.perception.facts_of(&bits);
@@ -166,7 +176,7 @@ impl Executor {
             binding,
             skill,
             step: parsed,
-            reference,
+            tool_offset,
             effect,
             robot,
             snapshot,
@@ -189,11 +199,14 @@ impl<R: Robot> ActionCycle<'_, R> {
         if self.exec.perception.evaluate(snapshot, &mut self.bits) {
             self.facts = self.exec.perception.facts_of(&self.bits);
         }
-        let reference = snapshot.object(&self.reference).map_or(Vector3::zeros(), |o| o.position);
+        // Checked when the cycle was made: the reference point exists.
+        let reference =
+            self.binding.reference_position(&self.step.args, snapshot).unwrap_or_default();
         let input = InferInput {
             args: &self.step.args,
             effect: &self.effect,
             reference,
+            tool_offset: self.tool_offset,
             facts: &self.facts,
             snapshot,
             limits: &self.limits,

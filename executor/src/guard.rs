@@ -140,6 +140,7 @@ mod tests {
             height: 0.025,
             size: [0.17, 0.17, 0.025],
             attributes: BTreeMap::new(),
+            handle: None,
         };
         Snapshot {
             time: 0.0,

@@ -93,6 +93,9 @@ impl Effects {
 pub(crate) struct Ban {
     pub step: Step,
     pub facts: FactSet,
+    /// The step cannot be done in these facts whatever the skill knows (its object is beyond the
+    /// arm's reach): a replan never falls back to it.
+    pub hard: bool,
 }
 
 /// Grounds observed facts: keeps a task whose static atoms match them, grounding again (from the

@@ -54,6 +54,10 @@ pub(crate) struct ArmLimits {
     pub start_min: Vector3<f64>,
     /// The opposite corner.
     pub start_max: Vector3<f64>,
+    /// The arm's shoulder: the end-effector stays within `reach` of it.
+    pub shoulder: Vector3<f64>,
+    /// The arm's reach from the shoulder, metres.
+    pub reach: f64,
 }
 
 /// Why a robot could not observe or obey. The simulator never fails; a robot over a network does.

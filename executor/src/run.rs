@@ -130,11 +130,13 @@ struct Attempt {
     reason: Option<String>,
     /// The skill had no data for the high-level states: the same state would stall it again.
     no_data: bool,
+    /// The step's reference point is beyond the arm's reach: no attempt in this state can work.
+    unreachable: bool,
 }
 
 impl Attempt {
     fn new(outcome: Outcome, reason: Option<String>) -> Self {
-        Self { outcome, reason, no_data: false }
+        Self { outcome, reason, no_data: false, unreachable: false }
     }
 }
 
@@ -363,10 +365,14 @@ impl Run<'_> {
                 );
             }
             let time = self.time();
-            // Avoid what stalled for want of data; if nothing else reaches the goal, try anyway.
+            // Avoid what stalled for want of data; if nothing else reaches the goal, try anyway,
+            // but never a step whose object is out of reach.
             let planned = match self.exec.monitor.plan_avoiding(&self.facts, &self.bans) {
                 Ok(plan) => Ok(plan),
-                Err(_) if !self.bans.is_empty() => self.exec.monitor.plan(&self.facts),
+                Err(_) if self.bans.iter().any(|b| !b.hard) => {
+                    let hard: Vec<Ban> = self.bans.iter().filter(|b| b.hard).cloned().collect();
+                    self.exec.monitor.plan_avoiding(&self.facts, &hard)
+                }
                 Err(why) => Err(why),
             };
             match planned {
@@ -599,7 +605,9 @@ impl Run<'_> {
         steps += more;
         self.robot.set_phase(None);
         if attempt.no_data {
-            self.bans.push(Ban { step: step.clone(), facts: self.facts.clone() });
+            self.bans.push(Ban { step: step.clone(), facts: self.facts.clone(), hard: false });
+        } else if attempt.unreachable {
+            self.bans.push(Ban { step: step.clone(), facts: self.facts.clone(), hard: true });
         }
         let cause = match attempt.outcome {
             Outcome::Done => None,
@@ -641,6 +649,37 @@ impl Run<'_> {
             }
             BindingKind::Wait => None,
         };
+        // The tool point's offset from the end-effector, measured once as the action starts (the
+        // held object moves with the hand), as learning measures it at a demonstration's start.
+        let tool_offset = match binding.tool(&step.args) {
+            None => Vector3::zeros(),
+            Some(tool) => match self.snapshot.object(tool) {
+                Some(o) => o.position - self.snapshot.end_effector,
+                None => {
+                    let why =
+                        format!("the held object `{tool}` (the binding's tool) is not observed");
+                    return (Attempt::new(Outcome::Stalled, Some(why)), 0, 0, 0);
+                }
+            },
+        };
+        // An object beyond the arm's reach (carried off the table) cannot be acted on in this
+        // state, however often the skill tries.
+        if skill_parts.is_some()
+            && let Ok(point) = binding.reference_position(&step.args, &self.snapshot)
+        {
+            let distance = (point - self.limits.shoulder).norm();
+            if distance > self.limits.reach {
+                let object = binding.reference(&step.args).unwrap_or_default();
+                let why = format!(
+                    "`{object}` is {distance:.2} m from the shoulder, beyond the arm's reach of \
+                     {:.2} m",
+                    self.limits.reach
+                );
+                let attempt =
+                    Attempt { unreachable: true, ..Attempt::new(Outcome::Stalled, Some(why)) };
+                return (attempt, 0, 0, 0);
+            }
+        }
         let end_relation = skill_parts
             .as_ref()
             .and_then(|(s, _, e)| s.end_relation(e))
@@ -718,20 +757,23 @@ impl Run<'_> {
                     unexecuted = Some((rest, openness));
                     ((now, openness), None)
                 }
-                (Some((skill, reference, effect)), None, None) => {
-                    let Some(reference_pos) = snapshot.object(reference).map(|o| o.position) else {
-                        let why = format!("the reference object `{reference}` is not observed");
-                        return (
-                            Attempt::new(Outcome::Stalled, Some(why)),
-                            movements,
-                            fallback,
-                            steps,
-                        );
+                (Some((skill, _, effect)), None, None) => {
+                    let reference_pos = match binding.reference_position(&step.args, snapshot) {
+                        Ok(p) => p,
+                        Err(why) => {
+                            return (
+                                Attempt::new(Outcome::Stalled, Some(why)),
+                                movements,
+                                fallback,
+                                steps,
+                            );
+                        }
                     };
                     let input = crate::cycle::InferInput {
                         args: &step.args,
                         effect,
                         reference: reference_pos,
+                        tool_offset,
                         facts: &self.facts,
                         snapshot,
                         limits: &self.limits,
@@ -756,7 +798,8 @@ impl Run<'_> {
                             tracing::trace!(
                                 t = now,
                                 action = %label,
-                                delta = ?(snapshot.end_effector - reference_pos).as_slice(),
+                                delta = ?(snapshot.end_effector + tool_offset - reference_pos)
+                                    .as_slice(),
                                 network = %m.network,
                                 fallback = ?m.fallback,
                                 displacement = ?m.displacement.as_slice(),
@@ -769,7 +812,8 @@ impl Run<'_> {
                                 fallback += 1;
                             }
                             let target = reference_pos + end_relation;
-                            progress.update((snapshot.end_effector - target).norm(), now);
+                            let tool_point = snapshot.end_effector + tool_offset;
+                            progress.update((tool_point - target).norm(), now);
                             if snapshot.gripper_open() != (m.openness >= skills::OPEN_THRESHOLD) {
                                 progress.reset(now);
                                 gripper_target = Some(m.openness);

@@ -99,7 +99,8 @@ pub(crate) fn learning_inputs(
     bindings: &BindingSet,
     binding: &crate::binding::Binding,
 ) -> Result<(Vec<Demonstration>, SkillConfig)> {
-    let BindingKind::Skill { skill, demos, demo_reference, states, learning, .. } = &binding.kind
+    let BindingKind::Skill { skill, demos, demo_reference, tool, states, learning, .. } =
+        &binding.kind
     else {
         return Err(Error::config(
             &bindings.path,
@@ -143,6 +144,9 @@ pub(crate) fn learning_inputs(
         })?,
     };
     let mut builder = SkillConfig::builder(reference).states(states.keys().cloned());
+    if tool.is_some() {
+        builder = builder.tool(skills::TOOL_OBJECT);
+    }
     if let Some(metres) = learning.fine_within {
         builder = builder.fine_within(metres);
     }

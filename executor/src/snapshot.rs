@@ -95,6 +95,11 @@ pub struct ObjectView {
     pub size: [f64; 3],
     /// Its attributes (`lit`, `temperature`).
     pub attributes: BTreeMap<String, AttrValue>,
+    /// Where a gripper takes it by its handle, relative to `position` (a container's handle,
+    /// `sim::Shape::handle`); `None` when it has none. Skills bound with `reference_point:
+    /// handle` measure their relation to it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub handle: Option<Vector3<f64>>,
 }
 
 /// The world at one instant.

@@ -342,6 +342,7 @@ pub(crate) mod tests {
             height,
             size: [2.0 * radius, 2.0 * radius, height],
             attributes: BTreeMap::new(),
+            handle: None,
         }
     }
 

@@ -55,6 +55,8 @@ pub(crate) fn limits_of(scene: &sim::Scene) -> ArmLimits {
         radius: robot.radius,
         start_min: region.min.into(),
         start_max: region.max.into(),
+        shoulder: robot.shoulder.into(),
+        reach: robot.reach,
     }
 }
 
@@ -83,6 +85,7 @@ pub fn object_view(shape: &Shape, position: Vector3<f64>) -> ObjectView {
         height: shape.height(),
         size,
         attributes: BTreeMap::new(),
+        handle: shape.handle(),
     }
 }
 
