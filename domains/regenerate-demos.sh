@@ -13,6 +13,8 @@ demo press --domain domains/kitchen -n 4 --seed 1
 demo grasp --scene domains/kitchen/scene.yaml -n 4 --seed 2 -o domains/kitchen/demos/grasp
 demo release --scene domains/kitchen/scene.yaml -n 4 --seed 3 -o domains/kitchen/demos/release
 demo release --scene domains/kitchen/mirrored.scene.yaml -n 4 --seed 3 --first-index 4 -o domains/kitchen/demos/release
+demo fetch --domain domains/kitchen -n 12 --seed 1
+demo set-on --domain domains/kitchen -n 24 --seed 1
 
 # Mazes (experiment 1): one-cell pushes and the four sets, in the teaching scene (the maze grid
 # with both mazes' objects): each skill shown 8 times, alternately with the cylinder and the

@@ -8,7 +8,11 @@
 ; - `heat` stands for waiting, hands off, until the food is hot in a container on a lit stove;
 ; - `pick` takes food that lies in no container (knocked onto a stove or the table): it is only
 ;   applicable then, so it never competes with `grasp` in the paper's plan, and it makes a
-;   croissant moved out of its dish recoverable.
+;   croissant moved out of its dish recoverable;
+; - `fetch` takes a container by its handle when it stands on no stove (knocked or moved off), and
+;   `set-on` puts the carried container down on a stove nothing stands on: both are only
+;   applicable then, so they never enter the paper's plan, and a container moved anywhere on the
+;   table is brought back.
 (define (domain kitchen)
   (:requirements :strips :typing :negative-preconditions :disjunctive-preconditions
                  :conditional-effects :universal-preconditions)
@@ -22,7 +26,8 @@
     (lit ?s - stove)                       ; the stove is on
     (controls ?b - button ?s - stove)      ; pressing the button toggles the stove
     (cookware ?c - container)              ; a container that must be preheated before use
-    (hot ?f - food))                       ; the food's temperature level is hot
+    (hot ?f - food)                        ; the food's temperature level is hot
+    (carrying ?c - container))             ; the container hangs in the gripper by its handle
 
   (:action press-on
     :parameters (?b - button ?s - stove)
@@ -50,6 +55,16 @@
     :parameters (?f - food ?c - container ?s - stove)
     :precondition (and (holding ?f) (on-stove ?c ?s) (or (not (cookware ?c)) (lit ?s)))
     :effect (and (in ?f ?c) (hand-empty) (not (holding ?f))))
+
+  (:action fetch
+    :parameters (?c - container)
+    :precondition (and (hand-empty) (forall (?s - stove) (not (on-stove ?c ?s))))
+    :effect (and (carrying ?c) (not (hand-empty))))
+
+  (:action set-on
+    :parameters (?c - container ?s - stove)
+    :precondition (and (carrying ?c) (forall (?d - container) (not (on-stove ?d ?s))))
+    :effect (and (on-stove ?c ?s) (hand-empty) (not (carrying ?c))))
 
   (:action heat
     :parameters (?f - food ?c - container ?s - stove)

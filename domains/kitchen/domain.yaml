@@ -48,6 +48,10 @@ domain:
     parameters:
     - name: ?f
       type: food
+  - name: carrying
+    parameters:
+    - name: ?c
+      type: container
   actions:
   - name: press-on
     parameters:
@@ -141,6 +145,43 @@ domain:
     - add: in ?f ?c
     - add: hand-empty
     - delete: holding ?f
+  - name: fetch
+    parameters:
+    - name: ?c
+      type: container
+    precondition:
+      and:
+      - atom: hand-empty
+      - forall:
+          variables:
+          - name: ?s
+            type: stove
+          condition:
+            not:
+              atom: on-stove ?c ?s
+    effect:
+    - add: carrying ?c
+    - delete: hand-empty
+  - name: set-on
+    parameters:
+    - name: ?c
+      type: container
+    - name: ?s
+      type: stove
+    precondition:
+      and:
+      - atom: carrying ?c
+      - forall:
+          variables:
+          - name: ?d
+            type: container
+          condition:
+            not:
+              atom: on-stove ?d ?s
+    effect:
+    - add: on-stove ?c ?s
+    - add: hand-empty
+    - delete: carrying ?c
   - name: heat
     parameters:
     - name: ?f

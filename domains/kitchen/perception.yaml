@@ -4,6 +4,7 @@
 predicates:
   in: { rule: inside }                 # the food's base lies within the container's rim
   holding: { rule: holding }           # the gripper's sensor reports the food attached
+  carrying: { rule: holding }          # a container taken by its handle
   hand-empty: { rule: hand-empty }
   on-stove: { rule: on, tolerance: 0.02 }
   lit: { rule: attribute, attribute: lit, equals: true }

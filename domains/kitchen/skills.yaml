@@ -52,6 +52,28 @@ actions:
     states:
       grasped: "(holding ?f)"
     start: { lift: 0.10 }
+  # A container that stands on no stove (moved or knocked off) is taken by its handle and set
+  # down on a free stove; both skills are taught by their teaching files (demos/*/teach.yaml).
+  fetch:
+    skill: fetch
+    reference: c
+    effect: fetched
+    states:
+      grasped: "(carrying ?c)"
+    # Measured to the handle, where the hand closes: measured to the container's centre, 11-13
+    # cm away, the hand hovered over the handle where the relation bins are 5 cm wide.
+    reference_point: handle
+    start: random
+  set-on:
+    skill: set-on
+    reference: s
+    # Measured from the carried container, not the hand: the hand holds the handle, which
+    # points towards the robot from wherever the container was taken.
+    tool: c
+    effect: set-down
+    states:
+      grasped: "(carrying ?c)"
+    start: { lift: 0.12 }              # as the demonstrations start: lifted where fetch closed
   # Heating is waiting, hands off, until the croissant is observed hot.
   heat:
     wait: true

@@ -223,23 +223,7 @@ fn eval_replays_the_demonstrations_state_switches() {
 
 /// A copy of the kitchen domain folder (its files and demos, no cache) in a temporary folder.
 fn kitchen_folder() -> tempfile::TempDir {
-    let dir = tempfile::tempdir().expect("temp dir");
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("domains/kitchen");
-    for entry in std::fs::read_dir(&src).expect("kitchen folder") {
-        let path = entry.expect("entry").path();
-        if path.is_file() {
-            std::fs::copy(&path, dir.path().join(path.file_name().expect("name"))).expect("copy");
-        }
-    }
-    for skill in ["press", "grasp", "release"] {
-        let to = dir.path().join("demos").join(skill);
-        std::fs::create_dir_all(&to).expect("demos dir");
-        for entry in std::fs::read_dir(src.join("demos").join(skill)).expect("demos") {
-            let path = entry.expect("entry").path();
-            std::fs::copy(&path, to.join(path.file_name().expect("name"))).expect("copy demo");
-        }
-    }
-    dir
+    crate::run_errors::kitchen_copy().0
 }
 
 #[test]

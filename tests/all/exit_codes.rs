@@ -248,15 +248,16 @@ fn a_missing_demos_folder_names_skills_yaml_its_line_and_the_action() {
         std::fs::copy(repo("domains/kitchen").join(name), dir.path().join(name)).expect("a copy");
     }
     let skills = std::fs::read_to_string(dir.path().join("skills.yaml")).expect("skills.yaml");
-    let line = 1 + skills.lines().position(|l| l == "  grasp:").expect("the grasp entry");
+    // Skills load in the order of their action names: `fetch` is the first.
+    let line = 1 + skills.lines().position(|l| l == "  fetch:").expect("the fetch entry");
     planner()
         .arg("run")
         .arg(dir.path().join("heat_croissant.pddl"))
         .assert()
         .code(31)
         .stderr(predicate::str::contains(format!("skills.yaml:{line}:")))
-        .stderr(predicate::str::contains("action `grasp`"))
-        .stderr(predicate::str::contains("demos/grasp"));
+        .stderr(predicate::str::contains("action `fetch`"))
+        .stderr(predicate::str::contains("demos/fetch"));
 }
 
 #[test]

@@ -18,10 +18,15 @@ pub(crate) fn kitchen_copy() -> (tempfile::TempDir, PathBuf) {
             std::fs::copy(&path, dir.path().join(path.file_name().unwrap())).unwrap();
         }
     }
-    for skill in ["press", "grasp", "release"] {
-        let to = dir.path().join("demos").join(skill);
+    // Every skill's demos folder (its recordings and teaching file).
+    for skill in std::fs::read_dir(src.join("demos")).unwrap() {
+        let from = skill.unwrap().path();
+        if !from.is_dir() {
+            continue;
+        }
+        let to = dir.path().join("demos").join(from.file_name().unwrap());
         std::fs::create_dir_all(&to).unwrap();
-        for entry in std::fs::read_dir(src.join("demos").join(skill)).unwrap() {
+        for entry in std::fs::read_dir(&from).unwrap() {
             let path = entry.unwrap().path();
             std::fs::copy(&path, to.join(path.file_name().unwrap())).unwrap();
         }

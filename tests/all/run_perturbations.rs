@@ -76,6 +76,33 @@ fn a_croissant_knocked_onto_a_bare_stove_is_picked_up_after_a_replan() {
     assert!(report.goal_reached, "{}", report.end_reason);
 }
 
+/// A container moved off its stove is taken by its handle (`fetch`, measured to the handle)
+/// and set down on a free stove (`set-on`, measured from the carried container), both taught by
+/// teaching files; then the task goes on.
+#[test]
+fn a_pan_moved_off_its_stove_is_fetched_and_set_down_after_a_replan() {
+    for (seed, at) in [(3, "[0.45, -0.62]"), (4, "[0.88, -0.30]")] {
+        let report = heat_croissant_with(
+            &format!(
+                "perturbations:\n  - when: {{ phase: grasp, after: 0.2 }}\n    \
+                 do: {{ move: {{ object: pan, at: {at} }} }}\n"
+            ),
+            seed,
+        );
+        assert_eq!(report.perturbations.len(), 1, "{:#?}", report.perturbations);
+        let replan = report.replans.first().expect("a replan once the pan left its stove");
+        assert!(replan.new_plan.iter().any(|s| s == "(fetch pan)"), "{:?}", replan.new_plan);
+        for action in ["(fetch pan)", "(set-on pan "] {
+            let done = report
+                .actions
+                .iter()
+                .any(|a| a.name.starts_with(action) && a.outcome == executor::Outcome::Done);
+            assert!(done, "{action} done at {at}: {:#?}", report.actions);
+        }
+        assert!(report.goal_reached, "{at}: {}", report.end_reason);
+    }
+}
+
 #[test]
 fn a_step_whose_skill_has_no_data_is_not_planned_again_in_the_same_state() {
     // Stove 1 lit under the dish and the cold croissant dropped into the pan: the shortest plan

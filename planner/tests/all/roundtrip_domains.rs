@@ -88,11 +88,24 @@ fn maze_files_parse_and_check() {
 fn kitchen_vocabulary_is_what_the_executor_binds() {
     let domain = planner::load_domain(&domains_dir().join("kitchen/domain.pddl")).expect("kitchen");
     let actions: Vec<&str> = domain.actions.iter().map(|a| a.name.as_str()).collect();
-    assert_eq!(actions, ["press-on", "press-off", "grasp", "pick", "release", "heat"]);
+    assert_eq!(
+        actions,
+        ["press-on", "press-off", "grasp", "pick", "release", "fetch", "set-on", "heat"]
+    );
     let predicates: Vec<&str> = domain.predicates.iter().map(|p| p.name.as_str()).collect();
     assert_eq!(
         predicates,
-        ["in", "holding", "hand-empty", "on-stove", "lit", "controls", "cookware", "hot"]
+        [
+            "in",
+            "holding",
+            "hand-empty",
+            "on-stove",
+            "lit",
+            "controls",
+            "cookware",
+            "hot",
+            "carrying"
+        ]
     );
 }
 
