@@ -3,7 +3,12 @@
 //! ```text
 //! cargo run --release -p skills --example lasa -- ../shared/data/lasa/*.csv
 //! cargo run --release -p skills --example lasa -- --waypoints 100 --iterations 150 FILE...
+//! cargo run --release -p skills --example lasa -- --skill-settings FILE...
 //! ```
+//!
+//! `--skill-settings` fits as a learned skill does (`SkillConfig::default()`: its waypoints per
+//! demonstration and its fit, 20 translations at most, stopping at a 1e-3 residual) instead of
+//! the benchmark's 100 waypoints and 150 translations; flags after it override it.
 //!
 //! Each CSV file is one shape: a header `demo,t,x,y`, then one row per sample (demonstration
 //! index, time in seconds, position in millimetres; every demonstration ends at the origin).
@@ -75,7 +80,7 @@ struct Options {
     files: Vec<PathBuf>,
 }
 
-const USAGE: &str = "usage: lasa [--waypoints N] [--iterations K] [--repeats R] [--starts M] \
+const USAGE: &str = "usage: lasa [--skill-settings] [--waypoints N] [--iterations K] [--repeats R] [--starts M] \
 [--perturbation F] [--seed S] [--timed] [--beta B] [--beta-final B] [--mu M] [--rho-cap C] [--regulariser L] \
 FILE.csv...";
 
@@ -123,6 +128,12 @@ fn parse_options() -> Result<Options, String> {
                 options.perturbation = f;
             }
             "--timed" => options.timed = true,
+            "--skill-settings" => {
+                let skill = skills::SkillConfig::default();
+                options.waypoints = skill.waypoints;
+                options.iterations = skill.fit.iterations;
+                options.config = skill.fit;
+            }
             "--beta" => options.config.beta = number("--beta", value("--beta")?)?,
             "--beta-final" => {
                 options.config.beta_final = Some(number("--beta-final", value("--beta-final")?)?);
