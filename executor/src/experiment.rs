@@ -87,6 +87,11 @@ pub struct Summary {
     pub mean_replans: f64,
     /// Mean simulated seconds per run.
     pub mean_sim_time: f64,
+    /// Containers the arm knocked off their support, over all runs (issue 11's measure of what
+    /// the rim guard or repellers prevent).
+    pub containers_knocked: usize,
+    /// Runs in which the arm knocked at least one container off its support.
+    pub runs_with_containers_knocked: usize,
     /// The object's final distance to the goal cell's centre (maze experiments), per run.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub final_errors: Vec<f64>,
@@ -119,6 +124,14 @@ impl Summary {
             effects_histogram,
             mean_replans: mean(&|r| r.replans.len() as f64),
             mean_sim_time: mean(&|r| r.sim_time),
+            containers_knocked: reports
+                .iter()
+                .map(|r| r.knocked.iter().filter(|k| k.container).count())
+                .sum(),
+            runs_with_containers_knocked: reports
+                .iter()
+                .filter(|r| r.knocked.iter().any(|k| k.container))
+                .count(),
             final_errors,
             reports,
         }
@@ -157,6 +170,11 @@ impl fmt::Display for Summary {
             f,
             "  mean replans per run {:.2}, mean simulated time {:.1} s",
             self.mean_replans, self.mean_sim_time
+        )?;
+        writeln!(
+            f,
+            "  containers knocked off their support by the arm: {} in {} runs",
+            self.containers_knocked, self.runs_with_containers_knocked
         )?;
         if !self.final_errors.is_empty() {
             let mut e = self.final_errors.clone();

@@ -63,7 +63,7 @@ pub use perception::{
 };
 pub use plot::RunTrace;
 pub use record::RunRecorder;
-pub use report::{ActionReport, Outcome, PerturbationReport, Replan, RunReport};
+pub use report::{ActionReport, KnockReport, Outcome, PerturbationReport, Replan, RunReport};
 pub use robot::{ArmState, Robot, RobotError, SimulatedRobot, object_view};
 pub use run::{Execution, PerturbationSource, RunConfig};
 pub use skill_store::skill_cache_path;

@@ -84,6 +84,22 @@ pub struct PerturbationReport {
     pub to: Option<[f64; 3]>,
 }
 
+/// An object the arm (or what it holds) pushed off what it stood on: a pan dragged off its
+/// stove, a croissant knocked out of its dish.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct KnockReport {
+    /// Simulated seconds.
+    pub time: f64,
+    /// The object.
+    pub object: String,
+    /// Whether it is a container (the rim guard and repellers are about these).
+    pub container: bool,
+    /// What it stood on (an object's name, or `table`).
+    pub from: String,
+    /// What it stands on now.
+    pub to: String,
+}
+
 /// The whole run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RunReport {
@@ -105,6 +121,10 @@ pub struct RunReport {
     pub replans: Vec<Replan>,
     /// Every perturbation, in order.
     pub perturbations: Vec<PerturbationReport>,
+    /// Every object the arm knocked off its support, in order, when the robot can tell (the
+    /// simulator can: its push rule reports it).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub knocked: Vec<KnockReport>,
     /// The observed facts at the end.
     pub final_facts: Vec<String>,
     /// Where each object ended, as observed (metres, base frame).

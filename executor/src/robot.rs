@@ -24,7 +24,7 @@ mod simulated;
 
 use nalgebra::Vector3;
 
-use crate::report::PerturbationReport;
+use crate::report::{KnockReport, PerturbationReport};
 use crate::snapshot::Snapshot;
 
 pub(crate) use simulated::limits_of;
@@ -58,6 +58,8 @@ pub(crate) struct ArmLimits {
     pub shoulder: Vector3<f64>,
     /// The arm's reach from the shoulder, metres.
     pub reach: f64,
+    /// How far from the end-effector the closing gripper takes hold, metres.
+    pub grasp_tolerance: f64,
 }
 
 /// Why a robot could not observe or obey. The simulator never fails; a robot over a network does.
@@ -127,6 +129,12 @@ pub trait Robot {
     /// Lets one control period pass under the last commands; perturbations the world applied
     /// meanwhile, if the robot knows of any (the simulator's schedules do), go to `perturbed`.
     fn advance(&mut self, perturbed: &mut Vec<PerturbationReport>) -> Result<(), RobotError>;
+
+    /// Moves into `out` the objects the arm knocked off their support since the last call, if
+    /// the robot can tell (the simulator can; a real robot reports none).
+    fn take_knocks(&mut self, out: &mut Vec<KnockReport>) {
+        let _ = out;
+    }
 
     /// Names the action that is running (`grasp`), `None` between actions. The simulator's
     /// schedules trigger on it; a real robot has no use for it.

@@ -17,7 +17,7 @@ use crate::executor::Executor;
 use crate::facts::FactSet;
 use crate::monitor::{Ban, Effects, Step};
 use crate::observer::{MovementRecord, RunObserver, RunStart};
-use crate::report::{ActionReport, Outcome, PerturbationReport, Replan, RunReport};
+use crate::report::{ActionReport, KnockReport, Outcome, PerturbationReport, Replan, RunReport};
 use crate::robot::{ArmLimits, Robot, RobotError, SimulatedRobot, clip_displacement};
 use crate::snapshot::Snapshot;
 
@@ -152,6 +152,8 @@ struct Run<'a> {
     fault: Option<RobotError>,
     /// Reused buffer for the perturbations of one period.
     perturbed: Vec<PerturbationReport>,
+    /// What the arm knocked off its support so far.
+    knocked: Vec<KnockReport>,
     rng: ChaCha8Rng,
     bits: crate::perception::FactBits,
     facts: FactSet,
@@ -255,6 +257,7 @@ impl Executor {
             limits: crate::robot::limits_of(&self.scene),
             fault: None,
             perturbed: Vec::new(),
+            knocked: Vec::new(),
             rng: ChaCha8Rng::seed_from_u64(config.seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) ^ 1),
             bits,
             facts,
@@ -406,6 +409,7 @@ impl Run<'_> {
             actions: std::mem::take(&mut self.actions),
             replans: std::mem::take(&mut self.replans),
             perturbations: std::mem::take(&mut self.perturbations),
+            knocked: std::mem::take(&mut self.knocked),
             final_facts: self.facts.iter().map(ToString::to_string).collect(),
             final_positions: self
                 .snapshot
@@ -496,6 +500,7 @@ impl Run<'_> {
             .move_end_effector(displacement)
             .and_then(|()| self.robot.drive_gripper(openness))
             .and_then(|()| self.robot.advance(&mut self.perturbed));
+        self.robot.take_knocks(&mut self.knocked);
         if let Err(e) = sent {
             self.fail(e);
             return false;
@@ -663,13 +668,15 @@ impl Run<'_> {
             },
         };
         // An object beyond the arm's reach (carried off the table) cannot be acted on in this
-        // state, however often the skill tries.
+        // state, however often the skill tries. Near the limit it may still be: the hand may
+        // take a container by its near side, and the gripper closes within its grasp tolerance.
         if skill_parts.is_some()
             && let Ok(point) = binding.reference_position(&step.args, &self.snapshot)
         {
             let distance = (point - self.limits.shoulder).norm();
-            if distance > self.limits.reach {
-                let object = binding.reference(&step.args).unwrap_or_default();
+            let object = binding.reference(&step.args).unwrap_or_default();
+            let size = self.snapshot.object(object).map_or(0.0, |o| o.radius);
+            if distance > self.limits.reach + size + self.limits.grasp_tolerance {
                 let why = format!(
                     "`{object}` is {distance:.2} m from the shoulder, beyond the arm's reach of \
                      {:.2} m",

@@ -8,7 +8,7 @@ use nalgebra::Vector3;
 use sim::{Command, Event, Observation, Perturbation, Schedule, Shape, World};
 
 use super::{ArmLimits, ArmState, Robot, RobotError};
-use crate::report::PerturbationReport;
+use crate::report::{KnockReport, PerturbationReport};
 use crate::snapshot::{AttrValue, ObjectView, ShapeKind, Snapshot};
 
 /// A simulated table-top world driven as a robot.
@@ -20,6 +20,8 @@ pub struct SimulatedRobot {
     observation: Observation,
     /// Object names in scene order (`observation.objects[i]`).
     names: Vec<String>,
+    /// What the arm knocked off its support since [`Robot::take_knocks`] was last called.
+    knocks: Vec<KnockReport>,
 }
 
 impl SimulatedRobot {
@@ -32,7 +34,7 @@ impl SimulatedRobot {
         }
         let names = world.objects().iter().map(|o| o.name().to_string()).collect();
         let command = Command::hold(world.end_effector().openness());
-        Self { world, command, observation: Observation::default(), names }
+        Self { world, command, observation: Observation::default(), names, knocks: Vec::new() }
     }
 
     /// The simulated world, for what a robot cannot tell (true positions, events).
@@ -57,6 +59,7 @@ pub(crate) fn limits_of(scene: &sim::Scene) -> ArmLimits {
         start_max: region.max.into(),
         shoulder: robot.shoulder.into(),
         reach: robot.reach,
+        grasp_tolerance: robot.grasp_tolerance,
     }
 }
 
@@ -161,16 +164,31 @@ impl Robot for SimulatedRobot {
     fn advance(&mut self, perturbed: &mut Vec<PerturbationReport>) -> Result<(), RobotError> {
         let before_ee = self.world.end_effector().position();
         let before: Vec<Vector3<f64>> = self.world.objects().iter().map(|o| o.position()).collect();
-        let fired: Vec<Perturbation> = self
-            .world
-            .step(&self.command)
-            .iter()
-            .filter_map(|e| match e {
-                Event::Perturbed { perturbation } => Some(*perturbation),
-                _ => None,
-            })
-            .collect();
+        let mut fired: Vec<Perturbation> = Vec::new();
+        let mut displaced: Vec<(sim::ObjectId, sim::Support, sim::Support)> = Vec::new();
+        for event in self.world.step(&self.command) {
+            match *event {
+                Event::Perturbed { perturbation } => fired.push(perturbation),
+                Event::Displaced { object, from, to } => displaced.push((object, from, to)),
+                _ => {}
+            }
+        }
         let world = &self.world;
+        let support = |s: sim::Support| match s {
+            sim::Support::Table => "table".to_string(),
+            sim::Support::Gripper => "gripper".to_string(),
+            sim::Support::Object(id) => world.object(id).name().to_string(),
+        };
+        for (object, from, to) in displaced {
+            let o = world.object(object);
+            self.knocks.push(KnockReport {
+                time: world.time(),
+                object: o.name().to_string(),
+                container: o.kind() == sim::Kind::Container,
+                from: support(from),
+                to: support(to),
+            });
+        }
         for p in &fired {
             let description = p.describe(world.objects());
             let (target, from, to) = match p {
@@ -205,5 +223,52 @@ impl Robot for SimulatedRobot {
 
     fn set_phase(&mut self, label: Option<&str>) {
         self.world.set_phase(label);
+    }
+
+    fn take_knocks(&mut self, out: &mut Vec<KnockReport>) {
+        out.append(&mut self.knocks);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)]
+
+    use super::*;
+
+    /// Drives the end-effector towards `target` in steps the arm can make.
+    fn drive_to(robot: &mut SimulatedRobot, target: Vector3<f64>, steps: usize) {
+        for _ in 0..steps {
+            let d = target - robot.arm().position;
+            let d = if d.norm() > 0.004 { d * (0.004 / d.norm()) } else { d };
+            robot.move_end_effector(d).unwrap();
+            robot.advance(&mut Vec::new()).unwrap();
+        }
+    }
+
+    #[test]
+    fn an_arm_driven_through_a_pan_reports_it_knocked_off_its_stove() {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../domains/kitchen/scene.yaml");
+        let scene = sim::Scene::from_yaml_file(path).unwrap();
+        let mut robot = SimulatedRobot::new(&scene, 1, None);
+        let pan = robot.world().objects().iter().find(|o| o.name() == "pan").unwrap().position();
+        // From its left (the button stands in front of it), sideways through it at rim height.
+        drive_to(&mut robot, pan + Vector3::new(0.0, 0.22, 0.25), 400);
+        let mut knocks = Vec::new();
+        robot.take_knocks(&mut knocks);
+        assert!(knocks.is_empty(), "nothing touched yet: {knocks:?}");
+        drive_to(&mut robot, pan + Vector3::new(0.0, 0.22, 0.03), 400);
+        drive_to(&mut robot, pan + Vector3::new(0.0, -0.25, 0.03), 400);
+        robot.take_knocks(&mut knocks);
+        let after = robot.world().objects().iter().find(|o| o.name() == "pan").unwrap().position();
+        let knock = knocks.iter().find(|k| k.object == "pan").unwrap_or_else(|| {
+            panic!("the pan knocked: {knocks:?}, pan {pan} -> {after}, ee {}", robot.arm().position)
+        });
+        assert!(knock.container);
+        assert_eq!((knock.from.as_str(), knock.to.as_str()), ("stove4", "table"), "{knocks:?}");
+        // Taken once: the next call reports only what happened since.
+        let mut again = Vec::new();
+        robot.take_knocks(&mut again);
+        assert!(again.is_empty());
     }
 }
