@@ -61,6 +61,8 @@ pub(crate) struct InferInput<'a> {
     pub rim_guard: bool,
     /// Whether the skill may answer from neighbouring configurations.
     pub neighbour_fallback: bool,
+    /// Whether containers' walls repel the movement (`repeller.rs`).
+    pub repellers: bool,
 }
 
 /// The skill's next movement for the observed world; `states` is a reused buffer.
@@ -82,22 +84,28 @@ pub(crate) fn infer(
     *states = observation.states;
     let movement = answer?;
     let max_step = input.limits.speed_limit * input.time_step;
+    let repelled = if input.repellers {
+        crate::repeller::repel(
+            snapshot,
+            input.limits.radius,
+            input.reference,
+            movement.displacement,
+        )
+    } else {
+        movement.displacement
+    };
     let guarded = if input.rim_guard {
         crate::guard::keep_clear_of_rims(
             snapshot,
             input.limits.radius,
             max_step,
             input.reference,
-            movement.displacement,
+            repelled,
         )
     } else {
         None
     };
-    Ok(Inferred {
-        displacement: guarded.unwrap_or(movement.displacement),
-        guarded: guarded.is_some(),
-        movement,
-    })
+    Ok(Inferred { displacement: guarded.unwrap_or(repelled), guarded: guarded.is_some(), movement })
 }
 
 /// The perception-action cycle of one plan step, stepped by hand ([`Executor::action_cycle`]),
@@ -212,6 +220,7 @@ impl<R: Robot> ActionCycle<'_, R> {
             limits: &self.limits,
             rim_guard: true,
             neighbour_fallback: true,
+            repellers: true,
             time_step: self.robot.period(),
         };
         let inferred = infer(self.skill, self.binding, &input, &mut self.states)?;

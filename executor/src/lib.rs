@@ -37,6 +37,7 @@ mod pending_file;
 mod perception;
 mod plot;
 mod record;
+mod repeller;
 mod report;
 mod robot;
 mod run;

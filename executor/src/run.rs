@@ -61,6 +61,9 @@ pub struct RunConfig {
     /// Whether a skill may answer from neighbouring configurations when the observed one has
     /// no data ([`skills::Skill::next_movement_with`]); off for the ablation.
     pub neighbour_fallback: bool,
+    /// Whether containers' walls bend the skills' movements away before the hand touches them
+    /// (`repeller.rs`, issue 11); on by default, off for the ablation.
+    pub repellers: bool,
 }
 
 /// How the loop executes the skill's inferred movements (issue 11's ablation).
@@ -95,6 +98,7 @@ impl Default for RunConfig {
             max_time: 600.0,
             execution: Execution::PerCycle,
             neighbour_fallback: true,
+            repellers: true,
         }
     }
 }
@@ -787,6 +791,7 @@ impl Run<'_> {
                         time_step: self.robot.period(),
                         rim_guard: self.config.execution.rim_guard(),
                         neighbour_fallback: self.config.neighbour_fallback,
+                        repellers: self.config.repellers,
                     };
                     match crate::cycle::infer(skill, binding, &input, &mut self.states) {
                         Err(stall) => {

@@ -39,6 +39,10 @@ pub struct ExperimentArgs {
     /// neighbours (issue 11's ablation).
     #[arg(long)]
     pub no_fallback: bool,
+    /// Containers' walls no longer bend the skills' movements away before the hand touches
+    /// them (the repellers of issue 11, on by default with any --execution; the ablation).
+    #[arg(long)]
+    pub no_repellers: bool,
     /// Replans allowed per run.
     #[arg(long, default_value_t = 5, value_name = "K")]
     pub max_replans: usize,
@@ -79,6 +83,7 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
             max_replans: args.max_replans,
             execution: args.execution.into(),
             neighbour_fallback: !args.no_fallback,
+            repellers: !args.no_repellers,
             ..RunConfig::default()
         };
         let stop = crate::signals::stop_flag();

@@ -53,6 +53,10 @@ pub struct RunArgs {
     /// neighbours (issue 11's ablation).
     #[arg(long)]
     pub no_fallback: bool,
+    /// Containers' walls no longer bend the skills' movements away before the hand touches
+    /// them (the repellers of issue 11, on by default with any --execution; the ablation).
+    #[arg(long)]
+    pub no_repellers: bool,
     /// The world to run in: the simulator of scene.yaml, or a ROS 2 robot over DDS on the
     /// topics of robot.yaml (try it with `planner sim serve` in another terminal).
     #[arg(long, value_enum, default_value_t = RobotFlag::Sim)]
@@ -154,6 +158,7 @@ pub fn run(args: RunArgs) -> CommandResult {
         max_time: args.max_time,
         execution: args.execution.into(),
         neighbour_fallback: !args.no_fallback,
+        repellers: !args.no_repellers,
     };
     let executor = Executor::load(&args.input, args.domain.as_deref())?;
     let files = executor.files();

@@ -106,3 +106,22 @@ fn without_the_neighbour_fallback_a_skill_stalls_where_no_demonstration_was() {
     let reason = report["end_reason"].as_str().expect("end_reason");
     assert!(reason.contains("inferred no movement"), "{reason}");
 }
+
+/// The repellers (issue 11): in run 368 of the random perturbations, a shove leaves the hand
+/// beside the dish during the grasp; without the rim guard and the repellers the arm drags the
+/// dish off its stove (the run's report lists it under `knocked`), with the repellers it does not.
+#[test]
+fn the_repellers_keep_a_shoved_arm_from_knocking_the_dish_off_its_stove() {
+    let knocked = |extra: &[&str]| {
+        let out = planner()
+            .args(["run", "domains/kitchen/heat_croissant.pddl", "--perturb", "random"])
+            .args(["--seed", "368", "--execution", "unguarded", "--json"])
+            .args(extra)
+            .output()
+            .expect("run");
+        let report: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+        report["knocked"].as_array().map(|k| k.len()).unwrap_or(0)
+    };
+    assert_eq!(knocked(&["--no-repellers"]), 1, "the dish is knocked off without them");
+    assert_eq!(knocked(&[]), 0, "the repellers keep it on its stove");
+}

@@ -116,6 +116,7 @@ const QUICK: RunConfig = RunConfig {
     max_time: 30.0,
     execution: crate::run::Execution::PerCycle,
     neighbour_fallback: true,
+    repellers: true,
 };
 
 #[test]
