@@ -13,31 +13,11 @@
 
 use nalgebra::Vector3;
 
+use crate::body::{Body, moving_bodies};
 use crate::snapshot::{ShapeKind, Snapshot};
 
 /// Clearance kept from a rim, metres (above the motion capture's noise).
 const MARGIN: f64 = 0.005;
-
-/// A body that could push a container: its axis on the table plane, its radius and its height
-/// interval.
-#[derive(Debug, Clone, Copy)]
-struct Body {
-    xy: [f64; 2],
-    radius: f64,
-    bottom: f64,
-    top: f64,
-}
-
-impl Body {
-    fn moved(&self, d: &Vector3<f64>) -> Self {
-        Self {
-            xy: [self.xy[0] + d.x, self.xy[1] + d.y],
-            radius: self.radius,
-            bottom: self.bottom + d.z,
-            top: self.top + d.z,
-        }
-    }
-}
 
 /// The movement to command instead of `displacement`, or `None` when it is clear of every rim.
 /// `target` is the skill's reference object (a wall it lies against is not guarded), `radius` the
@@ -51,18 +31,8 @@ pub(crate) fn keep_clear_of_rims(
     target: Vector3<f64>,
     displacement: Vector3<f64>,
 ) -> Option<Vector3<f64>> {
-    let p = snapshot.end_effector;
-    let mut bodies =
-        [Some(Body { xy: [p.x, p.y], radius, bottom: p.z - radius, top: p.z + radius }), None];
+    let bodies = moving_bodies(snapshot, radius);
     let held = snapshot.held.as_deref();
-    if let Some(o) = held.and_then(|h| snapshot.object(h)) {
-        bodies[1] = Some(Body {
-            xy: [o.position.x, o.position.y],
-            radius: o.radius,
-            bottom: o.position.z,
-            top: o.position.z + o.height,
-        });
-    }
     let norm = displacement.norm();
     let mut d = if norm > max_step { displacement * (max_step / norm) } else { displacement };
     let mut changed = false;

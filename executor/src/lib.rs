@@ -24,6 +24,7 @@
 #![warn(missing_docs)]
 
 mod binding;
+mod body;
 mod cycle;
 mod error;
 mod executor;

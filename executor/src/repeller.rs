@@ -16,6 +16,7 @@
 
 use nalgebra::Vector3;
 
+use crate::body::{Body, moving_bodies};
 use crate::snapshot::{ObjectView, ShapeKind, Snapshot};
 
 /// Distance from a wall at which repulsion starts, metres.
@@ -25,15 +26,6 @@ const INFLUENCE: f64 = 0.04;
 /// capture's noise).
 const MARGIN: f64 = 0.005;
 
-/// A body that moves with the end-effector: its axis on the table plane, its radius and its
-/// height interval.
-#[derive(Debug, Clone, Copy)]
-struct Body {
-    xy: [f64; 2],
-    radius: f64,
-    bottom: f64,
-}
-
 /// `displacement` bent away from the walls of the containers in `snapshot`. `radius` is the
 /// end-effector's, `reference` the skill's reference point.
 pub(crate) fn repel(
@@ -42,13 +34,8 @@ pub(crate) fn repel(
     reference: Vector3<f64>,
     displacement: Vector3<f64>,
 ) -> Vector3<f64> {
-    let p = snapshot.end_effector;
-    let mut bodies = [Some(Body { xy: [p.x, p.y], radius, bottom: p.z - radius }), None];
+    let bodies = moving_bodies(snapshot, radius);
     let held = snapshot.held.as_deref();
-    if let Some(o) = held.and_then(|h| snapshot.object(h)) {
-        bodies[1] =
-            Some(Body { xy: [o.position.x, o.position.y], radius: o.radius, bottom: o.position.z });
-    }
     let mut d = displacement;
     for (name, c) in &snapshot.objects {
         if c.kind != ShapeKind::Container || Some(name.as_str()) == held {
