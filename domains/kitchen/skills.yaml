@@ -16,14 +16,14 @@ actions:
   press-on:
     skill: press
     reference: b
-    effect: pressed
+    effect: switched-on
     states:
       stove: { attribute: lit, of: s, values: { "true": "on", "false": "off" } }
     start: random
   press-off:
     skill: press
     reference: b
-    effect: pressed
+    effect: switched-off
     states:
       stove: { attribute: lit, of: s, values: { "true": "on", "false": "off" } }
     start: random

@@ -38,7 +38,8 @@ fn demo_writes_k_mcap_files_that_read_back() {
     for i in 0..2 {
         let demo = skills::Demonstration::read_mcap(out.join(format!("press-{i}.mcap")))
             .expect("a demonstration the skills crate reads");
-        assert_eq!(demo.effect, "pressed");
+        // The teaching file gives each direction its own effect.
+        assert_eq!(demo.effect, ["switched-on", "switched-off"][i]);
         assert!(demo.samples.len() > 50);
         assert!(demo.samples[0].states.contains_key("stove"));
     }

@@ -107,7 +107,7 @@ fn without_the_neighbour_fallback_a_skill_stalls_where_no_demonstration_was() {
     assert!(reason.contains("inferred no movement"), "{reason}");
 }
 
-/// The repellers (issue 11): in run 368 of the random perturbations, a shove leaves the hand
+/// The repellers (issue 11): in run 420 of the random perturbations, a shove leaves the hand
 /// beside the dish during the grasp; without the rim guard and the repellers the arm drags the
 /// dish off its stove (the run's report lists it under `knocked`), with the repellers it does not.
 #[test]
@@ -115,7 +115,7 @@ fn the_repellers_keep_a_shoved_arm_from_knocking_the_dish_off_its_stove() {
     let knocked = |extra: &[&str]| {
         let out = planner()
             .args(["run", "domains/kitchen/heat_croissant.pddl", "--perturb", "random"])
-            .args(["--seed", "368", "--execution", "unguarded", "--json"])
+            .args(["--seed", "420", "--execution", "unguarded", "--json"])
             .args(extra)
             .output()
             .expect("run");

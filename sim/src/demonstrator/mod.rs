@@ -33,7 +33,7 @@
 //!
 //! | skill | reference | effect label | variants (alternating by demo index) |
 //! |---|---|---|---|
-//! | `press` (taught: `domains/kitchen/demos/press/teach.yaml`) | button | `pressed` | stove off -> on, then on -> off |
+//! | `press` (taught: `domains/kitchen/demos/press/teach.yaml`) | button | `switched-on`, `switched-off` | stove off -> on, then on -> off |
 //! | `grasp` | food | `from-dish`, `from-pan` | from the dish (food cold, stove off), from the pan (food hot, stove on) |
 //! | `grasp-from-dish`, `grasp-from-pan` | food | `from-dish` / `from-pan` | one variant only |
 //! | `release` | container | `into-pan`, `into-dish` | into the pan (food cold, stove on), into the dish (food hot, stove on) |

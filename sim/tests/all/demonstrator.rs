@@ -53,8 +53,9 @@ fn kitchen_skills_replay_open_loop_to_their_effects() {
             assert!(first.states.contains_key("stove"));
             match name {
                 "press" => {
-                    assert_eq!(demo.effect, "pressed");
                     let before = recording.initial.object(stove4).is_lit();
+                    let effect = if before { "switched-off" } else { "switched-on" };
+                    assert_eq!(demo.effect, effect);
                     assert_ne!(world.object(stove4).is_lit(), before, "press {i} toggles stove4");
                     let last = &demo.samples.last().unwrap().states["stove"];
                     assert_eq!(last, if before { "off" } else { "on" });

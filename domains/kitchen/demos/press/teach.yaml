@@ -1,7 +1,10 @@
 # How `planner demo press --domain domains/kitchen` teaches the press skill in the simulator: from
 # a random pose 20-40 cm above the kitchen, over the button, down through half its 1 cm travel,
 # a short dwell, and up again. Demonstrations alternate: the even ones switch stove 4 on, the odd
-# ones (stove lit in the setup) switch it off. Points are the end-effector's, from the button's
+# ones (stove lit in the setup) switch it off, each direction its own effect label, so that the
+# networks know whether the hand is on its way back up from switching on or on its way down to
+# switching off (with one label, `stove=on` covered both and press swung after the press).
+# Points are the end-effector's, from the button's
 # top; -0.001 = half the travel (0.005) plus 0.6 cm of push, less the gripper's 1.5 cm radius.
 reference: button
 effect: pressed
@@ -14,5 +17,5 @@ moves:
   - to: [0, 0, [0.08, 0.12]]
 expect: { toggled: stove4 }
 variants:
-  - setup: [ { start: random } ]
-  - setup: [ { switch: { stove: stove4, lit: true } }, { start: random } ]
+  - { effect: switched-on, setup: [ { start: random } ] }
+  - { effect: switched-off, setup: [ { switch: { stove: stove4, lit: true } }, { start: random } ] }
