@@ -34,6 +34,10 @@ pub struct SkillSummary {
     pub format_version: u32,
     /// The reference object of the relation state.
     pub reference: String,
+    /// The recorded object the relation is measured from instead of the end-effector
+    /// ([`crate::SkillConfig::tool`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tool: Option<String>,
     /// Each conditioning state and its demonstrated values.
     pub states: Vec<(String, Vec<String>)>,
     /// The effect labels, sorted.
@@ -141,6 +145,7 @@ impl SkillSummary {
             file: file.as_ref().display().to_string(),
             format_version: SKILL_FORMAT_VERSION,
             reference: config.reference.clone(),
+            tool: config.tool.clone(),
             states: skill.state_values().map(|(s, v)| (s.to_owned(), v.to_vec())).collect(),
             effects: skill.effects().to_vec(),
             structure: config.structure,
@@ -162,6 +167,12 @@ impl fmt::Display for SkillSummary {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(f, "skill {} (format version {})", self.file, self.format_version)?;
         writeln!(f, "reference object: {}", self.reference)?;
+        if let Some(tool) = &self.tool {
+            writeln!(
+                f,
+                "relation measured from: `{tool}` (the held object's tool point), not the end-effector"
+            )?;
+        }
         let states: Vec<String> =
             self.states.iter().map(|(s, v)| format!("{s} ∈ {{{}}}", v.join(", "))).collect();
         writeln!(

@@ -244,10 +244,23 @@ fn learn_from_a_domain_folders_bindings_fills_the_executors_cache() {
         let learned = skills::Skill::load(&path).expect("a skill file in the cache");
         assert_eq!(learned.config().reference, "target");
     }
+    // set-on is bound with `tool: c`: learned from the carried container, which `skill show`
+    // says; the executor then reads the cache as it is (the hashes are the recorded files').
+    let set_on = cache.join("set-on.skill.json");
+    let learned = skills::Skill::load(&set_on).expect("set-on learned");
+    assert_eq!(learned.config().tool.as_deref(), Some(skills::TOOL_OBJECT));
+    planner()
+        .args(["skill", "show"])
+        .arg(&set_on)
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("relation measured from: `held`"));
+    let set_on_before = std::fs::read(&set_on).expect("read");
     // The executor takes them as they are: same demos, same configuration.
     let before = std::fs::read(cache.join("grasp.skill.json")).expect("read");
     executor::Executor::load(&kitchen.path().join("heat_croissant.pddl"), None).expect("loads");
     assert_eq!(std::fs::read(cache.join("grasp.skill.json")).expect("read"), before);
+    assert_eq!(std::fs::read(&set_on).expect("read"), set_on_before, "no relearning");
 
     // One action, into another folder.
     let out = kitchen.path().join("out");
