@@ -111,8 +111,10 @@ struct RawBinding {
     #[serde(default)]
     start: Option<RawStart>,
     /// Distance to the reference object, metres, within which the fine network answers (default
-    /// 0.10).
-    fine_within: Option<f64>,
+    /// 0.10), or `auto`: chosen when the skill is learned, by evaluating 0.05 to 0.20 m in
+    /// `skill eval`'s rollouts (100 starts, seed 0) and keeping the best (`planner skill show`
+    /// lists every candidate's result).
+    fine_within: Option<RawFineWithin>,
     /// The fine network's vicinity: `positions` relation positions per axis over a cube of
     /// `side` metres around the reference (default 7 over 0.20 m). A skill that ends farther
     /// than `side / 2` from its reference (a container taken by its handle) needs a larger one.
@@ -120,6 +122,16 @@ struct RawBinding {
     /// Waypoints per demonstration, shared among its phases (default 10, 2 to 100): long
     /// demonstrations (a container carried across the table) need more.
     waypoints: Option<usize>,
+}
+
+/// `fine_within: METRES | auto`.
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
+#[serde(untagged)]
+enum RawFineWithin {
+    /// Metres.
+    Metres(f64),
+    /// `auto`.
+    Name(String),
 }
 
 /// `fine: { positions: P, side: Q }`.
@@ -226,6 +238,9 @@ pub struct LearningSettings {
     /// object (0.10 m otherwise), for a skill whose demonstrations end farther from it than the
     /// fine network's usual reach.
     pub fine_within: Option<f64>,
+    /// `fine_within: auto`: the distance is chosen by evaluation when the skill is learned
+    /// (`skills::Skill::choose_fine_within`).
+    pub fine_within_auto: bool,
     /// `fine: { positions, side }`: the fine network's vicinity.
     pub fine: Option<(usize, f64)>,
     /// `waypoints: N`: waypoints per demonstration.
@@ -445,11 +460,17 @@ fn resolve(
 /// Every `{?x}` in a template must name a parameter.
 /// The learning settings `raw` gives, checked.
 fn learning_settings(raw: &RawBinding) -> std::result::Result<LearningSettings, String> {
-    if let Some(f) = raw.fine_within
-        && !(f.is_finite() && f > 0.0)
-    {
-        return Err(format!("`fine_within` must be a distance > 0, got {f}"));
-    }
+    let (fine_within, fine_within_auto) = match &raw.fine_within {
+        None => (None, false),
+        Some(RawFineWithin::Metres(f)) if f.is_finite() && *f > 0.0 => (Some(*f), false),
+        Some(RawFineWithin::Metres(f)) => {
+            return Err(format!("`fine_within` must be a distance > 0 or `auto`, got {f}"));
+        }
+        Some(RawFineWithin::Name(n)) if n == "auto" => (None, true),
+        Some(RawFineWithin::Name(n)) => {
+            return Err(format!("`fine_within` must be a distance > 0 or `auto`, got `{n}`"));
+        }
+    };
     if let Some(RawVicinity { positions, side }) = raw.fine
         && !((3..=15).contains(&positions) && side.is_finite() && side > 0.0)
     {
@@ -463,7 +484,8 @@ fn learning_settings(raw: &RawBinding) -> std::result::Result<LearningSettings, 
         return Err(format!("`waypoints` must be 2 to 100, got {n}"));
     }
     Ok(LearningSettings {
-        fine_within: raw.fine_within,
+        fine_within,
+        fine_within_auto,
         fine: raw.fine.map(|v| (v.positions, v.side)),
         waypoints: raw.waypoints,
     })

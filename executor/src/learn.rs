@@ -9,7 +9,9 @@ use skills::{Demonstration, Skill, SkillConfig};
 
 use crate::binding::{BindingKind, BindingSet};
 use crate::error::{Error, Result};
-use crate::skill_store::{learning_inputs, skill_cache_path, write_skill};
+use crate::skill_store::{
+    LearningInputs, learn_skill, learning_inputs, skill_cache_path, write_skill,
+};
 
 /// One skill of a domain folder to learn from its demonstrations.
 #[derive(Debug, Clone)]
@@ -24,6 +26,8 @@ pub struct SkillJob {
     pub demos_dir: PathBuf,
     /// The configuration the executor learns it with.
     pub config: SkillConfig,
+    /// `fine_within: auto` in the binding: the distance is chosen by evaluation after learning.
+    pub choose_fine_within: bool,
     /// The executor's cache file for it (`<folder>/.cache/<skill>.skill.json`).
     pub cache: PathBuf,
 }
@@ -31,8 +35,7 @@ pub struct SkillJob {
 impl SkillJob {
     /// Learns the skill; `progress(done, total)` is called as demonstrations are processed.
     pub fn learn(&self, progress: impl FnMut(usize, usize)) -> Result<Skill> {
-        Skill::learn_with_progress(&self.demos, &self.config, progress)
-            .map_err(|e| Error::skill(&self.skill, e))
+        learn_skill(&self.skill, &self.demos, &self.config, self.choose_fine_within, progress)
     }
 
     /// Writes a learned skill to `path` (atomically: concurrent runs never read half a file).
@@ -95,13 +98,15 @@ pub fn domain_skill_jobs(folder: &Path, action: Option<&str>) -> Result<Vec<Skil
             job.actions.push(binding.action.clone());
             continue;
         }
-        let (demo_list, config) = learning_inputs(folder, &bindings, binding)?;
+        let LearningInputs { demos: demo_list, config, choose_fine_within } =
+            learning_inputs(folder, &bindings, binding)?;
         jobs.push(SkillJob {
             skill: skill.clone(),
             actions: vec![binding.action.clone()],
             demos: demo_list,
             demos_dir: folder.join(demos),
             config,
+            choose_fine_within,
             cache: skill_cache_path(folder, skill),
         });
     }

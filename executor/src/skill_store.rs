@@ -54,8 +54,8 @@ pub(crate) fn load_skills(
             out.insert(skill.clone(), loaded);
         }
         if !out.contains_key(skill) {
-            let (demos, config) = learning_inputs(folder, bindings, binding)?;
-            let learned = cached_or_learned(folder, skill, &demos, &config)?;
+            let inputs = learning_inputs(folder, bindings, binding)?;
+            let learned = cached_or_learned(folder, skill, &inputs)?;
             out.insert(skill.clone(), learned);
         }
         let Some(learned) = out.get(skill) else { continue };
@@ -91,6 +91,58 @@ pub(crate) fn load_skills(
     Ok(out)
 }
 
+/// What a skill binding learns from and how.
+#[derive(Debug, Clone)]
+pub(crate) struct LearningInputs {
+    /// Its demonstrations, read and sorted by file name.
+    pub demos: Vec<Demonstration>,
+    /// The configuration (with `fine_within: auto`, the default distance until it is chosen).
+    pub config: SkillConfig,
+    /// `fine_within: auto`: choose the distance by evaluation after learning.
+    pub choose_fine_within: bool,
+}
+
+impl LearningInputs {
+    /// Learns the skill (`progress(done, total)` per demonstration), then chooses its
+    /// `fine_within` when the binding says `auto`.
+    pub fn learn(&self, skill: &str, progress: impl FnMut(usize, usize)) -> Result<Skill> {
+        learn_skill(skill, &self.demos, &self.config, self.choose_fine_within, progress)
+    }
+
+    /// Whether `cached` was learned from these inputs: the same demonstrations (by SHA-256) and
+    /// configuration, its `fine_within` chosen by evaluation when the binding says `auto`.
+    pub fn made(&self, cached: &Skill) -> bool {
+        let config = if self.choose_fine_within {
+            if cached.fine_switch().is_none() {
+                return false;
+            }
+            SkillConfig { fine_within: self.config.fine_within, ..cached.config().clone() }
+        } else {
+            cached.config().clone()
+        };
+        config == self.config && cached.check_demos(&self.demos).is_ok()
+    }
+}
+
+/// Learns skill `skill` from `demos` with `config`, then chooses its `fine_within` by evaluation
+/// when `choose_fine_within` (a binding's `fine_within: auto`).
+pub(crate) fn learn_skill(
+    skill: &str,
+    demos: &[Demonstration],
+    config: &SkillConfig,
+    choose_fine_within: bool,
+    progress: impl FnMut(usize, usize),
+) -> Result<Skill> {
+    let mut learned =
+        Skill::learn_with_progress(demos, config, progress).map_err(|e| Error::skill(skill, e))?;
+    if choose_fine_within {
+        learned
+            .choose_fine_within(&skills::EvalConfig::default())
+            .map_err(|e| Error::skill(skill, e))?;
+    }
+    Ok(learned)
+}
+
 /// The demonstrations of a skill binding and the configuration `planner run` learns it with: the
 /// reference object named by `demo_reference`, else the one the demonstrations imply
 /// ([`skills::reference_object`]), the binding's states and fine radius.
@@ -98,7 +150,7 @@ pub(crate) fn learning_inputs(
     folder: &Path,
     bindings: &BindingSet,
     binding: &crate::binding::Binding,
-) -> Result<(Vec<Demonstration>, SkillConfig)> {
+) -> Result<LearningInputs> {
     let BindingKind::Skill { skill, demos, demo_reference, tool, states, learning, .. } =
         &binding.kind
     else {
@@ -157,7 +209,7 @@ pub(crate) fn learning_inputs(
         builder = builder.waypoints(count);
     }
     let config = builder.build().map_err(|e| Error::skill(skill, e))?;
-    Ok((demos, config))
+    Ok(LearningInputs { demos, config, choose_fine_within: learning.fine_within_auto })
 }
 
 /// Where the executor caches the skill `skill` learned in `folder`.
@@ -181,15 +233,10 @@ pub(crate) fn write_skill(name: &str, skill: &Skill, path: &Path) -> Result<()> 
 /// when that file was learned from exactly these demonstrations (by SHA-256) with this
 /// configuration, else learned and written there (best effort: a read-only folder only costs
 /// the learning time of the next run).
-fn cached_or_learned(
-    folder: &Path,
-    skill: &str,
-    demos: &[Demonstration],
-    config: &SkillConfig,
-) -> Result<Skill> {
+fn cached_or_learned(folder: &Path, skill: &str, inputs: &LearningInputs) -> Result<Skill> {
     let cache = skill_cache_path(folder, skill);
     match Skill::load(&cache) {
-        Ok(cached) if cached.config() == config && cached.check_demos(demos).is_ok() => {
+        Ok(cached) if inputs.made(&cached) => {
             return Ok(cached);
         }
         // Said without -v: a relearn costs time and means the skill's inputs changed.
@@ -206,7 +253,7 @@ fn cached_or_learned(
             "the cached skill cannot be used ({e}): relearning"
         ),
     }
-    let learned = Skill::learn(demos, config).map_err(|e| Error::skill(skill, e))?;
+    let learned = inputs.learn(skill, |_, _| {})?;
     // Best effort: a read-only folder only costs the learning time of the next run.
     if let Err(e) = write_skill(skill, &learned, &cache) {
         let cause = std::error::Error::source(&e).map(ToString::to_string).unwrap_or_default();

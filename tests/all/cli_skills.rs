@@ -423,3 +423,23 @@ fn fine_within_auto_is_chosen_by_evaluation_and_shown() {
         .code(2)
         .stderr(predicate::str::contains("neither a distance in metres nor `auto`"));
 }
+
+/// `fine_within: auto` in skills.yaml (the kitchen's bindings all say it): the distance is
+/// chosen by evaluation when the skill is learned (`planner learn --domain` or the first run),
+/// kept with its trials in the cached skill, and the executor reuses that cache instead of
+/// relearning.
+#[test]
+fn fine_within_auto_in_a_binding_is_chosen_once_and_cached() {
+    let kitchen = kitchen_folder();
+    let bindings = std::fs::read_to_string(kitchen.path().join("skills.yaml")).expect("read");
+    assert!(bindings.contains("  release:\n    skill: release\n    fine_within: auto\n"));
+    planner().arg("learn").arg("--domain").arg(kitchen.path()).arg("release").assert().success();
+    let cache = kitchen.path().join(".cache/release.skill.json");
+    let learned = skills::Skill::load(&cache).expect("the cached release skill");
+    let choice = learned.fine_switch().expect("chosen by evaluation");
+    assert_eq!(choice.trials.len(), skills::FINE_WITHIN_CANDIDATES.len());
+    assert_eq!(learned.config().fine_within, choice.chosen);
+    let before = std::fs::read(&cache).expect("read");
+    executor::Executor::load(&kitchen.path().join("heat_croissant.pddl"), None).expect("loads");
+    assert_eq!(std::fs::read(&cache).expect("read"), before, "the cache is reused");
+}

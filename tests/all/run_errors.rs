@@ -169,13 +169,16 @@ fn an_expression_rule_perceives_a_predicate_and_its_typos_are_located() {
 fn impossible_learning_settings_in_a_binding_are_refused() {
     for (setting, expected) in [
         ("fine_within: -1", "`fine_within` must be a distance > 0"),
+        ("fine_within: far", "`fine_within` must be a distance > 0 or `auto`, got `far`"),
         ("fine: { positions: 40, side: 0.3 }", "`fine` needs 3 to 15 positions"),
         ("fine: { positions: 9, side: 0 }", "`fine` needs 3 to 15 positions over a side > 0 m"),
         ("waypoints: 1", "`waypoints` must be 2 to 100"),
     ] {
         let (dir, problem) = kitchen_copy();
         let bindings = dir.path().join("skills.yaml");
-        let text = std::fs::read_to_string(&bindings).unwrap();
+        // The shipped bindings choose fine_within themselves (`auto`); each setting replaces it.
+        let text =
+            std::fs::read_to_string(&bindings).unwrap().replace("    fine_within: auto\n", "");
         let text = text.replace(
             "    start: { lift: 0.10 }\n",
             &format!("    start: {{ lift: 0.10 }}\n    {setting}\n"),
