@@ -64,7 +64,6 @@ pub(crate) fn run_weighted(
     lm.push_root(init);
     let mut lists: Lists = Default::default();
     let mut priority = [0i64; 4];
-    let mut seq = 0u64;
     let mut best = [u64::MAX; 2];
     let mut pref_ff: Vec<OpId> = Vec::new();
     let mut pref_lm: Vec<OpId> = Vec::new();
@@ -113,7 +112,6 @@ pub(crate) fn run_weighted(
             if !space.admit_lazy(task, op, g, config.bound) {
                 continue;
             }
-            seq += 1;
             // Each preferred list takes its own heuristic's preferred operators; the landmark
             // one falls back to h_FF's when no operator achieves a next landmark.
             let lm_preferred = if pref_lm.is_empty() { &pref_ff } else { &pref_lm };
@@ -125,9 +123,9 @@ pub(crate) fn run_weighted(
                     Some((w, _)) => g_child.saturating_add(w.saturating_mul(hv)),
                     None => hv,
                 };
-                lists[2 * k].push(Reverse((key, seq, current, op.0)));
+                lists[2 * k].push(Reverse((key, current, op.0)));
                 if preferred[k] {
-                    lists[2 * k + 1].push(Reverse((key, seq, current, op.0)));
+                    lists[2 * k + 1].push(Reverse((key, current, op.0)));
                 }
             }
         }
@@ -146,7 +144,7 @@ pub(crate) fn run_weighted(
                 return space.finish(outcome, b);
             };
             priority[pick] += 1;
-            let Some(Reverse((_, _, parent, op))) = lists[pick].pop() else {
+            let Some(Reverse((_, parent, op))) = lists[pick].pop() else {
                 continue; // cannot happen: the list was not empty
             };
             let Some(id) = space.open_lazy(task, parent, op) else {

@@ -22,9 +22,13 @@ use crate::task::{OpId, Task};
 /// value); also [`super::lama`]'s.
 pub(super) const BOOST: i64 = 1000;
 
-/// A lazy open-list entry: (h of the parent, insertion order, parent id, operator); also
-/// [`super::lama`]'s.
-pub(super) type Entry = Reverse<(u64, u64, u32, u32)>;
+/// A lazy open-list entry: (h of the parent, parent id, operator); also [`super::lama`]'s.
+///
+/// (parent, operator) is the insertion order, so ties stay first in, first out without a
+/// sequence number (a third less memory per entry, which is most of a lazy search's memory):
+/// states are expanded in increasing id order (a new state is registered, then expanded before
+/// the next one is), and one state's successors are queued in increasing operator order.
+pub(super) type Entry = Reverse<(u64, u32, u32)>;
 
 pub(crate) fn run(
     task: &Task,
@@ -42,7 +46,6 @@ pub(crate) fn run(
     let mut regular: BinaryHeap<Entry> = BinaryHeap::new();
     let mut preferred_list: BinaryHeap<Entry> = BinaryHeap::new();
     let mut priority = [0i64; 2];
-    let mut seq = 0u64;
     let mut best_h = u64::MAX;
     let mut pref: Vec<OpId> = Vec::new();
 
@@ -79,10 +82,9 @@ pub(crate) fn run(
             if !space.admit_lazy(task, op, g, config.bound) {
                 continue;
             }
-            seq += 1;
-            regular.push(Reverse((current_h, seq, current, op.0)));
+            regular.push(Reverse((current_h, current, op.0)));
             if use_pref && pref.binary_search(&op).is_ok() {
-                preferred_list.push(Reverse((current_h, seq, current, op.0)));
+                preferred_list.push(Reverse((current_h, current, op.0)));
             }
         }
 
@@ -100,7 +102,7 @@ pub(crate) fn run(
                 0
             };
             let entry = if pick == 1 { preferred_list.pop() } else { regular.pop() };
-            let Some(Reverse((_, _, parent, op))) = entry else {
+            let Some(Reverse((_, parent, op))) = entry else {
                 let b = used(&regular, &preferred_list);
                 let outcome = space.exhausted();
                 return space.finish(outcome, b);
