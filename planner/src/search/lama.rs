@@ -10,11 +10,10 @@
 //! when the entry is taken out. Under action costs the heuristics count what
 //! [`super::SearchConfig::cost_type`] says: one per action by default, as lama-first does.
 
-use std::cmp::Reverse;
-use std::collections::BinaryHeap;
 use std::time::Instant;
 
-use super::lazy::{BOOST, Entry};
+use super::batched::{BatchedList, Successors};
+use super::lazy::BOOST;
 use super::space::Space;
 use super::{SearchConfig, limit_outcome};
 use crate::heuristic::landmark_count::LandmarkCount;
@@ -24,7 +23,16 @@ use crate::plan::{Outcome, SearchResult};
 use crate::task::{OpId, Task};
 
 /// The open lists: h_FF all, h_FF preferred, h_LM all, h_LM preferred.
-type Lists = [BinaryHeap<Entry>; 4];
+type Lists = [BatchedList; 4];
+
+/// The arena's operator sets of an expansion: all queued successors (both regular lists), those
+/// h_FF prefers, those h_LM prefers.
+const ALL: usize = 0;
+const PREF_FF: usize = 1;
+const PREF_LM: usize = 2;
+
+/// The arena set each list takes its successors from.
+const SET_OF: [usize; 4] = [ALL, PREF_FF, ALL, PREF_LM];
 
 /// The preferred lists, which a boost favours.
 const PREFERRED: [usize; 2] = [1, 3];
@@ -62,14 +70,20 @@ pub(crate) fn run_weighted(
         return space.finish(Outcome::OutOfTime, 0);
     }
     lm.push_root(init);
-    let mut lists: Lists = Default::default();
+    let mut lists: Lists = SET_OF.map(BatchedList::new);
+    let mut arena = Successors::default();
+    // Per operator: the last expansion that queued it (the bound may leave some out).
+    let mut admitted = vec![0u64; task.operators().len()];
+    let mut expansion = 0u64;
+    // Neighbouring successors share a key unless a weighted search's costs tell them apart.
+    let same_run =
+        |a: OpId, b: OpId| weighted.is_none() || task.operator(a).cost == task.operator(b).cost;
     let mut priority = [0i64; 4];
     let mut best = [u64::MAX; 2];
     let mut pref_ff: Vec<OpId> = Vec::new();
     let mut pref_lm: Vec<OpId> = Vec::new();
-    let used = |lists: &Lists, lm: &LandmarkCount| {
-        let entries: usize = lists.iter().map(BinaryHeap::capacity).sum();
-        (entries * std::mem::size_of::<Entry>()) as u64 + lm.bytes()
+    let used = |lists: &Lists, arena: &Successors, lm: &LandmarkCount| {
+        lists.iter().map(BatchedList::bytes).sum::<u64>() + arena.bytes() + lm.bytes()
     };
 
     // `current` is the state to expand next: its h values, preferred operators, and (in
@@ -85,12 +99,12 @@ pub(crate) fn run_weighted(
     let mut h = [h_ff, h_lm];
     space.stats.initial_h = Some(h_ff);
     if space.out_of_time() {
-        return space.finish(Outcome::OutOfTime, used(&lists, &lm));
+        return space.finish(Outcome::OutOfTime, used(&lists, &arena, &lm));
     }
 
     loop {
         if weighted.is_some_and(|(_, cap)| space.stats.evaluated >= cap) {
-            let b = used(&lists, &lm);
+            let b = used(&lists, &arena, &lm);
             return space.finish(Outcome::OutOfTime, b);
         }
         space.stats.expanded += 1;
@@ -107,44 +121,53 @@ pub(crate) fn run_weighted(
             }
         }
         let g = space.nodes.g[current as usize];
+        expansion += 1;
         for i in 0..space.applicable.len() {
             let op = space.applicable[i];
-            if !space.admit_lazy(task, op, g, config.bound) {
-                continue;
+            if space.admit_lazy(task, op, g, config.bound) {
+                admitted[op.index()] = expansion;
             }
-            // Each preferred list takes its own heuristic's preferred operators; the landmark
-            // one falls back to h_FF's when no operator achieves a next landmark.
-            let lm_preferred = if pref_lm.is_empty() { &pref_ff } else { &pref_lm };
-            let preferred =
-                [pref_ff.binary_search(&op).is_ok(), lm_preferred.binary_search(&op).is_ok()];
-            let g_child = g.saturating_add(task.operator(op).cost);
-            for (k, &hv) in h.iter().enumerate() {
-                let key = match weighted {
-                    Some((w, _)) => g_child.saturating_add(w.saturating_mul(hv)),
-                    None => hv,
-                };
-                lists[2 * k].push(Reverse((key, current, op.0)));
-                if preferred[k] {
-                    lists[2 * k + 1].push(Reverse((key, current, op.0)));
+        }
+        // Each preferred list takes its own heuristic's preferred operators; the landmark one
+        // falls back to h_FF's when no operator achieves a next landmark.
+        let lm_preferred = if pref_lm.is_empty() { &pref_ff } else { &pref_lm };
+        let sets = [None, Some(&pref_ff), Some(lm_preferred)];
+        arena.begin(current);
+        for (set, preferred) in sets.into_iter().enumerate() {
+            for &op in &space.applicable {
+                if admitted[op.index()] == expansion
+                    && preferred.is_none_or(|p| p.binary_search(&op).is_ok())
+                {
+                    arena.push(current, set, op);
                 }
             }
+        }
+        for (l, list) in lists.iter_mut().enumerate() {
+            let hv = h[l / 2];
+            let key = |op: OpId| match weighted {
+                Some((w, _)) => {
+                    g.saturating_add(task.operator(op).cost).saturating_add(w.saturating_mul(hv))
+                }
+                None => hv,
+            };
+            list.push_all(&arena, current, same_run, key);
         }
 
         // Fetch the next new state that is not a dead end.
         loop {
-            if let Some(hit) = space.check(|| used(&lists, &lm)) {
-                let b = used(&lists, &lm);
+            if let Some(hit) = space.check(|| used(&lists, &arena, &lm)) {
+                let b = used(&lists, &arena, &lm);
                 return space.finish(limit_outcome(hit), b);
             }
             // The non-empty list with the lowest priority; ties go to the lower index.
             let pick = (0..4).filter(|&l| !lists[l].is_empty()).min_by_key(|&l| (priority[l], l));
             let Some(pick) = pick else {
-                let b = used(&lists, &lm);
+                let b = used(&lists, &arena, &lm);
                 let outcome = space.exhausted();
                 return space.finish(outcome, b);
             };
             priority[pick] += 1;
-            let Some(Reverse((_, parent, op))) = lists[pick].pop() else {
+            let Some((parent, op)) = lists[pick].pop(&arena, same_run) else {
                 continue; // cannot happen: the list was not empty
             };
             let Some(id) = space.open_lazy(task, parent, op) else {
@@ -152,14 +175,14 @@ pub(crate) fn run_weighted(
             };
             lm.push_child(parent, &space.buf);
             if task.goal.holds_in(&space.buf) {
-                let b = used(&lists, &lm);
+                let b = used(&lists, &arena, &lm);
                 let outcome = space.solved(task, id);
                 return space.finish(outcome, b);
             }
             space.stats.evaluated += 1;
             let evaluated = ff.evaluate(&space.buf, Some(&mut pref_ff));
             if space.out_of_time() {
-                let b = used(&lists, &lm);
+                let b = used(&lists, &arena, &lm);
                 return space.finish(Outcome::OutOfTime, b);
             }
             let Some(h_ff) = evaluated else {

@@ -9,6 +9,7 @@
 //! hundred steps, and ends with an [`Outcome`].
 
 mod anytime;
+mod batched;
 mod bfs;
 mod eager;
 mod improve;
