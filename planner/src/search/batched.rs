@@ -1,8 +1,10 @@
 //! Lazy open lists that hold one entry per *run* of successors instead of one per successor.
 //!
 //! A lazy search queues every successor of an expanded state under a key computed from that
-//! state (its h, plus the successor's g in weighted searches), and takes ties first in, first out,
-//! which is (key, parent, operator) order (see [`super::lazy::Entry`]). So the successors of one
+//! state (its h, plus the successor's g in weighted searches), and takes ties first in, first out.
+//! That is (key, parent, operator) order: states are expanded in increasing id order (a new state
+//! is registered, then expanded before the next one is), and one state's successors are queued
+//! in increasing operator order. So the successors of one
 //! parent with one key come out one after the other: they can be stored once, as the parent's
 //! operators in an arena, and the list holds (key, parent, offset) for the next one of the run.
 //! Taking an entry out advances the offset in place. The order is the per-successor lists'

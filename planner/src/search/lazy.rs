@@ -5,12 +5,12 @@
 //! generated and evaluated only when its entry is taken out. Two open lists alternate: all
 //! successors, and those reached by preferred operators; whenever the search finds a state with a
 //! better h than any before, the preferred list is boosted for the next 1000 picks. Ties are first
-//! in, first out. States already seen are not reopened.
+//! in, first out (each expansion's successors are stored once, as runs: [`super::batched`]).
+//! States already seen are not reopened.
 
-use std::cmp::Reverse;
-use std::collections::BinaryHeap;
 use std::time::Instant;
 
+use super::batched::{BatchedList, Successors};
 use super::space::Space;
 use super::{SearchConfig, limit_outcome};
 use crate::heuristic::{CostAdjust, Evaluator, HeuristicKind};
@@ -21,14 +21,6 @@ use crate::task::{OpId, Task};
 /// How many picks a new best h gives the preferred open lists (Fast Downward's and LAMA's
 /// value); also [`super::lama`]'s.
 pub(super) const BOOST: i64 = 1000;
-
-/// A lazy open-list entry: (h of the parent, parent id, operator); also [`super::lama`]'s.
-///
-/// (parent, operator) is the insertion order, so ties stay first in, first out without a
-/// sequence number (a third less memory per entry, which is most of a lazy search's memory):
-/// states are expanded in increasing id order (a new state is registered, then expanded before
-/// the next one is), and one state's successors are queued in increasing operator order.
-pub(super) type Entry = Reverse<(u64, u32, u32)>;
 
 pub(crate) fn run(
     task: &Task,
@@ -43,11 +35,15 @@ pub(crate) fn run(
     // A blind evaluation costs less than the clock read of a deadline check.
     let timed_evaluations = config.heuristic != HeuristicKind::Blind;
 
-    let mut regular: BinaryHeap<Entry> = BinaryHeap::new();
-    let mut preferred_list: BinaryHeap<Entry> = BinaryHeap::new();
+    // One run per expansion and list: every key is the parent's h.
+    let same_run = |_: OpId, _: OpId| true;
+    let mut arena = Successors::default();
+    let mut regular = BatchedList::new(0);
+    let mut preferred_list = BatchedList::new(1);
     let mut priority = [0i64; 2];
     let mut best_h = u64::MAX;
     let mut pref: Vec<OpId> = Vec::new();
+    let mut queued: Vec<OpId> = Vec::new();
 
     // `current` is the state to expand next, with its h and preferred operators in `pref`.
     let mut current = Space::ROOT;
@@ -77,21 +73,30 @@ pub(crate) fn run(
         }
         let g = space.nodes.g[current as usize];
         space.expand(task, current);
+        queued.clear();
         for i in 0..space.applicable.len() {
             let op = space.applicable[i];
             if !space.admit_lazy(task, op, g, config.bound) {
                 continue;
             }
-            regular.push(Reverse((current_h, current, op.0)));
-            if use_pref && pref.binary_search(&op).is_ok() {
-                preferred_list.push(Reverse((current_h, current, op.0)));
+            queued.push(op);
+        }
+        arena.begin(current);
+        for &op in &queued {
+            arena.push(current, 0, op);
+        }
+        if use_pref {
+            for &op in queued.iter().filter(|op| pref.binary_search(op).is_ok()) {
+                arena.push(current, 1, op);
             }
         }
+        regular.push_all(&arena, current, same_run, |_| current_h);
+        preferred_list.push_all(&arena, current, same_run, |_| current_h);
 
         // Fetch the next new state.
         loop {
-            if let Some(hit) = space.check(|| used(&regular, &preferred_list)) {
-                let b = used(&regular, &preferred_list);
+            if let Some(hit) = space.check(|| used(&regular, &preferred_list, &arena)) {
+                let b = used(&regular, &preferred_list, &arena);
                 return space.finish(limit_outcome(hit), b);
             }
             let pick = if preferred_list.is_empty() {
@@ -101,9 +106,9 @@ pub(crate) fn run(
             } else {
                 0
             };
-            let entry = if pick == 1 { preferred_list.pop() } else { regular.pop() };
-            let Some(Reverse((_, parent, op))) = entry else {
-                let b = used(&regular, &preferred_list);
+            let list = if pick == 1 { &mut preferred_list } else { &mut regular };
+            let Some((parent, op)) = list.pop(&arena, same_run) else {
+                let b = used(&regular, &preferred_list, &arena);
                 let outcome = space.exhausted();
                 return space.finish(outcome, b);
             };
@@ -112,14 +117,14 @@ pub(crate) fn run(
                 continue;
             };
             if task.goal.holds_in(&space.buf) {
-                let b = used(&regular, &preferred_list);
+                let b = used(&regular, &preferred_list, &arena);
                 let outcome = space.solved(task, id);
                 return space.finish(outcome, b);
             }
             space.stats.evaluated += 1;
             let evaluated = eval.evaluate(&space.buf, use_pref.then_some(&mut pref));
             if timed_evaluations && space.out_of_time() {
-                let b = used(&regular, &preferred_list);
+                let b = used(&regular, &preferred_list, &arena);
                 return space.finish(Outcome::OutOfTime, b);
             }
             match evaluated {
@@ -135,6 +140,6 @@ pub(crate) fn run(
 }
 
 /// The open lists' estimated memory use in bytes.
-fn used(a: &BinaryHeap<Entry>, b: &BinaryHeap<Entry>) -> u64 {
-    ((a.capacity() + b.capacity()) * std::mem::size_of::<Entry>()) as u64
+fn used(a: &BatchedList, b: &BatchedList, arena: &Successors) -> u64 {
+    a.bytes() + b.bytes() + arena.bytes()
 }
