@@ -79,8 +79,9 @@ fn reversed_tower(n: usize) -> planner::Task {
 #[test]
 fn astar_with_lmcut_stops_at_the_timeout_between_evaluations() {
     // Checked only every 256 expansions, a timeout of 50 ms was overrun by hundreds of LM-cut
-    // evaluations; the deadline is now read after each evaluation.
-    let t = reversed_tower(60);
+    // evaluations; the deadline is now read after each evaluation. 100 blocks, as A* solved the
+    // 60-block tower within the 50 ms on a quiet machine.
+    let t = reversed_tower(100);
     let limits = Limits::new().with_timeout(Duration::from_millis(50));
     let r = search(&t, &SearchConfig::optimal(), &limits);
     assert_eq!(r.outcome, Outcome::OutOfTime);
