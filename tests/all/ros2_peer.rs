@@ -136,7 +136,13 @@ fn the_kitchen_reaches_its_goal_against_a_cyclonedds_fake_robot() {
     let _ = peer.wait();
     let out = run.wait_with_output().unwrap();
     let peer_err = std::fs::read_to_string(&peer_err).unwrap();
-    assert!(finished, "the run did not finish; the peer says: {peer_err}");
+    // Everything either side said, so that a run that does not finish can be told apart.
+    assert!(
+        finished,
+        "the run did not finish; the peer says: {peer_err}; the run's stderr: {}; its stdout: {}",
+        String::from_utf8_lossy(&out.stderr),
+        String::from_utf8_lossy(&out.stdout)
+    );
     let stderr = String::from_utf8_lossy(&out.stderr);
     let report: serde_json::Value = serde_json::from_slice(&out.stdout)
         .unwrap_or_else(|e| panic!("no JSON report ({e}): {stderr}\npeer: {peer_err}"));
