@@ -102,6 +102,14 @@ fn the_kitchen_reaches_its_goal_against_a_cyclonedds_fake_robot() {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
+    // The skills are learned first, in the test's own copy of the kitchen, so that the
+    // real-time part measures the run and nothing else (two fresh-clone CI runs timed out at
+    // 180 s with the run silent, none of five other runs did; learning on first use then
+    // happened inside the timed part, beside other tests learning into the same cache).
+    let (kitchen, problem) = super::run_errors::kitchen_copy();
+    let learned =
+        Command::new(PLANNER).args(["learn", "--domain"]).arg(kitchen.path()).output().unwrap();
+    assert!(learned.status.success(), "{}", String::from_utf8_lossy(&learned.stderr));
     let scene = dir.path().join("scene.json");
     std::fs::write(&scene, scene_json().to_string()).unwrap();
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("ros2/tests/fake_robot.py");
@@ -114,7 +122,9 @@ fn the_kitchen_reaches_its_goal_against_a_cyclonedds_fake_robot() {
         .spawn()
         .unwrap();
     let mut run = Command::new(PLANNER)
-        .args(["run", "domains/kitchen/heat_croissant.pddl", "--robot", "ros2", "--json"])
+        .arg("run")
+        .arg(&problem)
+        .args(["--robot", "ros2", "--json"])
         .arg("--robot-config")
         .arg(super::ros2_robot::patient_robot_yaml(dir.path()))
         .stdout(Stdio::piped())
