@@ -14,7 +14,9 @@
 //!   was moved *along with the end-effector* when the relation
 //!   Δ = end-effector − reference stayed within [`ALONG`] of its value at the carry's start
 //!   meanwhile. It was *pushed* when it lay ahead of the end-effector along its displacement
-//!   (−Δ · displacement > 0), else *carried* (attached). An object that moved otherwise (not with the end-effector) gives no events: the
+//!   by more than [`MOVED`] (−Δ · â > 5 mm: a pusher touches the object's surface, not its
+//!   reference point), else *carried* (attached; a hand closed on the reference point, as a
+//!   fetch on a handle, has Δ within noise of zero, and the sign of −Δ · â is noise there). An object that moved otherwise (not with the end-effector) gives no events: the
 //!   point model cannot reproduce it.
 
 use std::collections::BTreeMap;
@@ -96,7 +98,8 @@ pub(crate) fn demo_events(
             let displacement = object(samples.len() - 1) - object(0);
             // Δ = end-effector − object: the object lies ahead along the displacement when
             // −Δ points the same way.
-            let pushed = displacement.dot(&-relation(start)) > 0.0;
+            let ahead = displacement.try_normalize(0.0).map_or(0.0, |a| a.dot(&-relation(start)));
+            let pushed = ahead > MOVED;
             events.push((start, 1, DemoEvent::CarryStart { relation: relation(start), pushed }));
             events.push((end, 2, DemoEvent::CarryEnd { displacement }));
         }

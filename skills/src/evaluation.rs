@@ -118,6 +118,9 @@ pub struct EvalReport {
     pub stalls: BTreeMap<String, usize>,
     /// Rollouts that hit the move limit.
     pub move_limit: usize,
+    /// Rollouts that made no progress for the patience of a per-cycle execution
+    /// ([`crate::RolloutExecution::PerCycle`]).
+    pub no_progress: usize,
     /// Moves answered by the neighbour fallback or the other network, over all rollouts.
     pub fallback_moves: usize,
 }
@@ -162,7 +165,7 @@ pub fn evaluate(skill: &Skill, config: &EvalConfig) -> Result<Vec<EvalReport>, E
         let (mut errors, mut ratios, mut rmses, mut moves) = (vec![], vec![], vec![], vec![]);
         let (mut object_errors, mut events_missed) = (vec![], 0);
         let mut stalls = BTreeMap::new();
-        let (mut successes, mut move_limit, mut fallback_moves) = (0, 0, 0);
+        let (mut successes, mut move_limit, mut no_progress, mut fallback_moves) = (0, 0, 0, 0);
         for k in 0..config.starts {
             let demo = demos[k % demos.len()];
             let s = config.spread;
@@ -199,6 +202,7 @@ pub fn evaluate(skill: &Skill, config: &EvalConfig) -> Result<Vec<EvalReport>, E
                     rmses.push(rmse_to_polyline(&report.relation_path(), &demo.relation_path));
                 }
                 RolloutEnd::MoveLimit => move_limit += 1,
+                RolloutEnd::NoProgress => no_progress += 1,
                 RolloutEnd::Stalled(stall) => *stalls.entry(stall.to_string()).or_insert(0) += 1,
             }
         }
@@ -219,6 +223,7 @@ pub fn evaluate(skill: &Skill, config: &EvalConfig) -> Result<Vec<EvalReport>, E
             moves: Summary::of(&moves),
             stalls,
             move_limit,
+            no_progress,
             fallback_moves,
         });
     }

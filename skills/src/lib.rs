@@ -77,7 +77,8 @@ pub use fine_switch::{FINE_WITHIN_CANDIDATES, FineSwitchChoice, FineSwitchTrial}
 pub use mcap_bounds::bounded_records;
 pub use network::{CHILD_NAMES, Network, NetworkKind, Variable};
 pub use rollout::{
-    MAX_ROLLOUT_MOVES, MAX_TOLERANCE, Perturbation, RolloutConfig, RolloutEnd, RolloutReport,
+    MAX_ROLLOUT_MOVES, MAX_TOLERANCE, PROGRESS, Perturbation, RUN_GRASP_TOLERANCE, RUN_MAX_CYCLES,
+    RUN_MAX_STEP, RUN_PATIENCE_CYCLES, RolloutConfig, RolloutEnd, RolloutExecution, RolloutReport,
     rollout,
 };
 pub use skill::{DemoSummary, Movement, Observation, Skill, Stall};

@@ -1,15 +1,20 @@
 //! A closed-loop rollout of a skill over a free-space point model (no simulator): the end-effector
-//! moves by exactly the inferred displacement; the reference object stays where it is unless a
+//! moves by the inferred displacement; the reference object stays where it is unless a
 //! perturbation moves it or a replayed [`DemoEvent`] has it carried. For tests and
 //! `planner skill eval`.
+//!
+//! The rollout executes movements as the executor's run loop does ([`RolloutExecution`]): by
+//! default one control cycle at a time, the movement clipped to one cycle's reach and inferred
+//! again next cycle, and given up when the relation has not come 3 mm closer to its end for the
+//! run's patience; or, as in the paper, each inferred movement in full. So `skill eval` and
+//! `planner run` measure the same loop.
 //!
 //! Replaying a demonstration's events drives the world through the skill's phases the way the
 //! demonstration did: each event fires, in order, once the rollout reaches it (a state event or a
 //! push's start when the relation Δ comes within [`RolloutConfig::switch_tolerance`] of the
 //! relation where the demonstration had it; an attachment, and a state switch right before it
-//! such as a grasp's `grasped`, only within [`RolloutConfig::tolerance`] of the attachment's
-//! relation, since the attached relation is frozen and could never reach the demonstrated end
-//! from further off; a carry's end once the object has been carried as far as demonstrated,
+//! such as a grasp's `grasped`, only within [`RolloutConfig::attach_tolerance`] of the
+//! attachment's relation, as a gripper closes on what lies within its grasp tolerance; a carry's end once the object has been carried as far as demonstrated,
 //! less [`RolloutConfig::object_tolerance`]). A carried (attached) object
 //! moves with the end-effector, move for move; a pushed one through a one-sided contact (see
 //! [`DemoEvent::CarryStart`]). The rollout succeeds once every event has fired and the effect is
@@ -52,13 +57,66 @@ pub enum Perturbation {
     },
 }
 
+/// How a rollout executes the inferred movements.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum RolloutExecution {
+    /// As `planner run` does by default: infer every control cycle and move at most `max_step`
+    /// (the arm's speed limit times the control period); a rollout whose distance to the
+    /// demonstrated end (or, for a push, the object's to its demonstrated displacement) has not
+    /// shrunk by [`PROGRESS`] for `patience` cycles ends ([`RolloutEnd::NoProgress`]), as the run
+    /// stalls an action after its binding's patience.
+    PerCycle {
+        /// The longest move of one cycle, metres.
+        max_step: f64,
+        /// Cycles without progress before the rollout ends (0: never).
+        patience: usize,
+    },
+    /// As the paper executes (and `planner run --execution paper` without the robot's cycle):
+    /// each inferred movement in full before the next inference.
+    WholeMoves,
+}
+
+/// The improvement that counts as progress for [`RolloutExecution::PerCycle`]'s patience (the
+/// run's), metres.
+pub const PROGRESS: f64 = 0.003;
+
+/// The shipped robots' speed limit times their control period (0.5 m/s × 20 ms), metres: what
+/// `planner run` moves per cycle at most.
+pub const RUN_MAX_STEP: f64 = 0.01;
+
+/// The shipped robots' `grasp_tolerance` (robot.yaml / scene.yaml), metres: a gripper closing
+/// takes an object whose grasp point lies that close.
+pub const RUN_GRASP_TOLERANCE: f64 = 0.025;
+
+/// The run's default patience (4 s) in 20 ms control cycles.
+pub const RUN_PATIENCE_CYCLES: usize = 200;
+
+/// The run's default action time-out (30 s) in 20 ms control cycles: the per-cycle move limit.
+pub const RUN_MAX_CYCLES: usize = 1500;
+
+impl RolloutExecution {
+    /// The run's default loop: [`RUN_MAX_STEP`] per cycle, [`RUN_PATIENCE_CYCLES`].
+    pub const RUN: Self = Self::PerCycle { max_step: RUN_MAX_STEP, patience: RUN_PATIENCE_CYCLES };
+
+    /// The default move limit of this execution: [`RUN_MAX_CYCLES`] cycles, or 60 whole moves.
+    pub fn default_max_moves(self) -> usize {
+        match self {
+            Self::PerCycle { .. } => RUN_MAX_CYCLES,
+            Self::WholeMoves => 60,
+        }
+    }
+}
+
 /// Parameters of a rollout.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RolloutConfig {
     /// The rollout succeeds when ‖Δ − Δ_end‖ is at most this, metres (0.01).
     pub tolerance: f64,
-    /// The most inferred moves (60).
+    /// The most inferred moves: control cycles with [`RolloutExecution::PerCycle`] (1500, the
+    /// run's 30 s time-out), movements with [`RolloutExecution::WholeMoves`] (60 there).
     pub max_moves: usize,
+    /// How movements are executed ([`RolloutExecution::RUN`]: as `planner run` does).
+    pub execution: RolloutExecution,
     /// The high-level states observed at the start (and at every step, unless an event
     /// changes them).
     pub states: BTreeMap<String, String>,
@@ -72,8 +130,12 @@ pub struct RolloutConfig {
     /// [`DemoSummary::events`]: crate::DemoSummary::events
     pub events: Vec<DemoEvent>,
     /// A state event or a push's start fires within this of its relation, metres (0.02; an
-    /// attachment within [`RolloutConfig::tolerance`]).
+    /// attachment within [`RolloutConfig::attach_tolerance`]).
     pub switch_tolerance: f64,
+    /// An attachment (a grasp) takes hold within this of the relation where the demonstration's
+    /// did, metres ([`RUN_GRASP_TOLERANCE`], the shipped robots' `grasp_tolerance`: the gripper
+    /// takes what lies that close).
+    pub attach_tolerance: f64,
     /// A carry ends this short of the demonstrated displacement, and the effect of a carry is
     /// reached within this of it, metres (0.02: wider than half the longest fine move, so
     /// that a push in a straight line cannot step over it).
@@ -95,6 +157,7 @@ impl RolloutConfig {
         for (parameter, value, least) in [
             ("tolerance", self.tolerance, "> 0"),
             ("switch_tolerance", self.switch_tolerance, "≥ 0"),
+            ("attach_tolerance", self.attach_tolerance, "≥ 0"),
             ("object_tolerance", self.object_tolerance, "≥ 0"),
         ] {
             let above_least = if least == "> 0" { value > 0.0 } else { value >= 0.0 };
@@ -105,6 +168,15 @@ impl RolloutConfig {
                     expected: format!("a length {least} and at most {MAX_TOLERANCE} m"),
                 });
             }
+        }
+        if let RolloutExecution::PerCycle { max_step, .. } = self.execution
+            && !(max_step > 0.0 && max_step <= MAX_TOLERANCE)
+        {
+            return Err(Error::OutOfRange {
+                parameter: "max_step",
+                value: max_step.to_string(),
+                expected: format!("a length > 0 and at most {MAX_TOLERANCE} m"),
+            });
         }
         if self.max_moves > MAX_ROLLOUT_MOVES {
             return Err(Error::OutOfRange {
@@ -121,12 +193,14 @@ impl Default for RolloutConfig {
     fn default() -> Self {
         Self {
             tolerance: 0.01,
-            max_moves: 60,
+            max_moves: RUN_MAX_CYCLES,
+            execution: RolloutExecution::RUN,
             states: BTreeMap::new(),
             openness: 100.0,
             perturbations: Vec::new(),
             events: Vec::new(),
             switch_tolerance: 0.02,
+            attach_tolerance: RUN_GRASP_TOLERANCE,
             object_tolerance: 0.02,
         }
     }
@@ -139,6 +213,8 @@ pub enum RolloutEnd {
     Reached,
     /// The move limit was hit first.
     MoveLimit,
+    /// [`RolloutExecution::PerCycle`]'s patience ran out: no progress for that many cycles.
+    NoProgress,
     /// The skill stalled.
     Stalled(Stall),
 }
@@ -211,7 +287,7 @@ pub fn rollout(
             known: skill.effects().to_vec(),
         });
     };
-    let (required, demonstrated) = requirements(&config.events);
+    let (required, demonstrated, effect_at_event) = requirements(&config.events);
     let mut observation = Observation {
         end_effector: start,
         reference,
@@ -228,8 +304,10 @@ pub fn rollout(
     // The end-effector's last move (zero before the first and while held).
     let mut last_move = Vector3::zeros();
     let error = |o: &Observation| (o.end_effector - o.reference - target).norm();
+    // The best distance to the end so far and the move it was reached at (the patience).
+    let mut best = (f64::INFINITY, 0usize);
     let end = loop {
-        fired += replay(
+        let now_fired = replay(
             &config.events[fired..],
             &mut observation,
             &mut carry,
@@ -237,16 +315,30 @@ pub fn rollout(
             &last_move,
             config,
         );
-        let at_effect = match demonstrated {
-            Some(d) => (carried - d).norm() <= config.object_tolerance,
-            None => error(&observation) <= config.tolerance,
+        fired += now_fired;
+        let step = moves.len();
+        // An event is progress, as a change of the observed facts is to the run.
+        if now_fired > 0 {
+            best = (f64::INFINITY, step);
+        }
+        let object_off = demonstrated.map(|d| (carried - d).norm());
+        let at_effect = match object_off {
+            Some(off) => off <= config.object_tolerance,
+            None => effect_at_event || error(&observation) <= config.tolerance,
         };
         if fired >= required && at_effect {
             break RolloutEnd::Reached;
         }
-        let step = moves.len();
         if step >= config.max_moves {
             break RolloutEnd::MoveLimit;
+        }
+        if let RolloutExecution::PerCycle { patience, .. } = config.execution {
+            let distance = error(&observation) + object_off.unwrap_or(0.0);
+            if distance < best.0 - PROGRESS {
+                best = (distance, step);
+            } else if patience > 0 && step - best.1 >= patience {
+                break RolloutEnd::NoProgress;
+            }
         }
         for p in &config.perturbations {
             match *p {
@@ -264,13 +356,19 @@ pub fn rollout(
                 if held > 0 {
                     held -= 1;
                 } else {
-                    last_move = m.displacement;
-                    observation.end_effector += m.displacement;
+                    let displacement = match config.execution {
+                        RolloutExecution::PerCycle { max_step, .. } => {
+                            clip_to(m.displacement, max_step)
+                        }
+                        RolloutExecution::WholeMoves => m.displacement,
+                    };
+                    last_move = displacement;
+                    observation.end_effector += displacement;
                     if let Some(carry) = &carry {
                         let moved = if carry.pushed {
-                            carry.object_motion(&observation, &m.displacement, false, config)
+                            carry.object_motion(&observation, &displacement, false, config)
                         } else {
-                            m.displacement
+                            displacement
                         };
                         observation.reference += moved;
                         carried += moved;
@@ -300,12 +398,22 @@ pub fn rollout(
     })
 }
 
-/// How many of `events` must fire for success, and the displacement a push must achieve (the
-/// last pushed carry's). The transport of a carried (attached) object is not required: once
-/// attached the relation to it cannot change, so the relation-conditioned networks have
-/// nothing to steer it by, and an executor stops at the attachment (a grasp's `holding`); a
-/// trailing carry end of an attached carry is left out.
-fn requirements(events: &[DemoEvent]) -> (usize, Option<Vector3<f64>>) {
+/// `d` shortened to at most `max` long, its direction kept.
+fn clip_to(d: Vector3<f64>, max: f64) -> Vector3<f64> {
+    let norm = d.norm();
+    if norm > max { d * (max / norm) } else { d }
+}
+
+/// How many of `events` must fire for success, the displacement a push must achieve (the
+/// last pushed carry's), and whether the effect is the last required event itself. The
+/// transport of a carried (attached) object is not required: once attached the relation to it
+/// cannot change, so the relation-conditioned networks have nothing to steer it by, and an
+/// executor stops at the attachment (a grasp's `holding`); a trailing carry end of an attached
+/// carry is left out. Likewise, when the last required event is a state switch (a press's
+/// `stove: on`, a release's `grasped: false`) or an attachment, the effect happened there: an
+/// executor stops once it observes it, so the demonstration's movement after it (lifting the
+/// hand away) is not required.
+fn requirements(events: &[DemoEvent]) -> (usize, Option<Vector3<f64>>, bool) {
     let mut pushed = false;
     let mut demonstrated = None;
     let mut required = events.len();
@@ -317,7 +425,12 @@ fn requirements(events: &[DemoEvent]) -> (usize, Option<Vector3<f64>>) {
             _ => {}
         }
     }
-    (required, demonstrated)
+    let effect_at_event = demonstrated.is_none()
+        && matches!(
+            required.checked_sub(1).map(|k| &events[k]),
+            Some(DemoEvent::States { .. } | DemoEvent::CarryStart { pushed: false, .. })
+        );
+    (required, demonstrated, effect_at_event)
 }
 
 /// A replayed carry in progress.
@@ -381,10 +494,9 @@ fn replay(
     for (k, event) in events.iter().enumerate() {
         let relation = observation.end_effector - observation.reference;
         let near = |at: &Vector3<f64>| (relation - at).norm() <= config.switch_tolerance;
-        // An attachment freezes the relation, so it takes hold only within the success
-        // tolerance of where the demonstration's did (further off, the effect could never be
-        // reached).
-        let attaches = |at: &Vector3<f64>| (relation - at).norm() <= config.tolerance;
+        // An attachment takes hold where a gripper would close on the object: within the
+        // attach tolerance of where the demonstration's did.
+        let attaches = |at: &Vector3<f64>| (relation - at).norm() <= config.attach_tolerance;
         match event {
             // A state switch followed by an attachment (a grasp's `holding`, then the lift)
             // is one physical event: the switch waits for the attachment's place.

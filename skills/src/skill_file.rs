@@ -17,8 +17,10 @@ use crate::{Error, Skill, SkillConfig};
 /// The `format` field of every skill file.
 pub const SKILL_FORMAT: &str = "is2l-skill";
 /// The skill file format version this build writes and reads. 2: each demonstration's summary
-/// carries its events (state switches, carries) and only the start states it records.
-pub const SKILL_FORMAT_VERSION: u32 = 2;
+/// carries its events (state switches, carries) and only the start states it records. 3: a
+/// carry counts as pushed only with the object 5 mm ahead of the hand, and `fine_within: auto`
+/// is chosen by rollouts executed as `planner run` executes (one control cycle at a time).
+pub const SKILL_FORMAT_VERSION: u32 = 3;
 
 #[derive(Debug, Serialize, Deserialize)]
 struct Header {

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use skills::{EvalConfig, RolloutConfig, Skill, SkillSummary};
+use skills::{EvalConfig, RolloutConfig, RolloutExecution, Skill, SkillSummary};
 
 use crate::exit::{CommandResult, Exit, Failure};
 
@@ -37,13 +37,31 @@ pub struct EvalArgs {
     /// most 1).
     #[arg(long, default_value_t = 0.01, value_name = "METRES")]
     pub tolerance: f64,
-    /// The most moves per rollout (at most 10,000, `skills::MAX_ROLLOUT_MOVES`).
-    #[arg(long, default_value_t = 60)]
-    pub max_moves: usize,
+    /// How each rollout executes the inferred movements: as `planner run` does (one control
+    /// cycle at a time) or as the paper does (each movement in full).
+    #[arg(long, value_enum, default_value_t = EvalExecution::PerCycle)]
+    pub execution: EvalExecution,
+    /// With `--execution per-cycle`: the longest move of one cycle, metres (the robot's speed
+    /// limit times its control period; 0.5 m/s × 20 ms in the shipped robots).
+    #[arg(long, default_value_t = skills::RUN_MAX_STEP, value_name = "METRES")]
+    pub max_step: f64,
+    /// With `--execution per-cycle`: a rollout ends after this many cycles without coming 3 mm
+    /// closer to its end (0: never), as a run stalls after its binding's patience (4 s).
+    #[arg(long, default_value_t = skills::RUN_PATIENCE_CYCLES, value_name = "CYCLES")]
+    pub patience: usize,
+    /// The most moves per rollout (at most 10,000, `skills::MAX_ROLLOUT_MOVES`): control
+    /// cycles with `--execution per-cycle` (default 1500, the run's 30 s time-out), whole
+    /// movements with `--execution paper` (default 60).
+    #[arg(long)]
+    pub max_moves: Option<usize>,
     /// A replayed state switch or carry start fires within this distance of the relation
     /// where the demonstration had it, metres (0 to 1).
     #[arg(long, default_value_t = 0.02, value_name = "METRES")]
     pub switch_tolerance: f64,
+    /// A replayed attachment (a grasp) takes hold within this distance of the relation where
+    /// the demonstration's did, metres (0 to 1; the shipped robots' grasp tolerance).
+    #[arg(long, default_value_t = skills::RUN_GRASP_TOLERANCE, value_name = "METRES")]
+    pub attach_tolerance: f64,
     /// A replayed carry ends, and its effect counts as reached, within this distance of the
     /// demonstrated displacement of the reference object, metres (0 to 1).
     #[arg(long, default_value_t = 0.02, value_name = "METRES")]
@@ -58,6 +76,16 @@ pub struct EvalArgs {
     /// Print JSON instead of text.
     #[arg(long)]
     pub json: bool,
+}
+
+/// `planner skill eval --execution`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum EvalExecution {
+    /// Infer every control cycle, each movement clipped to `--max-step`, as `planner run`.
+    #[default]
+    PerCycle,
+    /// Execute each inferred movement in full before the next inference, as the paper.
+    Paper,
 }
 
 pub fn run(command: SkillCommand) -> CommandResult {
@@ -87,14 +115,22 @@ fn eval(args: &EvalArgs) -> CommandResult {
         )));
     }
     let skill = Skill::load(&args.skill)?;
+    let execution = match args.execution {
+        EvalExecution::PerCycle => {
+            RolloutExecution::PerCycle { max_step: args.max_step, patience: args.patience }
+        }
+        EvalExecution::Paper => RolloutExecution::WholeMoves,
+    };
     let config = EvalConfig {
         starts: args.starts,
         seed: args.seed,
         spread: args.spread,
         rollout: RolloutConfig {
             tolerance: args.tolerance,
-            max_moves: args.max_moves,
+            max_moves: args.max_moves.unwrap_or_else(|| execution.default_max_moves()),
+            execution,
             switch_tolerance: args.switch_tolerance,
+            attach_tolerance: args.attach_tolerance,
             object_tolerance: args.object_tolerance,
             ..RolloutConfig::default()
         },
@@ -106,7 +142,7 @@ fn eval(args: &EvalArgs) -> CommandResult {
     } else {
         for r in &reports {
             crate::output::println(format_args!(
-                "{}: {}/{} succeeded ({:.1}%); final error median {:.2} cm, max {:.2} cm; path length ratio median {:.2}; path RMSE median {:.2} cm; moves median {:.0}, max {:.0}; {} ran out of moves (limit {}); {} stalled; {} moves from the neighbour fallback",
+                "{}: {}/{} succeeded ({:.1}%); final error median {:.2} cm, max {:.2} cm; path length ratio median {:.2}; path RMSE median {:.2} cm; moves median {:.0}, max {:.0}; {} ran out of moves (limit {}); {} made no progress; {} stalled; {} moves from the neighbour fallback",
                 r.effect,
                 r.successes,
                 r.starts,
@@ -119,6 +155,7 @@ fn eval(args: &EvalArgs) -> CommandResult {
                 r.moves.max,
                 r.move_limit,
                 config.rollout.max_moves,
+                r.no_progress,
                 r.stalls.values().sum::<usize>(),
                 r.fallback_moves
             ))?;

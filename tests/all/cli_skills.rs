@@ -143,8 +143,8 @@ fn bad_inputs_have_their_exit_codes() {
     let skill = learn(dir.path(), &[]);
     let text = std::fs::read_to_string(&skill).expect("read");
     let v1 = dir.path().join("v1.json");
-    std::fs::write(&v1, text.replacen("\"format_version\": 2", "\"format_version\": 1", 1))
-        .expect("write");
+    let current = format!("\"format_version\": {}", skills::SKILL_FORMAT_VERSION);
+    std::fs::write(&v1, text.replacen(&current, "\"format_version\": 1", 1)).expect("write");
     planner()
         .args(["skill", "show"])
         .arg(&v1)
@@ -335,6 +335,8 @@ fn numeric_flags_out_of_range_exit_36() {
         ("--starts", "1000000", "starts"),
         ("--spread", "1e308", "spread"),
         ("--max-moves", "18446744073709551615", "max_moves"),
+        ("--max-step", "0", "max_step"),
+        ("--attach-tolerance", "2", "attach_tolerance"),
     ] {
         planner()
             .args(["skill", "eval"])

@@ -5,7 +5,10 @@ use crate::common;
 
 use common::*;
 use nalgebra::Vector3;
-use skills::{DemoEvent, EvalConfig, RolloutConfig, Skill, SkillConfig, evaluate, rollout};
+use skills::{
+    DemoEvent, EvalConfig, Perturbation, RolloutConfig, RolloutEnd, RolloutExecution, Skill,
+    SkillConfig, evaluate, rollout,
+};
 
 fn release_skill() -> Skill {
     let demos = release_demos(4, 21);
@@ -29,6 +32,16 @@ fn push_skill() -> Skill {
     }
     let config = SkillConfig::builder("croissant").states(["grasped"]).build().expect("config");
     Skill::learn(&demos, &config).expect("learn")
+}
+
+/// A rollout from the demonstration's start states and openness, replaying its events.
+fn replaying(demo: &skills::DemoSummary) -> RolloutConfig {
+    RolloutConfig {
+        states: demo.start_states.clone(),
+        openness: demo.start_openness,
+        events: demo.events.clone(),
+        ..RolloutConfig::default()
+    }
 }
 
 fn rate(skill: &Skill, replay: bool) -> (f64, skills::EvalReport) {
@@ -66,20 +79,16 @@ fn a_release_succeeds_once_its_state_switch_is_replayed() {
 fn a_release_rollout_switches_the_state_at_the_demonstrated_relation() {
     let skill = release_skill();
     let demo = &skill.demos()[0];
-    let config = RolloutConfig {
-        states: demo.start_states.clone(),
-        openness: demo.start_openness,
-        events: demo.events.clone(),
-        ..RolloutConfig::default()
-    };
+    let config = replaying(demo);
     let start = demo.relation_path[0] + PAN;
     let report = rollout(&skill, start, PAN, "released", &config).expect("rollout");
     assert!(report.succeeded(), "{:?}", report.end);
     assert_eq!(report.events_fired, 1);
-    // It passed by the release point, then backed off upwards to the demonstrated end.
-    let nearest = report.relation_path().iter().map(|r| (r - RELEASE).norm()).fold(1.0, f64::min);
-    assert!(nearest <= config.switch_tolerance, "{nearest}");
-    assert!(report.final_error <= config.tolerance);
+    // The switch is the effect: the rollout ends where it fired, at the release point, as an
+    // executor stops once it observes the release (the demonstration's lift is not required).
+    let last = *report.relation_path().last().expect("path");
+    assert!((last - RELEASE).norm() <= config.switch_tolerance, "{last:?}");
+    assert!(report.final_error > config.tolerance, "{}", report.final_error);
     assert_eq!(report.carried, Vector3::zeros());
 }
 
@@ -168,8 +177,8 @@ fn a_grasped_object_is_carried_not_pushed() {
 }
 
 /// A grasp's `grasped` switch and the attachment that follows it are one event: they take
-/// hold only where the rollout reaches the demonstrated grasp (within the success tolerance),
-/// never a little above it, where the frozen relation could no longer reach the grasp.
+/// hold only where the rollout reaches the demonstrated grasp (within the attach tolerance, a
+/// gripper's grasp tolerance), never further above it.
 #[test]
 fn a_grasp_attaches_only_at_the_demonstrated_grasp() {
     let demos = grasp_demos(3, 3);
@@ -182,12 +191,7 @@ fn a_grasp_attaches_only_at_the_demonstrated_grasp() {
         Vector3::new(s, -s, 0.5 * s)
     });
     for demo in skill.demos().iter().cycle().take(40) {
-        let config = RolloutConfig {
-            states: demo.start_states.clone(),
-            openness: demo.start_openness,
-            events: demo.events.clone(),
-            ..RolloutConfig::default()
-        };
+        let config = replaying(demo);
         let start = demo.relation_path[0] + OBJECT + offsets.next().expect("offset");
         let report = rollout(&skill, start, OBJECT, "grasped", &config).expect("rollout");
         // The switch comes with the attachment (never `grasped` with nothing held), and an
@@ -202,7 +206,7 @@ fn a_grasp_attaches_only_at_the_demonstrated_grasp() {
             };
             let relation =
                 report.path.last().expect("path") - report.reference.last().expect("path");
-            assert!((relation - at).norm() <= config.tolerance, "{relation:?} vs {at:?}");
+            assert!((relation - at).norm() <= config.attach_tolerance, "{relation:?} vs {at:?}");
         }
     }
 }
@@ -217,4 +221,73 @@ fn bad_tolerances_are_refused() {
         let err = rollout(&skill, START, OBJECT, "pushed_far", &config).expect_err("refused");
         assert!(err.to_string().contains("tolerance"), "{err}");
     }
+}
+
+/// A hand closed on the reference point itself (a fetch by its handle) has the relation within
+/// noise of zero when the lift starts: the lift is a carry, whatever the sign of that noise.
+#[test]
+fn a_lift_with_the_hand_on_the_reference_point_is_carried_not_pushed() {
+    let mut demos = grasp_demos(3, 3);
+    // The object 1.1 cm higher throughout: the hand ends 1 mm below its reference point, so
+    // −Δ points along the lift.
+    for demo in &mut demos {
+        for sample in &mut demo.samples {
+            for position in sample.objects.values_mut() {
+                position.z += 0.011;
+            }
+        }
+    }
+    let config = SkillConfig::builder("croissant").states(["grasped"]).build().expect("config");
+    let skill = Skill::learn(&demos, &config).expect("learn");
+    for demo in skill.demos() {
+        let carries: Vec<bool> = demo
+            .events
+            .iter()
+            .filter_map(|e| match e {
+                DemoEvent::CarryStart { pushed, .. } => Some(*pushed),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(carries, [false], "{}: {:?}", demo.origin, demo.events);
+    }
+}
+
+/// Executed as the run executes, a rollout moves at most one cycle's step per inference; as the
+/// paper executes, each inferred movement in full.
+#[test]
+fn per_cycle_rollouts_move_one_cycle_at_a_time() {
+    let skill = release_skill();
+    let demo = &skill.demos()[0];
+    let base = replaying(demo);
+    assert_eq!(base.execution, RolloutExecution::RUN);
+    let start = demo.relation_path[0] + PAN;
+    let per_cycle = rollout(&skill, start, PAN, "released", &base).expect("rollout");
+    assert!(per_cycle.succeeded(), "{:?}", per_cycle.end);
+    let steps: Vec<f64> = per_cycle.path.windows(2).map(|w| (w[1] - w[0]).norm()).collect();
+    assert!(steps.iter().all(|s| *s <= skills::RUN_MAX_STEP + 1e-12), "{steps:?}");
+    let whole = RolloutConfig { execution: RolloutExecution::WholeMoves, max_moves: 60, ..base };
+    let paper = rollout(&skill, start, PAN, "released", &whole).expect("rollout");
+    assert!(paper.succeeded(), "{:?}", paper.end);
+    for (w, m) in paper.path.windows(2).zip(&paper.moves) {
+        assert!(((w[1] - w[0]) - m.displacement).norm() < 1e-12);
+    }
+    // The same distance in more, shorter inferences.
+    assert!(per_cycle.moves.len() > paper.moves.len());
+}
+
+/// A per-cycle rollout that stops coming closer ends after its patience, as a run stalls.
+#[test]
+fn a_held_per_cycle_rollout_ends_without_progress() {
+    let skill = release_skill();
+    let demo = &skill.demos()[0];
+    let config = RolloutConfig {
+        execution: RolloutExecution::PerCycle { max_step: skills::RUN_MAX_STEP, patience: 25 },
+        perturbations: vec![Perturbation::Hold { at: 3, steps: 1000 }],
+        ..replaying(demo)
+    };
+    let start = demo.relation_path[0] + PAN;
+    let report = rollout(&skill, start, PAN, "released", &config).expect("rollout");
+    assert_eq!(report.end, RolloutEnd::NoProgress);
+    // Three cycles of progress, then 25 held.
+    assert!(report.moves.len() <= 3 + 25 + 1, "{}", report.moves.len());
 }

@@ -182,10 +182,16 @@ fn skill_file_errors_are_clear() {
     let dir = tempfile::tempdir().expect("tempdir");
     let json = skill.to_json().expect("json");
     let path = dir.path().join("v1.json");
-    std::fs::write(&path, json.replacen("\"format_version\": 2", "\"format_version\": 1", 1))
-        .expect("write");
+    let current = format!("\"format_version\": {}", skills::SKILL_FORMAT_VERSION);
+    std::fs::write(&path, json.replacen(&current, "\"format_version\": 1", 1)).expect("write");
     let err = Skill::load(&path).expect_err("version 1");
-    assert!(matches!(err, skills::Error::SkillVersion { found: 1, expected: 2, .. }), "{err}");
+    assert!(
+        matches!(
+            err,
+            skills::Error::SkillVersion { found: 1, expected: skills::SKILL_FORMAT_VERSION, .. }
+        ),
+        "{err}"
+    );
     assert!(err.to_string().contains("v1.json"), "{err}");
 
     let path = dir.path().join("cut.json");
