@@ -5,7 +5,10 @@
 # a random pose 20-40 cm above the grid; its demonstrations glide down to the side from 13-17 cm
 # away, so its fine network answers within 20 cm of the object (the default 10 cm would leave
 # the last glide, where the hand must come in along the axis, to the coarse network's 5.7 cm
-# distance bins).
+# distance bins). `fine: auto` chooses each skill's fine resolution by learning and evaluating
+# it with 7 to 17 relation positions a side (`planner skill show` prints the trials): the sets,
+# which must end 7 cm beside the object, settled 1.5 cm off with the default 7 (3.3 cm distance
+# bins) when executed per control cycle; the pushes, whose data are sparser, keep coarser bins.
 defaults:
   timeout: 20
   patience: 3
@@ -17,37 +20,45 @@ actions:
     effect: at-left
     start: random
     fine_within: 0.2
+    fine: auto
   set-right:
     skill: set-right
     reference: o
     effect: at-right
     start: random
     fine_within: 0.2
+    fine: auto
   set-front:
     skill: set-front
     reference: o
     effect: at-front
     start: random
     fine_within: 0.2
+    fine: auto
   set-back:
     skill: set-back
     reference: o
     effect: at-back
     start: random
     fine_within: 0.2
+    fine: auto
   push-left:
     skill: push-left
     reference: o
     effect: pushed-left
+    fine: auto
   push-right:
     skill: push-right
     reference: o
     effect: pushed-right
+    fine: auto
   push-far:
     skill: push-far
     reference: o
     effect: pushed-far
+    fine: auto
   push-close:
     skill: push-close
     reference: o
     effect: pushed-close
+    fine: auto

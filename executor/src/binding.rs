@@ -15,7 +15,8 @@
 //!       temperature: { attribute: temperature, of: f }   # `?` optional (quote it in {…})
 //!     start: random               # from a random pose 20–40 cm above the table (paper 4.2.3)
 //!     fine_within: 0.2            # fine network within 20 cm of the reference (default 0.10)
-//!     fine: { positions: 11, side: 0.36 }   # its vicinity: P positions over Q m (default 7, 0.20)
+//!     fine: { positions: 11, side: 0.36 }   # its vicinity: P positions over Q m (default 7, 0.20;
+//!                                           # `fine: auto` or `positions: auto`: chosen by evaluation)
 //!     waypoints: 20               # waypoints per demonstration (default 10)
 //!   fetch:
 //!     skill: fetch
@@ -118,7 +119,9 @@ struct RawBinding {
     /// The fine network's vicinity: `positions` relation positions per axis over a cube of
     /// `side` metres around the reference (default 7 over 0.20 m). A skill that ends farther
     /// than `side / 2` from its reference (a container taken by its handle) needs a larger one.
-    fine: Option<RawVicinity>,
+    /// `fine: auto` (or `positions: auto`) chooses the positions when the skill is learned, by
+    /// learning and evaluating it with each of 7 to 17 (`skills::FINE_POSITIONS_CANDIDATES`).
+    fine: Option<RawFine>,
     /// Waypoints per demonstration, shared among its phases (default 10, 2 to 100): long
     /// demonstrations (a container carried across the table) need more.
     waypoints: Option<usize>,
@@ -134,14 +137,34 @@ enum RawFineWithin {
     Name(String),
 }
 
-/// `fine: { positions: P, side: Q }`.
-#[derive(Debug, Clone, Copy, Deserialize, schemars::JsonSchema)]
+/// `fine: auto | { positions: P | auto, side: Q }`.
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
+#[serde(untagged)]
+enum RawFine {
+    /// `auto`: the positions chosen from the data over the default side.
+    Name(String),
+    /// The vicinity.
+    Vicinity(RawVicinity),
+}
+
+/// `{ positions: P | auto, side: Q }`.
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 struct RawVicinity {
-    /// Relation positions per axis (3 to 15).
-    positions: usize,
-    /// The cube's side, metres.
-    side: f64,
+    /// Relation positions per axis (3 to 25), or `auto`.
+    positions: RawPositions,
+    /// The cube's side, metres (default 0.20).
+    side: Option<f64>,
+}
+
+/// `positions: P | auto`.
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
+#[serde(untagged)]
+enum RawPositions {
+    /// A count.
+    Count(usize),
+    /// `auto`.
+    Name(String),
 }
 
 /// `start: current | random | { lift: H }`.
@@ -241,8 +264,13 @@ pub struct LearningSettings {
     /// `fine_within: auto`: the distance is chosen by evaluation when the skill is learned
     /// (`skills::Skill::choose_fine_within`).
     pub fine_within_auto: bool,
-    /// `fine: { positions, side }`: the fine network's vicinity.
-    pub fine: Option<(usize, f64)>,
+    /// `fine: { positions }`: the fine network's relation positions a side.
+    pub fine_positions: Option<usize>,
+    /// `fine: auto` or `positions: auto`: chosen by evaluation when the skill is learned
+    /// (`skills::Skill::learn_choosing_fine_resolution`).
+    pub fine_positions_auto: bool,
+    /// `fine: { side }`: the side of the fine network's vicinity, metres.
+    pub fine_side: Option<f64>,
     /// `waypoints: N`: waypoints per demonstration.
     pub waypoints: Option<usize>,
 }
@@ -457,7 +485,6 @@ fn resolve(
     })
 }
 
-/// Every `{?x}` in a template must name a parameter.
 /// The learning settings `raw` gives, checked.
 fn learning_settings(raw: &RawBinding) -> std::result::Result<LearningSettings, String> {
     let (fine_within, fine_within_auto) = match &raw.fine_within {
@@ -471,13 +498,30 @@ fn learning_settings(raw: &RawBinding) -> std::result::Result<LearningSettings, 
             return Err(format!("`fine_within` must be a distance > 0 or `auto`, got `{n}`"));
         }
     };
-    if let Some(RawVicinity { positions, side }) = raw.fine
-        && !((3..=15).contains(&positions) && side.is_finite() && side > 0.0)
-    {
-        return Err(format!(
-            "`fine` needs 3 to 15 positions over a side > 0 m, got {positions} over {side}"
-        ));
-    }
+    let (fine_positions, fine_positions_auto, fine_side) = match &raw.fine {
+        None => (None, false, None),
+        Some(RawFine::Name(n)) if n == "auto" => (None, true, None),
+        Some(RawFine::Name(n)) => {
+            return Err(format!("`fine` must be `auto` or {{ positions, side }}, got `{n}`"));
+        }
+        Some(RawFine::Vicinity(RawVicinity { positions, side })) => {
+            if let Some(side) = side
+                && !(side.is_finite() && *side > 0.0)
+            {
+                return Err(format!("`fine` needs a side > 0 m, got {side}"));
+            }
+            match positions {
+                RawPositions::Count(p) if (3..=25).contains(p) => (Some(*p), false, *side),
+                RawPositions::Name(n) if n == "auto" => (None, true, *side),
+                RawPositions::Count(p) => {
+                    return Err(format!("`fine` needs 3 to 25 positions or `auto`, got {p}"));
+                }
+                RawPositions::Name(n) => {
+                    return Err(format!("`fine` needs 3 to 25 positions or `auto`, got `{n}`"));
+                }
+            }
+        }
+    };
     if let Some(n) = raw.waypoints
         && !(2..=100).contains(&n)
     {
@@ -486,11 +530,14 @@ fn learning_settings(raw: &RawBinding) -> std::result::Result<LearningSettings, 
     Ok(LearningSettings {
         fine_within,
         fine_within_auto,
-        fine: raw.fine.map(|v| (v.positions, v.side)),
+        fine_positions,
+        fine_positions_auto,
+        fine_side,
         waypoints: raw.waypoints,
     })
 }
 
+/// Every `{?x}` in a template must name a parameter.
 fn check_template(template: &str, params: &[String]) -> std::result::Result<(), String> {
     let mut rest = template;
     while let Some(open) = rest.find('{') {

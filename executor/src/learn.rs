@@ -10,7 +10,7 @@ use skills::{Demonstration, Skill, SkillConfig};
 use crate::binding::{BindingKind, BindingSet};
 use crate::error::{Error, Result};
 use crate::skill_store::{
-    LearningInputs, learn_skill, learning_inputs, skill_cache_path, write_skill,
+    DataChoices, LearningInputs, learn_skill, learning_inputs, skill_cache_path, write_skill,
 };
 
 /// One skill of a domain folder to learn from its demonstrations.
@@ -26,8 +26,8 @@ pub struct SkillJob {
     pub demos_dir: PathBuf,
     /// The configuration the executor learns it with.
     pub config: SkillConfig,
-    /// `fine_within: auto` in the binding: the distance is chosen by evaluation after learning.
-    pub choose_fine_within: bool,
+    /// What the binding leaves to the data (`fine_within: auto`, `fine: auto`).
+    pub choose: DataChoices,
     /// The executor's cache file for it (`<folder>/.cache/<skill>.skill.json`).
     pub cache: PathBuf,
 }
@@ -35,7 +35,7 @@ pub struct SkillJob {
 impl SkillJob {
     /// Learns the skill; `progress(done, total)` is called as demonstrations are processed.
     pub fn learn(&self, progress: impl FnMut(usize, usize)) -> Result<Skill> {
-        learn_skill(&self.skill, &self.demos, &self.config, self.choose_fine_within, progress)
+        learn_skill(&self.skill, &self.demos, &self.config, self.choose, progress)
     }
 
     /// Writes a learned skill to `path` (atomically: concurrent runs never read half a file).
@@ -98,7 +98,7 @@ pub fn domain_skill_jobs(folder: &Path, action: Option<&str>) -> Result<Vec<Skil
             job.actions.push(binding.action.clone());
             continue;
         }
-        let LearningInputs { demos: demo_list, config, choose_fine_within } =
+        let LearningInputs { demos: demo_list, config, choose } =
             learning_inputs(folder, &bindings, binding)?;
         jobs.push(SkillJob {
             skill: skill.clone(),
@@ -106,7 +106,7 @@ pub fn domain_skill_jobs(folder: &Path, action: Option<&str>) -> Result<Vec<Skil
             demos: demo_list,
             demos_dir: folder.join(demos),
             config,
-            choose_fine_within,
+            choose,
             cache: skill_cache_path(folder, skill),
         });
     }

@@ -68,5 +68,5 @@ pub use record::RunRecorder;
 pub use report::{ActionReport, KnockReport, Outcome, PerturbationReport, Replan, RunReport};
 pub use robot::{ArmState, Robot, RobotError, SimulatedRobot, object_view};
 pub use run::{Execution, PerturbationSource, RunConfig};
-pub use skill_store::skill_cache_path;
+pub use skill_store::{DataChoices, skill_cache_path};
 pub use snapshot::{AttrValue, ObjectView, ShapeKind, Snapshot};

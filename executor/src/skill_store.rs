@@ -91,54 +91,84 @@ pub(crate) fn load_skills(
     Ok(out)
 }
 
+/// What a binding leaves to the data: chosen by evaluating the learned skill
+/// (`skills::evaluate`, 100 starts, seed 0, in the run's loop).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct DataChoices {
+    /// `fine_within: auto`: the distance under which the fine network answers.
+    pub fine_within: bool,
+    /// `fine: auto` (or `positions: auto`): the fine network's relation positions a side.
+    pub fine_resolution: bool,
+}
+
 /// What a skill binding learns from and how.
 #[derive(Debug, Clone)]
 pub(crate) struct LearningInputs {
     /// Its demonstrations, read and sorted by file name.
     pub demos: Vec<Demonstration>,
-    /// The configuration (with `fine_within: auto`, the default distance until it is chosen).
+    /// The configuration (with `auto`, the default value until it is chosen).
     pub config: SkillConfig,
-    /// `fine_within: auto`: choose the distance by evaluation after learning.
-    pub choose_fine_within: bool,
+    /// What is chosen by evaluation when the skill is learned.
+    pub choose: DataChoices,
 }
 
 impl LearningInputs {
-    /// Learns the skill (`progress(done, total)` per demonstration), then chooses its
-    /// `fine_within` when the binding says `auto`.
+    /// Learns the skill (`progress(done, total)` per demonstration), choosing what the binding
+    /// leaves to the data.
     pub fn learn(&self, skill: &str, progress: impl FnMut(usize, usize)) -> Result<Skill> {
-        learn_skill(skill, &self.demos, &self.config, self.choose_fine_within, progress)
+        learn_skill(skill, &self.demos, &self.config, self.choose, progress)
     }
 
     /// Whether `cached` was learned from these inputs: the same demonstrations (by SHA-256) and
-    /// configuration, its `fine_within` chosen by evaluation when the binding says `auto`.
+    /// configuration, what the binding leaves to the data chosen by evaluation (whatever the
+    /// value chosen).
     pub fn made(&self, cached: &Skill) -> bool {
-        let config = if self.choose_fine_within {
+        let mut config = cached.config().clone();
+        if self.choose.fine_within {
             if cached.fine_switch().is_none() {
                 return false;
             }
-            SkillConfig { fine_within: self.config.fine_within, ..cached.config().clone() }
-        } else {
-            cached.config().clone()
-        };
+            config.fine_within = self.config.fine_within;
+        }
+        if self.choose.fine_resolution {
+            if cached.fine_resolution().is_none() {
+                return false;
+            }
+            config.fine.positions = self.config.fine.positions;
+        }
         config == self.config && cached.check_demos(&self.demos).is_ok()
     }
 }
 
-/// Learns skill `skill` from `demos` with `config`, then chooses its `fine_within` by evaluation
-/// when `choose_fine_within` (a binding's `fine_within: auto`).
+/// Learns skill `skill` from `demos` with `config`, choosing by evaluation what `choose` leaves
+/// to the data: the fine network's resolution (one learning per candidate), its `fine_within`.
 pub(crate) fn learn_skill(
     skill: &str,
     demos: &[Demonstration],
     config: &SkillConfig,
-    choose_fine_within: bool,
-    progress: impl FnMut(usize, usize),
+    choose: DataChoices,
+    mut progress: impl FnMut(usize, usize),
 ) -> Result<Skill> {
+    let eval = skills::EvalConfig::default();
+    if choose.fine_resolution {
+        // One learning per candidate: progress counts them, not demonstrations.
+        let total = skills::FINE_POSITIONS_CANDIDATES.len();
+        progress(0, total);
+        let learned = Skill::learn_choosing_fine_resolution(
+            demos,
+            config,
+            &eval,
+            &skills::FINE_POSITIONS_CANDIDATES,
+            choose.fine_within,
+        )
+        .map_err(|e| Error::skill(skill, e))?;
+        progress(total, total);
+        return Ok(learned);
+    }
     let mut learned =
         Skill::learn_with_progress(demos, config, progress).map_err(|e| Error::skill(skill, e))?;
-    if choose_fine_within {
-        learned
-            .choose_fine_within(&skills::EvalConfig::default())
-            .map_err(|e| Error::skill(skill, e))?;
+    if choose.fine_within {
+        learned.choose_fine_within(&eval).map_err(|e| Error::skill(skill, e))?;
     }
     Ok(learned)
 }
@@ -202,14 +232,22 @@ pub(crate) fn learning_inputs(
     if let Some(metres) = learning.fine_within {
         builder = builder.fine_within(metres);
     }
-    if let Some((positions, side)) = learning.fine {
-        builder = builder.fine(positions, side);
+    if learning.fine_positions.is_some() || learning.fine_side.is_some() {
+        let default = SkillConfig::default().fine;
+        builder = builder.fine(
+            learning.fine_positions.unwrap_or(default.positions),
+            learning.fine_side.unwrap_or(default.side),
+        );
     }
     if let Some(count) = learning.waypoints {
         builder = builder.waypoints(count);
     }
     let config = builder.build().map_err(|e| Error::skill(skill, e))?;
-    Ok(LearningInputs { demos, config, choose_fine_within: learning.fine_within_auto })
+    let choose = DataChoices {
+        fine_within: learning.fine_within_auto,
+        fine_resolution: learning.fine_positions_auto,
+    };
+    Ok(LearningInputs { demos, config, choose })
 }
 
 /// Where the executor caches the skill `skill` learned in `folder`.

@@ -41,6 +41,7 @@ mod diffeomorphism;
 mod discretisation;
 mod error;
 mod evaluation;
+mod fine_resolution;
 mod fine_switch;
 mod mcap_bounds;
 mod network;
@@ -73,6 +74,7 @@ pub use error::Error;
 pub use evaluation::{
     EvalConfig, EvalReport, MAX_EVAL_STARTS, MAX_SPREAD, Summary, evaluate, rmse_to_polyline,
 };
+pub use fine_resolution::{FINE_POSITIONS_CANDIDATES, FineResolutionChoice, FineResolutionTrial};
 pub use fine_switch::{FINE_WITHIN_CANDIDATES, FineSwitchChoice, FineSwitchTrial};
 pub use mcap_bounds::bounded_records;
 pub use network::{CHILD_NAMES, Network, NetworkKind, Variable};

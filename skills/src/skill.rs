@@ -157,6 +157,9 @@ pub struct Skill {
     /// How `config.fine_within` was chosen from the data, if it was
     /// ([`Skill::choose_fine_within`]).
     pub(crate) fine_switch: Option<crate::FineSwitchChoice>,
+    /// How `config.fine.positions` was chosen from the data, when it was
+    /// ([`Skill::learn_choosing_fine_resolution`]).
+    pub(crate) fine_resolution: Option<crate::FineResolutionChoice>,
 }
 
 impl Skill {
@@ -320,6 +323,7 @@ impl Skill {
             contexts,
             ends,
             fine_switch: None,
+            fine_resolution: None,
         })
     }
 

@@ -42,6 +42,9 @@ struct SkillFile {
     /// How `config.fine_within` was chosen from the data; absent when it was set.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     fine_switch: Option<crate::FineSwitchChoice>,
+    /// How `config.fine.positions` was chosen from the data; absent when it was set.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    fine_resolution: Option<crate::FineResolutionChoice>,
 }
 
 #[derive(Debug, Serialize, Deserialize)]
@@ -102,6 +105,7 @@ impl Skill {
             contexts: self.context_files(),
             networks,
             fine_switch: self.fine_switch.clone(),
+            fine_resolution: self.fine_resolution.clone(),
         };
         serde_json::to_string_pretty(&file)
             .map_err(|source| Error::Serialise { what: "skill file".to_owned(), source })
@@ -231,6 +235,7 @@ impl Skill {
             fine,
             ends,
             fine_switch: file.fine_switch,
+            fine_resolution: file.fine_resolution,
         })
     }
 }

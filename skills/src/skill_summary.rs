@@ -52,6 +52,8 @@ pub struct SkillSummary {
     pub fine_within: f64,
     /// How it was chosen from the data (`None`: set by hand or by default).
     pub fine_switch: Option<crate::FineSwitchChoice>,
+    /// How the fine network's P was chosen from the data (`None`: set by hand or by default).
+    pub fine_resolution: Option<crate::FineResolutionChoice>,
 }
 
 /// The summary of one network of a skill.
@@ -157,6 +159,7 @@ impl SkillSummary {
             networks,
             fine_within: config.fine_within,
             fine_switch: skill.fine_switch().cloned(),
+            fine_resolution: skill.fine_resolution().cloned(),
         }
     }
 }
@@ -203,6 +206,26 @@ impl fmt::Display for SkillSummary {
                     trials.join(", ")
                 )?;
             }
+        }
+        if let Some(choice) = &self.fine_resolution {
+            let trials: Vec<String> = choice
+                .trials
+                .iter()
+                .map(|t| {
+                    format!(
+                        "P={} {}/{} (within {:.3} m)",
+                        t.positions, t.successes, t.rollouts, t.fine_within
+                    )
+                })
+                .collect();
+            writeln!(
+                f,
+                "fine network resolution: P={}, chosen by evaluation ({} starts per effect, seed {}): {}",
+                choice.chosen,
+                choice.starts,
+                choice.seed,
+                trials.join(", ")
+            )?;
         }
         for n in &self.networks {
             writeln!(

@@ -445,3 +445,40 @@ fn fine_within_auto_in_a_binding_is_chosen_once_and_cached() {
     executor::Executor::load(&kitchen.path().join("heat_croissant.pddl"), None).expect("loads");
     assert_eq!(std::fs::read(&cache).expect("read"), before, "the cache is reused");
 }
+
+/// `fine: auto` in skills.yaml (the maze's bindings say it): the fine network's positions are
+/// chosen by learning and evaluating each candidate, kept with the trials in the cached skill,
+/// printed by `skill show`, and the executor reuses that cache instead of relearning.
+#[test]
+fn fine_resolution_auto_in_a_binding_is_chosen_once_and_cached() {
+    let kitchen = kitchen_folder();
+    let path = kitchen.path().join("skills.yaml");
+    let bindings = std::fs::read_to_string(&path).expect("read");
+    // Press is the kitchen's cheapest skill to learn (4 demonstrations); both its actions.
+    let auto = bindings.replace("    skill: press\n", "    skill: press\n    fine: auto\n");
+    assert_eq!(auto.matches("fine: auto").count(), 2);
+    std::fs::write(&path, auto).expect("write");
+    planner().arg("learn").arg("--domain").arg(kitchen.path()).arg("press-on").assert().success();
+    let cache = kitchen.path().join(".cache/press.skill.json");
+    let learned = skills::Skill::load(&cache).expect("the cached press skill");
+    let choice = learned.fine_resolution().expect("chosen by evaluation");
+    let tried: Vec<usize> = choice.trials.iter().map(|t| t.positions).collect();
+    assert_eq!(tried, skills::FINE_POSITIONS_CANDIDATES);
+    assert_eq!(learned.config().fine.positions, choice.chosen);
+    let best = choice.trials.iter().map(|t| t.successes).max();
+    assert_eq!(
+        best,
+        choice.trials.iter().find(|t| t.positions == choice.chosen).map(|t| t.successes)
+    );
+    // fine_within: auto as well: each candidate had its own distance chosen.
+    assert!(learned.fine_switch().is_some());
+    planner()
+        .args(["skill", "show"])
+        .arg(&cache)
+        .assert()
+        .success()
+        .stdout(predicate::str::contains(format!("fine network resolution: P={}", choice.chosen)));
+    let before = std::fs::read(&cache).expect("read");
+    executor::Executor::load(&kitchen.path().join("heat_croissant.pddl"), None).expect("loads");
+    assert_eq!(std::fs::read(&cache).expect("read"), before, "the cache is reused");
+}

@@ -170,8 +170,10 @@ fn impossible_learning_settings_in_a_binding_are_refused() {
     for (setting, expected) in [
         ("fine_within: -1", "`fine_within` must be a distance > 0"),
         ("fine_within: far", "`fine_within` must be a distance > 0 or `auto`, got `far`"),
-        ("fine: { positions: 40, side: 0.3 }", "`fine` needs 3 to 15 positions"),
-        ("fine: { positions: 9, side: 0 }", "`fine` needs 3 to 15 positions over a side > 0 m"),
+        ("fine: { positions: 40, side: 0.3 }", "`fine` needs 3 to 25 positions or `auto`, got 40"),
+        ("fine: { positions: many }", "`fine` needs 3 to 25 positions or `auto`, got `many`"),
+        ("fine: { positions: 9, side: 0 }", "`fine` needs a side > 0 m, got 0"),
+        ("fine: finest", "`fine` must be `auto` or { positions, side }, got `finest`"),
         ("waypoints: 1", "`waypoints` must be 2 to 100"),
     ] {
         let (dir, problem) = kitchen_copy();
