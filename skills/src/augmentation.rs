@@ -12,7 +12,9 @@
 //!    block: the relation δ = g − reference object (where the object was at that waypoint), the
 //!    high-level states at that waypoint, the movement u(g)·min(Q/(P−1), ‖goal − g‖) with u the
 //!    field's unit direction (never past the goal), and next_openness = the openness at the next
-//!    waypoint (open when ≥ 50).
+//!    waypoint (open when ≥ 50) of the phase's waypoint nearest to g among those within one
+//!    grid spacing of it (else g's own waypoint's), so that the grids of an approach do not
+//!    outvote the one waypoint where the gripper changes.
 //! 4. Optionally (`demo_move_weight` > 0, an ablation, not a default) the demonstrated move at
 //!    each waypoint is counted that many more times.
 
@@ -225,13 +227,37 @@ pub(crate) fn add_waypoint_blocks(
         }
     }
     phase.directions(points, &mut scratch.directions);
+    // The gripper command of a grid point is the one of the nearest of the phase's waypoints
+    // whose vicinity holds it: the grids of neighbouring waypoints overlap, and labelled by
+    // their own waypoint, the few blocks around a release point (the one waypoint whose next
+    // is open) were outvoted by the grids of the approach around them, so the skill never
+    // opened there. A waypoint labels only points within one grid spacing of it, so that a
+    // release does not open far from where the demonstrations did (labelling its whole
+    // vicinity, 20 cm a side for the coarse network, opened the hand 15 cm from the pan).
+    let same_phase: Vec<(Vector3<f64>, u16)> = waypoints
+        .iter()
+        .enumerate()
+        .filter(|(_, w)| w.phase == waypoint.phase)
+        .map(|(j, w)| {
+            let after = waypoints.get(j + 1).unwrap_or(w);
+            (w.position, u16::from(demo.samples[after.sample].openness >= OPEN_THRESHOLD))
+        })
+        .collect();
+    let reach = spacing + 1e-9;
+    let open_near = |g: &Vector3<f64>| {
+        same_phase
+            .iter()
+            .filter(|w| (w.0 - g).amax() <= reach)
+            .min_by(|a, b| (a.0 - g).norm_squared().total_cmp(&(b.0 - g).norm_squared()))
+            .map_or(next_open, |w| w.1)
+    };
     for (g, direction) in points.iter().zip(&scratch.directions) {
         let Some(direction) = direction else { continue };
         let length = spacing.min((phase.goal - g).norm());
         let movement = bins.movement(&(direction * length));
         let relation = bins.relation(&(g - object));
         assignment[1..4].copy_from_slice(&relation);
-        blocks.push(assignment, [movement[0], movement[1], movement[2], next_open]);
+        blocks.push(assignment, [movement[0], movement[1], movement[2], open_near(g)]);
     }
     // The ablation the authors tried: count the demonstrated move itself (from this waypoint
     // towards the next one of the phase, at most one spacing long) `demo_move_weight` times.

@@ -5,8 +5,8 @@
 //!
 //! Detection (generic: the crate knows nothing of grasps or pushes):
 //! - a state event at every sample where a conditioning state recorded in the demonstration
-//!   changes value (the `gripper` pseudo-state is left out: a rollout derives it from the
-//!   openness the skill commands);
+//!   changes value, with the gripper's openness then (the `gripper` pseudo-state is left out: a
+//!   rollout derives it from the openness the skill commands);
 //! - the reference object counts as moved when its last position is at least [`MOVED`] from its
 //!   first (the notes' effect threshold). Its carry ends at the first sample within [`MOVED`]
 //!   of its last position and starts just after the last sample before that still within
@@ -44,6 +44,11 @@ pub enum DemoEvent {
         relation: Vector3<f64>,
         /// The states' new values.
         states: BTreeMap<String, String>,
+        /// The gripper's openness then (0 closed to 100 open): a replay switches the states
+        /// only with the gripper as open or as closed, as the world switches `grasped` only
+        /// when the gripper opens or closes (absent in files written before it was recorded).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        openness: Option<f64>,
     },
     /// The reference object started to move along with the end-effector at this relation:
     /// pushed (it lay ahead of the end-effector along its displacement, so the end-effector
@@ -81,13 +86,17 @@ pub(crate) fn demo_events(
     // (sample index, order within the sample, event)
     let mut events: Vec<(usize, u8, DemoEvent)> = Vec::new();
     let mut previous = samples.first().map(|_| recorded(0)).unwrap_or_default();
-    for k in 1..samples.len() {
+    for (k, sample) in samples.iter().enumerate().skip(1) {
         let current = recorded(k);
         if current != previous {
             events.push((
                 k,
                 0,
-                DemoEvent::States { relation: relation(k), states: current.clone() },
+                DemoEvent::States {
+                    relation: relation(k),
+                    states: current.clone(),
+                    openness: Some(sample.openness),
+                },
             ));
             previous = current;
         }

@@ -61,7 +61,8 @@ impl Skill {
     /// each with `eval` (after choosing its `fine_within` with [`Skill::choose_fine_within`]
     /// when `choose_fine_within`), and returns the one whose rollouts succeed most often (ties:
     /// the earlier candidate; [`FINE_POSITIONS_CANDIDATES`] ascend, so the smaller P, whose
-    /// bins hold more data each).
+    /// bins hold more data each) if it succeeds significantly more often than the first
+    /// candidate (the default P, one-sided z-test at 5%), else the first.
     ///
     /// # Errors
     /// No candidates ([`Error::OutOfRange`]), a configuration or demonstration the learning
@@ -75,6 +76,7 @@ impl Skill {
     ) -> Result<Skill, Error> {
         let mut trials = Vec::with_capacity(candidates.len());
         let mut best: Option<(usize, Skill)> = None;
+        let mut first: Option<(usize, Skill)> = None;
         for &positions in candidates {
             let candidate =
                 SkillConfig { fine: VicinityConfig { positions, ..config.fine }, ..config.clone() };
@@ -94,12 +96,26 @@ impl Skill {
             if best.as_ref().is_none_or(|(s, _)| successes > *s) {
                 best = Some((successes, skill));
             }
+            // The first candidate (the default, [`FINE_POSITIONS_CANDIDATES`]) is learned again
+            // only if no other beats it significantly; keep it aside instead.
+            if first.is_none() {
+                first = best.clone();
+            }
         }
-        let (_, mut skill) = best.ok_or_else(|| Error::OutOfRange {
-            parameter: "fine positions candidates",
-            value: "none".to_owned(),
-            expected: "at least one".to_owned(),
-        })?;
+        let rollouts = trials.first().map_or(0, |t| t.rollouts);
+        let (_, mut skill) = match (best, first) {
+            // The best must beat the first candidate significantly, as for `fine_within`.
+            (Some(best), Some(first))
+                if !crate::fine_switch::beats((best.0, rollouts), (first.0, rollouts)) =>
+            {
+                first
+            }
+            (best, _) => best.ok_or_else(|| Error::OutOfRange {
+                parameter: "fine positions candidates",
+                value: "none".to_owned(),
+                expected: "at least one".to_owned(),
+            })?,
+        };
         skill.fine_resolution = Some(FineResolutionChoice {
             chosen: skill.config().fine.positions,
             starts: eval.starts,

@@ -58,8 +58,9 @@ pub struct FineSwitchChoice {
 impl Skill {
     /// Evaluates the skill with each of [`FINE_WITHIN_CANDIDATES`] as its `fine_within` and keeps
     /// the one whose rollouts succeed most often (ties: the nearest to the default 0.10 m, then
-    /// the smaller). The networks do not change; only the distance at which the executor and
-    /// the rollouts switch from the coarse to the fine one.
+    /// the smaller), if it does significantly better than the default ([`beats`]); else the
+    /// default. The networks do not change; only the distance at which the executor and the
+    /// rollouts switch from the coarse to the fine one.
     ///
     /// # Errors
     /// An invalid `eval` configuration ([`Error::OutOfRange`]).
@@ -82,10 +83,16 @@ impl Skill {
                 std::cmp::Reverse(ordered(t.fine_within)),
             )
         };
-        let chosen = trials
-            .iter()
-            .max_by_key(|t| preference(t))
-            .map_or(DEFAULT_FINE_WITHIN, |t| t.fine_within);
+        let default =
+            trials.iter().find(|t| ordered(t.fine_within) == ordered(DEFAULT_FINE_WITHIN));
+        let chosen = match (trials.iter().max_by_key(|t| preference(t)), default) {
+            (Some(best), Some(d))
+                if !beats((best.successes, best.rollouts), (d.successes, d.rollouts)) =>
+            {
+                DEFAULT_FINE_WITHIN
+            }
+            (best, _) => best.map_or(DEFAULT_FINE_WITHIN, |t| t.fine_within),
+        };
         self.config.fine_within = chosen;
         Ok(self.fine_switch.insert(FineSwitchChoice {
             chosen,
@@ -101,7 +108,36 @@ impl Skill {
     }
 }
 
+/// Whether `candidate` (successes, rollouts) succeeds significantly more often than `default`:
+/// a one-sided two-proportion z-test at 5% (z > 1.645). One evaluation of 100 starts has a
+/// standard error of about 4.5 points at 70% success, so a candidate a few successes ahead has
+/// most likely won by the draw of starts; keeping the default then is what a run gains most from.
+pub(crate) fn beats(candidate: (usize, usize), default: (usize, usize)) -> bool {
+    let (k1, n1) = (candidate.0 as f64, candidate.1.max(1) as f64);
+    let (k0, n0) = (default.0 as f64, default.1.max(1) as f64);
+    let pooled = (k1 + k0) / (n1 + n0);
+    let se = (pooled * (1.0 - pooled) * (1.0 / n1 + 1.0 / n0)).sqrt();
+    let difference = k1 / n1 - k0 / n0;
+    if se == 0.0 { difference > 0.0 } else { difference / se > 1.645 }
+}
+
 /// A distance as a totally ordered key (micrometres; candidates are far apart).
 fn ordered(metres: f64) -> i64 {
     (metres * 1e6).round() as i64
+}
+
+#[cfg(test)]
+mod tests {
+    use super::beats;
+
+    #[test]
+    fn a_few_successes_more_are_not_significant() {
+        assert!(!beats((72, 100), (66, 100)));
+        assert!(!beats((66, 100), (66, 100)));
+        assert!(!beats((60, 100), (66, 100)));
+        assert!(beats((90, 100), (66, 100)));
+        assert!(beats((100, 100), (3, 100)));
+        // Both perfect: nothing to gain.
+        assert!(!beats((100, 100), (100, 100)));
+    }
 }

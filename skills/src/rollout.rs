@@ -12,7 +12,8 @@
 //! Replaying a demonstration's events drives the world through the skill's phases the way the
 //! demonstration did: each event fires, in order, once the rollout reaches it (a state event or a
 //! push's start when the relation Δ comes within [`RolloutConfig::switch_tolerance`] of the
-//! relation where the demonstration had it; an attachment, and a state switch right before it
+//! relation where the demonstration had it, a state event only with the gripper the skill
+//! commands as open, or as closed, as the demonstration's was then; an attachment, and a state switch right before it
 //! such as a grasp's `grasped`, only within [`RolloutConfig::attach_tolerance`] of the
 //! attachment's relation, as a gripper closes on what lies within its grasp tolerance; a carry's end once the object has been carried as far as demonstrated,
 //! less [`RolloutConfig::object_tolerance`]). A carried (attached) object
@@ -398,6 +399,11 @@ pub fn rollout(
     })
 }
 
+/// Whether a gripper at `openness` counts as open.
+fn gripper_open(openness: f64) -> bool {
+    openness >= crate::augmentation::OPEN_THRESHOLD
+}
+
 /// `d` shortened to at most `max` long, its direction kept.
 fn clip_to(d: Vector3<f64>, max: f64) -> Vector3<f64> {
     let norm = d.norm();
@@ -500,8 +506,10 @@ fn replay(
         match event {
             // A state switch followed by an attachment (a grasp's `holding`, then the lift)
             // is one physical event: the switch waits for the attachment's place.
-            DemoEvent::States { relation: at, states }
+            DemoEvent::States { relation: at, states, openness }
                 if near(at)
+                    && openness
+                        .is_none_or(|o| gripper_open(o) == gripper_open(observation.openness))
                     && match events.get(k + 1) {
                         Some(DemoEvent::CarryStart { relation, pushed: false }) => {
                             attaches(relation)

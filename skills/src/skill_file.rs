@@ -19,8 +19,10 @@ pub const SKILL_FORMAT: &str = "is2l-skill";
 /// The skill file format version this build writes and reads. 2: each demonstration's summary
 /// carries its events (state switches, carries) and only the start states it records. 3: a
 /// carry counts as pushed only with the object 5 mm ahead of the hand, and `fine_within: auto`
-/// is chosen by rollouts executed as `planner run` executes (one control cycle at a time).
-pub const SKILL_FORMAT_VERSION: u32 = 3;
+/// is chosen by rollouts executed as `planner run` executes (one control cycle at a time). 4:
+/// a state event records the gripper's openness, and the networks' gripper commands come from
+/// the nearest waypoint (`augmentation.rs`).
+pub const SKILL_FORMAT_VERSION: u32 = 4;
 
 #[derive(Debug, Serialize, Deserialize)]
 struct Header {

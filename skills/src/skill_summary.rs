@@ -199,7 +199,7 @@ impl fmt::Display for SkillSummary {
                     .collect();
                 writeln!(
                     f,
-                    "fine network within: {:.3} m, chosen by evaluation ({} starts per effect, seed {}): {}",
+                    "fine network within: {:.3} m, chosen by evaluation ({} starts per effect, seed {}; the default 0.100 m unless one beats it significantly): {}",
                     choice.chosen,
                     choice.starts,
                     choice.seed,
@@ -220,7 +220,7 @@ impl fmt::Display for SkillSummary {
                 .collect();
             writeln!(
                 f,
-                "fine network resolution: P={}, chosen by evaluation ({} starts per effect, seed {}): {}",
+                "fine network resolution: P={}, chosen by evaluation ({} starts per effect, seed {}; the first unless one beats it significantly): {}",
                 choice.chosen,
                 choice.starts,
                 choice.seed,

@@ -54,7 +54,7 @@ fn rate(skill: &Skill, replay: bool) -> (f64, skills::EvalReport) {
 fn a_release_records_where_its_state_switched() {
     let skill = release_skill();
     for demo in skill.demos() {
-        let [DemoEvent::States { relation, states }] = demo.events.as_slice() else {
+        let [DemoEvent::States { relation, states, .. }] = demo.events.as_slice() else {
             panic!("{}: {:?}", demo.origin, demo.events);
         };
         assert!((relation - RELEASE).norm() < 1e-9, "{relation:?}");
@@ -290,4 +290,58 @@ fn a_held_per_cycle_rollout_ends_without_progress() {
     assert_eq!(report.end, RolloutEnd::NoProgress);
     // Three cycles of progress, then 25 held.
     assert!(report.moves.len() <= 3 + 25 + 1, "{}", report.moves.len());
+}
+
+/// A release switches `grasped` only where the skill opens the gripper, as the world does: a
+/// skill learned from releases whose gripper never opened (it always commands closed) never
+/// switches it when the demonstration's switch was made opening; recorded without the
+/// openness (older skill files), the switch fires by proximity alone.
+#[test]
+fn a_state_switch_waits_for_the_gripper_as_the_demonstration_had_it() {
+    let mut demos = release_demos(4, 21);
+    for demo in &mut demos {
+        for sample in &mut demo.samples {
+            sample.openness = 0.0;
+        }
+    }
+    let config = SkillConfig::builder("pan").states(["grasped"]).build().expect("config");
+    let closed_skill = Skill::learn(&demos, &config).expect("learn");
+    let opening = release_skill();
+    let demo = &opening.demos()[0];
+    let [DemoEvent::States { openness, .. }] = demo.events.as_slice() else {
+        panic!("{:?}", demo.events);
+    };
+    assert!(openness.is_some_and(|o| o >= 50.0), "the demo opened: {openness:?}");
+    let start = demo.relation_path[0] + PAN;
+    let report = rollout(&closed_skill, start, PAN, "released", &replaying(demo)).expect("rollout");
+    assert!(!report.succeeded(), "{:?}", report.end);
+    assert_eq!(report.events_fired, 0);
+    let mut events = demo.events.clone();
+    if let [DemoEvent::States { openness, .. }] = events.as_mut_slice() {
+        *openness = None;
+    }
+    let unknown = RolloutConfig { events, ..replaying(demo) };
+    let report = rollout(&closed_skill, start, PAN, "released", &unknown).expect("rollout");
+    assert_eq!(report.events_fired, 1, "{:?}", report.end);
+}
+
+/// Each augmented block takes the gripper command of the nearest waypoint within one grid
+/// spacing: the release skill opens where the demonstrations opened, and not on the way there
+/// (labelled by their own waypoint only, the approach's overlapping grids outvoted the release
+/// point's and the skill never opened).
+#[test]
+fn a_release_skill_opens_where_the_demonstrations_opened_and_not_before() {
+    let skill = release_skill();
+    let observe = |relation: Vector3<f64>| skills::Observation {
+        end_effector: PAN + relation,
+        reference: PAN,
+        openness: 0.0,
+        states: [("grasped".to_owned(), "true".to_owned())].into(),
+    };
+    let at_release = skill.next_movement(&observe(RELEASE), "released").expect("movement");
+    assert!(at_release.openness >= 50.0, "{at_release:?}");
+    let on_the_way = skill
+        .next_movement(&observe(RELEASE + Vector3::new(-0.12, 0.0, 0.10)), "released")
+        .expect("movement");
+    assert!(on_the_way.openness < 50.0, "{on_the_way:?}");
 }
