@@ -135,6 +135,9 @@ pub struct SearchStats {
     pub reopened: u64,
     /// States the heuristic recognised as dead ends.
     pub dead_ends: u64,
+    /// Applicable operators left out because they lead to a successor symmetric to a kept one's
+    /// (interchangeable objects).
+    pub symmetric_pruned: u64,
     /// Distinct states stored.
     pub registered: u64,
     /// The cost of the first plan found, before plan improvement (`None`: no improvement phase).

@@ -287,13 +287,14 @@ pub fn run(args: PlanArgs) -> CommandResult {
             ground_stats.time.as_secs_f64()
         );
         eprintln!(
-            "search ({} with {}): {} expanded, {} generated, {} evaluated, {} dead ends, {} states, initial h {}, {:.3} s, ~{:.1} MiB",
+            "search ({} with {}): {} expanded, {} generated, {} evaluated, {} dead ends, {} symmetric successors pruned, {} states, initial h {}, {:.3} s, ~{:.1} MiB",
             config.search.algorithm,
             config.search.heuristic,
             stats.expanded,
             stats.generated,
             stats.evaluated,
             stats.dead_ends,
+            stats.symmetric_pruned,
             stats.registered,
             stats.initial_h.map_or("inf".to_owned(), |h| h.to_string()),
             stats.search_time.as_secs_f64(),

@@ -98,6 +98,7 @@ pub(crate) fn improve(
             stats.evaluated += s.evaluated;
             stats.reopened += s.reopened;
             stats.dead_ends += s.dead_ends;
+            stats.symmetric_pruned += s.symmetric_pruned;
             stats.registered = stats.registered.max(s.registered);
             stats.peak_memory_bytes = stats.peak_memory_bytes.max(s.peak_memory_bytes);
             match result.outcome {

@@ -58,6 +58,7 @@ pub(crate) fn run_weighted(
     weighted: Option<(u64, u64)>,
 ) -> SearchResult {
     let mut space = Space::new(task, limits, start);
+    space.keep_one_per_orbit(task);
     let adjust = CostAdjust::satisficing(task, config.cost_type);
     let init = task.initial_state().words();
     if task.goal.holds_in(init) {

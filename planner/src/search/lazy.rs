@@ -32,6 +32,7 @@ pub(crate) fn run(
     let mut eval = Evaluator::new(task, config.heuristic, adjust);
     let use_pref = config.preferred_operators && eval.has_preferred();
     let mut space = Space::new(task, limits, start);
+    space.keep_one_per_orbit(task);
     // A blind evaluation costs less than the clock read of a deadline check.
     let timed_evaluations = config.heuristic != HeuristicKind::Blind;
 

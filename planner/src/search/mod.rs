@@ -18,6 +18,7 @@ mod lazy;
 mod registry;
 mod space;
 mod successors;
+mod symmetry;
 
 use std::fmt;
 use std::str::FromStr;

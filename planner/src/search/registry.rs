@@ -67,6 +67,23 @@ impl Registry {
         }
     }
 
+    /// Whether `state` is stored.
+    #[inline]
+    pub(crate) fn contains(&self, state: &[u64]) -> bool {
+        let mask = self.table.len() - 1;
+        let mut slot = hash(state) as usize & mask;
+        loop {
+            let id = self.table[slot];
+            if id == EMPTY {
+                return false;
+            }
+            if self.get(id) == state {
+                return true;
+            }
+            slot = (slot + 1) & mask;
+        }
+    }
+
     fn grow(&mut self) {
         let new_len = self.table.len() * 2;
         let mut table = vec![EMPTY; new_len];

@@ -6,6 +6,7 @@ use std::time::Instant;
 
 use super::registry::Registry;
 use super::successors::SuccessorGenerator;
+use super::symmetry::Symmetry;
 use super::{Nodes, exhausted, solved};
 use crate::limits::{LimitChecker, LimitHit, Limits};
 use crate::plan::{Outcome, SearchResult, SearchStats};
@@ -18,6 +19,8 @@ pub(crate) struct Space {
     pub(crate) stats: SearchStats,
     checker: LimitChecker,
     succ: SuccessorGenerator,
+    /// Interchangeable objects: an expansion keeps one of each set of symmetric successors.
+    symmetry: Symmetry,
     /// The operators applicable in the state last expanded.
     pub(crate) applicable: Vec<OpId>,
     /// The state last expanded, and the successor last generated.
@@ -25,6 +28,10 @@ pub(crate) struct Space {
     pub(crate) buf: Vec<u64>,
     /// Whether the cost bound cut off some successor (then exhaustion proves nothing).
     pub(crate) pruned: bool,
+    /// With [`Space::keep_one_per_orbit`]: the symmetric image of every registered state, ids
+    /// parallel to `registry`'s, and the scratch image.
+    images: Option<Registry>,
+    image: Vec<u64>,
 }
 
 impl Space {
@@ -41,11 +48,27 @@ impl Space {
             stats: SearchStats::default(),
             checker: LimitChecker::new(limits, start),
             succ: SuccessorGenerator::new(task),
+            symmetry: Symmetry::new(task),
             applicable: Vec::new(),
             state: vec![0; words],
             buf: vec![0; words],
             pruned: false,
+            images: None,
+            image: vec![0; words],
         }
+    }
+
+    /// Makes [`Space::open_lazy`] drop a successor symmetric to a state already registered (by
+    /// interchangeable objects: [`Symmetry::canonical`]), for searches that never reopen a
+    /// state, where the first of two symmetric states serves as well as the second.
+    pub(crate) fn keep_one_per_orbit(&mut self, task: &Task) {
+        if self.symmetry.is_trivial() {
+            return;
+        }
+        let mut images = Registry::new(self.image.len());
+        self.symmetry.canonical(task.initial_state().words(), &mut self.image);
+        images.insert(&self.image);
+        self.images = Some(images);
     }
 
     /// The id of the initial state.
@@ -53,14 +76,16 @@ impl Space {
 
     /// Bytes held by the registry and the nodes (the searches add their open lists).
     fn bytes(&self) -> u64 {
-        self.registry.bytes() + self.nodes.bytes()
+        self.registry.bytes() + self.nodes.bytes() + self.images.as_ref().map_or(0, Registry::bytes)
     }
 
     /// Checks the time and memory bounds every few calls; `extra` gives the bytes the search
     /// holds besides the space (its open lists).
     pub(crate) fn check(&mut self, extra: impl FnOnce() -> u64) -> Option<LimitHit> {
-        let (registry, nodes) = (&self.registry, &self.nodes);
-        self.checker.check(|| registry.bytes() + nodes.bytes() + extra())
+        let (registry, nodes, images) = (&self.registry, &self.nodes, &self.images);
+        self.checker.check(|| {
+            registry.bytes() + nodes.bytes() + images.as_ref().map_or(0, Registry::bytes) + extra()
+        })
     }
 
     /// Whether the deadline has passed (a clock read on every call; see
@@ -74,10 +99,15 @@ impl Space {
         self.checker.deadline()
     }
 
-    /// Loads state `id` into `state` and its applicable operators into `applicable`.
+    /// Loads state `id` into `state` and its applicable operators into `applicable`, less those
+    /// leading to successors symmetric to an earlier one's ([`Symmetry::prune`]).
     pub(crate) fn expand(&mut self, task: &Task, id: u32) {
         self.state.copy_from_slice(self.registry.get(id));
         self.succ.applicable(task, &self.state, &mut self.applicable);
+        if !self.symmetry.is_trivial() {
+            let pruned = self.symmetry.prune(&self.state, &mut self.applicable);
+            self.stats.symmetric_pruned += pruned as u64;
+        }
     }
 
     /// Generates the successor of `state` by `op`, reached with cost `g` so far, into `buf` and
@@ -119,6 +149,17 @@ impl Space {
     pub(crate) fn open_lazy(&mut self, task: &Task, parent: u32, op: u32) -> Option<u32> {
         let o = &task.operators[op as usize];
         apply_into(o, self.registry.get(parent), &mut self.buf);
+        if let Some(images) = &mut self.images {
+            // A state's image is a function of the state, so a new image is a new state; a known
+            // state needs no image.
+            if self.registry.contains(&self.buf) {
+                return None;
+            }
+            self.symmetry.canonical(&self.buf, &mut self.image);
+            if !images.insert(&self.image).1 {
+                return None;
+            }
+        }
         let (id, is_new) = self.registry.insert(&self.buf);
         if !is_new {
             return None;
