@@ -9,7 +9,7 @@
 #   the end-effector H metres first, as the release demonstrations do;
 # - timeout / patience: simulated seconds before the action, or its lack of progress, stalls;
 # - fine_within: auto chooses where the fine network takes over by evaluating the learned skill
-#   in the run's loop (0.05-0.20 m; `planner skill show` prints the trials; every kitchen skill
+#   in the run's loop (0.03-0.20 m; `planner skill show` prints the trials; every kitchen skill
 #   scores 100% at each candidate now, so each keeps the default 0.10 m).
 defaults:
   timeout: 30

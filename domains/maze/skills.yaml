@@ -9,6 +9,10 @@
 # it with 7 to 17 relation positions a side (`planner skill show` prints the trials): the sets,
 # which must end 7 cm beside the object, settled 1.5 cm off with the default 7 (3.3 cm distance
 # bins) when executed per control cycle; the pushes, whose data are sparser, keep coarser bins.
+# `fine_within` stays set by hand: with `auto` the pushes (3-4 cm chosen) scored 96-100% in
+# `skill eval` and set-right (7.5 cm) 100%, but maze 1 reached its goal in 102-103 of 110 runs
+# instead of 107 (pushes in row 0 stalling): the evaluation's push succeeds within 2 cm of the
+# demonstrated displacement and its set within 1 cm of the end, looser than what maze 1 needs.
 defaults:
   timeout: 20
   patience: 3

@@ -112,7 +112,7 @@ struct RawBinding {
     #[serde(default)]
     start: Option<RawStart>,
     /// Distance to the reference object, metres, within which the fine network answers (default
-    /// 0.10), or `auto`: chosen when the skill is learned, by evaluating 0.05 to 0.20 m in
+    /// 0.10), or `auto`: chosen when the skill is learned, by evaluating 0.03 to 0.20 m in
     /// `skill eval`'s rollouts (100 starts, seed 0) and keeping the best (`planner skill show`
     /// lists every candidate's result).
     fine_within: Option<RawFineWithin>,

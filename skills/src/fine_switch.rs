@@ -24,9 +24,10 @@ use serde::{Deserialize, Serialize};
 
 use crate::{Error, EvalConfig, Skill, evaluate};
 
-/// The distances, metres, under which the fine network may be chosen to answer: from half the
-/// default to twice it (the maze's set skills needed 0.20 by hand).
-pub const FINE_WITHIN_CANDIDATES: [f64; 6] = [0.05, 0.075, 0.10, 0.125, 0.15, 0.20];
+/// The distances, metres, under which the fine network may be chosen to answer: from 3 cm (the
+/// maze's pushes, whose contact is 5 cm from the object, do best with the fine network only at
+/// the contact) to twice the default (the maze's set skills needed 0.20 by hand).
+pub const FINE_WITHIN_CANDIDATES: [f64; 8] = [0.03, 0.04, 0.05, 0.075, 0.10, 0.125, 0.15, 0.20];
 
 /// The default `fine_within`, preferred among candidates that tie.
 const DEFAULT_FINE_WITHIN: f64 = 0.10;

@@ -84,7 +84,7 @@ pub struct LearnArgs {
     #[arg(long, default_value_t = 0.20, value_name = "Q")]
     pub fine_side: f64,
     /// Use the fine network within this distance of the reference object, metres (at most 2),
-    /// or `auto`: the candidate (0.05 to 0.20 m) whose `skill eval` rollouts (100 starts, seed
+    /// or `auto`: the candidate (0.03 to 0.20 m) whose `skill eval` rollouts (100 starts, seed
     /// 0) succeed most often, kept in the skill file and shown by `planner skill show`.
     #[arg(long, default_value = "0.10", value_name = "METRES|auto", value_parser = parse_fine_within)]
     pub fine_within: FineWithin,

@@ -405,7 +405,9 @@ fn fine_within_auto_is_chosen_by_evaluation_and_shown() {
         text.contains("fine network within: ") && text.contains("chosen by evaluation"),
         "{text}"
     );
-    for candidate in ["0.050 m", "0.075 m", "0.100 m", "0.125 m", "0.150 m", "0.200 m"] {
+    for candidate in
+        ["0.030 m", "0.040 m", "0.050 m", "0.075 m", "0.100 m", "0.125 m", "0.150 m", "0.200 m"]
+    {
         assert!(text.contains(candidate), "{candidate} missing: {text}");
     }
     let json = planner().args(["skill", "show", "--json"]).arg(&skill).output().expect("run");
