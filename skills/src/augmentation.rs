@@ -213,7 +213,7 @@ pub(crate) fn add_waypoint_blocks(
         assignment[FIRST_STATE + i] = index as u16;
     }
     let next = waypoints.get(k + 1).unwrap_or(waypoint);
-    let next_open = u16::from(demo.samples[next.sample].openness >= OPEN_THRESHOLD);
+    let next_open = next_open_of(demo, waypoints, k);
     let phase = &phases[waypoint.phase];
     let points = &mut scratch.points;
     points.clear();
@@ -234,22 +234,16 @@ pub(crate) fn add_waypoint_blocks(
     // opened there. A waypoint labels only points within one grid spacing of it, so that a
     // release does not open far from where the demonstrations did (labelling its whole
     // vicinity, 20 cm a side for the coarse network, opened the hand 15 cm from the pan).
-    let same_phase: Vec<(Vector3<f64>, u16)> = waypoints
-        .iter()
-        .enumerate()
-        .filter(|(_, w)| w.phase == waypoint.phase)
-        .map(|(j, w)| {
-            let after = waypoints.get(j + 1).unwrap_or(w);
-            (w.position, u16::from(demo.samples[after.sample].openness >= OPEN_THRESHOLD))
-        })
-        .collect();
     let reach = spacing + 1e-9;
     let open_near = |g: &Vector3<f64>| {
-        same_phase
+        waypoints
             .iter()
-            .filter(|w| (w.0 - g).amax() <= reach)
-            .min_by(|a, b| (a.0 - g).norm_squared().total_cmp(&(b.0 - g).norm_squared()))
-            .map_or(next_open, |w| w.1)
+            .enumerate()
+            .filter(|(_, w)| w.phase == waypoint.phase && (w.position - g).amax() <= reach)
+            .min_by(|(_, a), (_, b)| {
+                (a.position - g).norm_squared().total_cmp(&(b.position - g).norm_squared())
+            })
+            .map_or(next_open, |(j, _)| next_open_of(demo, waypoints, j))
     };
     for (g, direction) in points.iter().zip(&scratch.directions) {
         let Some(direction) = direction else { continue };
@@ -274,6 +268,13 @@ pub(crate) fn add_waypoint_blocks(
         }
     }
     Ok(())
+}
+
+/// The gripper command the blocks of waypoint `k` learn: open (1) when the demonstration's
+/// openness at the next waypoint (its last: its own) is at least [`OPEN_THRESHOLD`].
+fn next_open_of(demo: &Demonstration, waypoints: &[Waypoint], k: usize) -> u16 {
+    let next = waypoints.get(k + 1).unwrap_or(&waypoints[k]);
+    u16::from(demo.samples[next.sample].openness >= OPEN_THRESHOLD)
 }
 
 /// Reusable buffers of [`add_waypoint_blocks`].

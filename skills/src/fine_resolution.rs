@@ -75,8 +75,9 @@ impl Skill {
         choose_fine_within: bool,
     ) -> Result<Skill, Error> {
         let mut trials = Vec::with_capacity(candidates.len());
-        let mut best: Option<(usize, Skill)> = None;
+        // The first candidate (the default P) and the best of the others, with their successes.
         let mut first: Option<(usize, Skill)> = None;
+        let mut best: Option<(usize, Skill)> = None;
         for &positions in candidates {
             let candidate =
                 SkillConfig { fine: VicinityConfig { positions, ..config.fine }, ..config.clone() };
@@ -92,29 +93,29 @@ impl Skill {
                 successes,
                 rollouts: reports.iter().map(|r| r.starts).sum(),
             });
-            // Strictly more successes replace the best: ties keep the earlier, smaller P.
-            if best.as_ref().is_none_or(|(s, _)| successes > *s) {
-                best = Some((successes, skill));
-            }
-            // The first candidate (the default, [`FINE_POSITIONS_CANDIDATES`]) is learned again
-            // only if no other beats it significantly; keep it aside instead.
             if first.is_none() {
-                first = best.clone();
+                first = Some((successes, skill));
+            } else if best.as_ref().is_none_or(|(s, _)| successes > *s) {
+                // Strictly more successes replace the best: ties keep the earlier, smaller P.
+                best = Some((successes, skill));
             }
         }
         let rollouts = trials.first().map_or(0, |t| t.rollouts);
-        let (_, mut skill) = match (best, first) {
-            // The best must beat the first candidate significantly, as for `fine_within`.
-            (Some(best), Some(first))
+        let (_, mut skill) = match (first, best) {
+            // Another P must beat the first significantly, as for `fine_within`.
+            (Some(first), Some(best))
                 if !crate::fine_switch::beats((best.0, rollouts), (first.0, rollouts)) =>
             {
                 first
             }
-            (best, _) => best.ok_or_else(|| Error::OutOfRange {
-                parameter: "fine positions candidates",
-                value: "none".to_owned(),
-                expected: "at least one".to_owned(),
-            })?,
+            (Some(_), Some(best)) | (Some(best), None) => best,
+            (None, _) => {
+                return Err(Error::OutOfRange {
+                    parameter: "fine positions candidates",
+                    value: "none".to_owned(),
+                    expected: "at least one".to_owned(),
+                });
+            }
         };
         skill.fine_resolution = Some(FineResolutionChoice {
             chosen: skill.config().fine.positions,
