@@ -147,7 +147,7 @@ impl From<executor::Error> for Failure {
             Error::Monitor(MonitorError::Ground(e)) => planner_code(e),
             Error::Monitor(MonitorError::NoPlan(outcome)) => outcome_code(outcome),
             // A step the caller asked for that does not apply in the observed world.
-            Error::Monitor(_) => Exit::Config,
+            Error::Monitor(_) | Error::NoStart { .. } => Exit::Config,
             // Inside a domain folder a skill's configuration comes from skills.yaml: a bad file.
             Error::Skill { source: skills::Error::SkillVersion { .. }, .. } => Exit::Unsupported,
             Error::UnknownAction { .. } | Error::UnknownExperiment(_) => Exit::Config,

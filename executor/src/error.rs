@@ -152,6 +152,24 @@ pub enum Error {
         why: String,
     },
 
+    /// An in-world evaluation found no start where the step's preconditions hold
+    /// ([`crate::Executor::evaluate_step`]).
+    #[error(
+        "step `{step}`: no start within {draws} draws (±{spread} m around its demonstrated \
+         starts) satisfies its preconditions"
+    )]
+    NoStart {
+        /// The step.
+        step: String,
+        /// Draws tried for one attempt.
+        draws: usize,
+        /// The spread of the draws, metres.
+        spread: f64,
+        /// Why the last draw did not apply.
+        #[source]
+        source: crate::monitor::MonitorError,
+    },
+
     /// A skill could not be read, learned or loaded.
     #[error("skill `{skill}`")]
     Skill {

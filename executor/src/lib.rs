@@ -44,6 +44,7 @@ mod robot;
 mod run;
 mod skill_store;
 mod snapshot;
+mod step_eval;
 mod text_file;
 
 pub use binding::{Binding, BindingKind, BindingSet, StartPose, StateSource, skills_schema};
@@ -70,3 +71,4 @@ pub use robot::{ArmState, Robot, RobotError, SimulatedRobot, object_view};
 pub use run::{Execution, PerturbationSource, RunConfig};
 pub use skill_store::{DataChoices, skill_cache_path};
 pub use snapshot::{AttrValue, ObjectView, ShapeKind, Snapshot};
+pub use step_eval::{MAX_STEP_EVAL_STARTS, StepEvalConfig, StepEvalReport};

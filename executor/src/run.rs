@@ -253,12 +253,66 @@ impl Executor {
         self.perception.evaluate(&snapshot, &mut bits);
         let facts = self.perception.facts_of(&bits);
         self.check_facts(&snapshot, &facts)?;
-        let mut run = Run {
-            exec: self,
+        let mut run = Run::new(self, config, robot, snapshot, (bits, facts), observer, stop);
+        let report = run.execute(forced)?;
+        match run.fault.take() {
+            Some(fault) => Err(fault.into()),
+            None => Ok(report),
+        }
+    }
+}
+
+impl Executor {
+    /// Runs plan step `step` once on `robot`, from the world as it is, with the run's own action
+    /// loop (its start pose, per-cycle inference, patience, time-out and gripper completion),
+    /// without planning, replanning or checking `:init` (for [`Executor::evaluate_step`]); the
+    /// step's preconditions must hold, `effects` are its effects. The robot is stopped after.
+    pub(crate) fn run_one_action(
+        &self,
+        robot: &mut dyn Robot,
+        config: &RunConfig,
+        step: &Step,
+        effects: &Effects,
+    ) -> Result<ActionReport> {
+        let stop = AtomicBool::new(false);
+        let mut snapshot = Snapshot::empty();
+        robot.observe(&mut snapshot)?;
+        let mut bits = crate::perception::FactBits::default();
+        self.perception.evaluate(&snapshot, &mut bits);
+        let facts = self.perception.facts_of(&bits);
+        let mut observer = ();
+        let mut run =
+            Run::new(self, config, &mut *robot, snapshot, (bits, facts), &mut observer, &stop);
+        run.run_action(step, effects, &[], false);
+        let fault = run.fault.take();
+        let report = run.actions.pop();
+        let stopped = robot.stop();
+        if let Some(fault) = fault {
+            return Err(fault.into());
+        }
+        stopped?;
+        report.ok_or_else(|| Error::step(step, "the action loop recorded no attempt"))
+    }
+}
+
+impl<'a> Run<'a> {
+    /// A run on `robot` that has observed `snapshot` and abstracted it into `observed` (the
+    /// perception's bits and facts); no action has run yet.
+    fn new(
+        exec: &'a Executor,
+        config: &'a RunConfig,
+        robot: &'a mut dyn Robot,
+        snapshot: Snapshot,
+        (bits, facts): (crate::perception::FactBits, FactSet),
+        observer: &'a mut dyn RunObserver,
+        stop: &'a AtomicBool,
+    ) -> Self {
+        Run {
+            exec,
             config,
             robot,
             snapshot,
-            limits: crate::robot::limits_of(&self.scene),
+            limits: crate::robot::limits_of(&exec.scene),
             fault: None,
             perturbed: Vec::new(),
             knocked: Vec::new(),
@@ -273,11 +327,6 @@ impl Executor {
             stop,
             states: BTreeMap::new(),
             bans: Vec::new(),
-        };
-        let report = run.execute(forced)?;
-        match run.fault.take() {
-            Some(fault) => Err(fault.into()),
-            None => Ok(report),
         }
     }
 }

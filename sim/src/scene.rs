@@ -297,6 +297,16 @@ impl Scene {
         &self.table
     }
 
+    /// This scene with the end-effector starting at `start` (base frame, metres) instead of
+    /// the scene file's `robot.start`: to run a skill from perturbed starts
+    /// (`executor::Executor::evaluate_step`). The position is not checked against the table
+    /// or the reach; the caller draws it.
+    #[must_use]
+    pub fn with_end_effector_start(mut self, start: [f64; 3]) -> Scene {
+        self.robot.start = start;
+        self
+    }
+
     /// The arm.
     pub fn robot(&self) -> &Robot {
         &self.robot

@@ -150,6 +150,21 @@ pub fn rmse_to_polyline(path: &[Vector3<f64>], reference: &[Vector3<f64>]) -> f6
     (path.iter().map(|p| distance(p).powi(2)).sum::<f64>() / path.len() as f64).sqrt()
 }
 
+/// A start perturbation: uniform within ±`spread` on each axis (zero for a spread of 0), drawn
+/// from `rng` (x, y, z in turn), as [`evaluate`] and the executor's in-world evaluation draw
+/// their starts.
+pub fn start_offset(rng: &mut impl Rng, spread: f64) -> Vector3<f64> {
+    if spread > 0.0 {
+        Vector3::new(
+            rng.random_range(-spread..=spread),
+            rng.random_range(-spread..=spread),
+            rng.random_range(-spread..=spread),
+        )
+    } else {
+        Vector3::zeros()
+    }
+}
+
 /// Runs `config.starts` rollouts for each effect of the skill, each from a demonstrated start
 /// (taken in turn) displaced within ±spread, the reference object at the origin, replaying that
 /// demonstration's events unless `config.replay` is false.
@@ -168,16 +183,7 @@ pub fn evaluate(skill: &Skill, config: &EvalConfig) -> Result<Vec<EvalReport>, E
         let (mut successes, mut move_limit, mut no_progress, mut fallback_moves) = (0, 0, 0, 0);
         for k in 0..config.starts {
             let demo = demos[k % demos.len()];
-            let s = config.spread;
-            let offset = if s > 0.0 {
-                Vector3::new(
-                    rng.random_range(-s..=s),
-                    rng.random_range(-s..=s),
-                    rng.random_range(-s..=s),
-                )
-            } else {
-                Vector3::zeros()
-            };
+            let offset = start_offset(&mut rng, config.spread);
             let start = demo.relation_path.first().copied().unwrap_or_else(Vector3::zeros) + offset;
             let rollout_config = RolloutConfig {
                 states: demo.start_states.clone(),

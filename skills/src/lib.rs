@@ -73,6 +73,7 @@ pub use discretisation::{Bins, Spherical};
 pub use error::Error;
 pub use evaluation::{
     EvalConfig, EvalReport, MAX_EVAL_STARTS, MAX_SPREAD, Summary, evaluate, rmse_to_polyline,
+    start_offset,
 };
 pub use fine_resolution::{FINE_POSITIONS_CANDIDATES, FineResolutionChoice, FineResolutionTrial};
 pub use fine_switch::{FINE_WITHIN_CANDIDATES, FineSwitchChoice, FineSwitchTrial};

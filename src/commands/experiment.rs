@@ -32,17 +32,8 @@ pub struct ExperimentArgs {
     /// The folder holding the domain folders (kitchen/, maze/).
     #[arg(long, default_value = "domains")]
     pub domains: PathBuf,
-    /// How the skills' movements are executed (issue 11's ablation).
-    #[arg(long, value_enum, default_value_t = crate::commands::run::ExecutionFlag::PerCycle)]
-    pub execution: crate::commands::run::ExecutionFlag,
-    /// Skills answer only from configurations the demonstrations visited, never from their
-    /// neighbours (issue 11's ablation).
-    #[arg(long)]
-    pub no_fallback: bool,
-    /// Containers' walls no longer bend the skills' movements away before the hand touches
-    /// them (the repellers of issue 11, on by default with any --execution; the ablation).
-    #[arg(long)]
-    pub no_repellers: bool,
+    #[command(flatten)]
+    pub skill_loop: crate::commands::run::LoopArgs,
     /// Replans allowed per run.
     #[arg(long, default_value_t = 5, value_name = "K")]
     pub max_replans: usize,
@@ -81,9 +72,9 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
         let config = RunConfig {
             perturbations: perturbation.unwrap_or_else(|| args.perturb.source()),
             max_replans: args.max_replans,
-            execution: args.execution.into(),
-            neighbour_fallback: !args.no_fallback,
-            repellers: !args.no_repellers,
+            execution: args.skill_loop.execution.into(),
+            neighbour_fallback: !args.skill_loop.no_fallback,
+            repellers: !args.skill_loop.no_repellers,
             ..RunConfig::default()
         };
         let stop = crate::signals::stop_flag();

@@ -46,6 +46,22 @@ pub struct RunArgs {
     /// End the run after this many simulated seconds.
     #[arg(long, default_value_t = 600.0, value_name = "SECONDS")]
     pub max_time: f64,
+    #[command(flatten)]
+    pub skill_loop: crate::commands::run::LoopArgs,
+    /// The world to run in: the simulator of scene.yaml, or a ROS 2 robot over DDS on the
+    /// topics of robot.yaml (try it with `planner sim serve` in another terminal).
+    #[arg(long, value_enum, default_value_t = RobotFlag::Sim)]
+    pub robot: RobotFlag,
+    /// The ROS 2 topic map for --robot ros2 (default: robot.yaml beside the problem, else the
+    /// documented defaults).
+    #[arg(long, value_name = "FILE")]
+    pub robot_config: Option<PathBuf>,
+}
+
+/// How the loop executes the skills, shared by `planner run`, `planner experiment` and
+/// `planner skill eval-step` (issue 11's ablation).
+#[derive(Debug, clap::Args)]
+pub struct LoopArgs {
     /// How the skills' movements are executed (issue 11's ablation).
     #[arg(long, value_enum, default_value_t = ExecutionFlag::PerCycle)]
     pub execution: ExecutionFlag,
@@ -57,14 +73,6 @@ pub struct RunArgs {
     /// them (the repellers of issue 11, on by default with any --execution; the ablation).
     #[arg(long)]
     pub no_repellers: bool,
-    /// The world to run in: the simulator of scene.yaml, or a ROS 2 robot over DDS on the
-    /// topics of robot.yaml (try it with `planner sim serve` in another terminal).
-    #[arg(long, value_enum, default_value_t = RobotFlag::Sim)]
-    pub robot: RobotFlag,
-    /// The ROS 2 topic map for --robot ros2 (default: robot.yaml beside the problem, else the
-    /// documented defaults).
-    #[arg(long, value_name = "FILE")]
-    pub robot_config: Option<PathBuf>,
 }
 
 /// `--robot`.
@@ -156,9 +164,9 @@ pub fn run(args: RunArgs) -> CommandResult {
         random_starts: !args.no_random_starts,
         forced_plan: args.force_plan.as_deref().map(read_plan).transpose()?,
         max_time: args.max_time,
-        execution: args.execution.into(),
-        neighbour_fallback: !args.no_fallback,
-        repellers: !args.no_repellers,
+        execution: args.skill_loop.execution.into(),
+        neighbour_fallback: !args.skill_loop.no_fallback,
+        repellers: !args.skill_loop.no_repellers,
     };
     let executor = Executor::load(&args.input, args.domain.as_deref())?;
     let files = executor.files();

@@ -1,4 +1,6 @@
-//! `planner skill show SKILL [--json]` and `planner skill eval SKILL --starts N --seed S [--json]`.
+//! `planner skill show SKILL [--json]`, `planner skill eval SKILL --starts N --seed S [--json]`
+//! (over the free-space point model) and `planner skill eval-step PROBLEM STEP` (in the
+//! problem's simulated world, with the run's action loop).
 
 use std::path::PathBuf;
 
@@ -18,6 +20,51 @@ pub enum SkillCommand {
     },
     /// Run closed-loop rollouts from perturbed starts over a free-space point model.
     Eval(EvalArgs),
+    /// Run one plan step again and again in the problem's simulated world, from perturbed
+    /// starts where its preconditions hold, with the run's action loop; success is the step's
+    /// effects observed.
+    EvalStep(EvalStepArgs),
+}
+
+#[derive(Debug, clap::Args)]
+pub struct EvalStepArgs {
+    /// The problem file whose folder and scene the step runs in (as `planner run` reads it).
+    pub problem: PathBuf,
+    /// The plan step, e.g. `(push-left cylinder c0_4 c0_3)`.
+    pub step: String,
+    /// The domain file (default: found beside the problem).
+    #[arg(long)]
+    pub domain: Option<PathBuf>,
+    /// Attempts (1 to 10,000, `executor::MAX_STEP_EVAL_STARTS`).
+    #[arg(long, default_value_t = 100)]
+    pub starts: usize,
+    /// Seed of the start draws and of each attempt's sensor noise.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Starts are the reference point plus a demonstrated start relation, displaced within
+    /// ±SPREAD metres on each axis (0 to 1); a start where the step's preconditions do not hold
+    /// is drawn again.
+    #[arg(long, default_value_t = 0.10, value_name = "METRES")]
+    pub spread: f64,
+    /// Draws per attempt before giving up on the preconditions (1 to 1,000,000).
+    #[arg(long, default_value_t = 1000, value_name = "N")]
+    pub max_draws: usize,
+    #[command(flatten)]
+    pub skill_loop: crate::commands::run::LoopArgs,
+    /// Run this plan step first in each attempt (repeatable, in order), with the same loop,
+    /// and evaluate STEP from where it leaves the world: `--after "(grasp croissant dish)"`
+    /// before a release. The end-effector is then displaced within ±SPREAD from there.
+    #[arg(long, value_name = "STEP")]
+    pub after: Vec<String>,
+    /// Start from the drawn pose even when the binding asks for a random start pose.
+    #[arg(long)]
+    pub no_random_starts: bool,
+    /// Exit 1 when the success rate is below this fraction.
+    #[arg(long, value_name = "RATE")]
+    pub min_success: Option<f64>,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Debug, clap::Args)]
@@ -92,7 +139,91 @@ pub fn run(command: SkillCommand) -> CommandResult {
     match command {
         SkillCommand::Show { skill, json } => show(&skill, json),
         SkillCommand::Eval(args) => eval(&args),
+        SkillCommand::EvalStep(args) => eval_step(&args),
     }
+}
+
+fn check_min_success(min_success: Option<f64>) -> Result<(), Failure> {
+    match min_success {
+        Some(rate) if !(0.0..=1.0).contains(&rate) => {
+            Err(Failure::config(format!("--min-success {rate}: expected a fraction in [0, 1]")))
+        }
+        _ => Ok(()),
+    }
+}
+
+fn eval_step(args: &EvalStepArgs) -> CommandResult {
+    check_min_success(args.min_success)?;
+    if !(1..=1_000_000).contains(&args.max_draws) {
+        return Err(Failure::config(format!(
+            "--max-draws {}: expected 1 to 1,000,000",
+            args.max_draws
+        )));
+    }
+    if !(1..=executor::MAX_STEP_EVAL_STARTS).contains(&args.starts) {
+        return Err(Failure::config(format!(
+            "--starts {}: expected 1 to {}",
+            args.starts,
+            executor::MAX_STEP_EVAL_STARTS
+        )));
+    }
+    if !(0.0..=skills::MAX_SPREAD).contains(&args.spread) {
+        return Err(Failure::config(format!(
+            "--spread {}: expected a length in [0, {}] m",
+            args.spread,
+            skills::MAX_SPREAD
+        )));
+    }
+    for step in std::iter::once(&args.step).chain(&args.after) {
+        if executor::Step::parse(step).is_none() {
+            return Err(Failure::config(format!(
+                "`{step}`: expected a plan step `(action arg …)`"
+            )));
+        }
+    }
+    let executor = executor::Executor::load(&args.problem, args.domain.as_deref())?;
+    let config = executor::StepEvalConfig {
+        starts: args.starts,
+        seed: args.seed,
+        spread: args.spread,
+        max_draws: args.max_draws,
+        after: args.after.clone(),
+        run: executor::RunConfig {
+            execution: args.skill_loop.execution.into(),
+            neighbour_fallback: !args.skill_loop.no_fallback,
+            repellers: !args.skill_loop.no_repellers,
+            random_starts: !args.no_random_starts,
+            ..executor::RunConfig::default()
+        },
+    };
+    // The steps come from the command line: one that cannot run as written is a flag's error
+    // (36), as an unknown action or a step that does not apply is.
+    let report = executor.evaluate_step(&args.step, &config).map_err(|error| match error {
+        error @ executor::Error::Step { file: None, .. } => {
+            Failure::new(Exit::Config, miette::Report::from_err(error))
+        }
+        error => Failure::from(error),
+    })?;
+    if args.json {
+        crate::output::println(format_args!("{}", crate::output::json(&report)?))?;
+    } else {
+        let outcomes: Vec<String> =
+            report.outcomes.iter().map(|(outcome, n)| format!("{n} {outcome}")).collect();
+        crate::output::println(format_args!(
+            "{} ({}): {}/{} succeeded ({:.1}%): {}; {} starts drawn ({} setups failed); {:.1} s simulated per attempt",
+            report.step,
+            report.skill,
+            report.successes,
+            report.starts,
+            100.0 * report.success_rate,
+            outcomes.join(", "),
+            report.draws,
+            report.setup_failures,
+            report.mean_time
+        ))?;
+    }
+    let below = args.min_success.is_some_and(|m| report.success_rate < m);
+    Ok(if below { Exit::Negative } else { Exit::Success })
 }
 
 fn show(path: &PathBuf, json: bool) -> CommandResult {
@@ -107,13 +238,7 @@ fn show(path: &PathBuf, json: bool) -> CommandResult {
 }
 
 fn eval(args: &EvalArgs) -> CommandResult {
-    if let Some(rate) = args.min_success
-        && !(0.0..=1.0).contains(&rate)
-    {
-        return Err(Failure::config(format!(
-            "--min-success {rate}: expected a fraction in [0, 1]"
-        )));
-    }
+    check_min_success(args.min_success)?;
     let skill = Skill::load(&args.skill)?;
     let execution = match args.execution {
         EvalExecution::PerCycle => {

@@ -22,5 +22,6 @@ mod run_kitchen;
 mod run_maze;
 mod run_perturbations;
 mod schemas;
+mod skill_eval_step;
 mod tutorial;
 mod yaml_nesting;

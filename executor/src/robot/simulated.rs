@@ -42,6 +42,13 @@ impl SimulatedRobot {
         &self.world
     }
 
+    /// Pushes the end-effector by `by` at once (clipped to the reach and the table, a held
+    /// object along), as the perturbation schedules do: an in-world evaluation's start after its
+    /// setup steps ([`crate::Executor::evaluate_step`]).
+    pub(crate) fn displace_end_effector(&mut self, by: Vector3<f64>) {
+        self.world.apply(&Perturbation::DisplaceEndEffector { by });
+    }
+
     /// The end-effector displacement the robot was last told to make.
     pub fn last_displacement(&self) -> Vector3<f64> {
         self.command.displacement
