@@ -1,6 +1,6 @@
 //! Experiment 3 end to end: the kitchen run heats the croissant from random start poses, a
-//! forced cold grasp stalls and recovers through a replan, and a stove switched off during
-//! heating is pressed on again.
+//! forced cold grasp stalls and recovers through a replan, a stove switched off during
+//! heating is pressed on again, and a pan that starts off its stove is fetched back first.
 
 #![allow(clippy::unwrap_used)] // test helpers unwrap like the tests they serve
 
@@ -132,4 +132,16 @@ fn an_action_cycle_steps_one_skill_by_hand_and_refuses_steps_it_cannot_run() {
     assert!(wait.contains("`wait` action"), "{wait}");
     let cold = executor.action_cycle("(grasp croissant pan)", 0).unwrap_err().to_string();
     assert!(cold.contains("(in croissant pan)"), "{cold}");
+}
+
+#[test]
+fn a_pan_knocked_off_its_stove_is_fetched_and_set_on_a_stove_before_the_task() {
+    let executor = Executor::load(Path::new("domains/kitchen/pan_knocked_off.pddl"), None).unwrap();
+    let reports = run_seeds(&executor, &RunConfig::default(), 1, 4, &|| {}).unwrap();
+    for report in &reports {
+        assert!(report.goal_reached, "seed {}: {}", report.seed, report.end_reason);
+        assert_eq!(report.initial_plan[..2], ["(fetch pan)", "(set-on pan stove4)"]);
+        assert!(report.actions[..2].iter().all(|a| a.outcome == Outcome::Done), "{report:?}");
+        assert!(report.final_facts.contains(&"(on-stove pan stove4)".to_string()));
+    }
 }
