@@ -79,6 +79,10 @@ pub struct PlanArgs {
     /// lama-first), plusone (cost + 1, as LAMA 2011's first search) or normal (real costs).
     #[arg(long, value_enum, default_value_t = CostTypeFlag::One)]
     pub cost_type: CostTypeFlag,
+    /// Leave type-based exploration (a queue of random (h, g) buckets, seeded with a constant)
+    /// out of the default search's alternation.
+    #[arg(long)]
+    pub no_type_based: bool,
     /// Stop after this many seconds (grounding included) with exit code 23 (with a plan found,
     /// --anytime stops there and succeeds).
     #[arg(long, value_name = "SECONDS")]
@@ -192,6 +196,7 @@ impl Config {
                 CostTypeFlag::Plusone => CostType::PlusOne,
                 CostTypeFlag::Normal => CostType::Normal,
             },
+            type_based: !args.no_type_based,
         };
         Ok(Self {
             problem: args.input,

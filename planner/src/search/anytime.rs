@@ -56,6 +56,7 @@ pub(crate) fn improve(
         bound: Some(bound),
         anytime: false,
         cost_type: CostType::Normal,
+        type_based: false,
     };
     let better = |plan_ops: Vec<OpId>, best: &mut Plan, report: &mut dyn FnMut(&Plan)| {
         let plan = Plan::from_ops(task, &eliminate_actions(task, plan_ops));

@@ -5,6 +5,12 @@
 //! either heuristic reaches a better value than ever before, both preferred lists gain
 //! [`BOOST`] picks. Ties are first in, first out; states already seen are not reopened.
 //!
+//! With [`SearchConfig::type_based`] (the default) a fifth list takes its turn in the
+//! alternation: type-based exploration ([`super::type_based`]), a random (h_FF, g) bucket's
+//! random entry, as Fast Downward's `type_based([hff, g()])` in an `alt`. It is not boosted; its
+//! picks are what take the search back out of a plateau whose dead ends neither heuristic sees
+//! (childsnack's resource counts).
+//!
 //! Evaluation is deferred as in [`super::lazy`]: entries are (parent, operator) keyed by the
 //! parent's h; the successor is generated, its landmarks accepted and both heuristics evaluated
 //! when the entry is taken out. Under action costs the heuristics count what
@@ -15,6 +21,7 @@ use std::time::Instant;
 use super::batched::{BatchedList, Successors};
 use super::lazy::BOOST;
 use super::space::Space;
+use super::type_based::TypeBasedList;
 use super::{SearchConfig, limit_outcome};
 use crate::heuristic::landmark_count::LandmarkCount;
 use crate::heuristic::{CostAdjust, Evaluator, HeuristicKind};
@@ -22,7 +29,7 @@ use crate::limits::Limits;
 use crate::plan::{Outcome, SearchResult};
 use crate::task::{OpId, Task};
 
-/// The open lists: h_FF all, h_FF preferred, h_LM all, h_LM preferred.
+/// The ordered open lists: h_FF all, h_FF preferred, h_LM all, h_LM preferred.
 type Lists = [BatchedList; 4];
 
 /// The arena's operator sets of an expansion: all queued successors (both regular lists), those
@@ -36,6 +43,9 @@ const SET_OF: [usize; 4] = [ALL, PREF_FF, ALL, PREF_LM];
 
 /// The preferred lists, which a boost favours.
 const PREFERRED: [usize; 2] = [1, 3];
+
+/// The alternation's index of the type-based list ([`SearchConfig::type_based`]), after the four.
+const TYPE_BASED: usize = 4;
 
 pub(crate) fn run(
     task: &Task,
@@ -79,13 +89,19 @@ pub(crate) fn run_weighted(
     // Neighbouring successors share a key unless a weighted search's costs tell them apart.
     let same_run =
         |a: OpId, b: OpId| weighted.is_none() || task.operator(a).cost == task.operator(b).cost;
-    let mut priority = [0i64; 4];
+    let mut priority = [0i64; 5];
     let mut best = [u64::MAX; 2];
     let mut pref_ff: Vec<OpId> = Vec::new();
     let mut pref_lm: Vec<OpId> = Vec::new();
-    let used = |lists: &Lists, arena: &Successors, lm: &LandmarkCount| {
-        lists.iter().map(BatchedList::bytes).sum::<u64>() + arena.bytes() + lm.bytes()
-    };
+    // Type-based exploration in the first search only: the weighted ones order by g + w h.
+    let mut explore = (config.type_based && weighted.is_none()).then(TypeBasedList::new);
+    let used =
+        |lists: &Lists, arena: &Successors, lm: &LandmarkCount, tb: &Option<TypeBasedList>| {
+            lists.iter().map(BatchedList::bytes).sum::<u64>()
+                + arena.bytes()
+                + lm.bytes()
+                + tb.as_ref().map_or(0, TypeBasedList::bytes)
+        };
 
     // `current` is the state to expand next: its h values, preferred operators, and (in
     // `space.applicable`) its applicable operators are loaded.
@@ -100,12 +116,12 @@ pub(crate) fn run_weighted(
     let mut h = [h_ff, h_lm];
     space.stats.initial_h = Some(h_ff);
     if space.out_of_time() {
-        return space.finish(Outcome::OutOfTime, used(&lists, &arena, &lm));
+        return space.finish(Outcome::OutOfTime, used(&lists, &arena, &lm, &explore));
     }
 
     loop {
         if weighted.is_some_and(|(_, cap)| space.stats.evaluated >= cap) {
-            let b = used(&lists, &arena, &lm);
+            let b = used(&lists, &arena, &lm, &explore);
             return space.finish(Outcome::OutOfTime, b);
         }
         space.stats.expanded += 1;
@@ -153,22 +169,44 @@ pub(crate) fn run_weighted(
             };
             list.push_all(&arena, current, same_run, key);
         }
+        if let Some(tb) = &mut explore {
+            // One run per successor g, split where the operators' costs differ.
+            let ops = arena.get(current, ALL);
+            let cost = |i: usize| task.operators[ops[i] as usize].cost;
+            let mut from = 0;
+            for i in 1..=ops.len() {
+                if i == ops.len() || cost(i) != cost(from) {
+                    let key = (h[0], g.saturating_add(cost(from)));
+                    tb.push_run(key, current, from as u32, i as u32);
+                    from = i;
+                }
+            }
+        }
 
         // Fetch the next new state that is not a dead end.
         loop {
-            if let Some(hit) = space.check(|| used(&lists, &arena, &lm)) {
-                let b = used(&lists, &arena, &lm);
+            if let Some(hit) = space.check(|| used(&lists, &arena, &lm, &explore)) {
+                let b = used(&lists, &arena, &lm, &explore);
                 return space.finish(limit_outcome(hit), b);
             }
             // The non-empty list with the lowest priority; ties go to the lower index.
-            let pick = (0..4).filter(|&l| !lists[l].is_empty()).min_by_key(|&l| (priority[l], l));
+            let tb_open = explore.as_ref().is_some_and(|tb| !tb.is_empty());
+            let pick = (0..5)
+                .filter(|&l| if l == TYPE_BASED { tb_open } else { !lists[l].is_empty() })
+                .min_by_key(|&l| (priority[l], l));
             let Some(pick) = pick else {
-                let b = used(&lists, &arena, &lm);
+                let b = used(&lists, &arena, &lm, &explore);
                 let outcome = space.exhausted();
                 return space.finish(outcome, b);
             };
             priority[pick] += 1;
-            let Some((parent, op)) = lists[pick].pop(&arena, same_run) else {
+            let popped = match (&mut explore, pick) {
+                (Some(tb), TYPE_BASED) => {
+                    tb.pop().map(|(parent, i)| (parent, arena.get(parent, ALL)[i as usize]))
+                }
+                _ => lists[pick].pop(&arena, same_run),
+            };
+            let Some((parent, op)) = popped else {
                 continue; // cannot happen: the list was not empty
             };
             let Some(id) = space.open_lazy(task, parent, op) else {
@@ -176,14 +214,14 @@ pub(crate) fn run_weighted(
             };
             lm.push_child(parent, &space.buf);
             if task.goal.holds_in(&space.buf) {
-                let b = used(&lists, &arena, &lm);
+                let b = used(&lists, &arena, &lm, &explore);
                 let outcome = space.solved(task, id);
                 return space.finish(outcome, b);
             }
             space.stats.evaluated += 1;
             let evaluated = ff.evaluate(&space.buf, Some(&mut pref_ff));
             if space.out_of_time() {
-                let b = used(&lists, &arena, &lm);
+                let b = used(&lists, &arena, &lm, &explore);
                 return space.finish(Outcome::OutOfTime, b);
             }
             let Some(h_ff) = evaluated else {

@@ -19,6 +19,7 @@ mod registry;
 mod space;
 mod successors;
 mod symmetry;
+mod type_based;
 
 use std::fmt;
 use std::str::FromStr;
@@ -132,6 +133,10 @@ pub struct SearchConfig {
     /// What the greedy searches ([`SearchAlgorithm::Lama`], [`SearchAlgorithm::Gbfs`]) count
     /// per action in their heuristics.
     pub cost_type: CostType,
+    /// Add a type-based exploration list (Xie, Müller and Holte 2014: a random (h, g) bucket,
+    /// seeded with a constant) to the alternation of [`SearchAlgorithm::Lama`]'s first search,
+    /// for dead ends the heuristics cannot see; see `search/type_based.rs`.
+    pub type_based: bool,
 }
 
 impl SearchConfig {
@@ -145,6 +150,7 @@ impl SearchConfig {
             bound: None,
             anytime: false,
             cost_type: CostType::One,
+            type_based: true,
         }
     }
 
@@ -157,6 +163,7 @@ impl SearchConfig {
             bound: None,
             anytime: false,
             cost_type: CostType::One,
+            type_based: false,
         }
     }
 
@@ -169,6 +176,7 @@ impl SearchConfig {
             bound: None,
             anytime: false,
             cost_type: CostType::One,
+            type_based: false,
         }
     }
 }

@@ -60,6 +60,7 @@ fn optimal_searches_agree_on_small_problems() {
                     bound: None,
                     anytime: false,
                     cost_type: planner::CostType::PlusOne,
+                    type_based: false,
                 };
                 let result = search(&task, &config, &Limits::default());
                 let plan = result.outcome.plan().expect("solved");

@@ -23,4 +23,5 @@ mod proptest_search;
 mod roundtrip_domains;
 mod roundtrip_property;
 mod search_limits;
+mod type_based;
 mod unreachable_goal;

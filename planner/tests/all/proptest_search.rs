@@ -97,6 +97,7 @@ fn config(algorithm: SearchAlgorithm, heuristic: HeuristicKind) -> SearchConfig 
         bound: None,
         anytime: false,
         cost_type: planner::CostType::PlusOne,
+        type_based: false,
     }
 }
 
