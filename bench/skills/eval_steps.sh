@@ -16,7 +16,12 @@ seeds=("$@")
 for seed in "${seeds[@]}"; do
   echo "# seed $seed"
   # shellcheck disable=SC2086 # EVAL_ARGS is a list of flags
-  eval_step() { "$planner" skill eval-step "$@" --starts 100 --seed "$seed" ${EVAL_ARGS:-}; }
+  # A step whose setup never succeeds (e.g. with --no-fallback) prints its error and the script
+  # goes on with the next.
+  eval_step() {
+    "$planner" skill eval-step "$@" --starts 100 --seed "$seed" ${EVAL_ARGS:-} \
+      || echo "$2: no figure (exit $?)"
+  }
   eval_step $kitchen "(press-on button stove4)"
   eval_step $kitchen "(grasp croissant dish)"
   before=(--after "(press-on button stove4)" --after "(grasp croissant dish)")

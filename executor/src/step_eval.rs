@@ -40,10 +40,11 @@ pub struct StepEvalConfig {
     pub spread: f64,
     /// Draws per accepted start before the evaluation gives up on the preconditions.
     pub max_draws: usize,
-    /// Plan steps run first in each attempt's world, with the same loop (`(grasp croissant
-    /// dish)` before a release): the step is evaluated from where they leave the world, the
-    /// end-effector displaced within ±spread from there. A draw whose setup does not complete
-    /// is drawn again.
+    /// Plan steps run first in each attempt's world (`(grasp croissant dish)` before a
+    /// release): the step is evaluated from where they leave the world, the end-effector
+    /// displaced within ±spread from there. A draw whose setup does not complete is drawn
+    /// again. They run with the default execution, fallback and repellers whatever
+    /// [`StepEvalConfig::run`] says, so that an ablation measures the evaluated step alone.
     pub after: Vec<String>,
     /// The run's settings for each attempt (execution, fallback, repellers, random starts).
     pub run: RunConfig,
@@ -283,7 +284,7 @@ impl Executor {
         self.perception.facts_of(&bits)
     }
 
-    /// Runs `steps` in order on `world` with the run's action loop.
+    /// Runs `steps` in order on `world` with the run's action loop, in its default execution.
     fn run_setup(
         &self,
         world: &mut SimulatedRobot,
@@ -301,7 +302,14 @@ impl Executor {
                 }
                 Err(why) => return Err(why.into()),
             };
-            let config = RunConfig { seed: seed ^ (i as u64 + 1), ..run.clone() };
+            let defaults = RunConfig::default();
+            let config = RunConfig {
+                seed: seed ^ (i as u64 + 1),
+                execution: defaults.execution,
+                neighbour_fallback: defaults.neighbour_fallback,
+                repellers: defaults.repellers,
+                ..run.clone()
+            };
             if self.run_one_action(world, &config, step, &effects)?.outcome != Outcome::Done {
                 return Ok(Setup::Failed);
             }

@@ -51,9 +51,10 @@ pub struct EvalStepArgs {
     pub max_draws: usize,
     #[command(flatten)]
     pub skill_loop: crate::commands::run::LoopArgs,
-    /// Run this plan step first in each attempt (repeatable, in order), with the same loop,
-    /// and evaluate STEP from where it leaves the world: `--after "(grasp croissant dish)"`
-    /// before a release. The end-effector is then displaced within ±SPREAD from there.
+    /// Run this plan step first in each attempt (repeatable, in order), in the default
+    /// execution whatever --execution, --no-fallback and --no-repellers say, and evaluate STEP
+    /// from where it leaves the world: `--after "(grasp croissant dish)"` before a release.
+    /// The end-effector is then displaced within ±SPREAD from there.
     #[arg(long, value_name = "STEP")]
     pub after: Vec<String>,
     /// Start from the drawn pose even when the binding asks for a random start pose.

@@ -67,6 +67,24 @@ fn setup_steps_run_first_and_failures_are_counted() {
     assert_eq!(total, 6, "{report}");
     assert!(report["successes"].as_u64().unwrap() < 6, "{report}");
     assert!(outcomes.get("stalled").is_some_and(|n| n.as_u64().unwrap() > 0), "{report}");
+    // The ablation is of the evaluated step: its setup grasp runs with the fallback, so the
+    // release after it is attempted rather than every draw's setup failing.
+    let report = eval_step(
+        problem,
+        "(release croissant pan stove4)",
+        &[
+            "--after",
+            "(press-on button stove4)",
+            "--after",
+            "(grasp croissant dish)",
+            "--starts",
+            "2",
+            "--no-fallback",
+        ],
+    );
+    // Without the fallback a grasp succeeds in about 1 of 20 attempts (above).
+    assert!(report["setup_failures"].as_u64().unwrap() <= 2, "{report}");
+    assert_eq!(report["starts"], 2, "{report}");
 }
 
 #[test]
