@@ -14,6 +14,10 @@ use serde::Serialize;
 /// let action = GroundAction::parse("(Press-On button stove4)").expect("an action");
 /// assert_eq!(action, GroundAction::new("press-on", &["button", "stove4"]));
 /// assert_eq!(action.to_string(), "(press-on button stove4)");
+/// // Unbalanced or nested parentheses are not an action.
+/// assert_eq!(GroundAction::parse("(press-on button stove4"), None);
+/// assert_eq!(GroundAction::parse("press-on button stove4)"), None);
+/// assert_eq!(GroundAction::parse("(press-on (button) stove4)"), None);
 /// ```
 #[derive(Debug, Clone, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
 pub struct GroundAction {
@@ -46,11 +50,15 @@ impl fmt::Display for GroundAction {
     }
 }
 
-/// Splits `(head a b)` or `head a b` into lower-cased words; `None` without a head or with
-/// nested parentheses. Shared by ground atoms and ground actions, which are written alike.
+/// Splits `(head a b)` or `head a b` into lower-cased words; `None` without a head, with nested
+/// parentheses or with an opening one unclosed. Shared by ground atoms and ground actions, which
+/// are written alike.
 pub(crate) fn parse_call(text: &str) -> Option<(String, Vec<String>)> {
     let inner = text.trim();
-    let inner = inner.strip_prefix('(').map_or(inner, |s| s.strip_suffix(')').unwrap_or(s));
+    let inner = match inner.strip_prefix('(') {
+        Some(rest) => rest.strip_suffix(')')?,
+        None => inner,
+    };
     let mut words = inner.split_whitespace().map(str::to_lowercase);
     let head = words.next()?;
     let args: Vec<String> = words.collect();
