@@ -129,6 +129,11 @@ impl Executor {
                     .ok_or_else(|| Error::step(step, "not a plan step `(action arg …)`"))
             })
             .collect::<Result<_>>()?;
+        if let Some(unbound) = after.iter().find(|s| self.bindings.get(&s.name).is_none()) {
+            // Otherwise the grounded task has no such operator and the monitor would blame
+            // static preconditions.
+            return Err(Error::step(unbound, "(an --after step) names no bound action"));
+        }
         let binding = self
             .bindings
             .get(&parsed.name)

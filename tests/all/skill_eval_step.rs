@@ -90,7 +90,7 @@ fn setup_steps_run_first_and_failures_are_counted() {
 #[test]
 fn steps_that_cannot_start_exit_36_naming_why() {
     let maze = "domains/maze/maze1.pddl";
-    let cases: [(&[&str], &str); 6] = [
+    let cases: [(&[&str], &str); 7] = [
         // A wall between the cells: no start changes that.
         (&[maze, "(push-right cylinder c0_4 c0_3)"], "static preconditions do not hold"),
         // The croissant is not held in the scene: every draw fails, the bound ends it.
@@ -99,6 +99,10 @@ fn steps_that_cannot_start_exit_36_naming_why() {
             "no start within 1000 draws",
         ),
         (&[maze, "(push-far (cylinder))"], "expected a plan step"),
+        (
+            &[maze, "(set-front cylinder)", "--after", "(fly cylinder)"],
+            "(an --after step) names no bound action",
+        ),
         (&[maze, "(push-far)"], "lacks its reference argument"),
         (&[maze, "(set-front cylinder)", "--starts", "0"], "--starts 0"),
         (&[maze, "(set-front cylinder)", "--spread", "2"], "--spread 2"),
