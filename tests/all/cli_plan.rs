@@ -318,3 +318,19 @@ fn contradictory_flags_exit_36() {
         planner().arg("plan").args(flags).arg(&problem).assert().code(36);
     }
 }
+
+/// The default search's type-based list is what gets a dead-end-heavy childsnack task planned in
+/// a small memory bound; `--no-type-based` leaves it out of the alternation.
+#[test]
+fn no_type_based_leaves_the_exploration_list_out() {
+    let problem = repo("domains/childsnack/p05.pddl");
+    let with =
+        planner().args(["plan", "--memory-limit", "16"]).arg(&problem).output().expect("runs");
+    assert_eq!(with.status.code(), Some(0), "{}", String::from_utf8_lossy(&with.stderr));
+    assert!(String::from_utf8_lossy(&with.stdout).contains("(serve"));
+    planner()
+        .args(["plan", "--memory-limit", "16", "--no-type-based"])
+        .arg(&problem)
+        .assert()
+        .code(22);
+}
