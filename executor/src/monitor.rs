@@ -35,6 +35,15 @@ pub enum MonitorError {
         /// arguments in the task).
         statics: bool,
     },
+    /// A step that names no action of the domain, with another number of arguments than the
+    /// action's, or an object the problem does not have.
+    #[error("{step} is no step of this task: {why}")]
+    UnknownStep {
+        /// The step.
+        step: Step,
+        /// What it names that the domain or problem does not have.
+        why: String,
+    },
     /// Simulating the rest of the plan ends in a state without the goal.
     #[error("the rest of the plan would not reach the goal from {}", format_facts(.facts))]
     GoalNotReached {
@@ -171,13 +180,46 @@ impl Monitor {
                         statics: false,
                     }
                 }
-                None => MonitorError::NotApplicable {
-                    step: step.clone(),
-                    failing: Vec::new(),
-                    statics: true,
+                None => match self.unknown_in(step) {
+                    Some(why) => MonitorError::UnknownStep { step: step.clone(), why },
+                    None => MonitorError::NotApplicable {
+                        step: step.clone(),
+                        failing: Vec::new(),
+                        statics: true,
+                    },
                 },
             }),
         }
+    }
+
+    /// What `step` names that the domain or problem does not have, if anything: without an
+    /// operator in the task, that, not its static preconditions, is what the user needs to hear.
+    fn unknown_in(&self, step: &Step) -> Option<String> {
+        let Some(action) =
+            self.domain.actions.iter().find(|a| a.name.eq_ignore_ascii_case(&step.name))
+        else {
+            return Some(format!("the domain has no action `{}`", step.name));
+        };
+        if action.parameters.len() != step.args.len() {
+            let n = action.parameters.len();
+            let plural = if n == 1 { "" } else { "s" };
+            return Some(format!(
+                "`{}` takes {n} argument{plural}, not {}",
+                step.name,
+                step.args.len()
+            ));
+        }
+        let known = |arg: &String| {
+            self.problem
+                .objects
+                .iter()
+                .chain(&self.domain.constants)
+                .any(|o| o.name.eq_ignore_ascii_case(arg))
+        };
+        step.args
+            .iter()
+            .find(|arg| !known(arg))
+            .map(|arg| format!("`{arg}` is no object of the problem"))
     }
 
     /// Simulates `rest` from `facts`; `Err` says which step would fail (or that the goal would

@@ -90,7 +90,7 @@ fn setup_steps_run_first_and_failures_are_counted() {
 #[test]
 fn steps_that_cannot_start_exit_36_naming_why() {
     let maze = "domains/maze/maze1.pddl";
-    let cases: [(&[&str], &str); 7] = [
+    let cases: [(&[&str], &str); 9] = [
         // A wall between the cells: no start changes that.
         (&[maze, "(push-right cylinder c0_4 c0_3)"], "static preconditions do not hold"),
         // The croissant is not held in the scene: every draw fails, the bound ends it.
@@ -102,6 +102,15 @@ fn steps_that_cannot_start_exit_36_naming_why() {
         (
             &[maze, "(set-front cylinder)", "--after", "(fly cylinder)"],
             "(an --after step) names no bound action",
+        ),
+        // Bound, but no operator of the task: what is wrong is named, not static preconditions.
+        (
+            &[maze, "(set-front cylinder)", "--after", "(set-back cylinder c0_4)"],
+            "`set-back` takes 1 argument, not 2",
+        ),
+        (
+            &[maze, "(set-front cylinder)", "--after", "(set-back sphere)"],
+            "`sphere` is no object of the problem",
         ),
         (&[maze, "(push-far)"], "lacks its reference argument"),
         (&[maze, "(set-front cylinder)", "--starts", "0"], "--starts 0"),
