@@ -1,4 +1,4 @@
-//! A skill evaluated in the world it runs in (`planner skill eval --in PROBLEM STEP`): one plan
+//! A skill evaluated in the world it runs in (`planner skill eval-step PROBLEM STEP`): one plan
 //! step, started again and again from perturbed end-effector poses in the problem's simulated
 //! scene, each attempt executed by the run's own action loop ([`Executor::run_one_action`]: its
 //! start pose, per-cycle inference under the rim guard and repellers, patience, time-out and
@@ -129,11 +129,6 @@ impl Executor {
                     .ok_or_else(|| Error::step(step, "not a plan step `(action arg …)`"))
             })
             .collect::<Result<_>>()?;
-        if let Some(unbound) = after.iter().find(|s| self.bindings.get(&s.name).is_none()) {
-            // Otherwise the grounded task has no such operator and the monitor would blame
-            // static preconditions.
-            return Err(Error::step(unbound, "(an --after step) names no bound action"));
-        }
         let binding = self
             .bindings
             .get(&parsed.name)

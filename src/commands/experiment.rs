@@ -69,14 +69,11 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
         }
         bar.set_message(name.clone());
         let executor = Executor::load(&problem, domain.as_deref())?;
-        let config = RunConfig {
+        let config = args.skill_loop.apply(RunConfig {
             perturbations: perturbation.unwrap_or_else(|| args.perturb.source()),
             max_replans: args.max_replans,
-            execution: args.skill_loop.execution.into(),
-            neighbour_fallback: !args.skill_loop.no_fallback,
-            repellers: !args.skill_loop.no_repellers,
             ..RunConfig::default()
-        };
+        });
         let stop = crate::signals::stop_flag();
         let reports =
             run_seeds_until(&executor, &config, args.seed, args.runs, &|| bar.inc(1), stop)?;

@@ -75,6 +75,18 @@ pub struct LoopArgs {
     pub no_repellers: bool,
 }
 
+impl LoopArgs {
+    /// `config` with these flags' execution, fallback and repellers.
+    pub fn apply(&self, config: RunConfig) -> RunConfig {
+        RunConfig {
+            execution: self.execution.into(),
+            neighbour_fallback: !self.no_fallback,
+            repellers: !self.no_repellers,
+            ..config
+        }
+    }
+}
+
 /// `--robot`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum RobotFlag {
@@ -157,17 +169,15 @@ pub fn run(args: RunArgs) -> CommandResult {
             "--perturb schedules are the simulator's; on a ROS 2 robot the world perturbs itself",
         ));
     }
-    let config = RunConfig {
+    let config = args.skill_loop.apply(RunConfig {
         seed: args.seed,
         perturbations: args.perturb.source(),
         max_replans: args.max_replans,
         random_starts: !args.no_random_starts,
         forced_plan: args.force_plan.as_deref().map(read_plan).transpose()?,
         max_time: args.max_time,
-        execution: args.skill_loop.execution.into(),
-        neighbour_fallback: !args.skill_loop.no_fallback,
-        repellers: !args.skill_loop.no_repellers,
-    };
+        ..RunConfig::default()
+    });
     let executor = Executor::load(&args.input, args.domain.as_deref())?;
     let files = executor.files();
     let inputs = [&files.problem, &files.domain, &files.bindings, &files.perception, &files.scene];

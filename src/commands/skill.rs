@@ -189,13 +189,10 @@ fn eval_step(args: &EvalStepArgs) -> CommandResult {
         spread: args.spread,
         max_draws: args.max_draws,
         after: args.after.clone(),
-        run: executor::RunConfig {
-            execution: args.skill_loop.execution.into(),
-            neighbour_fallback: !args.skill_loop.no_fallback,
-            repellers: !args.skill_loop.no_repellers,
+        run: args.skill_loop.apply(executor::RunConfig {
             random_starts: !args.no_random_starts,
             ..executor::RunConfig::default()
-        },
+        }),
     };
     // The steps come from the command line: one that cannot run as written is a flag's error
     // (36), as an unknown action or a step that does not apply is.

@@ -46,17 +46,12 @@ fn a_push_is_evaluated_from_starts_where_its_precondition_holds() {
 #[test]
 fn setup_steps_run_first_and_failures_are_counted() {
     let problem = "domains/kitchen/heat_croissant.pddl";
+    // The release needs the stove lit and the croissant held.
+    let setup = ["--after", "(press-on button stove4)", "--after", "(grasp croissant dish)"];
     let report = eval_step(
         problem,
         "(release croissant pan stove4)",
-        &[
-            "--after",
-            "(press-on button stove4)",
-            "--after",
-            "(grasp croissant dish)",
-            "--starts",
-            "2",
-        ],
+        &[&setup[..], &["--starts", "2"]].concat(),
     );
     assert_eq!(report["successes"], 2, "{report}");
     // Without the neighbour fallback the grasp stalls where the demonstrations have no data:
@@ -72,15 +67,7 @@ fn setup_steps_run_first_and_failures_are_counted() {
     let report = eval_step(
         problem,
         "(release croissant pan stove4)",
-        &[
-            "--after",
-            "(press-on button stove4)",
-            "--after",
-            "(grasp croissant dish)",
-            "--starts",
-            "2",
-            "--no-fallback",
-        ],
+        &[&setup[..], &["--starts", "2", "--no-fallback"]].concat(),
     );
     // Without the fallback a grasp succeeds in about 1 of 20 attempts (above).
     assert!(report["setup_failures"].as_u64().unwrap() <= 2, "{report}");
@@ -101,7 +88,7 @@ fn steps_that_cannot_start_exit_36_naming_why() {
         (&[maze, "(push-far (cylinder))"], "expected a plan step"),
         (
             &[maze, "(set-front cylinder)", "--after", "(fly cylinder)"],
-            "(an --after step) names no bound action",
+            "the domain has no action `fly`",
         ),
         // Bound, but no operator of the task: what is wrong is named, not static preconditions.
         (
