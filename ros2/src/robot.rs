@@ -6,9 +6,15 @@
 //! [`Robot::advance`] waits until a pose stamped a control period later arrives. What it checks,
 //! each with the arm told to stop (a zero twist) before the error returns: every pose in the base
 //! frame and finite ([`RobotError::Invalid`]), no object pose older than `max_pose_age` by the
-//! stamps ([`RobotError::Stale`]), an end-effector pose at least every `lost_timeout` of wall time
-//! and every topic heard from within `connect_timeout` ([`RobotError::Lost`]). Dropping the robot
-//! sends a last zero twist too.
+//! stamps ([`RobotError::Stale`]), an end-effector pose a period on within `lost_timeout` of wall
+//! time of each command and every topic heard from within `connect_timeout`
+//! ([`RobotError::Lost`]). Dropping the robot sends a last zero twist too.
+//!
+//! While it waits, the last commands go out again every period, as a servo client streams them:
+//! DDS delivers nothing to a reader it has not matched yet (volatile durability), so the first
+//! twist can be lost to discovery, and an arm that steps once per answered state (`planner sim
+//! serve --lockstep`, the CycloneDDS test robot) would otherwise wait for it as long as the run
+//! waits for the arm. A driver that repeats a frozen pose is no longer taken for a live one.
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
@@ -72,8 +78,9 @@ pub struct Ros2Robot {
     gripper: GripperPublication,
     /// The first end-effector stamp: the clock's zero.
     origin: Option<f64>,
-    /// When the last end-effector pose arrived.
-    heard: Instant,
+    /// The twist's velocity and the gripper's position last commanded, sent again while a
+    /// cycle waits.
+    commanded: (Vector3<f64>, Option<f64>),
     interrupt: Option<&'static AtomicBool>,
     // Last: dropped after every reader and writer made from it.
     node: Node,
@@ -168,7 +175,7 @@ impl Ros2Robot {
             twist: node.publication(&map.twist_topic).map_err(transport)?,
             gripper,
             origin: None,
-            heard: Instant::now(),
+            commanded: (Vector3::zeros(), None),
             interrupt: None,
             map,
             node,
@@ -203,7 +210,6 @@ impl Ros2Robot {
 
     fn set_pose(&mut self, index: usize, stamp: f64, position: Vector3<f64>) {
         if index == 0 {
-            self.heard = Instant::now();
             self.origin.get_or_insert(stamp);
         }
         let newer = self.poses[index].is_none_or(|p| p.stamp <= stamp);
@@ -338,6 +344,23 @@ impl Ros2Robot {
         self.twist.publish(self.twist_of(velocity)).map_err(transport)
     }
 
+    fn publish_gripper(&self, position: f64) -> Result<(), RobotError> {
+        let sent = match &self.gripper {
+            GripperPublication::Float64(p) => p.publish(Float64 { data: position }),
+            GripperPublication::Command(p, max_effort) => {
+                p.publish(GripperCommand { position, max_effort: *max_effort })
+            }
+        };
+        sent.map_err(transport)
+    }
+
+    /// The last commands again, answering the same pose.
+    fn resend(&self) -> Result<(), RobotError> {
+        let (velocity, gripper) = self.commanded;
+        self.publish_twist(velocity)?;
+        gripper.map_or(Ok(()), |position| self.publish_gripper(position))
+    }
+
     /// A zero twist the arm has acknowledged (or `STOP_WAIT` passed): the process may end now.
     fn publish_stop(&self) -> Result<(), RobotError> {
         let acknowledged = self
@@ -442,27 +465,26 @@ impl Robot for Ros2Robot {
         if speed > self.speed_limit {
             velocity *= self.speed_limit / speed;
         }
+        self.commanded.0 = velocity;
         self.publish_twist(velocity)
     }
 
     fn drive_gripper(&mut self, openness: f64) -> Result<(), RobotError> {
         let position = self.map.position_of(openness);
-        let sent = match &self.gripper {
-            GripperPublication::Float64(p) => p.publish(Float64 { data: position }),
-            GripperPublication::Command(p, max_effort) => {
-                p.publish(GripperCommand { position, max_effort: *max_effort })
-            }
-        };
-        sent.map_err(transport)
+        self.commanded.1 = Some(position);
+        self.publish_gripper(position)
     }
 
-    /// Waits for the end-effector pose one period on; a publisher silent for `lost_timeout`
-    /// ends the run.
+    /// Waits for the end-effector pose one period on, sending the last commands again every
+    /// period meanwhile; no such pose within `lost_timeout` ends the run.
     fn advance(
         &mut self,
         _perturbed: &mut Vec<executor::PerturbationReport>,
     ) -> Result<(), RobotError> {
         let target = self.stamp() + self.period / 2.0;
+        let period = Duration::from_secs_f64(self.period);
+        let waiting = Instant::now();
+        let mut sent = waiting;
         loop {
             if let Err(e) = self.pump() {
                 return Err(self.halt(e));
@@ -470,10 +492,16 @@ impl Robot for Ros2Robot {
             if self.stamp() >= target || self.interrupted() {
                 return Ok(());
             }
-            if self.heard.elapsed().as_secs_f64() > self.map.lost_timeout {
+            if sent.elapsed() >= period {
+                if let Err(e) = self.resend() {
+                    return Err(self.halt(e));
+                }
+                sent = Instant::now();
+            }
+            if waiting.elapsed().as_secs_f64() > self.map.lost_timeout {
                 let lost = RobotError::Lost {
                     source_name: format!(
-                        "{} (nothing for lost_timeout, {} s)",
+                        "{} (none a period on for lost_timeout, {} s)",
                         self.source_name(0),
                         self.map.lost_timeout
                     ),
@@ -487,6 +515,7 @@ impl Robot for Ros2Robot {
 
     /// A zero twist, waited on until acknowledged (at most `STOP_WAIT`).
     fn stop(&mut self) -> Result<(), RobotError> {
+        self.commanded.0 = Vector3::zeros();
         self.publish_stop()
     }
 }

@@ -14,8 +14,9 @@
 //!
 //! Poses and transforms must be in `base_frame` (default `base_link`); a pose older than
 //! `max_pose_age` seconds (by the message stamps, default 0.1) stops the arm; no end-effector
-//! pose for `lost_timeout` seconds of wall time (default 1) ends the run as a lost publisher; the
-//! first message of every topic must arrive within `connect_timeout` seconds (default 30).
+//! pose a period on within `lost_timeout` seconds of wall time (default 1) ends the run as a lost
+//! publisher; the first message of every topic must arrive within `connect_timeout` seconds
+//! (default 30).
 //! Unknown keys, message types, objects and attributes are errors at their line and column.
 //!
 //! ```
@@ -201,8 +202,8 @@ pub struct RobotConfig {
     pub base_frame: String,
     /// Poses older than this, seconds by the stamps, stop the arm (default 0.1).
     pub max_pose_age: f64,
-    /// Wall-clock seconds without an end-effector pose after which the publisher counts as
-    /// vanished (default 1).
+    /// Wall-clock seconds a control cycle waits for the end-effector pose a period on before the
+    /// publisher counts as vanished (default 1).
     pub lost_timeout: f64,
     /// Wall-clock seconds within which every topic must have sent its first message (default 30).
     pub connect_timeout: f64,

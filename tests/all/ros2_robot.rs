@@ -296,6 +296,41 @@ fn a_server_killed_mid_run_ends_the_run_with_40_and_the_arm_stopped() {
     watch.assert_told_to_stop();
 }
 
+/// An arm that never steps (a lockstep server listening for twists on another topic: a lost
+/// command, or a driver repeating a frozen pose) neither hangs the run nor passes for a live
+/// one: the run sends its commands again every period while it waits, then ends with 40 after
+/// `lost_timeout` (5 s here), the arm told to stop.
+#[test]
+fn an_arm_that_never_steps_gets_the_commands_again_then_ends_the_run_with_40() {
+    if !in_private_network(
+        "ros2_robot",
+        "an_arm_that_never_steps_gets_the_commands_again_then_ends_the_run_with_40",
+    ) {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let started = Instant::now();
+    let mut watch = ArmWatch::new(Node::new(0).unwrap());
+    let deaf = dir.path().join("deaf.yaml");
+    std::fs::write(&deaf, "twist_topic: /nobody/listens\n").unwrap();
+    let deaf = deaf.to_str().unwrap();
+    let serve = ["sim", "serve", SCENE, "--lockstep", "--robot-config", deaf];
+    let _server = Process::start(dir.path(), "serve", &serve);
+    let patient = patient_robot_yaml(dir.path());
+    let args = ["run", PROBLEM, "--robot", "ros2", "--robot-config", &patient];
+    let mut run = Process::start(dir.path(), "run", &args);
+    let status = run.wait(started, || watch.take());
+    let stderr = one_line(&run.stderr());
+    assert_eq!(status.code(), Some(40), "{stderr}");
+    assert!(stderr.contains("none a period on for lost_timeout, 5 s"), "{stderr}");
+    watch.assert_told_to_stop();
+    // One state answered again and again: about 250 periods in 5 s, however slow the machine.
+    let stamps: BTreeSet<_> =
+        watch.received.iter().map(|t| (t.header.stamp.sec, t.header.stamp.nanosec)).collect();
+    assert_eq!(stamps.len(), 1, "{stamps:?}");
+    assert!(watch.received.len() > 10, "{} twists", watch.received.len());
+}
+
 /// robot.yaml errors exit 31 at their file, line and column before anything joins DDS; flags
 /// the ROS 2 robot cannot honour exit 36.
 #[test]
