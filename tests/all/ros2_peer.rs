@@ -102,10 +102,11 @@ fn the_kitchen_reaches_its_goal_against_a_cyclonedds_fake_robot() {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
-    // The skills are learned first, in the test's own copy of the kitchen, so that the
-    // real-time part measures the run and nothing else (two fresh-clone CI runs timed out at
-    // 180 s with the run silent, none of five other runs did; learning on first use then
-    // happened inside the timed part, beside other tests learning into the same cache).
+    // The skills are learned first, in the test's own copy of the kitchen, so that the timed
+    // part is the run alone. (Runs that sat silent until the 180 s deadline were the arm and
+    // the run each waiting for the other after the first twist went out before DDS had matched
+    // the arm's reader; the robot now sends its commands again while it waits: `ros2_robot`'s
+    // `an_arm_that_never_steps_...` test.)
     let (kitchen, problem) = super::run_errors::kitchen_copy();
     let learned =
         Command::new(PLANNER).args(["learn", "--domain"]).arg(kitchen.path()).output().unwrap();
