@@ -83,6 +83,10 @@ pub struct PlanArgs {
     /// out of the default search's alternation.
     #[arg(long)]
     pub no_type_based: bool,
+    /// With A* and LM-cut: evaluate each successor when it is generated instead of when it is
+    /// first taken from the open list (queued until then under the landmarks it inherits).
+    #[arg(long)]
+    pub no_deferred_evaluation: bool,
     /// Stop after this many seconds (grounding included) with exit code 23 (with a plan found,
     /// --anytime stops there and succeeds).
     #[arg(long, value_name = "SECONDS")]
@@ -197,6 +201,7 @@ impl Config {
                 CostTypeFlag::Normal => CostType::Normal,
             },
             type_based: !args.no_type_based,
+            deferred_evaluation: !args.no_deferred_evaluation,
         };
         Ok(Self {
             problem: args.input,

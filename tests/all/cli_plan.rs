@@ -334,3 +334,26 @@ fn no_type_based_leaves_the_exploration_list_out() {
         .assert()
         .code(22);
 }
+
+/// `--optimal` defers LM-cut's evaluations by default; `--no-deferred-evaluation` evaluates each
+/// successor when generated: the same optimal plan cost, more evaluations (`--json`'s counts).
+#[test]
+fn no_deferred_evaluation_evaluates_when_generated_with_the_same_cost() {
+    let problem = repo("domains/logistics/p04.pddl");
+    let run = |extra: &[&str]| {
+        let out = planner()
+            .args(["plan", "--optimal", "--json"])
+            .args(extra)
+            .arg(&problem)
+            .output()
+            .expect("runs");
+        assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+        let report: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+        (report["cost"].as_u64(), report["evaluated"].as_u64().expect("evaluated"))
+    };
+    let (cost, deferred) = run(&[]);
+    let (cost_eager, eager) = run(&["--no-deferred-evaluation"]);
+    assert_eq!(cost, Some(38));
+    assert_eq!(cost_eager, cost);
+    assert!(deferred < eager, "{deferred} deferred, {eager} when generated");
+}

@@ -55,6 +55,8 @@ pub(crate) struct LmCutState {
     parent: Vec<u32>,
     parent_costs: Vec<u64>,
     parent_h: Option<u64>,
+    /// The state of the last [`Self::set_parent`]: set again, nothing changes.
+    parent_id: Option<u32>,
     /// The landmark ids of the state being evaluated.
     found: Vec<u32>,
     /// Bytes the store may grow to; a state evaluated beyond them stores nothing.
@@ -89,6 +91,7 @@ impl LmCutState {
             parent: Vec::new(),
             parent_costs: Vec::new(),
             parent_h: None,
+            parent_id: None,
             found: Vec::new(),
             store_budget: u64::MAX,
             scratch_from: None,
@@ -105,6 +108,10 @@ impl LmCutState {
     /// loads its stored landmarks and the costs they leave, or computes them when none are
     /// stored (a state evaluated some other way).
     pub(crate) fn set_parent(&mut self, rt: &RelaxedTask, id: u32, words: &[u64]) {
+        if self.parent_id == Some(id) {
+            return;
+        }
+        self.parent_id = Some(id);
         self.parent.clear();
         self.costs.copy_from_slice(&rt.action_cost);
         if let Some(lms) = self.store.of_state(id) {
@@ -185,6 +192,19 @@ impl LmCutState {
             self.store.set_state(id, &self.found);
         }
         h
+    }
+
+    /// A lower bound on the value of the successor of the last [`Self::set_parent`] by ground
+    /// operator `op`: the costs of the parent's landmarks without `op`, which stay landmarks
+    /// there ([`Self::evaluate_state`]). `None` when the parent is a dead end.
+    pub(crate) fn inherited(&self, op: u32) -> Option<u64> {
+        let mut h = self.parent_h?;
+        for &l in &self.parent {
+            if self.store.members(l).contains(&op) {
+                h -= self.store.cost(l);
+            }
+        }
+        Some(h)
     }
 
     /// Bytes held by the stored landmarks (they grow with the states evaluated).

@@ -205,6 +205,21 @@ impl Evaluator {
         }
     }
 
+    /// Whether [`Self::successor_bound`] gives bounds (LM-cut).
+    pub(crate) fn bounds_successors(&self) -> bool {
+        matches!(self.kind, Imp::LmCut(_))
+    }
+
+    /// A lower bound on the value of the successor of the last [`Self::set_parent`] by `via`,
+    /// without evaluating it: LM-cut's inherited landmarks; `None` for other heuristics or a
+    /// dead-end parent.
+    pub(crate) fn successor_bound(&self, via: OpId) -> Option<u64> {
+        match &self.kind {
+            Imp::LmCut(lm) => lm.inherited(via.0),
+            _ => None,
+        }
+    }
+
     /// Bytes the heuristic holds that grow with the search (LM-cut's stored landmarks).
     pub(crate) fn bytes(&self) -> u64 {
         match &self.kind {

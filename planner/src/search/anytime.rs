@@ -57,6 +57,8 @@ pub(crate) fn improve(
         anytime: false,
         cost_type: CostType::Normal,
         type_based: false,
+        // Weighted rounds with an evaluation budget never defer.
+        deferred_evaluation: false,
     };
     let better = |plan_ops: Vec<OpId>, best: &mut Plan, report: &mut dyn FnMut(&Plan)| {
         let plan = Plan::from_ops(task, &eliminate_actions(task, plan_ops));

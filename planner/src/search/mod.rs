@@ -137,6 +137,10 @@ pub struct SearchConfig {
     /// seeded with a constant) to the alternation of [`SearchAlgorithm::Lama`]'s first search,
     /// for dead ends the heuristics cannot see; see `search/type_based.rs`.
     pub type_based: bool,
+    /// A* with LM-cut (weight 1) evaluates a state when it is first taken from the open list,
+    /// queued until then under the landmarks it inherits from its parent; see
+    /// `search/eager.rs`. Fewer evaluations, the same optimal cost. Ignored by other searches.
+    pub deferred_evaluation: bool,
 }
 
 impl SearchConfig {
@@ -151,6 +155,7 @@ impl SearchConfig {
             anytime: false,
             cost_type: CostType::One,
             type_based: true,
+            deferred_evaluation: true,
         }
     }
 
@@ -164,6 +169,7 @@ impl SearchConfig {
             anytime: false,
             cost_type: CostType::One,
             type_based: false,
+            deferred_evaluation: true,
         }
     }
 
@@ -177,6 +183,7 @@ impl SearchConfig {
             anytime: false,
             cost_type: CostType::One,
             type_based: false,
+            deferred_evaluation: true,
         }
     }
 }

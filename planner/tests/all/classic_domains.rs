@@ -61,6 +61,7 @@ fn optimal_searches_agree_on_small_problems() {
                     anytime: false,
                     cost_type: planner::CostType::PlusOne,
                     type_based: false,
+                    deferred_evaluation: true,
                 };
                 let result = search(&task, &config, &Limits::default());
                 let plan = result.outcome.plan().expect("solved");

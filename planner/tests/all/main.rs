@@ -5,6 +5,7 @@
 
 mod classic_domains;
 mod common;
+mod deferred_evaluation;
 mod errors;
 mod errors_limits;
 mod grammar_action_costs;

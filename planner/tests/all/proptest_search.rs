@@ -98,6 +98,7 @@ fn config(algorithm: SearchAlgorithm, heuristic: HeuristicKind) -> SearchConfig 
         anytime: false,
         cost_type: planner::CostType::PlusOne,
         type_based: false,
+        deferred_evaluation: true,
     }
 }
 
@@ -118,6 +119,10 @@ fn run_all(seed: u64, costs: bool) -> Result<(), TestCaseError> {
         config(SearchAlgorithm::Astar, HeuristicKind::Blind),
         config(SearchAlgorithm::Astar, HeuristicKind::Max),
         config(SearchAlgorithm::Astar, HeuristicKind::LmCut),
+        SearchConfig {
+            deferred_evaluation: false,
+            ..config(SearchAlgorithm::Astar, HeuristicKind::LmCut)
+        },
         config(SearchAlgorithm::Gbfs, HeuristicKind::Ff),
         config(SearchAlgorithm::Lama, HeuristicKind::Ff),
         config(SearchAlgorithm::EagerGbfs, HeuristicKind::Add),
@@ -147,6 +152,13 @@ fn run_all(seed: u64, costs: bool) -> Result<(), TestCaseError> {
         }
         prop_assert_eq!(cost(2), cost(1), "A* h_max vs blind\n{}\n{}", dt, pt);
         prop_assert_eq!(cost(3), cost(1), "A* LM-cut vs blind\n{}\n{}", dt, pt);
+        prop_assert_eq!(
+            cost(4),
+            cost(1),
+            "A* LM-cut evaluating when generated vs blind\n{}\n{}",
+            dt,
+            pt
+        );
     }
     Ok(())
 }
