@@ -46,6 +46,7 @@ mod fine_switch;
 mod mcap_bounds;
 mod network;
 mod rollout;
+mod shallow_pretty;
 mod skill;
 mod skill_file;
 mod skill_summary;

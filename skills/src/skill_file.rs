@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 use crate::demo_event::DemoEvent;
 use crate::discretisation::Bins;
 use crate::network::{CHILD_NAMES, Cpd, Network, NetworkKind, Variable};
+use crate::shallow_pretty::ShallowPretty;
 use crate::skill::{DemoSummary, end_relations, variables};
 use crate::{Error, Skill, SkillConfig};
 
@@ -23,6 +24,11 @@ pub const SKILL_FORMAT: &str = "is2l-skill";
 /// a state event records the gripper's openness, and the networks' gripper commands come from
 /// the nearest waypoint (`augmentation.rs`).
 pub const SKILL_FORMAT_VERSION: u32 = 4;
+
+/// Containers nested this deep or less are written one element per line: the file's sections,
+/// the config, each demonstration's and each network's fields; the number tables below them
+/// are compact (`shallow_pretty.rs`).
+const SKILL_FILE_PRETTY_DEPTH: usize = 3;
 
 #[derive(Debug, Serialize, Deserialize)]
 struct Header {
@@ -109,8 +115,15 @@ impl Skill {
             fine_switch: self.fine_switch.clone(),
             fine_resolution: self.fine_resolution.clone(),
         };
-        serde_json::to_string_pretty(&file)
-            .map_err(|source| Error::Serialise { what: "skill file".to_owned(), source })
+        let mut out = Vec::new();
+        let mut serializer = serde_json::Serializer::with_formatter(
+            &mut out,
+            ShallowPretty::new(SKILL_FILE_PRETTY_DEPTH),
+        );
+        file.serialize(&mut serializer)
+            .map_err(|source| Error::Serialise { what: "skill file".to_owned(), source })?;
+        // serde_json writes UTF-8 only.
+        Ok(String::from_utf8_lossy(&out).into_owned())
     }
 
     fn context_files(&self) -> Vec<ContextFile> {
