@@ -122,8 +122,9 @@ impl Skill {
         );
         file.serialize(&mut serializer)
             .map_err(|source| Error::Serialise { what: "skill file".to_owned(), source })?;
-        // serde_json writes UTF-8 only.
-        Ok(String::from_utf8_lossy(&out).into_owned())
+        // serde_json writes UTF-8 only, so this never copies.
+        Ok(String::from_utf8(out)
+            .unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned()))
     }
 
     fn context_files(&self) -> Vec<ContextFile> {

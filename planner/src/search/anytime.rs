@@ -57,7 +57,7 @@ pub(crate) fn improve(
         anytime: false,
         cost_type: CostType::Normal,
         type_based: false,
-        // Weighted rounds with an evaluation budget never defer.
+        // Budgeted rounds count evaluations; eager::run defers none of them.
         deferred_evaluation: false,
     };
     let better = |plan_ops: Vec<OpId>, best: &mut Plan, report: &mut dyn FnMut(&Plan)| {

@@ -97,9 +97,10 @@ pub(crate) fn run(
         if closed[idu] {
             space.stats.reopened += 1;
         }
+        let is_goal = task.goal.holds_in(space.registry.get(id));
         // A deferred state is evaluated now (a goal needs no value: its bound is 0, so its key
         // is its g, the least in the queue).
-        if !exact[idu] && !task.goal.holds_in(space.registry.get(id)) {
+        if !exact[idu] && !is_goal {
             let parent = space.nodes.parent[idu];
             eval.set_parent(parent, space.registry.get(parent));
             space.stats.evaluated += 1;
@@ -123,7 +124,7 @@ pub(crate) fn run(
                 continue;
             }
         }
-        if task.goal.holds_in(space.registry.get(id)) {
+        if is_goal {
             let b = used(&open, n, &eval);
             let outcome = space.solved(task, id);
             return space.finish(outcome, b);

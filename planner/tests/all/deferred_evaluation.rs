@@ -13,12 +13,13 @@ fn task(path: &str) -> planner::Task {
     ground(&d, &p).expect("grounds").0
 }
 
+/// Logistics p04's counts are the ones the module doc of `search/eager.rs` gives.
 #[test]
 fn deferred_evaluation_keeps_the_optimal_cost_with_fewer_evaluations() {
-    for (path, cost) in [
-        ("domains/logistics/p04.pddl", 38),
-        ("domains/elevators/p01.pddl", 28),
-        ("domains/transport/p01.pddl", 218),
+    for (path, cost, evaluations) in [
+        ("domains/logistics/p04.pddl", 38, Some((74_111, 43_523))),
+        ("domains/elevators/p01.pddl", 28, None),
+        ("domains/transport/p01.pddl", 218, None),
     ] {
         let t = task(path);
         let eager = SearchConfig { deferred_evaluation: false, ..SearchConfig::optimal() };
@@ -27,20 +28,10 @@ fn deferred_evaluation_keeps_the_optimal_cost_with_fewer_evaluations() {
         let plan = |r: &planner::SearchResult| r.outcome.plan().map(|p| p.cost);
         assert_eq!(plan(&now), Some(cost), "{path}: evaluating when generated");
         assert_eq!(plan(&deferred), Some(cost), "{path}: deferred");
-        assert!(
-            deferred.stats.evaluated < now.stats.evaluated,
-            "{path}: {} evaluations deferred, {} when generated",
-            deferred.stats.evaluated,
-            now.stats.evaluated
-        );
+        let counts = (now.stats.evaluated, deferred.stats.evaluated);
+        assert!(counts.1 < counts.0, "{path}: {counts:?} evaluations (when generated, deferred)");
+        if let Some(expected) = evaluations {
+            assert_eq!(counts, expected, "{path}");
+        }
     }
-}
-
-/// Logistics p04's figures, as the module doc of `search/eager.rs` gives them.
-#[test]
-fn logistics_p04_takes_43523_evaluations_instead_of_74111() {
-    let t = task("domains/logistics/p04.pddl");
-    let eager = SearchConfig { deferred_evaluation: false, ..SearchConfig::optimal() };
-    assert_eq!(search(&t, &eager, &Limits::default()).stats.evaluated, 74_111);
-    assert_eq!(search(&t, &SearchConfig::optimal(), &Limits::default()).stats.evaluated, 43_523);
 }
