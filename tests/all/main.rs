@@ -3,6 +3,9 @@
 //! One test binary for the whole folder, one module per topic: linking one binary instead of
 //! one per file is most of what `cargo test` spends on these tests.
 
+#[path = "../support/environment.rs"]
+mod environment;
+
 mod cli_convert;
 mod cli_demo;
 mod cli_general;

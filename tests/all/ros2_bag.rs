@@ -1,8 +1,8 @@
 //! `planner learn --demos BAG.mcap`: a demonstration recorded as a ROS 2 bag (rosbag2's MCAP
 //! storage, CDR messages), written by an independent writer (the Python `rosbags` package,
 //! `ros2/tests/bag_writer.py`, in a venv under `target/` made on first use), learns the same skill
-//! as the `planner demo` recording it was made from. Skips, saying why, where Python's venv or pip
-//! are missing.
+//! as the `planner demo` recording it was made from. Where Python's venv or pip are missing it fails
+//! under `CI=true`, and elsewhere skips, saying why.
 
 #![allow(clippy::unwrap_used)] // test helpers unwrap like the tests they serve
 
@@ -40,13 +40,16 @@ fn learn(args: &[&str], output: &Path) -> String {
 
 #[test]
 fn a_grasp_recorded_as_a_rosbag2_mcap_by_rosbags_learns_the_skill_of_its_source_demo() {
+    const TEST: &str = "ros2_bag::a_grasp_recorded_as_a_rosbag2_mcap_by_rosbags_learns_the_skill_of_its_source_demo";
     let python = match writer_python() {
         Ok(python) => python,
         Err(why) => {
-            eprintln!("SKIPPED: no rosbags writer (needs python3 with venv and pip): {why}");
+            let why = format!("no rosbags writer (needs python3 with venv and pip): {why}");
+            crate::environment::cannot_run(TEST, &why);
             return;
         }
     };
+    crate::environment::ran(TEST);
     let dir = tempfile::tempdir().unwrap();
     let demo = skills::Demonstration::read_mcap(DEMO).unwrap();
     let samples: Vec<serde_json::Value> = demo

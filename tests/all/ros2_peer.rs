@@ -91,7 +91,11 @@ fn the_kitchen_reaches_its_goal_against_a_cyclonedds_fake_robot() {
     let python = match peer_python() {
         Ok(python) => python,
         Err(why) => {
-            eprintln!("SKIPPED: no CycloneDDS peer (needs python3 with venv and pip): {why}");
+            let why = format!("no CycloneDDS peer (needs python3 with venv and pip): {why}");
+            crate::environment::cannot_run(
+                "ros2_peer::the_kitchen_reaches_its_goal_against_a_cyclonedds_fake_robot",
+                &why,
+            );
             return;
         }
     };

@@ -1,8 +1,8 @@
 //! `planner run --robot ros2` against `planner sim serve`, two processes over DDS, and the robot's
 //! faults: a pose in another frame, a NaN pose, a server killed mid-run. Each test re-runs itself
 //! inside a private network namespace it makes (`unshare -n`, `lo` up with multicast and a
-//! `224.0.0.0/4` route), so no packet leaves the machine; where namespaces cannot be made it says
-//! why and skips. Every child process is killed on a deadline and when the test ends, so nothing
+//! `224.0.0.0/4` route), so no packet leaves the machine; where namespaces cannot be made it fails
+//! under `CI=true` and elsewhere says why and skips. Every child process is killed on a deadline and when the test ends, so nothing
 //! hangs or outlives the test. The test process itself joins the DDS domain to watch the twists
 //! the run sends (the arm must be told to stop) and to play a faulty driver.
 
@@ -22,33 +22,13 @@ const PLANNER: &str = env!("CARGO_BIN_EXE_planner");
 const PROBLEM: &str = "domains/kitchen/heat_croissant.pddl";
 const SCENE: &str = "domains/kitchen/scene.yaml";
 const TWIST: &str = "/servo_node/delta_twist_cmds";
-/// Set inside the namespace, so that the re-run test does the work instead of re-running.
-const INSIDE: &str = "PLANNER_ROS2_NETNS";
-const SETUP: &str = "ip link set lo up && ip link set lo multicast on && \
-                     ip route add 224.0.0.0/4 dev lo && exec \"$0\" \"$@\"";
 /// No test's process runs longer than this.
 const DEADLINE: Duration = Duration::from_secs(120);
 
 /// True inside the namespace (do the work); outside, re-runs test `module::name` in a new one
-/// and asserts that it passed (or says why it cannot and skips), then returns false.
+/// and asserts that it passed, then returns false (the shared rule: `tests/support/environment.rs`).
 pub(crate) fn in_private_network(module: &str, name: &str) -> bool {
-    if std::env::var_os(INSIDE).is_some() {
-        return true;
-    }
-    let probe = Command::new("unshare").args(["-n", "true"]).output();
-    if !probe.as_ref().is_ok_and(|o| o.status.success()) {
-        eprintln!("SKIPPED: no private network namespace (unshare -n needs root): {probe:?}");
-        return false;
-    }
-    let status = Command::new("unshare")
-        .args(["-n", "sh", "-c", SETUP])
-        .arg(std::env::current_exe().unwrap())
-        .args(["--exact", &format!("{module}::{name}"), "--nocapture"])
-        .env(INSIDE, "1")
-        .status()
-        .unwrap();
-    assert!(status.success(), "the test inside the namespace failed: {status}");
-    false
+    crate::environment::in_private_network(&format!("{module}::{name}"))
 }
 
 /// A robot.yaml of the defaults with a 5 s `lost_timeout` and a 1 s `max_pose_age`: a test

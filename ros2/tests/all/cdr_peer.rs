@@ -4,7 +4,7 @@
 //! ROS 2's rmw_cyclonedds, its C library bundled in the wheel) runs `tests/cdr_peer.py` from a
 //! virtual environment kept under `target/`, made on first use. Serialisation opens no DDS
 //! participant, so nothing touches the network but pip's first download. Where Python, venv or
-//! pip are missing the test says why and skips.
+//! pip are missing the test fails under `CI=true`, and elsewhere says why and skips.
 
 use std::fmt::Debug;
 use std::path::{Path, PathBuf};
@@ -109,13 +109,16 @@ fn peer_python() -> Result<PathBuf, String> {
 
 #[test]
 fn our_cdr_bytes_equal_cyclonedds_for_every_message_type_both_ways() {
+    const TEST: &str = "cdr_peer::our_cdr_bytes_equal_cyclonedds_for_every_message_type_both_ways";
     let python = match peer_python() {
         Ok(python) => python,
         Err(why) => {
-            eprintln!("SKIPPED: no CycloneDDS peer (needs python3 with venv and pip): {why}");
+            let why = format!("no CycloneDDS peer (needs python3 with venv and pip): {why}");
+            crate::environment::cannot_run(TEST, &why);
             return;
         }
     };
+    crate::environment::ran(TEST);
     let cases = cases();
     let input: Vec<Value> = cases
         .iter()
