@@ -3,7 +3,7 @@
 //! problem reached its goal, 1 otherwise, 130 when SIGINT or SIGTERM stopped it (the runs under
 //! way stop at their next control cycle; the table covers the runs made).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use executor::{
     Executor, Experiment, ExperimentProblem, RunConfig, Summary, maze_final_error, run_seeds_until,
@@ -29,9 +29,11 @@ pub struct ExperimentArgs {
     pub seed: u64,
     #[command(flatten)]
     pub perturb: PerturbArgs,
-    /// The folder holding the domain folders (kitchen/, maze/).
-    #[arg(long, default_value = "domains")]
-    pub domains: PathBuf,
+    /// The folder holding the built-in experiments' domain folders (kitchen/, maze/); by
+    /// default `./domains` when it has them, else the `domains/` of the source tree this
+    /// planner was built from (so an installed planner runs them from any folder).
+    #[arg(long, value_name = "DIR")]
+    pub domains: Option<PathBuf>,
     #[command(flatten)]
     pub skill_loop: crate::commands::run::LoopArgs,
     /// Replans allowed per run.
@@ -53,7 +55,11 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
     // The generated layouts' problems and scenes live here until the runs are done.
     let scratch = tempfile::tempdir()
         .map_err(|source| executor::Error::Write { path: std::env::temp_dir(), source })?;
-    let problems = experiment.problems(&args.domains, scratch.path())?;
+    let domains = match &experiment {
+        Experiment::Problem(_) => PathBuf::new(),
+        _ => domains_folder(args.domains.as_deref())?,
+    };
+    let problems = experiment.problems(&domains, scratch.path())?;
     let bar = indicatif::ProgressBar::new((args.runs * problems.len()) as u64);
     bar.set_style(
         indicatif::ProgressStyle::with_template("{msg:24} [{bar:40}] {pos}/{len} runs ({elapsed})")
@@ -111,5 +117,24 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
         Exit::Success
     } else {
         Exit::Negative
+    })
+}
+
+/// Where the built-in experiments' domain folders are: `given`, else `./domains`, else the
+/// source tree's; a folder without `kitchen/` and `maze/` is refused, naming where it looked.
+fn domains_folder(given: Option<&Path>) -> Result<PathBuf, Failure> {
+    let holds_them = |dir: &Path| dir.join("kitchen").is_dir() && dir.join("maze").is_dir();
+    let candidates: Vec<PathBuf> = match given {
+        Some(dir) => vec![dir.to_path_buf()],
+        None => {
+            vec![PathBuf::from("domains"), Path::new(env!("CARGO_MANIFEST_DIR")).join("domains")]
+        }
+    };
+    candidates.iter().find(|dir| holds_them(dir)).cloned().ok_or_else(|| {
+        let looked: Vec<String> = candidates.iter().map(|d| d.display().to_string()).collect();
+        Failure::config(format!(
+            "the built-in experiments need a folder with kitchen/ and maze/; looked in {}",
+            looked.join(" and ")
+        ))
     })
 }

@@ -125,3 +125,22 @@ fn the_repellers_keep_a_shoved_arm_from_knocking_the_dish_off_its_stove() {
     assert_eq!(knocked(&["--no-repellers"]), 1, "the dish is knocked off without them");
     assert_eq!(knocked(&[]), 0, "the repellers keep it on its stove");
 }
+
+#[test]
+fn a_built_in_experiment_runs_from_any_folder_and_a_domains_folder_without_kitchens_is_named() {
+    let elsewhere = tempfile::tempdir().expect("a scratch folder");
+    let out = planner()
+        .current_dir(elsewhere.path())
+        .args(["experiment", "heat-croissant", "--runs", "1", "--json"])
+        .output()
+        .expect("run");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let summaries: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(summaries[0]["successes"], 1);
+    planner()
+        .args(["experiment", "maze1", "--runs", "1", "--domains"])
+        .arg(elsewhere.path())
+        .assert()
+        .code(36)
+        .stderr(predicates::str::contains("kitchen/ and maze/"));
+}
