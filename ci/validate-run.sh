@@ -21,5 +21,7 @@ planner run domains/kitchen/heat_croissant.pddl --seed 1 \
   --record "$out/run.mcap" --plot "$out/run.svg" > "$out/summary.txt"
 planner run domains/kitchen/cold_to_pan.pddl --seed 2 \
   --perturb displaced-and-moved-twice --record "$out/perturbed.mcap" > /dev/null
-"$venv/bin/python" ci/validate_run.py "$out/run.mcap" "$out/perturbed.mcap"
+# The YAML twin: its recording carries the problem as YAML.
+planner run domains/kitchen/heat_croissant.yaml --seed 3 --record "$out/yaml.mcap" > /dev/null
+"$venv/bin/python" ci/validate_run.py "$out/run.mcap" "$out/perturbed.mcap" "$out/yaml.mcap"
 "$venv/bin/python" ci/validate_schemas.py

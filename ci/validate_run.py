@@ -9,6 +9,7 @@ Usage: validate_run.py RUN.mcap [RUN.mcap ...]
 """
 
 import json
+import re
 import sys
 
 import jsonschema
@@ -22,7 +23,9 @@ REQUIRED_TOPICS = {
     "/is2l/plan": "is2l.Plan",
     "/is2l/movement": "is2l.Movement",
 }
-REQUIRED_ATTACHMENTS = {"problem.pddl", "domain.pddl", "plan.txt"}
+# Domain and problem ride along by their real format; the plan with its cost line.
+MEDIA_TYPES = {".pddl": "text/x-pddl", ".yaml": "application/yaml"}
+COST_LINE = re.compile(r"^; cost = \d+ \((unit|general) cost\)$")
 
 
 def validate(path):
@@ -67,13 +70,44 @@ def validate(path):
                 )
                 break
         f.seek(0)
-        names = {a.name for a in make_reader(f).iter_attachments()}
-        for name in REQUIRED_ATTACHMENTS - names:
-            errors.append(f"{path}: attachment {name} missing")
+        attachments = {a.name: a for a in make_reader(f).iter_attachments()}
+        errors.extend(check_attachments(path, attachments))
     for topic in REQUIRED_TOPICS:
         if counts.get(topic, 0) == 0:
             errors.append(f"{path}: no message on {topic}")
     return errors, counts
+
+
+def check_attachments(path, attachments):
+    """The problem (and the domain, unless the problem holds it) under their format's name and
+    media type, and a plan whose last line states its cost."""
+    errors = []
+    for role in ("problem", "domain"):
+        found = [n for n in attachments if n.startswith(role + ".")]
+        if not found:
+            if role == "problem":
+                errors.append(f"{path}: attachment problem.pddl or problem.yaml missing")
+            continue
+        for name in found:
+            suffix = name[len(role):]
+            expected = MEDIA_TYPES.get(suffix)
+            if expected is None:
+                errors.append(f"{path}: attachment {name}: unknown format")
+            elif attachments[name].media_type != expected:
+                errors.append(
+                    f"{path}: attachment {name} is {attachments[name].media_type}, not {expected}"
+                )
+    plan = attachments.get("plan.txt")
+    if plan is None:
+        errors.append(f"{path}: attachment plan.txt missing")
+    else:
+        lines = plan.data.decode("utf-8").splitlines()
+        steps = [l for l in lines if l.startswith("(")]
+        if not lines or not COST_LINE.match(lines[-1]):
+            errors.append(f"{path}: plan.txt does not end with its cost line")
+        elif "unit cost" in lines[-1] and int(lines[-1].split()[3]) != len(steps):
+            errors.append(f"{path}: plan.txt's unit cost differs from its {len(steps)} steps")
+    return errors
 
 
 def main(paths):

@@ -223,6 +223,6 @@ impl Executor {
 
     /// The plan from the problem's initial state.
     pub fn initial_plan(&self) -> Result<Vec<crate::monitor::Step>> {
-        Ok(self.monitor.plan(&self.init)?)
+        Ok(self.monitor.plan(&self.init)?.steps.into_iter().map(|s| s.action).collect())
     }
 }

@@ -5,7 +5,8 @@ use std::collections::BTreeSet;
 use std::time::Duration;
 
 use planner::{
-    Atom, Condition, Domain, GroundAtom, Limits, Outcome, Problem, SearchConfig, State, Task, Term,
+    Atom, Condition, Domain, GroundAtom, Limits, Outcome, Plan, Problem, SearchConfig, State, Task,
+    Term,
 };
 
 use crate::facts::{Fact, FactSet, format_facts};
@@ -252,7 +253,7 @@ impl Monitor {
         &self,
         facts: &FactSet,
         bans: &[Ban],
-    ) -> Result<Vec<Step>, MonitorError> {
+    ) -> Result<Plan, MonitorError> {
         if bans.is_empty() {
             return self.plan(facts);
         }
@@ -296,7 +297,7 @@ impl Monitor {
     }
 
     /// A plan from the observed facts to the goal.
-    pub(crate) fn plan(&self, facts: &FactSet) -> Result<Vec<Step>, MonitorError> {
+    pub(crate) fn plan(&self, facts: &FactSet) -> Result<Plan, MonitorError> {
         let (task, _) = self.ground(facts)?;
         let task = match task {
             std::borrow::Cow::Borrowed(t) => {
@@ -308,12 +309,28 @@ impl Monitor {
         self.search(&task)
     }
 
-    fn search(&self, task: &Task) -> Result<Vec<Step>, MonitorError> {
+    fn search(&self, task: &Task) -> Result<Plan, MonitorError> {
         let limits = Limits::new().with_timeout(self.timeout);
         let result = planner::search(task, &self.search, &limits);
         match result.outcome {
-            Outcome::Solved(plan) => Ok(plan.steps.iter().map(|s| s.action.clone()).collect()),
+            Outcome::Solved(plan) => Ok(plan),
             other => Err(MonitorError::NoPlan(other)),
         }
+    }
+
+    /// What `steps` cost in the problem's task, or `None` when one of them is no action of it
+    /// (a forced plan is checked as it runs, not trusted).
+    pub(crate) fn cost_of(&self, steps: &[Step]) -> Option<u64> {
+        steps
+            .iter()
+            .map(|s| {
+                self.task.find_operator(&s.name, &s.args).map(|op| self.task.operator(op).cost)
+            })
+            .sum()
+    }
+
+    /// Whether the problem's actions all cost one.
+    pub(crate) fn is_unit_cost(&self) -> bool {
+        self.task.is_unit_cost()
     }
 }

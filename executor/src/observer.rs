@@ -2,6 +2,8 @@
 //! [`RunObserver`]; the loop calls it at every event. Every method has an empty default so an
 //! observer implements only what it needs.
 
+use std::path::Path;
+
 use crate::facts::FactSet;
 use crate::report::{ActionReport, PerturbationReport, Replan, RunReport};
 use crate::snapshot::Snapshot;
@@ -11,12 +13,21 @@ use crate::snapshot::Snapshot;
 pub struct RunStart<'a> {
     /// The problem's name.
     pub problem_name: &'a str,
-    /// The problem and domain files' text (they ride along in recordings).
+    /// The problem file (PDDL or YAML); its text rides along in recordings.
+    pub problem_file: &'a Path,
+    /// The problem file's text.
     pub problem_text: &'a str,
+    /// The domain file: the problem file itself when that holds both.
+    pub domain_file: &'a Path,
     /// The domain file's text.
     pub domain_text: &'a str,
     /// The initial plan, one `(action arg …)` per step.
     pub plan: &'a [String],
+    /// The initial plan's cost in the problem's task; `None` for a forced plan that names a
+    /// step the task does not have.
+    pub plan_cost: Option<u64>,
+    /// Whether every action of the task costs one.
+    pub unit_cost: bool,
     /// The facts observed at the start.
     pub facts: &'a FactSet,
     /// The world at the start.

@@ -11,7 +11,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use sim::{RandomPerturbations, Schedule};
 
-use crate::binding::{Binding, BindingKind, StartPose};
+use crate::binding::StartPose;
 use crate::error::{Error, Result};
 use crate::executor::Executor;
 use crate::facts::FactSet;
@@ -19,7 +19,11 @@ use crate::monitor::{Ban, Effects, Step};
 use crate::observer::{MovementRecord, RunObserver, RunStart};
 use crate::report::{ActionReport, KnockReport, Outcome, PerturbationReport, Replan, RunReport};
 use crate::robot::{ArmLimits, Robot, RobotError, SimulatedRobot, clip_displacement};
+
+mod attempt;
+
 use crate::snapshot::Snapshot;
+use attempt::{Attempt, Tally};
 
 /// Why a run that was told to stop ended.
 const STOPPED: &str = "the run was stopped (SIGINT or SIGTERM)";
@@ -53,7 +57,7 @@ pub struct RunConfig {
     pub random_starts: bool,
     /// Execute this plan first instead of planning (to force an action early, as the paper
     /// forced the grasp of a still-cold croissant). Its steps are checked, not trusted.
-    pub forced_plan: Option<Vec<String>>,
+    pub forced_plan: Option<Vec<Step>>,
     /// The run ends after this many seconds on the robot's clock.
     pub max_time: f64,
     /// How inferred movements are executed.
@@ -100,47 +104,6 @@ impl Default for RunConfig {
             neighbour_fallback: true,
             repellers: true,
         }
-    }
-}
-
-/// Progress of the running action towards its skill's demonstrated end.
-#[derive(Debug)]
-struct Progress {
-    best: f64,
-    since: f64,
-}
-
-impl Progress {
-    fn new(time: f64) -> Self {
-        Self { best: f64::INFINITY, since: time }
-    }
-
-    fn reset(&mut self, time: f64) {
-        *self = Self::new(time);
-    }
-
-    /// Records a distance to the target; progress is an improvement of at least 3 mm.
-    fn update(&mut self, distance: f64, time: f64) {
-        if distance < self.best - 0.003 {
-            self.best = distance;
-            self.since = time;
-        }
-    }
-}
-
-/// How an action attempt ended, before it becomes an [`ActionReport`].
-struct Attempt {
-    outcome: Outcome,
-    reason: Option<String>,
-    /// The skill had no data for the high-level states: the same state would stall it again.
-    no_data: bool,
-    /// The step's reference point is beyond the arm's reach: no attempt in this state can work.
-    unreachable: bool,
-}
-
-impl Attempt {
-    fn new(outcome: Outcome, reason: Option<String>) -> Self {
-        Self { outcome, reason, no_data: false, unreachable: false }
     }
 }
 
@@ -235,18 +198,6 @@ impl Executor {
     }
 
     fn drive(&self, Drive { robot, config, observer, stop }: Drive<'_>) -> Result<RunReport> {
-        let forced: Option<Vec<Step>> = match &config.forced_plan {
-            None => None,
-            Some(lines) => Some(
-                lines
-                    .iter()
-                    .map(|l| {
-                        Step::parse(l)
-                            .ok_or_else(|| Error::step(l, "not a plan step `(action arg …)`"))
-                    })
-                    .collect::<Result<_>>()?,
-            ),
-        };
         let mut snapshot = Snapshot::empty();
         robot.observe(&mut snapshot)?;
         let mut bits = crate::perception::FactBits::default();
@@ -254,7 +205,7 @@ impl Executor {
         let facts = self.perception.facts_of(&bits);
         self.check_facts(&snapshot, &facts)?;
         let mut run = Run::new(self, config, robot, snapshot, (bits, facts), observer, stop);
-        let report = run.execute(forced)?;
+        let report = run.execute(config.forced_plan.clone())?;
         match run.fault.take() {
             Some(fault) => Err(fault.into()),
             None => Ok(report),
@@ -351,17 +302,29 @@ impl Run<'_> {
     }
 
     fn execute(&mut self, forced: Option<Vec<Step>>) -> Result<RunReport> {
+        let monitor = &self.exec.monitor;
         let forced_plan = forced.is_some();
-        let initial: Vec<Step> = match forced {
-            Some(plan) => plan,
-            None => self.exec.monitor.plan(&self.facts)?,
+        let (initial, plan_cost): (Vec<Step>, _) = match forced {
+            Some(plan) => {
+                let cost = monitor.cost_of(&plan);
+                (plan, cost)
+            }
+            None => {
+                let plan = monitor.plan(&self.facts)?;
+                (plan.steps.into_iter().map(|s| s.action).collect(), Some(plan.cost))
+            }
         };
         let initial_labels: Vec<String> = initial.iter().map(ToString::to_string).collect();
+        let files = &self.exec.files;
         self.observer.started(&RunStart {
             problem_name: &self.exec.problem.name,
+            problem_file: &files.problem,
             problem_text: &self.exec.problem_text,
+            domain_file: &files.domain,
             domain_text: &self.exec.domain_text,
             plan: &initial_labels,
+            plan_cost,
+            unit_cost: monitor.is_unit_cost(),
             facts: &self.facts,
             world: &self.snapshot,
         });
@@ -388,9 +351,6 @@ impl Run<'_> {
                         self.record_action(
                             &step,
                             self.time(),
-                            0,
-                            0,
-                            0,
                             Attempt::new(Outcome::PreconditionFailed, Some(why.clone())),
                         );
                         why
@@ -436,11 +396,11 @@ impl Run<'_> {
                     let replan = Replan {
                         cause,
                         time,
-                        new_plan: plan.iter().map(ToString::to_string).collect(),
+                        new_plan: plan.steps.iter().map(|s| s.label()).collect(),
                     };
                     self.observer.replanned(&replan);
                     self.replans.push(replan);
-                    queue = plan.into();
+                    queue = plan.steps.into_iter().map(|s| s.action).collect();
                     check_goal = true;
                 }
                 Err(why) => {
@@ -477,15 +437,8 @@ impl Run<'_> {
         Ok(report)
     }
 
-    fn record_action(
-        &mut self,
-        step: &Step,
-        start: f64,
-        steps: usize,
-        movements: usize,
-        fallback: usize,
-        attempt: Attempt,
-    ) {
+    fn record_action(&mut self, step: &Step, start: f64, attempt: Attempt) {
+        let Tally { steps, movements, fallback } = attempt.tally;
         let report = ActionReport {
             name: step.to_string(),
             outcome: attempt.outcome,
@@ -638,9 +591,6 @@ impl Run<'_> {
             self.record_action(
                 step,
                 start,
-                0,
-                0,
-                0,
                 Attempt::new(Outcome::PreconditionFailed, Some(why.clone())),
             );
             return Some(why);
@@ -658,9 +608,8 @@ impl Run<'_> {
             }
             _ => {}
         }
-        let (attempt, movements, fallback, more) =
-            self.cycle(binding, step, effects, rest, check_goal, index);
-        steps += more;
+        let mut attempt = self.attempt(binding, step, effects, rest, check_goal, index);
+        attempt.tally.steps += steps;
         self.robot.set_phase(None);
         if attempt.no_data {
             self.bans.push(Ban { step: step.clone(), facts: self.facts.clone(), hard: false });
@@ -673,244 +622,7 @@ impl Run<'_> {
                 Some(format!("{label} {outcome}: {}", attempt.reason.clone().unwrap_or_default()))
             }
         };
-        self.record_action(step, start, steps, movements, fallback, attempt);
+        self.record_action(step, start, attempt);
         cause
-    }
-
-    /// The perception-action cycle of one action.
-    fn cycle(
-        &mut self,
-        binding: &Binding,
-        step: &Step,
-        effects: &Effects,
-        rest: &[Step],
-        check_goal: bool,
-        index: usize,
-    ) -> (Attempt, usize, usize, usize) {
-        let label = step.to_string();
-        let start = self.time();
-        let mut progress = Progress::new(start);
-        let (mut movements, mut fallback, mut steps) = (0usize, 0usize, 0usize);
-        let skill_parts = match &binding.kind {
-            BindingKind::Skill { skill, .. } => {
-                let skill = self.exec.skills.get(skill);
-                let reference = binding.reference(&step.args).map(str::to_string);
-                let effect = binding.effect(&step.args);
-                match (skill, reference, effect) {
-                    (Some(s), Some(r), Some(e)) => Some((s, r, e)),
-                    _ => {
-                        let why =
-                            format!("{label}: the binding's skill, reference or effect is missing");
-                        return (Attempt::new(Outcome::Stalled, Some(why)), 0, 0, 0);
-                    }
-                }
-            }
-            BindingKind::Wait => None,
-        };
-        // The tool point's offset from the end-effector, measured once as the action starts (the
-        // held object moves with the hand), as learning measures it at a demonstration's start.
-        let tool_offset = match binding.tool(&step.args) {
-            None => Vector3::zeros(),
-            Some(tool) => match self.snapshot.object(tool) {
-                Some(o) => o.position - self.snapshot.end_effector,
-                None => {
-                    let why =
-                        format!("the held object `{tool}` (the binding's tool) is not observed");
-                    return (Attempt::new(Outcome::Stalled, Some(why)), 0, 0, 0);
-                }
-            },
-        };
-        // An object beyond the arm's reach (carried off the table) cannot be acted on in this
-        // state, however often the skill tries. Near the limit it may still be: the hand may
-        // take a container by its near side, and the gripper closes within its grasp tolerance.
-        if skill_parts.is_some()
-            && let Ok(point) = binding.reference_position(&step.args, &self.snapshot)
-        {
-            let distance = (point - self.limits.shoulder).norm();
-            let object = binding.reference(&step.args).unwrap_or_default();
-            let size = self.snapshot.object(object).map_or(0.0, |o| o.radius);
-            if distance > self.limits.reach + size + self.limits.grasp_tolerance {
-                let why = format!(
-                    "`{object}` is {distance:.2} m from the shoulder, beyond the arm's reach of \
-                     {:.2} m",
-                    self.limits.reach
-                );
-                let attempt =
-                    Attempt { unreachable: true, ..Attempt::new(Outcome::Stalled, Some(why)) };
-                return (attempt, 0, 0, 0);
-            }
-        }
-        let end_relation = skill_parts
-            .as_ref()
-            .and_then(|(s, _, e)| s.end_relation(e))
-            .unwrap_or_else(Vector3::zeros);
-        let mut changed = true;
-        // A gripper command is carried out to the end before the next inference, as a movement
-        // is in the paper: otherwise an ambiguous bin flips open/closed every cycle and the
-        // gripper never crosses its threshold.
-        let mut gripper_target: Option<f64> = None;
-        // A violation of what the rest of the plan needs must persist for SETTLE seconds before
-        // it interrupts: the skill's own movement makes facts about the end-effector flicker.
-        const SETTLE: f64 = 0.5;
-        let mut violation: Option<(f64, String)> = None;
-        // Execution::Paper: what is left of the movement being executed, and its openness.
-        let mut unexecuted: Option<(Vector3<f64>, f64)> = None;
-        let max_step = self.limits.speed_limit * self.robot.period();
-        // One cycle's part of a movement, and what is left of it.
-        let split = |d: Vector3<f64>| {
-            let now = clip_displacement(d, max_step);
-            (now, d - now)
-        };
-        loop {
-            if changed {
-                if effects.hold_in(&self.facts) {
-                    return (Attempt::new(Outcome::Done, None), movements, fallback, steps);
-                }
-                let expected = effects.applied_to(&self.facts);
-                violation = match self.exec.monitor.check_rest(&expected, rest, check_goal) {
-                    Ok(()) => None,
-                    Err(why) => Some((violation.map_or(self.time(), |(t, _)| t), why.to_string())),
-                };
-            }
-            let now = self.time();
-            if let Some((since, why)) = &violation
-                && now - since >= SETTLE
-            {
-                let attempt = Attempt::new(
-                    Outcome::Interrupted,
-                    Some(format!("the observed facts left what the rest of the plan needs: {why}")),
-                );
-                return (attempt, movements, fallback, steps);
-            }
-            if let Some(why) = self.halted() {
-                let attempt = Attempt::new(Outcome::Interrupted, Some(why));
-                return (attempt, movements, fallback, steps);
-            }
-            // The run's own bound holds inside an action too, whatever the binding's time-out.
-            if now >= self.config.max_time {
-                let why = format!("the run reached its time limit ({} s)", self.config.max_time);
-                return (Attempt::new(Outcome::TimedOut, Some(why)), movements, fallback, steps);
-            }
-            if now - start > binding.timeout {
-                let why = format!(
-                    "{} s passed without observing {}",
-                    binding.timeout,
-                    effects.missing(&self.facts)
-                );
-                return (Attempt::new(Outcome::TimedOut, Some(why)), movements, fallback, steps);
-            }
-            if skill_parts.is_some() && now - progress.since > binding.patience {
-                let why = format!("no progress for {} s", binding.patience);
-                return (Attempt::new(Outcome::Stalled, Some(why)), movements, fallback, steps);
-            }
-            let snapshot = &self.snapshot;
-            if gripper_target.is_some_and(|t| (snapshot.openness - t).abs() < 0.5) {
-                gripper_target = None;
-            }
-            let rest_of_movement = unexecuted.filter(|(d, _)| d.norm() > 1e-9);
-            let (command, record) = match (&skill_parts, gripper_target, rest_of_movement) {
-                (Some(_), Some(target), _) => ((Vector3::zeros(), target), None),
-                (None, _, _) => ((Vector3::zeros(), snapshot.openness), None),
-                // The paper's execution: the inferred movement goes on until it is done.
-                (Some(_), None, Some((remaining, openness))) => {
-                    let (now, rest) = split(remaining);
-                    unexecuted = Some((rest, openness));
-                    ((now, openness), None)
-                }
-                (Some((skill, _, effect)), None, None) => {
-                    let reference_pos = match binding.reference_position(&step.args, snapshot) {
-                        Ok(p) => p,
-                        Err(why) => {
-                            return (
-                                Attempt::new(Outcome::Stalled, Some(why)),
-                                movements,
-                                fallback,
-                                steps,
-                            );
-                        }
-                    };
-                    let input = crate::cycle::InferInput {
-                        args: &step.args,
-                        effect,
-                        reference: reference_pos,
-                        tool_offset,
-                        facts: &self.facts,
-                        snapshot,
-                        limits: &self.limits,
-                        time_step: self.robot.period(),
-                        rim_guard: self.config.execution.rim_guard(),
-                        neighbour_fallback: self.config.neighbour_fallback,
-                        repellers: self.config.repellers,
-                    };
-                    match crate::cycle::infer(skill, binding, &input, &mut self.states) {
-                        Err(stall) => {
-                            let why = format!("the skill inferred no movement: {stall}");
-                            // Only the relation state depends on where the arm happens to be.
-                            let no_data = !matches!(stall, skills::Stall::UnseenRelation { .. });
-                            return (
-                                Attempt { no_data, ..Attempt::new(Outcome::Stalled, Some(why)) },
-                                movements,
-                                fallback,
-                                steps,
-                            );
-                        }
-                        Ok(inferred) => {
-                            let m = &inferred.movement;
-                            tracing::trace!(
-                                t = now,
-                                action = %label,
-                                delta = ?(snapshot.end_effector + tool_offset - reference_pos)
-                                    .as_slice(),
-                                network = %m.network,
-                                fallback = ?m.fallback,
-                                displacement = ?m.displacement.as_slice(),
-                                openness = m.openness,
-                                gripper = snapshot.openness,
-                                "movement"
-                            );
-                            movements += 1;
-                            if m.fallback.is_some() {
-                                fallback += 1;
-                            }
-                            let target = reference_pos + end_relation;
-                            let tool_point = snapshot.end_effector + tool_offset;
-                            progress.update((tool_point - target).norm(), now);
-                            if snapshot.gripper_open() != (m.openness >= skills::OPEN_THRESHOLD) {
-                                progress.reset(now);
-                                gripper_target = Some(m.openness);
-                            }
-                            let network = if inferred.guarded {
-                                "rim-guard".to_string()
-                            } else {
-                                m.network.to_string()
-                            };
-                            let record = MovementRecord {
-                                action: label.clone(),
-                                network,
-                                fallback: m.fallback.is_some(),
-                                displacement: inferred.displacement.into(),
-                                openness: m.openness,
-                            };
-                            let mut displacement = inferred.displacement;
-                            if self.config.execution == Execution::Paper {
-                                let (now, rest) = split(displacement);
-                                unexecuted = Some((rest, m.openness));
-                                displacement = now;
-                            }
-                            ((displacement, m.openness), Some(record))
-                        }
-                    }
-                }
-            };
-            let (displacement, openness) = command;
-            if self.step(displacement, openness, index, record.as_ref()) {
-                progress.reset(self.time());
-            }
-            steps += 1;
-            changed = self.observe();
-            if changed {
-                progress.reset(self.time());
-            }
-        }
     }
 }

@@ -149,8 +149,8 @@ impl PerturbArgs {
 }
 
 /// The steps of an IPC plan file, read by the planner's plan reader (errors name the line).
-fn read_plan(path: &std::path::Path) -> Result<Vec<String>, Failure> {
-    Ok(planner::read_ipc_plan(path)?.iter().map(ToString::to_string).collect())
+fn read_plan(path: &std::path::Path) -> Result<Vec<planner::GroundAction>, Failure> {
+    Ok(planner::read_ipc_plan(path)?.into_iter().map(|line| line.action).collect())
 }
 
 pub fn run(args: RunArgs) -> CommandResult {

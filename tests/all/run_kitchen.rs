@@ -6,7 +6,9 @@
 
 use std::path::Path;
 
-use executor::{Executor, Outcome, PerturbationSource, RunConfig, RunObserver, run_seeds};
+use executor::{
+    Executor, Outcome, PerturbationSource, RunConfig, RunObserver, RunRecorder, Step, run_seeds,
+};
 
 const PROBLEM: &str = "domains/kitchen/heat_croissant.pddl";
 
@@ -71,7 +73,7 @@ fn a_forced_cold_grasp_stalls_and_the_run_reaches_the_goal_through_a_replan() {
     ];
     let config = RunConfig {
         seed: 3,
-        forced_plan: Some(forced.iter().map(|s| s.to_string()).collect()),
+        forced_plan: Some(forced.iter().map(|s| Step::parse(s).unwrap()).collect()),
         ..RunConfig::default()
     };
     let report = executor.run(&config, &mut Quiet).unwrap();
@@ -144,4 +146,55 @@ fn a_pan_knocked_off_its_stove_is_fetched_and_set_on_a_stove_before_the_task() {
         assert!(report.actions[..2].iter().all(|a| a.outcome == Outcome::Done), "{report:?}");
         assert!(report.final_facts.contains(&"(on-stove pan stove4)".to_string()));
     }
+}
+
+/// The attachments of a recording, by name: (media type, text).
+fn attachments(path: &Path) -> std::collections::BTreeMap<String, (String, String)> {
+    let bytes = std::fs::read(path).unwrap();
+    let summary = mcap::Summary::read(&bytes).unwrap().expect("a summary section");
+    summary
+        .attachment_indexes
+        .iter()
+        .map(|index| {
+            let a = mcap::read::attachment(&bytes, index).unwrap();
+            (a.name, (a.media_type, String::from_utf8(a.data.into_owned()).unwrap()))
+        })
+        .collect()
+}
+
+#[test]
+fn a_recording_names_its_sources_by_their_format_and_writes_the_plans_real_cost() {
+    let dir = tempfile::tempdir().unwrap();
+    let record = |problem: &str, config: &RunConfig| {
+        let executor = Executor::load(Path::new(problem), None).unwrap();
+        let path = dir.path().join("run.mcap");
+        let mut recorder = RunRecorder::create(&path).unwrap();
+        executor.run(config, &mut recorder).unwrap();
+        recorder.finish().unwrap();
+        attachments(&path)
+    };
+    let yaml = record("domains/kitchen/heat_croissant.yaml", &RunConfig::default());
+    let names: Vec<&str> = yaml.keys().map(String::as_str).collect();
+    assert_eq!(names, ["domain.yaml", "plan.txt", "problem.yaml", "report.json"]);
+    assert_eq!(yaml["problem.yaml"].0, "application/yaml");
+    let domain = std::fs::read_to_string("domains/kitchen/domain.yaml").unwrap();
+    assert_eq!(yaml["domain.yaml"].1, domain);
+    let plan = &yaml["plan.txt"].1;
+    let steps = plan.lines().filter(|l| l.starts_with('(')).count();
+    assert_eq!(steps, 7, "{plan}");
+    assert!(plan.ends_with("; cost = 7 (unit cost)\n"), "{plan}");
+
+    // A forced plan with a step the task lacks has no cost to state.
+    let forced = ["(press-on button stove4)", "(press-on button stove9)"];
+    let config = RunConfig {
+        forced_plan: Some(forced.iter().map(|s| Step::parse(s).unwrap()).collect()),
+        max_replans: 0,
+        ..RunConfig::default()
+    };
+    let pddl = record(PROBLEM, &config);
+    assert_eq!(pddl["problem.pddl"].0, "text/x-pddl");
+    assert_eq!(pddl["domain.pddl"].0, "text/x-pddl");
+    assert!(
+        pddl["plan.txt"].1.ends_with("; cost unknown: a step is no action of the problem's task\n")
+    );
 }

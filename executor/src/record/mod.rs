@@ -12,7 +12,10 @@
 //! | `/is2l/action` | `is2l.Action` | how each plan step ended |
 //! | `/is2l/report` | `is2l.RunReport` | the final report |
 //!
-//! Attachments: `problem.pddl`, `domain.pddl`, `plan.txt`, `report.json`.
+//! Attachments: the problem and the domain as `problem.pddl`/`domain.pddl` (`text/x-pddl`) or
+//! `problem.yaml`/`domain.yaml` (`application/yaml`) by their real format (the domain left out
+//! when the problem file holds it), `plan.txt` (the initial plan in IPC format with its real
+//! cost) and `report.json`.
 
 mod recorder;
 pub(crate) mod schemas;

@@ -317,15 +317,41 @@ impl RunRecorder {
     }
 }
 
+/// The attachment name (`problem.pddl`, `domain.yaml`, …) and media type of a domain or
+/// problem file, by its real format.
+fn source_attachment(role: &str, path: &std::path::Path) -> (String, &'static str) {
+    match planner::Format::from_extension(path) {
+        Some(planner::Format::Yaml) => (format!("{role}.yaml"), "application/yaml"),
+        // The loader reads a file of no known extension by its content; so does a reader of
+        // the recording, whose copy is named as PDDL, the loader's first guess.
+        _ => (format!("{role}.pddl"), "text/x-pddl"),
+    }
+}
+
+/// The initial plan in IPC format with its real cost, as `planner plan` writes plans; a forced
+/// plan with a step the task lacks has no cost, and says so.
+fn plan_text(start: &RunStart<'_>) -> String {
+    let mut text: String = start.plan.iter().map(|step| format!("{step}\n")).collect();
+    let kind = if start.unit_cost { "unit cost" } else { "general cost" };
+    match start.plan_cost {
+        Some(cost) => text.push_str(&format!("; cost = {cost} ({kind})\n")),
+        None => text.push_str("; cost unknown: a step is no action of the problem's task\n"),
+    }
+    text
+}
+
 impl RunObserver for RunRecorder {
     fn started(&mut self, start: &RunStart<'_>) {
         let t = start.world.time;
         self.time = t;
-        self.attach(t, "problem.pddl", "text/x-pddl", start.problem_text.as_bytes());
-        self.attach(t, "domain.pddl", "text/x-pddl", start.domain_text.as_bytes());
-        let plan_text =
-            format!("{}\n; cost = {} (unit cost)\n", start.plan.join("\n"), start.plan.len());
-        self.attach(t, "plan.txt", "text/plain", plan_text.as_bytes());
+        let (name, media_type) = source_attachment("problem", start.problem_file);
+        self.attach(t, &name, media_type, start.problem_text.as_bytes());
+        // A file that holds both is attached once, as the problem.
+        if start.domain_file != start.problem_file {
+            let (name, media_type) = source_attachment("domain", start.domain_file);
+            self.attach(t, &name, media_type, start.domain_text.as_bytes());
+        }
+        self.attach(t, "plan.txt", "text/plain", plan_text(start).as_bytes());
         // The table: a slab under everything, a little larger than the objects' spread.
         let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
         for o in start.world.objects.values() {
