@@ -41,7 +41,7 @@ pub enum Command {
     Run(commands::run::RunArgs),
     /// Run one of the paper's experiments over many seeds and print its table.
     Experiment(commands::experiment::ExperimentArgs),
-    /// Print the JSON Schema of a YAML file kind (scene, skills, perception, perturbation, robot) for editors.
+    /// Print the JSON Schema of a YAML file kind (scene, skills, perception, perturbation, robot, teach) for editors.
     Schema(commands::schema::SchemaArgs),
     /// The simulator as a ROS 2 robot (`planner sim serve SCENE`).
     #[command(subcommand)]

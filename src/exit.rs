@@ -1,8 +1,8 @@
-//! Exit codes of the `planner` command, Fast Downward's where they overlap. Documented in README.md.
+//! Exit codes of the `planner` command, Fast Downward's where they overlap. Documented in docs/cli.md.
 
 use std::process::ExitCode;
 
-/// Every exit code `planner` returns. Keep the table in README.md in step with this enum.
+/// Every exit code `planner` returns. Keep the table in docs/cli.md in step with this enum.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Exit {
     /// A plan was found, a plan is valid, a run reached its goal, a file was written.

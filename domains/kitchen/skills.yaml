@@ -1,4 +1,5 @@
-# Binds each action of domain.pddl to an IS²L skill learned from demos/<skill>/*.mcap.
+# Binds each action of domain.pddl to an IS²L skill learned from its demonstrations in
+# demos/<skill>/ (MCAP or CSV files; `planner demo SKILL --domain .` records them from teach.yaml).
 #
 # - reference: the action parameter whose object the relation state δ is measured to;
 # - effect: the demonstrated effect label, `{?x}` standing for the action's argument;

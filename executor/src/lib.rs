@@ -1,7 +1,7 @@
 //! Executes plans with IS²L skills: perception (world -> facts), bindings (action -> skill), the
 //! perception-action loop with replanning, MCAP recording and plots of runs.
 //!
-//! The data flow of `planner run` is the one in DESIGN.md: load the domain folder
+//! The data flow of `planner run` is the one in docs/architecture.md: load the domain folder
 //! ([`Executor::load`]: domain and problem, `skills.yaml`, `perception.yaml`, `scene.yaml`, the
 //! skills learned from `demos/`), observe and abstract the world, check it against `:init`, plan,
 //! then run each step's bound skill in a closed loop until its effects are observed, replanning

@@ -10,9 +10,9 @@ use crate::exit::{CommandResult, Exit, Failure};
 
 #[derive(Debug, clap::Args)]
 pub struct DemoArgs {
-    /// The skill to demonstrate: any skill with a teaching file, or a built-in one: press,
-    /// grasp, grasp-from-dish, grasp-from-pan, release, release-into-pan, release-into-dish,
-    /// push-{left,right,far,close}, set-{left,right,front,back}.
+    /// The skill to demonstrate: any skill with a teaching file (the kitchen's press is one), or
+    /// a built-in one: grasp, grasp-from-dish, grasp-from-pan, release, release-into-pan,
+    /// release-into-dish, push-{left,right,far,close}, set-{left,right,front,back}.
     pub skill: String,
     /// The skill's teaching file (default: DIR/demos/SKILL/teach.yaml with --domain DIR, when
     /// it exists).
