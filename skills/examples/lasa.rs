@@ -1,7 +1,7 @@
 //! The LASA handwriting benchmark for the diffeomorphic dynamical system.
 //!
 //! ```text
-//! cargo run --release -p skills --example lasa -- ../shared/data/lasa/*.csv
+//! cargo run --release -p skills --example lasa -- bench/diffeomorphism/lasa/*.csv
 //! cargo run --release -p skills --example lasa -- --waypoints 100 --iterations 150 FILE...
 //! cargo run --release -p skills --example lasa -- --skill-settings FILE...
 //! ```
