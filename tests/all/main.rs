@@ -10,6 +10,7 @@ mod cli_convert;
 mod cli_demo;
 mod cli_general;
 mod cli_plan;
+mod cli_reference;
 mod cli_skills;
 mod cli_validate;
 mod exit_codes;
