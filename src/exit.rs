@@ -31,9 +31,11 @@ pub enum Exit {
     /// The robot failed during a run (an observation lost, stale or impossible, its transport
     /// down); the arm was told to stop first.
     Robot = 40,
-    /// SIGINT or SIGTERM stopped the command (a run ends its recording first), as shells report
-    /// a process ended by SIGINT.
+    /// SIGINT stopped the command (a run ends its recording first; nothing partial is left), as
+    /// shells report a process ended by SIGINT (128 + 2).
     Interrupted = 130,
+    /// SIGTERM stopped the command, as SIGINT does (128 + 15); SIGTERM wins when both came.
+    Terminated = 143,
 }
 
 impl From<Exit> for ExitCode {
@@ -90,10 +92,13 @@ fn planner_code(error: &planner::Error) -> Exit {
 }
 
 /// The exit code of a skills error: a skill file of another format version 34, a configuration
-/// that is not possible 36, any other bad input (demo, skill file) 31.
+/// that is not possible 36, a stop the signal handlers asked for 130 or 143, any other bad input
+/// (demo, skill file) 31.
 fn skills_code(error: &skills::Error) -> Exit {
     match error {
         skills::Error::SkillVersion { .. } => Exit::Unsupported,
+        // Only the signal handlers' flag requests a stop.
+        skills::Error::Stopped => crate::signals::exit_code(),
         skills::Error::Config { .. }
         | skills::Error::OutOfRange { .. }
         | skills::Error::NoReferenceObject
@@ -150,6 +155,7 @@ impl From<executor::Error> for Failure {
             Error::Monitor(_) | Error::NoStart { .. } => Exit::Config,
             // Inside a domain folder a skill's configuration comes from skills.yaml: a bad file.
             Error::Skill { source: skills::Error::SkillVersion { .. }, .. } => Exit::Unsupported,
+            Error::Skill { source: skills::Error::Stopped, .. } => crate::signals::exit_code(),
             Error::UnknownAction { .. } | Error::UnknownExperiment(_) => Exit::Config,
             Error::Robot(_) => Exit::Robot,
             _ => Exit::Input,

@@ -56,15 +56,11 @@ pub fn refuse_overwriting(output: &Path, inputs: &[&Path]) -> Result<(), Failure
     }
 }
 
-/// Writes `text` to `path` through a temporary file in the same folder, renamed into place only
-/// once it is complete ([`executor::PendingFile`], the rule recordings follow too), so that a
-/// failed write never leaves a truncated or emptied `path`. A failure exits 31, as every
-/// command's unwritable output does.
-pub fn write_atomically(path: &Path, text: &str) -> Result<(), Failure> {
-    let pending = executor::PendingFile::new(path);
-    std::fs::File::create(pending.path())
-        .and_then(|mut file| file.write_all(text.as_bytes()).and_then(|()| file.sync_all()))
-        .map_err(|source| executor::Error::Write { path: path.to_path_buf(), source })?;
-    pending.commit()?;
+/// Writes `bytes` to `path` through a temporary file in the same folder, renamed into place
+/// only once it is complete ([`executor::PendingFile::write`], the rule recordings and skill
+/// caches follow too), so that a failed write (a full disk) never leaves a truncated or emptied
+/// `path`. A failure exits 31, as every command's unwritable output does.
+pub fn write_atomically(path: &Path, bytes: impl AsRef<[u8]>) -> Result<(), Failure> {
+    executor::PendingFile::write(path, bytes.as_ref())?;
     Ok(())
 }

@@ -84,6 +84,12 @@ impl Executor {
     /// `scene.yaml`, learns the bound skills, and checks that the scene's observed facts match
     /// the problem's `:init`.
     pub fn load(problem: &Path, domain: Option<&Path>) -> Result<Self> {
+        Self::load_until(problem, domain, skills::Stop::NEVER)
+    }
+
+    /// [`Executor::load`] whose learning of skills on first use ends early, with
+    /// [`skills::Error::Stopped`] inside [`Error::Skill`], once `stop` is requested.
+    pub fn load_until(problem: &Path, domain: Option<&Path>, stop: skills::Stop) -> Result<Self> {
         let files = DomainFiles::locate(problem, domain)?;
         // Said without -v: a stale twin means the run plans with what the user did not edit.
         for file in [&files.problem, &files.domain] {
@@ -142,7 +148,7 @@ impl Executor {
                 effects.entry(op.name.clone()).or_default().insert(effect);
             }
         }
-        let skills = crate::skill_store::load_skills(&files.folder(), &bindings, &effects)?;
+        let skills = crate::skill_store::load_skills(&files.folder(), &bindings, &effects, stop)?;
         let goal_text = planner::write_condition(&problem.goal);
         let monitor = Monitor::new(domain, problem.clone(), task, SearchConfig::optimal());
         let executor = Self {

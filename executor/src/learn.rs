@@ -35,7 +35,17 @@ pub struct SkillJob {
 impl SkillJob {
     /// Learns the skill; `progress(done, total)` is called as demonstrations are processed.
     pub fn learn(&self, progress: impl FnMut(usize, usize)) -> Result<Skill> {
-        learn_skill(&self.skill, &self.demos, &self.config, self.choose, progress)
+        self.learn_until(progress, skills::Stop::NEVER)
+    }
+
+    /// [`SkillJob::learn`] that ends early, with [`skills::Error::Stopped`] inside
+    /// [`Error::Skill`], once `stop` is requested.
+    pub fn learn_until(
+        &self,
+        progress: impl FnMut(usize, usize),
+        stop: skills::Stop,
+    ) -> Result<Skill> {
+        learn_skill(&self.skill, &self.demos, &self.config, self.choose, progress, stop)
     }
 
     /// Writes a learned skill to `path` (atomically: concurrent runs never read half a file).

@@ -266,15 +266,16 @@ impl Executor {
     /// Runs plan step `step` once on `robot`, from the world as it is, with the run's own action
     /// loop (its start pose, per-cycle inference, patience, time-out and gripper completion),
     /// without planning, replanning or checking `:init` (for [`Executor::evaluate_step`]); the
-    /// step's preconditions must hold, `effects` are its effects. The robot is stopped after.
+    /// step's preconditions must hold, `effects` are its effects; `stop` ends it as it ends a
+    /// run. The robot is stopped after.
     pub(crate) fn run_one_action(
         &self,
         robot: &mut dyn Robot,
         config: &RunConfig,
         step: &Step,
         effects: &Effects,
+        stop: &AtomicBool,
     ) -> Result<ActionReport> {
-        let stop = AtomicBool::new(false);
         let mut snapshot = Snapshot::empty();
         robot.observe(&mut snapshot)?;
         let mut bits = crate::perception::FactBits::default();
@@ -282,7 +283,7 @@ impl Executor {
         let facts = self.perception.facts_of(&bits);
         let mut observer = ();
         let mut run =
-            Run::new(self, config, &mut *robot, snapshot, (bits, facts), &mut observer, &stop);
+            Run::new(self, config, &mut *robot, snapshot, (bits, facts), &mut observer, stop);
         run.run_action(step, effects, &[], false);
         let fault = run.fault.take();
         let report = run.actions.pop();
@@ -586,7 +587,8 @@ impl Run<'_> {
         let step_len = self.limits.speed_limit * self.robot.period();
         let mut steps = 0;
         for _ in 0..2000 {
-            if self.halted().is_some() {
+            // The run's bound holds here too: an arm held still would wait out the hold.
+            if self.halted().is_some() || self.time() >= self.config.max_time {
                 break;
             }
             let at = self.robot.arm().position;

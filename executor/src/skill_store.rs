@@ -42,6 +42,7 @@ pub(crate) fn load_skills(
     folder: &Path,
     bindings: &BindingSet,
     effects: &BTreeMap<String, BTreeSet<String>>,
+    stop: skills::Stop,
 ) -> Result<BTreeMap<String, Skill>> {
     let mut out = BTreeMap::new();
     for binding in bindings.bindings.values() {
@@ -55,7 +56,7 @@ pub(crate) fn load_skills(
         }
         if !out.contains_key(skill) {
             let inputs = learning_inputs(folder, bindings, binding)?;
-            let learned = cached_or_learned(folder, skill, &inputs)?;
+            let learned = cached_or_learned(folder, skill, &inputs, stop)?;
             out.insert(skill.clone(), learned);
         }
         let Some(learned) = out.get(skill) else { continue };
@@ -116,7 +117,7 @@ impl LearningInputs {
     /// Learns the skill (`progress(done, total)` per demonstration), choosing what the binding
     /// leaves to the data.
     pub fn learn(&self, skill: &str, progress: impl FnMut(usize, usize)) -> Result<Skill> {
-        learn_skill(skill, &self.demos, &self.config, self.choose, progress)
+        learn_skill(skill, &self.demos, &self.config, self.choose, progress, skills::Stop::NEVER)
     }
 
     /// Whether `cached` was learned from these inputs: the same demonstrations (by SHA-256) and
@@ -142,14 +143,16 @@ impl LearningInputs {
 
 /// Learns skill `skill` from `demos` with `config`, choosing by evaluation what `choose` leaves
 /// to the data: the fine network's resolution (one learning per candidate), its `fine_within`.
+/// `stop` ends learning and the evaluations early ([`skills::Error::Stopped`]).
 pub(crate) fn learn_skill(
     skill: &str,
     demos: &[Demonstration],
     config: &SkillConfig,
     choose: DataChoices,
     mut progress: impl FnMut(usize, usize),
+    stop: skills::Stop,
 ) -> Result<Skill> {
-    let eval = skills::EvalConfig::default();
+    let eval = skills::EvalConfig { stop, ..skills::EvalConfig::default() };
     if choose.fine_resolution {
         // One learning per candidate: progress counts them, not demonstrations.
         let total = skills::FINE_POSITIONS_CANDIDATES.len();
@@ -166,7 +169,7 @@ pub(crate) fn learn_skill(
         return Ok(learned);
     }
     let mut learned =
-        Skill::learn_with_progress(demos, config, progress).map_err(|e| Error::skill(skill, e))?;
+        Skill::learn_until(demos, config, progress, stop).map_err(|e| Error::skill(skill, e))?;
     if choose.fine_within {
         learned.choose_fine_within(&eval).map_err(|e| Error::skill(skill, e))?;
     }
@@ -262,16 +265,20 @@ pub(crate) fn write_skill(name: &str, skill: &Skill, path: &Path) -> Result<()> 
         std::fs::create_dir_all(parent)
             .map_err(|source| Error::Write { path: path.to_path_buf(), source })?;
     }
-    let pending = PendingFile::new(path);
-    skill.save(pending.path()).map_err(|e| Error::skill(name, e))?;
-    pending.commit().map(drop)
+    let text = skill.to_json().map_err(|e| Error::skill(name, e))?;
+    PendingFile::write(path, text.as_bytes()).map(drop)
 }
 
 /// The skill learned from `demos` with `config`: read from `<folder>/.cache/<skill>.skill.json`
 /// when that file was learned from exactly these demonstrations (by SHA-256) with this
 /// configuration, else learned and written there (best effort: a read-only folder only costs
 /// the learning time of the next run).
-fn cached_or_learned(folder: &Path, skill: &str, inputs: &LearningInputs) -> Result<Skill> {
+fn cached_or_learned(
+    folder: &Path,
+    skill: &str,
+    inputs: &LearningInputs,
+    stop: skills::Stop,
+) -> Result<Skill> {
     let cache = skill_cache_path(folder, skill);
     match Skill::load(&cache) {
         Ok(cached) if inputs.made(&cached) => {
@@ -291,7 +298,8 @@ fn cached_or_learned(folder: &Path, skill: &str, inputs: &LearningInputs) -> Res
             "the cached skill cannot be used ({e}): relearning"
         ),
     }
-    let learned = inputs.learn(skill, |_, _| {})?;
+    let learned =
+        learn_skill(skill, &inputs.demos, &inputs.config, inputs.choose, |_, _| {}, stop)?;
     // Best effort: a read-only folder only costs the learning time of the next run.
     if let Err(e) = write_skill(skill, &learned, &cache) {
         let cause = std::error::Error::source(&e).map(ToString::to_string).unwrap_or_default();

@@ -13,6 +13,7 @@
 //! action as a run executes it.
 
 use std::collections::BTreeMap;
+use std::sync::atomic::AtomicBool;
 
 use nalgebra::Vector3;
 use rand::SeedableRng;
@@ -48,6 +49,9 @@ pub struct StepEvalConfig {
     pub after: Vec<String>,
     /// The run's settings for each attempt (execution, fallback, repellers, random starts).
     pub run: RunConfig,
+    /// Read before each draw and every control cycle of an attempt: a stop ends the
+    /// evaluation with [`skills::Error::Stopped`] (inside [`Error::Skill`]).
+    pub stop: skills::Stop,
 }
 
 /// The most attempts of one evaluation ([`StepEvalConfig::starts`]).
@@ -62,6 +66,7 @@ impl Default for StepEvalConfig {
             max_draws: 1000,
             after: Vec::new(),
             run: RunConfig::default(),
+            stop: skills::Stop::NEVER,
         }
     }
 }
@@ -176,11 +181,17 @@ impl Executor {
             mean_time: 0.0,
         };
         let mut total_time = 0.0;
+        let never = AtomicBool::new(false);
+        let flag = config.stop.flag().unwrap_or(&never);
+        let stopped = || Error::Skill { skill: skill_name.clone(), source: skills::Error::Stopped };
         for k in 0..config.starts {
             let relation = starts[k % starts.len()];
             let (mut last_why, mut out_of_reach) = (None, 0);
             let mut accepted = None;
             for draw in 0..config.max_draws {
+                if config.stop.requested() {
+                    return Err(stopped());
+                }
                 report.draws += 1;
                 let offset = skills::start_offset(&mut rng, s);
                 let seed = attempt_seed(config.seed, k, draw);
@@ -201,7 +212,7 @@ impl Executor {
                     SimulatedRobot::new(&scene, seed, None)
                 } else {
                     let mut world = SimulatedRobot::new(&self.scene, seed, None);
-                    match self.run_setup(&mut world, &after, seed, &config.run)? {
+                    match self.run_setup(&mut world, &after, seed, &config.run, flag)? {
                         Setup::Done => {}
                         Setup::NotApplicable(why) => {
                             last_why = Some(why);
@@ -254,7 +265,11 @@ impl Executor {
                 });
             };
             let run = RunConfig { seed, ..config.run.clone() };
-            let attempt = self.run_one_action(&mut world, &run, &parsed, &effects)?;
+            let attempt = self.run_one_action(&mut world, &run, &parsed, &effects, flag)?;
+            // An attempt the stop cut short is no outcome.
+            if config.stop.requested() {
+                return Err(stopped());
+            }
             total_time += attempt.sim_time;
             if attempt.outcome == Outcome::Done {
                 report.successes += 1;
@@ -291,6 +306,7 @@ impl Executor {
         steps: &[Step],
         seed: u64,
         run: &RunConfig,
+        stop: &AtomicBool,
     ) -> Result<Setup> {
         let mut snapshot = Snapshot::empty();
         for (i, step) in steps.iter().enumerate() {
@@ -310,7 +326,7 @@ impl Executor {
                 repellers: defaults.repellers,
                 ..run.clone()
             };
-            if self.run_one_action(world, &config, step, &effects)?.outcome != Outcome::Done {
+            if self.run_one_action(world, &config, step, &effects, stop)?.outcome != Outcome::Done {
                 return Ok(Setup::Failed);
             }
         }

@@ -46,7 +46,7 @@ pub use ground::{GroundStats, ground, ground_with_init};
 pub use ground_action::GroundAction;
 pub use heuristic::{HeuristicKind, evaluate as evaluate_heuristic, initial_landmark_count};
 pub use landmarks::{Landmark, LandmarkFact, Landmarks, landmarks};
-pub use limits::{DEFAULT_MEMORY_LIMIT_MB, Limits};
+pub use limits::{DEFAULT_MEMORY_LIMIT_MB, Limits, StopFlag};
 pub use plan::{Outcome, Plan, PlanStep, SearchResult, SearchStats};
 pub use search::{CostType, SearchAlgorithm, SearchConfig, search, search_reporting};
 pub use solve::{Solution, solve, solve_files, solve_files_reporting};

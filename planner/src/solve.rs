@@ -86,6 +86,16 @@ pub fn solve_files_reporting(
 ) -> Result<Solution, Error> {
     let start = Instant::now();
     let (domain, problem) = crate::load(problem, domain)?;
+    // Parsing a large file may take the whole time bound: checked before grounding starts.
+    if let Some(hit) = LimitChecker::new(limits, start).check_now(0) {
+        return Ok(Solution {
+            task: None,
+            grounding: GroundStats::default(),
+            result: stopped(hit),
+            time: start.elapsed(),
+            search_memory_bytes: 0,
+        });
+    }
     solve_since(&domain, &problem, config, limits, start, report)
 }
 
@@ -117,6 +127,7 @@ fn solve_since(
     let search_limits = Limits { memory_bytes: left_for_search, ..*limits };
     let result = match limits.timeout.map(|t| t.checked_sub(start.elapsed())) {
         _ if left_for_search == 0 => stopped(LimitHit::Memory),
+        _ if checker.deadline_passed() => stopped(LimitHit::Time),
         None => search_reporting(&task, config, &search_limits, report),
         Some(Some(left)) if !left.is_zero() => {
             search_reporting(&task, config, &search_limits.with_timeout(left), report)

@@ -59,7 +59,8 @@ pub use demonstrator::{
     Amount, DEMO_SKILLS, DemoSkill, Direction, Expect, GripperName, GripperSpec, HELD, HoldSpec,
     MAX_DEMONSTRATIONS, Person, PointFrame, Put, Recording, RestsOn, SetupStep, StartName,
     StartSpec, Switch, TARGET, TaughtMove, TeachFile, Teaching, Variant, Vessel, demo_file_name,
-    demonstrate, demonstrate_from, demonstrate_taught, teach_schema,
+    demonstrate, demonstrate_from, demonstrate_from_until, demonstrate_taught,
+    demonstrate_taught_until, teach_schema,
 };
 pub use end_effector::{EndEffector, OPEN_THRESHOLD};
 pub use error::Error;

@@ -158,6 +158,11 @@ pub enum Error {
     #[error("no demonstrations to learn from")]
     NoDemonstrations,
 
+    /// A [`crate::Stop`] was requested (Ctrl-C): the learning or evaluation ended early and
+    /// produced nothing.
+    #[error("stopped before the work was done")]
+    Stopped,
+
     /// A rollout or evaluation asks for an effect the skill has no demonstration of.
     #[error("the skill has no demonstration of `{effect}` (it knows {})", known.join(", "))]
     UnknownEffect {

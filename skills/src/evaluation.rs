@@ -27,6 +27,9 @@ pub struct EvalConfig {
     /// Replay each demonstration's events (true); false holds the states and the reference
     /// object fixed throughout.
     pub replay: bool,
+    /// Checked before each rollout (and, where learning uses this configuration, before each
+    /// vicinity it builds): a stop ends the work with [`Error::Stopped`].
+    pub stop: crate::Stop,
 }
 
 /// The most rollouts per effect ([`EvalConfig::starts`]).
@@ -61,7 +64,14 @@ impl EvalConfig {
 
 impl Default for EvalConfig {
     fn default() -> Self {
-        Self { starts: 100, seed: 0, spread: 0.10, rollout: RolloutConfig::default(), replay: true }
+        Self {
+            starts: 100,
+            seed: 0,
+            spread: 0.10,
+            rollout: RolloutConfig::default(),
+            replay: true,
+            stop: crate::Stop::NEVER,
+        }
     }
 }
 
@@ -170,7 +180,7 @@ pub fn start_offset(rng: &mut impl Rng, spread: f64) -> Vector3<f64> {
 /// demonstration's events unless `config.replay` is false.
 ///
 /// # Errors
-/// A parameter out of range ([`EvalConfig::validate`]).
+/// A parameter out of range ([`EvalConfig::validate`]), a stop ([`Error::Stopped`]).
 pub fn evaluate(skill: &Skill, config: &EvalConfig) -> Result<Vec<EvalReport>, Error> {
     config.validate()?;
     let mut rng = ChaCha8Rng::seed_from_u64(config.seed);
@@ -182,6 +192,7 @@ pub fn evaluate(skill: &Skill, config: &EvalConfig) -> Result<Vec<EvalReport>, E
         let mut stalls = BTreeMap::new();
         let (mut successes, mut move_limit, mut no_progress, mut fallback_moves) = (0, 0, 0, 0);
         for k in 0..config.starts {
+            config.stop.check()?;
             let demo = demos[k % demos.len()];
             let offset = start_offset(&mut rng, config.spread);
             let start = demo.relation_path.first().copied().unwrap_or_else(Vector3::zeros) + offset;

@@ -81,7 +81,7 @@ impl Skill {
         for &positions in candidates {
             let candidate =
                 SkillConfig { fine: VicinityConfig { positions, ..config.fine }, ..config.clone() };
-            let mut skill = Skill::learn(demos, &candidate)?;
+            let mut skill = Skill::learn_until(demos, &candidate, |_, _| {}, eval.stop)?;
             if choose_fine_within {
                 skill.choose_fine_within(eval)?;
             }

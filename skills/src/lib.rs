@@ -50,6 +50,7 @@ mod shallow_pretty;
 mod skill;
 mod skill_file;
 mod skill_summary;
+mod stop;
 mod structure;
 pub mod synthetic;
 mod tool_point;
@@ -88,6 +89,7 @@ pub use rollout::{
 pub use skill::{DemoSummary, Movement, Observation, Skill, Stall};
 pub use skill_file::{SKILL_FORMAT, SKILL_FORMAT_VERSION};
 pub use skill_summary::{ChildSummary, NetworkSummary, SkillSummary};
+pub use stop::Stop;
 pub use structure::{Score, Structure};
 pub use tool_point::{TOOL_OBJECT, from_tool_point, tool_offset};
 pub use translation::{LocalTranslation, VALIDITY_BOUND, rho_max};

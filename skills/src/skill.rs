@@ -176,7 +176,18 @@ impl Skill {
     pub fn learn_with_progress(
         demos: &[Demonstration],
         config: &SkillConfig,
+        progress: impl FnMut(usize, usize),
+    ) -> Result<Skill, Error> {
+        Self::learn_until(demos, config, progress, crate::Stop::NEVER)
+    }
+
+    /// [`Skill::learn_with_progress`] that ends with [`Error::Stopped`] once `stop` is
+    /// requested, checked before each vicinity (a waypoint of a demonstration in a network).
+    pub fn learn_until(
+        demos: &[Demonstration],
+        config: &SkillConfig,
         mut progress: impl FnMut(usize, usize),
+        stop: crate::Stop,
     ) -> Result<Skill, Error> {
         config.validate()?;
         if demos.is_empty() {
@@ -242,6 +253,8 @@ impl Skill {
         let mut contexts = vec![false; effects.len() * states_product];
         let mut summaries = Vec::with_capacity(demos.len());
         for (k, demo) in demos.iter().enumerate() {
+            // The waypoints' fit is one demonstration's work.
+            stop.check()?;
             let effect = effects.iter().position(|e| *e == demo.effect).unwrap_or(0);
             let (waypoints, phases) = augmentation::waypoints(
                 demo,
@@ -265,6 +278,7 @@ impl Skill {
             let built: Vec<Result<Blocks, Error>> = (0..tasks)
                 .into_par_iter()
                 .map_init(augmentation::Scratch::default, |scratch, task| {
+                    stop.check()?;
                     let (bins, vicinity) = networks[task / waypoints.len()];
                     let mut blocks = Blocks::with_parents(parent_count);
                     augmentation::add_waypoint_blocks(

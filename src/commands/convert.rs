@@ -87,7 +87,10 @@ pub fn run(args: ConvertArgs) -> CommandResult {
     if let Some(output) = &config.output {
         crate::output::refuse_overwriting(output, &[&config.input])?;
     }
+    // A signal is seen between the phases, each one pass over the input; -o is written whole
+    // or not at all.
     let (document, source) = planner::load_document(&config.input).map_err(failure)?;
+    crate::signals::check("nothing was written")?;
     // A domain is self-contained: check it, so a converted file is a valid one. A problem is
     // checked when its domain is in the same file.
     if let Some(domain) = &document.domain {
@@ -100,6 +103,7 @@ pub fn run(args: ConvertArgs) -> CommandResult {
         planner::Format::Pddl => planner::write_document(&document),
         planner::Format::Yaml => planner::to_yaml(&document).map_err(failure)?,
     };
+    crate::signals::check("nothing was written")?;
     match &config.output {
         Some(path) => crate::output::write_atomically(path, &text)?,
         None => crate::output::print(format_args!("{text}"))?,

@@ -107,6 +107,20 @@ impl DemoArgs {
 
 pub fn run(args: DemoArgs) -> CommandResult {
     let config = args.validate()?;
+    let inputs: Vec<&std::path::Path> = match &config.source {
+        Source::Taught(file) => vec![&config.scene, file],
+        Source::BuiltIn(_) => vec![&config.scene],
+    };
+    // The folder itself, and every file it will hold, must not be one of the inputs.
+    crate::output::refuse_overwriting(&config.output, &inputs)?;
+    let paths: Vec<PathBuf> = (config.first_index..config.first_index.saturating_add(config.count))
+        .take(sim::MAX_DEMONSTRATIONS)
+        .map(|index| config.output.join(sim::demo_file_name(&config.skill, index)))
+        .collect();
+    for path in &paths {
+        crate::output::refuse_overwriting(path, &inputs)?;
+    }
+    let stop = skills::Stop::on(crate::signals::stop_flag());
     let scene = sim::Scene::from_yaml_file(&config.scene).map_err(|e| match e {
         // --scene names a file that cannot be read.
         sim::Error::Io { .. } => Failure::config_error("--scene cannot be read", e),
@@ -115,7 +129,8 @@ pub fn run(args: DemoArgs) -> CommandResult {
     let (first, count, seed) = (config.first_index, config.count, config.seed);
     let recordings = match &config.source {
         Source::BuiltIn(skill) => {
-            sim::demonstrate_from(&scene, *skill, first, count, seed).map_err(demo_failure)?
+            sim::demonstrate_from_until(&scene, *skill, first, count, seed, stop)
+                .map_err(demo_failure)?
         }
         Source::Taught(file) => {
             let teaching = sim::Teaching::from_yaml_file(file, &config.skill, &scene).map_err(
@@ -124,23 +139,32 @@ pub fn run(args: DemoArgs) -> CommandResult {
                     other => Failure::from(other),
                 },
             )?;
-            sim::demonstrate_taught(&scene, &teaching, first, count, seed).map_err(|e| match e {
-                // The teaching file's moves do not do what it expects: the file is wrong.
-                sim::Error::DemonstrationFailed { .. } => Failure::input(
-                    miette::Report::from_err(e)
-                        .wrap_err(format!("{}: the moves do not achieve `expect`", file.display())),
-                ),
-                other => demo_failure(other),
-            })?
+            sim::demonstrate_taught_until(&scene, &teaching, first, count, seed, stop).map_err(
+                |e| match e {
+                    // The teaching file's moves do not do what it expects: the file is wrong.
+                    sim::Error::DemonstrationFailed { .. } => {
+                        Failure::input(miette::Report::from_err(e).wrap_err(format!(
+                            "{}: the moves do not achieve `expect`",
+                            file.display()
+                        )))
+                    }
+                    other => demo_failure(other),
+                },
+            )?
         }
     };
     // An output that cannot be written exits 31, as in every command.
     std::fs::create_dir_all(&config.output)
         .map_err(|source| executor::Error::Write { path: config.output.clone(), source })?;
-    for (index, recording) in (config.first_index..).zip(&recordings) {
-        let path = config.output.join(sim::demo_file_name(&config.skill, index));
+    for (written, (path, recording)) in paths.iter().zip(&recordings).enumerate() {
+        // Each file is complete or absent; a stop between two leaves the ones before it.
+        crate::signals::check(format_args!(
+            "{written} of {} demonstration(s) written to {}, each complete",
+            recordings.len(),
+            config.output.display()
+        ))?;
         let demo = &recording.demonstration;
-        demo.write_mcap(&path)?;
+        crate::output::write_atomically(path, demo.to_mcap_bytes()?)?;
         crate::output::println(format_args!(
             "{}  {} samples, {:.2} s, effect {}",
             path.display(),
@@ -155,6 +179,9 @@ pub fn run(args: DemoArgs) -> CommandResult {
 /// A demonstrator error that is not the teaching file's: flags that do not fit, or a bug.
 fn demo_failure(e: sim::Error) -> Failure {
     match e {
+        sim::Error::Skills(skills::Error::Stopped) => {
+            crate::signals::stopped_failure("no demonstration was written")
+        }
         // The skill needs objects the scene lacks: the flags do not fit together.
         sim::Error::Demonstrator { .. } => {
             Failure::config_error("the skill and --scene do not fit together", e)

@@ -68,7 +68,8 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
             break;
         }
         bar.set_message(name.clone());
-        let executor = Executor::load(&problem, domain.as_deref())?;
+        let stop = skills::Stop::on(crate::signals::stop_flag());
+        let executor = Executor::load_until(&problem, domain.as_deref(), stop)?;
         let config = args.skill_loop.apply(RunConfig {
             perturbations: perturbation.unwrap_or_else(|| args.perturb.source()),
             max_replans: args.max_replans,
@@ -106,7 +107,7 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
     }
     let all = summaries.iter().all(|s| s.successes == s.runs);
     Ok(if crate::signals::stopped() {
-        Exit::Interrupted
+        crate::signals::exit_code()
     } else if all {
         Exit::Success
     } else {

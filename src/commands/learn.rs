@@ -114,9 +114,14 @@ pub fn run(args: LearnArgs) -> CommandResult {
     let Some(output) = args.output.clone() else {
         return Err(Failure::config("--demos needs -o SKILL, the skill file to write"));
     };
+    let inputs: Vec<&Path> =
+        args.demos.iter().chain(&args.robot_config).map(PathBuf::as_path).collect();
+    crate::output::refuse_overwriting(&output, &inputs)?;
+    let stop = skills::Stop::on(crate::signals::stop_flag());
     let progress = progress_bar(2 * args.demos.len() as u64);
     let mut demos = Vec::with_capacity(args.demos.len());
     for path in &args.demos {
+        crate::signals::check("no skill file was written")?;
         progress.set_message(format!("reading {}", path.display()));
         demos.push(super::bag::read_demo(
             path,
@@ -132,13 +137,16 @@ pub fn run(args: LearnArgs) -> CommandResult {
         progress.suspend(|| tracing::warn!("--reference {}: {doubt}", config.reference));
     }
     progress.set_message("augmenting and counting");
-    let mut skill = Skill::learn_with_progress(&demos, &config, |_, _| progress.inc(1))?;
+    let mut skill = Skill::learn_until(&demos, &config, |_, _| progress.inc(1), stop)
+        .map_err(stopped_or(&output))?;
     if args.fine_within == FineWithin::Auto {
         progress.set_message("choosing fine_within by evaluation");
-        skill.choose_fine_within(&skills::EvalConfig::default())?;
+        skill
+            .choose_fine_within(&skills::EvalConfig { stop, ..skills::EvalConfig::default() })
+            .map_err(stopped_or(&output))?;
     }
     progress.finish_and_clear();
-    skill.save(&output)?;
+    crate::output::write_atomically(&output, skill.to_json()?)?;
     let coarse = skill.network(skills::NetworkKind::Coarse);
     let fine = skill.network(skills::NetworkKind::Fine);
     crate::output::println(format_args!(
@@ -169,15 +177,36 @@ fn run_domain(dir: &Path, action: Option<&str>, out_dir: Option<&Path>) -> Comma
         ))?;
         return Ok(Exit::Success);
     }
+    let path_of = |job: &executor::SkillJob| match out_dir {
+        Some(d) => d.join(format!("{}.skill.json", job.skill)),
+        None => job.cache.clone(),
+    };
+    // No skill file may land on one of the folder's inputs (a demo, skills.yaml, the domain).
+    let mut inputs: Vec<PathBuf> = ["skills.yaml", "domain.pddl", "domain.yaml", "domain.yml"]
+        .iter()
+        .map(|name| dir.join(name))
+        .collect();
+    for job in &jobs {
+        let demos = std::fs::read_dir(&job.demos_dir).into_iter().flatten().flatten();
+        inputs.extend(demos.map(|e| e.path()));
+    }
+    let inputs: Vec<&Path> = inputs.iter().map(PathBuf::as_path).collect();
+    for job in &jobs {
+        crate::output::refuse_overwriting(&path_of(job), &inputs)?;
+    }
+    let stop = skills::Stop::on(crate::signals::stop_flag());
     let progress = progress_bar(jobs.iter().map(|j| j.demos.len() as u64).sum());
     let mut lines = Vec::new();
     for job in &jobs {
         progress.set_message(format!("learning {}", job.skill));
-        let skill = job.learn(|_, _| progress.inc(1))?;
-        let path = match out_dir {
-            Some(d) => d.join(format!("{}.skill.json", job.skill)),
-            None => job.cache.clone(),
-        };
+        let path = path_of(job);
+        // The skills learned before the signal are written; the one being learned is not.
+        let skill = job.learn_until(|_, _| progress.inc(1), stop).map_err(|e| match e {
+            executor::Error::Skill { source: skills::Error::Stopped, .. } => {
+                crate::signals::stopped_failure(format!("{} was not written", path.display()))
+            }
+            other => Failure::from(other),
+        })?;
         job.save(&skill, &path)?;
         lines.push(format!(
             "learned `{}` (actions {}) from {} demonstration(s) in {}: effects {}; reference `{}`; \
@@ -197,6 +226,16 @@ fn run_domain(dir: &Path, action: Option<&str>, out_dir: Option<&Path>) -> Comma
         crate::output::println(format_args!("{line}"))?;
     }
     Ok(Exit::Success)
+}
+
+/// A learning error as a failure; a stop says the skill file was not written.
+fn stopped_or(output: &Path) -> impl Fn(skills::Error) -> Failure + '_ {
+    move |e| match e {
+        skills::Error::Stopped => {
+            crate::signals::stopped_failure(format!("{} was not written", output.display()))
+        }
+        other => Failure::from(other),
+    }
 }
 
 fn progress_bar(total: u64) -> ProgressBar {

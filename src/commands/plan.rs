@@ -207,9 +207,11 @@ impl Config {
             problem: args.input,
             domain: args.domain,
             search,
+            // SIGINT and SIGTERM stop grounding and search at their next deadline check.
             limits: timeout
                 .map_or(Limits::new(), |t| Limits::new().with_timeout(t))
-                .with_memory_mb(args.memory_limit),
+                .with_memory_mb(args.memory_limit)
+                .with_stop(crate::signals::stop_flag()),
             memory_mb: args.memory_limit,
             output: args.output,
             json: args.json,
@@ -283,6 +285,17 @@ pub fn run(args: PlanArgs) -> CommandResult {
     .map_err(failure)?;
     if let Some(e) = write_error {
         return Err(e);
+    }
+    if crate::signals::stopped() {
+        // Each plan -o holds was complete when written; nothing else is.
+        return Err(crate::signals::stopped_failure(
+            match (&config.output, solution.result.outcome.plan()) {
+                (Some(path), Some(plan)) => {
+                    format!("{} holds the best plan found (cost {})", path.display(), plan.cost)
+                }
+                _ => "no plan was written".to_owned(),
+            },
+        ));
     }
     let ground_stats = &solution.grounding;
     let result = &solution.result;

@@ -178,7 +178,11 @@ pub fn run(args: RunArgs) -> CommandResult {
         max_time: args.max_time,
         ..RunConfig::default()
     });
-    let executor = Executor::load(&args.input, args.domain.as_deref())?;
+    let executor = Executor::load_until(
+        &args.input,
+        args.domain.as_deref(),
+        skills::Stop::on(crate::signals::stop_flag()),
+    )?;
     let files = executor.files();
     let inputs = [&files.problem, &files.domain, &files.bindings, &files.perception, &files.scene];
     let inputs: Vec<&std::path::Path> = inputs.iter().map(|p| p.as_path()).collect();
@@ -212,15 +216,24 @@ pub fn run(args: RunArgs) -> CommandResult {
                 eprintln!("recorded {}", path.display());
             }
             if crate::signals::stopped() {
-                return Err(Failure::new(Exit::Interrupted, miette::Report::from_err(error)));
+                return Err(Failure::new(
+                    crate::signals::exit_code(),
+                    miette::Report::from_err(error),
+                ));
             }
             return Err(error.into());
         }
     };
     if let Some(r) = recorder {
-        let path = r.finish()?;
-        if !args.json {
-            eprintln!("recorded {}", path.display());
+        if crate::signals::stopped() && r.steps() == 0 {
+            // Stopped before the arm moved: the recording would hold nothing, and the one that
+            // was at the path (an earlier run) stays.
+            eprintln!("nothing recorded: the run was stopped before its first cycle");
+        } else {
+            let path = r.finish()?;
+            if !args.json {
+                eprintln!("recorded {}", path.display());
+            }
         }
     }
     if let Some(plot) = &args.plot {
@@ -236,7 +249,7 @@ pub fn run(args: RunArgs) -> CommandResult {
         crate::output::print(format_args!("{report}"))?;
     }
     Ok(if crate::signals::stopped() {
-        Exit::Interrupted
+        crate::signals::exit_code()
     } else if report.goal_reached {
         Exit::Success
     } else {

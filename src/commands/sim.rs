@@ -88,7 +88,7 @@ fn serve(args: ServeArgs) -> CommandResult {
     let mut server = planner_ros2::SimServer::new(&scene, map, args.seed).map_err(robot)?;
     let steps = server.run(pacing, args.max_time, crate::signals::stop_flag()).map_err(robot)?;
     eprintln!("served {steps} steps ({:.2} s simulated)", server.world().time());
-    Ok(if crate::signals::stopped() { Exit::Interrupted } else { Exit::Success })
+    Ok(if crate::signals::stopped() { crate::signals::exit_code() } else { Exit::Success })
 }
 
 #[cfg(not(feature = "ros2"))]

@@ -182,7 +182,8 @@ fn eval_step(args: &EvalStepArgs) -> CommandResult {
             )));
         }
     }
-    let executor = executor::Executor::load(&args.problem, args.domain.as_deref())?;
+    let stop = skills::Stop::on(crate::signals::stop_flag());
+    let executor = executor::Executor::load_until(&args.problem, args.domain.as_deref(), stop)?;
     let config = executor::StepEvalConfig {
         starts: args.starts,
         seed: args.seed,
@@ -193,6 +194,7 @@ fn eval_step(args: &EvalStepArgs) -> CommandResult {
             random_starts: !args.no_random_starts,
             ..executor::RunConfig::default()
         }),
+        stop: skills::Stop::on(crate::signals::stop_flag()),
     };
     // The steps come from the command line: one that cannot run as written is a flag's error
     // (36), as an unknown action or a step that does not apply is.
@@ -258,6 +260,7 @@ fn eval(args: &EvalArgs) -> CommandResult {
             ..RolloutConfig::default()
         },
         replay: !args.no_replay,
+        stop: skills::Stop::on(crate::signals::stop_flag()),
     };
     let reports = skills::evaluate(&skill, &config)?;
     if args.json {

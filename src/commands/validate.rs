@@ -26,10 +26,14 @@ fn failure(error: planner::Error) -> Failure {
 }
 
 pub fn run(args: ValidateArgs) -> CommandResult {
+    // A signal is seen between the phases, each one pass over its input.
     let (domain, problem) =
         planner::load(&args.problem, args.domain.as_deref()).map_err(failure)?;
+    crate::signals::check("no verdict")?;
     let steps = planner::read_ipc_plan(&args.plan).map_err(failure)?;
+    crate::signals::check("no verdict")?;
     let verdict = planner::validate(&domain, &problem, &steps).map_err(failure)?;
+    crate::signals::check("no verdict")?;
     if args.json {
         let json = serde_json::json!({
             "valid": verdict.is_valid(),

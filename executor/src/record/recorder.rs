@@ -41,6 +41,8 @@ pub struct RunRecorder {
     current_action: usize,
     time: f64,
     perturbations: usize,
+    /// Control cycles recorded.
+    steps: usize,
 }
 
 impl std::fmt::Debug for RunRecorder {
@@ -169,6 +171,7 @@ impl RunRecorder {
             current_action: 0,
             time: 0.0,
             perturbations: 0,
+            steps: 0,
         })
     }
 
@@ -298,6 +301,12 @@ impl RunRecorder {
         self.last_path_time = time;
     }
 
+    /// The control cycles recorded so far: 0 when the run never moved (a run stopped before
+    /// its first cycle, whose recording should not replace an earlier one).
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+
     /// Writes the summary, closes the file and puts it in place; reports the first error met
     /// while recording (then no file replaces what was at the path).
     pub fn finish(mut self) -> Result<PathBuf> {
@@ -309,9 +318,12 @@ impl RunRecorder {
         }
         if let Some(mut w) = writer {
             w.finish().map_err(|e| Error::Record { path: path.clone(), source: e.into() })?;
-            w.into_inner()
+            let file = w
+                .into_inner()
                 .into_inner()
                 .map_err(|e| Error::Write { path: path.clone(), source: e.into_error() })?;
+            // On the disk before the rename, so a crash never leaves an empty file in place.
+            file.sync_all().map_err(|source| Error::Write { path: path.clone(), source })?;
         }
         self.file.commit()
     }
@@ -374,6 +386,7 @@ impl RunObserver for RunRecorder {
     }
 
     fn step(&mut self, world: &Snapshot, action: usize, movement: Option<&MovementRecord>) {
+        self.steps += 1;
         self.time = world.time;
         let p: [f64; 3] = world.end_effector.into();
         let path = self.paths.entry(action).or_default();

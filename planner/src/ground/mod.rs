@@ -86,7 +86,7 @@ pub fn ground_with_init(
     init: &[GroundAtom],
 ) -> Result<(Task, GroundStats), Error> {
     let start = Instant::now();
-    let unbounded = Limits { timeout: None, memory_bytes: u64::MAX };
+    let unbounded = Limits { timeout: None, memory_bytes: u64::MAX, stop: None };
     match ground_bounded(domain, problem, init, &mut LimitChecker::new(&unbounded, start))? {
         Grounded::Task(task, stats) => Ok((*task, stats)),
         // Not reached: neither bound can be passed.

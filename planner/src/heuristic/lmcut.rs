@@ -12,8 +12,6 @@
 //! action several times. Subtracting a cut's cost once per ground operator keeps the result a
 //! cost partitioning over ground operators, hence admissible.
 
-use std::time::Instant;
-
 use super::additive::INF;
 use super::cut_store::CutStore;
 use super::queue::MinQueue;
@@ -47,7 +45,7 @@ pub(crate) struct LmCutState {
     /// When set, an evaluation past it stops cutting and returns the cuts so far (a smaller,
     /// still admissible value): one evaluation on a large task takes many cuts, each a pass over
     /// the task, and the search can only check its time bound between evaluations.
-    pub(crate) deadline: Option<Instant>,
+    pub(crate) deadline: crate::limits::Deadline,
     /// The landmarks of the evaluated states.
     store: CutStore,
     /// The landmarks of the last [`Self::set_parent`], the costs they leave and their sum
@@ -86,7 +84,7 @@ impl LmCutState {
             in_cut: vec![false; rt.num_ops()],
             action_seen: vec![false; rt.action_cost.len()],
             lowered: Vec::new(),
-            deadline: None,
+            deadline: crate::limits::Deadline::default(),
             store: CutStore::default(),
             parent: Vec::new(),
             parent_costs: Vec::new(),
@@ -225,9 +223,7 @@ impl LmCutState {
         let mut cuts = 0u32;
         loop {
             cuts = cuts.wrapping_add(1);
-            if cuts.is_multiple_of(CUTS_PER_CLOCK_READ)
-                && self.deadline.is_some_and(|d| Instant::now() >= d)
-            {
+            if cuts.is_multiple_of(CUTS_PER_CLOCK_READ) && self.deadline.passed() {
                 return Some(h);
             }
             let hg = if first { self.hmax_run(rt, words) } else { self.hmax_update(rt) };

@@ -140,7 +140,7 @@ impl Evaluator {
 
     /// Lets a slow heuristic (LM-cut) cut one evaluation short at `deadline`, returning a
     /// weaker but still admissible value: the caller checks the deadline right after and stops.
-    pub(crate) fn set_deadline(&mut self, deadline: Option<std::time::Instant>) {
+    pub(crate) fn set_deadline(&mut self, deadline: crate::limits::Deadline) {
         if let Imp::LmCut(lm) = &mut self.kind {
             lm.deadline = deadline;
         }

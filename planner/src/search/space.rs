@@ -94,8 +94,8 @@ impl Space {
         self.checker.deadline_passed()
     }
 
-    /// The deadline of the time bound, if any (for heuristics that check it themselves).
-    pub(crate) fn deadline(&self) -> Option<Instant> {
+    /// The deadline of the time bound (for heuristics that check it themselves).
+    pub(crate) fn deadline(&self) -> crate::limits::Deadline {
         self.checker.deadline()
     }
 

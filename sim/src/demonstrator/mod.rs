@@ -142,8 +142,34 @@ pub fn demonstrate_from(
     count: usize,
     seed: u64,
 ) -> Result<Vec<Recording>, Error> {
+    demonstrate_from_until(scene, skill, first, count, seed, skills::Stop::NEVER)
+}
+
+/// [`demonstrate_from`] that ends with [`skills::Error::Stopped`] (inside [`Error::Skills`])
+/// once `stop` is requested, checked before each demonstration.
+///
+/// # Errors
+/// As [`demonstrate_from`], and the stop.
+pub fn demonstrate_from_until(
+    scene: &Scene,
+    skill: DemoSkill,
+    first: usize,
+    count: usize,
+    seed: u64,
+    stop: skills::Stop,
+) -> Result<Vec<Recording>, Error> {
     check_count(first, count)?;
-    (first..first + count).map(|index| demonstrate_one(scene, skill, index, seed)).collect()
+    (first..first + count)
+        .map(|index| {
+            stopped(stop)?;
+            demonstrate_one(scene, skill, index, seed)
+        })
+        .collect()
+}
+
+/// The error of a requested stop.
+fn stopped(stop: skills::Stop) -> Result<(), Error> {
+    if stop.requested() { Err(Error::Skills(skills::Error::Stopped)) } else { Ok(()) }
 }
 
 /// `count` demonstrations numbered from `first` are within [`MAX_DEMONSTRATIONS`].
@@ -243,9 +269,26 @@ pub fn demonstrate_taught(
     count: usize,
     seed: u64,
 ) -> Result<Vec<Recording>, Error> {
+    demonstrate_taught_until(scene, teaching, first, count, seed, skills::Stop::NEVER)
+}
+
+/// [`demonstrate_taught`] that ends with [`skills::Error::Stopped`] (inside [`Error::Skills`])
+/// once `stop` is requested, checked before each demonstration.
+///
+/// # Errors
+/// As [`demonstrate_taught`], and the stop.
+pub fn demonstrate_taught_until(
+    scene: &Scene,
+    teaching: &Teaching,
+    first: usize,
+    count: usize,
+    seed: u64,
+    stop: skills::Stop,
+) -> Result<Vec<Recording>, Error> {
     check_count(first, count)?;
     (first..first + count)
         .map(|index| {
+            stopped(stop)?;
             let stream = demo_seed(seed, index);
             let mut teacher = Teacher::with_person(stream, teaching.person);
             let mut world = World::new(scene, stream ^ 0x5EED);
