@@ -114,12 +114,6 @@ pub(crate) struct LearningInputs {
 }
 
 impl LearningInputs {
-    /// Learns the skill (`progress(done, total)` per demonstration), choosing what the binding
-    /// leaves to the data.
-    pub fn learn(&self, skill: &str, progress: impl FnMut(usize, usize)) -> Result<Skill> {
-        learn_skill(skill, &self.demos, &self.config, self.choose, progress, skills::Stop::NEVER)
-    }
-
     /// Whether `cached` was learned from these inputs: the same demonstrations (by SHA-256) and
     /// configuration, what the binding leaves to the data chosen by evaluation (whatever the
     /// value chosen).

@@ -262,7 +262,7 @@ pub fn run(args: PlanArgs) -> CommandResult {
     let mut report = |plan: &planner::Plan| {
         if let Some(path) = &config.output
             && write_error.is_none()
-            && let Err(e) = crate::output::write_atomically(path, &plan.to_ipc())
+            && let Err(e) = crate::output::write_atomically(path, plan.to_ipc())
         {
             write_error = Some(e);
         }
@@ -327,7 +327,7 @@ pub fn run(args: PlanArgs) -> CommandResult {
     }
 
     if let (Some(plan), Some(path)) = (result.outcome.plan(), &config.output) {
-        crate::output::write_atomically(path, &plan.to_ipc())?;
+        crate::output::write_atomically(path, plan.to_ipc())?;
     }
     if config.json {
         let plan = result.outcome.plan();

@@ -110,13 +110,8 @@ fn plan_of_a_150_block_tower_stops_on_sigint_and_on_sigterm_and_writes_no_plan()
 fn learn_domain_maze_stops_on_sigint_with_no_skill_file() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("skills");
-    let args = [
-        os("learn"),
-        os("--domain"),
-        repo("domains/maze").into_os_string().leak(),
-        os("-o"),
-        out.as_os_str(),
-    ];
+    let maze = repo("domains/maze");
+    let args = [os("learn"), os("--domain"), maze.as_os_str(), os("-o"), out.as_os_str()];
     let (status, stderr) = stop(&args, Duration::from_secs(2), "INT");
     assert_eq!(status.code(), Some(130), "{stderr}");
     assert!(stderr.contains("was not written"), "{stderr}");
@@ -194,10 +189,11 @@ fn skill_eval_stops_on_sigint_and_sigterm() {
 
 #[test]
 fn skill_eval_step_stops_on_sigint() {
+    let problem = repo("domains/kitchen/heat_croissant.pddl");
     let args = [
         os("skill"),
         os("eval-step"),
-        repo("domains/kitchen/heat_croissant.pddl").into_os_string().leak(),
+        problem.as_os_str(),
         os("(press-on button stove4)"),
         os("--starts"),
         os("10000"),

@@ -97,6 +97,14 @@ pub(super) fn dnf(f: &Formula) -> Result<Vec<Vec<Literal>>, Error> {
             let mut acc: Vec<Vec<Literal>> = vec![Vec::new()];
             for p in parts {
                 let d = dnf(p)?;
+                // One disjunct (a literal, most often): extended in place, so a goal of n
+                // atoms is linear, not quadratic in copies (20,000 took 25 s).
+                if let [single] = d.as_slice() {
+                    for a in &mut acc {
+                        a.extend(single.iter().cloned());
+                    }
+                    continue;
+                }
                 let mut next = Vec::with_capacity(acc.len() * d.len());
                 for a in &acc {
                     for b in &d {
@@ -121,8 +129,9 @@ pub(super) fn dnf(f: &Formula) -> Result<Vec<Vec<Literal>>, Error> {
         .filter_map(|mut c| {
             let mut seen = HashSet::new();
             c.retain(|l| seen.insert(l.clone()));
+            // Looked up in `seen`, not searched in `c`: linear in the conjunction's length.
             let contradictory = c.iter().any(|l| match l {
-                Literal::Atom { predicate, args, positive } => c.contains(&Literal::Atom {
+                Literal::Atom { predicate, args, positive } => seen.contains(&Literal::Atom {
                     predicate: *predicate,
                     args: args.clone(),
                     positive: !positive,

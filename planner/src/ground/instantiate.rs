@@ -70,6 +70,9 @@ pub(super) fn build_task(
     checker: &mut LimitChecker,
 ) -> Result<ControlFlow<LimitHit, (Task, usize)>, Error> {
     let reachable = reach.reached_atoms(symbols);
+    if let Some(hit) = checker.check_now(reach.bytes) {
+        return Ok(ControlFlow::Break(hit));
+    }
     // Facts: reached atoms of fluent predicates, sorted by predicate name then objects.
     let mut fact_keys: Vec<(u32, Vec<u32>)> = Vec::new();
     for p in 0..symbols.predicate_names.len() {
@@ -102,6 +105,7 @@ pub(super) fn build_task(
         .collect();
     let mut bytes = reach.bytes + facts.iter().map(fact_bytes).sum::<u64>();
     if let Some(hit) = checker.check_now(bytes) {
+        super::drop_later((fact_of, facts));
         return Ok(ControlFlow::Break(hit));
     }
 
@@ -124,6 +128,7 @@ pub(super) fn build_task(
         bindings.sort();
         for tuple in bindings {
             if let Some(hit) = checker.check(|| bytes) {
+                super::drop_later((operators, seen, fact_of, facts));
                 return Ok(ControlFlow::Break(hit));
             }
             if let Some(mut op) = instantiator.operator(schema, &tuple)? {

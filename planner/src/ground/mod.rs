@@ -114,24 +114,37 @@ pub(crate) fn ground_bounded(
     checker: &mut LimitChecker,
 ) -> Result<Grounded, Error> {
     let start = Instant::now();
-    let mut symbols = Symbols::new(domain, problem)?;
-    let normalised = normalise::normalise(&mut symbols, domain, problem)?;
     let stopped = |hit, reachable_atoms| {
         let stats =
             GroundStats { reachable_atoms, time: start.elapsed(), ..GroundStats::default() };
         Ok(Grounded::Stopped(hit, stats))
     };
+    // The name tables and normalisation are linear in the task's size: checked after each.
+    let mut symbols = Symbols::new(domain, problem)?;
+    if let Some(hit) = checker.check_now(0) {
+        return stopped(hit, 0);
+    }
+    let normalised = normalise::normalise(&mut symbols, domain, problem)?;
+    if let Some(hit) = checker.check_now(0) {
+        return stopped(hit, 0);
+    }
     let mut reach = match Reachability::new(&mut symbols, &normalised, init, checker)? {
         Ok(reach) => reach,
         Err(hit) => return stopped(hit, 0),
     };
     if let ControlFlow::Break(hit) = reach.fixpoint(&symbols, &normalised, checker) {
-        return stopped(hit, reach.reached_atoms(&symbols));
+        let atoms = reach.reached_atoms(&symbols);
+        drop_later(reach);
+        return stopped(hit, atoms);
     }
     let (task, reachable) =
         match instantiate::build_task(&symbols, &normalised, &reach, problem, checker)? {
             ControlFlow::Continue(built) => built,
-            ControlFlow::Break(hit) => return stopped(hit, reach.reached_atoms(&symbols)),
+            ControlFlow::Break(hit) => {
+                let atoms = reach.reached_atoms(&symbols);
+                drop_later(reach);
+                return stopped(hit, atoms);
+            }
         };
     let stats = GroundStats {
         facts: task.num_facts(),
@@ -140,6 +153,14 @@ pub(crate) fn ground_bounded(
         time: start.elapsed(),
     };
     Ok(Grounded::Task(Box::new(task), stats))
+}
+
+/// Frees `tables` on another thread: grounding stopped at a bound returns at once rather than
+/// after the seconds that freeing millions of reached atoms takes (a process that stops on
+/// `--timeout` exits meanwhile; a longer-lived one gets the memory back shortly after).
+pub(crate) fn drop_later<T: Send + 'static>(tables: T) {
+    // A thread that cannot be started hands the tables back with the closure: freed here.
+    let _ = std::thread::Builder::new().name("drop".into()).spawn(move || drop(tables));
 }
 
 fn unsupported(what: impl Into<String>) -> Error {
