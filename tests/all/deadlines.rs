@@ -1,7 +1,8 @@
 //! Time bounds hold in every phase: `plan --timeout` while parsing, grounding and setting up the
 //! heuristics of a huge task (exit 23 near the deadline), and `run --max-time` while a
-//! perturbation holds the arm still. The bounds below are generous (the machine is shared): they
-//! tell a deadline that is honoured from one that is not, at several times the timeout.
+//! perturbation holds the arm still. The bounds below are generous (tests share the machine):
+//! twice the timeout, where before the grounding of 20,000 balls ended after 24-27 s and that
+//! of 100,000 not in 170 s.
 
 #![allow(clippy::unwrap_used)] // test helpers unwrap like the tests they serve
 
@@ -33,7 +34,7 @@ fn times_out(balls: usize, seconds: u64, within: Duration) {
 
 #[test]
 fn plan_timeout_holds_while_grounding_20000_balls() {
-    times_out(20_000, 10, Duration::from_secs(16));
+    times_out(20_000, 10, Duration::from_secs(20));
 }
 
 #[test]

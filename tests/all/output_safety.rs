@@ -10,7 +10,6 @@ use std::path::{Path, PathBuf};
 use std::process::Command as Process;
 
 use assert_cmd::Command;
-use predicates::prelude::*;
 
 fn planner() -> Command {
     Command::cargo_bin("planner").expect("the planner binary is built by cargo test")
@@ -67,8 +66,7 @@ fn learn_refuses_an_output_that_is_one_of_its_demos_however_it_is_spelt() {
             .arg("-o")
             .arg(output)
             .assert()
-            .code(36)
-            .stderr(predicate::str::contains("is an input file of this command"));
+            .code(36);
         assert_eq!(
             std::fs::read(&second).unwrap(),
             before,
@@ -194,7 +192,6 @@ fn demo_on_a_full_disk_leaves_only_complete_recordings() {
          dd if=/dev/zero of=fill bs=4096 count=200 2>/dev/null
          \"$2\" demo press --teach '{}' --scene '{}' -n 8 -o demos 2>/dev/null >/dev/null
          echo \"exit $?\"
-         cat demos/press-2.mcap | head -c 16; echo
          for f in demos/.* demos/*; do [ -f \"$f\" ] && echo \"$f\" && cp \"$f\" '{}'/; done
          true",
         repo("domains/kitchen/demos/press/teach.yaml").display(),

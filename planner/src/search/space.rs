@@ -42,13 +42,15 @@ impl Space {
         registry.insert(task.initial_state().words());
         let mut nodes = Nodes::default();
         nodes.push(Nodes::NO_PARENT, 0, 0);
+        let checker = LimitChecker::new(limits, start);
+        let symmetry = Symmetry::new(task, checker.deadline());
         Self {
             registry,
             nodes,
             stats: SearchStats::default(),
-            checker: LimitChecker::new(limits, start),
+            checker,
             succ: SuccessorGenerator::new(task),
-            symmetry: Symmetry::new(task),
+            symmetry,
             applicable: Vec::new(),
             state: vec![0; words],
             buf: vec![0; words],

@@ -255,7 +255,9 @@ fn dedup(v: &[u32]) -> Vec<u32> {
 
 impl Symmetry {
     /// The task's simple classes of interchangeable objects (none for most tasks).
-    pub(crate) fn new(task: &Task) -> Self {
+    /// The classes of `task`; past `deadline` no more objects are compared (each left in a
+    /// class of its own, as past the work budget), so the search sees the deadline at once.
+    pub(crate) fn new(task: &Task, deadline: crate::limits::Deadline) -> Self {
         let index = Index::new(task);
         let n = index.facts_of.len();
         // Objects that differ in these counts cannot be interchangeable: only alike ones are
@@ -276,7 +278,7 @@ impl Symmetry {
         for group in alike.values().filter(|g| g.len() > 1) {
             let mut classes: Vec<Vec<u32>> = Vec::new();
             for &x in group {
-                let class = if work > WORK_BUDGET {
+                let class = if work > WORK_BUDGET || deadline.passed() {
                     None
                 } else {
                     classes.iter().position(|c| index.interchangeable(task, c[0], x, &mut work))
@@ -482,7 +484,7 @@ mod tests {
     #[test]
     fn one_pick_is_kept_of_the_symmetric_ones() {
         let task = task("../domains/gripper/p02.pddl");
-        let mut symmetry = Symmetry::new(&task);
+        let mut symmetry = Symmetry::new(&task, crate::limits::Deadline::default());
         assert_eq!(symmetry.classes(), 2);
         let init = task.initial_state().words();
         let mut ops = applicable(&task, init);
@@ -498,7 +500,7 @@ mod tests {
     #[test]
     fn symmetric_states_share_their_image() {
         let task = task("../domains/gripper/p02.pddl");
-        let mut symmetry = Symmetry::new(&task);
+        let mut symmetry = Symmetry::new(&task, crate::limits::Deadline::default());
         let init = task.initial_state();
         let after = |steps: &[(&str, &[&str])]| {
             let mut state = init.clone();
@@ -526,7 +528,7 @@ mod tests {
     #[test]
     fn distinct_objects_form_no_class() {
         let task = task("../domains/blocksworld/p01.pddl");
-        assert!(Symmetry::new(&task).is_trivial());
+        assert!(Symmetry::new(&task, crate::limits::Deadline::default()).is_trivial());
     }
 
     /// With the pruning, the searches keep their plan costs: A* still finds gripper's optimum
