@@ -128,6 +128,9 @@ impl From<planner::Error> for Failure {
 
 impl From<skills::Error> for Failure {
     fn from(error: skills::Error) -> Self {
+        if matches!(error, skills::Error::Stopped) {
+            return crate::signals::stopped_failure("nothing was written");
+        }
         Self::new(skills_code(&error), miette::Report::from_err(error))
     }
 }
@@ -148,6 +151,10 @@ impl From<executor::Error> for Failure {
         if let Error::Planner(e) = error {
             return Self::from(*e);
         }
+        // Learning or an evaluation stopped by a signal, before anything was written.
+        if let Error::Skill { source: skills::Error::Stopped, .. } = error {
+            return crate::signals::stopped_failure("nothing was written");
+        }
         let code = match &error {
             Error::Monitor(MonitorError::Ground(e)) => planner_code(e),
             Error::Monitor(MonitorError::NoPlan(outcome)) => outcome_code(outcome),
@@ -155,7 +162,6 @@ impl From<executor::Error> for Failure {
             Error::Monitor(_) | Error::NoStart { .. } => Exit::Config,
             // Inside a domain folder a skill's configuration comes from skills.yaml: a bad file.
             Error::Skill { source: skills::Error::SkillVersion { .. }, .. } => Exit::Unsupported,
-            Error::Skill { source: skills::Error::Stopped, .. } => crate::signals::exit_code(),
             Error::UnknownAction { .. } | Error::UnknownExperiment(_) => Exit::Config,
             Error::Robot(_) => Exit::Robot,
             _ => Exit::Input,

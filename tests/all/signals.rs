@@ -114,7 +114,7 @@ fn learn_domain_maze_stops_on_sigint_with_no_skill_file() {
     let args = [os("learn"), os("--domain"), maze.as_os_str(), os("-o"), out.as_os_str()];
     let (status, stderr) = stop(&args, Duration::from_secs(2), "INT");
     assert_eq!(status.code(), Some(130), "{stderr}");
-    assert!(stderr.contains("was not written"), "{stderr}");
+    assert!(stderr.contains("stopped by SIGINT"), "{stderr}");
     // Skills learned before the signal are whole files; none is partial.
     if out.exists() {
         for file in files(&out) {
@@ -130,7 +130,15 @@ fn learn_demos_stops_on_sigterm_with_no_skill_file() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("push.skill.json");
     let demos = repo("domains/maze/demos/push-left");
-    let mut args = vec![os("learn"), os("--fine-within"), os("auto"), os("--demos")];
+    // Many waypoints: learning (the vicinities' augmentation) takes seconds.
+    let mut args = vec![
+        os("learn"),
+        os("--fine-within"),
+        os("auto"),
+        os("--waypoints"),
+        os("300"),
+        os("--demos"),
+    ];
     let demo_files: Vec<PathBuf> = std::fs::read_dir(&demos)
         .unwrap()
         .map(|e| e.unwrap().path())
@@ -138,13 +146,14 @@ fn learn_demos_stops_on_sigterm_with_no_skill_file() {
         .collect();
     args.extend(demo_files.iter().map(|p| p.as_os_str()));
     args.extend([os("-o"), out.as_os_str()]);
-    let (status, stderr) = stop(&args, Duration::from_secs(2), "TERM");
+    let (status, stderr) = stop(&args, Duration::from_secs(1), "TERM");
     assert_eq!(status.code(), Some(143), "{stderr}");
+    assert!(stderr.contains("stopped by SIGTERM"), "{stderr}");
     assert!(files(dir.path()).is_empty(), "{:?}", files(dir.path()));
 }
 
 #[test]
-fn demo_of_a_thousand_stops_on_sigint_and_writes_nothing() {
+fn demo_of_a_thousand_stops_on_sigint_with_only_complete_recordings() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("demos");
     let scene = repo("domains/kitchen/scene.yaml");
@@ -158,10 +167,16 @@ fn demo_of_a_thousand_stops_on_sigint_and_writes_nothing() {
         os("-o"),
         out.as_os_str(),
     ];
-    let (status, stderr) = stop(&args, Duration::from_secs(2), "INT");
+    let (status, stderr) = stop(&args, Duration::from_secs(1), "INT");
     assert_eq!(status.code(), Some(130), "{stderr}");
-    assert!(stderr.contains("no demonstration was written"), "{stderr}");
-    assert!(!out.exists() || files(&out).is_empty());
+    // Stopped while recording nothing is written; while writing, the files before the signal
+    // are, each whole.
+    let written = if out.exists() { files(&out) } else { Vec::new() };
+    assert!(written.len() < 1000, "all 1000 were written");
+    for file in written {
+        skills::Demonstration::read_mcap(&file)
+            .unwrap_or_else(|e| panic!("{} is not a whole recording: {e}", file.display()));
+    }
 }
 
 /// A learned press skill in `dir`, for the evaluations.
