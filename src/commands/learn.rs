@@ -203,7 +203,11 @@ fn run_domain(dir: &Path, action: Option<&str>, out_dir: Option<&Path>) -> Comma
         // The skills learned before the signal are written; the one being learned is not.
         let skill = job.learn_until(|_, _| progress.inc(1), stop).map_err(|e| match e {
             executor::Error::Skill { source: skills::Error::Stopped, .. } => {
-                crate::signals::stopped_failure(format!("{} was not written", path.display()))
+                crate::signals::stopped_failure(format!(
+                    "{} was not written ({} skill file(s) before it were, each whole)",
+                    path.display(),
+                    lines.len()
+                ))
             }
             other => Failure::from(other),
         })?;

@@ -203,6 +203,9 @@ fn endless_kitchen() -> (tempfile::TempDir, PathBuf, PathBuf) {
         "hold.yaml",
         "perturbations:\n  - when: { at: 0.5 }\n    do: { hold_end_effector: 1e8 }\n",
     );
+    // The skills learned into the copy's cache first: a signal during learning would end the
+    // command before its runs start (with nothing recorded), and these tests stop runs.
+    planner().arg("learn").arg("--domain").arg(dir.path()).assert().success();
     (dir, problem, schedule)
 }
 
