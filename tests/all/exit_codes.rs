@@ -234,6 +234,17 @@ fn sigint_stops_a_run_with_exit_130_and_a_complete_recording() {
         .stderr(std::process::Stdio::null())
         .spawn()
         .expect("planner starts");
+    // The signal once the run is under way (its recording begun: loading took its time), since
+    // a run stopped before its first cycle keeps no recording.
+    let started = std::time::Instant::now();
+    let recording = || {
+        std::fs::read_dir(dir.path())
+            .expect("the folder")
+            .any(|e| e.is_ok_and(|e| e.file_name().to_string_lossy().ends_with(".partial")))
+    };
+    while !recording() && started.elapsed() < std::time::Duration::from_secs(60) {
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
     interrupt(&child);
     let status = child.wait().expect("planner ends");
     assert_eq!(status.code(), Some(130));
