@@ -31,9 +31,11 @@ pub enum Exit {
     /// The robot failed during a run (an observation lost, stale or impossible, its transport
     /// down); the arm was told to stop first.
     Robot = 40,
-    /// SIGINT or SIGTERM stopped the command (a run ends its recording first), as shells report
-    /// a process ended by SIGINT.
+    /// SIGINT stopped the command (a run ends its recording first; nothing partial is left), as
+    /// shells report a process ended by SIGINT (128 + 2).
     Interrupted = 130,
+    /// SIGTERM stopped the command, as SIGINT does (128 + 15); SIGTERM wins when both came.
+    Terminated = 143,
 }
 
 impl From<Exit> for ExitCode {
@@ -90,10 +92,13 @@ fn planner_code(error: &planner::Error) -> Exit {
 }
 
 /// The exit code of a skills error: a skill file of another format version 34, a configuration
-/// that is not possible 36, any other bad input (demo, skill file) 31.
+/// that is not possible 36, a stop the signal handlers asked for 130 or 143, any other bad input
+/// (demo, skill file) 31.
 fn skills_code(error: &skills::Error) -> Exit {
     match error {
         skills::Error::SkillVersion { .. } => Exit::Unsupported,
+        // Only the signal handlers' flag requests a stop.
+        skills::Error::Stopped => crate::signals::exit_code(),
         skills::Error::Config { .. }
         | skills::Error::OutOfRange { .. }
         | skills::Error::NoReferenceObject
@@ -123,6 +128,9 @@ impl From<planner::Error> for Failure {
 
 impl From<skills::Error> for Failure {
     fn from(error: skills::Error) -> Self {
+        if matches!(error, skills::Error::Stopped) {
+            return crate::signals::stopped_failure("nothing was written");
+        }
         Self::new(skills_code(&error), miette::Report::from_err(error))
     }
 }
@@ -142,6 +150,10 @@ impl From<executor::Error> for Failure {
         // The planner's own diagnostic, with its source snippet.
         if let Error::Planner(e) = error {
             return Self::from(*e);
+        }
+        // Learning or an evaluation stopped by a signal, before anything was written.
+        if let Error::Skill { source: skills::Error::Stopped, .. } = error {
+            return crate::signals::stopped_failure("nothing was written");
         }
         let code = match &error {
             Error::Monitor(MonitorError::Ground(e)) => planner_code(e),
