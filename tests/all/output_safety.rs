@@ -142,13 +142,15 @@ fn demo_refuses_an_output_that_is_its_scene_or_teaching_file() {
 
 /// Runs `script` with `sh` in a private mount namespace where `$1` is a fresh 1 MiB tmpfs and
 /// `$2` the planner binary; its standard output, or `None` where the namespace cannot be made
-/// (not root).
-fn on_a_small_disk(script: &str) -> Option<String> {
+/// (not root: a failure under CI, `tests/support/environment.rs`).
+fn on_a_small_disk(test: &str, script: &str) -> Option<String> {
     let probe = Process::new("unshare").args(["-m", "true"]).output();
     if !probe.as_ref().is_ok_and(|o| o.status.success()) {
-        eprintln!("SKIPPED: no private mount namespace (unshare -m needs root): {probe:?}");
+        let why = format!("no private mount namespace (unshare -m needs root): {probe:?}");
+        crate::environment::cannot_run(test, &why);
         return None;
     }
+    crate::environment::ran(test);
     let mount = tempfile::tempdir().unwrap();
     let script = format!("mount -t tmpfs -o size=1m tmpfs \"$1\" || exit 99\ncd \"$1\"\n{script}");
     let out = Process::new("unshare")
@@ -175,7 +177,8 @@ fn learn_on_a_full_disk_exits_31_and_leaves_the_old_skill_file_and_no_partial_on
         first.display(),
         second.display()
     );
-    let Some(out) = on_a_small_disk(&script) else { return };
+    let test = "output_safety::learn_on_a_full_disk_exits_31_and_leaves_the_old_skill_file_and_no_partial_one";
+    let Some(out) = on_a_small_disk(test, &script) else { return };
     let mut lines = out.lines();
     assert_eq!(lines.next(), Some("exit 31"), "{out}");
     assert_eq!(lines.next(), Some("the old skill"), "{out}");
@@ -198,7 +201,8 @@ fn demo_on_a_full_disk_leaves_only_complete_recordings() {
         repo("domains/kitchen/scene.yaml").display(),
         out.path().display()
     );
-    let Some(listing) = on_a_small_disk(&script) else { return };
+    let test = "output_safety::demo_on_a_full_disk_leaves_only_complete_recordings";
+    let Some(listing) = on_a_small_disk(test, &script) else { return };
     let mut lines = listing.lines();
     assert_eq!(lines.next(), Some("exit 31"), "{listing}");
     assert!(!listing.contains(".partial"), "a temporary file was left: {listing}");
