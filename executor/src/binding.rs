@@ -448,7 +448,10 @@ fn resolve(
             BindingKind::Skill {
                 skill: skill.clone(),
                 file: raw.file.clone(),
-                demos: raw.demos.clone().unwrap_or_else(|| PathBuf::from("demos").join(skill)),
+                demos: raw
+                    .demos
+                    .clone()
+                    .unwrap_or_else(|| crate::domain_folder::DomainFolder::default_demos(skill)),
                 reference,
                 demo_reference: raw.demo_reference.clone(),
                 reference_point: raw.reference_point,

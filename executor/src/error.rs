@@ -74,12 +74,10 @@ pub enum Error {
         message: String,
     },
 
-    /// A domain folder without its domain file.
-    #[error("{folder} holds no domain.pddl (or domain.yaml) beside skills.yaml")]
-    NoDomain {
-        /// The folder.
-        folder: PathBuf,
-    },
+    /// A file a domain folder should hold is not there (the domain, `skills.yaml`,
+    /// `perception.yaml`, the scene): it names what was looked for, and where.
+    #[error(transparent)]
+    Missing(#[from] crate::domain_folder::MissingFile),
 
     /// An action schema of the domain has no entry in `skills.yaml`.
     #[error(

@@ -9,13 +9,14 @@ use planner::{InitFact, Problem, SearchConfig, Term};
 use skills::Skill;
 
 use crate::binding::BindingSet;
+use crate::domain_folder::DomainFolder;
 use crate::error::{Error, Result};
 use crate::facts::{Fact, FactDiff, FactSet};
 use crate::monitor::Monitor;
 use crate::perception::{Perception, PerceptionBuilder, PerceptionConfig, Universe};
 use crate::snapshot::Snapshot;
 
-/// The files of a domain folder, by convention beside the problem.
+/// The files of a domain folder a loaded [`Executor`] read, as the [`DomainFolder`] found them.
 #[derive(Debug, Clone)]
 pub struct DomainFiles {
     /// The problem file.
@@ -31,37 +32,17 @@ pub struct DomainFiles {
 }
 
 impl DomainFiles {
-    /// The files for `problem`, with the domain file given or found as the planner finds it.
-    pub fn locate(problem: &Path, domain: Option<&Path>) -> Result<Self> {
-        let folder = problem.parent().map(Path::to_path_buf).unwrap_or_default();
-        let domain = match domain {
-            Some(d) => d.to_path_buf(),
-            None => planner::locate_domain(problem).unwrap_or_else(|| problem.to_path_buf()),
-        };
-        let dir = domain.parent().map(Path::to_path_buf).unwrap_or_else(|| folder.clone());
-        // Scenes are known by name, never guessed from their text: the problem's own
-        // `<problem>.scene.yaml` (as the maze folder ships them), else the folder's `scene.yaml`.
-        let stem = problem.file_stem().and_then(|s| s.to_str()).unwrap_or_default();
-        let own = folder.join(format!("{stem}.scene.yaml"));
-        let scene = if own.is_file() { own } else { dir.join("scene.yaml") };
-        Ok(Self {
-            problem: problem.to_path_buf(),
-            bindings: dir.join("skills.yaml"),
-            perception: dir.join("perception.yaml"),
-            scene,
-            domain,
-        })
-    }
-
-    /// The domain folder (where `demos/` lives).
-    pub fn folder(&self) -> PathBuf {
-        self.bindings.parent().map(Path::to_path_buf).unwrap_or_default()
+    /// Every file read, for commands that must not overwrite one (`--record`, `--plot`).
+    pub fn all(&self) -> [&Path; 5] {
+        [&self.problem, &self.domain, &self.bindings, &self.perception, &self.scene]
     }
 }
 
 /// A domain folder loaded and checked.
 #[derive(Debug)]
 pub struct Executor {
+    pub(crate) folder: DomainFolder,
+    /// The files read, found through `folder` once at load.
     pub(crate) files: DomainFiles,
     pub(crate) problem_text: String,
     pub(crate) domain_text: String,
@@ -84,14 +65,23 @@ impl Executor {
     /// `scene.yaml`, learns the bound skills, and checks that the scene's observed facts match
     /// the problem's `:init`.
     pub fn load(problem: &Path, domain: Option<&Path>) -> Result<Self> {
-        let files = DomainFiles::locate(problem, domain)?;
+        let folder = DomainFolder::of_problem(problem, domain);
+        let domain_file = folder.domain()?;
         // Said without -v: a stale twin means the run plans with what the user did not edit.
-        for file in [&files.problem, &files.domain] {
+        for file in [problem, &domain_file] {
             if let Some(stale) = planner::stale_twin(file) {
                 tracing::warn!("{stale}");
             }
         }
-        let (domain, problem) = planner::load(&files.problem, domain)?;
+        // The domain and problem first: their errors say the most about a broken folder.
+        let (domain, problem) = planner::load(problem, domain)?;
+        let files = DomainFiles {
+            problem: folder.problem().map(Path::to_path_buf).unwrap_or_default(),
+            domain: domain_file,
+            bindings: folder.skills()?,
+            perception: folder.perception()?,
+            scene: folder.scene()?,
+        };
         let problem_text = read(&files.problem)?;
         let domain_text =
             if files.domain.is_file() { read(&files.domain)? } else { problem_text.clone() };
@@ -142,10 +132,11 @@ impl Executor {
                 effects.entry(op.name.clone()).or_default().insert(effect);
             }
         }
-        let skills = crate::skill_store::load_skills(&files.folder(), &bindings, &effects)?;
+        let skills = crate::skill_store::load_skills(&folder, &bindings, &effects)?;
         let goal_text = planner::write_condition(&problem.goal);
         let monitor = Monitor::new(domain, problem.clone(), task, SearchConfig::optimal());
         let executor = Self {
+            folder,
             files,
             problem_text,
             domain_text,
@@ -201,7 +192,12 @@ impl Executor {
         Ok(())
     }
 
-    /// The domain folder's files.
+    /// The domain folder.
+    pub fn folder(&self) -> &DomainFolder {
+        &self.folder
+    }
+
+    /// The files the load read.
     pub fn files(&self) -> &DomainFiles {
         &self.files
     }
@@ -214,6 +210,12 @@ impl Executor {
     /// The simulated scene the runs start from.
     pub fn scene(&self) -> &sim::Scene {
         &self.scene
+    }
+
+    /// The world the runs start from as a description (objects, shapes, attribute kinds,
+    /// control period, speed limit): what a robot other than the simulator is built from.
+    pub fn world(&self) -> world::WorldDescription {
+        self.scene.description()
     }
 
     /// The problem's `:init` facts.

@@ -8,10 +8,9 @@ use std::path::{Path, PathBuf};
 use skills::{Demonstration, Skill, SkillConfig};
 
 use crate::binding::{BindingKind, BindingSet};
+use crate::domain_folder::DomainFolder;
 use crate::error::{Error, Result};
-use crate::skill_store::{
-    DataChoices, LearningInputs, learn_skill, learning_inputs, skill_cache_path, write_skill,
-};
+use crate::skill_store::{DataChoices, LearningInputs, learn_skill, learning_inputs, write_skill};
 
 /// One skill of a domain folder to learn from its demonstrations.
 #[derive(Debug, Clone)]
@@ -28,7 +27,7 @@ pub struct SkillJob {
     pub config: SkillConfig,
     /// What the binding leaves to the data (`fine_within: auto`, `fine: auto`).
     pub choose: DataChoices,
-    /// The executor's cache file for it (`<folder>/.cache/<skill>.skill.json`).
+    /// The executor's cache file for it ([`DomainFolder::skill_cache`]).
     pub cache: PathBuf,
 }
 
@@ -44,24 +43,19 @@ impl SkillJob {
     }
 }
 
-/// The skills that the bindings of domain folder `folder` (its `domain.pddl` or `domain.yaml` and
-/// `skills.yaml`) learn from demonstrations, each once however many actions share it; only the
+/// The skills that the bindings of domain folder `folder` (its domain file and `skills.yaml`)
+/// learn from demonstrations, each once however many actions share it; only the
 /// skill of `action` when given. Skills bound to a learned skill `file:` are not listed (they
 /// are not learned), nor `wait` actions; naming one of those, or an action the domain lacks, is
 /// an [`Error::UnknownAction`].
-pub fn domain_skill_jobs(folder: &Path, action: Option<&str>) -> Result<Vec<SkillJob>> {
-    let domain_file = ["domain.pddl", "domain.yaml", "domain.yml"]
-        .iter()
-        .map(|name| folder.join(name))
-        .find(|p| p.is_file())
-        .ok_or_else(|| Error::NoDomain { folder: folder.to_path_buf() })?;
-    let domain = planner::load_domain(&domain_file)?;
+pub fn domain_skill_jobs(folder: &DomainFolder, action: Option<&str>) -> Result<Vec<SkillJob>> {
+    let domain = planner::load_domain(&folder.domain()?)?;
     let actions: BTreeMap<String, Vec<String>> = domain
         .actions
         .iter()
         .map(|a| (a.name.clone(), a.parameters.iter().map(|p| p.name.to_lowercase()).collect()))
         .collect();
-    let bindings = BindingSet::from_file(&folder.join("skills.yaml"), &actions)?;
+    let bindings = BindingSet::from_file(&folder.skills()?, &actions)?;
     let learnable =
         |b: &&crate::binding::Binding| matches!(&b.kind, BindingKind::Skill { file: None, .. });
     if let Some(wanted) = action {
@@ -104,10 +98,10 @@ pub fn domain_skill_jobs(folder: &Path, action: Option<&str>) -> Result<Vec<Skil
             skill: skill.clone(),
             actions: vec![binding.action.clone()],
             demos: demo_list,
-            demos_dir: folder.join(demos),
+            demos_dir: folder.demos(demos),
             config,
             choose,
-            cache: skill_cache_path(folder, skill),
+            cache: folder.skill_cache(skill),
         });
     }
     Ok(jobs)

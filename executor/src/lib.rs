@@ -26,6 +26,7 @@
 mod binding;
 mod body;
 mod cycle;
+mod domain_folder;
 mod error;
 mod executor;
 mod experiment;
@@ -49,6 +50,7 @@ mod text_file;
 
 pub use binding::{Binding, BindingKind, BindingSet, StartPose, StateSource, skills_schema};
 pub use cycle::{ActionCycle, CycleError};
+pub use domain_folder::{DomainFolder, MissingFile};
 pub use error::{Error, RecordError, Result};
 pub use executor::{DomainFiles, Executor};
 pub use experiment::{
@@ -69,6 +71,6 @@ pub use record::RunRecorder;
 pub use report::{ActionReport, KnockReport, Outcome, PerturbationReport, Replan, RunReport};
 pub use robot::{ArmState, Robot, RobotError, SimulatedRobot, object_view};
 pub use run::{Execution, PerturbationSource, RunConfig};
-pub use skill_store::{DataChoices, skill_cache_path};
+pub use skill_store::DataChoices;
 pub use snapshot::{AttrValue, ObjectView, ShapeKind, Snapshot};
 pub use step_eval::{MAX_STEP_EVAL_STARTS, StepEvalConfig, StepEvalReport};

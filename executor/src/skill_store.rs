@@ -2,23 +2,19 @@
 //! gives one, else learned from the demonstrations (`demos/<skill>/*.mcap`) on first use.
 
 use std::collections::{BTreeMap, BTreeSet};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use skills::{Demonstration, Skill, SkillConfig};
 
 use crate::binding::{BindingKind, BindingSet};
+use crate::domain_folder::DomainFolder;
 use crate::error::{Error, Result};
 use crate::pending_file::PendingFile;
 
 /// The demonstrations of a folder, sorted by file name so learning is deterministic.
 pub(crate) fn read_demos(skill: &str, dir: &Path) -> Result<Vec<Demonstration>> {
-    let entries =
-        std::fs::read_dir(dir).map_err(|source| Error::Read { path: dir.to_path_buf(), source })?;
-    let mut files: Vec<PathBuf> = entries
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "mcap" || x == "csv"))
-        .collect();
-    files.sort();
+    let files = DomainFolder::demo_files(dir)
+        .map_err(|source| Error::Read { path: dir.to_path_buf(), source })?;
     if files.is_empty() {
         return Err(Error::NoDemos { skill: skill.to_string(), dir: dir.to_path_buf() });
     }
@@ -39,7 +35,7 @@ pub(crate) fn read_demos(skill: &str, dir: &Path) -> Result<Vec<Demonstration>> 
 /// high-level states must be the skill's, and every effect label the domain's actions can ask
 /// for must be one the skill was shown (`effects` lists them per skill).
 pub(crate) fn load_skills(
-    folder: &Path,
+    folder: &DomainFolder,
     bindings: &BindingSet,
     effects: &BTreeMap<String, BTreeSet<String>>,
 ) -> Result<BTreeMap<String, Skill>> {
@@ -49,7 +45,7 @@ pub(crate) fn load_skills(
             continue;
         };
         if let (false, Some(file)) = (out.contains_key(skill), file) {
-            let path = folder.join(file);
+            let path = folder.relative(file);
             let loaded = Skill::load(&path).map_err(|e| Error::skill(skill, e))?;
             out.insert(skill.clone(), loaded);
         }
@@ -177,7 +173,7 @@ pub(crate) fn learn_skill(
 /// reference object named by `demo_reference`, else the one the demonstrations imply
 /// ([`skills::reference_object`]), the binding's states and fine radius.
 pub(crate) fn learning_inputs(
-    folder: &Path,
+    folder: &DomainFolder,
     bindings: &BindingSet,
     binding: &crate::binding::Binding,
 ) -> Result<LearningInputs> {
@@ -189,7 +185,7 @@ pub(crate) fn learning_inputs(
             format!("action `{}` waits: it has no skill to learn", binding.action),
         ));
     };
-    let dir = folder.join(demos);
+    let dir = folder.demos(demos);
     if !dir.is_dir() {
         return Err(Error::MissingDemos {
             path: bindings.path.clone(),
@@ -250,11 +246,6 @@ pub(crate) fn learning_inputs(
     Ok(LearningInputs { demos, config, choose })
 }
 
-/// Where the executor caches the skill `skill` learned in `folder`.
-pub fn skill_cache_path(folder: &Path, skill: &str) -> PathBuf {
-    folder.join(".cache").join(format!("{skill}.skill.json"))
-}
-
 /// Writes `skill` to `path` under a unique temporary name, then renames it, so that concurrent
 /// runs never read half a file.
 pub(crate) fn write_skill(name: &str, skill: &Skill, path: &Path) -> Result<()> {
@@ -267,12 +258,13 @@ pub(crate) fn write_skill(name: &str, skill: &Skill, path: &Path) -> Result<()> 
     pending.commit().map(drop)
 }
 
-/// The skill learned from `demos` with `config`: read from `<folder>/.cache/<skill>.skill.json`
+/// The skill learned from `demos` with `config`: read from the folder's cache
+/// ([`DomainFolder::skill_cache`])
 /// when that file was learned from exactly these demonstrations (by SHA-256) with this
 /// configuration, else learned and written there (best effort: a read-only folder only costs
 /// the learning time of the next run).
-fn cached_or_learned(folder: &Path, skill: &str, inputs: &LearningInputs) -> Result<Skill> {
-    let cache = skill_cache_path(folder, skill);
+fn cached_or_learned(folder: &DomainFolder, skill: &str, inputs: &LearningInputs) -> Result<Skill> {
+    let cache = folder.skill_cache(skill);
     match Skill::load(&cache) {
         Ok(cached) if inputs.made(&cached) => {
             return Ok(cached);

@@ -22,8 +22,8 @@ pub use ast::{
 pub use check::{check_domain, check_problem};
 pub use error::{Error, Location, NameKind, Snippet, Source, locate};
 pub use load::{
-    Format, domain_candidates, load, load_document, load_domain, locate_domain, parse_document,
-    read_source,
+    Format, domain_candidates, folder_domain_candidates, load, load_document, load_domain,
+    locate_domain, parse_document, read_source,
 };
 pub use parse::{MAX_NESTING, parse_pddl};
 pub use write::{write_condition, write_document, write_domain, write_problem};

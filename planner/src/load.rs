@@ -110,6 +110,12 @@ pub fn domain_candidates(problem_path: &Path) -> Vec<PathBuf> {
     out
 }
 
+/// The domain files of a domain folder when no problem is named (`planner learn --domain DIR`):
+/// the first name of each format's family in [`domain_candidates`], PDDL first.
+pub fn folder_domain_candidates(dir: &Path) -> Vec<PathBuf> {
+    ["pddl", "yaml", "yml"].iter().map(|ext| dir.join(format!("domain.{ext}"))).collect()
+}
+
 /// The domain file a problem without its own domain uses: the first of [`domain_candidates`]
 /// that exists.
 pub fn locate_domain(problem_path: &Path) -> Option<PathBuf> {

@@ -85,7 +85,8 @@ fn round_trips() -> Result<Vec<f64>, Box<dyn std::error::Error>> {
 fn cycles_per_second() -> Result<(f64, u64), Box<dyn std::error::Error>> {
     let scene = sim::Scene::from_yaml_file("domains/kitchen/scene.yaml")
         .or_else(|_| sim::Scene::from_yaml_file("../domains/kitchen/scene.yaml"))?;
-    let map = RobotFile::defaults().resolve(&scene)?;
+    let world = scene.description();
+    let map = RobotFile::defaults().resolve(&world)?;
     let stop = Arc::new(AtomicBool::new(false));
     let server_stop = stop.clone();
     let (server_scene, server_map) = (scene.clone(), map.clone());
@@ -93,7 +94,7 @@ fn cycles_per_second() -> Result<(f64, u64), Box<dyn std::error::Error>> {
         let mut server = SimServer::new(&server_scene, server_map, 0).map_err(|e| e.to_string())?;
         server.run(Pacing::Lockstep, 1e9, &server_stop).map_err(|e| e.to_string())
     });
-    let mut robot = Ros2Robot::connect(map, &scene)?;
+    let mut robot = Ros2Robot::connect(map, &world)?;
     let mut snapshot = Snapshot::empty();
     robot.observe(&mut snapshot)?;
     let mut perturbed = Vec::new();

@@ -120,9 +120,10 @@ fn checked(
 
 impl Ros2Robot {
     /// Joins the map's DDS domain and opens every subscription and publication for a robot of
-    /// `scene` (its objects' shapes, its control period and speed limit). Nothing is waited for:
-    /// the first [`Robot::observe`] waits for every topic's first message.
-    pub fn connect(map: TopicMap, scene: &sim::Scene) -> Result<Self, RobotError> {
+    /// world `world` (its objects' shapes, its control period and speed limit; no simulator
+    /// type). Nothing is waited for: the first [`Robot::observe`] waits for every topic's first
+    /// message.
+    pub fn connect(map: TopicMap, world: &world::WorldDescription) -> Result<Self, RobotError> {
         let node = Node::new(map.domain_id).map_err(transport)?;
         let mut pose_subs = Vec::new();
         for (topic, index) in map.pose_stamped_topics() {
@@ -153,14 +154,14 @@ impl Ros2Robot {
                 GripperPublication::Command(node.publication(topic).map_err(transport)?, *effort)
             }
         };
-        let views = scene
-            .objects()
+        let views = world
+            .objects
             .iter()
-            .map(|o| (o.name().to_string(), executor::object_view(o.shape(), o.position())))
+            .map(|o| (o.name.clone(), executor::object_view(&o.shape, o.position)))
             .collect();
         Ok(Self {
-            period: scene.time_step(),
-            speed_limit: scene.robot().speed_limit,
+            period: world.control_period,
+            speed_limit: world.speed_limit,
             views,
             poses: vec![None; 1 + map.objects.len()],
             pose_subs,

@@ -22,7 +22,8 @@
 //! ```
 //! use planner_ros2::{PoseTopic, RobotConfig, RobotFile};
 //!
-//! let scene = sim::Scene::from_yaml_file("../domains/kitchen/scene.yaml")?;
+//! // The world the robot works in: here the kitchen scene's description.
+//! let scene = sim::Scene::from_yaml_file("../domains/kitchen/scene.yaml")?.description();
 //! let text = "base_frame: world\nobjects:\n  croissant:\n    type: tf2_msgs/msg/TFMessage\n";
 //! let map = RobotConfig::from_yaml(text, "robot.yaml".as_ref())?.resolve(&scene)?;
 //! // No file at all is the defaults.
@@ -47,6 +48,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
+use world::WorldDescription;
 
 /// A ROS 2 topic name as `robot.yaml` gives it: `/`-separated tokens of letters, digits and `_`,
 /// none starting with a digit (ROS 2's rules, without `~` and `{}` substitutions).
@@ -335,14 +337,8 @@ pub struct ObjectTopic {
     pub source: PoseTopic,
 }
 
-/// The kind of an attribute's message.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum AttributeKind {
-    /// `std_msgs/msg/Bool`.
-    Bool,
-    /// `std_msgs/msg/String`.
-    Text,
-}
+/// The kind of an attribute's message: the world description's attribute kind.
+pub use world::AttributeKind;
 
 /// One attribute's topic.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -534,9 +530,10 @@ impl RobotFile {
         }
     }
 
-    /// Every topic of the robot of `scene`: the defaults filled in, object and attribute names
-    /// checked against the scene, bounds checked, no topic read as two things.
-    pub fn resolve(&self, scene: &sim::Scene) -> Result<TopicMap, RobotConfigError> {
+    /// Every topic of the robot of world `world` (a scene's `sim::Scene::description()`, or any
+    /// other description of the same objects): the defaults filled in, object and attribute
+    /// names checked against the world, bounds checked, no topic read as two things.
+    pub fn resolve(&self, world: &WorldDescription) -> Result<TopicMap, RobotConfigError> {
         let c = &self.config;
         if c.domain_id > 232 {
             return Err(self.invalid(
@@ -569,7 +566,7 @@ impl RobotFile {
                 ),
             ));
         }
-        let names: Vec<&str> = scene.objects().iter().map(|o| o.name()).collect();
+        let names: Vec<&str> = world.objects.iter().map(|o| o.name.as_str()).collect();
         for name in c.objects.keys().chain(c.attributes.keys()) {
             if !names.contains(&name.as_str()) {
                 let section = if c.objects.contains_key(name) { "objects" } else { "attributes" };
@@ -607,16 +604,11 @@ impl RobotFile {
             let source = pose(c.objects.get(*name), name, "pose", &["objects", name])?;
             objects.push(ObjectTopic { name: name.to_string(), source });
         }
-        let mut world = sim::World::new(scene, 0);
-        let observed = world.observe();
         let mut attributes = Vec::new();
-        for (object, name) in observed.objects.iter().zip(&names) {
+        for (object, name) in world.objects.iter().zip(&names) {
             let given = c.attributes.get(*name);
-            for (attribute, value) in object.attributes.iter() {
-                let kind = match value {
-                    sim::AttributeValue::Bool(_) => AttributeKind::Bool,
-                    sim::AttributeValue::Level(_) => AttributeKind::Text,
-                };
+            for (attribute, kind) in &object.attributes {
+                let kind = *kind;
                 let topic = match given.and_then(|g| g.get(attribute)) {
                     Some(t) => t.0.clone(),
                     None => default_topic(name, attribute, &["attributes", name])?,
@@ -630,7 +622,8 @@ impl RobotFile {
             }
             for attribute in given.into_iter().flat_map(|g| g.keys()) {
                 if !object.attributes.iter().any(|(a, _)| a == attribute) {
-                    let has: Vec<&str> = object.attributes.iter().map(|(a, _)| a).collect();
+                    let has: Vec<&str> =
+                        object.attributes.iter().map(|(a, _)| a.as_str()).collect();
                     return Err(self.invalid(
                         &["attributes", name, attribute],
                         format!(

@@ -337,6 +337,38 @@ impl Scene {
         &self.objects
     }
 
+    /// The scene as a world description: its objects as they start (name, kind, shape,
+    /// position, the kinds of their attributes), the control period and the speed limit; what a
+    /// robot other than the simulator (a ROS 2 arm) needs to know of it.
+    pub fn description(&self) -> ::world::WorldDescription {
+        let objects = self
+            .objects
+            .iter()
+            .map(|o| ::world::ObjectDescription {
+                name: o.name().to_owned(),
+                kind: o.kind().as_str().to_owned(),
+                shape: *o.shape(),
+                position: o.position(),
+                attributes: crate::world::attributes_of(o)
+                    .iter()
+                    .map(|(name, value)| {
+                        let kind = match value {
+                            crate::AttributeValue::Bool(_) => ::world::AttributeKind::Bool,
+                            crate::AttributeValue::Level(_) => ::world::AttributeKind::Text,
+                        };
+                        (name.to_owned(), kind)
+                    })
+                    .collect(),
+            })
+            .collect();
+        ::world::WorldDescription {
+            name: self.name.clone(),
+            control_period: self.time_step,
+            speed_limit: self.robot.speed_limit,
+            objects,
+        }
+    }
+
     /// The object of that name.
     pub fn object_id(&self, name: &str) -> Option<ObjectId> {
         find(&self.objects, name)

@@ -278,7 +278,7 @@ impl World {
     }
 }
 
-fn attributes_of(o: &Object) -> Attributes {
+pub(crate) fn attributes_of(o: &Object) -> Attributes {
     use crate::object::Kind;
     Attributes {
         temperature: o.temperature,

@@ -62,8 +62,8 @@ struct DemoConfig {
 
 impl DemoArgs {
     fn validate(self) -> Result<DemoConfig, Failure> {
-        let found =
-            self.domain.as_ref().map(|d| d.join("demos").join(&self.skill).join("teach.yaml"));
+        let folder = self.domain.as_deref().map(executor::DomainFolder::at);
+        let found = folder.as_ref().map(|f| f.teach_path(&self.skill));
         let source = match (self.teach, found) {
             (Some(file), _) => Source::Taught(file),
             (None, Some(file)) if file.is_file() => Source::Taught(file),
@@ -81,16 +81,16 @@ impl DemoArgs {
                 }
             },
         };
-        let scene = match (self.scene, &self.domain) {
+        let scene = match (self.scene, &folder) {
             (Some(scene), _) => scene,
-            (None, Some(domain)) => domain.join("scene.yaml"),
+            (None, Some(folder)) => folder.scene().map_err(executor::Error::from)?,
             (None, None) => {
                 return Err(Failure::config("give the scene with --scene FILE (or --domain DIR)"));
             }
         };
-        let output = match (self.output, &self.domain) {
+        let output = match (self.output, &folder) {
             (Some(output), _) => output,
-            (None, Some(domain)) => domain.join("demos").join(&self.skill),
+            (None, Some(folder)) => folder.skill_demos(&self.skill),
             (None, None) => return Err(Failure::config("give the output folder with -o DIR")),
         };
         Ok(DemoConfig {

@@ -156,12 +156,14 @@ pub fn run(args: LearnArgs) -> CommandResult {
 
 /// `--domain`: every skill the bindings learn from demos (or the one of `action`).
 fn run_domain(dir: &Path, action: Option<&str>, out_dir: Option<&Path>) -> CommandResult {
-    let jobs = executor::domain_skill_jobs(dir, action).map_err(|e| match e {
-        executor::Error::UnknownAction { .. } => {
-            Failure::config_error("ACTION names no action of the domain", e)
-        }
-        other => Failure::from(other),
-    })?;
+    let jobs = executor::domain_skill_jobs(&executor::DomainFolder::at(dir), action).map_err(
+        |e| match e {
+            executor::Error::UnknownAction { .. } => {
+                Failure::config_error("ACTION names no action of the domain", e)
+            }
+            other => Failure::from(other),
+        },
+    )?;
     if jobs.is_empty() {
         crate::output::println(format_args!(
             "{}: no action is bound to a skill learned from demos",
@@ -175,7 +177,7 @@ fn run_domain(dir: &Path, action: Option<&str>, out_dir: Option<&Path>) -> Comma
         progress.set_message(format!("learning {}", job.skill));
         let skill = job.learn(|_, _| progress.inc(1))?;
         let path = match out_dir {
-            Some(d) => d.join(format!("{}.skill.json", job.skill)),
+            Some(d) => executor::DomainFolder::skill_file_in(d, &job.skill),
             None => job.cache.clone(),
         };
         job.save(&skill, &path)?;

@@ -179,9 +179,7 @@ pub fn run(args: RunArgs) -> CommandResult {
         ..RunConfig::default()
     });
     let executor = Executor::load(&args.input, args.domain.as_deref())?;
-    let files = executor.files();
-    let inputs = [&files.problem, &files.domain, &files.bindings, &files.perception, &files.scene];
-    let inputs: Vec<&std::path::Path> = inputs.iter().map(|p| p.as_path()).collect();
+    let inputs = executor.files().all();
     for output in args.record.iter().chain(&args.plot) {
         crate::output::refuse_overwriting(output, &inputs)?;
     }
@@ -253,10 +251,11 @@ fn run_ros2(
     config: &RunConfig,
     observers: &mut Observers<'_>,
 ) -> Result<executor::Result<executor::RunReport>, Failure> {
-    let folder = executor.files().folder();
-    let map = super::sim::topic_map(args.robot_config.as_deref(), &folder, executor.scene())?;
+    // The robot is built from the world description, never from the simulator's scene.
+    let world = executor.world();
+    let map = super::sim::topic_map(args.robot_config.as_deref(), executor.folder(), &world)?;
     let stop = crate::signals::stop_flag();
-    let robot = planner_ros2::Ros2Robot::connect(map, executor.scene())
+    let robot = planner_ros2::Ros2Robot::connect(map, &world)
         .map_err(|e| Failure::new(Exit::Robot, miette::Report::from_err(e)))?;
     let mut robot = robot.with_interrupt(stop);
     Ok(executor.run_on(&mut robot, config, observers, stop))

@@ -37,20 +37,18 @@ pub struct ServeArgs {
     pub max_time: f64,
 }
 
-/// The topic map of a robot of `scene`: `explicit` (`--robot-config`), else `robot.yaml` in
-/// `folder`, else the defaults; checked against the scene. A bad file exits 31.
+/// The topic map of a robot of world `world`: `explicit` (`--robot-config`), else the domain
+/// folder's `robot.yaml`, else the defaults; checked against the world. A bad file exits 31.
 pub fn topic_map(
     explicit: Option<&Path>,
-    folder: &Path,
-    scene: &sim::Scene,
+    folder: &executor::DomainFolder,
+    world: &world::WorldDescription,
 ) -> Result<planner_ros2::TopicMap, Failure> {
-    let beside = folder.join("robot.yaml");
-    let file = match explicit {
-        Some(path) => planner_ros2::RobotConfig::from_file(path),
-        None if beside.is_file() => planner_ros2::RobotConfig::from_file(&beside),
+    let file = match explicit.map(Path::to_path_buf).or_else(|| folder.robot()) {
+        Some(path) => planner_ros2::RobotConfig::from_file(&path),
         None => Ok(planner_ros2::RobotFile::defaults()),
     };
-    let map = file.and_then(|f| f.resolve(scene));
+    let map = file.and_then(|f| f.resolve(world));
     map.map_err(|e| Failure::input(miette::Report::from_err(e)))
 }
 
@@ -70,10 +68,15 @@ fn serve(args: ServeArgs) -> CommandResult {
             args.max_time
         )));
     }
-    let path = if args.scene.is_dir() { args.scene.join("scene.yaml") } else { args.scene };
+    let (folder, path) = if args.scene.is_dir() {
+        let folder = executor::DomainFolder::at(&args.scene);
+        let scene = folder.scene().map_err(executor::Error::from)?;
+        (folder, scene)
+    } else {
+        (executor::DomainFolder::at(args.scene.parent().unwrap_or(Path::new("."))), args.scene)
+    };
     let scene = sim::Scene::from_yaml_file(&path)?;
-    let folder = path.parent().unwrap_or(Path::new("."));
-    let map = topic_map(args.robot_config.as_deref(), folder, &scene)?;
+    let map = topic_map(args.robot_config.as_deref(), &folder, &scene.description())?;
     let pacing =
         if args.lockstep { planner_ros2::Pacing::Lockstep } else { planner_ros2::Pacing::RealTime };
     eprintln!(

@@ -9,6 +9,7 @@ mod cli_general;
 mod cli_plan;
 mod cli_skills;
 mod cli_validate;
+mod domain_folder;
 mod exit_codes;
 mod experiments;
 mod fuzz_inputs;

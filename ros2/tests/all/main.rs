@@ -6,3 +6,4 @@ mod cdr_peer;
 mod dds_loopback;
 mod hostile;
 mod samples;
+mod world_description;
