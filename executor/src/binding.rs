@@ -38,6 +38,7 @@ use serde::Deserialize;
 
 use crate::error::{Error, Result};
 use crate::facts::{Fact, FactSet};
+use crate::learning::{FinePositions, FineWithin, LearningOverrides};
 use crate::snapshot::{AttrValue, Snapshot};
 
 /// A domain folder's `skills.yaml`: which skill carries out each action of the domain, or that
@@ -248,31 +249,10 @@ pub enum BindingKind {
         states: BTreeMap<String, StateSource>,
         /// What the binding changes of the skill's default learning settings (boxed: most
         /// bindings change nothing).
-        learning: Box<LearningSettings>,
+        learning: Box<LearningOverrides>,
     },
     /// No movement: keep still, hands off, until the action's effects are observed.
     Wait,
-}
-
-/// The learning settings a binding may give; `None` keeps the skill's default.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct LearningSettings {
-    /// `fine_within: 0.2`: the fine network answers within this distance of the reference
-    /// object (0.10 m otherwise), for a skill whose demonstrations end farther from it than the
-    /// fine network's usual reach.
-    pub fine_within: Option<f64>,
-    /// `fine_within: auto`: the distance is chosen by evaluation when the skill is learned
-    /// (`skills::Skill::choose_fine_within`).
-    pub fine_within_auto: bool,
-    /// `fine: { positions }`: the fine network's relation positions a side.
-    pub fine_positions: Option<usize>,
-    /// `fine: auto` or `positions: auto`: chosen by evaluation when the skill is learned
-    /// (`skills::Skill::learn_choosing_fine_resolution`).
-    pub fine_positions_auto: bool,
-    /// `fine: { side }`: the side of the fine network's vicinity, metres.
-    pub fine_side: Option<f64>,
-    /// `waypoints: N`: waypoints per demonstration.
-    pub waypoints: Option<usize>,
 }
 
 /// One action schema's binding, resolved against the domain.
@@ -488,22 +468,19 @@ fn resolve(
     })
 }
 
-/// The learning settings `raw` gives, checked.
-fn learning_settings(raw: &RawBinding) -> std::result::Result<LearningSettings, String> {
-    let (fine_within, fine_within_auto) = match &raw.fine_within {
-        None => (None, false),
-        Some(RawFineWithin::Metres(f)) if f.is_finite() && *f > 0.0 => (Some(*f), false),
-        Some(RawFineWithin::Metres(f)) => {
-            return Err(format!("`fine_within` must be a distance > 0 or `auto`, got {f}"));
-        }
-        Some(RawFineWithin::Name(n)) if n == "auto" => (None, true),
-        Some(RawFineWithin::Name(n)) => {
-            return Err(format!("`fine_within` must be a distance > 0 or `auto`, got `{n}`"));
-        }
-    };
-    let (fine_positions, fine_positions_auto, fine_side) = match &raw.fine {
-        None => (None, false, None),
-        Some(RawFine::Name(n)) if n == "auto" => (None, true, None),
+/// The learning overrides `raw` gives, checked by the parsers `planner learn --demos` uses
+/// (`FineWithin`, `FinePositions`).
+fn learning_settings(raw: &RawBinding) -> std::result::Result<LearningOverrides, String> {
+    let fine_within = match &raw.fine_within {
+        None => None,
+        Some(RawFineWithin::Metres(f)) => Some(FineWithin::metres(*f)),
+        Some(RawFineWithin::Name(n)) => Some(n.parse()),
+    }
+    .transpose()
+    .map_err(|e| format!("`fine_within` {e}"))?;
+    let (fine_positions, fine_side) = match &raw.fine {
+        None => (None, None),
+        Some(RawFine::Name(n)) if n == "auto" => (Some(FinePositions::Auto), None),
         Some(RawFine::Name(n)) => {
             return Err(format!("`fine` must be `auto` or {{ positions, side }}, got `{n}`"));
         }
@@ -513,16 +490,11 @@ fn learning_settings(raw: &RawBinding) -> std::result::Result<LearningSettings, 
             {
                 return Err(format!("`fine` needs a side > 0 m, got {side}"));
             }
-            match positions {
-                RawPositions::Count(p) if (3..=25).contains(p) => (Some(*p), false, *side),
-                RawPositions::Name(n) if n == "auto" => (None, true, *side),
-                RawPositions::Count(p) => {
-                    return Err(format!("`fine` needs 3 to 25 positions or `auto`, got {p}"));
-                }
-                RawPositions::Name(n) => {
-                    return Err(format!("`fine` needs 3 to 25 positions or `auto`, got `{n}`"));
-                }
-            }
+            let positions = match positions {
+                RawPositions::Count(p) => FinePositions::count(*p),
+                RawPositions::Name(n) => n.parse(),
+            };
+            (Some(positions.map_err(|e| format!("`fine` {e}"))?), *side)
         }
     };
     if let Some(n) = raw.waypoints
@@ -530,13 +502,12 @@ fn learning_settings(raw: &RawBinding) -> std::result::Result<LearningSettings, 
     {
         return Err(format!("`waypoints` must be 2 to 100, got {n}"));
     }
-    Ok(LearningSettings {
+    Ok(LearningOverrides {
         fine_within,
-        fine_within_auto,
         fine_positions,
-        fine_positions_auto,
         fine_side,
         waypoints: raw.waypoints,
+        ..LearningOverrides::default()
     })
 }
 

@@ -10,6 +10,7 @@ use skills::{Demonstration, Skill, SkillConfig};
 use crate::binding::{BindingKind, BindingSet};
 use crate::domain_folder::DomainFolder;
 use crate::error::{Error, Result};
+use crate::learning::LearningOverrides;
 use crate::skill_store::{DataChoices, LearningInputs, learn_skill, learning_inputs, write_skill};
 
 /// One skill of a domain folder to learn from its demonstrations.
@@ -21,17 +22,43 @@ pub struct SkillJob {
     pub actions: Vec<String>,
     /// Its demonstrations, read and sorted by file name.
     pub demos: Vec<Demonstration>,
-    /// The folder they were read from.
+    /// The folder they were read from (for demonstrations given one by one, the output's).
     pub demos_dir: PathBuf,
     /// The configuration the executor learns it with.
     pub config: SkillConfig,
     /// What the binding leaves to the data (`fine_within: auto`, `fine: auto`).
     pub choose: DataChoices,
-    /// The executor's cache file for it ([`DomainFolder::skill_cache`]).
+    /// The executor's cache file for it ([`DomainFolder::skill_cache`]), or the file given.
     pub cache: PathBuf,
 }
 
 impl SkillJob {
+    /// The job of demonstrations given one by one (`planner learn --demos`), built as a
+    /// binding's is: the reference object and the states as given, else what the demonstrations
+    /// record (`skills::SkillConfig::builder_for_demos`), then the same overrides on the same
+    /// defaults, written to `output`. The same demonstrations and overrides make the same skill,
+    /// byte for byte, as a `skills.yaml` binding.
+    pub fn from_demos(
+        skill: &str,
+        demos: Vec<Demonstration>,
+        reference: Option<&str>,
+        states: Option<&[String]>,
+        overrides: &LearningOverrides,
+        output: &Path,
+    ) -> std::result::Result<Self, skills::Error> {
+        let builder = SkillConfig::builder_for_demos(&demos, reference, states)?;
+        let config = overrides.apply(builder).build()?;
+        Ok(Self {
+            skill: skill.to_owned(),
+            actions: Vec::new(),
+            demos,
+            demos_dir: output.parent().map(Path::to_path_buf).unwrap_or_default(),
+            config,
+            choose: overrides.choices(),
+            cache: output.to_path_buf(),
+        })
+    }
+
     /// Learns the skill; `progress(done, total)` is called as demonstrations are processed.
     pub fn learn(&self, progress: impl FnMut(usize, usize)) -> Result<Skill> {
         learn_skill(&self.skill, &self.demos, &self.config, self.choose, progress)

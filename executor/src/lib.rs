@@ -33,6 +33,7 @@ mod experiment;
 mod facts;
 mod guard;
 mod learn;
+mod learning;
 mod monitor;
 mod observer;
 mod pending_file;
@@ -59,6 +60,7 @@ pub use experiment::{
 };
 pub use facts::{Fact, FactDiff, FactSet, format_facts};
 pub use learn::{SkillJob, domain_skill_jobs};
+pub use learning::{FinePositions, FineWithin, LearningOverrides, OverrideError};
 pub use monitor::{MonitorError, Step};
 pub use observer::{MovementRecord, Observers, RunObserver, RunStart};
 pub use pending_file::PendingFile;

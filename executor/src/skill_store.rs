@@ -225,24 +225,8 @@ pub(crate) fn learning_inputs(
     if tool.is_some() {
         builder = builder.tool(skills::TOOL_OBJECT);
     }
-    if let Some(metres) = learning.fine_within {
-        builder = builder.fine_within(metres);
-    }
-    if learning.fine_positions.is_some() || learning.fine_side.is_some() {
-        let default = SkillConfig::default().fine;
-        builder = builder.fine(
-            learning.fine_positions.unwrap_or(default.positions),
-            learning.fine_side.unwrap_or(default.side),
-        );
-    }
-    if let Some(count) = learning.waypoints {
-        builder = builder.waypoints(count);
-    }
-    let config = builder.build().map_err(|e| Error::skill(skill, e))?;
-    let choose = DataChoices {
-        fine_within: learning.fine_within_auto,
-        fine_resolution: learning.fine_positions_auto,
-    };
+    let config = learning.apply(builder).build().map_err(|e| Error::skill(skill, e))?;
+    let choose = learning.choices();
     Ok(LearningInputs { demos, config, choose })
 }
 

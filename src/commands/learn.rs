@@ -10,8 +10,9 @@
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
+use executor::{DataChoices, FinePositions, FineWithin, LearningOverrides, SkillJob};
 use indicatif::{ProgressBar, ProgressStyle};
-use skills::{Demonstration, Score, Skill, SkillConfig, Structure};
+use skills::{Demonstration, Score, SkillConfig, Structure};
 
 use crate::exit::{CommandResult, Exit, Failure};
 
@@ -69,42 +70,78 @@ pub struct LearnArgs {
     #[arg(long, value_name = "FILE", conflicts_with = "domain")]
     pub robot_config: Option<std::path::PathBuf>,
     /// Waypoints per demonstration (2 to 1000, `skills::MAX_WAYPOINTS`).
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = defaults().waypoints)]
     pub waypoints: usize,
     /// The coarse vicinity: P grid values a side (2 to 64).
-    #[arg(long, default_value_t = 8, value_name = "P")]
+    #[arg(long, default_value_t = defaults().coarse.positions, value_name = "P")]
     pub coarse_positions: usize,
     /// The coarse vicinity's side Q, metres (at most 2).
-    #[arg(long, default_value_t = 0.40, value_name = "Q")]
+    #[arg(long, default_value_t = defaults().coarse.side, value_name = "Q")]
     pub coarse_side: f64,
-    /// The fine vicinity: P grid values a side (2 to 64).
-    #[arg(long, default_value_t = 7, value_name = "P")]
-    pub fine_positions: usize,
+    /// The fine vicinity: P grid values a side (3 to 25), or `auto`: the candidate (7 to 17)
+    /// whose `skill eval` rollouts succeed most often, one learning each (`fine: auto` in
+    /// skills.yaml).
+    #[arg(long, default_value_t = FinePositions::Count(defaults().fine.positions), value_name = "P|auto")]
+    pub fine_positions: FinePositions,
     /// The fine vicinity's side Q, metres (at most 2).
-    #[arg(long, default_value_t = 0.20, value_name = "Q")]
+    #[arg(long, default_value_t = defaults().fine.side, value_name = "Q")]
     pub fine_side: f64,
     /// Use the fine network within this distance of the reference object, metres (at most 2),
     /// or `auto`: the candidate (0.03 to 0.20 m) whose `skill eval` rollouts (100 starts, seed
     /// 0) succeed most often, kept in the skill file and shown by `planner skill show`.
-    #[arg(long, default_value = "0.10", value_name = "METRES|auto", value_parser = parse_fine_within)]
+    #[arg(long, default_value_t = FineWithin::Metres(defaults().fine_within), value_name = "METRES|auto")]
     pub fine_within: FineWithin,
     /// Movement length bins over one grid spacing (1 to 64).
-    #[arg(long, default_value_t = 4, value_name = "N")]
+    #[arg(long, default_value_t = defaults().move_distance_bins, value_name = "N")]
     pub move_distance_bins: usize,
     /// The largest neighbour-fallback radius, in relation bins (0 to 16,
     /// `skills::MAX_NEIGHBOURS`).
-    #[arg(long, default_value_t = 2, value_name = "N")]
+    #[arg(long, default_value_t = defaults().neighbours, value_name = "N")]
     pub neighbours: u16,
     /// The Dirichlet pseudo-count per CPD cell (1 = Laplace; > 0, at most 1e6).
-    #[arg(long, default_value_t = 1.0, value_name = "ALPHA")]
+    #[arg(long, default_value_t = defaults().prior, value_name = "ALPHA")]
     pub prior: f64,
     /// Let inferred moves carry the end-effector past the demonstrated end relation.
     #[arg(long)]
     pub no_clamp: bool,
     /// Count the demonstrated move at each waypoint this many extra times (an ablation; the
     /// authors tried 3; at most 100, `skills::MAX_DEMO_MOVE_WEIGHT`).
-    #[arg(long, default_value_t = 0, value_name = "N")]
+    #[arg(long, default_value_t = defaults().demo_move_weight, value_name = "N")]
     pub demo_move_weight: u32,
+}
+
+/// The skills library's defaults, which the flags show and start from (written once, in
+/// `skills::SkillConfig::default`).
+fn defaults() -> SkillConfig {
+    SkillConfig::default()
+}
+
+impl LearnArgs {
+    /// The flags as the overrides a `skills.yaml` binding gives (the same type, parsers and
+    /// defaults).
+    fn overrides(&self) -> LearningOverrides {
+        LearningOverrides {
+            fine_within: Some(self.fine_within),
+            fine_positions: Some(self.fine_positions),
+            fine_side: Some(self.fine_side),
+            coarse_positions: Some(self.coarse_positions),
+            coarse_side: Some(self.coarse_side),
+            waypoints: Some(self.waypoints),
+            structure: Some(match self.structure {
+                StructureFlag::Fixed => Structure::Fixed,
+                StructureFlag::Learned => Structure::Learned,
+            }),
+            score: Some(match self.score {
+                ScoreFlag::Bic => Score::Bic,
+                ScoreFlag::Aic => Score::Aic,
+            }),
+            move_distance_bins: Some(self.move_distance_bins),
+            neighbours: Some(self.neighbours),
+            prior: Some(self.prior),
+            clamp_to_end: Some(!self.no_clamp),
+            demo_move_weight: Some(self.demo_move_weight),
+        }
+    }
 }
 
 pub fn run(args: LearnArgs) -> CommandResult {
@@ -125,25 +162,26 @@ pub fn run(args: LearnArgs) -> CommandResult {
         )?);
         progress.inc(1);
     }
-    let config = config(&args, &demos)?;
+    let job = job(&args, demos, &output)?;
+    let config = &job.config;
     if args.reference.is_some()
-        && let Some(doubt) = skills::check_reference(&demos, &config.reference)
+        && let Some(doubt) = skills::check_reference(&job.demos, &config.reference)
     {
         progress.suspend(|| tracing::warn!("--reference {}: {doubt}", config.reference));
     }
-    progress.set_message("augmenting and counting");
-    let mut skill = Skill::learn_with_progress(&demos, &config, |_, _| progress.inc(1))?;
-    if args.fine_within == FineWithin::Auto {
-        progress.set_message("choosing fine_within by evaluation");
-        skill.choose_fine_within(&skills::EvalConfig::default())?;
-    }
+    progress.set_message(match job.choose {
+        DataChoices { fine_resolution: true, .. } => "learning each fine resolution and evaluating",
+        DataChoices { fine_within: true, .. } => "augmenting, counting, choosing fine_within",
+        _ => "augmenting and counting",
+    });
+    let skill = job.learn(|_, _| progress.inc(1))?;
     progress.finish_and_clear();
-    skill.save(&output)?;
+    job.save(&skill, &output)?;
     let coarse = skill.network(skills::NetworkKind::Coarse);
     let fine = skill.network(skills::NetworkKind::Fine);
     crate::output::println(format_args!(
         "learned a skill from {} demonstration(s): effects {}; reference `{}`; states [{}]; {} coarse and {} fine blocks; wrote {}",
-        demos.len(),
+        job.demos.len(),
         skill.effects().join(", "),
         config.reference,
         config.states.join(", "),
@@ -218,60 +256,29 @@ pub(crate) fn read_demo(path: &Path, effect: Option<&str>) -> Result<Demonstrati
     if csv { Demonstration::read_csv(path, effect) } else { Demonstration::read_mcap(path) }
 }
 
-/// The flags as a validated configuration; the reference object and the states default to what
-/// the demonstrations record (`SkillConfig::builder_for_demos`).
-fn config(args: &LearnArgs, demos: &[Demonstration]) -> Result<SkillConfig, Failure> {
+/// The job `--demos` learns, built as a `skills.yaml` binding's is (`executor::SkillJob`): the
+/// reference object and the states default to what the demonstrations record.
+fn job(args: &LearnArgs, demos: Vec<Demonstration>, output: &Path) -> Result<SkillJob, Failure> {
     // `--states ''` (an empty list) parses as one empty name: no state.
     let states: Option<Vec<String>> =
         args.states.as_ref().map(|s| s.iter().filter(|s| !s.is_empty()).cloned().collect());
-    let builder =
-        SkillConfig::builder_for_demos(demos, args.reference.as_deref(), states.as_deref())
-            .map_err(|e| match e {
-                skills::Error::AmbiguousReference { .. } => {
-                    Failure::config_error("give the reference object with --reference", e)
-                }
-                other => Failure::from(other),
-            })?;
-    builder
-        .structure(match args.structure {
-            StructureFlag::Fixed => Structure::Fixed,
-            StructureFlag::Learned => Structure::Learned,
-        })
-        .score(match args.score {
-            ScoreFlag::Bic => Score::Bic,
-            ScoreFlag::Aic => Score::Aic,
-        })
-        .waypoints(args.waypoints)
-        .coarse(args.coarse_positions, args.coarse_side)
-        .fine(args.fine_positions, args.fine_side)
-        .fine_within(match args.fine_within {
-            FineWithin::Metres(metres) => metres,
-            // Learned with the default; chosen after learning.
-            FineWithin::Auto => skills::SkillConfig::default().fine_within,
-        })
-        .move_distance_bins(args.move_distance_bins)
-        .neighbours(args.neighbours)
-        .prior(args.prior)
-        .clamp_to_end(!args.no_clamp)
-        .demo_move_weight(args.demo_move_weight)
-        .build()
-        .map_err(|e| Failure::config_error("a learning flag is out of range", e))
-}
-
-/// `--fine-within`: a distance, or chosen from the data.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum FineWithin {
-    /// This many metres.
-    Metres(f64),
-    /// Chosen by evaluating the candidates ([`Skill::choose_fine_within`]).
-    Auto,
-}
-
-fn parse_fine_within(text: &str) -> Result<FineWithin, String> {
-    if text == "auto" {
-        return Ok(FineWithin::Auto);
-    }
-    text.parse::<f64>()
-        .map(FineWithin::Metres)
-        .map_err(|_| format!("`{text}` is neither a distance in metres nor `auto`"))
+    let name = output.file_stem().map(|s| s.to_string_lossy()).unwrap_or_default();
+    let name = name.strip_suffix(".skill").unwrap_or(&name);
+    SkillJob::from_demos(
+        name,
+        demos,
+        args.reference.as_deref(),
+        states.as_deref(),
+        &args.overrides(),
+        output,
+    )
+    .map_err(|e| match e {
+        skills::Error::AmbiguousReference { .. } => {
+            Failure::config_error("give the reference object with --reference", e)
+        }
+        e @ (skills::Error::Config { .. } | skills::Error::OutOfRange { .. }) => {
+            Failure::config_error("a learning flag is out of range", e)
+        }
+        other => Failure::from(other),
+    })
 }

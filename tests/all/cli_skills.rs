@@ -425,7 +425,7 @@ fn fine_within_auto_is_chosen_by_evaluation_and_shown() {
         .arg(dir.path().join("x.json"))
         .assert()
         .code(2)
-        .stderr(predicate::str::contains("neither a distance in metres nor `auto`"));
+        .stderr(predicate::str::contains("must be a distance > 0 or `auto`, got `near`"));
 }
 
 /// `fine_within: auto` in skills.yaml (the kitchen's bindings all say it): the distance is

@@ -13,6 +13,7 @@ mod domain_folder;
 mod exit_codes;
 mod experiments;
 mod fuzz_inputs;
+mod learning_path;
 mod ros2_bag;
 #[cfg(feature = "ros2")]
 mod ros2_peer;

@@ -1,0 +1,95 @@
+//! One way to learn a skill: `planner learn --demos` builds the job a `skills.yaml` binding
+//! builds (the same overrides, parsers and defaults), so the same demonstrations and overrides
+//! give the same skill file, byte for byte.
+
+#![allow(clippy::unwrap_used)] // tests unwrap what they set up
+
+use assert_cmd::Command;
+
+use crate::run_errors::kitchen_copy;
+
+fn planner() -> Command {
+    Command::cargo_bin("planner").unwrap()
+}
+
+/// The kitchen's press binding with every override skills.yaml has, set.
+const OVERRIDES: &str = "    skill: press\n    fine_within: 0.12\n    fine: { positions: 9, side: 0.24 }\n    waypoints: 12\n";
+
+#[test]
+fn learn_demos_and_a_binding_make_byte_identical_skills() {
+    let (dir, _) = kitchen_copy();
+    let bindings = dir.path().join("skills.yaml");
+    let text = std::fs::read_to_string(&bindings).unwrap();
+    let edited = text.replace("    skill: press\n    fine_within: auto\n", OVERRIDES);
+    assert_eq!(edited.matches(OVERRIDES).count(), 2, "press-on and press-off");
+    std::fs::write(&bindings, edited).unwrap();
+
+    let from_binding = dir.path().join("binding");
+    planner()
+        .args(["learn", "press-on", "--domain"])
+        .arg(dir.path())
+        .arg("-o")
+        .arg(&from_binding)
+        .assert()
+        .success();
+    let mut demos: Vec<_> = std::fs::read_dir(dir.path().join("demos/press"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "mcap"))
+        .collect();
+    demos.sort();
+    assert_eq!(demos.len(), 4);
+    let from_flags = dir.path().join("flags.skill.json");
+    planner()
+        .arg("learn")
+        .arg("--demos")
+        .args(&demos)
+        .args(["--states", "stove", "--fine-within", "0.12", "--fine-positions", "9"])
+        .args(["--fine-side", "0.24", "--waypoints", "12", "-o"])
+        .arg(&from_flags)
+        .assert()
+        .success();
+    let a = std::fs::read(from_binding.join("press.skill.json")).unwrap();
+    let b = std::fs::read(&from_flags).unwrap();
+    assert!(a == b, "the two doors learned different skills");
+
+    // A different override is a different skill: the comparison can fail.
+    let other = dir.path().join("other.skill.json");
+    planner()
+        .arg("learn")
+        .arg("--demos")
+        .args(&demos)
+        .args(["--states", "stove", "--fine-within", "0.12", "--fine-positions", "9"])
+        .args(["--fine-side", "0.24", "--waypoints", "11", "-o"])
+        .arg(&other)
+        .assert()
+        .success();
+    assert!(std::fs::read(&other).unwrap() != a);
+}
+
+/// Both doors parse a value with the same parser, so they refuse it in the same words.
+#[test]
+fn both_doors_refuse_a_value_in_the_same_words() {
+    let (dir, _) = kitchen_copy();
+    let bindings = dir.path().join("skills.yaml");
+    let text = std::fs::read_to_string(&bindings).unwrap();
+    let edited = text.replace(
+        "    skill: press\n    fine_within: auto\n",
+        "    skill: press\n    fine: { positions: 40 }\n",
+    );
+    std::fs::write(&bindings, edited).unwrap();
+    planner()
+        .args(["learn", "--domain"])
+        .arg(dir.path())
+        .assert()
+        .code(31)
+        .stderr(predicates::str::contains("positions or `auto`, got 40"));
+    planner()
+        .args(["learn", "--demos"])
+        .arg(dir.path().join("demos/press/press-0.mcap"))
+        .args(["--fine-positions", "40", "-o"])
+        .arg(dir.path().join("x.skill.json"))
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("positions or `auto`, got 40"));
+}
