@@ -205,6 +205,27 @@ pub enum Error {
         dir: PathBuf,
     },
 
+    /// A ROS 2 bag among the demonstrations cannot be read as one: no effect label for it, or
+    /// no bag reader.
+    #[error("{path}: {why}")]
+    Bag {
+        /// The bag.
+        path: PathBuf,
+        /// What is missing.
+        why: String,
+    },
+
+    /// A ROS 2 bag among the demonstrations does not decode (the bag reader's error names the
+    /// channel or `robot.yaml`'s line).
+    #[error("ROS 2 bag {path}")]
+    BagRead {
+        /// The bag.
+        path: PathBuf,
+        /// The bag reader's error.
+        #[source]
+        source: Box<dyn std::error::Error + Send + Sync>,
+    },
+
     /// The scene or perturbation file is wrong.
     #[error(transparent)]
     Sim(Box<sim::Error>),

@@ -9,6 +9,7 @@ use planner::{InitFact, Problem, SearchConfig, Term};
 use skills::Skill;
 
 use crate::binding::BindingSet;
+use crate::demo_reader::DemoReader;
 use crate::domain_folder::DomainFolder;
 use crate::error::{Error, Result};
 use crate::facts::{Fact, FactDiff, FactSet};
@@ -65,6 +66,12 @@ impl Executor {
     /// `scene.yaml`, learns the bound skills, and checks that the scene's observed facts match
     /// the problem's `:init`.
     pub fn load(problem: &Path, domain: Option<&Path>) -> Result<Self> {
+        Self::load_with(problem, domain, &DemoReader::default())
+    }
+
+    /// [`Executor::load`], reading the demonstrations with `reader` (which may decode ROS 2
+    /// bags).
+    pub fn load_with(problem: &Path, domain: Option<&Path>, reader: &DemoReader) -> Result<Self> {
         let folder = DomainFolder::of_problem(problem, domain);
         let domain_file = folder.domain()?;
         // Said without -v: a stale twin means the run plans with what the user did not edit.
@@ -132,7 +139,7 @@ impl Executor {
                 effects.entry(op.name.clone()).or_default().insert(effect);
             }
         }
-        let skills = crate::skill_store::load_skills(&folder, &bindings, &effects)?;
+        let skills = crate::skill_store::load_skills(&folder, &bindings, &effects, reader)?;
         let goal_text = planner::write_condition(&problem.goal);
         let monitor = Monitor::new(domain, problem.clone(), task, SearchConfig::optimal());
         let executor = Self {

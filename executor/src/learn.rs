@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 use skills::{Demonstration, Skill, SkillConfig};
 
 use crate::binding::{BindingKind, BindingSet};
+use crate::demo_reader::DemoReader;
 use crate::domain_folder::DomainFolder;
 use crate::error::{Error, Result};
 use crate::learning::LearningOverrides;
@@ -74,8 +75,13 @@ impl SkillJob {
 /// learn from demonstrations, each once however many actions share it; only the
 /// skill of `action` when given. Skills bound to a learned skill `file:` are not listed (they
 /// are not learned), nor `wait` actions; naming one of those, or an action the domain lacks, is
-/// an [`Error::UnknownAction`].
-pub fn domain_skill_jobs(folder: &DomainFolder, action: Option<&str>) -> Result<Vec<SkillJob>> {
+/// an [`Error::UnknownAction`]. Demonstrations are read by `reader` (bags too, when it has a
+/// bag reader).
+pub fn domain_skill_jobs(
+    folder: &DomainFolder,
+    action: Option<&str>,
+    reader: &DemoReader,
+) -> Result<Vec<SkillJob>> {
     let domain = planner::load_domain(&folder.domain()?)?;
     let actions: BTreeMap<String, Vec<String>> = domain
         .actions
@@ -120,7 +126,7 @@ pub fn domain_skill_jobs(folder: &DomainFolder, action: Option<&str>) -> Result<
             continue;
         }
         let LearningInputs { demos: demo_list, config, choose } =
-            learning_inputs(folder, &bindings, binding)?;
+            learning_inputs(folder, &bindings, binding, reader)?;
         jobs.push(SkillJob {
             skill: skill.clone(),
             actions: vec![binding.action.clone()],

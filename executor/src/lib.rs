@@ -26,6 +26,7 @@
 mod binding;
 mod body;
 mod cycle;
+mod demo_reader;
 mod domain_folder;
 mod error;
 mod executor;
@@ -51,6 +52,7 @@ mod text_file;
 
 pub use binding::{Binding, BindingKind, BindingSet, StartPose, StateSource, skills_schema};
 pub use cycle::{ActionCycle, CycleError};
+pub use demo_reader::{BagReader, DemoFormat, DemoReader};
 pub use domain_folder::{DomainFolder, MissingFile};
 pub use error::{Error, RecordError, Result};
 pub use executor::{DomainFiles, Executor};

@@ -7,28 +7,25 @@ use std::path::Path;
 use skills::{Demonstration, Skill, SkillConfig};
 
 use crate::binding::{BindingKind, BindingSet};
+use crate::demo_reader::DemoReader;
 use crate::domain_folder::DomainFolder;
 use crate::error::{Error, Result};
 use crate::pending_file::PendingFile;
 
-/// The demonstrations of a folder, sorted by file name so learning is deterministic.
-pub(crate) fn read_demos(skill: &str, dir: &Path) -> Result<Vec<Demonstration>> {
+/// The demonstrations of a folder, sorted by file name so learning is deterministic, each read
+/// by its content; `effect` labels those that carry no label of their own.
+pub(crate) fn read_demos(
+    skill: &str,
+    dir: &Path,
+    effect: Option<&str>,
+    reader: &DemoReader,
+) -> Result<Vec<Demonstration>> {
     let files = DomainFolder::demo_files(dir)
         .map_err(|source| Error::Read { path: dir.to_path_buf(), source })?;
     if files.is_empty() {
         return Err(Error::NoDemos { skill: skill.to_string(), dir: dir.to_path_buf() });
     }
-    files
-        .iter()
-        .map(|f| {
-            let demo = if f.extension().is_some_and(|x| x == "csv") {
-                Demonstration::read_csv(f, None)
-            } else {
-                Demonstration::read_mcap(f)
-            };
-            demo.map_err(|e| Error::skill(skill, e))
-        })
-        .collect()
+    files.iter().map(|f| reader.read(skill, f, effect)).collect()
 }
 
 /// Learns (or loads) every skill the bindings name, checking each against its bindings: the
@@ -38,6 +35,7 @@ pub(crate) fn load_skills(
     folder: &DomainFolder,
     bindings: &BindingSet,
     effects: &BTreeMap<String, BTreeSet<String>>,
+    reader: &DemoReader,
 ) -> Result<BTreeMap<String, Skill>> {
     let mut out = BTreeMap::new();
     for binding in bindings.bindings.values() {
@@ -50,7 +48,7 @@ pub(crate) fn load_skills(
             out.insert(skill.clone(), loaded);
         }
         if !out.contains_key(skill) {
-            let inputs = learning_inputs(folder, bindings, binding)?;
+            let inputs = learning_inputs(folder, bindings, binding, reader)?;
             let learned = cached_or_learned(folder, skill, &inputs)?;
             out.insert(skill.clone(), learned);
         }
@@ -176,8 +174,9 @@ pub(crate) fn learning_inputs(
     folder: &DomainFolder,
     bindings: &BindingSet,
     binding: &crate::binding::Binding,
+    reader: &DemoReader,
 ) -> Result<LearningInputs> {
-    let BindingKind::Skill { skill, demos, demo_reference, tool, states, learning, .. } =
+    let BindingKind::Skill { skill, demos, demo_reference, tool, states, learning, effect, .. } =
         &binding.kind
     else {
         return Err(Error::config(
@@ -195,7 +194,9 @@ pub(crate) fn learning_inputs(
             dir,
         });
     }
-    let demos = read_demos(skill, &dir)?;
+    // A fixed effect label (no `{?x}`) labels the demonstrations that carry none (a bag).
+    let fixed = Some(effect.as_str()).filter(|e| !e.contains('{'));
+    let demos = read_demos(skill, &dir, fixed, reader)?;
     let reference = match demo_reference {
         Some(r) => {
             if let Some(doubt) = skills::check_reference(&demos, r) {

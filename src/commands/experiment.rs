@@ -68,7 +68,9 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
             break;
         }
         bar.set_message(name.clone());
-        let executor = Executor::load(&problem, domain.as_deref())?;
+        let folder = executor::DomainFolder::of_problem(&problem, domain.as_deref());
+        let reader = super::bag::folder_demo_reader(&folder);
+        let executor = Executor::load_with(&problem, domain.as_deref(), &reader)?;
         let config = args.skill_loop.apply(RunConfig {
             perturbations: perturbation.unwrap_or_else(|| args.perturb.source()),
             max_replans: args.max_replans,

@@ -34,8 +34,8 @@ pub enum ScoreFlag {
 
 #[derive(Debug, clap::Args)]
 pub struct LearnArgs {
-    /// Demonstration files: MCAP (`.mcap`, as `planner demo` writes, or a rosbag2 MCAP with
-    /// --effect), or CSV (`.csv`).
+    /// Demonstration files, told by their content: MCAP (as `planner demo` writes), a rosbag2
+    /// MCAP (with --effect), or CSV.
     #[arg(long, required_unless_present = "domain", num_args = 1.., value_name = "FILE")]
     pub demos: Vec<PathBuf>,
     /// Learn the skills a domain folder's `skills.yaml` binds, from its `demos/`, as `planner
@@ -151,15 +151,19 @@ pub fn run(args: LearnArgs) -> CommandResult {
     let Some(output) = args.output.clone() else {
         return Err(Failure::config("--demos needs -o SKILL, the skill file to write"));
     };
+    let reader = super::bag::demo_reader(args.robot_config.as_deref());
     let progress = progress_bar(2 * args.demos.len() as u64);
     let mut demos = Vec::with_capacity(args.demos.len());
     for path in &args.demos {
         progress.set_message(format!("reading {}", path.display()));
-        demos.push(super::bag::read_demo(
-            path,
-            args.effect.as_deref(),
-            args.robot_config.as_deref(),
-        )?);
+        let demo = reader.read("--demos", path, args.effect.as_deref()).map_err(|e| match e {
+            // A bag without its label: the flag is missing.
+            executor::Error::Bag { .. } => {
+                Failure::config_error("give a ROS 2 bag's effect label with --effect", e)
+            }
+            other => Failure::from(other),
+        })?;
+        demos.push(demo);
         progress.inc(1);
     }
     let job = job(&args, demos, &output)?;
@@ -194,14 +198,14 @@ pub fn run(args: LearnArgs) -> CommandResult {
 
 /// `--domain`: every skill the bindings learn from demos (or the one of `action`).
 fn run_domain(dir: &Path, action: Option<&str>, out_dir: Option<&Path>) -> CommandResult {
-    let jobs = executor::domain_skill_jobs(&executor::DomainFolder::at(dir), action).map_err(
-        |e| match e {
-            executor::Error::UnknownAction { .. } => {
-                Failure::config_error("ACTION names no action of the domain", e)
-            }
-            other => Failure::from(other),
-        },
-    )?;
+    let folder = executor::DomainFolder::at(dir);
+    let reader = super::bag::folder_demo_reader(&folder);
+    let jobs = executor::domain_skill_jobs(&folder, action, &reader).map_err(|e| match e {
+        executor::Error::UnknownAction { .. } => {
+            Failure::config_error("ACTION names no action of the domain", e)
+        }
+        other => Failure::from(other),
+    })?;
     if jobs.is_empty() {
         crate::output::println(format_args!(
             "{}: no action is bound to a skill learned from demos",
@@ -248,12 +252,6 @@ fn progress_bar(total: u64) -> ProgressBar {
         bar.set_style(style);
     }
     bar
-}
-
-/// A demonstration from an MCAP or CSV file (by extension; anything else is read as MCAP).
-pub(crate) fn read_demo(path: &Path, effect: Option<&str>) -> Result<Demonstration, skills::Error> {
-    let csv = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("csv"));
-    if csv { Demonstration::read_csv(path, effect) } else { Demonstration::read_mcap(path) }
 }
 
 /// The job `--demos` learns, built as a `skills.yaml` binding's is (`executor::SkillJob`): the

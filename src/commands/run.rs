@@ -178,7 +178,11 @@ pub fn run(args: RunArgs) -> CommandResult {
         max_time: args.max_time,
         ..RunConfig::default()
     });
-    let executor = Executor::load(&args.input, args.domain.as_deref())?;
+    // Bags among the demos are read through robot.yaml's topics, as the ROS 2 robot reads them.
+    let folder = executor::DomainFolder::of_problem(&args.input, args.domain.as_deref());
+    let robot_config = args.robot_config.clone().or_else(|| folder.robot());
+    let reader = super::bag::demo_reader(robot_config.as_deref());
+    let executor = Executor::load_with(&args.input, args.domain.as_deref(), &reader)?;
     let inputs = executor.files().all();
     for output in args.record.iter().chain(&args.plot) {
         crate::output::refuse_overwriting(output, &inputs)?;

@@ -182,7 +182,9 @@ fn eval_step(args: &EvalStepArgs) -> CommandResult {
             )));
         }
     }
-    let executor = executor::Executor::load(&args.problem, args.domain.as_deref())?;
+    let folder = executor::DomainFolder::of_problem(&args.problem, args.domain.as_deref());
+    let reader = super::bag::folder_demo_reader(&folder);
+    let executor = executor::Executor::load_with(&args.problem, args.domain.as_deref(), &reader)?;
     let config = executor::StepEvalConfig {
         starts: args.starts,
         seed: args.seed,

@@ -76,7 +76,8 @@ fn learning_a_folder_without_a_domain_lists_the_candidates() {
     let message = format!("no domain file: looked for {}, {} or {}", names[0], names[1], names[2]);
     let err = DomainFolder::at(dir.path()).domain().unwrap_err();
     assert_eq!(err.to_string(), message);
-    let err = executor::domain_skill_jobs(&DomainFolder::at(dir.path()), None).unwrap_err();
+    let err = executor::domain_skill_jobs(&DomainFolder::at(dir.path()), None, &Default::default())
+        .unwrap_err();
     assert_eq!(err.to_string(), message);
     planner()
         .args(["learn", "--domain", dir.path().to_str().unwrap()])

@@ -38,17 +38,10 @@ fn learn(args: &[&str], output: &Path) -> String {
     stdout.split("; wrote").next().unwrap().to_string()
 }
 
-#[test]
-fn a_grasp_recorded_as_a_rosbag2_mcap_by_rosbags_learns_the_skill_of_its_source_demo() {
-    let python = match writer_python() {
-        Ok(python) => python,
-        Err(why) => {
-            eprintln!("SKIPPED: no rosbags writer (needs python3 with venv and pip): {why}");
-            return;
-        }
-    };
-    let dir = tempfile::tempdir().unwrap();
-    let demo = skills::Demonstration::read_mcap(DEMO).unwrap();
+/// The demonstration `demo` (a `planner demo` MCAP) written as a rosbag2 MCAP by the
+/// independent writer, in `dir`: the bag's `.mcap` file.
+fn bag_of(python: &Path, demo: &Path, dir: &Path) -> PathBuf {
+    let demo = skills::Demonstration::read_mcap(demo).unwrap();
     let samples: Vec<serde_json::Value> = demo
         .samples
         .iter()
@@ -67,17 +60,31 @@ fn a_grasp_recorded_as_a_rosbag2_mcap_by_rosbags_learns_the_skill_of_its_source_
             })
         })
         .collect();
-    let json = dir.path().join("samples.json");
+    let json = dir.join("samples.json");
     std::fs::write(&json, serde_json::to_string(&samples).unwrap()).unwrap();
-    let bag = dir.path().join("grasp_bag");
+    let bag = dir.join("bag");
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("ros2/tests/bag_writer.py");
-    let out = Command::new(&python).arg(&script).arg(&json).arg(&bag).output().unwrap();
+    let out = Command::new(python).arg(&script).arg(&json).arg(&bag).output().unwrap();
     assert!(out.status.success(), "the writer: {}", String::from_utf8_lossy(&out.stderr));
-    let mcap = std::fs::read_dir(&bag)
+    std::fs::read_dir(&bag)
         .unwrap()
         .map(|e| e.unwrap().path())
         .find(|p| p.extension().is_some_and(|e| e == "mcap"))
-        .expect("rosbags wrote an .mcap file");
+        .expect("rosbags wrote an .mcap file")
+}
+
+#[test]
+fn a_grasp_recorded_as_a_rosbag2_mcap_by_rosbags_learns_the_skill_of_its_source_demo() {
+    let python = match writer_python() {
+        Ok(python) => python,
+        Err(why) => {
+            eprintln!("SKIPPED: no rosbags writer (needs python3 with venv and pip): {why}");
+            return;
+        }
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let demo = skills::Demonstration::read_mcap(DEMO).unwrap();
+    let mcap = bag_of(&python, Path::new(DEMO), dir.path());
 
     let from_demo = learn(&["--demos", DEMO], &dir.path().join("demo.skill.json"));
     let mcap_arg = mcap.to_str().unwrap();
@@ -104,4 +111,62 @@ fn a_grasp_recorded_as_a_rosbag2_mcap_by_rosbags_learns_the_skill_of_its_source_
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(31), "{stderr}");
     assert!(stderr.contains("expected `world`"), "{stderr}");
+}
+
+/// A bag in a domain folder's `demos/<skill>/` is a demonstration like the others, told by its
+/// content: `planner run` learns the skill from it (labelled by the binding's fixed effect,
+/// read through the folder's robot.yaml), and `planner learn --domain` makes the same file.
+#[test]
+fn a_rosbag_in_a_demos_folder_is_learned_by_run_and_learn_domain() {
+    let python = match writer_python() {
+        Ok(python) => python,
+        Err(why) => {
+            eprintln!("SKIPPED: no rosbags writer (needs python3 with venv and pip): {why}");
+            return;
+        }
+    };
+    let (dir, problem) = crate::run_errors::kitchen_copy();
+    let fetch = dir.path().join("demos/fetch");
+    let before = dir.path().join("before");
+    let out = Command::new(PLANNER)
+        .args(["learn", "fetch", "--domain"])
+        .arg(dir.path())
+        .arg("-o")
+        .arg(&before)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    // fetch-0.mcap becomes a bag under the same name: the same place in the sorted demos.
+    let scratch = tempfile::tempdir().unwrap();
+    let bag = bag_of(&python, &fetch.join("fetch-0.mcap"), scratch.path());
+    std::fs::copy(&bag, fetch.join("fetch-0.mcap")).unwrap();
+    assert_eq!(
+        executor::DemoFormat::of_file(&fetch.join("fetch-0.mcap")).unwrap(),
+        executor::DemoFormat::Rosbag2
+    );
+
+    let out = Command::new(PLANNER).arg("run").arg(&problem).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let cache = dir.path().join(".cache/fetch.skill.json");
+    let run_skill = std::fs::read(&cache).expect("the run learned fetch from its demos");
+    let after = dir.path().join("after");
+    let out = Command::new(PLANNER)
+        .args(["learn", "fetch", "--domain"])
+        .arg(dir.path())
+        .arg("-o")
+        .arg(&after)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(std::fs::read(after.join("fetch.skill.json")).unwrap() == run_skill);
+
+    // The bag stands for the recording it was made from: the same effects, contexts and
+    // networks; only the demonstrations' hashes differ.
+    let json = |bytes: &[u8]| serde_json::from_slice::<serde_json::Value>(bytes).unwrap();
+    let (from_bag, from_mcap) =
+        (json(&run_skill), json(&std::fs::read(before.join("fetch.skill.json")).unwrap()));
+    for key in ["effects", "contexts", "networks"] {
+        assert_eq!(from_bag[key], from_mcap[key], "{key}");
+    }
+    assert_ne!(from_bag["demos"], from_mcap["demos"]);
 }
