@@ -126,15 +126,19 @@ impl DomainFolder {
     pub fn scene(&self) -> Result<PathBuf, MissingFile> {
         let mut looked_for = Vec::new();
         if let Some(problem) = &self.problem {
-            let stem = problem.file_stem().and_then(|s| s.to_str()).unwrap_or_default();
-            let own = problem.with_file_name(format!("{stem}.scene.yaml"));
-            looked_for.push(own);
+            looked_for.push(Self::problem_scene(problem));
         }
         looked_for.push(self.dir.join("scene.yaml"));
         match looked_for.iter().find(|p| p.is_file()) {
             Some(found) => Ok(found.clone()),
             None => Err(MissingFile { what: "scene".to_owned(), looked_for }),
         }
+    }
+
+    /// The scene of `problem` alone: `<problem>.scene.yaml` beside it.
+    pub fn problem_scene(problem: &Path) -> PathBuf {
+        let stem = problem.file_stem().and_then(|s| s.to_str()).unwrap_or_default();
+        problem.with_file_name(format!("{stem}.scene.yaml"))
     }
 
     /// `robot.yaml` (the ROS 2 topic map), when the folder has one; without it a ROS 2 robot

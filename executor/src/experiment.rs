@@ -10,6 +10,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use rayon::prelude::*;
 use serde::Serialize;
 
+use crate::domain_folder::DomainFolder;
 use crate::error::{Error, Result};
 use crate::executor::Executor;
 use crate::report::RunReport;
@@ -278,11 +279,17 @@ impl Experiment {
             Self::KitchenLayouts { count } => (1..=*count)
                 .map(|seed| {
                     let layout = sim::KitchenLayout::random(seed);
-                    let problem = layout
-                        .write_to(scratch)
-                        .map_err(|(path, source)| Error::Write { path, source })?;
+                    // Each problem with its own scene beside it, as the domain folder pairs them.
+                    let problem = scratch.join(format!("{}.pddl", layout.name()));
+                    let scene = DomainFolder::problem_scene(&problem);
+                    for (path, text) in
+                        [(&problem, layout.problem_pddl()), (&scene, layout.scene_yaml())]
+                    {
+                        std::fs::write(path, text)
+                            .map_err(|source| Error::Write { path: path.clone(), source })?;
+                    }
                     Ok(ExperimentProblem {
-                        domain: Some(domains.join("kitchen/domain.pddl")),
+                        domain: Some(DomainFolder::at(&domains.join("kitchen")).domain()?),
                         ..plain(layout.name(), problem)
                     })
                 })
