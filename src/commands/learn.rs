@@ -156,13 +156,15 @@ pub fn run(args: LearnArgs) -> CommandResult {
     let mut demos = Vec::with_capacity(args.demos.len());
     for path in &args.demos {
         progress.set_message(format!("reading {}", path.display()));
-        let demo = reader.read("--demos", path, args.effect.as_deref()).map_err(|e| match e {
-            // A bag without its label: the flag is missing.
-            executor::Error::Bag { .. } => {
-                Failure::config_error("give a ROS 2 bag's effect label with --effect", e)
-            }
-            other => Failure::from(other),
-        })?;
+        let demo = reader.read(&skill_name(&output), path, args.effect.as_deref()).map_err(
+            |e| match e {
+                // A bag without its label: the flag is missing.
+                executor::Error::Bag { .. } => {
+                    Failure::config_error("give a ROS 2 bag's effect label with --effect", e)
+                }
+                other => Failure::from(other),
+            },
+        )?;
         demos.push(demo);
         progress.inc(1);
     }
@@ -254,16 +256,20 @@ fn progress_bar(total: u64) -> ProgressBar {
     bar
 }
 
+/// The skill's name for messages: the output file's, without `.skill.json`.
+fn skill_name(output: &Path) -> String {
+    let stem = output.file_stem().map(|s| s.to_string_lossy()).unwrap_or_default();
+    stem.strip_suffix(".skill").unwrap_or(&stem).to_owned()
+}
+
 /// The job `--demos` learns, built as a `skills.yaml` binding's is (`executor::SkillJob`): the
 /// reference object and the states default to what the demonstrations record.
 fn job(args: &LearnArgs, demos: Vec<Demonstration>, output: &Path) -> Result<SkillJob, Failure> {
     // `--states ''` (an empty list) parses as one empty name: no state.
     let states: Option<Vec<String>> =
         args.states.as_ref().map(|s| s.iter().filter(|s| !s.is_empty()).cloned().collect());
-    let name = output.file_stem().map(|s| s.to_string_lossy()).unwrap_or_default();
-    let name = name.strip_suffix(".skill").unwrap_or(&name);
     SkillJob::from_demos(
-        name,
+        &skill_name(output),
         demos,
         args.reference.as_deref(),
         states.as_deref(),
