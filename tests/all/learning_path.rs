@@ -93,3 +93,48 @@ fn both_doors_refuse_a_value_in_the_same_words() {
         .code(2)
         .stderr(predicates::str::contains("positions or `auto`, got 40"));
 }
+
+/// `fine: auto` is on both sides: `--fine-positions auto` chooses the fine resolution by
+/// evaluation as the binding's `fine: auto` does, and the two choose the same.
+#[test]
+fn fine_auto_is_the_same_choice_from_both_doors() {
+    let (dir, _) = kitchen_copy();
+    let bindings = dir.path().join("skills.yaml");
+    let text = std::fs::read_to_string(&bindings).unwrap();
+    let auto = "    skill: press\n    fine_within: 0.12\n    fine: auto\n";
+    let edited = text.replace("    skill: press\n    fine_within: auto\n", auto);
+    assert_eq!(edited.matches(auto).count(), 2, "press-on and press-off");
+    std::fs::write(&bindings, edited).unwrap();
+    let from_binding = dir.path().join("binding");
+    planner()
+        .args(["learn", "press-on", "--domain"])
+        .arg(dir.path())
+        .arg("-o")
+        .arg(&from_binding)
+        .assert()
+        .success();
+    let mut demos: Vec<_> = std::fs::read_dir(dir.path().join("demos/press"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "mcap"))
+        .collect();
+    demos.sort();
+    let from_flags = dir.path().join("flags.skill.json");
+    planner()
+        .arg("learn")
+        .arg("--demos")
+        .args(&demos)
+        .args(["--states", "stove", "--fine-within", "0.12", "--fine-positions", "auto", "-o"])
+        .arg(&from_flags)
+        .assert()
+        .success();
+    let a = std::fs::read(from_binding.join("press.skill.json")).unwrap();
+    let b = std::fs::read(&from_flags).unwrap();
+    assert!(a == b, "the two doors chose differently");
+    let json: serde_json::Value = serde_json::from_slice(&b).unwrap();
+    assert!(
+        json["fine_resolution"].is_object(),
+        "the choice is recorded: {}",
+        json["fine_resolution"]
+    );
+}
