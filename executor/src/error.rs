@@ -74,12 +74,10 @@ pub enum Error {
         message: String,
     },
 
-    /// A domain folder without its domain file.
-    #[error("{folder} holds no domain.pddl (or domain.yaml) beside skills.yaml")]
-    NoDomain {
-        /// The folder.
-        folder: PathBuf,
-    },
+    /// A file a domain folder should hold is not there (the domain, `skills.yaml`,
+    /// `perception.yaml`, the scene): it names what was looked for, and where.
+    #[error(transparent)]
+    Missing(#[from] crate::domain_folder::MissingFile),
 
     /// An action schema of the domain has no entry in `skills.yaml`.
     #[error(
@@ -205,6 +203,27 @@ pub enum Error {
         skill: String,
         /// The folder.
         dir: PathBuf,
+    },
+
+    /// A ROS 2 bag among the demonstrations cannot be read as one: no effect label for it, or
+    /// no bag reader.
+    #[error("{path}: {why}")]
+    Bag {
+        /// The bag.
+        path: PathBuf,
+        /// What is missing.
+        why: String,
+    },
+
+    /// A ROS 2 bag among the demonstrations does not decode (the bag reader's error names the
+    /// channel or `robot.yaml`'s line).
+    #[error("ROS 2 bag {path}")]
+    BagRead {
+        /// The bag.
+        path: PathBuf,
+        /// The bag reader's error.
+        #[source]
+        source: Box<dyn std::error::Error + Send + Sync>,
     },
 
     /// The scene or perturbation file is wrong.

@@ -8,10 +8,11 @@ use std::path::{Path, PathBuf};
 use skills::{Demonstration, Skill, SkillConfig};
 
 use crate::binding::{BindingKind, BindingSet};
+use crate::demo_reader::DemoReader;
+use crate::domain_folder::DomainFolder;
 use crate::error::{Error, Result};
-use crate::skill_store::{
-    DataChoices, LearningInputs, learn_skill, learning_inputs, skill_cache_path, write_skill,
-};
+use crate::learning::LearningOverrides;
+use crate::skill_store::{DataChoices, LearningInputs, learn_skill, learning_inputs, write_skill};
 
 /// One skill of a domain folder to learn from its demonstrations.
 #[derive(Debug, Clone)]
@@ -22,17 +23,43 @@ pub struct SkillJob {
     pub actions: Vec<String>,
     /// Its demonstrations, read and sorted by file name.
     pub demos: Vec<Demonstration>,
-    /// The folder they were read from.
+    /// The folder they were read from (for demonstrations given one by one, the output's).
     pub demos_dir: PathBuf,
     /// The configuration the executor learns it with.
     pub config: SkillConfig,
     /// What the binding leaves to the data (`fine_within: auto`, `fine: auto`).
     pub choose: DataChoices,
-    /// The executor's cache file for it (`<folder>/.cache/<skill>.skill.json`).
+    /// The executor's cache file for it ([`DomainFolder::skill_cache`]), or the file given.
     pub cache: PathBuf,
 }
 
 impl SkillJob {
+    /// The job of demonstrations given one by one (`planner learn --demos`), built as a
+    /// binding's is: the reference object and the states as given, else what the demonstrations
+    /// record (`skills::SkillConfig::builder_for_demos`), then the same overrides on the same
+    /// defaults, written to `output`. The same demonstrations and overrides make the same skill,
+    /// byte for byte, as a `skills.yaml` binding.
+    pub fn from_demos(
+        skill: &str,
+        demos: Vec<Demonstration>,
+        reference: Option<&str>,
+        states: Option<&[String]>,
+        overrides: &LearningOverrides,
+        output: &Path,
+    ) -> std::result::Result<Self, skills::Error> {
+        let builder = SkillConfig::builder_for_demos(&demos, reference, states)?;
+        let config = overrides.apply(builder).build()?;
+        Ok(Self {
+            skill: skill.to_owned(),
+            actions: Vec::new(),
+            demos,
+            demos_dir: output.parent().map(Path::to_path_buf).unwrap_or_default(),
+            config,
+            choose: overrides.choices(),
+            cache: output.to_path_buf(),
+        })
+    }
+
     /// Learns the skill; `progress(done, total)` is called as demonstrations are processed.
     pub fn learn(&self, progress: impl FnMut(usize, usize)) -> Result<Skill> {
         self.learn_until(progress, skills::Stop::NEVER)
@@ -54,24 +81,24 @@ impl SkillJob {
     }
 }
 
-/// The skills that the bindings of domain folder `folder` (its `domain.pddl` or `domain.yaml` and
-/// `skills.yaml`) learn from demonstrations, each once however many actions share it; only the
+/// The skills that the bindings of domain folder `folder` (its domain file and `skills.yaml`)
+/// learn from demonstrations, each once however many actions share it; only the
 /// skill of `action` when given. Skills bound to a learned skill `file:` are not listed (they
 /// are not learned), nor `wait` actions; naming one of those, or an action the domain lacks, is
-/// an [`Error::UnknownAction`].
-pub fn domain_skill_jobs(folder: &Path, action: Option<&str>) -> Result<Vec<SkillJob>> {
-    let domain_file = ["domain.pddl", "domain.yaml", "domain.yml"]
-        .iter()
-        .map(|name| folder.join(name))
-        .find(|p| p.is_file())
-        .ok_or_else(|| Error::NoDomain { folder: folder.to_path_buf() })?;
-    let domain = planner::load_domain(&domain_file)?;
+/// an [`Error::UnknownAction`]. Demonstrations are read by `reader` (bags too, when it has a
+/// bag reader).
+pub fn domain_skill_jobs(
+    folder: &DomainFolder,
+    action: Option<&str>,
+    reader: &DemoReader,
+) -> Result<Vec<SkillJob>> {
+    let domain = planner::load_domain(&folder.domain()?)?;
     let actions: BTreeMap<String, Vec<String>> = domain
         .actions
         .iter()
         .map(|a| (a.name.clone(), a.parameters.iter().map(|p| p.name.to_lowercase()).collect()))
         .collect();
-    let bindings = BindingSet::from_file(&folder.join("skills.yaml"), &actions)?;
+    let bindings = BindingSet::from_file(&folder.skills()?, &actions)?;
     let learnable =
         |b: &&crate::binding::Binding| matches!(&b.kind, BindingKind::Skill { file: None, .. });
     if let Some(wanted) = action {
@@ -109,15 +136,15 @@ pub fn domain_skill_jobs(folder: &Path, action: Option<&str>) -> Result<Vec<Skil
             continue;
         }
         let LearningInputs { demos: demo_list, config, choose } =
-            learning_inputs(folder, &bindings, binding)?;
+            learning_inputs(folder, &bindings, binding, reader)?;
         jobs.push(SkillJob {
             skill: skill.clone(),
             actions: vec![binding.action.clone()],
             demos: demo_list,
-            demos_dir: folder.join(demos),
+            demos_dir: folder.demos(demos),
             config,
             choose,
-            cache: skill_cache_path(folder, skill),
+            cache: folder.skill_cache(skill),
         });
     }
     Ok(jobs)

@@ -26,12 +26,15 @@
 mod binding;
 mod body;
 mod cycle;
+mod demo_reader;
+mod domain_folder;
 mod error;
 mod executor;
 mod experiment;
 mod facts;
 mod guard;
 mod learn;
+mod learning;
 mod monitor;
 mod observer;
 mod pending_file;
@@ -49,6 +52,8 @@ mod text_file;
 
 pub use binding::{Binding, BindingKind, BindingSet, StartPose, StateSource, skills_schema};
 pub use cycle::{ActionCycle, CycleError};
+pub use demo_reader::{BagReader, DemoFormat, DemoReader};
+pub use domain_folder::{DomainFolder, MissingFile};
 pub use error::{Error, RecordError, Result};
 pub use executor::{DomainFiles, Executor};
 pub use experiment::{
@@ -57,6 +62,7 @@ pub use experiment::{
 };
 pub use facts::{Fact, FactDiff, FactSet, format_facts};
 pub use learn::{SkillJob, domain_skill_jobs};
+pub use learning::{FinePositions, FineWithin, LearningOverrides, OverrideError};
 pub use monitor::{MonitorError, Step};
 pub use observer::{MovementRecord, Observers, RunObserver, RunStart};
 pub use pending_file::PendingFile;
@@ -69,6 +75,6 @@ pub use record::RunRecorder;
 pub use report::{ActionReport, KnockReport, Outcome, PerturbationReport, Replan, RunReport};
 pub use robot::{ArmState, Robot, RobotError, SimulatedRobot, object_view};
 pub use run::{Execution, PerturbationSource, RunConfig};
-pub use skill_store::{DataChoices, skill_cache_path};
+pub use skill_store::DataChoices;
 pub use snapshot::{AttrValue, ObjectView, ShapeKind, Snapshot};
 pub use step_eval::{MAX_STEP_EVAL_STARTS, StepEvalConfig, StepEvalReport};

@@ -2,46 +2,40 @@
 //! gives one, else learned from the demonstrations (`demos/<skill>/*.mcap`) on first use.
 
 use std::collections::{BTreeMap, BTreeSet};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use skills::{Demonstration, Skill, SkillConfig};
 
 use crate::binding::{BindingKind, BindingSet};
+use crate::demo_reader::DemoReader;
+use crate::domain_folder::DomainFolder;
 use crate::error::{Error, Result};
 use crate::pending_file::PendingFile;
 
-/// The demonstrations of a folder, sorted by file name so learning is deterministic.
-pub(crate) fn read_demos(skill: &str, dir: &Path) -> Result<Vec<Demonstration>> {
-    let entries =
-        std::fs::read_dir(dir).map_err(|source| Error::Read { path: dir.to_path_buf(), source })?;
-    let mut files: Vec<PathBuf> = entries
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "mcap" || x == "csv"))
-        .collect();
-    files.sort();
+/// The demonstrations of a folder, sorted by file name so learning is deterministic, each read
+/// by its content; `effect` labels those that carry no label of their own.
+pub(crate) fn read_demos(
+    skill: &str,
+    dir: &Path,
+    effect: Option<&str>,
+    reader: &DemoReader,
+) -> Result<Vec<Demonstration>> {
+    let files = DomainFolder::demo_files(dir)
+        .map_err(|source| Error::Read { path: dir.to_path_buf(), source })?;
     if files.is_empty() {
         return Err(Error::NoDemos { skill: skill.to_string(), dir: dir.to_path_buf() });
     }
-    files
-        .iter()
-        .map(|f| {
-            let demo = if f.extension().is_some_and(|x| x == "csv") {
-                Demonstration::read_csv(f, None)
-            } else {
-                Demonstration::read_mcap(f)
-            };
-            demo.map_err(|e| Error::skill(skill, e))
-        })
-        .collect()
+    files.iter().map(|f| reader.read(skill, f, effect)).collect()
 }
 
 /// Learns (or loads) every skill the bindings name, checking each against its bindings: the
 /// high-level states must be the skill's, and every effect label the domain's actions can ask
 /// for must be one the skill was shown (`effects` lists them per skill).
 pub(crate) fn load_skills(
-    folder: &Path,
+    folder: &DomainFolder,
     bindings: &BindingSet,
     effects: &BTreeMap<String, BTreeSet<String>>,
+    reader: &DemoReader,
     stop: skills::Stop,
 ) -> Result<BTreeMap<String, Skill>> {
     let mut out = BTreeMap::new();
@@ -50,12 +44,12 @@ pub(crate) fn load_skills(
             continue;
         };
         if let (false, Some(file)) = (out.contains_key(skill), file) {
-            let path = folder.join(file);
+            let path = folder.relative(file);
             let loaded = Skill::load(&path).map_err(|e| Error::skill(skill, e))?;
             out.insert(skill.clone(), loaded);
         }
         if !out.contains_key(skill) {
-            let inputs = learning_inputs(folder, bindings, binding)?;
+            let inputs = learning_inputs(folder, bindings, binding, reader)?;
             let learned = cached_or_learned(folder, skill, &inputs, stop)?;
             out.insert(skill.clone(), learned);
         }
@@ -174,11 +168,12 @@ pub(crate) fn learn_skill(
 /// reference object named by `demo_reference`, else the one the demonstrations imply
 /// ([`skills::reference_object`]), the binding's states and fine radius.
 pub(crate) fn learning_inputs(
-    folder: &Path,
+    folder: &DomainFolder,
     bindings: &BindingSet,
     binding: &crate::binding::Binding,
+    reader: &DemoReader,
 ) -> Result<LearningInputs> {
-    let BindingKind::Skill { skill, demos, demo_reference, tool, states, learning, .. } =
+    let BindingKind::Skill { skill, demos, demo_reference, tool, states, learning, effect, .. } =
         &binding.kind
     else {
         return Err(Error::config(
@@ -186,7 +181,7 @@ pub(crate) fn learning_inputs(
             format!("action `{}` waits: it has no skill to learn", binding.action),
         ));
     };
-    let dir = folder.join(demos);
+    let dir = folder.demos(demos);
     if !dir.is_dir() {
         return Err(Error::MissingDemos {
             path: bindings.path.clone(),
@@ -196,7 +191,9 @@ pub(crate) fn learning_inputs(
             dir,
         });
     }
-    let demos = read_demos(skill, &dir)?;
+    // A fixed effect label (no `{?x}`) labels the demonstrations that carry none (a bag).
+    let fixed = Some(effect.as_str()).filter(|e| !e.contains('{'));
+    let demos = read_demos(skill, &dir, fixed, reader)?;
     let reference = match demo_reference {
         Some(r) => {
             if let Some(doubt) = skills::check_reference(&demos, r) {
@@ -226,30 +223,9 @@ pub(crate) fn learning_inputs(
     if tool.is_some() {
         builder = builder.tool(skills::TOOL_OBJECT);
     }
-    if let Some(metres) = learning.fine_within {
-        builder = builder.fine_within(metres);
-    }
-    if learning.fine_positions.is_some() || learning.fine_side.is_some() {
-        let default = SkillConfig::default().fine;
-        builder = builder.fine(
-            learning.fine_positions.unwrap_or(default.positions),
-            learning.fine_side.unwrap_or(default.side),
-        );
-    }
-    if let Some(count) = learning.waypoints {
-        builder = builder.waypoints(count);
-    }
-    let config = builder.build().map_err(|e| Error::skill(skill, e))?;
-    let choose = DataChoices {
-        fine_within: learning.fine_within_auto,
-        fine_resolution: learning.fine_positions_auto,
-    };
+    let config = learning.apply(builder).build().map_err(|e| Error::skill(skill, e))?;
+    let choose = learning.choices();
     Ok(LearningInputs { demos, config, choose })
-}
-
-/// Where the executor caches the skill `skill` learned in `folder`.
-pub fn skill_cache_path(folder: &Path, skill: &str) -> PathBuf {
-    folder.join(".cache").join(format!("{skill}.skill.json"))
 }
 
 /// Writes `skill` to `path` under a unique temporary name, then renames it, so that concurrent
@@ -263,17 +239,18 @@ pub(crate) fn write_skill(name: &str, skill: &Skill, path: &Path) -> Result<()> 
     PendingFile::write(path, text.as_bytes()).map(drop)
 }
 
-/// The skill learned from `demos` with `config`: read from `<folder>/.cache/<skill>.skill.json`
+/// The skill learned from `demos` with `config`: read from the folder's cache
+/// ([`DomainFolder::skill_cache`])
 /// when that file was learned from exactly these demonstrations (by SHA-256) with this
 /// configuration, else learned and written there (best effort: a read-only folder only costs
 /// the learning time of the next run).
 fn cached_or_learned(
-    folder: &Path,
+    folder: &DomainFolder,
     skill: &str,
     inputs: &LearningInputs,
     stop: skills::Stop,
 ) -> Result<Skill> {
-    let cache = skill_cache_path(folder, skill);
+    let cache = folder.skill_cache(skill);
     match Skill::load(&cache) {
         Ok(cached) if inputs.made(&cached) => {
             return Ok(cached);

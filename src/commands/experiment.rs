@@ -75,7 +75,9 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
         }
         bar.set_message(name.clone());
         let stop = skills::Stop::on(crate::signals::stop_flag());
-        let executor = Executor::load_until(&problem, domain.as_deref(), stop)?;
+        let folder = executor::DomainFolder::of_problem(&problem, domain.as_deref());
+        let reader = super::bag::folder_demo_reader(&folder);
+        let executor = Executor::load_with(&problem, domain.as_deref(), &reader, stop)?;
         let config = args.skill_loop.apply(RunConfig {
             perturbations: perturbation.unwrap_or_else(|| args.perturb.source()),
             max_replans: args.max_replans,

@@ -178,14 +178,13 @@ pub fn run(args: RunArgs) -> CommandResult {
         max_time: args.max_time,
         ..RunConfig::default()
     });
-    let executor = Executor::load_until(
-        &args.input,
-        args.domain.as_deref(),
-        skills::Stop::on(crate::signals::stop_flag()),
-    )?;
-    let files = executor.files();
-    let inputs = [&files.problem, &files.domain, &files.bindings, &files.perception, &files.scene];
-    let inputs: Vec<&std::path::Path> = inputs.iter().map(|p| p.as_path()).collect();
+    // Bags among the demos are read through robot.yaml's topics, as the ROS 2 robot reads them.
+    let folder = executor::DomainFolder::of_problem(&args.input, args.domain.as_deref());
+    let robot_config = args.robot_config.clone().or_else(|| folder.robot());
+    let reader = super::bag::demo_reader(robot_config.as_deref());
+    let stop = skills::Stop::on(crate::signals::stop_flag());
+    let executor = Executor::load_with(&args.input, args.domain.as_deref(), &reader, stop)?;
+    let inputs = executor.files().all();
     for output in args.record.iter().chain(&args.plot) {
         crate::output::refuse_overwriting(output, &inputs)?;
     }
@@ -266,10 +265,11 @@ fn run_ros2(
     config: &RunConfig,
     observers: &mut Observers<'_>,
 ) -> Result<executor::Result<executor::RunReport>, Failure> {
-    let folder = executor.files().folder();
-    let map = super::sim::topic_map(args.robot_config.as_deref(), &folder, executor.scene())?;
+    // The robot is built from the world description, never from the simulator's scene.
+    let world = executor.world();
+    let map = super::sim::topic_map(args.robot_config.as_deref(), executor.folder(), &world)?;
     let stop = crate::signals::stop_flag();
-    let robot = planner_ros2::Ros2Robot::connect(map, executor.scene())
+    let robot = planner_ros2::Ros2Robot::connect(map, &world)
         .map_err(|e| Failure::new(Exit::Robot, miette::Report::from_err(e)))?;
     let mut robot = robot.with_interrupt(stop);
     Ok(executor.run_on(&mut robot, config, observers, stop))

@@ -183,7 +183,10 @@ fn eval_step(args: &EvalStepArgs) -> CommandResult {
         }
     }
     let stop = skills::Stop::on(crate::signals::stop_flag());
-    let executor = executor::Executor::load_until(&args.problem, args.domain.as_deref(), stop)?;
+    let folder = executor::DomainFolder::of_problem(&args.problem, args.domain.as_deref());
+    let reader = super::bag::folder_demo_reader(&folder);
+    let executor =
+        executor::Executor::load_with(&args.problem, args.domain.as_deref(), &reader, stop)?;
     let config = executor::StepEvalConfig {
         starts: args.starts,
         seed: args.seed,

@@ -14,9 +14,11 @@ mod cli_reference;
 mod cli_skills;
 mod cli_validate;
 mod deadlines;
+mod domain_folder;
 mod exit_codes;
 mod experiments;
 mod fuzz_inputs;
+mod learning_path;
 mod output_safety;
 mod ros2_bag;
 #[cfg(feature = "ros2")]
