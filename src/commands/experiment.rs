@@ -30,8 +30,9 @@ pub struct ExperimentArgs {
     #[command(flatten)]
     pub perturb: PerturbArgs,
     /// The folder holding the built-in experiments' domain folders (kitchen/, maze/); by
-    /// default `./domains` when it has them, else the `domains/` of the source tree this
-    /// planner was built from (so an installed planner runs them from any folder).
+    /// default `./domains` when it has the one the experiment needs, else the `domains/` of the
+    /// source tree this planner was built from (so an installed planner runs them from any
+    /// folder).
     #[arg(long, value_name = "DIR")]
     pub domains: Option<PathBuf>,
     #[command(flatten)]
@@ -57,7 +58,8 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
         .map_err(|source| executor::Error::Write { path: std::env::temp_dir(), source })?;
     let domains = match &experiment {
         Experiment::Problem(_) => PathBuf::new(),
-        _ => domains_folder(args.domains.as_deref())?,
+        Experiment::Maze(_) => domains_folder(args.domains.as_deref(), "maze")?,
+        _ => domains_folder(args.domains.as_deref(), "kitchen")?,
     };
     let problems = experiment.problems(&domains, scratch.path())?;
     let bar = indicatif::ProgressBar::new((args.runs * problems.len()) as u64);
@@ -123,20 +125,20 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
     })
 }
 
-/// Where the built-in experiments' domain folders are: `given`, else `./domains`, else the
-/// source tree's; a folder without `kitchen/` and `maze/` is refused, naming where it looked.
-fn domains_folder(given: Option<&Path>) -> Result<PathBuf, Failure> {
-    let holds_them = |dir: &Path| dir.join("kitchen").is_dir() && dir.join("maze").is_dir();
-    let candidates: Vec<PathBuf> = match given {
-        Some(dir) => vec![dir.to_path_buf()],
-        None => {
-            vec![PathBuf::from("domains"), Path::new(env!("CARGO_MANIFEST_DIR")).join("domains")]
-        }
-    };
-    candidates.iter().find(|dir| holds_them(dir)).cloned().ok_or_else(|| {
+/// Where the built-in experiments' domain folders are: `given` as it is (loading names any file
+/// missing there), else the first of `./domains` and the source tree's that holds the folder
+/// `needs`; refused, naming where it looked, when neither does.
+fn domains_folder(given: Option<&Path>, needs: &str) -> Result<PathBuf, Failure> {
+    if let Some(dir) = given {
+        return Ok(dir.to_path_buf());
+    }
+    let candidates =
+        [PathBuf::from("domains"), Path::new(env!("CARGO_MANIFEST_DIR")).join("domains")];
+    candidates.iter().find(|dir| dir.join(needs).is_dir()).cloned().ok_or_else(|| {
         let looked: Vec<String> = candidates.iter().map(|d| d.display().to_string()).collect();
         Failure::config(format!(
-            "the built-in experiments need a folder with kitchen/ and maze/; looked in {}",
+            "the built-in experiment needs the domain folder {needs}/; looked in {} (give \
+             --domains DIR)",
             looked.join(" and ")
         ))
     })

@@ -127,7 +127,7 @@ fn the_repellers_keep_a_shoved_arm_from_knocking_the_dish_off_its_stove() {
 }
 
 #[test]
-fn a_built_in_experiment_runs_from_any_folder_and_a_domains_folder_without_kitchens_is_named() {
+fn a_built_in_experiment_runs_from_any_folder_and_a_domains_folder_without_it_is_named() {
     let elsewhere = tempfile::tempdir().expect("a scratch folder");
     let out = planner()
         .current_dir(elsewhere.path())
@@ -137,10 +137,11 @@ fn a_built_in_experiment_runs_from_any_folder_and_a_domains_folder_without_kitch
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let summaries: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
     assert_eq!(summaries[0]["successes"], 1);
+    // A folder given without the maze: the missing problem file is named.
     planner()
         .args(["experiment", "maze1", "--runs", "1", "--domains"])
         .arg(elsewhere.path())
         .assert()
-        .code(36)
-        .stderr(predicates::str::contains("kitchen/ and maze/"));
+        .code(31)
+        .stderr(predicates::str::contains("maze1.pddl"));
 }

@@ -13,7 +13,14 @@ const PLANNER: &str = env!("CARGO_BIN_EXE_planner");
 const ROSBAGS: &str = "rosbags==0.11.9";
 const DEMO: &str = "domains/kitchen/demos/grasp/grasp-0.mcap";
 
+/// The venv's Python with `rosbags`, made once per test binary: the tests of this file run in
+/// parallel, and two pips installing into one venv at once fail.
 fn writer_python() -> Result<PathBuf, String> {
+    static PYTHON: std::sync::OnceLock<Result<PathBuf, String>> = std::sync::OnceLock::new();
+    PYTHON.get_or_init(make_writer_python).clone()
+}
+
+fn make_writer_python() -> Result<PathBuf, String> {
     let target = std::env::var_os("CARGO_TARGET_DIR")
         .map_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("target"), PathBuf::from);
     let venv = target.join("bag-writer-venv");
