@@ -31,6 +31,12 @@ pub enum Exit {
     /// The robot failed during a run (an observation lost, stale or impossible, its transport
     /// down); the arm was told to stop first.
     Robot = 40,
+    /// The world a run observes contradicts the problem's `:init` after settling over several
+    /// control cycles (sensor noise settles; this does not): neither a bad file (the same files
+    /// can match another world) nor a robot fault. `planner run` ends before the first action.
+    /// In the simulator the scene is checked against the problem when loading, and a scene that
+    /// contradicts it is a bad file (31).
+    WorldMismatch = 41,
     /// SIGINT or SIGTERM stopped the command (a run ends its recording first), as shells report
     /// a process ended by SIGINT.
     Interrupted = 130,
@@ -93,7 +99,9 @@ fn planner_code(error: &planner::Error) -> Exit {
 /// that is not possible 36, any other bad input (demo, skill file) 31.
 fn skills_code(error: &skills::Error) -> Exit {
     match error {
-        skills::Error::SkillVersion { .. } => Exit::Unsupported,
+        skills::Error::SkillVersion { .. } | skills::Error::McapUnsupported { .. } => {
+            Exit::Unsupported
+        }
         skills::Error::Config { .. }
         | skills::Error::OutOfRange { .. }
         | skills::Error::NoReferenceObject
@@ -152,6 +160,7 @@ impl From<executor::Error> for Failure {
             Error::Skill { source: skills::Error::SkillVersion { .. }, .. } => Exit::Unsupported,
             Error::UnknownAction { .. } | Error::UnknownExperiment(_) => Exit::Config,
             Error::Robot(_) => Exit::Robot,
+            Error::WorldMismatch { .. } => Exit::WorldMismatch,
             _ => Exit::Input,
         };
         Self::new(code, miette::Report::from_err(error))

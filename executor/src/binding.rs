@@ -303,34 +303,64 @@ pub struct BindingSet {
     lines: BTreeMap<String, usize>,
 }
 
+/// What of the domain a `skills.yaml` is checked against: each action schema's parameter names
+/// and each predicate's arity, by (lower-case) name.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct Signature {
+    /// Action name -> its parameters' names (`?f`, …).
+    pub actions: BTreeMap<String, Vec<String>>,
+    /// Predicate name -> its number of arguments.
+    pub predicates: BTreeMap<String, usize>,
+}
+
+impl Signature {
+    /// The signature of `domain`.
+    pub fn of(domain: &planner::Domain) -> Self {
+        let actions = domain
+            .actions
+            .iter()
+            .map(|a| (a.name.clone(), a.parameters.iter().map(|p| p.name.to_lowercase()).collect()))
+            .collect();
+        let predicates =
+            domain.predicates.iter().map(|p| (p.name.to_lowercase(), p.parameters.len())).collect();
+        Self { actions, predicates }
+    }
+}
+
 impl BindingSet {
-    /// Reads `skills.yaml` and resolves it against the domain's action schemas (name -> parameter
-    /// names). Every schema must be bound; every binding must name a schema and its parameters.
-    pub fn from_file(path: &Path, actions: &BTreeMap<String, Vec<String>>) -> Result<Self> {
+    /// Reads `skills.yaml` and resolves it against the domain's signature: every action schema
+    /// must be bound; every binding must name a schema and its parameters, every state fact a
+    /// predicate of the domain with its arity.
+    pub fn from_file(path: &Path, signature: &Signature) -> Result<Self> {
         let text = crate::text_file::read_text(path)?;
-        Self::from_yaml(&text, path, actions)
+        Self::from_yaml(&text, path, signature)
     }
 
     /// As [`BindingSet::from_file`], from text.
-    pub fn from_yaml(
-        text: &str,
-        path: &Path,
-        actions: &BTreeMap<String, Vec<String>>,
-    ) -> Result<Self> {
-        Error::check_yaml_nesting(path, text)?;
-        let raw: RawFile = serde_yaml::from_str(text).map_err(|e| Error::yaml(path, e))?;
-        let lines: BTreeMap<String, usize> = raw
+    pub fn from_yaml(text: &str, path: &Path, signature: &Signature) -> Result<Self> {
+        let actions = &signature.actions;
+        let raw: RawFile = located_text::from_yaml(text).map_err(|e| Error::yaml(path, e))?;
+        use located_text::Step::{Key, KeyName};
+        // Each entry's place, as the parser has it (an action's binding starts there).
+        let places: BTreeMap<String, located_text::Place> = raw
             .actions
             .keys()
-            .map(|k| (k.to_lowercase(), crate::text_file::entry_line(text, k)))
+            .filter_map(|k| {
+                let place = located_text::locate(text, &[Key("actions"), KeyName(k)])?;
+                Some((k.to_lowercase(), place))
+            })
             .collect();
+        let lines = places.iter().map(|(k, p)| (k.clone(), p.line)).collect();
+        let written: BTreeMap<String, String> =
+            raw.actions.keys().map(|k| (k.to_lowercase(), k.clone())).collect();
+        let raw_key = |action: &str| written.get(action).map_or("", String::as_str);
         let raw_actions: BTreeMap<String, RawBinding> =
             raw.actions.into_iter().map(|(k, v)| (k.to_lowercase(), v)).collect();
-        let line = |action: &str| lines.get(action).copied().unwrap_or(0);
+        let place = |action: &str| places.get(action).copied();
         if let Some(unknown) = raw_actions.keys().find(|a| !actions.contains_key(*a)) {
-            return Err(Error::config_at(
+            return Err(Error::config_at_place(
                 path,
-                line(unknown),
+                place(unknown),
                 format!("`{unknown}` is bound but the domain has no such action"),
             ));
         }
@@ -342,8 +372,17 @@ impl BindingSet {
                     action: action.clone(),
                 });
             };
+            check_state_facts(rawb, &signature.predicates).map_err(|(state, m)| {
+                let at = [Key("actions"), Key(raw_key(action)), Key("states"), Key(state)];
+                let place = located_text::locate(text, &at).or(place(action));
+                Error::config_at_place(
+                    path,
+                    place,
+                    format!("action `{action}`: state `{state}`: {m}"),
+                )
+            })?;
             let binding = resolve(action, params, rawb, &raw.defaults).map_err(|m| {
-                Error::config_at(path, line(action), format!("action `{action}`: {m}"))
+                Error::config_at_place(path, place(action), format!("action `{action}`: {m}"))
             })?;
             bindings.insert(action.clone(), binding);
         }
@@ -359,6 +398,43 @@ impl BindingSet {
     pub fn line_of(&self, action: &str) -> usize {
         self.lines.get(action).copied().unwrap_or(0)
     }
+}
+
+/// Every state read from a fact names a predicate of the domain, with its arity: a misspelt one
+/// would never be observed, so the state would read `false` and the action time out. Facts that
+/// do not parse are left to [`resolve`], which says so. The error: (state, what is wrong).
+fn check_state_facts<'r>(
+    raw: &'r RawBinding,
+    predicates: &BTreeMap<String, usize>,
+) -> std::result::Result<(), (&'r str, String)> {
+    for (name, source) in &raw.states {
+        let StateSource::Fact(text) = source else { continue };
+        let Some(fact) = Fact::parse(text) else { continue };
+        let predicate = fact.predicate.to_lowercase();
+        match predicates.get(&predicate) {
+            None => {
+                let known: Vec<&str> = predicates.keys().map(String::as_str).collect();
+                return Err((
+                    name,
+                    format!(
+                        "`{text}` names no predicate of the domain (it has: {})",
+                        known.join(", ")
+                    ),
+                ));
+            }
+            Some(&arity) if arity != fact.args.len() => {
+                return Err((
+                    name,
+                    format!(
+                        "`{text}` gives {} argument(s); `{predicate}` takes {arity}",
+                        fact.args.len()
+                    ),
+                ));
+            }
+            Some(_) => {}
+        }
+    }
+    Ok(())
 }
 
 /// Finds a parameter by name, written with or without its `?` (YAML flow mappings need `?f` quoted).
@@ -692,12 +768,15 @@ impl Binding {
 mod tests {
     use super::*;
 
-    fn actions() -> BTreeMap<String, Vec<String>> {
-        [
-            ("grasp".to_string(), vec!["?f".to_string(), "?c".to_string()]),
-            ("heat".to_string(), vec!["?f".to_string(), "?c".to_string(), "?s".to_string()]),
-        ]
-        .into()
+    fn actions() -> Signature {
+        Signature {
+            actions: [
+                ("grasp".to_string(), vec!["?f".to_string(), "?c".to_string()]),
+                ("heat".to_string(), vec!["?f".to_string(), "?c".to_string(), "?s".to_string()]),
+            ]
+            .into(),
+            predicates: [("holding".to_string(), 1), ("hand-beside".to_string(), 1)].into(),
+        }
     }
 
     const GOOD: &str = "
@@ -742,7 +821,25 @@ actions:
         assert!(err.to_string().contains("`?x` is not one of the action's parameters"), "{err}");
         let text = "actions:\n  grasp: { skill: grasp, reference: f, colour: red }\n";
         let err = BindingSet::from_yaml(text, Path::new("s.yaml"), &actions()).unwrap_err();
-        assert!(matches!(err, Error::Yaml { line: 2, .. }), "{err:?}");
+        assert!(matches!(&err, Error::Yaml { source, .. } if source.place.line == 2), "{err:?}");
+    }
+
+    /// A state read from a fact of no predicate (a typo) would never be observed: it is refused
+    /// at the state's own line and column, as an unknown parameter is; a wrong arity too.
+    #[test]
+    fn a_state_fact_of_an_unknown_predicate_is_refused_at_its_place() {
+        let text = "actions:\n  grasp:\n    skill: grasp\n    reference: f\n    states:\n      \
+                    grasped: '(holding ?f)'\n      contact: \"(hand-besid ?c)\"\n  heat: { wait: true }\n";
+        let err = BindingSet::from_yaml(text, Path::new("s.yaml"), &actions()).unwrap_err();
+        let message = err.to_string();
+        assert!(message.starts_with("s.yaml:7:16: action `grasp`: state `contact`"), "{message}");
+        assert!(message.contains("`(hand-besid ?c)` names no predicate"), "{message}");
+        assert!(message.contains("hand-beside, holding"), "{message}");
+        let text = text.replace("(hand-besid ?c)", "(holding ?f ?c)");
+        let err = BindingSet::from_yaml(&text, Path::new("s.yaml"), &actions()).unwrap_err();
+        assert!(err.to_string().contains("gives 2 argument(s); `holding` takes 1"), "{err}");
+        let text = text.replace("(holding ?f ?c)", "(hand-beside ?c)");
+        assert!(BindingSet::from_yaml(&text, Path::new("s.yaml"), &actions()).is_ok());
     }
 
     /// `tool` names a parameter other than the reference; `reference_point` is `base` or
@@ -780,7 +877,7 @@ actions:
             &actions(),
         )
         .unwrap_err();
-        assert!(matches!(err, Error::Yaml { line: 2, .. }), "{err:?}");
+        assert!(matches!(&err, Error::Yaml { source, .. } if source.place.line == 2), "{err:?}");
         let text =
             "actions:\n  grasp: { skill: grasp, reference: f }\n  heat: { wait: true, tool: c }\n";
         let err = BindingSet::from_yaml(text, Path::new("s.yaml"), &actions()).unwrap_err();

@@ -19,14 +19,12 @@ pub enum Error {
     },
 
     /// A text file holds bytes that are not UTF-8.
-    #[error("{path}:{line}:{column}: not UTF-8 text")]
+    #[error("{}:{}:{}: not UTF-8 text (byte {})", path.display(), .source.line, .source.column, .source.offset)]
     NotUtf8 {
         /// The file.
         path: PathBuf,
-        /// 1-based line of the first invalid byte.
-        line: usize,
-        /// 1-based column (in bytes) of the first invalid byte.
-        column: usize,
+        /// Where the first invalid byte is.
+        source: located_text::NotUtf8,
     },
 
     /// A file could not be written.
@@ -39,37 +37,27 @@ pub enum Error {
         source: std::io::Error,
     },
 
-    /// A YAML file (`skills.yaml`, `perception.yaml`) does not parse into its shape.
-    #[error("{path}:{line}:{column}: the YAML does not fit the file's schema")]
+    /// A YAML file (`skills.yaml`, `perception.yaml`) does not parse into its shape, or nests
+    /// flow collections deeper than any of its shapes can hold (refused before parsing, which
+    /// would take time quadratic in the depth).
+    #[error("{}:{}:{}: {}", path.display(), .source.place.line, .source.place.column, .source.message)]
     Yaml {
         /// The file.
         path: PathBuf,
-        /// 1-based line (0 when the parser gave none).
-        line: usize,
-        /// 1-based column (0 when the parser gave none).
-        column: usize,
-        /// The parser's error.
-        source: serde_yaml::Error,
-    },
-
-    /// A YAML file nests flow collections deeper than any of its shapes can hold; refused before
-    /// parsing, which would take time quadratic in the depth.
-    #[error("{path}:{}:{}: refused before parsing", .source.line, .source.column)]
-    YamlNesting {
-        /// The file.
-        path: PathBuf,
-        /// Where and how deep.
-        source: yaml_nesting::TooDeep,
+        /// Where and what (line 0 when the parser gave no place).
+        source: located_text::YamlError,
     },
 
     /// A configuration file parses but says something impossible (an unknown parameter, a
     /// predicate with no rule, a negative time-out).
-    #[error("{}: {message}", at(.path, *.line))]
+    #[error("{}: {message}", at_column(.path, *.line, *.column))]
     Config {
         /// The file.
         path: PathBuf,
         /// The 1-based line, 0 when the place is the whole file or unknown.
         line: usize,
+        /// The 1-based column, 0 when only the line is known.
+        column: usize,
         /// What is wrong, and what was expected.
         message: String,
     },
@@ -127,6 +115,22 @@ pub enum Error {
         scene: PathBuf,
         /// The problem file.
         problem: PathBuf,
+        /// What differs.
+        message: String,
+    },
+
+    /// The world a run observes contradicts the problem's `:init`, settled over several
+    /// observations (so not sensor noise): the files may be right, the world is not as the
+    /// problem says (something moved, a robot in another room).
+    #[error(
+        "the world does not match the problem {}: {message} (settled over {readings} observations)",
+        problem.display()
+    )]
+    WorldMismatch {
+        /// The problem file.
+        problem: PathBuf,
+        /// The observations settled over.
+        readings: usize,
         /// What differs.
         message: String,
     },
@@ -241,6 +245,11 @@ pub enum Error {
     UnknownExperiment(String),
 }
 
+/// `file:line:column`, `file:line` when the column is unknown (0), `file` when the line is too.
+fn at_column(path: &std::path::Path, line: usize, column: usize) -> String {
+    if column == 0 { at(path, line) } else { format!("{}:{line}:{column}", path.display()) }
+}
+
 /// `file:line`, or `file` when the line is unknown (0).
 fn at(path: &std::path::Path, line: usize) -> String {
     if line == 0 { path.display().to_string() } else { format!("{}:{line}", path.display()) }
@@ -259,16 +268,9 @@ pub enum RecordError {
 }
 
 impl Error {
-    /// Refuses YAML nested too deeply for the parser to read in bounded time.
-    pub(crate) fn check_yaml_nesting(path: &std::path::Path, text: &str) -> Result<(), Self> {
-        yaml_nesting::check(text, yaml_nesting::MAX_DEPTH)
-            .map_err(|source| Self::YamlNesting { path: path.to_path_buf(), source })
-    }
-
-    /// Maps a YAML error to its file, line and column.
-    pub(crate) fn yaml(path: &std::path::Path, source: serde_yaml::Error) -> Self {
-        let (line, column) = source.location().map_or((0, 0), |l| (l.line(), l.column()));
-        Self::Yaml { path: path.to_path_buf(), line, column, source }
+    /// A YAML error of `path`, at its place.
+    pub(crate) fn yaml(path: &std::path::Path, source: located_text::YamlError) -> Self {
+        Self::Yaml { path: path.to_path_buf(), source }
     }
 
     pub(crate) fn config(path: &std::path::Path, message: impl Into<String>) -> Self {
@@ -280,7 +282,18 @@ impl Error {
         line: usize,
         message: impl Into<String>,
     ) -> Self {
-        Self::Config { path: path.to_path_buf(), line, message: message.into() }
+        Self::Config { path: path.to_path_buf(), line, column: 0, message: message.into() }
+    }
+
+    /// A configuration error at a place the parser found ([`located_text::locate`]).
+    pub(crate) fn config_at_place(
+        path: &std::path::Path,
+        place: Option<located_text::Place>,
+        message: impl Into<String>,
+    ) -> Self {
+        let place = place.unwrap_or_default();
+        let message = message.into();
+        Self::Config { path: path.to_path_buf(), line: place.line, column: place.column, message }
     }
 
     pub(crate) fn skill(skill: &str, source: skills::Error) -> Self {

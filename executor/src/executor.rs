@@ -97,12 +97,8 @@ impl Executor {
             if files.domain.is_file() { read(&files.domain)? } else { problem_text.clone() };
 
         // Bindings first: a missing one is refused before anything else is built.
-        let actions: BTreeMap<String, Vec<String>> = domain
-            .actions
-            .iter()
-            .map(|a| (a.name.clone(), a.parameters.iter().map(|p| p.name.to_lowercase()).collect()))
-            .collect();
-        let bindings = BindingSet::from_file(&files.bindings, &actions)?;
+        let bindings =
+            BindingSet::from_file(&files.bindings, &crate::binding::Signature::of(&domain))?;
 
         // Perception over the problem's objects.
         let mut universe = Universe::default();
@@ -163,20 +159,30 @@ impl Executor {
     }
 
     /// The scene must hold every object the perception rules read, and its observed facts must
-    /// be the problem's `:init` (for the perceived predicates).
+    /// be the problem's `:init` (for the perceived predicates; settled over a few observations,
+    /// as a run's are, so that sensor noise is not taken for a bad file).
     fn check_scene(&self) -> Result<()> {
         let mut robot = crate::robot::SimulatedRobot::new(&self.scene, 0, None);
         let mut snapshot = Snapshot::empty();
-        crate::robot::Robot::observe(&mut robot, &mut snapshot)?;
-        self.check_facts(&snapshot, &self.perception.perceive(&snapshot))
-    }
-
-    pub(crate) fn check_facts(&self, snapshot: &Snapshot, observed: &FactSet) -> Result<()> {
-        let mismatch = |message: String| Error::SceneMismatch {
+        let settled = self.settled_observation(&mut robot, &mut snapshot, &mut Vec::new())?;
+        settled.map(|_| ()).map_err(|message| Error::SceneMismatch {
             scene: self.files.scene.clone(),
             problem: self.files.problem.clone(),
             message,
-        };
+        })
+    }
+
+    /// How the `observed` facts (of `snapshot`) contradict the problem's `:init`, if they do.
+    pub(crate) fn facts_disagree(&self, snapshot: &Snapshot, observed: &FactSet) -> Option<String> {
+        self.check_facts(snapshot, observed).err()
+    }
+
+    fn check_facts(
+        &self,
+        snapshot: &Snapshot,
+        observed: &FactSet,
+    ) -> std::result::Result<(), String> {
+        let mismatch = |message: String| message;
         let scope = self.perception.perceived_predicates();
         // Objects named in `:init` facts of perceived predicates must exist in the scene (cells
         // of a grid are names, not objects, and are exempt by the rule reading them).

@@ -2,7 +2,6 @@
 //! (the same demonstrations, reference object, high-level states and cache file), for
 //! `planner learn --domain DIR`.
 
-use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use skills::{Demonstration, Skill, SkillConfig};
@@ -56,12 +55,10 @@ pub fn domain_skill_jobs(folder: &Path, action: Option<&str>) -> Result<Vec<Skil
         .find(|p| p.is_file())
         .ok_or_else(|| Error::NoDomain { folder: folder.to_path_buf() })?;
     let domain = planner::load_domain(&domain_file)?;
-    let actions: BTreeMap<String, Vec<String>> = domain
-        .actions
-        .iter()
-        .map(|a| (a.name.clone(), a.parameters.iter().map(|p| p.name.to_lowercase()).collect()))
-        .collect();
-    let bindings = BindingSet::from_file(&folder.join("skills.yaml"), &actions)?;
+    let bindings = BindingSet::from_file(
+        &folder.join("skills.yaml"),
+        &crate::binding::Signature::of(&domain),
+    )?;
     let learnable =
         |b: &&crate::binding::Binding| matches!(&b.kind, BindingKind::Skill { file: None, .. });
     if let Some(wanted) = action {

@@ -47,7 +47,9 @@ mod snapshot;
 mod step_eval;
 mod text_file;
 
-pub use binding::{Binding, BindingKind, BindingSet, StartPose, StateSource, skills_schema};
+pub use binding::{
+    Binding, BindingKind, BindingSet, Signature, StartPose, StateSource, skills_schema,
+};
 pub use cycle::{ActionCycle, CycleError};
 pub use error::{Error, RecordError, Result};
 pub use executor::{DomainFiles, Executor};

@@ -248,12 +248,16 @@ impl Executor {
             ),
         };
         let mut snapshot = Snapshot::empty();
-        robot.observe(&mut snapshot)?;
-        let mut bits = crate::perception::FactBits::default();
-        self.perception.evaluate(&snapshot, &mut bits);
-        let facts = self.perception.facts_of(&bits);
-        self.check_facts(&snapshot, &facts)?;
+        let mut perturbed = Vec::new();
+        let (bits, facts) = self
+            .settled_observation(&mut *robot, &mut snapshot, &mut perturbed)?
+            .map_err(|message| Error::WorldMismatch {
+            problem: self.files.problem.clone(),
+            readings: SETTLE_READINGS,
+            message,
+        })?;
         let mut run = Run::new(self, config, robot, snapshot, (bits, facts), observer, stop);
+        run.perturbations = perturbed;
         let report = run.execute(forced)?;
         match run.fault.take() {
             Some(fault) => Err(fault.into()),
@@ -262,7 +266,46 @@ impl Executor {
     }
 }
 
+/// Observations the initial facts are settled over when the first one disagrees with `:init`:
+/// sensor noise flickers a fact near its threshold (5 mm of noise did in 2 of 20 kitchen runs),
+/// the world itself disagreeing persists. Nine at 50 Hz: 0.16 s of waiting.
+pub const SETTLE_READINGS: usize = 9;
+
 impl Executor {
+    /// The robot's first observation into `snapshot`, abstracted into facts: taken as it reads
+    /// when it agrees with the problem's `:init`; else settled, fact by fact, over
+    /// [`SETTLE_READINGS`] observations one control period apart (the majority of them). The
+    /// inner error: how the settled facts still disagree. Perturbations the world applied
+    /// meanwhile go to `perturbed`.
+    pub(crate) fn settled_observation(
+        &self,
+        robot: &mut dyn Robot,
+        snapshot: &mut Snapshot,
+        perturbed: &mut Vec<crate::PerturbationReport>,
+    ) -> Result<std::result::Result<(crate::perception::FactBits, FactSet), String>> {
+        robot.observe(snapshot)?;
+        let mut bits = crate::perception::FactBits::default();
+        self.perception.evaluate(snapshot, &mut bits);
+        let facts = self.perception.facts_of(&bits);
+        if self.facts_disagree(snapshot, &facts).is_none() {
+            return Ok(Ok((bits, facts)));
+        }
+        let mut readings = vec![bits];
+        while readings.len() < SETTLE_READINGS {
+            robot.advance(perturbed)?;
+            robot.observe(snapshot)?;
+            let mut reading = crate::perception::FactBits::default();
+            self.perception.evaluate(snapshot, &mut reading);
+            readings.push(reading);
+        }
+        let bits = crate::perception::Perception::majority(&readings);
+        let facts = self.perception.facts_of(&bits);
+        Ok(match self.facts_disagree(snapshot, &facts) {
+            None => Ok((bits, facts)),
+            Some(message) => Err(message),
+        })
+    }
+
     /// Runs plan step `step` once on `robot`, from the world as it is, with the run's own action
     /// loop (its start pose, per-cycle inference, patience, time-out and gripper completion),
     /// without planning, replanning or checking `:init` (for [`Executor::evaluate_step`]); the

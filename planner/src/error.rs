@@ -288,13 +288,17 @@ pub enum Error {
 
     /// A file is not UTF-8 text (binary data, or another encoding).
     #[error(
-        "{file}: not a text file (invalid UTF-8 at byte {offset}); expected a PDDL or YAML domain or problem"
+        "{file}:{line}:{column}: not a text file (invalid UTF-8 at byte {offset}); expected a PDDL or YAML domain or problem"
     )]
     #[diagnostic(code(planner::not_text))]
     NotText {
         /// The file.
         file: String,
-        /// The first byte that is not valid UTF-8.
+        /// The line of the first byte that is not valid UTF-8, from 1.
+        line: usize,
+        /// Its column, from 1, in characters.
+        column: usize,
+        /// Its byte offset.
         offset: usize,
     },
 

@@ -43,12 +43,15 @@ impl Format {
 
 /// Reads a file as text, refusing binary data.
 pub fn read_source(path: &Path) -> Result<Source, Error> {
-    let bytes =
-        std::fs::read(path).map_err(|source| Error::Io { path: path.to_owned(), source })?;
     let name = path.display().to_string();
-    match String::from_utf8(bytes) {
+    match located_text::read(path) {
         Ok(text) => Ok(Source::new(name, text)),
-        Err(error) => Err(Error::NotText { file: name, offset: error.utf8_error().valid_up_to() }),
+        Err(located_text::ReadError::Io(source)) => {
+            Err(Error::Io { path: path.to_owned(), source })
+        }
+        Err(located_text::ReadError::NotUtf8(at)) => {
+            Err(Error::NotText { file: name, line: at.line, column: at.column, offset: at.offset })
+        }
     }
 }
 

@@ -20,14 +20,10 @@ pub fn parse_yaml(source: &Source) -> Result<Document, Error> {
     }) {
         return Err(Error::Empty { file: source.name().to_owned() });
     }
-    if let Err(deep) = yaml_nesting::check(source.text(), yaml_nesting::MAX_DEPTH) {
-        let (src, span) = source.at(Span::new(deep.offset, deep.offset + 1), "");
-        return Err(Error::Yaml { message: deep.to_string(), src, span });
-    }
-    let deserializer = serde_yaml::Deserializer::from_str(source.text());
-    let mut document: Document =
-        serde_yaml::with::singleton_map_recursive::deserialize(deserializer)
-            .map_err(|error| yaml_error(source, &error))?;
+    let mut document: Document = located_text::from_yaml_with(source.text(), |d| {
+        serde_yaml::with::singleton_map_recursive::deserialize(d)
+    })
+    .map_err(|error| yaml_error(source, error))?;
     if document.domain.is_none() && document.problem.is_none() {
         let (src, span) = source.at(Span::UNKNOWN, "");
         return Err(Error::Yaml {
@@ -56,43 +52,12 @@ pub fn to_yaml(document: &Document) -> Result<String, Error> {
     })
 }
 
-fn yaml_error(source: &Source, error: &serde_yaml::Error) -> Error {
-    let message = error.to_string();
-    // serde_yaml knows the location of most errors; for some scanner errors it is only in the
-    // message ("at line 4 column 1"), so read it from there.
-    let offset = match error.location() {
-        Some(location) if location.index() > 0 || !message.contains(" line ") => location.index(),
-        _ => offset_in_message(source, &message).unwrap_or(0),
-    };
-    let len =
-        source.text()[offset.min(source.text().len())..].chars().next().map_or(0, char::len_utf8);
+/// A YAML error at its place, one character long (the report underlines it).
+fn yaml_error(source: &Source, error: located_text::YamlError) -> Error {
+    let offset = error.place.offset.min(source.text().len());
+    let len = source.text()[offset..].chars().next().map_or(0, char::len_utf8);
     let (src, span) = source.at(Span::new(offset, offset + len), "");
-    // serde_yaml appends " at line L column C" for the error's own place, which the report
-    // already starts with; a different place (where a sequence began, say) is kept.
-    let (line, column) = source.line_column(offset);
-    let message = message
-        .strip_suffix(&format!(" at line {line} column {column}"))
-        .map_or(message.clone(), str::to_owned);
-    Error::Yaml { message, src, span }
-}
-
-/// The byte offset of the first `line L column C` in a serde_yaml message.
-fn offset_in_message(source: &Source, message: &str) -> Option<usize> {
-    let rest = &message[message.find("line ")? + 5..];
-    let (line, rest) = rest.split_once(' ')?;
-    let line: usize = line.parse().ok()?;
-    let column: usize =
-        rest.strip_prefix("column ")?.split(|c: char| !c.is_ascii_digit()).next()?.parse().ok()?;
-    let line_start = if line <= 1 {
-        0
-    } else {
-        source.text().match_indices('\n').nth(line - 2).map(|(i, _)| i + 1)?
-    };
-    let offset = source.text()[line_start..]
-        .char_indices()
-        .nth(column.saturating_sub(1))
-        .map_or(source.text().len(), |(i, _)| line_start + i);
-    Some(offset)
+    Error::Yaml { message: error.message, src, span }
 }
 
 /// Lower-cases every name, so YAML and PDDL agree (PDDL is case-insensitive).

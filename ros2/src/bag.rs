@@ -111,6 +111,8 @@ struct Reading<'a> {
     expected_states: Vec<String>,
     samples: Vec<Sample>,
     start: Option<f64>,
+    /// The stamp of the last sample, seconds.
+    previous_stamp: Option<f64>,
 }
 
 impl Reading<'_> {
@@ -143,22 +145,38 @@ impl Reading<'_> {
         Ok(Vector3::new(p[0], p[1], p[2]))
     }
 
-    /// A sample at the end-effector's pose, once everything has been heard from.
-    fn sample(&mut self, stamp: f64, end_effector: Vector3) {
-        let Some(openness) = self.openness else { return };
+    /// A sample at the end-effector's pose (message `index` on `topic`), once everything has
+    /// been heard from. It passes the check every demonstration reader makes of a sample
+    /// ([`Sample::check`]) with its stamp as it is, before the stamps are counted from the
+    /// first: a negative or backward stamp is refused here, at its message.
+    fn sample(
+        &mut self,
+        index: usize,
+        topic: &str,
+        stamp: f64,
+        end_effector: Vector3,
+    ) -> Result<(), BagError> {
+        let Some(openness) = self.openness else { return Ok(()) };
         let complete = self.expected_objects.iter().all(|o| self.objects.contains_key(o))
             && self.expected_states.iter().all(|s| self.states.contains_key(s));
         if !complete {
-            return;
+            return Ok(());
         }
-        let start = *self.start.get_or_insert(stamp);
-        self.samples.push(Sample {
-            t: stamp - start,
+        let mut sample = Sample {
+            t: stamp,
             end_effector,
             openness,
             objects: self.objects.clone(),
             states: self.states.clone(),
-        });
+        };
+        sample.check(self.previous_stamp).map_err(|why| {
+            self.invalid(index, topic, format!("sample {}: {why}", self.samples.len()))
+        })?;
+        self.previous_stamp = Some(stamp);
+        let start = *self.start.get_or_insert(stamp);
+        sample.t = stamp - start;
+        self.samples.push(sample);
+        Ok(())
     }
 }
 
@@ -312,6 +330,7 @@ pub fn read_bag(
         expected_states,
         samples: Vec::new(),
         start: None,
+        previous_stamp: None,
     };
     let span = config.gripper.open - config.gripper.closed;
     for (i, (_, channel, data)) in messages.iter().enumerate() {
@@ -334,7 +353,7 @@ pub fn read_bag(
                     Role::Object(name) => {
                         reading.objects.insert(name.clone(), at);
                     }
-                    _ => reading.sample(m.header.stamp.seconds(), at),
+                    _ => reading.sample(index, topic, m.header.stamp.seconds(), at)?,
                 }
             }
             Role::Tf { end_effector, all, named } => {
@@ -364,7 +383,7 @@ pub fn read_bag(
                             }
                             reading.objects.insert(name, at);
                         }
-                        None => reading.sample(t.header.stamp.seconds(), at),
+                        None => reading.sample(index, topic, t.header.stamp.seconds(), at)?,
                     }
                 }
             }
@@ -380,8 +399,15 @@ pub fn read_bag(
                         format!("joint `{joint}` has no finite position"),
                     ));
                 };
-                reading.openness =
-                    Some(((position - config.gripper.closed) / span * 100.0).clamp(0.0, 100.0));
+                // A joint reads a hair past its limits (1% of the span) as at them; farther,
+                // the openness is kept as it is, for the sample check to refuse: `closed` and
+                // `open` in robot.yaml do not fit this gripper.
+                let openness = (position - config.gripper.closed) / span * 100.0;
+                reading.openness = Some(if (-1.0..=101.0).contains(&openness) {
+                    openness.clamp(0.0, 100.0)
+                } else {
+                    openness
+                });
             }
             Role::State(name, true) => {
                 let m: std_msgs::Bool = decoded(path, index, topic, data)?;
@@ -396,4 +422,91 @@ pub fn read_bag(
     let origin = path.display().to_string();
     Demonstration::new(effect, reading.samples, origin)
         .map_err(|source| BagError::Demonstration { path: path.to_path_buf(), source })
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used)] // a failed setup is the test's failure
+
+    use super::*;
+    use crate::encode;
+    use crate::msg::builtin_interfaces::Time;
+    use crate::msg::geometry_msgs::{Point, Pose};
+    use crate::msg::std_msgs::Header;
+
+    fn header(sec: i32, nanosec: u32) -> Header {
+        Header { stamp: Time { sec, nanosec }, frame_id: "base_link".into() }
+    }
+
+    /// A rosbag2 MCAP of end-effector poses stamped `stamps` (seconds, nanoseconds), each after
+    /// a gripper joint at `joint`, with log times in the order written (as `ros2 bag record`
+    /// logs on receipt, whatever the stamps say).
+    fn bag(stamps: &[(i32, u32)], joint: f64) -> Vec<u8> {
+        let mut writer = mcap::Writer::new(std::io::Cursor::new(Vec::new())).unwrap();
+        let mut channel = |topic: &str, ros_type: &str| {
+            let schema = writer.add_schema(ros_type, "ros2msg", b"").unwrap();
+            writer.add_channel(schema, topic, "cdr", &BTreeMap::new()).unwrap()
+        };
+        let pose_channel = channel("/end_effector/pose", "geometry_msgs/msg/PoseStamped");
+        let joint_channel = channel("/joint_states", "sensor_msgs/msg/JointState");
+        let mut log_time = 1_000_000_000;
+        let mut write = |writer: &mut mcap::Writer<_>, channel_id, data: Vec<u8>| {
+            log_time += 1_000_000;
+            let header =
+                mcap::records::MessageHeader { channel_id, sequence: 0, log_time, publish_time: 0 };
+            writer.write_to_known_channel(&header, &data).unwrap();
+        };
+        for (k, &(sec, nanosec)) in stamps.iter().enumerate() {
+            let state = JointState {
+                header: header(sec, nanosec),
+                name: vec!["gripper_joint".into()],
+                position: vec![joint],
+                velocity: vec![],
+                effort: vec![],
+            };
+            write(&mut writer, joint_channel, encode(&state).unwrap());
+            let pose = PoseStamped {
+                header: header(sec, nanosec),
+                pose: Pose {
+                    position: Point { x: 0.4 + 0.01 * k as f64, y: 0.0, z: 0.2 },
+                    orientation: Quaternion { x: 0.0, y: 0.0, z: 0.0, w: 1.0 },
+                },
+            };
+            write(&mut writer, pose_channel, encode(&pose).unwrap());
+        }
+        writer.finish().unwrap();
+        writer.into_inner().into_inner()
+    }
+
+    fn read(bytes: &[u8]) -> Result<Demonstration, BagError> {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("demo.mcap");
+        std::fs::write(&path, bytes).unwrap();
+        read_bag(&path, &RobotConfig::default(), "moved")
+    }
+
+    /// The rosbag reader refuses what the CSV and project MCAP readers refuse, by the one sample
+    /// check ([`Sample::check`]), naming the message: a stamp that goes back, a negative stamp,
+    /// an openness a gripper cannot have.
+    #[test]
+    fn a_bag_passes_the_sample_check_every_demo_reader_makes() {
+        let good = [(5, 0), (5, 20_000_000), (5, 40_000_000)];
+        let demo = read(&bag(&good, 0.02)).unwrap();
+        assert_eq!(demo.samples.len(), 3);
+        assert!((demo.samples[1].t - 0.02).abs() < 1e-9 && demo.samples[0].openness == 50.0);
+        // A joint a hair past its open limit reads as open.
+        assert_eq!(read(&bag(&good, 0.0402)).unwrap().samples[0].openness, 100.0);
+
+        let backwards = [(5, 0), (5, 40_000_000), (5, 20_000_000)];
+        let err = read(&bag(&backwards, 0.02)).unwrap_err().to_string();
+        assert!(
+            err.contains("message 6 on /end_effector/pose: sample 2: time goes backwards"),
+            "{err}"
+        );
+        let negative = [(-3, 0), (-3, 20_000_000)];
+        let err = read(&bag(&negative, 0.02)).unwrap_err().to_string();
+        assert!(err.contains("sample 0: time -3 s is negative"), "{err}");
+        let err = read(&bag(&good, 4e8)).unwrap_err().to_string();
+        assert!(err.contains("sample 0: openness 1000000000000 is not in [0, 100]"), "{err}");
+    }
 }

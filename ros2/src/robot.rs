@@ -10,11 +10,14 @@
 //! time of each command and every topic heard from within `connect_timeout`
 //! ([`RobotError::Lost`]). Dropping the robot sends a last zero twist too.
 //!
-//! While it waits, the last commands go out again every period, as a servo client streams them:
-//! DDS delivers nothing to a reader it has not matched yet (volatile durability), so the first
+//! While it waits, the commands go out again every period, as a servo client streams them: DDS
+//! delivers nothing to a reader it has not matched yet (volatile durability), so the first
 //! twist can be lost to discovery, and an arm that steps once per answered state (`planner sim
 //! serve --lockstep`, the CycloneDDS test robot) would otherwise wait for it as long as the run
 //! waits for the arm. A driver that repeats a frozen pose is no longer taken for a live one.
+//! The last twist is repeated once, a period late; from two periods late on, the twist sent is
+//! zero (a servo client's watchdog): the arm does not move blind at the last speed for all of
+//! `lost_timeout`, which stays the time after which the pose counts as lost.
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
@@ -36,6 +39,9 @@ const POLL: Duration = Duration::from_micros(200);
 
 /// How long a stop command waits for the arm's acknowledgement.
 const STOP_WAIT: Duration = Duration::from_millis(200);
+/// From this many control periods without the next end-effector pose on, the twist sent is
+/// zero: no moving twist goes out later than two periods after the last pose.
+const WATCHDOG_PERIODS: f64 = 2.0;
 
 /// The wait for the first messages was cut short by a stop request (Ctrl-C).
 #[derive(Debug, thiserror::Error)]
@@ -354,10 +360,10 @@ impl Ros2Robot {
         sent.map_err(transport)
     }
 
-    /// The last commands again, answering the same pose.
-    fn resend(&self) -> Result<(), RobotError> {
+    /// The last commands again, answering the same pose; the twist zero when `halted`.
+    fn resend(&self, halted: bool) -> Result<(), RobotError> {
         let (velocity, gripper) = self.commanded;
-        self.publish_twist(velocity)?;
+        self.publish_twist(if halted { Vector3::zeros() } else { velocity })?;
         gripper.map_or(Ok(()), |position| self.publish_gripper(position))
     }
 
@@ -475,16 +481,19 @@ impl Robot for Ros2Robot {
         self.publish_gripper(position)
     }
 
-    /// Waits for the end-effector pose one period on, sending the last commands again every
-    /// period meanwhile; no such pose within `lost_timeout` ends the run.
+    /// Waits for the end-effector pose one period on, sending the commands again every period
+    /// meanwhile: the last twist once, while the pose is less than [`WATCHDOG_PERIODS`] late,
+    /// then zero; no such pose within `lost_timeout` ends the run.
     fn advance(
         &mut self,
         _perturbed: &mut Vec<executor::PerturbationReport>,
     ) -> Result<(), RobotError> {
         let target = self.stamp() + self.period / 2.0;
         let period = Duration::from_secs_f64(self.period);
+        let watchdog = period.mul_f64(WATCHDOG_PERIODS);
         let waiting = Instant::now();
         let mut sent = waiting;
+        let mut resent = false;
         loop {
             if let Err(e) = self.pump() {
                 return Err(self.halt(e));
@@ -493,9 +502,12 @@ impl Robot for Ros2Robot {
                 return Ok(());
             }
             if sent.elapsed() >= period {
-                if let Err(e) = self.resend() {
+                // A lost datagram is made up for once; an arm whose pose stays away is stopped.
+                let halted = resent || waiting.elapsed() >= watchdog;
+                if let Err(e) = self.resend(halted) {
                     return Err(self.halt(e));
                 }
+                resent = true;
                 sent = Instant::now();
             }
             if waiting.elapsed().as_secs_f64() > self.map.lost_timeout {

@@ -50,11 +50,37 @@ use serde::Deserialize;
 
 /// A ROS 2 topic name as `robot.yaml` gives it: `/`-separated tokens of letters, digits and `_`,
 /// none starting with a digit (ROS 2's rules, without `~` and `{}` substitutions).
-#[derive(Debug, Clone, PartialEq, Eq, Deserialize, schemars::JsonSchema)]
-#[serde(try_from = "String")]
+/// Read from a YAML string only: a `null`, a number or a boolean is no topic name (`pressed:
+/// null` would otherwise become the relative topic `null`).
+#[derive(Debug, Clone, PartialEq, Eq, schemars::JsonSchema)]
 pub struct Topic(
-    #[schemars(regex(pattern = r"^/?[A-Za-z_][A-Za-z0-9_]*(/[A-Za-z_][A-Za-z0-9_]*)*$"))] String,
+    #[schemars(regex(pattern = r"^/?[A-Za-z_][A-Za-z0-9_]*(/[A-Za-z_][A-Za-z0-9_]*)*$"))]
+    #[schemars(length(max = 246))]
+    String,
 );
+
+/// The longest fully qualified topic name ROS 2 accepts: rmw's `RMW_TOPIC_MAX_NAME_LENGTH`, 255
+/// less 8 characters it keeps for the DDS prefixes (`rt/`, `rq/`, `rr/`) and suffixes
+/// (`Request`, `Reply`). A longer name passes no ROS 2 node's check, and breaks discovery here.
+pub const MAX_TOPIC_NAME_LENGTH: usize = 255 - 8;
+
+impl<'de> Deserialize<'de> for Topic {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct Name;
+        impl serde::de::Visitor<'_> for Name {
+            type Value = Topic;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a ROS 2 topic name (a string)")
+            }
+            fn visit_str<E: serde::de::Error>(self, name: &str) -> Result<Topic, E> {
+                Topic::try_from(name.to_owned()).map_err(E::custom)
+            }
+        }
+        // `deserialize_any`: the parser reports `null`, `7` and `true` as what they are, so
+        // the visitor refuses them, at their place.
+        deserializer.deserialize_any(Name)
+    }
+}
 
 impl Topic {
     /// The name, as written.
@@ -67,7 +93,14 @@ impl TryFrom<String> for Topic {
     type Error = String;
 
     fn try_from(name: String) -> Result<Self, String> {
-        if is_topic_name(&name) {
+        // A relative name is expanded with a leading `/` (the node's namespace, `/` here).
+        let expanded = name.chars().count() + usize::from(!name.starts_with('/'));
+        if expanded > MAX_TOPIC_NAME_LENGTH {
+            Err(format!(
+                "a topic name of {expanded} characters is longer than ROS 2 allows \
+                 ({MAX_TOPIC_NAME_LENGTH}, rmw's limit)"
+            ))
+        } else if is_topic_name(&name) {
             Ok(Self(name))
         } else {
             Err(format!(
@@ -76,17 +109,6 @@ impl TryFrom<String> for Topic {
             ))
         }
     }
-}
-
-/// Where a topic name [`Topic::try_from`] refused is written: the parser places conversion
-/// errors at the enclosing mapping, so the name is looked up in the text.
-fn bad_topic_place(text: &str, error: &serde_yaml::Error) -> Option<(usize, usize)> {
-    let message = error.to_string();
-    let name = message.strip_prefix('`')?.split_once("` is not a ROS 2 topic name")?.0;
-    text.lines().enumerate().find_map(|(i, l)| {
-        let at = l.find(name).filter(|&at| l[..at].contains(':'))?;
-        Some((i + 1, l[..at].chars().count() + 1))
-    })
 }
 
 /// Whether `name` is a topic name ROS 2 accepts (absolute or relative, no substitutions).
@@ -148,6 +170,16 @@ pub struct GripperConfig {
     pub open: f64,
     /// The command (default `std_msgs/msg/Float64` on `/gripper/command`).
     pub command: GripperCommandConfig,
+}
+
+impl GripperConfig {
+    /// The command's effort limit (0 for a `Float64` command, which has none).
+    fn max_effort(&self) -> f64 {
+        match self.command {
+            GripperCommandConfig::Float64 { .. } => 0.0,
+            GripperCommandConfig::GripperCommand { max_effort, .. } => max_effort,
+        }
+    }
 }
 
 impl Default for GripperConfig {
@@ -255,27 +287,22 @@ pub enum RobotConfigError {
         #[source]
         source: std::io::Error,
     },
-    /// Flow collections nest too deep to parse in bounded time.
-    #[error("{}:{}:{}: too deeply nested", path.display(), source.line, source.column)]
-    Nesting {
+    /// The file holds bytes that are not UTF-8.
+    #[error("{}:{}:{}: not UTF-8 text (byte {})", path.display(), .source.line, .source.column, .source.offset)]
+    NotUtf8 {
         /// The file.
         path: PathBuf,
-        /// Where.
-        #[source]
-        source: yaml_nesting::TooDeep,
+        /// Where the first invalid byte is.
+        source: located_text::NotUtf8,
     },
-    /// Not YAML, or not a `robot.yaml` (an unknown key or message type, a wrong value).
-    #[error("{}:{line}:{column}: not a valid robot.yaml", path.display())]
+    /// Not YAML, or not a `robot.yaml` (an unknown key or message type, a wrong value), or
+    /// flow collections nested too deep to parse in bounded time.
+    #[error("{}:{}:{}: not a valid robot.yaml: {}", path.display(), .source.place.line, .source.place.column, .source.message)]
     Yaml {
         /// The file.
         path: PathBuf,
-        /// From 1 (0: unknown).
-        line: usize,
-        /// From 1 (0: unknown).
-        column: usize,
-        /// The parser's error, which says what was expected.
-        #[source]
-        source: serde_yaml::Error,
+        /// Where and what.
+        source: located_text::YamlError,
     },
     /// A value the types allow but the robot cannot use (an object the scene lacks, a
     /// negative timeout, two objects on one topic).
@@ -462,27 +489,36 @@ impl RobotConfig {
 
     /// Reads `path`; errors name its line and column.
     pub fn from_file(path: &Path) -> Result<RobotFile, RobotConfigError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|source| RobotConfigError::Read { path: path.to_path_buf(), source })?;
+        let text = located_text::read(path).map_err(|e| match e {
+            located_text::ReadError::Io(source) => {
+                RobotConfigError::Read { path: path.to_path_buf(), source }
+            }
+            located_text::ReadError::NotUtf8(source) => {
+                RobotConfigError::NotUtf8 { path: path.to_path_buf(), source }
+            }
+        })?;
         Self::from_yaml(&text, path)
     }
 
-    /// Parses `text`; `path` names it in errors. An empty text is the defaults.
+    /// Parses and checks `text`; `path` names it in errors. An empty text is the defaults.
+    /// Every value that needs no scene is checked here, so every command reading a robot.yaml
+    /// (`run`, `sim serve`, `learn --robot-config`) refuses the same files.
     pub fn from_yaml(text: &str, path: &Path) -> Result<RobotFile, RobotConfigError> {
-        yaml_nesting::check(text, yaml_nesting::MAX_DEPTH)
-            .map_err(|source| RobotConfigError::Nesting { path: path.to_path_buf(), source })?;
         let config: Self = if text.trim().lines().all(|l| l.trim_start().starts_with('#')) {
             Self::default()
         } else {
-            serde_yaml::from_str(text).map_err(|source| {
-                let (line, column) = source.location().map_or((0, 0), |l| (l.line(), l.column()));
-                let (line, column) = bad_topic_place(text, &source).unwrap_or((line, column));
-                RobotConfigError::Yaml { path: path.to_path_buf(), line, column, source }
-            })?
+            located_text::from_yaml(text)
+                .map_err(|source| RobotConfigError::Yaml { path: path.to_path_buf(), source })?
         };
-        Ok(RobotFile { config, path: path.to_path_buf(), text: text.to_string() })
+        let file = RobotFile { config, path: path.to_path_buf(), text: text.to_string() };
+        file.check_values()?;
+        Ok(file)
     }
 }
+
+/// The most a gripper joint position may be, either way (metres or radians, or a driver's raw
+/// units such as 0 … 255): beyond it, a value is a typo that would command the gripper there.
+pub const MAX_GRIPPER_POSITION: f64 = 1000.0;
 
 /// A `robot.yaml` as read, with its text for the places of errors found after parsing.
 #[derive(Debug, Clone)]
@@ -491,19 +527,6 @@ pub struct RobotFile {
     pub config: RobotConfig,
     path: PathBuf,
     text: String,
-}
-
-/// The 1-based line and column where `key:` opens an entry, searching from line `after`
-/// (YAML values keep no spans after parsing); (0, 0) when no line does.
-fn key_place(text: &str, key: &str, after: usize) -> (usize, usize) {
-    let found = text.lines().enumerate().skip(after.saturating_sub(1)).find_map(|(i, l)| {
-        let t = l.trim_start().trim_start_matches("- ");
-        let t = t.trim_start_matches(['"', '\'']);
-        t.strip_prefix(key)
-            .is_some_and(|rest| rest.trim_start_matches(['"', '\'']).starts_with(':'))
-            .then(|| (i + 1, l.len() - l.trim_start().len() + 1))
-    });
-    found.unwrap_or((0, 0))
 }
 
 impl RobotFile {
@@ -517,26 +540,31 @@ impl RobotFile {
         &self.path
     }
 
+    /// An invalid value, at the place of the last of the keys `key` (the parser's place: the
+    /// deepest of them the file gives; 0:0 for the file as a whole or the defaults).
     fn invalid(&self, key: &[&str], message: String) -> RobotConfigError {
-        let mut place = (0, 0);
-        for k in key {
-            let found = key_place(&self.text, k, place.0);
-            if found.0 == 0 {
-                break;
-            }
-            place = found;
-        }
+        use located_text::Step::{Key, KeyName};
+        let last = key.len().saturating_sub(1);
+        let path: Vec<located_text::Step<'_>> = key
+            .iter()
+            .enumerate()
+            .map(|(i, k)| if i == last { KeyName(k) } else { Key(k) })
+            .collect();
+        let place = (!key.is_empty())
+            .then(|| located_text::locate(&self.text, &path))
+            .flatten()
+            .unwrap_or_default();
         RobotConfigError::Invalid {
             path: self.path.clone(),
-            line: place.0,
-            column: place.1,
+            line: place.line,
+            column: place.column,
             message,
         }
     }
 
-    /// Every topic of the robot of `scene`: the defaults filled in, object and attribute names
-    /// checked against the scene, bounds checked, no topic read as two things.
-    pub fn resolve(&self, scene: &sim::Scene) -> Result<TopicMap, RobotConfigError> {
+    /// The values that need no scene: the DDS domain, the time bounds, the base frame, the
+    /// gripper's joint positions.
+    fn check_values(&self) -> Result<(), RobotConfigError> {
         let c = &self.config;
         if c.domain_id > 232 {
             return Err(self.invalid(
@@ -560,15 +588,40 @@ impl RobotFile {
             return Err(self.invalid(&["base_frame"], "base_frame is empty".into()));
         }
         let g = &c.gripper;
-        if !(g.closed.is_finite() && g.open.is_finite() && g.closed != g.open) {
+        for (key, value) in [("closed", g.closed), ("open", g.open)] {
+            if !(value.is_finite() && value.abs() <= MAX_GRIPPER_POSITION) {
+                return Err(self.invalid(
+                    &["gripper", key],
+                    format!(
+                        "gripper: {key} {value}, expected a joint position within \
+                         ±{MAX_GRIPPER_POSITION}"
+                    ),
+                ));
+            }
+        }
+        if g.closed == g.open {
             return Err(self.invalid(
                 &["gripper"],
                 format!(
-                    "gripper: closed {} and open {} must be two different finite joint positions",
+                    "gripper: closed {} and open {} must be two different joint positions",
                     g.closed, g.open
                 ),
             ));
         }
+        if !(g.max_effort().is_finite() && g.max_effort() >= 0.0) {
+            return Err(self.invalid(
+                &["gripper", "command", "max_effort"],
+                format!("gripper: max_effort {}, expected a finite effort ≥ 0", g.max_effort()),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Every topic of the robot of `scene`: the defaults filled in, object and attribute names
+    /// checked against the scene, bounds checked, no topic read as two things.
+    pub fn resolve(&self, scene: &sim::Scene) -> Result<TopicMap, RobotConfigError> {
+        let c = &self.config;
+        let g = &c.gripper;
         let names: Vec<&str> = scene.objects().iter().map(|o| o.name()).collect();
         for name in c.objects.keys().chain(c.attributes.keys()) {
             if !names.contains(&name.as_str()) {

@@ -1,6 +1,6 @@
 //! The one error type of the `sim` crate.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Everything that can go wrong in `sim`: reading a scene or perturbation file, a value that makes
 /// no sense, a demonstration that cannot be recorded.
@@ -15,6 +15,15 @@ pub enum Error {
         /// The operating system's error.
         #[source]
         source: std::io::Error,
+    },
+
+    /// A text file holds bytes that are not UTF-8.
+    #[error("{}:{}:{}: not UTF-8 text (byte {})", path.display(), .source.line, .source.column, .source.offset)]
+    NotUtf8 {
+        /// The file.
+        path: PathBuf,
+        /// Where the first invalid byte is.
+        source: located_text::NotUtf8,
     },
 
     /// The YAML does not parse, or does not have the expected fields (unknown key, wrong type).
@@ -147,25 +156,24 @@ fn object_prefix(object: &str) -> String {
 }
 
 impl Error {
-    /// Refuses YAML nested too deeply for the parser to read in bounded time.
-    pub(crate) fn check_yaml_nesting(origin: &str, text: &str) -> Result<(), Self> {
-        yaml_nesting::check(text, yaml_nesting::MAX_DEPTH).map_err(|deep| Error::Yaml {
-            origin: origin.to_owned(),
-            line: deep.line,
-            column: deep.column,
-            message: deep.to_string(),
+    /// The text of `path`; bytes that are not UTF-8 are refused at their place.
+    pub(crate) fn read_text(path: &Path) -> Result<String, Self> {
+        located_text::read(path).map_err(|e| match e {
+            located_text::ReadError::Io(source) => Error::Io { path: path.to_owned(), source },
+            located_text::ReadError::NotUtf8(source) => {
+                Error::NotUtf8 { path: path.to_owned(), source }
+            }
         })
     }
 
-    /// A YAML error from the parser, located in `origin`.
-    pub(crate) fn yaml(origin: &str, err: &serde_yaml::Error) -> Self {
-        let (line, column) = err.location().map(|l| (l.line(), l.column())).unwrap_or((0, 0));
-        // The parser's message repeats the location at its end; keep only the description.
-        let message = err.to_string();
-        let message = match message.rfind(" at line ") {
-            Some(cut) => message[..cut].to_owned(),
-            None => message,
-        };
-        Error::Yaml { origin: origin.to_owned(), line, column, message }
+    /// A YAML error of `origin`, at its place.
+    pub(crate) fn yaml(origin: &str, err: located_text::YamlError) -> Self {
+        let place = err.place;
+        Error::Yaml {
+            origin: origin.to_owned(),
+            line: place.line,
+            column: place.column,
+            message: err.message,
+        }
     }
 }

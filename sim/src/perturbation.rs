@@ -369,27 +369,19 @@ impl Schedule {
     /// Reads a schedule file, resolving object names in `scene`.
     pub fn from_yaml_file(path: impl AsRef<Path>, scene: &Scene) -> Result<Schedule, Error> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path)
-            .map_err(|source| Error::Io { path: path.to_owned(), source })?;
+        let text = Error::read_text(path)?;
         Schedule::from_yaml_str(&text, &path.display().to_string(), scene)
     }
 
     /// Parses a schedule from YAML text (`origin` names it in errors).
     pub fn from_yaml_str(text: &str, origin: &str, scene: &Scene) -> Result<Schedule, Error> {
-        Error::check_yaml_nesting(origin, text)?;
-        let file: ScheduleFile = serde_yaml::from_str(text).map_err(|e| Error::yaml(origin, &e))?;
-        let entry_lines: Vec<usize> = text
-            .lines()
-            .enumerate()
-            .filter(|(_, l)| {
-                let t = l.trim_start();
-                t.starts_with("- when:") || t.starts_with("- do:")
-            })
-            .map(|(i, _)| i + 1)
-            .collect();
+        let file: ScheduleFile =
+            located_text::from_yaml(text).map_err(|e| Error::yaml(origin, e))?;
         let mut s = Schedule::new();
         for (n, entry) in file.perturbations.iter().enumerate() {
-            let line = entry_lines.get(n).copied().unwrap_or(0);
+            use located_text::Step::{Index, Key};
+            let line =
+                located_text::locate(text, &[Key("perturbations"), Index(n)]).map_or(0, |p| p.line);
             let referrer = format!("perturbation {}", n + 1);
             let bad = |message: String| Error::InvalidValue {
                 origin: origin.to_owned(),

@@ -24,6 +24,7 @@
 use std::path::Path;
 use std::sync::Arc;
 
+use located_text::Step;
 use nalgebra::{Vector2, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -265,15 +266,13 @@ impl Scene {
     /// Reads and validates a scene file.
     pub fn from_yaml_file(path: impl AsRef<Path>) -> Result<Scene, Error> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path)
-            .map_err(|source| Error::Io { path: path.to_owned(), source })?;
+        let text = Error::read_text(path)?;
         Scene::from_yaml_str(&text, &path.display().to_string())
     }
 
     /// Parses and validates a scene from YAML text; `origin` (a file name) prefixes errors.
     pub fn from_yaml_str(text: &str, origin: &str) -> Result<Scene, Error> {
-        Error::check_yaml_nesting(origin, text)?;
-        let file: SceneFile = serde_yaml::from_str(text).map_err(|e| Error::yaml(origin, &e))?;
+        let file: SceneFile = located_text::from_yaml(text).map_err(|e| Error::yaml(origin, e))?;
         build(file, text, origin)
     }
 
@@ -368,59 +367,23 @@ fn known_names(objects: &[Object]) -> String {
     objects.iter().map(|o| o.name()).collect::<Vec<_>>().join(", ")
 }
 
-/// The 1-based line of the dotted key `key` (`robot.reach`) in block-style YAML: each part is
-/// looked for below its parent, more indented; where a part is written in flow style
-/// (`robot: {reach: 1}`), its parent's line. 0 when not even the first part is found.
+/// The 1-based line of the dotted key `key` (`robot.reach`), as the parser places it (its
+/// parent's line when the text does not give it); 0 when the text does not parse that far.
 fn key_line(text: &str, key: &str) -> usize {
-    let mut found = 0;
-    // (indent of the parent, index of its line): the top level has no parent.
-    let mut parent: Option<(usize, usize)> = None;
-    let lines: Vec<&str> = text.lines().collect();
-    for part in key.split('.') {
-        let start = parent.map_or(0, |(_, at)| at + 1);
-        let mut hit = None;
-        for (at, line) in lines.iter().enumerate().skip(start) {
-            let content = line.trim_start();
-            if content.is_empty() || content.starts_with('#') {
-                continue;
-            }
-            let indent = line.len() - content.len();
-            if parent.is_some_and(|(parent_indent, _)| indent <= parent_indent) {
-                break;
-            }
-            let is_key =
-                content.strip_prefix(part).is_some_and(|rest| rest.trim_start().starts_with(':'));
-            let level = parent.map_or(indent == 0, |(parent_indent, _)| indent > parent_indent);
-            if is_key && level {
-                hit = Some((indent, at));
-                break;
-            }
-        }
-        match hit {
-            Some(h) => {
-                found = h.1 + 1;
-                parent = Some(h);
-            }
-            None => break,
-        }
-    }
-    found
+    let parts: Vec<&str> = key.split('.').collect();
+    let last = parts.len() - 1;
+    let path: Vec<Step<'_>> = parts
+        .iter()
+        .enumerate()
+        .map(|(i, k)| if i == last { Step::KeyName(k) } else { Step::Key(k) })
+        .collect();
+    located_text::locate(text, &path).map_or(0, |p| p.line)
 }
 
-/// The 1-based line of the `name: NAME` key of an object's entry, block or flow style (0 when
-/// not found).
-fn line_of(text: &str, name: &str) -> usize {
-    text.lines()
-        .position(|line| {
-            line.match_indices("name:").any(|(at, key)| {
-                // A key, not the tail of another one (`surname:`).
-                let before = line[..at].chars().next_back();
-                let is_key = before.is_none_or(|c| c == ' ' || c == '{' || c == ',' || c == '-');
-                let value = line[at + key.len()..].split([',', '}', '#']).next().unwrap_or("");
-                is_key && value.trim().trim_matches(['"', '\'']) == name
-            })
-        })
-        .map_or(0, |i| i + 1)
+/// The 1-based line of the `index`th object's `name:` (0 when the text does not parse that far).
+fn object_line(text: &str, index: usize) -> usize {
+    located_text::locate(text, &[Step::Key("objects"), Step::Index(index), Step::Key("name")])
+        .map_or(0, |p| p.line)
 }
 
 fn invalid(origin: &str, line: usize, object: &str, message: impl Into<String>) -> Error {
@@ -442,8 +405,8 @@ fn build(file: SceneFile, text: &str, origin: &str) -> Result<Scene, Error> {
 
     // Objects first without positions, so that `on:` and `controls:` may name any of them.
     let mut objects: Vec<Object> = Vec::with_capacity(file.objects.len());
-    for entry in &file.objects {
-        let line = line_of(text, &entry.name);
+    for (index, entry) in file.objects.iter().enumerate() {
+        let line = object_line(text, index);
         if find(&objects, &entry.name).is_some() {
             return Err(invalid(origin, line, &entry.name, "a second object of this name"));
         }

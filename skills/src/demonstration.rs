@@ -28,6 +28,40 @@ pub struct Sample {
     pub states: BTreeMap<String, String>,
 }
 
+impl Sample {
+    /// The checks every demonstration reader makes of each sample (CSV, project MCAP and
+    /// rosbag2 alike, so that a file one of them refuses no other accepts): a finite time ≥ 0,
+    /// not before the previous sample's `previous_t`; finite positions; openness in [0, 100].
+    ///
+    /// # Errors
+    /// What is wrong, for the reader to place (its sample number, line or message).
+    pub fn check(&self, previous_t: Option<f64>) -> Result<(), String> {
+        if !self.t.is_finite() {
+            return Err(format!("time is {}", self.t));
+        }
+        if self.t < 0.0 {
+            return Err(format!("time {} s is negative", self.t));
+        }
+        if let Some(previous) = previous_t
+            && self.t < previous
+        {
+            return Err(format!("time goes backwards: {} s after {previous} s", self.t));
+        }
+        if let Some(axis) = non_finite_axis(&self.end_effector) {
+            return Err(format!("end-effector {axis} is not finite"));
+        }
+        if !(0.0..=100.0).contains(&self.openness) {
+            return Err(format!("openness {} is not in [0, 100]", self.openness));
+        }
+        for (name, position) in &self.objects {
+            if let Some(axis) = non_finite_axis(position) {
+                return Err(format!("object `{name}` {axis} is not finite"));
+            }
+        }
+        Ok(())
+    }
+}
+
 /// One recorded interaction and the effect label it demonstrates (paper eq. 2).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Demonstration {
@@ -72,34 +106,10 @@ impl Demonstration {
             reason,
         };
         let first = &self.samples[0];
-        let mut previous_t = 0.0_f64;
         for (index, sample) in self.samples.iter().enumerate() {
-            if !sample.t.is_finite() {
-                return Err(invalid(index, format!("time is {}", sample.t)));
-            }
-            if sample.t < 0.0 {
-                return Err(invalid(index, format!("time {} s is negative", sample.t)));
-            }
-            if index > 0 && sample.t < previous_t {
-                return Err(invalid(
-                    index,
-                    format!("time goes backwards: {} s after {} s", sample.t, previous_t),
-                ));
-            }
-            previous_t = sample.t;
-            if let Some(axis) = non_finite_axis(&sample.end_effector) {
-                return Err(invalid(index, format!("end-effector {axis} is not finite")));
-            }
-            if !(0.0..=100.0).contains(&sample.openness) {
-                return Err(invalid(
-                    index,
-                    format!("openness {} is not in [0, 100]", sample.openness),
-                ));
-            }
-            for (name, position) in &sample.objects {
-                if let Some(axis) = non_finite_axis(position) {
-                    return Err(invalid(index, format!("object `{name}` {axis} is not finite")));
-                }
+            let previous_t = index.checked_sub(1).map(|i| self.samples[i].t);
+            sample.check(previous_t).map_err(|reason| invalid(index, reason))?;
+            for name in sample.objects.keys() {
                 if !first.objects.contains_key(name) {
                     return Err(invalid(
                         index,

@@ -26,8 +26,12 @@ impl Demonstration {
     /// effect label; when `None` the file must carry a `# effect: <label>` line.
     pub fn read_csv(path: impl AsRef<Path>, effect: Option<&str>) -> Result<Self, Error> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path)
-            .map_err(|source| Error::Io { path: path.to_owned(), source })?;
+        let text = located_text::read(path).map_err(|e| match e {
+            located_text::ReadError::Io(source) => Error::Io { path: path.to_owned(), source },
+            located_text::ReadError::NotUtf8(source) => {
+                Error::NotUtf8 { path: path.to_owned(), source }
+            }
+        })?;
         Self::from_csv_str(&text, path, effect)
     }
 

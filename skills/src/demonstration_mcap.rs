@@ -216,9 +216,8 @@ impl Demonstration {
     /// Parses MCAP bytes; `path` names the source in errors.
     pub fn from_mcap_bytes(bytes: &[u8], path: &Path) -> Result<Self, Error> {
         let corrupt = |reason: String| Error::Mcap { path: path.to_owned(), reason };
-        let format_error = |source| Error::McapFormat { path: path.to_owned(), source };
         check_record_sizes(bytes, path)?;
-        let records = read_records(bytes).map_err(format_error)?;
+        let records = read_records(bytes, path)?;
         let mut schemas: BTreeMap<u16, String> = BTreeMap::new();
         let mut topics: BTreeMap<u16, String> = BTreeMap::new();
         let mut by_topic: BTreeMap<String, Vec<TimedMessage<'_>>> = BTreeMap::new();

@@ -37,6 +37,50 @@ pub enum Error {
         source: mcap::McapError,
     },
 
+    /// The mcap crate cannot read a record of the file (a chunk whose compressed data is
+    /// corrupt, a CRC mismatch inside it, a record that does not parse).
+    #[error(
+        "{}: not a valid MCAP file: record {index} (opcode 0x{opcode:02x}) at byte {offset}",
+        path.display()
+    )]
+    McapRecord {
+        /// The file.
+        path: PathBuf,
+        /// The record's index among the file's top-level records, from 0.
+        index: usize,
+        /// The record's opcode (0x06 a chunk).
+        opcode: u8,
+        /// The record's byte offset in the file.
+        offset: u64,
+        /// The mcap crate's error.
+        #[source]
+        source: mcap::McapError,
+    },
+
+    /// A valid MCAP file compressed with a compression this build does not read (zstd and
+    /// uncompressed only: LZ4 would add a second C library to the build).
+    #[error(
+        "{}: the chunk at byte {offset} is compressed with `{compression}`, which this build does not read (zstd or none; re-save the file with zstd, as `mcap compress --compression zstd` does)",
+        path.display()
+    )]
+    McapUnsupported {
+        /// The file.
+        path: PathBuf,
+        /// The compression named by the chunk.
+        compression: String,
+        /// The chunk's byte offset.
+        offset: u64,
+    },
+
+    /// A file holds bytes that are not UTF-8 (a CSV demonstration).
+    #[error("{}:{}:{}: not UTF-8 text (byte {})", path.display(), .source.line, .source.column, .source.offset)]
+    NotUtf8 {
+        /// The file.
+        path: PathBuf,
+        /// Where the first invalid byte is.
+        source: located_text::NotUtf8,
+    },
+
     /// A JSON value in an MCAP demonstration (a message or a metadata field) does not parse.
     #[error("{}: {what} is not valid JSON", path.display())]
     McapJson {

@@ -39,7 +39,7 @@ const MAX_CHUNK_BYTES: u64 = 1 << 30;
 /// MCAP profiles (rosbag2's) that must not trust the sizes either.
 pub fn bounded_records(bytes: &[u8], path: &Path) -> Result<Vec<Record<'static>>, Error> {
     check_record_sizes(bytes, path)?;
-    read_records(bytes).map_err(|source| Error::McapFormat { path: path.to_owned(), source })
+    read_records(bytes, path)
 }
 
 pub(crate) fn check_record_sizes(bytes: &[u8], path: &Path) -> Result<(), Error> {
@@ -84,25 +84,75 @@ pub(crate) fn check_record_sizes(bytes: &[u8], path: &Path) -> Result<(), Error>
     Ok(())
 }
 
-/// Every record of `bytes` (an MCAP file), chunks flattened and their CRCs checked, with no
-/// record longer than the file could expand to ([`MAX_CHUNK_EXPANSION`] times its length, at
-/// most [`MAX_CHUNK_BYTES`]); call [`check_record_sizes`] first.
-pub(crate) fn read_records(bytes: &[u8]) -> Result<Vec<Record<'static>>, mcap::McapError> {
+/// Every record of `bytes` (an MCAP file; `path` names it in errors), chunks flattened and their
+/// CRCs checked, with no record longer than the file could expand to ([`MAX_CHUNK_EXPANSION`]
+/// times its length, at most [`MAX_CHUNK_BYTES`]); call [`check_record_sizes`] first.
+///
+/// # Errors
+/// A compression this build cannot read ([`Error::McapUnsupported`]); any other error of the
+/// reader as [`Error::McapRecord`] naming the top-level record it was reading (a chunk whose
+/// compressed data is corrupt, say), or [`Error::McapFormat`] when it was reading none.
+pub(crate) fn read_records(bytes: &[u8], path: &Path) -> Result<Vec<Record<'static>>, Error> {
+    let mut fed = 0;
+    read_fed(bytes, &mut fed).map_err(|source| {
+        // The reader asks for a whole record before it decodes it, so the last byte fed lies
+        // in the record it failed on.
+        let record = fed.checked_sub(1).and_then(|last| record_at(bytes, last));
+        match (source, record) {
+            (mcap::McapError::UnsupportedCompression(compression), record) => {
+                Error::McapUnsupported {
+                    path: path.to_owned(),
+                    compression,
+                    offset: record.map_or(0, |r| r.2 as u64),
+                }
+            }
+            (source, Some((index, opcode, offset))) => Error::McapRecord {
+                path: path.to_owned(),
+                index,
+                opcode,
+                offset: offset as u64,
+                source,
+            },
+            (source, None) => Error::McapFormat { path: path.to_owned(), source },
+        }
+    })
+}
+
+/// The top-level record holding byte `position`: (index from 0, opcode, byte offset).
+fn record_at(bytes: &[u8], position: usize) -> Option<(usize, u8, usize)> {
+    if !bytes.starts_with(MAGIC) {
+        return None;
+    }
+    let mut offset = MAGIC.len();
+    let mut index = 0;
+    while bytes.len() - offset >= RECORD_PREFIX {
+        let opcode = bytes[offset];
+        let length = usize::try_from(u64_at(bytes, offset + 1)).ok()?;
+        let end = offset.checked_add(RECORD_PREFIX)?.checked_add(length)?;
+        if (offset..end).contains(&position) {
+            return Some((index, opcode, offset));
+        }
+        offset = end.min(bytes.len());
+        index += 1;
+    }
+    None
+}
+
+fn read_fed(bytes: &[u8], fed: &mut usize) -> Result<Vec<Record<'static>>, mcap::McapError> {
     let limit = (bytes.len() as u64).saturating_mul(MAX_CHUNK_EXPANSION).min(MAX_CHUNK_BYTES);
     let options = LinearReaderOptions::default()
         .with_validate_chunk_crcs(true)
         // At most 1 GiB: the cast is exact on every target with 64-bit or 32-bit usize.
         .with_record_length_limit(usize::try_from(limit).unwrap_or(usize::MAX));
     let mut reader = LinearReader::new_with_options(options);
-    let mut fed = 0;
     let mut records = Vec::new();
     while let Some(event) = reader.next_event() {
         match event? {
             LinearReadEvent::ReadRequest(wanted) => {
-                let n = wanted.min(bytes.len() - fed);
-                reader.insert(n).copy_from_slice(&bytes[fed..fed + n]);
+                let n = wanted.min(bytes.len() - *fed);
+                reader.insert(n).copy_from_slice(&bytes[*fed..*fed + n]);
                 reader.notify_read(n);
-                fed += n;
+                *fed += n;
             }
             LinearReadEvent::Record { data, opcode } => {
                 records.push(mcap::parse_record(opcode, data)?.into_owned());

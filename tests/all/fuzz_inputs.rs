@@ -10,7 +10,6 @@
 //! FUZZ_CASES=20000 cargo test --release -p planner-cli --test all fuzz_inputs -- --nocapture
 //! ```
 
-use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -175,13 +174,9 @@ fn the_scene_and_schedule_readers_never_panic() {
 #[test]
 fn the_bindings_and_perception_readers_never_panic() {
     let domain = planner::load_domain(&repo("domains/kitchen/domain.pddl")).expect("domain");
-    let actions: BTreeMap<String, Vec<String>> = domain
-        .actions
-        .iter()
-        .map(|a| (a.name.clone(), a.parameters.iter().map(|p| p.name.to_lowercase()).collect()))
-        .collect();
+    let signature = executor::Signature::of(&domain);
     fuzz("skills.yaml", &[read("domains/kitchen/skills.yaml")], |bytes| {
-        let _ = executor::BindingSet::from_yaml(&text(bytes), Path::new("skills.yaml"), &actions);
+        let _ = executor::BindingSet::from_yaml(&text(bytes), Path::new("skills.yaml"), &signature);
     });
     fuzz("perception.yaml", &[read("domains/kitchen/perception.yaml")], |bytes| {
         let _ = executor::PerceptionConfig::from_yaml(&text(bytes), Path::new("perception.yaml"));

@@ -297,14 +297,15 @@ fn a_server_killed_mid_run_ends_the_run_with_40_and_the_arm_stopped() {
 }
 
 /// An arm that never steps (a lockstep server listening for twists on another topic: a lost
-/// command, or a driver repeating a frozen pose) neither hangs the run nor passes for a live
-/// one: the run sends its commands again every period while it waits, then ends with 40 after
-/// `lost_timeout` (5 s here), the arm told to stop.
+/// command, a driver repeating a frozen pose, a pose that stops arriving) neither hangs the run
+/// nor passes for a live one, nor is driven blind: the run sends its commands again every
+/// period while it waits, the moving twist only once more (a period late) and zero from two
+/// periods on, then ends with 40 after `lost_timeout` (5 s here), the arm told to stop.
 #[test]
-fn an_arm_that_never_steps_gets_the_commands_again_then_ends_the_run_with_40() {
+fn an_arm_whose_pose_stops_gets_zero_twists_from_two_periods_on_then_the_run_ends_with_40() {
     if !in_private_network(
         "ros2_robot",
-        "an_arm_that_never_steps_gets_the_commands_again_then_ends_the_run_with_40",
+        "an_arm_whose_pose_stops_gets_zero_twists_from_two_periods_on_then_the_run_ends_with_40",
     ) {
         return;
     }
@@ -329,6 +330,14 @@ fn an_arm_that_never_steps_gets_the_commands_again_then_ends_the_run_with_40() {
         watch.received.iter().map(|t| (t.header.stamp.sec, t.header.stamp.nanosec)).collect();
     assert_eq!(stamps.len(), 1, "{stamps:?}");
     assert!(watch.received.len() > 10, "{} twists", watch.received.len());
+    // The servo watchdog: after the last pose, the command and one repeat of it move the arm
+    // (before: every one of ~250 twists moved it, ~0.5 m at the speed limit in 1 s).
+    let moving =
+        |t: &TwistStamped| [t.twist.linear.x, t.twist.linear.y, t.twist.linear.z] != [0.0; 3];
+    let moves: Vec<usize> =
+        watch.received.iter().enumerate().filter(|(_, t)| moving(t)).map(|(i, _)| i).collect();
+    assert!(!moves.is_empty(), "the first command moves the arm");
+    assert!(moves.len() <= 2 && moves.iter().all(|&i| i < 2), "moving twists at {moves:?}");
 }
 
 /// robot.yaml errors exit 31 at their file, line and column before anything joins DDS; flags

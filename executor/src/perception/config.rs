@@ -221,15 +221,12 @@ impl PerceptionConfig {
 
     /// Parses YAML text; `path` is only used in messages.
     pub fn from_yaml(text: &str, path: &Path) -> Result<Self> {
-        Error::check_yaml_nesting(path, text)?;
-        let config: Self = serde_yaml::from_str(text).map_err(|e| Error::yaml(path, e))?;
+        use located_text::Step::{Key, KeyName};
+        let config: Self = located_text::from_yaml(text).map_err(|e| Error::yaml(path, e))?;
         if !(1..=MAX_SETTLE_CYCLES).contains(&config.settle_cycles) {
-            // A top-level key, written at the start of its line.
-            let line =
-                text.lines().position(|l| l.starts_with("settle_cycles")).map_or(0, |i| i + 1);
-            return Err(Error::config_at(
+            return Err(Error::config_at_place(
                 path,
-                line,
+                located_text::locate(text, &[KeyName("settle_cycles")]),
                 format!(
                     "settle_cycles: {}, expected 1 to {MAX_SETTLE_CYCLES} control cycles",
                     config.settle_cycles
@@ -238,8 +235,8 @@ impl PerceptionConfig {
         }
         for (name, rule) in &config.predicates {
             rule.check().map_err(|m| {
-                let line = crate::text_file::entry_line(text, name);
-                Error::config_at(path, line, format!("predicate `{name}`: {m}"))
+                let place = located_text::locate(text, &[Key("predicates"), KeyName(name)]);
+                Error::config_at_place(path, place, format!("predicate `{name}`: {m}"))
             })?;
         }
         Ok(config)

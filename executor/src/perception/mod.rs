@@ -226,6 +226,19 @@ impl Perception {
         changed
     }
 
+    /// The bits most of `readings` hold (each evaluated from empty bits, so each is the world as
+    /// it read then): a fact that noise flickers in fewer than half of them is not taken.
+    pub(crate) fn majority(readings: &[FactBits]) -> FactBits {
+        let total = readings.first().map_or(0, |r| r.held.len());
+        let held = (0..total)
+            .map(|i| {
+                2 * readings.iter().filter(|r| r.held.get(i) == Some(&true)).count()
+                    > readings.len()
+            })
+            .collect();
+        FactBits { held, disagreeing: vec![0; total] }
+    }
+
     /// The fact set of evaluated `bits`, static facts included.
     pub(crate) fn facts_of(&self, bits: &FactBits) -> FactSet {
         let bits = &bits.held;

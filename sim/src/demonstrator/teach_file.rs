@@ -402,8 +402,7 @@ impl Teaching {
         scene: &Scene,
     ) -> Result<Teaching, Error> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path)
-            .map_err(|source| Error::Io { path: path.to_owned(), source })?;
+        let text = Error::read_text(path)?;
         Teaching::from_yaml_str(&text, &path.display().to_string(), skill, scene)
     }
 
@@ -430,13 +429,12 @@ impl Teaching {
         skill: &str,
         scene: &Scene,
     ) -> Result<Teaching, Error> {
-        Error::check_yaml_nesting(origin, text)?;
         // Steps and expectations are one-key mappings (`hold: croissant`), which the YAML
         // library reads as enums only through singleton_map (it expects `!hold` tags otherwise).
-        let file: TeachFile = serde_yaml::with::singleton_map_recursive::deserialize(
-            serde_yaml::Deserializer::from_str(text),
-        )
-        .map_err(|e| Error::yaml(origin, &e))?;
+        let file: TeachFile = located_text::from_yaml_with(text, |d| {
+            serde_yaml::with::singleton_map_recursive::deserialize(d)
+        })
+        .map_err(|e| Error::yaml(origin, e))?;
         let uses_handle = file.reference_point == ReferencePoint::Handle
             || file.moves.iter().any(|m| m.from == PointFrame::Handle);
         let checker = Checker { text, origin, scene, uses_handle };
@@ -538,6 +536,16 @@ impl Checker<'_> {
                     return Err(invalid(
                         "a coordinate must be a finite number or an ordered [low, high]".into(),
                     ));
+                }
+                // The reference lies within the arm's reach of the shoulder, so no point farther
+                // from it than twice the reach can be reached: a larger offset is a typo, and
+                // the teacher would record a demonstration that does not follow the file.
+                let bound = 2.0 * self.scene.robot().reach;
+                if !point.iter().all(|a| a.within(-bound, bound)) {
+                    return Err(invalid(format!(
+                        "a coordinate of `to` is an offset from the reference within ±{bound} m \
+                         (twice the arm's reach)"
+                    )));
                 }
                 Ok(Step::To { point, from: m.from, jitter: m.jitter, openness })
             }
@@ -718,28 +726,11 @@ fn word_line(text: &str, word: &str) -> usize {
         .map_or(0, |i| i + 1)
 }
 
-/// The line (from 1) of item `index` of the top-level list `key`, written as a block list
-/// (`- ` items) or a flow list on the key's line; the key's own line if it cannot be told.
+/// The line (from 1) of item `index` of the top-level list `key`, as the parser places it (the
+/// key's own line when the list is shorter; 0 when the text does not parse that far).
 fn item_line(text: &str, key: &str, index: usize) -> usize {
-    let lines: Vec<&str> = text.lines().collect();
-    let Some(at) = lines
-        .iter()
-        .position(|l| l.strip_prefix(key).is_some_and(|rest| rest.trim_start().starts_with(':')))
-    else {
-        return 0;
-    };
-    let items = lines
-        .iter()
-        .enumerate()
-        .skip(at + 1)
-        .take_while(|(_, l)| l.trim().is_empty() || l.starts_with([' ', '#']))
-        .filter(|(_, l)| l.trim_start().starts_with("- "))
-        .map(|(i, l)| (i, l.len() - l.trim_start().len()))
-        .collect::<Vec<_>>();
-    let Some(indent) = items.iter().map(|(_, indent)| *indent).min() else {
-        return at + 1;
-    };
-    items.iter().filter(|(_, i)| *i == indent).nth(index).map_or(at + 1, |(i, _)| i + 1)
+    use located_text::Step::{Index, Key};
+    located_text::locate(text, &[Key(key), Index(index)]).map_or(0, |p| p.line)
 }
 
 #[cfg(test)]
@@ -753,6 +744,7 @@ mod tests {
         assert_eq!(item_line(text, "moves", 0), 3);
         assert_eq!(item_line(text, "moves", 1), 6);
         assert_eq!(item_line("moves: [ { dwell: 1 } ]\n", "moves", 0), 1);
+        assert_eq!(item_line("moves:\n  - {dwell: 1}\nmore: [1]\n", "moves", 3), 2);
     }
 
     #[test]
