@@ -103,6 +103,13 @@ fn corrupt_and_truncated_mcap_are_refused_with_the_file() {
     std::fs::write(&path, &flipped).expect("write");
     let err = Demonstration::read_mcap(&path).expect_err("flipped");
     assert!(err.to_string().contains("flipped.mcap"), "{err}");
+    // The record is named: the chunk, by its index, opcode and byte offset.
+    assert!(
+        matches!(&err, Error::McapRecord { opcode: 0x06, offset, .. } if *offset == chunk.chunk_start_offset),
+        "{err:?}"
+    );
+    let at = format!("(opcode 0x06) at byte {}", chunk.chunk_start_offset);
+    assert!(err.to_string().contains(&at), "{err}");
 
     let err = Demonstration::read_mcap(dir.path().join("absent.mcap")).expect_err("absent");
     assert!(matches!(err, Error::Io { .. }), "{err}");
@@ -338,7 +345,7 @@ fn a_huge_record_length_inside_a_chunk_is_refused_without_allocating_it() {
     // aborted the process (the mcap crate's chunk flattener reserved them).
     let bytes = mcap_with_inner_record_length(0x0002_0000_0000_0003);
     let err = Demonstration::from_mcap_bytes(&bytes, Path::new("huge.mcap")).expect_err("huge");
-    assert!(matches!(err, Error::McapFormat { .. }), "{err}");
+    assert!(matches!(err, Error::McapRecord { opcode: 0x06, .. }), "{err}");
     assert!(err.to_string().contains("huge.mcap"), "{err}");
     // The same file with a sane length reads: the construction itself is sound.
     let sane =
@@ -348,4 +355,77 @@ fn a_huge_record_length_inside_a_chunk_is_refused_without_allocating_it() {
             panic!("{e:?}");
         }
     }
+}
+
+/// `bytes` (an MCAP file with zstd chunks) with every chunk's records recompressed as an LZ4
+/// frame (uncompressed blocks, which any LZ4 reader decodes): a valid LZ4-compressed MCAP file.
+fn as_lz4(bytes: &[u8]) -> Vec<u8> {
+    let u64_at = |at: usize| u64::from_le_bytes(bytes[at..at + 8].try_into().expect("8 bytes"));
+    let mut out = bytes[..8].to_vec();
+    let mut at = 8;
+    while at + 9 <= bytes.len() {
+        let length = usize::try_from(u64_at(at + 1)).expect("length");
+        let end = at + 9 + length;
+        if bytes[at] != 0x06 {
+            out.extend(&bytes[at..end]);
+            if bytes[at] == 0x02 {
+                out.extend(&bytes[end..]);
+                break;
+            }
+            at = end;
+            continue;
+        }
+        // start and end time, uncompressed size and CRC, then the compression's name.
+        let head = &bytes[at + 9..at + 9 + 28];
+        let name_len = u32::from_le_bytes(bytes[at + 37..at + 41].try_into().expect("4 bytes"));
+        let records_at = at + 41 + name_len as usize + 8;
+        let records = zstd::decode_all(&bytes[records_at..end]).expect("zstd");
+        // An LZ4 frame: magic, FLG (version 1, independent blocks), BD (64 KiB blocks), the
+        // header checksum of those two bytes, blocks stored uncompressed (high bit), an end mark.
+        let mut frame = vec![0x04, 0x22, 0x4d, 0x18, 0x60, 0x40, 0x82];
+        for block in records.chunks(64 * 1024) {
+            let size = u32::try_from(block.len()).expect("block") | 0x8000_0000;
+            frame.extend(size.to_le_bytes());
+            frame.extend(block);
+        }
+        frame.extend(0u32.to_le_bytes());
+        let mut content = head.to_vec();
+        content.extend(3u32.to_le_bytes());
+        content.extend(b"lz4");
+        content.extend((frame.len() as u64).to_le_bytes());
+        content.extend(frame);
+        out.push(0x06);
+        out.extend((content.len() as u64).to_le_bytes());
+        out.extend(content);
+        at = end;
+    }
+    out
+}
+
+/// A valid MCAP file compressed with LZ4 is an unsupported feature (exit 34), not a bad file:
+/// this build reads zstd and uncompressed chunks only.
+#[test]
+fn an_lz4_compressed_mcap_is_unsupported_not_invalid() {
+    let bytes = as_lz4(&demo().to_mcap_bytes().expect("bytes"));
+    let err = Demonstration::from_mcap_bytes(&bytes, Path::new("lz4.mcap")).expect_err("lz4");
+    assert!(
+        matches!(&err, Error::McapUnsupported { compression, .. } if compression == "lz4"),
+        "{err:?}"
+    );
+    let message = err.to_string();
+    assert!(message.starts_with("lz4.mcap: the chunk at byte "), "{message}");
+    assert!(message.contains("`lz4`, which this build does not read"), "{message}");
+}
+
+/// A CSV demonstration that is not UTF-8 is refused at the first bad byte's line and column.
+#[test]
+fn a_csv_demo_that_is_not_utf8_is_refused_at_its_place() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = dir.path().join("bad.csv");
+    std::fs::write(&path, b"# effect: e\nt,ee_x,ee_y,ee_z,openness\n0,0.1,0\xff,0,100\n")
+        .expect("write");
+    let err = Demonstration::read_csv(&path, None).expect_err("not UTF-8");
+    let message = err.to_string();
+    assert!(matches!(err, Error::NotUtf8 { .. }), "{err:?}");
+    assert!(message.ends_with("bad.csv:3:8: not UTF-8 text (byte 45)"), "{message}");
 }
