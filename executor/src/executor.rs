@@ -129,6 +129,13 @@ impl Executor {
             .build(&domain.changing_predicates(), &files.perception)?;
 
         let scene = sim::Scene::from_yaml_file(&files.scene)?;
+        check_static_relations(&scene, &domain, &perception, &init).map_err(|message| {
+            Error::SceneMismatch {
+                scene: files.scene.clone(),
+                problem: files.problem.clone(),
+                message,
+            }
+        })?;
 
         // Grounding, and the effect labels each action can ask of its skill.
         let (task, _) = planner::ground(&domain, &problem)?;
@@ -231,4 +238,50 @@ impl Executor {
     pub fn initial_plan(&self) -> Result<Vec<crate::monitor::Step>> {
         Ok(self.monitor.plan(&self.init)?)
     }
+}
+
+/// The static facts the scene states too must be the problem's: today the scene's `controls:`
+/// (which stoves a button switches), against the domain's binary predicate `controls` when no
+/// perception rule reads it. Nothing else would name the disagreement: the plan would press a
+/// button for the wrong stove and stall. Only objects the problem names count. The error names
+/// both sides.
+fn check_static_relations(
+    scene: &sim::Scene,
+    domain: &planner::Domain,
+    perception: &crate::Perception,
+    init: &FactSet,
+) -> std::result::Result<(), String> {
+    const CONTROLS: &str = "controls";
+    let binary = domain.predicates.iter().any(|p| p.name == CONTROLS && p.parameters.len() == 2);
+    if !binary || perception.perceived_predicates().contains(CONTROLS) {
+        return Ok(());
+    }
+    let named: BTreeSet<&str> =
+        init.iter().flat_map(|f| f.args.iter().map(String::as_str)).collect();
+    let objects = scene.objects();
+    let mut stated: BTreeMap<Fact, usize> = BTreeMap::new();
+    for object in objects.iter().filter(|o| named.contains(o.name())) {
+        for target in object.controls() {
+            let target = objects[target.index()].name();
+            stated.insert(Fact::new(CONTROLS, &[object.name(), target]), object.line());
+        }
+    }
+    let given: BTreeSet<&Fact> = init.iter().filter(|f| f.predicate == CONTROLS).collect();
+    let only_problem: Vec<String> =
+        given.iter().filter(|f| !stated.contains_key(**f)).map(ToString::to_string).collect();
+    let only_scene: Vec<String> = stated
+        .iter()
+        .filter(|(f, _)| !given.contains(f))
+        .map(|(f, line)| format!("{f} (`controls:` of `{}`, line {line})", f.args[0]))
+        .collect();
+    if only_problem.is_empty() && only_scene.is_empty() {
+        return Ok(());
+    }
+    let none = || "nothing".to_string();
+    Err(format!(
+        "the static `{CONTROLS}` facts differ: the problem's :init has {} that the scene lacks; \
+         the scene has {} that the problem lacks",
+        if only_problem.is_empty() { none() } else { only_problem.join(", ") },
+        if only_scene.is_empty() { none() } else { only_scene.join(", ") },
+    ))
 }

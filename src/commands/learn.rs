@@ -114,6 +114,12 @@ pub fn run(args: LearnArgs) -> CommandResult {
     let Some(output) = args.output.clone() else {
         return Err(Failure::config("--demos needs -o SKILL, the skill file to write"));
     };
+    // Checked whatever the demos are, as `run` checks it: a robot.yaml one command refuses,
+    // none accepts.
+    if let Some(file) = &args.robot_config {
+        planner_ros2::RobotConfig::from_file(file)
+            .map_err(|e| Failure::input(miette::Report::from_err(e)))?;
+    }
     let progress = progress_bar(2 * args.demos.len() as u64);
     let mut demos = Vec::with_capacity(args.demos.len());
     for path in &args.demos {

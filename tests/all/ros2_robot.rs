@@ -340,11 +340,36 @@ fn an_arm_whose_pose_stops_gets_zero_twists_from_two_periods_on_then_the_run_end
     assert!(moves.len() <= 2 && moves.iter().all(|&i| i < 2), "moving twists at {moves:?}");
 }
 
+/// `learn --robot-config` refuses what `run --robot-config` refuses (one validation path),
+/// whatever the demos are.
+#[test]
+fn learn_refuses_the_robot_yaml_run_refuses() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("robot.yaml");
+    std::fs::write(&path, "connect_timeout: -1\n").unwrap();
+    let out = Command::new(PLANNER)
+        .args(["learn", "--demos", "domains/kitchen/demos/grasp/grasp-0.mcap", "--robot-config"])
+        .arg(&path)
+        .arg("-o")
+        .arg(dir.path().join("s.json"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    let stderr = one_line(&String::from_utf8_lossy(&out.stderr));
+    assert_eq!(out.status.code(), Some(31), "{stderr}");
+    assert!(
+        stderr.contains("robot.yaml:1:1: connect_timeout: -1, expected a positive"),
+        "{stderr}"
+    );
+    assert!(!dir.path().join("s.json").exists());
+}
+
 /// robot.yaml errors exit 31 at their file, line and column before anything joins DDS; flags
 /// the ROS 2 robot cannot honour exit 36.
 #[test]
 fn robot_yaml_errors_and_simulator_only_flags_are_refused_before_connecting() {
     let dir = tempfile::tempdir().unwrap();
+    let long = format!("twist_topic: /{}\n", "a".repeat(300));
     let cases = [
         (
             "objects:\n  croissant:\n    type: geometry_msgs/msg/PointStamped\n",
@@ -355,6 +380,13 @@ fn robot_yaml_errors_and_simulator_only_flags_are_refused_before_connecting() {
         ("twist_topic: /servo node\n", "1:14", "is not a ROS 2 topic name"),
         ("attributes:\n  croissant:\n    lit: /croissant/lit\n", "3:5", "no attribute `lit`"),
         ("lost_timeout: -1\n", "1:1", "expected a positive number"),
+        // A YAML null is no topic (it was read as the relative topic `null`), at its place.
+        ("attributes:\n  button:\n    pressed: null\n", "3:14", "expected a ROS 2 topic name"),
+        ("attributes:\n  button:\n    pressed: 7\n", "3:14", "expected a ROS 2 topic name"),
+        // Longer than rmw's 247 characters: refused here, not left to break discovery.
+        (long.as_str(), "1:14", "longer than ROS 2 allows (247"),
+        ("gripper:\n  closed: 1.0e9\n", "2:3", "closed 1000000000, expected a joint position"),
+        ("gripper:\n  open: -1.0e308\n", "2:3", "expected a joint position within ±1000"),
         ("colour: red\n", "1:1", "unknown field `colour`"),
         (
             "objects:\n  pan: {type: geometry_msgs/msg/PoseStamped, topic: /croissant/pose}\n",

@@ -190,3 +190,122 @@ fn impossible_learning_settings_in_a_binding_are_refused() {
         assert!(err.contains(expected) && err.contains("release"), "{setting}: {err}");
     }
 }
+
+fn planner() -> Command {
+    Command::cargo_bin("planner").unwrap()
+}
+
+fn stderr_of(output: &std::process::Output) -> String {
+    // miette wraps at 80 columns: one line, for matching.
+    let text = String::from_utf8_lossy(&output.stderr);
+    let words = text.split_whitespace().filter(|w| !["│", "×", "╰─▶", "├─▶"].contains(w));
+    words.collect::<Vec<_>>().join(" ")
+}
+
+/// A state read from a fact of a predicate the domain lacks (a typo) is refused at its line and
+/// column in skills.yaml (exit 31): it would never be observed, and the action would time out.
+#[test]
+fn a_state_fact_of_an_unknown_predicate_is_refused_at_its_place() {
+    let (dir, problem) = kitchen_copy();
+    let bindings = dir.path().join("skills.yaml");
+    let text = std::fs::read_to_string(&bindings).unwrap();
+    let (before, _) = text.split_once("    states:").expect("a binding with states");
+    let line = before.lines().count() + 2;
+    let text =
+        text.replacen("    states:\n", "    states:\n      contact: \"(hand-besid ?c)\"\n", 1);
+    std::fs::write(&bindings, text).unwrap();
+    let out = planner().args(["run", problem.to_str().unwrap()]).output().unwrap();
+    let stderr = stderr_of(&out);
+    assert_eq!(out.status.code(), Some(31), "{stderr}");
+    assert!(stderr.contains(&format!("skills.yaml:{line}:16:")), "{stderr}");
+    assert!(stderr.contains("`(hand-besid ?c)` names no predicate of the domain"), "{stderr}");
+}
+
+/// The scene's `controls:` is checked against the problem's static `(controls button stove4)`:
+/// a button that switches stove 3 is refused before anything moves, naming both sides.
+#[test]
+fn a_scene_whose_button_controls_another_stove_is_refused_naming_both() {
+    let (dir, problem) = kitchen_copy();
+    let scene = dir.path().join("scene.yaml");
+    let text = std::fs::read_to_string(&scene).unwrap();
+    std::fs::write(&scene, text.replace("controls: [stove4]", "controls: [stove3]")).unwrap();
+    let err = Executor::load(&problem, None).unwrap_err();
+    let message = err.to_string();
+    assert!(matches!(err, Error::SceneMismatch { .. }), "{message}");
+    assert!(message.contains("has (controls button stove4) that the scene lacks"), "{message}");
+    assert!(
+        message.contains("(controls button stove3) (`controls:` of `button`, line"),
+        "{message}"
+    );
+    let out = planner().args(["run", problem.to_str().unwrap()]).output().unwrap();
+    assert_eq!(out.status.code(), Some(31), "{}", stderr_of(&out));
+}
+
+/// Sensing noise is not a bad file: at 5 mm of position noise the first observation of seeds 5,
+/// 15 and 26 flickered a fact and the run exited 31 ("the scene does not match the problem");
+/// the initial facts are now settled over a few observations, and the run starts.
+#[test]
+fn sensing_noise_does_not_make_a_good_problem_a_bad_file() {
+    let (dir, problem) = kitchen_copy();
+    let scene = dir.path().join("scene.yaml");
+    let text = std::fs::read_to_string(&scene).unwrap();
+    let noisy = text.replace("position_noise: 0.001", "position_noise: 0.005");
+    assert_ne!(noisy, text);
+    std::fs::write(&scene, noisy).unwrap();
+    for seed in ["5", "15", "26"] {
+        let args = ["run", problem.to_str().unwrap(), "--seed", seed, "--max-time", "0.1"];
+        let out = planner().args(args).output().unwrap();
+        // The run starts and ends at its time limit (1), not as a bad file (31).
+        assert_eq!(out.status.code(), Some(1), "seed {seed}: {}", stderr_of(&out));
+    }
+}
+
+/// A world that persistently disagrees with the problem (here a simulated world whose croissant
+/// lies in the pan, the problem's in the dish) ends the run before the first action as its own
+/// condition (exit 41 in the CLI, src/exit.rs), not as a bad file.
+#[test]
+fn a_world_that_disagrees_with_the_problem_after_settling_is_its_own_error() {
+    let (dir, problem) = kitchen_copy();
+    let executor = Executor::load(&problem, None).unwrap();
+    let text = std::fs::read_to_string(dir.path().join("scene.yaml")).unwrap();
+    let moved = text.replacen("    on: dish\n", "    on: pan\n", 1);
+    let world = sim::Scene::from_yaml_str(&moved, "moved.yaml").unwrap();
+    let mut robot = executor::SimulatedRobot::new(&world, 0, None);
+    let stop = std::sync::atomic::AtomicBool::new(false);
+    let config = executor::RunConfig::default();
+    let err = executor.run_on(&mut robot, &config, &mut (), &stop).unwrap_err();
+    let message = err.to_string();
+    assert!(matches!(err, Error::WorldMismatch { readings: 9, .. }), "{message}");
+    assert!(message.contains("(in croissant pan)"), "{message}");
+}
+
+/// Bytes that are not UTF-8 in a scene, schedule or robot file are refused at their line and
+/// column (exit 31), as skills.yaml's are.
+#[test]
+fn invalid_utf8_in_scene_schedule_and_robot_files_is_placed() {
+    let (dir, problem) = kitchen_copy();
+    let bad = |name: &str| {
+        let path = dir.path().join(name);
+        std::fs::write(&path, b"name: x\n# caf\xe9\n").unwrap();
+        path
+    };
+    let problem = problem.to_str().unwrap();
+    let schedule = bad("schedule.yaml");
+    let robot = bad("bad-robot.yaml");
+    let cases: [(Vec<&str>, &str); 2] = [
+        (vec!["run", problem, "--perturb", schedule.to_str().unwrap()], "schedule.yaml:2:6:"),
+        (
+            vec!["run", problem, "--robot", "ros2", "--robot-config", robot.to_str().unwrap()],
+            "bad-robot.yaml:2:6:",
+        ),
+    ];
+    for (args, place) in cases {
+        let out = planner().args(&args).output().unwrap();
+        let stderr = stderr_of(&out);
+        assert_eq!(out.status.code(), Some(31), "{args:?}: {stderr}");
+        assert!(stderr.contains(place) && stderr.contains("not UTF-8 text (byte 14)"), "{stderr}");
+    }
+    let scene = bad("scene.yaml");
+    let err = Executor::load(&Path::new(problem).to_path_buf(), None).unwrap_err();
+    assert!(err.to_string().contains(&format!("{}:2:6: not UTF-8", scene.display())), "{err}");
+}

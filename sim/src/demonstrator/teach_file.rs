@@ -747,6 +747,21 @@ mod tests {
         assert_eq!(item_line("moves:\n  - {dwell: 1}\nmore: [1]\n", "moves", 3), 2);
     }
 
+    /// A `to` offset no arm could reach (`-1e308` is finite) is refused at its move's line:
+    /// the teacher would record a demonstration that does not follow the file.
+    #[test]
+    fn an_unreachable_offset_is_refused_at_its_move() {
+        let scene = Scene::from_yaml_file("../domains/kitchen/scene.yaml").expect("scene");
+        let text = "reference: button\neffect: pressed\nsetup: [ { start: random } ]\nmoves:\n  \
+                    - to: [0, 0, 0.1]\n  - to: [0, -1e308, 0.3]\nexpect: { toggled: stove4 }\n";
+        let err = Teaching::from_yaml_str(text, "teach.yaml", "poke", &scene).expect_err("far");
+        let message = err.to_string();
+        assert!(message.starts_with("teach.yaml:6: move 2: a coordinate of `to`"), "{message}");
+        assert!(message.contains("within ±1.9 m"), "{message}");
+        let near = text.replace("-1e308", "-0.2");
+        assert!(Teaching::from_yaml_str(&near, "teach.yaml", "poke", &scene).is_ok());
+    }
+
     #[test]
     fn word_line_skips_comments_and_longer_names() {
         let text = "# stove4 here is a comment\nreference: stove44\nexpect: { toggled: stove4 }\n";
