@@ -821,7 +821,7 @@ actions:
         assert!(err.to_string().contains("`?x` is not one of the action's parameters"), "{err}");
         let text = "actions:\n  grasp: { skill: grasp, reference: f, colour: red }\n";
         let err = BindingSet::from_yaml(text, Path::new("s.yaml"), &actions()).unwrap_err();
-        assert!(matches!(&err, Error::Yaml { source, .. } if source.place.line == 2), "{err:?}");
+        assert!(matches!(&err, Error::Yaml { error, .. } if error.place.line == 2), "{err:?}");
     }
 
     /// A state read from a fact of no predicate (a typo) would never be observed: it is refused
@@ -877,7 +877,7 @@ actions:
             &actions(),
         )
         .unwrap_err();
-        assert!(matches!(&err, Error::Yaml { source, .. } if source.place.line == 2), "{err:?}");
+        assert!(matches!(&err, Error::Yaml { error, .. } if error.place.line == 2), "{err:?}");
         let text =
             "actions:\n  grasp: { skill: grasp, reference: f }\n  heat: { wait: true, tool: c }\n";
         let err = BindingSet::from_yaml(text, Path::new("s.yaml"), &actions()).unwrap_err();

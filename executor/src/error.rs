@@ -19,12 +19,12 @@ pub enum Error {
     },
 
     /// A text file holds bytes that are not UTF-8.
-    #[error("{}:{}:{}: not UTF-8 text (byte {})", path.display(), .source.line, .source.column, .source.offset)]
+    #[error("{}:{}:{}: not UTF-8 text (byte {})", path.display(), .at.line, .at.column, .at.offset)]
     NotUtf8 {
         /// The file.
         path: PathBuf,
         /// Where the first invalid byte is.
-        source: located_text::NotUtf8,
+        at: located_text::NotUtf8,
     },
 
     /// A file could not be written.
@@ -40,12 +40,12 @@ pub enum Error {
     /// A YAML file (`skills.yaml`, `perception.yaml`) does not parse into its shape, or nests
     /// flow collections deeper than any of its shapes can hold (refused before parsing, which
     /// would take time quadratic in the depth).
-    #[error("{}:{}:{}: {}", path.display(), .source.place.line, .source.place.column, .source.message)]
+    #[error("{}:{}:{}: {}", path.display(), .error.place.line, .error.place.column, .error.message)]
     Yaml {
         /// The file.
         path: PathBuf,
         /// Where and what (line 0 when the parser gave no place).
-        source: located_text::YamlError,
+        error: located_text::YamlError,
     },
 
     /// A configuration file parses but says something impossible (an unknown parameter, a
@@ -270,7 +270,7 @@ pub enum RecordError {
 impl Error {
     /// A YAML error of `path`, at its place.
     pub(crate) fn yaml(path: &std::path::Path, source: located_text::YamlError) -> Self {
-        Self::Yaml { path: path.to_path_buf(), source }
+        Self::Yaml { path: path.to_path_buf(), error: source }
     }
 
     pub(crate) fn config(path: &std::path::Path, message: impl Into<String>) -> Self {

@@ -11,7 +11,7 @@ pub(crate) fn read_text(path: &Path) -> Result<String> {
     located_text::read(path).map_err(|e| match e {
         located_text::ReadError::Io(source) => Error::Read { path: path.to_path_buf(), source },
         located_text::ReadError::NotUtf8(source) => {
-            Error::NotUtf8 { path: path.to_path_buf(), source }
+            Error::NotUtf8 { path: path.to_path_buf(), at: source }
         }
     })
 }

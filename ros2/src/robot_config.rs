@@ -288,21 +288,21 @@ pub enum RobotConfigError {
         source: std::io::Error,
     },
     /// The file holds bytes that are not UTF-8.
-    #[error("{}:{}:{}: not UTF-8 text (byte {})", path.display(), .source.line, .source.column, .source.offset)]
+    #[error("{}:{}:{}: not UTF-8 text (byte {})", path.display(), .at.line, .at.column, .at.offset)]
     NotUtf8 {
         /// The file.
         path: PathBuf,
         /// Where the first invalid byte is.
-        source: located_text::NotUtf8,
+        at: located_text::NotUtf8,
     },
     /// Not YAML, or not a `robot.yaml` (an unknown key or message type, a wrong value), or
     /// flow collections nested too deep to parse in bounded time.
-    #[error("{}:{}:{}: not a valid robot.yaml: {}", path.display(), .source.place.line, .source.place.column, .source.message)]
+    #[error("{}:{}:{}: not a valid robot.yaml: {}", path.display(), .error.place.line, .error.place.column, .error.message)]
     Yaml {
         /// The file.
         path: PathBuf,
         /// Where and what.
-        source: located_text::YamlError,
+        error: located_text::YamlError,
     },
     /// A value the types allow but the robot cannot use (an object the scene lacks, a
     /// negative timeout, two objects on one topic).
@@ -494,7 +494,7 @@ impl RobotConfig {
                 RobotConfigError::Read { path: path.to_path_buf(), source }
             }
             located_text::ReadError::NotUtf8(source) => {
-                RobotConfigError::NotUtf8 { path: path.to_path_buf(), source }
+                RobotConfigError::NotUtf8 { path: path.to_path_buf(), at: source }
             }
         })?;
         Self::from_yaml(&text, path)
@@ -508,7 +508,7 @@ impl RobotConfig {
             Self::default()
         } else {
             located_text::from_yaml(text)
-                .map_err(|source| RobotConfigError::Yaml { path: path.to_path_buf(), source })?
+                .map_err(|error| RobotConfigError::Yaml { path: path.to_path_buf(), error })?
         };
         let file = RobotFile { config, path: path.to_path_buf(), text: text.to_string() };
         file.check_values()?;

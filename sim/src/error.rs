@@ -18,12 +18,12 @@ pub enum Error {
     },
 
     /// A text file holds bytes that are not UTF-8.
-    #[error("{}:{}:{}: not UTF-8 text (byte {})", path.display(), .source.line, .source.column, .source.offset)]
+    #[error("{}:{}:{}: not UTF-8 text (byte {})", path.display(), .at.line, .at.column, .at.offset)]
     NotUtf8 {
         /// The file.
         path: PathBuf,
         /// Where the first invalid byte is.
-        source: located_text::NotUtf8,
+        at: located_text::NotUtf8,
     },
 
     /// The YAML does not parse, or does not have the expected fields (unknown key, wrong type).
@@ -161,7 +161,7 @@ impl Error {
         located_text::read(path).map_err(|e| match e {
             located_text::ReadError::Io(source) => Error::Io { path: path.to_owned(), source },
             located_text::ReadError::NotUtf8(source) => {
-                Error::NotUtf8 { path: path.to_owned(), source }
+                Error::NotUtf8 { path: path.to_owned(), at: source }
             }
         })
     }

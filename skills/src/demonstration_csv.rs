@@ -29,7 +29,7 @@ impl Demonstration {
         let text = located_text::read(path).map_err(|e| match e {
             located_text::ReadError::Io(source) => Error::Io { path: path.to_owned(), source },
             located_text::ReadError::NotUtf8(source) => {
-                Error::NotUtf8 { path: path.to_owned(), source }
+                Error::NotUtf8 { path: path.to_owned(), at: source }
             }
         })?;
         Self::from_csv_str(&text, path, effect)

@@ -73,12 +73,12 @@ pub enum Error {
     },
 
     /// A file holds bytes that are not UTF-8 (a CSV demonstration).
-    #[error("{}:{}:{}: not UTF-8 text (byte {})", path.display(), .source.line, .source.column, .source.offset)]
+    #[error("{}:{}:{}: not UTF-8 text (byte {})", path.display(), .at.line, .at.column, .at.offset)]
     NotUtf8 {
         /// The file.
         path: PathBuf,
         /// Where the first invalid byte is.
-        source: located_text::NotUtf8,
+        at: located_text::NotUtf8,
     },
 
     /// A JSON value in an MCAP demonstration (a message or a metadata field) does not parse.

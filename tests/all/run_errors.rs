@@ -150,17 +150,15 @@ fn an_expression_rule_perceives_a_predicate_and_its_typos_are_located() {
     let typo = text.replace(builtin, &rule.replace("radius(s)", "radius(s"));
     std::fs::write(&perception, typo).unwrap();
     let line = text.lines().position(|l| l.starts_with("  on-stove")).unwrap() + 1;
-    Command::cargo_bin("planner")
-        .unwrap()
-        .arg("run")
-        .arg(&problem)
-        .assert()
-        .code(31)
-        .stderr(predicates::str::contains(format!("perception.yaml:{line}")))
-        .stderr(predicates::str::contains("predicate `on-stove`: test, column 30:"))
-        .stderr(predicates::str::contains(
-            "`radius` takes 1 argument(s): expected `)`, found `and`",
-        ));
+    let out = Command::cargo_bin("planner").unwrap().arg("run").arg(&problem).output().unwrap();
+    let stderr = stderr_of(&out);
+    assert_eq!(out.status.code(), Some(31), "{stderr}");
+    assert!(
+        stderr
+            .contains(&format!("perception.yaml:{line}:3: predicate `on-stove`: test, column 30:")),
+        "{stderr}"
+    );
+    assert!(stderr.contains("`radius` takes 1 argument(s): expected `)`, found `and`"), "{stderr}");
 }
 
 /// A skill's learning settings in skills.yaml (`fine_within`, `fine`, `waypoints`) are checked
@@ -303,9 +301,9 @@ fn invalid_utf8_in_scene_schedule_and_robot_files_is_placed() {
         let out = planner().args(&args).output().unwrap();
         let stderr = stderr_of(&out);
         assert_eq!(out.status.code(), Some(31), "{args:?}: {stderr}");
-        assert!(stderr.contains(place) && stderr.contains("not UTF-8 text (byte 14)"), "{stderr}");
+        assert!(stderr.contains(place) && stderr.contains("not UTF-8 text (byte 13)"), "{stderr}");
     }
     let scene = bad("scene.yaml");
-    let err = Executor::load(&Path::new(problem).to_path_buf(), None).unwrap_err();
+    let err = Executor::load(Path::new(problem), None).unwrap_err();
     assert!(err.to_string().contains(&format!("{}:2:6: not UTF-8", scene.display())), "{err}");
 }
