@@ -55,7 +55,7 @@ use serde::Deserialize;
 #[derive(Debug, Clone, PartialEq, Eq, schemars::JsonSchema)]
 pub struct Topic(
     #[schemars(regex(pattern = r"^/?[A-Za-z_][A-Za-z0-9_]*(/[A-Za-z_][A-Za-z0-9_]*)*$"))]
-    #[schemars(length(max = 246))]
+    #[schemars(length(max = 247))]
     String,
 );
 
