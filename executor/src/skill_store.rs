@@ -119,8 +119,8 @@ impl LearningInputs {
         learn_skill(skill, &self.demos, &self.config, self.choose, progress)
     }
 
-    /// Whether `cached` was learned from these inputs: the same demonstrations (by SHA-256) and
-    /// configuration, what the binding leaves to the data chosen by evaluation (whatever the
+    /// Whether `cached` was learned from these inputs: the same demonstrations (by SHA-256, and
+    /// the values it keeps of them recomputed) and configuration, what the binding leaves to the data chosen by evaluation (whatever the
     /// value chosen).
     pub fn made(&self, cached: &Skill) -> bool {
         let mut config = cached.config().clone();
@@ -136,7 +136,9 @@ impl LearningInputs {
             }
             config.fine.positions = self.config.fine.positions;
         }
-        config == self.config && cached.check_demos(&self.demos).is_ok()
+        config == self.config
+            && cached.check_demos(&self.demos).is_ok()
+            && cached.summaries_follow_from(&self.demos)
     }
 }
 

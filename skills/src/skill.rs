@@ -360,6 +360,33 @@ impl Skill {
         self.effects.iter().position(|e| e == effect).map(|k| self.ends[k])
     }
 
+    /// Whether what the skill keeps of each demonstration (its relation path, events, path
+    /// length, start states) is what these demonstrations give, as learning would compute it:
+    /// a cache with the right hashes but edited or corrupted values (a relation of 65536 m, a
+    /// shifted path point) is then not used. Summaries compare exactly: the skill file writes
+    /// floats so that they read back bit for bit.
+    pub fn summaries_follow_from(&self, recorded: &[Demonstration]) -> bool {
+        let summary = |demo: &Demonstration, sha256: String| {
+            summarise(demo, sha256, &self.config.reference, &self.config.states)
+        };
+        let mut expected = Vec::with_capacity(recorded.len());
+        for demo in recorded {
+            let sha256 = demo.sha256();
+            expected.push(match &self.config.tool {
+                None => summary(demo, sha256),
+                Some(tool) => match crate::tool_point::from_tool_point(demo, tool) {
+                    Ok(moved) => summary(&moved, sha256),
+                    Err(_) => return false,
+                },
+            });
+        }
+        let mut cached: Vec<&DemoSummary> = self.demos.iter().collect();
+        let mut expected: Vec<&DemoSummary> = expected.iter().collect();
+        cached.sort_by(|a, b| a.sha256.cmp(&b.sha256));
+        expected.sort_by(|a, b| a.sha256.cmp(&b.sha256));
+        cached == expected
+    }
+
     /// Checks that the skill was learned from exactly these demonstrations (by SHA-256).
     pub fn check_demos(&self, demos: &[Demonstration]) -> Result<(), Error> {
         let mut expected: Vec<String> = self.demos.iter().map(|d| d.sha256.clone()).collect();

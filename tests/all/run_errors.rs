@@ -307,3 +307,30 @@ fn invalid_utf8_in_scene_schedule_and_robot_files_is_placed() {
     let err = Executor::load(Path::new(problem), None).unwrap_err();
     assert!(err.to_string().contains(&format!("{}:2:6: not UTF-8", scene.display())), "{err}");
 }
+
+/// A skill cache whose demonstration summaries were edited (a path point moved to -0.5, an
+/// event's relation set to 65536 m) while the hashes still match is not used: the skill is
+/// relearned and the cache rewritten, instead of the edited values steering the arm.
+#[test]
+fn an_edited_skill_cache_is_relearned_not_used() {
+    let (dir, problem) = kitchen_copy();
+    Executor::load(&problem, None).unwrap();
+    let cache = dir.path().join(".cache").join("grasp.skill.json");
+    let learned = std::fs::read_to_string(&cache).unwrap();
+    let path_at = learned.find("\"relation_path\": [").expect("a relation path") + 18;
+    let first =
+        path_at + learned[path_at..].find(|c: char| c == '-' || c.is_ascii_digit()).unwrap();
+    let end = first + learned[first..].find([',', ']']).unwrap();
+    let events_at = learned.find("\"relation\":[").expect("an event relation") + 12;
+    let (a, b) = (events_at.min(first), events_at.max(first));
+    assert!(a < b);
+    for edit in [format!("{}-0.5{}", &learned[..first], &learned[end..]), {
+        let stop = events_at + learned[events_at..].find([',', ']']).unwrap();
+        format!("{}65536{}", &learned[..events_at], &learned[stop..])
+    }] {
+        assert_ne!(edit, learned);
+        std::fs::write(&cache, &edit).unwrap();
+        Executor::load(&problem, None).unwrap();
+        assert_eq!(std::fs::read_to_string(&cache).unwrap(), learned, "relearned and rewritten");
+    }
+}
