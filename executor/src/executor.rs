@@ -181,15 +181,6 @@ impl Executor {
 
     /// How the `observed` facts (of `snapshot`) contradict the problem's `:init`, if they do.
     pub(crate) fn facts_disagree(&self, snapshot: &Snapshot, observed: &FactSet) -> Option<String> {
-        self.check_facts(snapshot, observed).err()
-    }
-
-    fn check_facts(
-        &self,
-        snapshot: &Snapshot,
-        observed: &FactSet,
-    ) -> std::result::Result<(), String> {
-        let mismatch = |message: String| message;
         let scope = self.perception.perceived_predicates();
         // Objects named in `:init` facts of perceived predicates must exist in the scene (cells
         // of a grid are names, not objects, and are exempt by the rule reading them).
@@ -202,16 +193,13 @@ impl Executor {
             .filter(|o| self.scene.grid().is_none_or(|g| g.parse_cell(o).is_none()))
             .collect();
         if !missing.is_empty() {
-            return Err(mismatch(format!(
+            return Some(format!(
                 "the problem names objects the scene lacks: {}",
                 missing.into_iter().cloned().collect::<Vec<_>>().join(", ")
-            )));
+            ));
         }
         let diff = FactDiff::between(&self.init, observed, Some(&scope));
-        if !diff.is_empty() {
-            return Err(mismatch(format!("the observed facts differ from `:init`: {diff}")));
-        }
-        Ok(())
+        (!diff.is_empty()).then(|| format!("the observed facts differ from `:init`: {diff}"))
     }
 
     /// The domain folder's files.

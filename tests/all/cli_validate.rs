@@ -165,11 +165,19 @@ fn a_plan_file_that_is_not_utf8_is_named_with_its_byte() {
     let dir = tempfile::tempdir().expect("a temporary folder");
     let plan = dir.path().join("binary.plan");
     std::fs::write(&plan, b"(grasp croissant dish)\n\xff\xfe").expect("writes");
-    planner()
+    let out = planner()
         .arg("validate")
         .arg(repo("domains/kitchen/heat_croissant.pddl"))
         .arg(&plan)
-        .assert()
-        .code(31)
-        .stderr(predicate::str::contains("binary.plan").and(predicate::str::contains("byte 23")));
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(31));
+    // One line (miette wraps the report): the file with the line and column, and the byte.
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let words: Vec<&str> = stderr.split_whitespace().filter(|w| *w != "│").collect();
+    let stderr = words.join(" ");
+    assert!(
+        stderr.contains("binary.plan:2:1: not a text file (invalid UTF-8 at byte 23)"),
+        "{stderr}"
+    );
 }
