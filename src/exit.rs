@@ -31,6 +31,12 @@ pub enum Exit {
     /// The robot failed during a run (an observation lost, stale or impossible, its transport
     /// down); the arm was told to stop first.
     Robot = 40,
+    /// The world a run observes contradicts the problem's `:init` after settling over several
+    /// control cycles (sensor noise settles; this does not): neither a bad file (the same files
+    /// can match another world) nor a robot fault. `planner run` ends before the first action.
+    /// In the simulator the scene is checked against the problem when loading, and a scene that
+    /// contradicts it is a bad file (31).
+    WorldMismatch = 41,
     /// SIGINT stopped the command (a run ends its recording first; nothing partial is left), as
     /// shells report a process ended by SIGINT (128 + 2).
     Interrupted = 130,
@@ -96,7 +102,9 @@ fn planner_code(error: &planner::Error) -> Exit {
 /// (demo, skill file) 31.
 fn skills_code(error: &skills::Error) -> Exit {
     match error {
-        skills::Error::SkillVersion { .. } => Exit::Unsupported,
+        skills::Error::SkillVersion { .. } | skills::Error::McapUnsupported { .. } => {
+            Exit::Unsupported
+        }
         // Only the signal handlers' flag requests a stop.
         skills::Error::Stopped => crate::signals::exit_code(),
         skills::Error::Config { .. }
@@ -164,6 +172,7 @@ impl From<executor::Error> for Failure {
             Error::Skill { source: skills::Error::SkillVersion { .. }, .. } => Exit::Unsupported,
             Error::UnknownAction { .. } | Error::UnknownExperiment(_) => Exit::Config,
             Error::Robot(_) => Exit::Robot,
+            Error::WorldMismatch { .. } => Exit::WorldMismatch,
             _ => Exit::Input,
         };
         Self::new(code, miette::Report::from_err(error))

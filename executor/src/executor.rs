@@ -100,12 +100,8 @@ impl Executor {
             if files.domain.is_file() { read(&files.domain)? } else { problem_text.clone() };
 
         // Bindings first: a missing one is refused before anything else is built.
-        let actions: BTreeMap<String, Vec<String>> = domain
-            .actions
-            .iter()
-            .map(|a| (a.name.clone(), a.parameters.iter().map(|p| p.name.to_lowercase()).collect()))
-            .collect();
-        let bindings = BindingSet::from_file(&files.bindings, &actions)?;
+        let bindings =
+            BindingSet::from_file(&files.bindings, &crate::binding::Signature::of(&domain))?;
 
         // Perception over the problem's objects.
         let mut universe = Universe::default();
@@ -136,6 +132,13 @@ impl Executor {
             .build(&domain.changing_predicates(), &files.perception)?;
 
         let scene = sim::Scene::from_yaml_file(&files.scene)?;
+        check_static_relations(&scene, &domain, &perception, &init).map_err(|message| {
+            Error::SceneMismatch {
+                scene: files.scene.clone(),
+                problem: files.problem.clone(),
+                message,
+            }
+        })?;
 
         // Grounding, and the effect labels each action can ask of its skill.
         let (task, _) = planner::ground(&domain, &problem)?;
@@ -167,20 +170,21 @@ impl Executor {
     }
 
     /// The scene must hold every object the perception rules read, and its observed facts must
-    /// be the problem's `:init` (for the perceived predicates).
+    /// be the problem's `:init` (for the perceived predicates; settled over a few observations,
+    /// as a run's are, so that sensor noise is not taken for a bad file).
     fn check_scene(&self) -> Result<()> {
         let mut robot = crate::robot::SimulatedRobot::new(&self.scene, 0, None);
         let mut snapshot = Snapshot::empty();
-        crate::robot::Robot::observe(&mut robot, &mut snapshot)?;
-        self.check_facts(&snapshot, &self.perception.perceive(&snapshot))
-    }
-
-    pub(crate) fn check_facts(&self, snapshot: &Snapshot, observed: &FactSet) -> Result<()> {
-        let mismatch = |message: String| Error::SceneMismatch {
+        let settled = self.settled_observation(&mut robot, &mut snapshot, &mut Vec::new())?;
+        settled.map(|_| ()).map_err(|message| Error::SceneMismatch {
             scene: self.files.scene.clone(),
             problem: self.files.problem.clone(),
             message,
-        };
+        })
+    }
+
+    /// How the `observed` facts (of `snapshot`) contradict the problem's `:init`, if they do.
+    pub(crate) fn facts_disagree(&self, snapshot: &Snapshot, observed: &FactSet) -> Option<String> {
         let scope = self.perception.perceived_predicates();
         // Objects named in `:init` facts of perceived predicates must exist in the scene (cells
         // of a grid are names, not objects, and are exempt by the rule reading them).
@@ -193,16 +197,13 @@ impl Executor {
             .filter(|o| self.scene.grid().is_none_or(|g| g.parse_cell(o).is_none()))
             .collect();
         if !missing.is_empty() {
-            return Err(mismatch(format!(
+            return Some(format!(
                 "the problem names objects the scene lacks: {}",
                 missing.into_iter().cloned().collect::<Vec<_>>().join(", ")
-            )));
+            ));
         }
         let diff = FactDiff::between(&self.init, observed, Some(&scope));
-        if !diff.is_empty() {
-            return Err(mismatch(format!("the observed facts differ from `:init`: {diff}")));
-        }
-        Ok(())
+        (!diff.is_empty()).then(|| format!("the observed facts differ from `:init`: {diff}"))
     }
 
     /// The domain folder.
@@ -240,4 +241,50 @@ impl Executor {
     pub fn initial_plan(&self) -> Result<Vec<crate::monitor::Step>> {
         Ok(self.monitor.plan(&self.init)?.steps.into_iter().map(|s| s.action).collect())
     }
+}
+
+/// The static facts the scene states too must be the problem's: today the scene's `controls:`
+/// (which stoves a button switches), against the domain's binary predicate `controls` when no
+/// perception rule reads it. Nothing else would name the disagreement: the plan would press a
+/// button for the wrong stove and stall. Only objects the problem names count. The error names
+/// both sides.
+fn check_static_relations(
+    scene: &sim::Scene,
+    domain: &planner::Domain,
+    perception: &crate::Perception,
+    init: &FactSet,
+) -> std::result::Result<(), String> {
+    const CONTROLS: &str = "controls";
+    let binary = domain.predicates.iter().any(|p| p.name == CONTROLS && p.parameters.len() == 2);
+    if !binary || perception.perceived_predicates().contains(CONTROLS) {
+        return Ok(());
+    }
+    let named: BTreeSet<&str> =
+        init.iter().flat_map(|f| f.args.iter().map(String::as_str)).collect();
+    let objects = scene.objects();
+    let mut stated: BTreeMap<Fact, usize> = BTreeMap::new();
+    for object in objects.iter().filter(|o| named.contains(o.name())) {
+        for target in object.controls() {
+            let target = objects[target.index()].name();
+            stated.insert(Fact::new(CONTROLS, &[object.name(), target]), object.line());
+        }
+    }
+    let given: BTreeSet<&Fact> = init.iter().filter(|f| f.predicate == CONTROLS).collect();
+    let only_problem: Vec<String> =
+        given.iter().filter(|f| !stated.contains_key(**f)).map(ToString::to_string).collect();
+    let only_scene: Vec<String> = stated
+        .iter()
+        .filter(|(f, _)| !given.contains(f))
+        .map(|(f, line)| format!("{f} (`controls:` of `{}`, line {line})", f.args[0]))
+        .collect();
+    if only_problem.is_empty() && only_scene.is_empty() {
+        return Ok(());
+    }
+    let none = || "nothing".to_string();
+    Err(format!(
+        "the static `{CONTROLS}` facts differ: the problem's :init has {} that the scene lacks; \
+         the scene has {} that the problem lacks",
+        if only_problem.is_empty() { none() } else { only_problem.join(", ") },
+        if only_scene.is_empty() { none() } else { only_scene.join(", ") },
+    ))
 }

@@ -2,7 +2,6 @@
 //! (the same demonstrations, reference object, high-level states and cache file), for
 //! `planner learn --domain DIR`.
 
-use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use skills::{Demonstration, Skill, SkillConfig};
@@ -93,12 +92,8 @@ pub fn domain_skill_jobs(
     reader: &DemoReader,
 ) -> Result<Vec<SkillJob>> {
     let domain = planner::load_domain(&folder.domain()?)?;
-    let actions: BTreeMap<String, Vec<String>> = domain
-        .actions
-        .iter()
-        .map(|a| (a.name.clone(), a.parameters.iter().map(|p| p.name.to_lowercase()).collect()))
-        .collect();
-    let bindings = BindingSet::from_file(&folder.skills()?, &actions)?;
+    let bindings =
+        BindingSet::from_file(&folder.skills()?, &crate::binding::Signature::of(&domain))?;
     let learnable =
         |b: &&crate::binding::Binding| matches!(&b.kind, BindingKind::Skill { file: None, .. });
     if let Some(wanted) = action {

@@ -50,7 +50,9 @@ mod snapshot;
 mod step_eval;
 mod text_file;
 
-pub use binding::{Binding, BindingKind, BindingSet, StartPose, StateSource, skills_schema};
+pub use binding::{
+    Binding, BindingKind, BindingSet, Signature, StartPose, StateSource, skills_schema,
+};
 pub use cycle::{ActionCycle, CycleError};
 pub use demo_reader::{BagReader, DemoFormat, DemoReader};
 pub use domain_folder::{DomainFolder, MissingFile};
