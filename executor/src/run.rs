@@ -360,6 +360,7 @@ impl Run<'_> {
         };
         let initial_labels: Vec<String> = initial.iter().map(ToString::to_string).collect();
         let files = &self.exec.files;
+        tracing::debug!(seed = self.config.seed, steps = initial.len(), "run started");
         self.observer.started(&RunStart {
             problem_name: &self.exec.problem.name,
             problem_file: &files.problem,

@@ -315,17 +315,28 @@ fn sigint_stops_an_experiment_with_exit_130_and_the_table_of_the_runs_made() {
     // `planner experiment` reads `<domains>/kitchen/`.
     let domains = tempfile::tempdir().expect("a temporary folder");
     std::os::unix::fs::symlink(dir.path(), domains.path().join("kitchen")).expect("a symlink");
-    let child = std::process::Command::new(assert_cmd::cargo::cargo_bin("planner"))
-        .args(["experiment", "heat-croissant", "--runs", "1000", "--perturb"])
+    let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("planner"))
+        .args(["experiment", "heat-croissant", "--runs", "1000", "-vv", "--perturb"])
         .arg(&schedule)
         .arg("--domains")
         .arg(domains.path())
         .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
         .spawn()
         .expect("planner starts");
+    // The signal once a run has started (its debug line): loading can be stopped too, and a
+    // loaded machine can take longer than any fixed wait to load the kitchen's skills.
+    let stderr = child.stderr.take().expect("piped stderr");
+    let mut lines = std::io::BufRead::lines(std::io::BufReader::new(stderr));
+    assert!(
+        lines.by_ref().map_while(Result::ok).any(|l| l.contains("run started")),
+        "the experiment ended before any run started"
+    );
+    // The rest of stderr is drained, so the runs' debug lines never block on a full pipe.
+    let drain = std::thread::spawn(move || lines.for_each(drop));
     interrupt(&child);
     let output = child.wait_with_output().expect("planner ends");
+    drain.join().expect("stderr drained");
     assert_eq!(output.status.code(), Some(130));
     let table = String::from_utf8_lossy(&output.stdout);
     assert!(table.contains("heat-croissant: "), "no table: {table}");
