@@ -58,7 +58,7 @@ impl std::hash::Hash for Span {
 /// A PDDL requirement flag, written `:name` in PDDL and `name` in YAML.
 ///
 /// Only the flags planner supports exist here; the parser refuses the others (`:durative-actions`,
-/// `:derived-predicates`, `:timed-initial-literals`, ...) by name. `:fluents` and `:numeric-fluents`
+/// `:timed-initial-literals`, ...) by name. `:fluents` and `:numeric-fluents`
 /// are accepted as flags because IPC domains declare them for action costs alone; any numeric
 /// construct beyond action costs is refused where it is used.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
@@ -90,11 +90,13 @@ pub enum Requirement {
     Fluents,
     /// `:numeric-fluents` (accepted as a flag; only action costs may be used).
     NumericFluents,
+    /// `:derived-predicates`: `(:derived ...)` rules (axioms).
+    DerivedPredicates,
 }
 
 impl Requirement {
     /// Every supported requirement, in declaration order.
-    pub const ALL: [Requirement; 13] = [
+    pub const ALL: [Requirement; 14] = [
         Requirement::Strips,
         Requirement::Typing,
         Requirement::NegativePreconditions,
@@ -108,6 +110,7 @@ impl Requirement {
         Requirement::ActionCosts,
         Requirement::Fluents,
         Requirement::NumericFluents,
+        Requirement::DerivedPredicates,
     ];
 
     /// The name without the leading colon, as in `negative-preconditions`.
@@ -126,6 +129,7 @@ impl Requirement {
             Requirement::ActionCosts => "action-costs",
             Requirement::Fluents => "fluents",
             Requirement::NumericFluents => "numeric-fluents",
+            Requirement::DerivedPredicates => "derived-predicates",
         }
     }
 
@@ -575,6 +579,25 @@ impl Condition {
     }
 }
 
+/// A derived predicate's rule, `(:derived (head ?x - t) condition)`: the head atom holds in a
+/// state exactly when the condition does for some rule of its predicate (least fixpoint, with
+/// negation as failure over stratified layers). A predicate with a rule is never changed by an
+/// effect and never listed in `:init`.
+#[derive(Debug, Clone, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DerivedRule {
+    /// The derived predicate's name.
+    pub predicate: String,
+    /// The head's typed variables.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub parameters: Vec<TypedName>,
+    /// When the head holds.
+    pub condition: Condition,
+    /// Where the head is written.
+    #[serde(skip)]
+    pub span: Span,
+}
+
 /// A planning domain.
 #[derive(Debug, Clone, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -599,6 +622,9 @@ pub struct Domain {
     /// Its action schemas.
     #[serde(default)]
     pub actions: Vec<Action>,
+    /// Its derived-predicate rules (axioms), in declaration order.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub derived: Vec<DerivedRule>,
     /// Where the domain's name is written.
     #[serde(skip)]
     pub span: Span,

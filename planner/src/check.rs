@@ -59,7 +59,16 @@ pub fn check_problem(domain: &Domain, problem: &Problem, source: &Source) -> Res
     checker.object_kind = NameKind::Object;
     for fact in &problem.init {
         match fact {
-            InitFact::Atom(atom) => checker.atom(atom, &[])?,
+            InitFact::Atom(atom) => {
+                checker.atom(atom, &[])?;
+                if domain.derived.iter().any(|r| r.predicate == atom.predicate) {
+                    return Err(ctx.derived(
+                        atom.span,
+                        &applied_text(&atom.predicate, &atom.terms),
+                        format!("`{}` is a derived predicate: its rules decide where it holds, so the initial state cannot list it", atom.predicate),
+                    ));
+                }
+            }
             InitFact::Value { function, .. } => {
                 if function.function == TOTAL_COST && !function.terms.is_empty() {
                     return Err(ctx.misuse(
@@ -126,6 +135,11 @@ impl Locator<'_> {
     ) -> Error {
         let (src, span) = self.source.at_any(span, &[within, name]);
         Error::Undefined { kind, name: name.to_owned(), expected, src, span }
+    }
+
+    fn derived(&self, span: Span, hint: &str, message: String) -> Error {
+        let (src, span) = self.source.at(span, hint);
+        Error::Derived { message, src, span }
     }
 
     fn misuse(&self, span: Span, hint: &str, message: String) -> Error {
@@ -261,6 +275,24 @@ impl<'a> Checker<'a> {
             for effect in &action.effect {
                 self.effect(effect, &scope)?;
             }
+        }
+        for rule in &domain.derived {
+            self.parameters(&rule.parameters, true)?;
+            let scope: Vec<&TypedName> = rule.parameters.iter().collect();
+            let head = Atom {
+                predicate: rule.predicate.clone(),
+                terms: rule.parameters.iter().map(|p| Term::Variable(p.name.clone())).collect(),
+                span: rule.span,
+            };
+            self.atom(&head, &scope)?;
+            self.condition(&rule.condition, &scope)?;
+        }
+        if let Err(bad) = crate::stratify::check(domain) {
+            return Err(self.at.derived(
+                bad.span,
+                &bad.predicate,
+                format!("the derived predicate `{}` depends on its own negation (through `not`, `imply` or the rules of other derived predicates), so its rules cannot be evaluated in layers; expected rules in which no derived predicate depends negatively on itself", bad.predicate),
+            ));
         }
         Ok(())
     }
@@ -529,7 +561,17 @@ impl<'a> Checker<'a> {
 
     fn effect(&self, effect: &Effect, scope: &[&TypedName]) -> Result<(), Error> {
         match effect {
-            Effect::Add(atom) | Effect::Delete(atom) => self.atom(atom, scope),
+            Effect::Add(atom) | Effect::Delete(atom) => {
+                self.atom(atom, scope)?;
+                if self.domain.derived.iter().any(|r| r.predicate == atom.predicate) {
+                    return Err(self.at.derived(
+                        atom.span,
+                        &applied_text(&atom.predicate, &atom.terms),
+                        format!("`{}` is a derived predicate: its rules decide where it holds, so no effect may change it; expected a predicate without `:derived` rules", atom.predicate),
+                    ));
+                }
+                Ok(())
+            }
             Effect::Forall { variables, effects } => {
                 self.parameters(variables, true)?;
                 let mut inner: Vec<&TypedName> = scope.to_vec();

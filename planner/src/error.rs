@@ -546,6 +546,22 @@ pub enum Error {
         span: SourceSpan,
     },
 
+    /// A derived predicate used where its rules alone decide it (an effect, the initial state),
+    /// or rules that cannot be put in stratified layers (a predicate depending on its own
+    /// negation).
+    #[error("{}: {message}", locate(src, span))]
+    #[diagnostic(code(planner::derived))]
+    Derived {
+        /// What is wrong and what was expected.
+        message: String,
+        /// The file's text.
+        #[source_code]
+        src: Snippet,
+        /// The use or the rule.
+        #[label("here")]
+        span: SourceSpan,
+    },
+
     /// A file that should hold a domain or a problem holds none, or holds two.
     #[error("{file}: {message}")]
     #[diagnostic(code(planner::definition))]

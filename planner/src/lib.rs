@@ -15,7 +15,7 @@ mod write;
 mod yaml;
 
 pub use ast::{
-    Action, Atom, Condition, CostExpr, Document, Domain, Effect, FunctionDecl, FunctionTerm,
+    Action, Atom, Condition, CostExpr, DerivedRule, Document, Domain, Effect, FunctionDecl, FunctionTerm,
     InitFact, Metric, PredicateDecl, Problem, Requirement, Span, TOTAL_COST, Term, TypeDecl,
     TypeRef, TypedName,
 };
@@ -39,6 +39,7 @@ mod plan;
 mod search;
 mod solve;
 mod stale_twin;
+mod stratify;
 mod task;
 mod validate;
 
@@ -52,7 +53,7 @@ pub use search::{CostType, SearchAlgorithm, SearchConfig, search, search_reporti
 pub use solve::{Solution, solve, solve_files, solve_files_reporting};
 pub use stale_twin::{StaleTwin, stale_twin};
 pub use task::{
-    ConditionalEffect, FactId, GroundAtom, Literals, OpId, Operator, State, StateMismatch,
+    Axiom, ConditionalEffect, FactId, GroundAtom, Literals, OpId, Operator, State, StateMismatch,
     StepAtoms, Task,
 };
 pub use validate::{PlanFailure, PlanLine, Validation, parse_plan, read_ipc_plan, validate};

@@ -5,7 +5,7 @@ use pest::Parser as _;
 use pest::iterators::Pair;
 
 use crate::ast::{
-    Action, Atom, Condition, CostExpr, Document, Domain, Effect, FunctionDecl, FunctionTerm,
+    Action, Atom, Condition, CostExpr, DerivedRule, Document, Domain, Effect, FunctionDecl, FunctionTerm,
     InitFact, Metric, PredicateDecl, Problem, Requirement, Span, TOTAL_COST, Term, TypeDecl,
     TypeRef, TypedName,
 };
@@ -24,7 +24,6 @@ const UNSUPPORTED_REQUIREMENTS: &[(&str, &str)] = &[
     ("durative-actions", "durative actions"),
     ("duration-inequalities", "duration inequalities"),
     ("continuous-effects", "continuous effects"),
-    ("derived-predicates", "derived predicates"),
     ("timed-initial-literals", "timed initial literals"),
     ("preferences", "preferences"),
     ("constraints", "state-trajectory constraints"),
@@ -32,7 +31,7 @@ const UNSUPPORTED_REQUIREMENTS: &[(&str, &str)] = &[
     ("time", "continuous time"),
 ];
 
-const SUPPORTED_HELP: &str = "planner supports classical planning: :strips :typing :negative-preconditions :equality :disjunctive-preconditions :existential-preconditions :universal-preconditions :quantified-preconditions :conditional-effects :adl :action-costs";
+const SUPPORTED_HELP: &str = "planner supports classical planning: :strips :typing :negative-preconditions :equality :disjunctive-preconditions :existential-preconditions :universal-preconditions :quantified-preconditions :conditional-effects :adl :action-costs :derived-predicates";
 
 const NUMERIC_HELP: &str = "numeric functions are supported only as action costs (:action-costs): (increase (total-cost) N) or (increase (total-cost) (f ?x)) with f a static function of the initial state";
 
@@ -213,6 +212,7 @@ fn describe(rule: Rule) -> &'static str {
             "a function declaration `(name ?x - type ...)`"
         }
         Rule::action => "`(:action ...)`",
+        Rule::derived => "`(:derived (predicate ...) condition)`",
         Rule::precondition => "a precondition",
         Rule::action_effect => "an effect",
         Rule::known_section | Rule::unsupported_section => "a section `(:keyword ...)`",
@@ -364,6 +364,7 @@ impl Walker<'_> {
             predicates: Vec::new(),
             functions: Vec::new(),
             actions: Vec::new(),
+            derived: Vec::new(),
             span: span_of(&name),
         };
         for section in inner {
@@ -383,6 +384,7 @@ impl Walker<'_> {
                 }
                 Rule::functions => self.functions(section, &mut domain.functions)?,
                 Rule::action => domain.actions.push(self.action(section)?),
+                Rule::derived => domain.derived.push(self.derived(section)?),
                 Rule::unsupported_section => return Err(self.unsupported_section(&section)),
                 _ => {}
             }
@@ -418,7 +420,6 @@ impl Walker<'_> {
         let keyword = pair.clone().into_inner().next().map(|k| lower(&k)).unwrap_or_default();
         let what = match keyword.as_str() {
             ":durative-action" => "durative actions (`:durative-action`, :durative-actions)",
-            ":derived" => "derived predicates (`:derived`, :derived-predicates)",
             ":constraints" => "state-trajectory constraints (`:constraints`)",
             ":process" | ":event" => "processes and events (PDDL+)",
             _ => "",
@@ -574,6 +575,26 @@ impl Walker<'_> {
             }
         }
         Ok(())
+    }
+
+    /// `(:derived (head ?x - t) condition)`.
+    fn derived(&self, pair: Pair<'_, Rule>) -> Result<DerivedRule, Error> {
+        let mut inner = pair.into_inner();
+        let head = inner.next().ok_or_else(|| self.definition("a derived predicate without a head"))?;
+        let mut rule = DerivedRule {
+            predicate: lower(&head),
+            parameters: Vec::new(),
+            condition: Condition::True,
+            span: span_of(&head),
+        };
+        for part in inner {
+            if part.as_rule() == Rule::typed_variables {
+                rule.parameters = self.typed_variables(part)?;
+            } else {
+                rule.condition = self.condition(part)?;
+            }
+        }
+        Ok(rule)
     }
 
     fn action(&self, pair: Pair<'_, Rule>) -> Result<Action, Error> {

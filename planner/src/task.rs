@@ -179,6 +179,112 @@ pub struct ConditionalEffect {
     pub del: Vec<FactId>,
 }
 
+/// A ground rule of a derived predicate (an axiom): `head` holds in a state when `body` does
+/// there (after the lower layers are evaluated). Derived facts hold only where some axiom makes
+/// them hold: negation as failure.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub struct Axiom {
+    /// The derived fact.
+    pub head: FactId,
+    /// What must hold (negative literals only of facts of lower layers or of no axiom).
+    pub body: Literals,
+    /// Its stratum: every layer is evaluated to its fixpoint before the next.
+    pub layer: u32,
+}
+
+/// The ground axioms of a task in layers, and what evaluating them in a state needs.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Axioms {
+    /// Sorted by layer.
+    pub(crate) rules: Vec<Axiom>,
+    /// `rules[layer_start[l]..layer_start[l + 1]]` are layer `l`.
+    pub(crate) layer_start: Vec<usize>,
+    /// The bits of derived facts, cleared before evaluation.
+    pub(crate) mask: Vec<u64>,
+    /// Per fact: the rules with it among their positive body literals (CSR).
+    pub(crate) trigger_start: Vec<u32>,
+    pub(crate) triggers: Vec<u32>,
+}
+
+impl Axioms {
+    /// Indexes `rules` (sorted by layer) over `num_facts` facts.
+    pub(crate) fn new(mut rules: Vec<Axiom>, num_facts: usize) -> Self {
+        rules.sort_by_key(|r| r.layer);
+        let layers = rules.last().map_or(0, |r| r.layer as usize + 1);
+        let mut layer_start = vec![0usize; layers + 1];
+        for r in &rules {
+            layer_start[r.layer as usize + 1] += 1;
+        }
+        for l in 0..layers {
+            layer_start[l + 1] += layer_start[l];
+        }
+        let mut mask = vec![0u64; words_for(num_facts)];
+        let mut trigger_start = vec![0u32; num_facts + 1];
+        for r in &rules {
+            set_bit(&mut mask, r.head.index(), true);
+            for f in &r.body.pos {
+                trigger_start[f.index() + 1] += 1;
+            }
+        }
+        for f in 0..num_facts {
+            trigger_start[f + 1] += trigger_start[f];
+        }
+        let mut fill = trigger_start.clone();
+        let mut triggers = vec![0u32; trigger_start[num_facts] as usize];
+        for (i, r) in rules.iter().enumerate() {
+            for f in &r.body.pos {
+                triggers[fill[f.index()] as usize] = i as u32;
+                fill[f.index()] += 1;
+            }
+        }
+        Self { rules, layer_start, mask, trigger_start, triggers }
+    }
+
+    /// Whether fact `f` is derived.
+    #[inline]
+    pub(crate) fn is_derived(&self, f: FactId) -> bool {
+        !self.rules.is_empty() && bit(&self.mask, f.index())
+    }
+
+    /// Sets the derived facts of the packed state `words` to what the axioms give over its
+    /// other facts: each layer to its least fixpoint, bottom up, by forward chaining from the
+    /// rules whose bodies hold.
+    pub(crate) fn evaluate(&self, words: &mut [u64]) {
+        if self.rules.is_empty() {
+            return;
+        }
+        for (w, m) in words.iter_mut().zip(&self.mask) {
+            *w &= !m;
+        }
+        let mut queue: Vec<u32> = Vec::new();
+        for l in 0..self.layer_start.len() - 1 {
+            let layer = self.layer_start[l]..self.layer_start[l + 1];
+            for r in &self.rules[layer.clone()] {
+                if !bit(words, r.head.index()) && r.body.holds_in(words) {
+                    set_bit(words, r.head.index(), true);
+                    queue.push(r.head.0);
+                }
+            }
+            while let Some(f) = queue.pop() {
+                let f = f as usize;
+                let fired = &self.triggers
+                    [self.trigger_start[f] as usize..self.trigger_start[f + 1] as usize];
+                for &i in fired {
+                    let i = i as usize;
+                    if !layer.contains(&i) {
+                        continue;
+                    }
+                    let r = &self.rules[i];
+                    if !bit(words, r.head.index()) && r.body.holds_in(words) {
+                        set_bit(words, r.head.index(), true);
+                        queue.push(r.head.0);
+                    }
+                }
+            }
+        }
+    }
+}
+
 /// A ground operator: an action schema with its parameters bound to objects.
 #[derive(Debug, Clone, PartialEq, Eq, Hash)]
 pub struct Operator {
@@ -244,6 +350,8 @@ pub struct Task {
     /// literals: each has one way of satisfying the goal as its precondition, costs nothing and
     /// adds the fact that is then [`Task::goal`]. Plans leave them out.
     pub(crate) goal_ops: Vec<OpId>,
+    /// The derived predicates' ground rules; every state the task hands out has them evaluated.
+    pub(crate) axioms: Axioms,
 }
 
 impl Task {
@@ -271,7 +379,30 @@ impl Task {
             unit_cost,
             goal_unreachable,
             goal_ops: Vec::new(),
+            axioms: Axioms::default(),
         }
+    }
+
+    /// Installs the ground axioms and evaluates them in the initial state.
+    pub(crate) fn set_axioms(&mut self, rules: Vec<Axiom>) {
+        self.axioms = Axioms::new(rules, self.facts.len());
+        self.axioms.evaluate(&mut self.init.words);
+    }
+
+    /// The ground rules of derived predicates (empty without `:derived` rules and without
+    /// conditions that had to be split), sorted by layer.
+    pub fn axioms(&self) -> &[Axiom] {
+        &self.axioms.rules
+    }
+
+    /// Whether `fact` is derived (set by axioms, never by an operator).
+    pub fn is_derived(&self, fact: FactId) -> bool {
+        self.axioms.is_derived(fact)
+    }
+
+    /// Sets the derived facts of `state` from its other facts (a state built by hand).
+    pub fn evaluate_axioms(&self, state: &mut State) {
+        self.axioms.evaluate(&mut state.words);
     }
 
     /// Number of facts (bits of a state).
@@ -392,7 +523,7 @@ impl Task {
     /// The state after applying `op` in `state` (which the caller checked it is applicable in).
     pub fn apply(&self, state: &State, op: OpId) -> State {
         let mut out = state.clone();
-        apply_into(&self.operators[op.index()], state.words(), &mut out.words);
+        apply_into(self, &self.operators[op.index()], state.words(), &mut out.words);
         out
     }
 
@@ -440,7 +571,8 @@ impl Task {
         &self,
         atoms: impl IntoIterator<Item = &'a GroundAtom>,
     ) -> Result<Task, StateMismatch> {
-        let state = self.state_from_atoms(atoms)?;
+        let mut state = self.state_from_atoms(atoms)?;
+        self.axioms.evaluate(&mut state.words);
         let mut task = self.clone();
         task.init = state;
         Ok(task)
@@ -481,10 +613,18 @@ impl Task {
     }
 }
 
-/// Applies `op` to the packed state `from`, writing the successor into `to` (same length).
-/// Conditions are evaluated on `from`; deletes are applied before adds, so an add wins.
+/// Applies `op` (an operator of `task`) to the packed state `from`, writing the successor into
+/// `to` (same length), its derived facts evaluated.
 #[inline]
-pub(crate) fn apply_into(op: &Operator, from: &[u64], to: &mut [u64]) {
+pub(crate) fn apply_into(task: &Task, op: &Operator, from: &[u64], to: &mut [u64]) {
+    apply_effects(op, from, to);
+    task.axioms.evaluate(to);
+}
+
+/// Applies `op`'s effects to the packed state `from`, writing the successor into `to` (same
+/// length). Conditions are evaluated on `from`; deletes are applied before adds, so an add wins.
+#[inline]
+fn apply_effects(op: &Operator, from: &[u64], to: &mut [u64]) {
     to.copy_from_slice(from);
     if op.conditional.is_empty() {
         for f in &op.del {

@@ -8,7 +8,7 @@
 use std::fmt::Write as _;
 
 use crate::ast::{
-    Action, Condition, CostExpr, Document, Domain, Effect, InitFact, Metric, Problem, TOTAL_COST,
+    Action, Condition, CostExpr, DerivedRule, Document, Domain, Effect, InitFact, Metric, Problem, TOTAL_COST,
     TypeRef, TypedName,
 };
 
@@ -93,6 +93,9 @@ pub fn write_domain(domain: &Domain) -> String {
     }
     for action in &domain.actions {
         sections.push(action_sx(action));
+    }
+    for rule in &domain.derived {
+        sections.push(derived_sx(rule));
     }
     let mut out = format!("(define (domain {})\n", domain.name);
     write_sections(&mut out, &sections);
@@ -239,6 +242,15 @@ fn typed_groups(names: &[TypedName]) -> Vec<Sx> {
         }
     }
     out
+}
+
+fn derived_sx(rule: &DerivedRule) -> Sx {
+    let mut head = vec![word(&rule.predicate)];
+    head.extend(typed_groups(&rule.parameters));
+    Sx::Block(vec![
+        Sx::Words(vec![":derived".into(), Sx::List(head).flat()]),
+        condition_sx(&rule.condition),
+    ])
 }
 
 fn action_sx(action: &Action) -> Sx {

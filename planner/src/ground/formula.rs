@@ -76,6 +76,17 @@ pub(super) fn variables_of(args: &[Argument]) -> impl Iterator<Item = u32> + '_ 
     })
 }
 
+/// The number of disjuncts of `f`'s DNF before simplification (saturating): what [`dnf`]
+/// would build.
+pub(super) fn dnf_size(f: &Formula) -> usize {
+    match f {
+        Formula::True | Formula::Literal(_) => 1,
+        Formula::False => 0,
+        Formula::Or(parts) => parts.iter().map(dnf_size).fold(0, usize::saturating_add),
+        Formula::And(parts) => parts.iter().map(dnf_size).fold(1, usize::saturating_mul),
+    }
+}
+
 /// Disjunctive normal form: a list of conjunctions (empty list: false), without contradictory
 /// conjunctions (p and not p) or repeated literals.
 pub(super) fn dnf(f: &Formula) -> Result<Vec<Vec<Literal>>, Error> {

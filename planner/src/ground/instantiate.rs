@@ -15,7 +15,9 @@ use super::unsupported;
 use crate::ast::{CostExpr, Metric, Problem, Term};
 use crate::error::Error;
 use crate::limits::{LimitChecker, LimitHit};
-use crate::task::{ConditionalEffect, FactId, GroundAtom, Literals, OpId, Operator, State, Task};
+use crate::task::{
+    Axiom, ConditionalEffect, FactId, GroundAtom, Literals, OpId, Operator, State, Task,
+};
 
 /// The fact id of each fluent atom (predicate, object ids).
 type FactIds = HashMap<(u32, Vec<u32>), FactId>;
@@ -115,10 +117,12 @@ pub(super) fn build_task(
     // Operators in a stable order: by schema (action declaration), then argument ids.
     let mut operators: Vec<Operator> = Vec::new();
     let mut goal_ops: Vec<OpId> = Vec::new();
+    let mut axioms: Vec<Axiom> = Vec::new();
     let mut seen: HashSet<Operator> = HashSet::new();
     for (k, schema) in normalised.schemas.iter().enumerate() {
         let applicable = &reach.relations[reach.applicable[k] as usize];
         let is_goal = normalised.is_goal_action(schema.action);
+        let is_axiom = normalised.actions[schema.action].axiom;
         let mut bindings: Vec<Vec<u32>> =
             (0..applicable.count).map(|i| applicable.tuple(i).to_vec()).collect();
         bindings.sort();
@@ -134,6 +138,15 @@ pub(super) fn build_task(
                 }
                 if seen.insert(op.clone()) {
                     bytes += operator_bytes(&op);
+                    if is_axiom {
+                        // The one effect adds the head; an axiom whose body contains its head
+                        // adds nothing and was dropped.
+                        if let [head] = op.add[..] {
+                            let layer = normalised.layer[schema.effects[0].predicate as usize];
+                            axioms.push(Axiom { head, body: op.pre, layer });
+                        }
+                        continue;
+                    }
                     if is_goal {
                         goal_ops.push(OpId(operators.len() as u32));
                     }
@@ -177,6 +190,7 @@ pub(super) fn build_task(
     let mut task =
         Task::new(facts, operators, init, goal, static_atoms, unit_cost, goal_unreachable);
     task.goal_ops = goal_ops;
+    task.set_axioms(axioms);
     Ok(ControlFlow::Continue((task, reachable)))
 }
 

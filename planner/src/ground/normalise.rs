@@ -4,12 +4,19 @@
 //! disjunct its own [`Schema`]; effects flattened into [`EffectRule`]s with their conditions in
 //! DNF too. A goal that is not a conjunction of ground literals is compiled into one more
 //! action, free, adding a fact that is then the goal.
+//!
+//! Derived-predicate rules become *axiom* actions (their head the one add effect), kept apart
+//! from the operators when instantiated. Where a condition's DNF would have more than
+//! [`MAX_DNF`] disjuncts, sub-formulas become auxiliary derived predicates instead (as Fast
+//! Downward's translator makes new axioms), so that the DNF stays within [`SPLIT_AT`] disjuncts
+//! and the axioms grow with the formula, not with its DNF.
 
-use super::formula::{Argument, Formula, Literal, MAX_DNF, dnf};
+use super::formula::{Argument, Formula, Literal, MAX_DNF, dnf, dnf_size};
 use super::symbols::Symbols;
 use super::unsupported;
 use crate::ast::{
-    Action, Atom, Condition, CostExpr, Domain, Effect, Problem, Span, Term, TypedName,
+    Action, Atom, Condition, CostExpr, DerivedRule, Domain, Effect, Problem, Span, Term, TypeRef,
+    TypedName,
 };
 use crate::error::Error;
 
@@ -19,6 +26,14 @@ use crate::error::Error;
 /// name, so neither can clash with the domain's; plans never show the action.
 const GOAL_ACTION: &str = "=goal";
 const GOAL_FACT: &str = "=goal-reached";
+
+/// The prefix of auxiliary derived predicates (`=aux0`, `=aux1`, ...) for split sub-formulas;
+/// `=` keeps them apart from the domain's names.
+const AUX_PREFIX: &str = "=aux";
+
+/// A condition whose DNF would pass [`MAX_DNF`] is split until each DNF (of the condition and
+/// of every auxiliary predicate's rules) has at most this many disjuncts.
+const SPLIT_AT: usize = 64;
 
 /// A variable of an action (parameter, quantified or existential): the object set it ranges over.
 #[derive(Debug, Clone)]
@@ -37,6 +52,9 @@ pub(super) struct NormalisedAction {
     pub(super) variables: Vec<Variable>,
     /// The `increase (total-cost)` terms of its top-level effect.
     pub(super) costs: Vec<CostExpr>,
+    /// Whether this is a derived predicate's rule (its one effect adds the head), evaluated in
+    /// states rather than applied.
+    pub(super) axiom: bool,
 }
 
 /// A normalised effect: for every binding of its own variables where the condition holds, the
@@ -80,6 +98,8 @@ pub(super) struct Normalised {
     pub(super) actions: Vec<NormalisedAction>,
     pub(super) schemas: Vec<Schema>,
     pub(super) goal: Goal,
+    /// Per predicate id: its stratum (0 for predicates without rules).
+    pub(super) layer: Vec<u32>,
 }
 
 impl Normalised {
@@ -115,18 +135,96 @@ pub(super) fn normalise(
         let p = symbols.predicate(&name, 0);
         symbols.fluent[p as usize] = true;
     }
-    let mut normaliser =
-        Normaliser { symbols, domain, normalised: Normalised::empty(), variables: Vec::new() };
+    for rule in &domain.derived {
+        let p = symbols.predicate(&rule.predicate, rule.parameters.len());
+        symbols.fluent[p as usize] = true;
+    }
+    let mut normaliser = Normaliser {
+        symbols,
+        domain,
+        normalised: Normalised::empty(),
+        variables: Vec::new(),
+        pending: Vec::new(),
+        aux_count: 0,
+    };
     for action in &domain.actions {
-        normaliser.action(action)?;
+        normaliser.action(action, false)?;
+    }
+    for rule in &domain.derived {
+        normaliser.derived(rule)?;
     }
     normaliser.goal(&problem.goal)?;
-    Ok(normaliser.normalised)
+    let mut normalised = normaliser.normalised;
+    normalised.layer = layers(&normalised, normaliser.symbols)?;
+    Ok(normalised)
+}
+
+/// The stratum of every derived predicate (auxiliary ones included) from the polarity of its
+/// rules' body literals; refused when a predicate depends on its own negation (the domain check
+/// reports that for the domain's rules with their location first).
+fn layers(normalised: &Normalised, symbols: &Symbols) -> Result<Vec<u32>, Error> {
+    let n = symbols.predicate_names.len();
+    let mut derived_id = vec![usize::MAX; n];
+    let mut heads = Vec::new();
+    for s in &normalised.schemas {
+        if normalised.actions[s.action].axiom {
+            let h = s.effects[0].predicate as usize;
+            if derived_id[h] == usize::MAX {
+                derived_id[h] = heads.len();
+                heads.push(h);
+            }
+        }
+    }
+    let mut edges = Vec::new();
+    for s in normalised.schemas.iter().filter(|s| normalised.actions[s.action].axiom) {
+        let head = derived_id[s.effects[0].predicate as usize];
+        for l in &s.precondition {
+            if let Literal::Atom { predicate, positive, .. } = l
+                && derived_id[*predicate as usize] != usize::MAX
+            {
+                edges.push((derived_id[*predicate as usize], head, !positive));
+            }
+        }
+    }
+    let stratum = crate::stratify::layers(heads.len(), &edges).map_err(|p| {
+        Error::Grounding {
+            message: format!(
+                "the derived predicate `{}` depends on its own negation, so its rules cannot be evaluated in layers",
+                symbols.predicate_names[heads[p]]
+            ),
+        }
+    })?;
+    let mut layer = vec![0u32; n];
+    for (i, &h) in heads.iter().enumerate() {
+        layer[h] = stratum[i] as u32;
+    }
+    Ok(layer)
 }
 
 impl Normalised {
     fn empty() -> Self {
-        Self { actions: Vec::new(), schemas: Vec::new(), goal: Goal::Unsatisfiable }
+        Self {
+            actions: Vec::new(),
+            schemas: Vec::new(),
+            goal: Goal::Unsatisfiable,
+            layer: Vec::new(),
+        }
+    }
+}
+
+/// The variables `f` mentions, and those it quantifies existentially (its in-play literals).
+fn formula_variables(f: &Formula, mentioned: &mut Vec<u32>, bound: &mut Vec<u32>) {
+    match f {
+        Formula::True | Formula::False => {}
+        Formula::Literal(l) => {
+            if let Literal::InPlay { variable } = l {
+                bound.push(*variable);
+            }
+            mentioned.extend(l.variables());
+        }
+        Formula::And(parts) | Formula::Or(parts) => {
+            parts.iter().for_each(|p| formula_variables(p, mentioned, bound))
+        }
     }
 }
 
@@ -152,6 +250,11 @@ struct Normaliser<'a> {
     normalised: Normalised,
     /// The variable table of the action being normalised.
     variables: Vec<Variable>,
+    /// Auxiliary axiom actions made while normalising the current action, with their schemas
+    /// (action index still to set): added after it.
+    pending: Vec<(NormalisedAction, Vec<Schema>)>,
+    /// Auxiliary predicates made so far, for fresh names.
+    aux_count: usize,
 }
 
 impl Normaliser<'_> {
@@ -161,9 +264,10 @@ impl Normaliser<'_> {
     fn goal(&mut self, goal: &Condition) -> Result<(), Error> {
         self.variables.clear();
         let formula = self.nnf(goal, true, &mut Vec::new())?;
-        let mut disjuncts = dnf(&formula)?;
+        // A goal too large to put in DNF goes to the goal action, whose precondition is split.
+        let mut disjuncts = if dnf_size(&formula) <= MAX_DNF { dnf(&formula)? } else { vec![] };
         let needs_action = match disjuncts.as_slice() {
-            [] => false,
+            [] => dnf_size(&formula) > MAX_DNF,
             [conj] => conj.iter().any(|l| match l {
                 Literal::Atom { args, .. } => {
                     args.iter().any(|t| matches!(t, Argument::Variable(_)))
@@ -187,7 +291,7 @@ impl Normaliser<'_> {
                 span: Span::UNKNOWN,
             };
             let index = self.normalised.actions.len();
-            self.action(&action)?;
+            self.action(&action, false)?;
             Goal::Compiled { action: index, predicate }
         } else {
             match disjuncts.pop() {
@@ -198,8 +302,43 @@ impl Normaliser<'_> {
         Ok(())
     }
 
-    /// Normalises `action` into one schema per disjunct of its precondition.
-    fn action(&mut self, action: &Action) -> Result<(), Error> {
+    /// Normalises a derived predicate's rule as an axiom action: the head's variables are its
+    /// parameters (typed as the predicate's declaration when the head leaves them untyped), the
+    /// rule's condition its precondition, the head its one add effect.
+    fn derived(&mut self, rule: &DerivedRule) -> Result<(), Error> {
+        let declared = self.domain.predicate(&rule.predicate).map(|p| &p.parameters);
+        let parameters = rule
+            .parameters
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                let mut p = p.clone();
+                if p.ty.names() == [TypeRef::OBJECT]
+                    && let Some(d) = declared.and_then(|d| d.get(i))
+                {
+                    p.ty = d.ty.clone();
+                }
+                p
+            })
+            .collect::<Vec<_>>();
+        let head = Atom {
+            predicate: rule.predicate.clone(),
+            terms: parameters.iter().map(|p| Term::Variable(p.name.clone())).collect(),
+            span: rule.span,
+        };
+        let action = Action {
+            name: format!("=derived {}", rule.predicate),
+            parameters,
+            precondition: rule.condition.clone(),
+            effect: vec![Effect::Add(head)],
+            span: rule.span,
+        };
+        self.action(&action, true)
+    }
+
+    /// Normalises `action` into one schema per disjunct of its precondition; `axiom` for a
+    /// derived predicate's rule.
+    fn action(&mut self, action: &Action, axiom: bool) -> Result<(), Error> {
         let index = self.normalised.actions.len();
         self.variables.clear();
         let mut scope: Scope = Vec::new();
@@ -210,14 +349,14 @@ impl Normaliser<'_> {
         }
         let num_params = action.parameters.len();
         let precondition = self.nnf(&action.precondition, true, &mut scope)?;
-        let precondition_dnf = dnf(&precondition)?;
+        let precondition_dnf = self.small_dnf(precondition)?;
 
         let mut flat = Vec::new();
         let mut costs = Vec::new();
         self.flatten_effects(&action.effect, &mut scope, &[], &[], &mut flat, &mut costs, true)?;
         let mut effects = Vec::new();
         for item in flat {
-            for conj in dnf(&Formula::And(item.conditions))? {
+            for conj in self.small_dnf(Formula::And(item.conditions))? {
                 let mut variables = item.variables.clone();
                 for l in &conj {
                     for v in l.variables() {
@@ -257,8 +396,127 @@ impl Normaliser<'_> {
             parameter_names: action.parameters.iter().map(|p| p.name.clone()).collect(),
             variables: std::mem::take(&mut self.variables),
             costs,
+            axiom,
         });
+        for (aux, mut schemas) in std::mem::take(&mut self.pending) {
+            let index = self.normalised.actions.len();
+            for s in &mut schemas {
+                s.action = index;
+            }
+            self.normalised.schemas.extend(schemas);
+            self.normalised.actions.push(aux);
+        }
         Ok(())
+    }
+
+    /// The DNF of `f`; when it would have more than [`MAX_DNF`] disjuncts, the DNF after
+    /// splitting sub-formulas into auxiliary derived predicates ([`Normaliser::compact`]).
+    fn small_dnf(&mut self, f: Formula) -> Result<Vec<Vec<Literal>>, Error> {
+        if dnf_size(&f) <= MAX_DNF {
+            return dnf(&f);
+        }
+        let f = self.compact(f)?;
+        dnf(&f)
+    }
+
+    /// `f` with sub-formulas replaced by auxiliary derived atoms until its DNF has at most
+    /// [`SPLIT_AT`] disjuncts: the largest conjuncts of a conjunction whose DNF would be too
+    /// large, and a disjunction of too many disjuncts as a whole.
+    fn compact(&mut self, f: Formula) -> Result<Formula, Error> {
+        Ok(match f {
+            Formula::And(parts) => {
+                let mut parts =
+                    parts.into_iter().map(|p| self.compact(p)).collect::<Result<Vec<_>, _>>()?;
+                loop {
+                    let product = parts.iter().map(dnf_size).fold(1usize, usize::saturating_mul);
+                    if product <= SPLIT_AT {
+                        break;
+                    }
+                    // The product passes SPLIT_AT, so the largest part has two or more disjuncts.
+                    let Some(i) = (0..parts.len()).max_by_key(|&i| dnf_size(&parts[i])) else {
+                        break;
+                    };
+                    let part = std::mem::replace(&mut parts[i], Formula::True);
+                    parts[i] = self.auxiliary(part)?;
+                }
+                Formula::And(parts)
+            }
+            Formula::Or(parts) => {
+                let parts =
+                    parts.into_iter().map(|p| self.compact(p)).collect::<Result<Vec<_>, _>>()?;
+                let sum = parts.iter().map(dnf_size).fold(0usize, usize::saturating_add);
+                if sum > SPLIT_AT {
+                    self.auxiliary(Formula::Or(parts))?
+                } else {
+                    Formula::Or(parts)
+                }
+            }
+            other => other,
+        })
+    }
+
+    /// A new auxiliary derived predicate defined by `body` (compacted), over the body's free
+    /// variables (those it mentions but does not quantify), and its atom. Its rules are the
+    /// disjuncts of the body's DNF, made an axiom action over the current action's variables.
+    fn auxiliary(&mut self, body: Formula) -> Result<Formula, Error> {
+        let mut mentioned = Vec::new();
+        let mut bound = Vec::new();
+        formula_variables(&body, &mut mentioned, &mut bound);
+        mentioned.sort_unstable();
+        mentioned.dedup();
+        let free: Vec<u32> = mentioned.into_iter().filter(|v| !bound.contains(v)).collect();
+        let name = format!("{AUX_PREFIX}{}", self.aux_count);
+        self.aux_count += 1;
+        let predicate = self.symbols.predicate(&name, free.len());
+        self.symbols.fluent[predicate as usize] = true;
+        let args: Vec<Argument> = free.iter().map(|&v| Argument::Variable(v)).collect();
+        // A disjunction's rules are its disjuncts' (each small), so no DNF of the whole is built.
+        let disjuncts = match body {
+            Formula::Or(parts) => {
+                let mut out = Vec::new();
+                for p in &parts {
+                    out.extend(dnf(p)?);
+                }
+                out
+            }
+            f => dnf(&f)?,
+        };
+        let effect = EffectRule {
+            variables: Vec::new(),
+            condition: Vec::new(),
+            add: true,
+            predicate,
+            args: args.clone(),
+        };
+        let schemas = disjuncts
+            .into_iter()
+            .map(|conj| {
+                let mut variables = free.clone();
+                for l in &conj {
+                    for v in l.variables() {
+                        if !variables.contains(&v) {
+                            variables.push(v);
+                        }
+                    }
+                }
+                Schema {
+                    action: usize::MAX, // set when the action is added
+                    variables,
+                    num_params: free.len(),
+                    precondition: conj,
+                    effects: vec![effect.clone()],
+                }
+            })
+            .collect();
+        let aux = NormalisedAction {
+            name: name.clone(),
+            parameter_names: Vec::new(),
+            variables: self.variables.clone(),
+            costs: Vec::new(),
+            axiom: true,
+        };
+        self.pending.push((aux, schemas));
+        Ok(Formula::Literal(Literal::Atom { predicate, args, positive: true }))
     }
 
     /// Resolves a term under the current scope.

@@ -223,6 +223,7 @@ impl FfState {
             }
             let pre = rt.pre_of_op(ou);
             if let Some(p) = pref.as_deref_mut()
+                && a < rt.num_operators
                 && pre.iter().all(|&q| self.exploration.holds_initially(q))
             {
                 p.push(OpId(a as u32));

@@ -548,7 +548,7 @@ mod tests {
                     .collect();
                 // A fixed walk: no seed needed, every run takes the same steps.
                 let op = applicable[(step as usize * 7919) % applicable.len()];
-                apply_into(&task.operators()[op], &state, &mut next);
+                apply_into(&task, &task.operators()[op], &state, &mut next);
                 let h = lm.evaluate_state(&rt, step, &next, Some(op as u32)).expect("no dead ends");
                 check_stored(&lm, &rt, step, &next, h);
                 std::mem::swap(&mut state, &mut next);

@@ -12,6 +12,11 @@ use crate::task::{FactId, Literals, Task, bit};
 pub(crate) const NONE: u32 = u32::MAX;
 
 /// A delete-relaxed task in compressed-sparse-row form.
+///
+/// Axioms are relaxed operators too, free, after the ground operators (action ids from
+/// [`RelaxedTask::num_operators`] on), as Fast Downward's relaxation heuristics treat them. A
+/// negative condition on a derived fact is dropped (no operator deletes a derived fact, so its
+/// complement could never be reached), which keeps the relaxation a relaxation.
 #[derive(Debug, Clone)]
 pub(crate) struct RelaxedTask {
     /// Facts of the task, then complement facts.
@@ -43,8 +48,10 @@ pub(crate) struct RelaxedTask {
     pub(crate) goal: Vec<u32>,
     /// Per relaxed fact: whether it is a goal.
     pub(crate) is_goal: Vec<bool>,
-    /// Per ground operator: its cost.
+    /// Per ground operator, then per axiom (0): its cost.
     pub(crate) action_cost: Vec<u64>,
+    /// Number of ground operators: action ids from here on are axioms.
+    pub(crate) num_operators: usize,
 }
 
 impl RelaxedTask {
@@ -53,8 +60,8 @@ impl RelaxedTask {
         // Which facts occur negatively somewhere a relaxed condition is checked.
         let mut needs_comp = vec![false; n];
         let mut mark = |lits: &Literals| {
-            for f in &lits.neg {
-                needs_comp[f.index()] = true;
+            for &f in &lits.neg {
+                needs_comp[f.index()] = !task.is_derived(f);
             }
         };
         mark(task.goal());
@@ -63,6 +70,9 @@ impl RelaxedTask {
             for ce in &o.conditional {
                 mark(&ce.condition);
             }
+        }
+        for ax in task.axioms() {
+            mark(&ax.body);
         }
         let mut comp_of = vec![NONE; n];
         let mut complements = Vec::new();
@@ -77,7 +87,7 @@ impl RelaxedTask {
         let num_rfacts = next as usize;
         let lits = |l: &Literals, out: &mut Vec<u32>| {
             out.extend(l.pos.iter().map(|f| f.0));
-            out.extend(l.neg.iter().map(|f| comp_of[f.index()]));
+            out.extend(l.neg.iter().map(|f| comp_of[f.index()]).filter(|&c| c != NONE));
         };
         let effs = |add: &[FactId], del: &[FactId], out: &mut Vec<u32>| {
             out.extend(add.iter().map(|f| f.0));
@@ -101,7 +111,13 @@ impl RelaxedTask {
             pre_count: Vec::new(),
             goal: Vec::new(),
             is_goal: vec![false; num_rfacts],
-            action_cost: task.operators().iter().map(|o| o.cost).collect(),
+            action_cost: task
+                .operators()
+                .iter()
+                .map(|o| o.cost)
+                .chain(task.axioms().iter().map(|_| 0))
+                .collect(),
+            num_operators: task.operators().len(),
         };
         let mut pre_buf = Vec::new();
         let mut eff_buf = Vec::new();
@@ -118,6 +134,11 @@ impl RelaxedTask {
                 effs(&ce.add, &ce.del, &mut eff_buf);
                 rt.push_op(a as u32, &cpre, &eff_buf);
             }
+        }
+        for (i, ax) in task.axioms().iter().enumerate() {
+            pre_buf.clear();
+            lits(&ax.body, &mut pre_buf);
+            rt.push_op((rt.num_operators + i) as u32, &pre_buf, &[ax.head.0]);
         }
         lits(task.goal(), &mut rt.goal);
         rt.goal.sort_unstable();

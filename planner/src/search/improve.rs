@@ -79,7 +79,7 @@ pub(crate) fn eliminate_actions(task: &Task, mut ops: Vec<OpId>) -> Vec<OpId> {
     let mut buf = vec![0u64; words];
     for &op in &ops {
         let last = states.last().map_or(&[][..], |s| &s[..]);
-        apply_into(task.operator(op), last, &mut buf);
+        apply_into(task, task.operator(op), last, &mut buf);
         states.push(buf.clone());
     }
     let mut cur = vec![0u64; words];
@@ -92,7 +92,7 @@ pub(crate) fn eliminate_actions(task: &Task, mut ops: Vec<OpId>) -> Vec<OpId> {
         for j in i + 1..ops.len() {
             let o = task.operator(ops[j]);
             if o.pre.holds_in(&cur) {
-                apply_into(o, &cur, &mut buf);
+                apply_into(task, o, &cur, &mut buf);
                 std::mem::swap(&mut cur, &mut buf);
             } else {
                 removed[j] = true;
@@ -109,7 +109,7 @@ pub(crate) fn eliminate_actions(task: &Task, mut ops: Vec<OpId>) -> Vec<OpId> {
             states.truncate(i + 1);
             for &op in &ops[i..] {
                 let last = states.last().map_or(&[][..], |s| &s[..]);
-                apply_into(task.operator(op), last, &mut buf);
+                apply_into(task, task.operator(op), last, &mut buf);
                 states.push(buf.clone());
             }
         } else {
@@ -139,7 +139,7 @@ fn neighbourhood_search(
     let (root, _) = registry.insert(&state);
     queue.push_back(root);
     for &op in plan {
-        apply_into(task.operator(op), &state, &mut buf);
+        apply_into(task, task.operator(op), &state, &mut buf);
         std::mem::swap(&mut state, &mut buf);
         let (id, is_new) = registry.insert(&state);
         if is_new {
@@ -164,7 +164,7 @@ fn neighbourhood_search(
         succ.applicable(task, &state, &mut applicable);
         let start = edges.len() as u32;
         for &op in &applicable {
-            apply_into(task.operator(op), &state, &mut buf);
+            apply_into(task, task.operator(op), &state, &mut buf);
             let (sid, is_new) = registry.insert(&buf);
             edges.push((op.0, sid));
             if is_new {

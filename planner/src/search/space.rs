@@ -126,7 +126,7 @@ impl Space {
             self.pruned = true;
             return None;
         }
-        apply_into(o, &self.state, &mut self.buf);
+        apply_into(task, o, &self.state, &mut self.buf);
         self.stats.generated += 1;
         let (sid, is_new) = self.registry.insert(&self.buf);
         Some((sid, is_new, new_g))
@@ -148,7 +148,7 @@ impl Space {
     /// and, when it is new, registers it with its node and returns its id.
     pub(crate) fn open_lazy(&mut self, task: &Task, parent: u32, op: u32) -> Option<u32> {
         let o = &task.operators[op as usize];
-        apply_into(o, self.registry.get(parent), &mut self.buf);
+        apply_into(task, o, self.registry.get(parent), &mut self.buf);
         if let Some(images) = &mut self.images {
             // A state's image is a function of the state, so a new image is a new state; a known
             // state needs no image.

@@ -273,7 +273,9 @@ impl Symmetry {
         }
         let mut work = 0u64;
         let mut found: Vec<Vec<u32>> = Vec::new();
-        for group in alike.values().filter(|g| g.len() > 1) {
+        // Axioms are not part of the operator graph the classes are tested on: a task with them
+        // gets no classes.
+        for group in alike.values().filter(|g| g.len() > 1 && task.axioms().is_empty()) {
             let mut classes: Vec<Vec<u32>> = Vec::new();
             for &x in group {
                 let class = if work > WORK_BUDGET {

@@ -84,6 +84,7 @@ fn a_long_chain_of_types_is_checked_without_recursion() {
         predicates: vec![],
         functions: vec![],
         actions: vec![],
+        derived: vec![],
         span: planner::Span::UNKNOWN,
     };
     let error =

@@ -2,7 +2,7 @@
 //! PDDL -> YAML -> PDDL gives back the same AST.
 
 use planner::{
-    Action, Atom, Condition, CostExpr, Document, Domain, Effect, FunctionDecl, FunctionTerm,
+    Action, Atom, Condition, CostExpr, DerivedRule, Document, Domain, Effect, FunctionDecl, FunctionTerm,
     InitFact, Metric, PredicateDecl, Problem, Requirement, Source, Span, Term, TypeDecl, TypeRef,
     TypedName,
 };
@@ -160,6 +160,17 @@ fn domain() -> impl Strategy<Value = Domain> {
             })
             .collect::<Vec<_>>()
     });
+    let derived = prop::collection::vec((name(), typed(variable(), 3), condition()), 0..=2)
+        .prop_map(|list| {
+            list.into_iter()
+                .map(|(predicate, parameters, condition)| DerivedRule {
+                    predicate,
+                    parameters,
+                    condition,
+                    span: Span::UNKNOWN,
+                })
+                .collect::<Vec<_>>()
+        });
     (
         name(),
         subsequence(Requirement::ALL.to_vec(), 0..=5),
@@ -167,9 +178,9 @@ fn domain() -> impl Strategy<Value = Domain> {
         typed(name(), 3),
         predicates,
         functions,
-        actions,
+        (actions, derived),
     )
-        .prop_map(|(name, requirements, types, constants, predicates, functions, actions)| {
+        .prop_map(|(name, requirements, types, constants, predicates, functions, (actions, derived))| {
             Domain {
                 name,
                 requirements,
@@ -178,6 +189,7 @@ fn domain() -> impl Strategy<Value = Domain> {
                 predicates,
                 functions,
                 actions,
+                derived,
                 span: Span::UNKNOWN,
             }
         })
