@@ -648,6 +648,7 @@ impl Error {
             | Error::WrongType { src, span, .. }
             | Error::DomainMismatch { src, span, .. }
             | Error::FunctionMisuse { src, span, .. }
+            | Error::Derived { src, span, .. }
             | Error::PlanSyntax { src, span, .. } => Some((src, span)),
             _ => None,
         }

@@ -15,9 +15,9 @@ mod write;
 mod yaml;
 
 pub use ast::{
-    Action, Atom, Condition, CostExpr, DerivedRule, Document, Domain, Effect, FunctionDecl, FunctionTerm,
-    InitFact, Metric, PredicateDecl, Problem, Requirement, Span, TOTAL_COST, Term, TypeDecl,
-    TypeRef, TypedName,
+    Action, Atom, Condition, CostExpr, DerivedRule, Document, Domain, Effect, FunctionDecl,
+    FunctionTerm, InitFact, Metric, PredicateDecl, Problem, Requirement, Span, TOTAL_COST, Term,
+    TypeDecl, TypeRef, TypedName,
 };
 pub use check::{check_domain, check_problem};
 pub use error::{Error, Location, NameKind, Snippet, Source, locate};

@@ -5,9 +5,9 @@ use pest::Parser as _;
 use pest::iterators::Pair;
 
 use crate::ast::{
-    Action, Atom, Condition, CostExpr, DerivedRule, Document, Domain, Effect, FunctionDecl, FunctionTerm,
-    InitFact, Metric, PredicateDecl, Problem, Requirement, Span, TOTAL_COST, Term, TypeDecl,
-    TypeRef, TypedName,
+    Action, Atom, Condition, CostExpr, DerivedRule, Document, Domain, Effect, FunctionDecl,
+    FunctionTerm, InitFact, Metric, PredicateDecl, Problem, Requirement, Span, TOTAL_COST, Term,
+    TypeDecl, TypeRef, TypedName,
 };
 use crate::error::{Error, NameKind, Source};
 
@@ -580,7 +580,8 @@ impl Walker<'_> {
     /// `(:derived (head ?x - t) condition)`.
     fn derived(&self, pair: Pair<'_, Rule>) -> Result<DerivedRule, Error> {
         let mut inner = pair.into_inner();
-        let head = inner.next().ok_or_else(|| self.definition("a derived predicate without a head"))?;
+        let head =
+            inner.next().ok_or_else(|| self.definition("a derived predicate without a head"))?;
         let mut rule = DerivedRule {
             predicate: lower(&head),
             parameters: Vec::new(),

@@ -272,6 +272,7 @@ pub fn validate(
             InitFact::Value { .. } => None,
         })
         .collect();
+    world.derive(&mut state);
     let use_costs = problem.metric == Some(Metric::MinimizeTotalCost);
     let mut cost = 0u64;
     let verdict = |failure, steps_applied, cost| Validation {
@@ -359,6 +360,7 @@ pub fn validate(
             state.remove(&d);
         }
         state.extend(adds);
+        world.derive(&mut state);
         cost += if use_costs { step_cost } else { 1 };
     }
     let mut binding = Vec::new();
@@ -379,6 +381,9 @@ struct World<'a> {
     /// Objects in declaration order (for quantifiers).
     objects: Vec<String>,
     functions: HashMap<(String, Vec<String>), u64>,
+    /// The derived rules by stratum, each with its head's variables typed (an untyped head
+    /// variable takes the predicate's declared type).
+    strata: Vec<Vec<(&'a crate::ast::DerivedRule, Vec<crate::ast::TypedName>)>>,
 }
 
 impl<'a> World<'a> {
@@ -407,7 +412,72 @@ impl<'a> World<'a> {
                 InitFact::Atom(_) => None,
             })
             .collect();
-        Self { domain, types, objects, functions }
+        // Strata as the planner computes them; a domain that cannot be stratified (refused by
+        // the domain check) is evaluated in one stratum.
+        let mut names: Vec<&str> = domain.derived.iter().map(|r| r.predicate.as_str()).collect();
+        names.sort_unstable();
+        names.dedup();
+        let mut edges = Vec::new();
+        let mut found = Vec::new();
+        for rule in &domain.derived {
+            let head = names.iter().position(|n| *n == rule.predicate).unwrap_or_default();
+            found.clear();
+            crate::stratify::uses(&rule.condition, &names, false, &mut found);
+            edges.extend(found.iter().map(|&(body, negative)| (body, head, negative)));
+        }
+        let layer =
+            crate::stratify::layers(names.len(), &edges).unwrap_or_else(|_| vec![0; names.len()]);
+        let mut strata: Vec<Vec<_>> = vec![Vec::new(); layer.iter().max().map_or(0, |m| m + 1)];
+        for rule in &domain.derived {
+            let l = layer[names.iter().position(|n| *n == rule.predicate).unwrap_or_default()];
+            let declared = domain.predicate(&rule.predicate).map(|p| &p.parameters);
+            let parameters = rule
+                .parameters
+                .iter()
+                .enumerate()
+                .map(|(i, p)| {
+                    let mut p = p.clone();
+                    if p.ty.names() == [TypeRef::OBJECT]
+                        && let Some(d) = declared.and_then(|d| d.get(i))
+                    {
+                        p.ty = d.ty.clone();
+                    }
+                    p
+                })
+                .collect();
+            strata[l].push((rule, parameters));
+        }
+        Self { domain, types, objects, functions, strata }
+    }
+
+    /// Sets the derived atoms of `state` from its other atoms: each stratum to its least
+    /// fixpoint, bottom up (negation as failure), by naive iteration over every binding of
+    /// each rule's head.
+    fn derive(&self, state: &mut HashSet<GroundAtom>) {
+        if self.strata.is_empty() {
+            return;
+        }
+        state.retain(|a| !self.domain.derived.iter().any(|r| r.predicate == a.predicate));
+        for stratum in &self.strata {
+            loop {
+                let mut new: Vec<GroundAtom> = Vec::new();
+                for (rule, parameters) in stratum {
+                    let terms: Vec<Term> =
+                        parameters.iter().map(|p| Term::Variable(p.name.clone())).collect();
+                    let mut binding = Vec::new();
+                    self.each_binding(parameters, 0, &mut binding, &mut |w, b| {
+                        let head = w.atom(&rule.predicate, &terms, b);
+                        if !state.contains(&head) && w.holds(&rule.condition, state, b) {
+                            new.push(head);
+                        }
+                    });
+                }
+                if new.is_empty() {
+                    break;
+                }
+                state.extend(new);
+            }
+        }
     }
 
     fn is_of(&self, object: &str, ty: &TypeRef) -> bool {

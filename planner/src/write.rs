@@ -8,8 +8,8 @@
 use std::fmt::Write as _;
 
 use crate::ast::{
-    Action, Condition, CostExpr, DerivedRule, Document, Domain, Effect, InitFact, Metric, Problem, TOTAL_COST,
-    TypeRef, TypedName,
+    Action, Condition, CostExpr, DerivedRule, Document, Domain, Effect, InitFact, Metric, Problem,
+    TOTAL_COST, TypeRef, TypedName,
 };
 
 /// The line width the writer aims for.

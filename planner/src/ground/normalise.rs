@@ -33,7 +33,7 @@ const AUX_PREFIX: &str = "=aux";
 
 /// A condition whose DNF would pass [`MAX_DNF`] is split until each DNF (of the condition and
 /// of every auxiliary predicate's rules) has at most this many disjuncts.
-const SPLIT_AT: usize = 64;
+const SPLIT_AT: usize = 16;
 
 /// A variable of an action (parameter, quantified or existential): the object set it ranges over.
 #[derive(Debug, Clone)]

@@ -6,6 +6,7 @@
 mod classic_domains;
 mod common;
 mod deferred_evaluation;
+mod derived_adl;
 mod errors;
 mod errors_limits;
 mod grammar_action_costs;

@@ -2,9 +2,9 @@
 //! PDDL -> YAML -> PDDL gives back the same AST.
 
 use planner::{
-    Action, Atom, Condition, CostExpr, DerivedRule, Document, Domain, Effect, FunctionDecl, FunctionTerm,
-    InitFact, Metric, PredicateDecl, Problem, Requirement, Source, Span, Term, TypeDecl, TypeRef,
-    TypedName,
+    Action, Atom, Condition, CostExpr, DerivedRule, Document, Domain, Effect, FunctionDecl,
+    FunctionTerm, InitFact, Metric, PredicateDecl, Problem, Requirement, Source, Span, Term,
+    TypeDecl, TypeRef, TypedName,
 };
 use proptest::prelude::*;
 use proptest::sample::subsequence;
@@ -180,19 +180,21 @@ fn domain() -> impl Strategy<Value = Domain> {
         functions,
         (actions, derived),
     )
-        .prop_map(|(name, requirements, types, constants, predicates, functions, (actions, derived))| {
-            Domain {
-                name,
-                requirements,
-                types,
-                constants,
-                predicates,
-                functions,
-                actions,
-                derived,
-                span: Span::UNKNOWN,
-            }
-        })
+        .prop_map(
+            |(name, requirements, types, constants, predicates, functions, (actions, derived))| {
+                Domain {
+                    name,
+                    requirements,
+                    types,
+                    constants,
+                    predicates,
+                    functions,
+                    actions,
+                    derived,
+                    span: Span::UNKNOWN,
+                }
+            },
+        )
 }
 
 fn init_fact() -> impl Strategy<Value = InitFact> {
