@@ -146,6 +146,7 @@ pub(super) fn normalise(
         variables: Vec::new(),
         pending: Vec::new(),
         aux_count: 0,
+        universal_axioms: false,
     };
     for action in &domain.actions {
         normaliser.action(action, false)?;
@@ -255,6 +256,9 @@ struct Normaliser<'a> {
     pending: Vec<(NormalisedAction, Vec<Schema>)>,
     /// Auxiliary predicates made so far, for fresh names.
     aux_count: usize,
+    /// Whether universal quantifiers become negated auxiliary predicates rather than being
+    /// expanded over their objects (set for a precondition whose expansion's DNF is too large).
+    universal_axioms: bool,
 }
 
 impl Normaliser<'_> {
@@ -348,7 +352,16 @@ impl Normaliser<'_> {
             self.variables.push(Variable { object_set });
         }
         let num_params = action.parameters.len();
-        let precondition = self.nnf(&action.precondition, true, &mut scope)?;
+        let mut precondition = self.nnf(&action.precondition, true, &mut scope)?;
+        if dnf_size(&precondition) > MAX_DNF {
+            // As Fast Downward's translator: `forall x: c` becomes `not aux`, with the new
+            // derived `aux <- exists x: not c` over the quantifier's free variables, instead of
+            // one conjunct per object (whose disjunctions multiply).
+            self.universal_axioms = true;
+            let r = self.nnf(&action.precondition, true, &mut scope);
+            self.universal_axioms = false;
+            precondition = r?;
+        }
         let precondition_dnf = self.small_dnf(precondition)?;
 
         let mut flat = Vec::new();
@@ -470,6 +483,12 @@ impl Normaliser<'_> {
         let predicate = self.symbols.predicate(&name, free.len());
         self.symbols.fluent[predicate as usize] = true;
         let args: Vec<Argument> = free.iter().map(|&v| Argument::Variable(v)).collect();
+        // A body too large for its DNF is compacted first (a disjunction's parts already are).
+        let body = match body {
+            Formula::Or(_) => body,
+            f if dnf_size(&f) > SPLIT_AT => self.compact(f)?,
+            f => f,
+        };
         // A disjunction's rules are its disjuncts' (each small), so no DNF of the whole is built.
         let disjuncts = match body {
             Formula::Or(parts) => {
@@ -575,6 +594,22 @@ impl Normaliser<'_> {
                     parts.push(self.nnf(condition, positive, scope)?);
                     scope.truncate(depth);
                     Formula::And(parts)
+                } else if self.universal_axioms {
+                    let mut parts = Vec::new();
+                    let depth = scope.len();
+                    for v in variables {
+                        let variable = self.bind_new(v, scope);
+                        parts.push(Formula::Literal(Literal::InPlay { variable }));
+                    }
+                    let r = self.nnf(condition, !positive, scope);
+                    scope.truncate(depth);
+                    parts.push(r?);
+                    match self.auxiliary(Formula::And(parts))? {
+                        Formula::Literal(Literal::Atom { predicate, args, .. }) => {
+                            Formula::Literal(Literal::Atom { predicate, args, positive: false })
+                        }
+                        other => other,
+                    }
                 } else {
                     // Universal: one conjunct per assignment of objects to the variables.
                     let mut parts = Vec::new();
