@@ -220,6 +220,98 @@ def anytime_main(args):
         print(f"| {r['domain']} | {r['problem']} | {r['planner']['cost']} | {r['lama']['cost']} |")
 
 
+def adl_domain_file(domain_dir, problem):
+    """The domain of an IPC problem as Fast Downward's driver finds it: domain.pddl beside it,
+    else pNN-domain.pddl or domain-pNN.pddl (psr-small, flashfill)."""
+    stem = os.path.splitext(os.path.basename(problem))[0]
+    for name in ("domain.pddl", f"{stem}-domain.pddl", f"domain-{stem}.pddl",
+                 f"domain_{stem}.pddl"):
+        path = os.path.join(domain_dir, name)
+        if os.path.exists(path):
+            return path
+    return None
+
+
+def run_adl(name, args, domain, problem, work):
+    """(wall seconds, solved, valid, cost, peak RSS MiB, refused) of one planner on one
+    problem, under GNU time for the peak resident set size (the largest of the process tree's
+    waited-for processes, so Fast Downward's translator and search both count)."""
+    plan = os.path.join(work, "plan.txt")
+    for old in glob.glob(plan + "*"):
+        os.remove(old)
+    limit = args.time_limit
+    if name == "planner":
+        cmd = [args.planner, "plan", "--domain", domain, problem, "-o", plan,
+               "--timeout", str(limit)]
+    else:
+        fd = fast_downward(args.venv)
+        cmd = [os.path.join(args.venv, "bin", "python"), fd, "--overall-time-limit",
+               f"{limit:g}s", "--plan-file", plan, "--alias", "lama-first", domain, problem]
+    seconds, code, out = timed(["/usr/bin/time", "-f", "maxrss_kb=%M"] + cmd, work, limit)
+    rss = re.findall(r"maxrss_kb=(\d+)", out or "")
+    mib = int(rss[-1]) / 1024 if rss else None
+    # Exit 34: planner refused the task as unsupported (what this benchmark must never see).
+    refused = name == "planner" and code == 34
+    solved = code == 0 and os.path.exists(plan) and seconds <= limit
+    if not solved:
+        return seconds, False, False, None, mib, refused
+    valid, cost = validate(args.planner, domain, problem, plan)
+    return seconds, True, valid, cost, mib, refused
+
+
+def adl_main(args):
+    """planner against lama-first on IPC ADL domains: the instances directory holds one
+    directory per domain (as in aibasel/downward-benchmarks); `--problems N` takes the first N
+    problems of each in name order."""
+    results = []
+    work = tempfile.mkdtemp(prefix="bench-adl-")
+    for domain_dir in sorted(glob.glob(os.path.join(args.instances, "*"))):
+        dname = os.path.basename(domain_dir)
+        problems = [p for p in sorted(glob.glob(os.path.join(domain_dir, "*.pddl")))
+                    if "domain" not in os.path.basename(p)][:args.problems]
+        for problem in problems:
+            domain = adl_domain_file(domain_dir, problem)
+            if domain is None:
+                continue
+            row = {"domain": dname, "problem": os.path.basename(problem)}
+            for name in ("planner", "lama-first"):
+                seconds, solved, valid, cost, mib, refused = run_adl(name, args, domain,
+                                                                     problem, work)
+                row[name] = {"time": seconds, "solved": solved, "valid": valid, "cost": cost,
+                             "mib": mib, "refused": refused}
+                print(f"{dname} {row['problem']} {name}: "
+                      f"{'solved' if solved else 'unsolved'} {'valid' if valid else ''} "
+                      f"cost={cost} {seconds:.3f}s {mib and round(mib)} MiB"
+                      f"{' REFUSED' if refused else ''}", file=sys.stderr, flush=True)
+            results.append(row)
+    shutil.rmtree(work, ignore_errors=True)
+    with open(args.results, "w") as f:
+        json.dump(results, f, indent=1)
+    print(f"\nTime limit {args.time_limit:g} s per run; wall time includes process start, "
+          "parsing and (for Fast Downward) the Python translator; memory is the peak resident "
+          "set size GNU time reports.\n")
+    print("| domain | n | coverage planner / lama-first | refused (exit 34) | invalid plans | "
+          "median s planner | median s lama-first | median time ratio planner/lama | "
+          "median cost ratio planner/lama | median MiB planner | median MiB lama-first |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for d in sorted({r["domain"] for r in results}):
+        rows = [r for r in results if r["domain"] == d]
+        cov = {k: sum(r[k]["solved"] for r in rows) for k in ("planner", "lama-first")}
+        refused = sum(r["planner"]["refused"] for r in rows)
+        invalid = sum(r[k]["solved"] and not r[k]["valid"] for r in rows
+                      for k in ("planner", "lama-first"))
+        both = [r for r in rows if r["planner"]["solved"] and r["lama-first"]["solved"]]
+        ratio = [r["planner"]["time"] / r["lama-first"]["time"] for r in both]
+        cost = [r["planner"]["cost"] / r["lama-first"]["cost"] for r in both
+                if r["lama-first"]["cost"]]
+        mib = {k: [r[k]["mib"] for r in rows if r[k]["mib"]] for k in ("planner", "lama-first")}
+        print(f"| {d} | {len(rows)} | {cov['planner']} / {cov['lama-first']} | {refused} | "
+              f"{invalid} | {median([r['planner']['time'] for r in both]):.3f} | "
+              f"{median([r['lama-first']['time'] for r in both]):.3f} | {median(ratio):.3f} | "
+              f"{median(cost):.3f} | {median(mib['planner']):.0f} | "
+              f"{median(mib['lama-first']):.0f} |")
+
+
 def median(xs):
     return statistics.median(xs) if xs else float("nan")
 
@@ -235,7 +327,14 @@ def main():
                     help="compare A* with LM-cut on these problems (domain.pddl beside each)")
     ap.add_argument("--anytime", action="store_true",
                     help="compare --anytime with Fast Downward's lama alias on the instances")
+    ap.add_argument("--adl", action="store_true",
+                    help="compare with lama-first on IPC ADL domain directories (with memory)")
+    ap.add_argument("--problems", type=int, default=5,
+                    help="with --adl: the first N problems of each domain")
     args = ap.parse_args()
+    if args.adl:
+        adl_main(args)
+        return
     if args.anytime:
         anytime_main(args)
         return

@@ -14,6 +14,13 @@
 # those problems instead: expansions per second of search, side by side. ANYTIME=1 compares
 # `planner plan --anytime` with Fast Downward's `lama` alias on the generated INSTANCES (the
 # cheapest plan each has at TIME_LIMIT).
+#
+#   ADL=/path/to/downward-benchmarks ADL_DOMAINS="airport-adl miconic-fulladl" PROBLEMS=5 \
+#     bench/planners/run.sh
+#
+# compares planner with lama-first on the first PROBLEMS problems of IPC ADL domains from a
+# checkout of aibasel/downward-benchmarks (not copied into this repository: the collection
+# states no licence), with coverage, time, cost and peak memory per domain (results-adl.md).
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
@@ -41,6 +48,18 @@ echo "building planner (release)" >&2
 mkdir -p "$WORK/bin"
 cp "$TARGET/release/planner" "$TARGET/release/examples/generate" "$WORK/bin/"
 echo "commit $(cd "$ROOT" && git rev-parse --short HEAD), $(date -u '+%F %T UTC'), load average $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+
+if [ -n "${ADL:-}" ]; then
+  ADL_DOMAINS=${ADL_DOMAINS:-"airport-adl assembly miconic-fulladl optical-telegraphs philosophers psr-large psr-middle psr-small schedule openstacks-sat08-adl caldera-sat18-adl cavediving-14-adl citycar-sat14-adl maintenance-sat14-adl nurikabe-sat18-adl settlers-sat18-adl flashfill-sat18-adl"}
+  rm -rf "$WORK/adl"
+  mkdir -p "$WORK/adl"
+  for d in $ADL_DOMAINS; do ln -s "$ADL/$d" "$WORK/adl/$d"; done
+  "$VENV/bin/python" "$ROOT/bench/planners/bench.py" \
+    --planner "$WORK/bin/planner" --venv "$VENV" --instances "$WORK/adl" \
+    --time-limit "$TIME_LIMIT" --results "$WORK/results-adl.json" --adl --problems "${PROBLEMS:-5}"
+  echo "finished $(date -u '+%F %T UTC'), load average $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+  exit 0
+fi
 
 if [ -n "${OPTIMAL:-}" ]; then
   # shellcheck disable=SC2086 # a list of paths
