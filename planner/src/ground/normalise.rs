@@ -35,6 +35,11 @@ const AUX_PREFIX: &str = "=aux";
 /// of every auxiliary predicate's rules) has at most this many disjuncts.
 const SPLIT_AT: usize = 16;
 
+/// In a precondition too large for its DNF, a universal quantifier over more assignments than
+/// this becomes a negated auxiliary predicate; smaller ones are still expanded, so the
+/// relaxation heuristics, which drop negated derived facts, keep seeing what they require.
+const EXPAND_AT_MOST: usize = 16;
+
 /// A variable of an action (parameter, quantified or existential): the object set it ranges over.
 #[derive(Debug, Clone)]
 pub(super) struct Variable {
@@ -594,7 +599,7 @@ impl Normaliser<'_> {
                     parts.push(self.nnf(condition, positive, scope)?);
                     scope.truncate(depth);
                     Formula::And(parts)
-                } else if self.universal_axioms {
+                } else if self.universal_axioms && self.assignments(variables) > EXPAND_AT_MOST {
                     let mut parts = Vec::new();
                     let depth = scope.len();
                     for v in variables {
@@ -635,6 +640,16 @@ impl Normaliser<'_> {
                 }
             }
         })
+    }
+
+    /// The number of assignments of objects to `variables` (saturating).
+    fn assignments(&mut self, variables: &[TypedName]) -> usize {
+        let mut n = 1usize;
+        for v in variables {
+            let set = self.symbols.object_set(self.domain, &v.ty);
+            n = n.saturating_mul(self.symbols.object_sets[set as usize].members.len());
+        }
+        n
     }
 
     /// Pushes onto `out` the normal form of `condition` for every assignment of objects to
@@ -710,7 +725,14 @@ impl Normaliser<'_> {
                     r?;
                 }
                 Effect::When { condition, effects } => {
-                    let c = self.nnf(condition, true, scope)?;
+                    let mut c = self.nnf(condition, true, scope)?;
+                    if dnf_size(&c) > SPLIT_AT {
+                        // As for preconditions: large universals become negated axioms.
+                        self.universal_axioms = true;
+                        let r = self.nnf(condition, true, scope);
+                        self.universal_axioms = false;
+                        c = r?;
+                    }
                     let mut inner = conditions.to_vec();
                     inner.push(c);
                     self.flatten_effects(effects, scope, variables, &inner, out, costs, false)?;

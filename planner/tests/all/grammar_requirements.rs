@@ -12,7 +12,7 @@ fn every_supported_flag_parses_in_order_once() {
         "(define (domain d) (:requirements :strips :typing :negative-preconditions
            :disjunctive-preconditions :equality :existential-preconditions
            :universal-preconditions :quantified-preconditions :conditional-effects :adl
-           :action-costs :fluents :numeric-fluents :strips))",
+           :action-costs :fluents :numeric-fluents :derived-predicates :strips))",
     );
     assert_eq!(d.requirements, Requirement::ALL.to_vec());
 }
@@ -49,7 +49,6 @@ fn adl_implies_its_parts() {
 fn unsupported_flags_are_refused_by_name_at_their_place() {
     for (flag, what) in [
         (":durative-actions", "durative actions"),
-        (":derived-predicates", "derived predicates"),
         (":timed-initial-literals", "timed initial literals"),
         (":preferences", "preferences"),
         (":constraints", "constraints"),
@@ -84,9 +83,9 @@ fn unsupported_sections_are_refused_by_name() {
     let (message, line, column) = located(&error);
     assert!(message.contains("durative actions"), "{message}");
     assert_eq!((line, column), (3, 2));
-    let error =
-        parse("(define (domain d) (:predicates (p) (q)) (:derived (p) (q)))").expect_err("derived");
-    assert!(error.to_string().contains("derived predicates"), "{error}");
+    // Derived predicates are supported: the rule parses (see derived_adl.rs).
+    let d = domain("(define (domain d) (:predicates (p) (q)) (:derived (p) (q)))");
+    assert_eq!(d.derived.len(), 1);
 }
 
 #[test]
