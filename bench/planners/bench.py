@@ -222,10 +222,12 @@ def anytime_main(args):
 
 def adl_domain_file(domain_dir, problem):
     """The domain of an IPC problem as Fast Downward's driver finds it: domain.pddl beside it,
-    else pNN-domain.pddl or domain-pNN.pddl (psr-small, flashfill)."""
+    else pNN-domain.pddl (psr-small's p01-s2-n1-l2-f50.pddl has p01-domain.pddl) or
+    domain-pNN.pddl (flashfill)."""
     stem = os.path.splitext(os.path.basename(problem))[0]
-    for name in ("domain.pddl", f"{stem}-domain.pddl", f"domain-{stem}.pddl",
-                 f"domain_{stem}.pddl"):
+    prefix = stem.split("-")[0]
+    for name in ("domain.pddl", f"{stem}-domain.pddl", f"{prefix}-domain.pddl",
+                 f"domain-{stem}.pddl", f"domain_{stem}.pddl"):
         path = os.path.join(domain_dir, name)
         if os.path.exists(path):
             return path
