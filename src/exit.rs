@@ -151,6 +151,8 @@ impl From<executor::Error> for Failure {
             // Inside a domain folder a skill's configuration comes from skills.yaml: a bad file.
             Error::Skill { source: skills::Error::SkillVersion { .. }, .. } => Exit::Unsupported,
             Error::UnknownAction { .. } | Error::UnknownExperiment(_) => Exit::Config,
+            // `--live ADDR` names an address this machine cannot listen on (or one in use).
+            Error::Live { .. } => Exit::Config,
             Error::Robot(_) => Exit::Robot,
             _ => Exit::Input,
         };

@@ -29,6 +29,16 @@ pub enum Error {
         column: usize,
     },
 
+    /// The live view could not listen on its address (taken, not this machine's, malformed).
+    #[error("--live {addr}: cannot listen there")]
+    Live {
+        /// The address asked for, `127.0.0.1:8765`.
+        addr: String,
+        /// Why.
+        #[source]
+        source: std::io::Error,
+    },
+
     /// A file could not be written.
     #[error("cannot write {path}")]
     Write {

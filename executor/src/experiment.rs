@@ -12,6 +12,7 @@ use serde::Serialize;
 
 use crate::error::{Error, Result};
 use crate::executor::Executor;
+use crate::observer::RunObserver;
 use crate::report::RunReport;
 use crate::run::{PerturbationSource, RunConfig};
 
@@ -51,6 +52,25 @@ pub fn run_seeds_until(
     done: &(dyn Fn() + Sync),
     stop: &AtomicBool,
 ) -> Result<Vec<RunReport>> {
+    run_seeds_watched(executor, config, seed, runs, done, stop, None)
+}
+
+/// [`run_seeds_until`] with one run, the `watched.0`th, also told to `watched.1` (the live
+/// view of `planner experiment --live-run K`); the other runs go on in parallel beside it.
+pub fn run_seeds_watched(
+    executor: &Executor,
+    config: &RunConfig,
+    seed: u64,
+    runs: usize,
+    done: &(dyn Fn() + Sync),
+    stop: &AtomicBool,
+    watched: Option<(usize, &mut (dyn RunObserver + Send))>,
+) -> Result<Vec<RunReport>> {
+    let (index, observer) = match watched {
+        Some((i, o)) => (Some(i as u64), Some(o)),
+        None => (None, None),
+    };
+    let observer = std::sync::Mutex::new(observer);
     let reports: Vec<Option<RunReport>> = (0..runs as u64)
         .into_par_iter()
         .map(|i| {
@@ -58,7 +78,15 @@ pub fn run_seeds_until(
                 return Ok(None);
             }
             let config = RunConfig { seed: seed + i, ..config.clone() };
-            let report = executor.run_until(&config, &mut (), stop);
+            let watching = if Some(i) == index {
+                observer.lock().ok().and_then(|mut o| o.take())
+            } else {
+                None
+            };
+            let report = match watching {
+                Some(o) => executor.run_until(&config, o, stop),
+                None => executor.run_until(&config, &mut (), stop),
+            };
             done();
             report.map(Some)
         })

@@ -32,6 +32,7 @@ mod experiment;
 mod facts;
 mod guard;
 mod learn;
+mod live;
 mod monitor;
 mod observer;
 mod pending_file;
@@ -53,10 +54,11 @@ pub use error::{Error, RecordError, Result};
 pub use executor::{DomainFiles, Executor};
 pub use experiment::{
     Experiment, ExperimentProblem, Summary, maze_final_error, run_seeds, run_seeds_until,
-    wilson_interval,
+    run_seeds_watched, wilson_interval,
 };
 pub use facts::{Fact, FactDiff, FactSet, format_facts};
 pub use learn::{SkillJob, domain_skill_jobs};
+pub use live::{DEFAULT_ADDR as LIVE_DEFAULT_ADDR, LivePublisher, LiveServer, LiveStats};
 pub use monitor::{MonitorError, Step};
 pub use observer::{MovementRecord, Observers, RunObserver, RunStart};
 pub use pending_file::PendingFile;
@@ -65,7 +67,7 @@ pub use perception::{
     PerceptionConfig, RuleConfig, Side, Universe,
 };
 pub use plot::RunTrace;
-pub use record::RunRecorder;
+pub use record::{ChannelDef, ChannelSink, RunChannels, RunRecorder, run_channels};
 pub use report::{ActionReport, KnockReport, Outcome, PerturbationReport, Replan, RunReport};
 pub use robot::{ArmState, Robot, RobotError, SimulatedRobot, object_view};
 pub use run::{Execution, PerturbationSource, RunConfig};

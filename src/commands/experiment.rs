@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 
 use executor::{
     Executor, Experiment, ExperimentProblem, RunConfig, Summary, maze_final_error, run_seeds_until,
+    run_seeds_watched,
 };
 
 use crate::commands::run::PerturbArgs;
@@ -39,6 +40,12 @@ pub struct ExperimentArgs {
     /// Replans allowed per run.
     #[arg(long, default_value_t = 5, value_name = "K")]
     pub max_replans: usize,
+    #[command(flatten)]
+    pub live: crate::commands::run::LiveArgs,
+    /// With --live: which run to show, counting from 0 over the problems in order and each
+    /// problem's seeds in order (run K of a single problem has seed --seed + K).
+    #[arg(long, default_value_t = 0, value_name = "K", requires = "live")]
+    pub live_run: usize,
     /// Print the summaries (with every run's report) as JSON.
     #[arg(long)]
     pub json: bool,
@@ -60,6 +67,15 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
         _ => domains_folder(args.domains.as_deref())?,
     };
     let problems = experiment.problems(&domains, scratch.path())?;
+    if args.live.live.is_some() && args.live_run >= args.runs * problems.len() {
+        return Err(Failure::config(format!(
+            "--live-run {}: the experiment makes {} runs (0 to {})",
+            args.live_run,
+            args.runs * problems.len(),
+            args.runs * problems.len() - 1
+        )));
+    }
+    let live = args.live.serve()?;
     let bar = indicatif::ProgressBar::new((args.runs * problems.len()) as u64);
     bar.set_style(
         indicatif::ProgressStyle::with_template("{msg:24} [{bar:40}] {pos}/{len} runs ({elapsed})")
@@ -69,7 +85,9 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
         bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
     }
     let mut summaries = Vec::new();
-    for ExperimentProblem { name, problem, domain, perturbation } in problems {
+    for (p, ExperimentProblem { name, problem, domain, perturbation }) in
+        problems.into_iter().enumerate()
+    {
         if crate::signals::stopped() {
             break;
         }
@@ -81,8 +99,26 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
             ..RunConfig::default()
         });
         let stop = crate::signals::stop_flag();
-        let reports =
-            run_seeds_until(&executor, &config, args.seed, args.runs, &|| bar.inc(1), stop)?;
+        let done = || bar.inc(1);
+        let watched = args.live_run.checked_sub(p * args.runs).filter(|&k| k < args.runs);
+        let reports = match (live.as_ref(), watched) {
+            (Some(server), Some(k)) => {
+                let mut view = server.observer();
+                let reports = run_seeds_watched(
+                    &executor,
+                    &config,
+                    args.seed,
+                    args.runs,
+                    &done,
+                    stop,
+                    Some((k, &mut view)),
+                );
+                // The last path of the run shown.
+                drop(view.into_sink());
+                reports?
+            }
+            _ => run_seeds_until(&executor, &config, args.seed, args.runs, &done, stop)?,
+        };
         let errors = if matches!(experiment, Experiment::Maze(_)) {
             reports.iter().filter_map(|r| maze_final_error(&executor, r)).collect()
         } else {
@@ -91,6 +127,7 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
         summaries.push(Summary::new(name, reports, errors));
     }
     bar.finish_and_clear();
+    crate::commands::run::finish_live(live, args.json);
     if args.json {
         let text = crate::output::json(&summaries)?;
         crate::output::println(format_args!("{text}"))?;

@@ -27,6 +27,8 @@ pub struct RunArgs {
     /// Record the run as MCAP (opens in Foxglove as a 3D scene).
     #[arg(long, value_name = "FILE.mcap")]
     pub record: Option<PathBuf>,
+    #[command(flatten)]
+    pub live: LiveArgs,
     /// Draw the run seen from above as SVG.
     #[arg(long, value_name = "FILE.svg")]
     pub plot: Option<PathBuf>,
@@ -56,6 +58,55 @@ pub struct RunArgs {
     /// documented defaults).
     #[arg(long, value_name = "FILE")]
     pub robot_config: Option<PathBuf>,
+}
+
+/// `--live [ADDR]` and `--live-wait`, shared by `planner run` and `planner experiment`.
+#[derive(Debug, clap::Args)]
+pub struct LiveArgs {
+    /// Show the run live in Foxglove: serve the Foxglove WebSocket protocol on ADDR (default
+    /// 127.0.0.1:8765, loopback only) with the recording's channels (/tf, /scene, /log,
+    /// /is2l/*). A slow or absent viewer never slows the run: it misses messages instead.
+    #[arg(long, value_name = "ADDR", num_args = 0..=1,
+          default_missing_value = executor::LIVE_DEFAULT_ADDR)]
+    pub live: Option<String>,
+    /// With --live: start only once a viewer has connected and subscribed.
+    #[arg(long, requires = "live")]
+    pub live_wait: bool,
+}
+
+impl LiveArgs {
+    /// The server, listening, when `--live` was given: its address said on stderr (the port
+    /// chosen when ADDR's is 0), and with `--live-wait` a viewer waited for. `Ok(None)` also
+    /// when a signal stopped the wait.
+    pub fn serve(&self) -> Result<Option<executor::LiveServer>, Failure> {
+        let Some(addr) = &self.live else { return Ok(None) };
+        let server = executor::LiveServer::bind(addr)?;
+        eprintln!(
+            "live view on ws://{} (Foxglove: Open connection, Foxglove WebSocket)",
+            server.local_addr()
+        );
+        if self.live_wait {
+            eprintln!("waiting for a viewer to subscribe");
+            if !server.wait_for_viewer(crate::signals::stop_flag()) {
+                return Err(Failure::quiet(Exit::Interrupted));
+            }
+        }
+        Ok(Some(server))
+    }
+}
+
+/// Ends the live view after the run: its viewers get what is queued; what a slow viewer
+/// missed is said, unless `quiet`.
+pub fn finish_live(server: Option<executor::LiveServer>, quiet: bool) {
+    if let Some(server) = server {
+        let stats = server.finish();
+        if !quiet && stats.dropped > 0 {
+            eprintln!(
+                "live view: {} of {} messages dropped for slow viewers",
+                stats.dropped, stats.published
+            );
+        }
+    }
 }
 
 /// How the loop executes the skills, shared by `planner run`, `planner experiment` and
@@ -187,10 +238,15 @@ pub fn run(args: RunArgs) -> CommandResult {
     }
     let mut recorder = args.record.as_deref().map(RunRecorder::create).transpose()?;
     let mut trace = RunTrace::default();
+    let live = args.live.serve()?;
+    let mut live_view = live.as_ref().map(executor::LiveServer::observer);
     let report = {
         let mut observers = Observers::default();
         if let Some(r) = recorder.as_mut() {
             observers.list.push(r);
+        }
+        if let Some(l) = live_view.as_mut() {
+            observers.list.push(l);
         }
         if args.plot.is_some() {
             observers.list.push(&mut trace);
@@ -202,6 +258,9 @@ pub fn run(args: RunArgs) -> CommandResult {
             RobotFlag::Ros2 => run_ros2(&executor, &args, &config, &mut observers)?,
         }
     };
+    // The last path, then the viewers get what is queued.
+    drop(live_view.map(executor::RunChannels::into_sink));
+    finish_live(live, args.json);
     // A run the robot ended still leaves its recording (the observers saw it finish); any
     // other failure leaves none, and the file that was there stays.
     let report = match report {

@@ -16,6 +16,7 @@ mod cli_validate;
 mod exit_codes;
 mod experiments;
 mod fuzz_inputs;
+mod live_view;
 mod ros2_bag;
 #[cfg(feature = "ros2")]
 mod ros2_peer;

@@ -1,4 +1,4 @@
-//! MCAP recordings of runs, JSON-encoded with a JSON Schema per channel:
+//! The run's channels and their MCAP recording, JSON-encoded with a JSON Schema per channel:
 //!
 //! | topic | schema | what |
 //! |---|---|---|
@@ -17,8 +17,10 @@
 //! when the problem file holds it), `plan.txt` (the initial plan in IPC format with its real
 //! cost) and `report.json`.
 
+pub(crate) mod channels;
 mod recorder;
 pub(crate) mod schemas;
 
+pub(crate) use channels::{ACTION_COLOURS, object_colour};
+pub use channels::{ChannelDef, ChannelSink, RunChannels, run_channels};
 pub use recorder::RunRecorder;
-pub(crate) use recorder::{ACTION_COLOURS, object_colour};

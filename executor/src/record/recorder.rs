@@ -1,30 +1,23 @@
 //! Records a run as MCAP that opens in Foxglove as a 3D scene (see `record/mod.rs` for the
-//! channel list).
+//! channel list): the MCAP sink of the run's channels.
 
 use std::collections::BTreeMap;
 use std::fs::File;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
-use serde_json::{Value, json};
+use serde_json::Value;
 
 use crate::error::{Error, RecordError, Result};
-use crate::facts::{FactSet, format_facts};
+use crate::facts::FactSet;
 use crate::observer::{MovementRecord, RunObserver, RunStart};
 use crate::pending_file::PendingFile;
-use crate::record::schemas;
-use crate::report::{ActionReport, Outcome, PerturbationReport, Replan, RunReport};
-use crate::snapshot::{AttrValue, ObjectView, ShapeKind, Snapshot};
+use crate::record::channels::{ChannelSink, RunChannels, nanos, run_channels};
+use crate::report::{ActionReport, PerturbationReport, Replan, RunReport};
+use crate::snapshot::Snapshot;
 
-/// The world frame every entity and transform hangs from: the robot base.
-/// The robot base frame, which demonstrations are recorded in too: every pose is `base_from_…`.
-const BASE: &str = skills::BASE_FRAME;
-/// How often poses and the growing paths are published, in simulated seconds.
-const POSE_PERIOD: f64 = 0.05;
-const PATH_PERIOD: f64 = 0.25;
-
-/// A run recorder: create it, pass it to the run as an observer, then [`RunRecorder::finish`].
-pub struct RunRecorder {
+/// The MCAP file a run is written into.
+struct McapSink {
     /// The MCAP file being written, renamed onto its target by `finish`.
     file: PendingFile,
     writer: Option<mcap::Writer<BufWriter<File>>>,
@@ -32,147 +25,19 @@ pub struct RunRecorder {
     sequence: u32,
     /// The first write error; later events are dropped and `finish` reports it.
     error: Option<RecordError>,
-    last_pose_time: f64,
-    last_path_time: f64,
-    emitted: BTreeMap<String, ObjectView>,
-    /// Points of each action's end-effector path, by action index.
-    paths: BTreeMap<usize, Vec<[f64; 3]>>,
-    action_names: BTreeMap<usize, String>,
-    current_action: usize,
-    time: f64,
-    perturbations: usize,
 }
 
-impl std::fmt::Debug for RunRecorder {
+impl std::fmt::Debug for McapSink {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("RunRecorder")
+        f.debug_struct("McapSink")
             .field("path", &self.file.target())
             .field("error", &self.error)
             .finish()
     }
 }
 
-fn nanos(t: f64) -> u64 {
-    (t.max(0.0) * 1e9).round() as u64
-}
-
-fn stamp(t: f64) -> Value {
-    let ns = nanos(t);
-    json!({ "sec": ns / 1_000_000_000, "nsec": ns % 1_000_000_000 })
-}
-
-fn v3(p: [f64; 3]) -> Value {
-    json!({ "x": p[0], "y": p[1], "z": p[2] })
-}
-
-fn identity() -> Value {
-    json!({ "x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0 })
-}
-
-fn pose_at(p: [f64; 3]) -> Value {
-    json!({ "position": v3(p), "orientation": identity() })
-}
-
-fn rgba(c: [f64; 4]) -> Value {
-    json!({ "r": c[0], "g": c[1], "b": c[2], "a": c[3] })
-}
-
-/// A palette for actions, shared with the plot so a run looks the same in both.
-pub(crate) const ACTION_COLOURS: [[f64; 3]; 8] = [
-    [0.12, 0.47, 0.71],
-    [1.00, 0.50, 0.05],
-    [0.17, 0.63, 0.17],
-    [0.84, 0.15, 0.16],
-    [0.58, 0.40, 0.74],
-    [0.55, 0.34, 0.29],
-    [0.89, 0.47, 0.76],
-    [0.09, 0.75, 0.81],
-];
-
-/// An object's display colour from its name, kind and attributes: stoves red when lit, food by
-/// temperature as on the paper's screen (cold yellow, warm orange, hot salmon).
-pub(crate) fn object_colour(name: &str, o: &ObjectView) -> [f64; 4] {
-    let attr = |k: &str| o.attributes.get(k);
-    if let Some(t) = attr("temperature") {
-        let t = t.to_string().to_lowercase();
-        return match t.as_str() {
-            "hot" => [0.98, 0.50, 0.45, 1.0],
-            "warm" | "mid" => [1.0, 0.65, 0.0, 1.0],
-            _ => [1.0, 0.85, 0.1, 1.0],
-        };
-    }
-    if let Some(lit) = attr("lit").or_else(|| attr("on")) {
-        return if lit.matches(&AttrValue::Bool(true)) {
-            [0.85, 0.1, 0.1, 1.0]
-        } else {
-            [0.1, 0.1, 0.1, 1.0]
-        };
-    }
-    match o.kind {
-        ShapeKind::Container if name.contains("pan") => [0.45, 0.45, 0.5, 1.0],
-        ShapeKind::Container => [0.95, 0.95, 0.95, 1.0],
-        ShapeKind::Button => [0.2, 0.35, 0.9, 1.0],
-        ShapeKind::Box => [0.6, 0.55, 0.5, 1.0],
-        _ => [0.3, 0.6, 0.9, 1.0],
-    }
-}
-
-impl RunRecorder {
-    /// Creates the file and declares every channel.
-    pub fn create(path: &Path) -> Result<Self> {
-        let err = |e: RecordError| Error::Record { path: path.to_path_buf(), source: e };
-        let pending = PendingFile::new(path);
-        let file = File::create(pending.path())
-            .map_err(|source| Error::Write { path: path.to_path_buf(), source })?;
-        let mut writer = mcap::WriteOptions::new()
-            .compression(Some(mcap::Compression::Zstd))
-            .profile("")
-            .create(BufWriter::new(file))
-            .map_err(|e| err(e.into()))?;
-        let mut channels = BTreeMap::new();
-        let defs: [(&'static str, &str, Value); 9] = [
-            ("/tf", "foxglove.FrameTransforms", schemas::frame_transforms()),
-            ("/scene", "foxglove.SceneUpdate", schemas::scene_update()),
-            ("/log", "foxglove.Log", schemas::log()),
-            ("/is2l/facts", "is2l.Facts", schemas::facts()),
-            ("/is2l/plan", "is2l.Plan", schemas::plan()),
-            ("/is2l/movement", "is2l.Movement", schemas::movement()),
-            ("/is2l/perturbation", "is2l.Perturbation", schemas::perturbation()),
-            ("/is2l/action", "is2l.Action", schemas::action()),
-            (
-                "/is2l/report",
-                "is2l.RunReport",
-                json!({ "title": "is2l.RunReport", "type": "object",
-                "required": ["goal_reached", "actions", "replans", "perturbations", "final_facts"] }),
-            ),
-        ];
-        for (topic, name, schema) in defs {
-            let data = serde_json::to_vec(&schema).map_err(|e| err(e.into()))?;
-            let schema_id =
-                writer.add_schema(name, "jsonschema", &data).map_err(|e| err(e.into()))?;
-            let id = writer
-                .add_channel(schema_id, topic, "json", &BTreeMap::new())
-                .map_err(|e| err(e.into()))?;
-            channels.insert(topic, id);
-        }
-        Ok(Self {
-            file: pending,
-            writer: Some(writer),
-            channels,
-            sequence: 0,
-            error: None,
-            last_pose_time: f64::NEG_INFINITY,
-            last_path_time: f64::NEG_INFINITY,
-            emitted: BTreeMap::new(),
-            paths: BTreeMap::new(),
-            action_names: BTreeMap::new(),
-            current_action: 0,
-            time: 0.0,
-            perturbations: 0,
-        })
-    }
-
-    fn publish(&mut self, topic: &str, time: f64, message: &Value) {
+impl ChannelSink for McapSink {
+    fn publish(&mut self, topic: &'static str, time: f64, message: &Value) {
         if self.error.is_some() {
             return;
         }
@@ -211,100 +76,49 @@ impl RunRecorder {
             self.error = Some(e.into());
         }
     }
+}
 
-    fn log(&mut self, time: f64, level: u8, message: &str) {
-        let msg = json!({
-            "timestamp": stamp(time), "level": level, "message": message,
-            "name": "executor", "file": "", "line": 0
-        });
-        self.publish("/log", time, &msg);
-    }
+/// A run recorder: create it, pass it to the run as an observer, then [`RunRecorder::finish`].
+#[derive(Debug)]
+pub struct RunRecorder {
+    channels: RunChannels<McapSink>,
+}
 
-    fn entity(time: f64, id: &str, primitives: Value) -> Value {
-        let mut e = json!({
-            "timestamp": stamp(time), "frame_id": BASE, "id": id,
-            "lifetime": { "sec": 0, "nsec": 0 }, "frame_locked": false, "metadata": [],
-            "arrows": [], "cubes": [], "spheres": [], "cylinders": [], "lines": [],
-            "triangles": [], "texts": [], "models": []
-        });
-        if let (Some(e), Some(p)) = (e.as_object_mut(), primitives.as_object()) {
-            for (k, v) in p {
-                e.insert(k.clone(), v.clone());
-            }
+impl RunRecorder {
+    /// Creates the file and declares every channel.
+    pub fn create(path: &Path) -> Result<Self> {
+        let err = |e: RecordError| Error::Record { path: path.to_path_buf(), source: e };
+        let pending = PendingFile::new(path);
+        let file = File::create(pending.path())
+            .map_err(|source| Error::Write { path: path.to_path_buf(), source })?;
+        let mut writer = mcap::WriteOptions::new()
+            .compression(Some(mcap::Compression::Zstd))
+            .profile("")
+            .create(BufWriter::new(file))
+            .map_err(|e| err(e.into()))?;
+        let mut channels = BTreeMap::new();
+        for def in run_channels() {
+            let data = serde_json::to_vec(&def.schema).map_err(|e| err(e.into()))?;
+            let schema_id = writer
+                .add_schema(def.schema_name, "jsonschema", &data)
+                .map_err(|e| err(e.into()))?;
+            let id = writer
+                .add_channel(schema_id, def.topic, "json", &BTreeMap::new())
+                .map_err(|e| err(e.into()))?;
+            channels.insert(def.topic, id);
         }
-        e
-    }
-
-    fn object_entity(time: f64, name: &str, o: &ObjectView) -> Value {
-        let colour = rgba(object_colour(name, o));
-        let centre = [o.position.x, o.position.y, o.position.z + o.height / 2.0];
-        let label = json!({
-            "pose": pose_at([centre[0], centre[1], o.position.z + o.height + 0.03]),
-            "billboard": true, "font_size": 12.0, "scale_invariant": true,
-            "color": rgba([1.0, 1.0, 1.0, 1.0]), "text": name
-        });
-        let shape = match o.kind {
-            ShapeKind::Box => json!({ "cubes": [{
-                "pose": pose_at(centre), "size": v3(o.size), "color": colour }] }),
-            _ => json!({ "cylinders": [{
-                "pose": pose_at(centre), "size": v3(o.size),
-                "bottom_scale": 1.0, "top_scale": 1.0, "color": colour }] }),
-        };
-        let mut e = Self::entity(time, &format!("object/{name}"), shape);
-        if let Some(texts) = e.get_mut("texts") {
-            *texts = json!([label]);
-        }
-        e
-    }
-
-    fn publish_scene(&mut self, time: f64, entities: Vec<Value>) {
-        if !entities.is_empty() {
-            self.publish("/scene", time, &json!({ "deletions": [], "entities": entities }));
-        }
-    }
-
-    fn publish_tf(&mut self, world: &Snapshot) {
-        let mut transforms = vec![json!({
-            "timestamp": stamp(world.time), "parent_frame_id": BASE, "child_frame_id": "gripper",
-            "translation": v3(world.end_effector.into()), "rotation": identity()
-        })];
-        for (name, o) in &world.objects {
-            transforms.push(json!({
-                "timestamp": stamp(world.time), "parent_frame_id": BASE, "child_frame_id": name,
-                "translation": v3(o.position.into()), "rotation": identity()
-            }));
-        }
-        self.publish("/tf", world.time, &json!({ "transforms": transforms }));
-    }
-
-    fn path_entity(&self, time: f64, index: usize) -> Option<Value> {
-        let points = self.paths.get(&index)?;
-        let c = ACTION_COLOURS[index % ACTION_COLOURS.len()];
-        let line = json!({
-            "type": 0, "pose": pose_at([0.0, 0.0, 0.0]), "thickness": 3.0, "scale_invariant": true,
-            "points": points.iter().map(|p| v3(*p)).collect::<Vec<_>>(),
-            "color": rgba([c[0], c[1], c[2], 1.0]), "colors": [], "indices": []
-        });
-        let mut e = Self::entity(time, &format!("path/{index}"), json!({ "lines": [line] }));
-        if let (Some(meta), Some(name)) = (e.get_mut("metadata"), self.action_names.get(&index)) {
-            *meta = json!([{ "key": "action", "value": name }]);
-        }
-        Some(e)
-    }
-
-    fn publish_paths(&mut self, time: f64) {
-        let entity = self.path_entity(time, self.current_action);
-        self.publish_scene(time, entity.into_iter().collect());
-        self.last_path_time = time;
+        let sink =
+            McapSink { file: pending, writer: Some(writer), channels, sequence: 0, error: None };
+        Ok(Self { channels: RunChannels::new(sink) })
     }
 
     /// Writes the summary, closes the file and puts it in place; reports the first error met
     /// while recording (then no file replaces what was at the path).
-    pub fn finish(mut self) -> Result<PathBuf> {
-        self.publish_paths(self.time);
-        let path = self.file.target().to_path_buf();
-        let writer = self.writer.take();
-        if let Some(e) = self.error.take() {
+    pub fn finish(self) -> Result<PathBuf> {
+        let mut sink = self.channels.into_sink();
+        let path = sink.file.target().to_path_buf();
+        let writer = sink.writer.take();
+        if let Some(e) = sink.error.take() {
             return Err(Error::Record { path, source: e });
         }
         if let Some(mut w) = writer {
@@ -313,222 +127,34 @@ impl RunRecorder {
                 .into_inner()
                 .map_err(|e| Error::Write { path: path.clone(), source: e.into_error() })?;
         }
-        self.file.commit()
+        sink.file.commit()
     }
 }
 
-/// The attachment name (`problem.pddl`, `domain.yaml`, …) and media type of a domain or
-/// problem file, by its real format.
-fn source_attachment(role: &str, path: &std::path::Path) -> (String, &'static str) {
-    match planner::Format::from_extension(path) {
-        Some(planner::Format::Yaml) => (format!("{role}.yaml"), "application/yaml"),
-        // The loader reads a file of no known extension by its content; so does a reader of
-        // the recording, whose copy is named as PDDL, the loader's first guess.
-        _ => (format!("{role}.pddl"), "text/x-pddl"),
-    }
-}
-
-/// The initial plan in IPC format with its real cost, as `planner plan` writes plans; a forced
-/// plan with a step the task lacks has no cost, and says so.
-fn plan_text(start: &RunStart<'_>) -> String {
-    let mut text: String = start.plan.iter().map(|step| format!("{step}\n")).collect();
-    let kind = if start.unit_cost { "unit cost" } else { "general cost" };
-    match start.plan_cost {
-        Some(cost) => text.push_str(&format!("; cost = {cost} ({kind})\n")),
-        None => text.push_str("; cost unknown: a step is no action of the problem's task\n"),
-    }
-    text
-}
-
+/// Every event goes to the run's channels, which write it into the file.
 impl RunObserver for RunRecorder {
     fn started(&mut self, start: &RunStart<'_>) {
-        let t = start.world.time;
-        self.time = t;
-        let (name, media_type) = source_attachment("problem", start.problem_file);
-        self.attach(t, &name, media_type, start.problem_text.as_bytes());
-        // A file that holds both is attached once, as the problem.
-        if start.domain_file != start.problem_file {
-            let (name, media_type) = source_attachment("domain", start.domain_file);
-            self.attach(t, &name, media_type, start.domain_text.as_bytes());
-        }
-        self.attach(t, "plan.txt", "text/plain", plan_text(start).as_bytes());
-        // The table: a slab under everything, a little larger than the objects' spread.
-        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-        for o in start.world.objects.values() {
-            for k in 0..2 {
-                lo[k] = lo[k].min(o.position[k] - o.radius);
-                hi[k] = hi[k].max(o.position[k] + o.radius);
-            }
-        }
-        if lo[0].is_finite() {
-            let table = json!({ "cubes": [{
-                "pose": pose_at([(lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0, -0.01]),
-                "size": v3([hi[0] - lo[0] + 0.3, hi[1] - lo[1] + 0.3, 0.02]),
-                "color": rgba([0.76, 0.6, 0.42, 1.0]) }] });
-            let e = Self::entity(t, "table", table);
-            self.publish_scene(t, vec![e]);
-        }
-        let gripper = Self::entity(
-            t,
-            "gripper",
-            json!({ "spheres": [{
-            "pose": pose_at([0.0, 0.0, 0.0]), "size": v3([0.03, 0.03, 0.03]),
-            "color": rgba([0.1, 0.8, 0.3, 1.0]) }] }),
-        );
-        let mut gripper = gripper;
-        if let Some(g) = gripper.as_object_mut() {
-            g.insert("frame_id".into(), json!("gripper"));
-            g.insert("frame_locked".into(), json!(true));
-        }
-        let objects: Vec<Value> = start
-            .world
-            .objects
-            .iter()
-            .map(|(n, o)| Self::object_entity(t, n, o))
-            .chain(std::iter::once(gripper))
-            .collect();
-        self.emitted = start.world.objects.clone();
-        self.publish_scene(t, objects);
-        self.publish_tf(start.world);
-        self.publish(
-            "/is2l/plan",
-            t,
-            &json!({ "timestamp": stamp(t), "cause": "initial", "plan": start.plan }),
-        );
-        self.facts_changed(t, start.facts);
-        self.log(t, 2, &format!("run {}: plan {}", start.problem_name, start.plan.join(" ")));
+        self.channels.started(start);
     }
-
     fn step(&mut self, world: &Snapshot, action: usize, movement: Option<&MovementRecord>) {
-        self.time = world.time;
-        let p: [f64; 3] = world.end_effector.into();
-        let path = self.paths.entry(action).or_default();
-        if path.last().is_none_or(|q| {
-            ((q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2) + (q[2] - p[2]).powi(2)).sqrt() > 0.003
-        }) {
-            path.push(p);
-        }
-        if let Some(m) = movement {
-            let msg = json!({
-                "timestamp": stamp(world.time), "action": m.action, "network": m.network,
-                "fallback": m.fallback, "displacement": v3(m.displacement),
-                "openness": m.openness.clamp(0.0, 100.0)
-            });
-            self.publish("/is2l/movement", world.time, &msg);
-        }
-        if world.time - self.last_pose_time >= POSE_PERIOD {
-            self.last_pose_time = world.time;
-            self.publish_tf(world);
-            let changed: Vec<Value> = world
-                .objects
-                .iter()
-                .filter(|(n, o)| {
-                    self.emitted.get(*n).is_none_or(|e| {
-                        (e.position - o.position).norm() > 0.002 || e.attributes != o.attributes
-                    })
-                })
-                .map(|(n, o)| Self::object_entity(world.time, n, o))
-                .collect();
-            for (n, o) in &world.objects {
-                self.emitted.insert(n.clone(), o.clone());
-            }
-            self.publish_scene(world.time, changed);
-        }
-        if world.time - self.last_path_time >= PATH_PERIOD {
-            self.publish_paths(world.time);
-        }
+        self.channels.step(world, action, movement);
     }
-
     fn facts_changed(&mut self, time: f64, facts: &FactSet) {
-        let list: Vec<String> = facts.iter().map(ToString::to_string).collect();
-        self.publish("/is2l/facts", time, &json!({ "timestamp": stamp(time), "facts": list }));
-        self.log(time, 1, &format!("facts: {}", format_facts(facts)));
+        self.channels.facts_changed(time, facts);
     }
-
     fn action_started(&mut self, time: f64, index: usize, name: &str) {
-        self.publish_paths(time);
-        self.current_action = index;
-        self.action_names.insert(index, name.to_string());
-        self.log(time, 2, &format!("start {name}"));
+        self.channels.action_started(time, index, name);
     }
-
     fn action_ended(&mut self, report: &ActionReport) {
-        let end = report.start_time + report.sim_time;
-        self.publish_paths(end);
-        let msg = json!({
-            "timestamp": stamp(end), "name": report.name, "outcome": report.outcome,
-            "steps": report.steps, "sim_time": report.sim_time, "reason": report.reason,
-            "movements": report.movements, "fallback_movements": report.fallback_movements
-        });
-        self.publish("/is2l/action", end, &msg);
-        let level = if report.outcome == Outcome::Done { 2 } else { 3 };
-        let why = report.reason.as_deref().map(|r| format!(": {r}")).unwrap_or_default();
-        self.log(end, level, &format!("{} {}{why}", report.name, report.outcome));
+        self.channels.action_ended(report);
     }
-
     fn replanned(&mut self, replan: &Replan) {
-        let msg = json!({ "timestamp": stamp(replan.time), "cause": replan.cause, "plan": replan.new_plan });
-        self.publish("/is2l/plan", replan.time, &msg);
-        self.log(
-            replan.time,
-            3,
-            &format!("replan because {}: {}", replan.cause, replan.new_plan.join(" ")),
-        );
+        self.channels.replanned(replan);
     }
-
-    fn perturbed(&mut self, p: &PerturbationReport) {
-        let msg = json!({
-            "timestamp": stamp(p.time), "description": p.description, "target": p.target,
-            "from": p.from, "to": p.to
-        });
-        self.publish("/is2l/perturbation", p.time, &msg);
-        self.log(p.time, 3, &format!("perturbation: {}", p.description));
-        if let (Some(from), Some(to)) = (p.from, p.to) {
-            let d = [to[0] - from[0], to[1] - from[1], to[2] - from[2]];
-            let len = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-            if len > 1e-6 {
-                // Rotate +x onto d: the quaternion of the half-way vector.
-                let u = [d[0] / len, d[1] / len, d[2] / len];
-                let h = [1.0 + u[0], u[1], u[2]];
-                let hn = (h[0] * h[0] + h[1] * h[1] + h[2] * h[2]).sqrt();
-                let q = if hn < 1e-9 {
-                    json!({ "x": 0.0, "y": 0.0, "z": 1.0, "w": 0.0 })
-                } else {
-                    let h = [h[0] / hn, h[1] / hn, h[2] / hn];
-                    // q = (cross(x, h), dot(x, h))
-                    json!({ "x": 0.0, "y": -h[2], "z": h[1], "w": h[0] })
-                };
-                let head = (0.3 * len).min(0.04);
-                let arrow = json!({ "arrows": [{
-                    "pose": { "position": v3(from), "orientation": q },
-                    "shaft_length": (len - head).max(0.0), "shaft_diameter": 0.006,
-                    "head_length": head, "head_diameter": 0.02,
-                    "color": rgba([1.0, 0.55, 0.0, 1.0]) }] });
-                self.perturbations += 1;
-                let e =
-                    Self::entity(p.time, &format!("perturbation/{}", self.perturbations), arrow);
-                self.publish_scene(p.time, vec![e]);
-            }
-        }
+    fn perturbed(&mut self, perturbation: &PerturbationReport) {
+        self.channels.perturbed(perturbation);
     }
-
     fn finished(&mut self, report: &RunReport) {
-        let t = report.sim_time.max(self.time);
-        let level = if report.goal_reached { 2 } else { 4 };
-        self.log(
-            t,
-            level,
-            &format!(
-                "goal {}: {}",
-                if report.goal_reached { "reached" } else { "not reached" },
-                report.end_reason
-            ),
-        );
-        if let Ok(value) = serde_json::to_value(report) {
-            self.publish("/is2l/report", t, &value);
-        }
-        if let Ok(text) = serde_json::to_vec_pretty(report) {
-            self.attach(t, "report.json", "application/json", &text);
-        }
+        self.channels.finished(report);
     }
 }

@@ -1,0 +1,202 @@
+//! `planner run --live`: a viewer written independently of the server, from Foxglove's
+//! published WebSocket protocol (`tests/support/live_viewer.py`, Python `websockets` from PyPI in
+//! a venv under `target/` made on first use), sees the channels, schemas and every message of
+//! the run's MCAP recording. Loopback only. Where Python's venv or pip are missing it fails
+//! under `CI=true`, and elsewhere skips, saying why.
+
+#![allow(clippy::unwrap_used)] // test helpers unwrap like the tests they serve
+
+use std::collections::BTreeMap;
+use std::io::{BufRead, BufReader};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+use serde_json::Value;
+
+const PLANNER: &str = env!("CARGO_BIN_EXE_planner");
+const WEBSOCKETS: &str = "websockets==15.0.1";
+const VIEWER: &str = "tests/support/live_viewer.py";
+
+fn viewer_python() -> Result<PathBuf, String> {
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("target"), PathBuf::from);
+    let venv = target.join("live-viewer-venv");
+    let python = venv.join("bin/python");
+    let ok = |c: &mut Command| c.output().is_ok_and(|o| o.status.success());
+    if !python.is_file() && !ok(Command::new("python3").args(["-m", "venv"]).arg(&venv)) {
+        return Err("python3 -m venv failed".into());
+    }
+    if !ok(Command::new(&python).args(["-c", "import websockets"]))
+        && !ok(Command::new(&python).args(["-m", "pip", "install", "--quiet", WEBSOCKETS]))
+    {
+        return Err(format!("pip install {WEBSOCKETS} failed"));
+    }
+    Ok(python)
+}
+
+/// A recording's channels (topic → schema name and schema) and its messages in order.
+type Channels = BTreeMap<String, (String, Value)>;
+
+fn recording(path: &Path) -> (Channels, Vec<(String, u64, Value)>) {
+    let bytes = std::fs::read(path).unwrap();
+    // Every channel declared, those without a message too (no perturbation in this run).
+    let summary = mcap::Summary::read(&bytes).unwrap().expect("a summary section");
+    let channels = summary
+        .channels
+        .values()
+        .map(|c| {
+            let schema = c.schema.as_ref().unwrap();
+            let text: Value = serde_json::from_slice(&schema.data).unwrap();
+            (c.topic.clone(), (schema.name.clone(), text))
+        })
+        .collect();
+    let messages = mcap::MessageStream::new(&bytes)
+        .unwrap()
+        .map(|m| {
+            let m = m.unwrap();
+            (m.channel.topic.clone(), m.log_time, serde_json::from_slice(&m.data).unwrap())
+        })
+        .collect();
+    (channels, messages)
+}
+
+/// Starts `planner run ARGS --live 127.0.0.1:0 --live-wait`; returns the child and the address
+/// it said it listens on.
+#[allow(clippy::zombie_processes)] // the caller waits for the child it is handed
+fn start_live_run(
+    args: &[&str],
+) -> (std::process::Child, String, BufReader<std::process::ChildStderr>) {
+    let mut child = Command::new(PLANNER)
+        .arg("run")
+        .args(args)
+        .args(["--live", "127.0.0.1:0", "--live-wait"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stderr = BufReader::new(child.stderr.take().unwrap());
+    let mut line = String::new();
+    loop {
+        line.clear();
+        if stderr.read_line(&mut line).unwrap() == 0 {
+            let status = child.wait().unwrap();
+            panic!("planner run ended ({status}) before it served");
+        }
+        if let Some(rest) = line.strip_prefix("live view on ws://") {
+            let addr = rest.split_whitespace().next().unwrap().to_string();
+            assert!(addr.starts_with("127.0.0.1:"), "{addr}");
+            return (child, addr, stderr);
+        }
+    }
+}
+
+#[test]
+fn a_foxglove_viewer_sees_the_channels_and_every_message_of_the_runs_recording() {
+    const TEST: &str =
+        "live_view::a_foxglove_viewer_sees_the_channels_and_every_message_of_the_runs_recording";
+    let python = match viewer_python() {
+        Ok(python) => python,
+        Err(why) => {
+            let why = format!("no websockets client (needs python3 with venv and pip): {why}");
+            crate::environment::cannot_run(TEST, &why);
+            return;
+        }
+    };
+    crate::environment::ran(TEST);
+    let dir = tempfile::tempdir().unwrap();
+    let record = dir.path().join("run.mcap");
+    let seen = dir.path().join("seen.json");
+    let record_arg = record.to_str().unwrap();
+    let (mut run, addr, mut stderr) = start_live_run(&[
+        "domains/kitchen/heat_croissant.pddl",
+        "--seed",
+        "3",
+        "--record",
+        record_arg,
+    ]);
+    let viewer =
+        Command::new(&python).arg(VIEWER).arg(format!("ws://{addr}")).arg(&seen).output().unwrap();
+    let status = run.wait().unwrap();
+    let mut rest = String::new();
+    std::io::Read::read_to_string(&mut stderr, &mut rest).unwrap();
+    assert!(viewer.status.success(), "viewer: {}", String::from_utf8_lossy(&viewer.stderr));
+    assert_eq!(status.code(), Some(0), "planner run: {rest}");
+    assert!(!rest.contains("dropped"), "a viewer keeping up misses nothing: {rest}");
+
+    let seen: Value = serde_json::from_slice(&std::fs::read(&seen).unwrap()).unwrap();
+    assert_eq!(seen["subprotocol"], "foxglove.sdk.v1");
+    assert_eq!(seen["server_info"]["capabilities"], serde_json::json!([]));
+    let (channels, recorded) = recording(&record);
+    let advertised: Channels = seen["channels"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| {
+            assert_eq!(c["encoding"], "json");
+            assert_eq!(c["schemaEncoding"], "jsonschema");
+            let schema: Value = serde_json::from_str(c["schema"].as_str().unwrap()).unwrap();
+            (
+                c["topic"].as_str().unwrap().to_string(),
+                (c["schemaName"].as_str().unwrap().to_string(), schema),
+            )
+        })
+        .collect();
+    let names =
+        |c: &Channels| c.iter().map(|(t, (n, _))| (t.clone(), n.clone())).collect::<Vec<_>>();
+    assert_eq!(
+        names(&advertised),
+        names(&channels),
+        "the viewer is offered the recording's channels"
+    );
+    assert!(advertised == channels, "each advertised schema is the recording's");
+    for topic in ["/tf", "/scene", "/log", "/is2l/facts", "/is2l/plan", "/is2l/movement"] {
+        assert!(recorded.iter().any(|(t, ..)| t == topic), "{topic} recorded");
+    }
+    let live: Vec<(String, u64, Value)> = seen["messages"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| (m[0].as_str().unwrap().to_string(), m[1].as_u64().unwrap(), m[2].clone()))
+        .collect();
+    let per_topic = |list: &[(String, u64, Value)]| {
+        let mut by: BTreeMap<String, Vec<(u64, Value)>> = BTreeMap::new();
+        for (t, time, v) in list {
+            by.entry(t.clone()).or_default().push((*time, v.clone()));
+        }
+        by
+    };
+    let (live, recorded) = (per_topic(&live), per_topic(&recorded));
+    let counts = |by: &BTreeMap<String, Vec<(u64, Value)>>| {
+        by.iter().map(|(t, m)| (t.clone(), m.len())).collect::<BTreeMap<_, _>>()
+    };
+    assert_eq!(counts(&live), counts(&recorded), "messages per topic");
+    for (topic, messages) in &recorded {
+        assert!(live[topic] == *messages, "{topic}: the viewer's messages are the recording's");
+    }
+}
+
+#[test]
+fn a_viewer_without_foxglove_subprotocol_is_refused_and_a_bad_address_exits_36() {
+    let out = Command::new(PLANNER)
+        .args(["run", "domains/kitchen/heat_croissant.pddl", "--live", "256.0.0.1:1"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(36));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("--live 256.0.0.1:1: cannot listen there"), "{stderr}");
+
+    // A plain WebSocket handshake offering no Foxglove subprotocol gets HTTP 400.
+    let (mut run, addr, _stderr) = start_live_run(&["domains/kitchen/heat_croissant.pddl"]);
+    let mut stream = std::net::TcpStream::connect(&addr).unwrap();
+    let request = format!(
+        "GET / HTTP/1.1\r\nHost: {addr}\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n\
+         Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\
+         Sec-WebSocket-Protocol: chat\r\n\r\n"
+    );
+    std::io::Write::write_all(&mut stream, request.as_bytes()).unwrap();
+    let mut status = String::new();
+    BufReader::new(&stream).read_line(&mut status).unwrap();
+    assert!(status.starts_with("HTTP/1.1 400"), "{status}");
+    run.kill().unwrap();
+    run.wait().unwrap();
+}
