@@ -43,6 +43,7 @@ mod repeller;
 mod report;
 mod robot;
 mod run;
+mod skill_plot;
 mod skill_store;
 mod snapshot;
 mod step_eval;
@@ -71,6 +72,7 @@ pub use record::{ChannelDef, ChannelSink, RunChannels, RunRecorder, run_channels
 pub use report::{ActionReport, KnockReport, Outcome, PerturbationReport, Replan, RunReport};
 pub use robot::{ArmState, Robot, RobotError, SimulatedRobot, object_view};
 pub use run::{Execution, PerturbationSource, RunConfig};
+pub use skill_plot::{Plane, SkillPlotConfig, SkillPlotSummary, plot_skill};
 pub use skill_store::{DataChoices, skill_cache_path};
 pub use snapshot::{AttrValue, ObjectView, ShapeKind, Snapshot};
 pub use step_eval::{MAX_STEP_EVAL_STARTS, StepEvalConfig, StepEvalReport};

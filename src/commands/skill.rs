@@ -18,12 +18,61 @@ pub enum SkillCommand {
         #[arg(long)]
         json: bool,
     },
+    /// Draw what a skill learned as SVG: the movement field on a plane through the reference
+    /// object (arrows by network, exact or pooled), the demonstrations, rollouts from random
+    /// starts, and the relation bins each network saw.
+    Plot(PlotArgs),
     /// Run closed-loop rollouts from perturbed starts over a free-space point model.
     Eval(EvalArgs),
     /// Run one plan step again and again in the problem's simulated world, from perturbed
     /// starts where its preconditions hold, with the run's action loop; success is the step's
     /// effects observed.
     EvalStep(EvalStepArgs),
+}
+
+#[derive(Debug, clap::Args)]
+pub struct PlotArgs {
+    /// The skill file.
+    pub skill: PathBuf,
+    /// The SVG to write.
+    #[arg(short, long, value_name = "FILE.svg")]
+    pub output: PathBuf,
+    /// The plane of the field, through the reference object.
+    #[arg(long, value_enum, default_value_t = PlaneFlag::Xy)]
+    pub plane: PlaneFlag,
+    /// How far the plane is from the reference object along its normal, metres.
+    #[arg(long, default_value_t = 0.0, value_name = "METRES", allow_negative_numbers = true)]
+    pub offset: f64,
+    /// The effect the movements aim for (default: the skill's first).
+    #[arg(long)]
+    pub effect: Option<String>,
+    /// A high-level state the skill is asked in, NAME=VALUE (repeatable; the others as the
+    /// effect's first demonstration started).
+    #[arg(long, value_name = "NAME=VALUE")]
+    pub state: Vec<String>,
+    /// Half the side of the square drawn, metres (default: fits the demonstrations).
+    #[arg(long, value_name = "METRES")]
+    pub extent: Option<f64>,
+    /// Rollouts from random starts (0 to 100).
+    #[arg(long, default_value_t = 5)]
+    pub rollouts: usize,
+    /// Seed of the rollouts' starts.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Print what was drawn as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `--plane`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum PlaneFlag {
+    /// Seen from above.
+    Xy,
+    /// Seen from the side.
+    Xz,
+    /// Seen from the front.
+    Yz,
 }
 
 #[derive(Debug, clap::Args)]
@@ -139,6 +188,7 @@ pub enum EvalExecution {
 pub fn run(command: SkillCommand) -> CommandResult {
     match command {
         SkillCommand::Show { skill, json } => show(&skill, json),
+        SkillCommand::Plot(args) => plot(&args),
         SkillCommand::Eval(args) => eval(&args),
         SkillCommand::EvalStep(args) => eval_step(&args),
     }
@@ -231,6 +281,72 @@ fn show(path: &PathBuf, json: bool) -> CommandResult {
         crate::output::println(format_args!("{}", crate::output::json(&summary)?))?;
     } else {
         crate::output::print(&summary)?;
+    }
+    Ok(Exit::Success)
+}
+
+fn plot(args: &PlotArgs) -> CommandResult {
+    if args.rollouts > 100 {
+        return Err(Failure::config(format!("--rollouts {}: expected 0 to 100", args.rollouts)));
+    }
+    if !args.offset.is_finite() || args.extent.is_some_and(|e| !(e.is_finite() && e > 0.0)) {
+        return Err(Failure::config("--offset must be a number and --extent a positive one"));
+    }
+    let mut states = std::collections::BTreeMap::new();
+    for s in &args.state {
+        let Some((name, value)) = s.split_once('=') else {
+            return Err(Failure::config(format!("--state {s}: expected NAME=VALUE")));
+        };
+        states.insert(name.trim().to_string(), value.trim().to_string());
+    }
+    crate::output::refuse_overwriting(&args.output, &[args.skill.as_path()])?;
+    let skill = Skill::load(&args.skill)?;
+    for (name, value) in &states {
+        let Some((_, values)) = skill.state_values().find(|(n, _)| n == name) else {
+            let known: Vec<&str> = skill.state_values().map(|(n, _)| n).collect();
+            return Err(Failure::config(format!(
+                "--state {name}: the skill has no such state (it has {})",
+                known.join(", ")
+            )));
+        };
+        if !values.contains(value) {
+            return Err(Failure::config(format!(
+                "--state {name}={value}: the skill saw {name} only as {}",
+                values.join(", ")
+            )));
+        }
+    }
+    let config = executor::SkillPlotConfig {
+        plane: match args.plane {
+            PlaneFlag::Xy => executor::Plane::Xy,
+            PlaneFlag::Xz => executor::Plane::Xz,
+            PlaneFlag::Yz => executor::Plane::Yz,
+        },
+        offset: args.offset,
+        effect: args.effect.clone(),
+        states,
+        extent: args.extent,
+        rollouts: args.rollouts,
+        seed: args.seed,
+        ..executor::SkillPlotConfig::default()
+    };
+    let name = args.skill.display().to_string();
+    let summary = executor::plot_skill(&skill, &name, &config, &args.output)?;
+    if args.json {
+        crate::output::println(format_args!("{}", crate::output::json(&summary)?))?;
+    } else {
+        let arrows: usize = summary.arrows.values().sum();
+        crate::output::println(format_args!(
+            "plotted {}: {} for {}, {arrows} arrows ({}), {} without an answer, {} demonstrations, {}/{} rollouts reached it",
+            args.output.display(),
+            name,
+            summary.effect,
+            summary.arrows.iter().map(|(k, v)| format!("{k} {v}")).collect::<Vec<_>>().join(", "),
+            summary.no_answer,
+            summary.demonstrations,
+            summary.rollouts_reached,
+            summary.rollouts
+        ))?;
     }
     Ok(Exit::Success)
 }

@@ -200,3 +200,50 @@ fn a_viewer_without_foxglove_subprotocol_is_refused_and_a_bad_address_exits_36()
     run.kill().unwrap();
     run.wait().unwrap();
 }
+
+/// Every panel id a layout tree names (`first`/`second` splits down to panel ids).
+fn layout_panels(node: &Value, out: &mut Vec<String>) {
+    match node {
+        Value::String(id) => out.push(id.clone()),
+        Value::Object(split) => {
+            for side in ["first", "second"] {
+                layout_panels(&split[side], out);
+            }
+        }
+        other => panic!("not a layout node: {other}"),
+    }
+}
+
+#[test]
+fn the_foxglove_layout_shows_the_runs_channels_in_its_panels() {
+    let text = std::fs::read_to_string("docs/foxglove/layout.json").unwrap();
+    let layout: Value = serde_json::from_str(&text).unwrap();
+    let config = layout["configById"].as_object().unwrap();
+    let mut panels = Vec::new();
+    layout_panels(&layout["layout"], &mut panels);
+    panels.sort();
+    let mut configured: Vec<String> = config.keys().cloned().collect();
+    configured.sort();
+    assert_eq!(panels, configured, "every panel laid out is configured, and only those");
+    let topics: Vec<&str> = executor::run_channels().iter().map(|c| c.topic).collect();
+    // The topics the panels read, each one of the run's channels.
+    let three_d = &config["3D!is2lscene"];
+    assert_eq!(three_d["followTf"], skills::BASE_FRAME);
+    let mut read: Vec<String> = three_d["topics"].as_object().unwrap().keys().cloned().collect();
+    read.push(config["RosOut!is2llog"]["topicToRender"].as_str().unwrap().to_string());
+    for id in ["RawMessages!is2lfacts", "RawMessages!is2lplan"] {
+        read.push(config[id]["topicPath"].as_str().unwrap().to_string());
+    }
+    for path in config["Plot!is2lmovement"]["paths"].as_array().unwrap() {
+        let path = path["value"].as_str().unwrap();
+        let (topic, field) = path.split_once('.').unwrap();
+        assert!(field.starts_with("displacement."), "{path}");
+        read.push(topic.to_string());
+    }
+    read.sort();
+    read.dedup();
+    assert_eq!(read, ["/is2l/facts", "/is2l/movement", "/is2l/plan", "/log", "/scene", "/tf"]);
+    for topic in &read {
+        assert!(topics.contains(&topic.as_str()), "{topic} is no channel of a run: {topics:?}");
+    }
+}

@@ -11,6 +11,7 @@ mod cli_demo;
 mod cli_general;
 mod cli_plan;
 mod cli_reference;
+mod cli_skill_plot;
 mod cli_skills;
 mod cli_validate;
 mod exit_codes;
