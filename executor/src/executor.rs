@@ -84,6 +84,16 @@ impl Executor {
     /// `scene.yaml`, learns the bound skills, and checks that the scene's observed facts match
     /// the problem's `:init`.
     pub fn load(problem: &Path, domain: Option<&Path>) -> Result<Self> {
+        Self::load_with_progress(problem, domain, &mut |_, _, _| {})
+    }
+
+    /// [`Executor::load`], calling `progress(skill, done, total)` while it learns a skill
+    /// that no cache holds (a first run; `planner run` shows it as a progress bar).
+    pub fn load_with_progress(
+        problem: &Path,
+        domain: Option<&Path>,
+        progress: &mut dyn FnMut(&str, usize, usize),
+    ) -> Result<Self> {
         let files = DomainFiles::locate(problem, domain)?;
         // Said without -v: a stale twin means the run plans with what the user did not edit.
         for file in [&files.problem, &files.domain] {
@@ -142,7 +152,8 @@ impl Executor {
                 effects.entry(op.name.clone()).or_default().insert(effect);
             }
         }
-        let skills = crate::skill_store::load_skills(&files.folder(), &bindings, &effects)?;
+        let skills =
+            crate::skill_store::load_skills(&files.folder(), &bindings, &effects, progress)?;
         let goal_text = planner::write_condition(&problem.goal);
         let monitor = Monitor::new(domain, problem.clone(), task, SearchConfig::optimal());
         let executor = Self {

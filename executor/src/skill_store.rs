@@ -42,6 +42,7 @@ pub(crate) fn load_skills(
     folder: &Path,
     bindings: &BindingSet,
     effects: &BTreeMap<String, BTreeSet<String>>,
+    progress: &mut dyn FnMut(&str, usize, usize),
 ) -> Result<BTreeMap<String, Skill>> {
     let mut out = BTreeMap::new();
     for binding in bindings.bindings.values() {
@@ -55,7 +56,7 @@ pub(crate) fn load_skills(
         }
         if !out.contains_key(skill) {
             let inputs = learning_inputs(folder, bindings, binding)?;
-            let learned = cached_or_learned(folder, skill, &inputs)?;
+            let learned = cached_or_learned(folder, skill, &inputs, progress)?;
             out.insert(skill.clone(), learned);
         }
         let Some(learned) = out.get(skill) else { continue };
@@ -271,7 +272,12 @@ pub(crate) fn write_skill(name: &str, skill: &Skill, path: &Path) -> Result<()> 
 /// when that file was learned from exactly these demonstrations (by SHA-256) with this
 /// configuration, else learned and written there (best effort: a read-only folder only costs
 /// the learning time of the next run).
-fn cached_or_learned(folder: &Path, skill: &str, inputs: &LearningInputs) -> Result<Skill> {
+fn cached_or_learned(
+    folder: &Path,
+    skill: &str,
+    inputs: &LearningInputs,
+    progress: &mut dyn FnMut(&str, usize, usize),
+) -> Result<Skill> {
     let cache = skill_cache_path(folder, skill);
     match Skill::load(&cache) {
         Ok(cached) if inputs.made(&cached) => {
@@ -291,7 +297,7 @@ fn cached_or_learned(folder: &Path, skill: &str, inputs: &LearningInputs) -> Res
             "the cached skill cannot be used ({e}): relearning"
         ),
     }
-    let learned = inputs.learn(skill, |_, _| {})?;
+    let learned = inputs.learn(skill, |done, total| progress(skill, done, total))?;
     // Best effort: a read-only folder only costs the learning time of the next run.
     if let Err(e) = write_skill(skill, &learned, &cache) {
         let cause = std::error::Error::source(&e).map(ToString::to_string).unwrap_or_default();

@@ -92,7 +92,15 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
             break;
         }
         bar.set_message(name.clone());
-        let executor = Executor::load(&problem, domain.as_deref())?;
+        // Learning a skill no cache holds shows on the experiment's bar.
+        let executor = Executor::load_with_progress(
+            &problem,
+            domain.as_deref(),
+            &mut |skill, done, total| {
+                bar.set_message(format!("{name}: learning {skill} {done}/{total}"));
+            },
+        )?;
+        bar.set_message(name.clone());
         let config = args.skill_loop.apply(RunConfig {
             perturbations: perturbation.unwrap_or_else(|| args.perturb.source()),
             max_replans: args.max_replans,

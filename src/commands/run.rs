@@ -229,7 +229,7 @@ pub fn run(args: RunArgs) -> CommandResult {
         max_time: args.max_time,
         ..RunConfig::default()
     });
-    let executor = Executor::load(&args.input, args.domain.as_deref())?;
+    let executor = crate::progress::load_executor(&args.input, args.domain.as_deref(), args.json)?;
     let files = executor.files();
     let inputs = [&files.problem, &files.domain, &files.bindings, &files.perception, &files.scene];
     let inputs: Vec<&std::path::Path> = inputs.iter().map(|p| p.as_path()).collect();

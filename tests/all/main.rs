@@ -18,6 +18,7 @@ mod exit_codes;
 mod experiments;
 mod fuzz_inputs;
 mod live_view;
+mod progress;
 mod ros2_bag;
 #[cfg(feature = "ros2")]
 mod ros2_peer;
