@@ -31,6 +31,22 @@ fn without_live_view(bencher: divan::Bencher) {
     bencher.bench_local(|| executor.run(&config, &mut ()).expect("the run completes"));
 }
 
+/// The same messages into an MCAP file (`--record`): what building the run's messages costs
+/// whatever the sink.
+#[divan::bench(sample_count = 15)]
+fn recorded(bencher: divan::Bencher) {
+    let executor = Executor::load(&problem(), None).expect("the kitchen loads");
+    let config = RunConfig::default();
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let path = dir.path().join("run.mcap");
+    bencher.bench_local(|| {
+        let mut recorder = executor::RunRecorder::create(&path).expect("the file is created");
+        let report = executor.run(&config, &mut recorder).expect("the run completes");
+        recorder.finish().expect("the file is written");
+        report
+    });
+}
+
 #[divan::bench(sample_count = 15)]
 fn live_view_no_viewer(bencher: divan::Bencher) {
     let executor = Executor::load(&problem(), None).expect("the kitchen loads");

@@ -198,21 +198,22 @@ pub struct LivePublisher {
 }
 
 impl ChannelSink for LivePublisher {
+    /// What a late viewer gets is always wanted; the rest only while a viewer is connected.
+    fn wants(&self, topic: &'static str) -> bool {
+        topic == "/scene"
+            || LATCHED.contains(&topic)
+            || self.shared.connected.load(Ordering::Relaxed) > 0
+    }
+
     fn publish(&mut self, topic: &'static str, time: f64, message: &Value) {
         let shared = &self.shared;
         let Some(index) = shared.channels.iter().position(|c| c.topic == topic) else { return };
         let latched = topic == "/scene" || LATCHED.contains(&topic);
         // Nobody to tell and nothing a later viewer needs: the loop pays nothing more.
-        if !latched && shared.connected.load(Ordering::Relaxed) == 0 {
+        if !self.wants(topic) {
             return;
         }
-        let Ok(payload) = serde_json::to_vec(message) else { return };
         let time_ns = nanos(time);
-        let frame = Arc::new(Frame {
-            channel: protocol::channel_id(index),
-            time_ns,
-            payload: payload.into(),
-        });
         if topic == "/scene" {
             let mut l = lock(&shared.latched);
             for entity in message.get("entities").and_then(Value::as_array).into_iter().flatten() {
@@ -220,7 +221,18 @@ impl ChannelSink for LivePublisher {
                     l.entities.insert(id.to_string(), (time_ns, entity.clone()));
                 }
             }
-        } else if latched {
+            // Kept for a later viewer; serialised only for a viewer now.
+            if shared.connected.load(Ordering::Relaxed) == 0 {
+                return;
+            }
+        }
+        let Ok(payload) = serde_json::to_vec(message) else { return };
+        let frame = Arc::new(Frame {
+            channel: protocol::channel_id(index),
+            time_ns,
+            payload: payload.into(),
+        });
+        if latched && topic != "/scene" {
             lock(&shared.latched).last.insert(frame.channel, Arc::clone(&frame));
         }
         shared.published.fetch_add(1, Ordering::Relaxed);
@@ -324,7 +336,9 @@ fn serve(stream: TcpStream, shared: &Shared, queue: &Receiver<Arc<Frame>>) -> Re
             match ws.read() {
                 Ok(Message::Text(text)) => match ClientMessage::parse(&text) {
                     Ok(m) => handle(m, &mut subscriptions, shared, &mut ws)?,
-                    Err(why) => write(&mut ws, Message::text(protocol::status(1, &why)))?,
+                    Err(why) => {
+                        write(&mut ws, Message::text(protocol::status(1, &why)), &shared.dropped)?;
+                    }
                 },
                 Ok(_) => {}
                 Err(tungstenite::Error::Io(e)) if e.kind() == ErrorKind::WouldBlock => break,
@@ -337,9 +351,9 @@ fn serve(stream: TcpStream, shared: &Shared, queue: &Receiver<Arc<Frame>>) -> Re
         // The run's messages.
         match queue.recv_timeout(POLL) {
             Ok(frame) => {
-                send_frame(&frame, &subscriptions, &mut ws)?;
+                send_frame(&frame, &subscriptions, &mut ws, &shared.dropped)?;
                 for frame in queue.try_iter().take(QUEUE) {
-                    send_frame(&frame, &subscriptions, &mut ws)?;
+                    send_frame(&frame, &subscriptions, &mut ws, &shared.dropped)?;
                 }
             }
             Err(RecvTimeoutError::Timeout) if shared.closing.load(Ordering::Relaxed) => {
@@ -364,10 +378,19 @@ fn serve(stream: TcpStream, shared: &Shared, queue: &Receiver<Arc<Frame>>) -> Re
     }
 }
 
-/// Queues `message` on the socket; a full socket buffer drops it (the viewer is too slow).
-fn write(ws: &mut WebSocket<TcpStream>, message: Message) -> Result<(), String> {
+/// Queues `message` on the socket; a full socket buffer drops it (the viewer is too slow),
+/// counted in `dropped`.
+fn write(
+    ws: &mut WebSocket<TcpStream>,
+    message: Message,
+    dropped: &AtomicU64,
+) -> Result<(), String> {
     match ws.write(message) {
-        Ok(()) | Err(tungstenite::Error::WriteBufferFull(_)) => Ok(()),
+        Ok(()) => Ok(()),
+        Err(tungstenite::Error::WriteBufferFull(_)) => {
+            dropped.fetch_add(1, Ordering::Relaxed);
+            Ok(())
+        }
         Err(tungstenite::Error::Io(e)) if e.kind() == ErrorKind::WouldBlock => Ok(()),
         Err(e) => Err(e.to_string()),
     }
@@ -377,9 +400,11 @@ fn send_frame(
     frame: &Frame,
     subscriptions: &BTreeMap<u32, Vec<u32>>,
     ws: &mut WebSocket<TcpStream>,
+    dropped: &AtomicU64,
 ) -> Result<(), String> {
     for &id in subscriptions.get(&frame.channel).into_iter().flatten() {
-        write(ws, Message::binary(protocol::message_data(id, frame.time_ns, &frame.payload)))?;
+        let data = protocol::message_data(id, frame.time_ns, &frame.payload);
+        write(ws, Message::binary(data), dropped)?;
     }
     Ok(())
 }
@@ -395,7 +420,7 @@ fn handle(
             for s in asked {
                 if !(1..=shared.channels.len() as u32).contains(&s.channel_id) {
                     let why = format!("no channel {}", s.channel_id);
-                    write(ws, Message::text(protocol::status(2, &why)))?;
+                    write(ws, Message::text(protocol::status(2, &why)), &shared.dropped)?;
                     continue;
                 }
                 subscriptions.entry(s.channel_id).or_default().push(s.id);
@@ -408,15 +433,11 @@ fn handle(
                     let time = latched.entities.values().map(|(t, _)| *t).max().unwrap_or(0);
                     let entities: Vec<&Value> = latched.entities.values().map(|(_, e)| e).collect();
                     let update = json!({ "deletions": [], "entities": entities }).to_string();
-                    write(
-                        ws,
-                        Message::binary(protocol::message_data(s.id, time, update.as_bytes())),
-                    )?;
+                    let data = protocol::message_data(s.id, time, update.as_bytes());
+                    write(ws, Message::binary(data), &shared.dropped)?;
                 } else if let Some(f) = latched.last.get(&s.channel_id) {
-                    write(
-                        ws,
-                        Message::binary(protocol::message_data(s.id, f.time_ns, &f.payload)),
-                    )?;
+                    let data = protocol::message_data(s.id, f.time_ns, &f.payload);
+                    write(ws, Message::binary(data), &shared.dropped)?;
                 }
             }
             let (flag, changed) = &shared.subscribed;
@@ -431,4 +452,48 @@ fn handle(
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A viewer that subscribes and then reads nothing: the publisher never waits for it, and
+    /// what does not fit its queue and socket is dropped and counted.
+    #[test]
+    fn a_viewer_that_never_reads_costs_messages_not_time() {
+        let server = LiveServer::bind("127.0.0.1:0").expect("loopback listens");
+        let addr = server.local_addr();
+        let mut request =
+            tungstenite::client::IntoClientRequest::into_client_request(format!("ws://{addr}"))
+                .expect("a request");
+        request
+            .headers_mut()
+            .insert("Sec-WebSocket-Protocol", HeaderValue::from_static("foxglove.websocket.v1"));
+        let stream = TcpStream::connect(addr).expect("connects");
+        let (mut ws, response) = tungstenite::client(request, stream).expect("handshake");
+        assert_eq!(
+            response.headers().get("Sec-WebSocket-Protocol").and_then(|v| v.to_str().ok()),
+            Some("foxglove.websocket.v1")
+        );
+        let log = protocol::channel_id(
+            run_channels().iter().position(|c| c.topic == "/log").expect("a /log channel"),
+        );
+        let subscribe =
+            json!({ "op": "subscribe", "subscriptions": [{ "id": 9, "channelId": log }] });
+        ws.send(Message::text(subscribe.to_string())).expect("subscribes");
+        assert!(server.wait_for_viewer(&AtomicBool::new(false)));
+        let mut publisher = server.publisher();
+        let message = json!({ "message": "x".repeat(20_000) });
+        let start = Instant::now();
+        for k in 0..3000 {
+            publisher.publish("/log", f64::from(k) * 0.05, &message);
+        }
+        let took = start.elapsed();
+        let stats = server.finish();
+        assert_eq!(stats.published, 3000);
+        assert!(stats.dropped > 0, "60 MB to a viewer that reads nothing: {stats:?}");
+        assert!(took < Duration::from_secs(20), "publishing waited for the viewer: {took:?}");
+        drop(ws);
+    }
 }

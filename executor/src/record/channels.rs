@@ -55,6 +55,12 @@ pub fn run_channels() -> Vec<ChannelDef> {
 /// Where the run's messages go: an MCAP file, WebSocket viewers. A sink must not block the
 /// control loop that calls it.
 pub trait ChannelSink {
+    /// Whether messages on `topic` are wanted now; the hot per-cycle ones (`/tf`,
+    /// `/is2l/movement`, `/log`) are not even built when not (a live view with no viewer).
+    fn wants(&self, topic: &'static str) -> bool {
+        let _ = topic;
+        true
+    }
     /// A message on `topic` (one of [`run_channels`]) at simulated `time`.
     fn publish(&mut self, topic: &'static str, time: f64, message: &Value);
     /// A file that rides along with the run (the problem, the plan, the report); sinks that
@@ -186,6 +192,9 @@ impl<S: ChannelSink> RunChannels<S> {
     }
 
     fn log(&mut self, time: f64, level: u8, message: &str) {
+        if !self.sink.wants("/log") {
+            return;
+        }
         let msg = json!({
             "timestamp": stamp(time), "level": level, "message": message,
             "name": "executor", "file": "", "line": 0
@@ -363,7 +372,7 @@ impl<S: ChannelSink> RunObserver for RunChannels<S> {
         }) {
             path.push(p);
         }
-        if let Some(m) = movement {
+        if let Some(m) = movement.filter(|_| self.sink.wants("/is2l/movement")) {
             let msg = json!({
                 "timestamp": stamp(world.time), "action": m.action, "network": m.network,
                 "fallback": m.fallback, "displacement": v3(m.displacement),
@@ -373,7 +382,9 @@ impl<S: ChannelSink> RunObserver for RunChannels<S> {
         }
         if world.time - self.last_pose_time >= POSE_PERIOD {
             self.last_pose_time = world.time;
-            self.publish_tf(world);
+            if self.sink.wants("/tf") {
+                self.publish_tf(world);
+            }
             let changed: Vec<Value> = world
                 .objects
                 .iter()
