@@ -29,6 +29,7 @@ mod cycle;
 mod error;
 mod executor;
 mod experiment;
+mod experiment_plot;
 mod facts;
 mod guard;
 mod learn;
@@ -57,6 +58,7 @@ pub use experiment::{
     Experiment, ExperimentProblem, Summary, maze_final_error, run_seeds, run_seeds_until,
     run_seeds_watched, wilson_interval,
 };
+pub use experiment_plot::{ExperimentBar, experiment_bars, plot_experiment};
 pub use facts::{Fact, FactDiff, FactSet, format_facts};
 pub use learn::{SkillJob, domain_skill_jobs};
 pub use live::{DEFAULT_ADDR as LIVE_DEFAULT_ADDR, LivePublisher, LiveServer, LiveStats};

@@ -46,6 +46,10 @@ pub struct ExperimentArgs {
     /// problem's seeds in order (run K of a single problem has seed --seed + K).
     #[arg(long, default_value_t = 0, value_name = "K", requires = "live")]
     pub live_run: usize,
+    /// Draw success, replans and the fallback share per problem (per seed for one problem) as
+    /// SVG.
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
     /// Print the summaries (with every run's report) as JSON.
     #[arg(long)]
     pub json: bool,
@@ -136,6 +140,12 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
     }
     bar.finish_and_clear();
     crate::commands::run::finish_live(live, args.json);
+    if let Some(plot) = &args.plot {
+        executor::plot_experiment(&format!("planner experiment {}", args.input), &summaries, plot)?;
+        if !args.json {
+            eprintln!("plotted {}", plot.display());
+        }
+    }
     if args.json {
         let text = crate::output::json(&summaries)?;
         crate::output::println(format_args!("{text}"))?;

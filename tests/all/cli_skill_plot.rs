@@ -135,3 +135,37 @@ fn a_skill_plot_draws_the_field_demonstrations_rollouts_and_coverage_it_reports(
             .contains("--state nosuch: the skill has no such state")
     );
 }
+
+#[test]
+fn an_experiment_plot_has_a_bar_per_seed_in_each_of_its_three_panels() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("experiment.svg");
+    let out = Command::new(PLANNER)
+        .args(["experiment", "heat-croissant", "--runs", "3", "--seed", "4", "--json", "--plot"])
+        .arg(&svg)
+        .output()
+        .unwrap();
+    assert!(out.status.code().is_some_and(|c| c <= 1), "{}", String::from_utf8_lossy(&out.stderr));
+    let summaries: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let reports = summaries[0]["reports"].as_array().unwrap();
+    let text = std::fs::read_to_string(&svg).unwrap();
+    let (_, texts) = svg_contents(&svg);
+    for seed in 4..7 {
+        let label = format!("seed {seed}");
+        assert_eq!(texts.iter().filter(|t| **t == label).count(), 3, "{label} under each panel");
+    }
+    // Bars are filled rectangles of each panel's colour; one per run where the value is
+    // not zero (plotters leaves out an empty one).
+    let bars = |fill: &str| text.matches(&format!("fill=\"{fill}\"")).count();
+    let successes = reports.iter().filter(|r| r["goal_reached"] == true).count();
+    assert_eq!(bars("#2CA02C"), successes, "a success bar per run that reached the goal");
+    let with_fallback = reports
+        .iter()
+        .filter(|r| r["actions"].as_array().unwrap().iter().any(|a| a["fallback_movements"] != 0))
+        .count();
+    assert_eq!(bars("#FF7F0E"), with_fallback, "a fallback bar per run that pooled");
+    for caption in ["success rate", "mean replans per run", "movements from pooled neighbour bins"]
+    {
+        assert!(texts.iter().any(|t| t.starts_with(caption)), "{caption}");
+    }
+}
