@@ -66,8 +66,17 @@ fn recording(path: &Path) -> (Channels, Vec<(String, u64, Value)>) {
 fn start_live_run(
     args: &[&str],
 ) -> (std::process::Child, String, BufReader<std::process::ChildStderr>) {
+    start_live("run", args)
+}
+
+/// `planner COMMAND ARGS --live 127.0.0.1:0 --live-wait`, as [`start_live_run`].
+#[allow(clippy::zombie_processes)] // the caller waits for the child it is handed
+fn start_live(
+    command: &str,
+    args: &[&str],
+) -> (std::process::Child, String, BufReader<std::process::ChildStderr>) {
     let mut child = Command::new(PLANNER)
-        .arg("run")
+        .arg(command)
         .args(args)
         .args(["--live", "127.0.0.1:0", "--live-wait"])
         .stdout(Stdio::null())
@@ -246,4 +255,41 @@ fn the_foxglove_layout_shows_the_runs_channels_in_its_panels() {
     for topic in &read {
         assert!(topics.contains(&topic.as_str()), "{topic} is no channel of a run: {topics:?}");
     }
+}
+
+#[test]
+fn an_experiment_shows_the_run_it_is_told_to_and_only_that_one() {
+    const TEST: &str = "live_view::an_experiment_shows_the_run_it_is_told_to_and_only_that_one";
+    let python = match viewer_python() {
+        Ok(python) => python,
+        Err(why) => {
+            let why = format!("no websockets client (needs python3 with venv and pip): {why}");
+            crate::environment::cannot_run(TEST, &why);
+            return;
+        }
+    };
+    crate::environment::ran(TEST);
+    let dir = tempfile::tempdir().unwrap();
+    let seen = dir.path().join("seen.json");
+    let (mut run, addr, _stderr) = start_live(
+        "experiment",
+        &["heat-croissant", "--runs", "3", "--seed", "5", "--live-run", "2"],
+    );
+    let viewer =
+        Command::new(&python).arg(VIEWER).arg(format!("ws://{addr}")).arg(&seen).output().unwrap();
+    let status = run.wait().unwrap();
+    assert!(viewer.status.success(), "viewer: {}", String::from_utf8_lossy(&viewer.stderr));
+    assert!(status.code().is_some_and(|c| c <= 1), "{status}");
+    let seen: Value = serde_json::from_slice(&std::fs::read(&seen).unwrap()).unwrap();
+    let reports: Vec<&Value> = seen["messages"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|m| m[0] == "/is2l/report")
+        .map(|m| &m[2])
+        .collect();
+    assert_eq!(reports.len(), 1, "one run shown");
+    assert_eq!(reports[0]["seed"], 7, "run 2 of seeds 5, 6, 7");
+    let plans = seen["messages"].as_array().unwrap().iter().filter(|m| m[0] == "/is2l/plan");
+    assert_eq!(plans.filter(|m| m[2]["cause"] == "initial").count(), 1);
 }
