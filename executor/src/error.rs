@@ -27,6 +27,16 @@ pub enum Error {
         at: located_text::NotUtf8,
     },
 
+    /// The live view could not listen on its address (taken, not this machine's, malformed).
+    #[error("--live {addr}: cannot listen there")]
+    Live {
+        /// The address asked for, `127.0.0.1:8765`.
+        addr: String,
+        /// Why.
+        #[source]
+        source: std::io::Error,
+    },
+
     /// A file could not be written.
     #[error("cannot write {path}")]
     Write {

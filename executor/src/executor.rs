@@ -66,17 +66,26 @@ impl Executor {
     /// `scene.yaml`, learns the bound skills, and checks that the scene's observed facts match
     /// the problem's `:init`.
     pub fn load(problem: &Path, domain: Option<&Path>) -> Result<Self> {
-        Self::load_with(problem, domain, &DemoReader::default(), skills::Stop::NEVER)
+        Self::load_with(
+            problem,
+            domain,
+            &DemoReader::default(),
+            skills::Stop::NEVER,
+            &mut |_, _, _| {},
+        )
     }
 
     /// [`Executor::load`], reading the demonstrations with `reader` (which may decode ROS 2
     /// bags), whose learning of skills on first use ends early, with [`skills::Error::Stopped`]
-    /// inside [`Error::Skill`], once `stop` is requested.
+    /// inside [`Error::Skill`], once `stop` is requested, calling `progress(skill, done, total)`
+    /// while it learns a skill that no cache holds (a first run; `planner run` shows it as a
+    /// progress bar).
     pub fn load_with(
         problem: &Path,
         domain: Option<&Path>,
         reader: &DemoReader,
         stop: skills::Stop,
+        progress: &mut dyn FnMut(&str, usize, usize),
     ) -> Result<Self> {
         let folder = DomainFolder::of_problem(problem, domain);
         let domain_file = folder.domain()?;
@@ -148,7 +157,8 @@ impl Executor {
                 effects.entry(op.name.clone()).or_default().insert(effect);
             }
         }
-        let skills = crate::skill_store::load_skills(&folder, &bindings, &effects, reader, stop)?;
+        let skills =
+            crate::skill_store::load_skills(&folder, &bindings, &effects, reader, stop, progress)?;
         let goal_text = planner::write_condition(&problem.goal);
         let monitor = Monitor::new(domain, problem.clone(), task, SearchConfig::optimal());
         let executor = Self {

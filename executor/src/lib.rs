@@ -31,10 +31,12 @@ mod domain_folder;
 mod error;
 mod executor;
 mod experiment;
+mod experiment_plot;
 mod facts;
 mod guard;
 mod learn;
 mod learning;
+mod live;
 mod monitor;
 mod observer;
 mod pending_file;
@@ -45,6 +47,7 @@ mod repeller;
 mod report;
 mod robot;
 mod run;
+mod skill_plot;
 mod skill_store;
 mod snapshot;
 mod step_eval;
@@ -60,11 +63,13 @@ pub use error::{Error, RecordError, Result};
 pub use executor::{DomainFiles, Executor};
 pub use experiment::{
     Experiment, ExperimentProblem, Summary, maze_final_error, run_seeds, run_seeds_until,
-    wilson_interval,
+    run_seeds_watched, wilson_interval,
 };
+pub use experiment_plot::{ExperimentBar, experiment_bars, plot_experiment};
 pub use facts::{Fact, FactDiff, FactSet, format_facts};
 pub use learn::{SkillJob, domain_skill_jobs};
 pub use learning::{FinePositions, FineWithin, LearningOverrides, OverrideError};
+pub use live::{DEFAULT_ADDR as LIVE_DEFAULT_ADDR, LivePublisher, LiveServer, LiveStats};
 pub use monitor::{MonitorError, Step};
 pub use observer::{MovementRecord, Observers, RunObserver, RunStart};
 pub use pending_file::PendingFile;
@@ -73,10 +78,11 @@ pub use perception::{
     PerceptionConfig, RuleConfig, Side, Universe,
 };
 pub use plot::RunTrace;
-pub use record::RunRecorder;
+pub use record::{ChannelDef, ChannelSink, RunChannels, RunRecorder, run_channels};
 pub use report::{ActionReport, KnockReport, Outcome, PerturbationReport, Replan, RunReport};
 pub use robot::{ArmState, Robot, RobotError, SimulatedRobot, object_view};
 pub use run::{Execution, PerturbationSource, RunConfig};
+pub use skill_plot::{Plane, SkillPlotConfig, SkillPlotSummary, plot_skill};
 pub use skill_store::DataChoices;
 pub use snapshot::{AttrValue, ObjectView, ShapeKind, Snapshot};
 pub use step_eval::{MAX_STEP_EVAL_STARTS, StepEvalConfig, StepEvalReport};

@@ -37,6 +37,7 @@ pub(crate) fn load_skills(
     effects: &BTreeMap<String, BTreeSet<String>>,
     reader: &DemoReader,
     stop: skills::Stop,
+    progress: &mut dyn FnMut(&str, usize, usize),
 ) -> Result<BTreeMap<String, Skill>> {
     let mut out = BTreeMap::new();
     for binding in bindings.bindings.values() {
@@ -50,7 +51,7 @@ pub(crate) fn load_skills(
         }
         if !out.contains_key(skill) {
             let inputs = learning_inputs(folder, bindings, binding, reader)?;
-            let learned = cached_or_learned(folder, skill, &inputs, stop)?;
+            let learned = cached_or_learned(folder, skill, &inputs, stop, progress)?;
             out.insert(skill.clone(), learned);
         }
         let Some(learned) = out.get(skill) else { continue };
@@ -252,6 +253,7 @@ fn cached_or_learned(
     skill: &str,
     inputs: &LearningInputs,
     stop: skills::Stop,
+    progress: &mut dyn FnMut(&str, usize, usize),
 ) -> Result<Skill> {
     let cache = folder.skill_cache(skill);
     match Skill::load(&cache) {
@@ -272,8 +274,14 @@ fn cached_or_learned(
             "the cached skill cannot be used ({e}): relearning"
         ),
     }
-    let learned =
-        learn_skill(skill, &inputs.demos, &inputs.config, inputs.choose, |_, _| {}, stop)?;
+    let learned = learn_skill(
+        skill,
+        &inputs.demos,
+        &inputs.config,
+        inputs.choose,
+        |done, total| progress(skill, done, total),
+        stop,
+    )?;
     // Best effort: a read-only folder only costs the learning time of the next run.
     if let Err(e) = write_skill(skill, &learned, &cache) {
         let cause = std::error::Error::source(&e).map(ToString::to_string).unwrap_or_default();

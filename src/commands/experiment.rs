@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 
 use executor::{
     Executor, Experiment, ExperimentProblem, RunConfig, Summary, maze_final_error, run_seeds_until,
+    run_seeds_watched,
 };
 
 use crate::commands::run::PerturbArgs;
@@ -40,6 +41,16 @@ pub struct ExperimentArgs {
     /// Replans allowed per run.
     #[arg(long, default_value_t = 5, value_name = "K")]
     pub max_replans: usize,
+    #[command(flatten)]
+    pub live: crate::commands::run::LiveArgs,
+    /// With --live: which run to show, counting from 0 over the problems in order and each
+    /// problem's seeds in order (run K of a single problem has seed --seed + K).
+    #[arg(long, default_value_t = 0, value_name = "K", requires = "live")]
+    pub live_run: usize,
+    /// Draw success, replans and the fallback share per problem (per seed for one problem) as
+    /// SVG.
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
     /// Print the summaries (with every run's report) as JSON.
     #[arg(long)]
     pub json: bool,
@@ -62,6 +73,15 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
         _ => domains_folder(args.domains.as_deref(), "kitchen")?,
     };
     let problems = experiment.problems(&domains, scratch.path())?;
+    if args.live.live.is_some() && args.live_run >= args.runs * problems.len() {
+        return Err(Failure::config(format!(
+            "--live-run {}: the experiment makes {} runs (0 to {})",
+            args.live_run,
+            args.runs * problems.len(),
+            args.runs * problems.len() - 1
+        )));
+    }
+    let live = args.live.serve()?;
     let bar = indicatif::ProgressBar::new((args.runs * problems.len()) as u64);
     bar.set_style(
         indicatif::ProgressStyle::with_template("{msg:24} [{bar:40}] {pos}/{len} runs ({elapsed})")
@@ -71,7 +91,9 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
         bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
     }
     let mut summaries = Vec::new();
-    for ExperimentProblem { name, problem, domain, perturbation } in problems {
+    for (p, ExperimentProblem { name, problem, domain, perturbation }) in
+        problems.into_iter().enumerate()
+    {
         if crate::signals::stopped() {
             break;
         }
@@ -79,15 +101,43 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
         let stop = skills::Stop::on(crate::signals::stop_flag());
         let folder = executor::DomainFolder::of_problem(&problem, domain.as_deref());
         let reader = super::bag::folder_demo_reader(&folder);
-        let executor = Executor::load_with(&problem, domain.as_deref(), &reader, stop)?;
+        // Learning a skill no cache holds shows on the experiment's bar.
+        let executor = Executor::load_with(
+            &problem,
+            domain.as_deref(),
+            &reader,
+            stop,
+            &mut |skill, done, total| {
+                bar.set_message(format!("{name}: learning {skill} {done}/{total}"));
+            },
+        )?;
+        bar.set_message(name.clone());
         let config = args.skill_loop.apply(RunConfig {
             perturbations: perturbation.unwrap_or_else(|| args.perturb.source()),
             max_replans: args.max_replans,
             ..RunConfig::default()
         });
         let stop = crate::signals::stop_flag();
-        let reports =
-            run_seeds_until(&executor, &config, args.seed, args.runs, &|| bar.inc(1), stop)?;
+        let done = || bar.inc(1);
+        let watched = args.live_run.checked_sub(p * args.runs).filter(|&k| k < args.runs);
+        let reports = match (live.as_ref(), watched) {
+            (Some(server), Some(k)) => {
+                let mut view = server.observer();
+                let reports = run_seeds_watched(
+                    &executor,
+                    &config,
+                    args.seed,
+                    args.runs,
+                    &done,
+                    stop,
+                    Some((k, &mut view)),
+                );
+                // The last path of the run shown.
+                drop(view.into_sink());
+                reports?
+            }
+            _ => run_seeds_until(&executor, &config, args.seed, args.runs, &done, stop)?,
+        };
         let errors = if matches!(experiment, Experiment::Maze(_)) {
             reports.iter().filter_map(|r| maze_final_error(&executor, r)).collect()
         } else {
@@ -96,6 +146,13 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
         summaries.push(Summary::new(name, reports, errors));
     }
     bar.finish_and_clear();
+    crate::commands::run::finish_live(live, args.json);
+    if let Some(plot) = &args.plot {
+        executor::plot_experiment(&format!("planner experiment {}", args.input), &summaries, plot)?;
+        if !args.json {
+            eprintln!("plotted {}", plot.display());
+        }
+    }
     if args.json {
         let text = crate::output::json(&summaries)?;
         crate::output::println(format_args!("{text}"))?;

@@ -11,6 +11,7 @@ mod cli_demo;
 mod cli_general;
 mod cli_plan;
 mod cli_reference;
+mod cli_skill_plot;
 mod cli_skills;
 mod cli_validate;
 mod deadlines;
@@ -19,7 +20,9 @@ mod exit_codes;
 mod experiments;
 mod fuzz_inputs;
 mod learning_path;
+mod live_view;
 mod output_safety;
+mod progress;
 mod ros2_bag;
 #[cfg(feature = "ros2")]
 mod ros2_peer;
