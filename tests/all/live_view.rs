@@ -17,7 +17,14 @@ const PLANNER: &str = env!("CARGO_BIN_EXE_planner");
 const WEBSOCKETS: &str = "websockets==15.0.1";
 const VIEWER: &str = "tests/support/live_viewer.py";
 
+/// The venv's Python with `websockets`, made once per test binary: the tests of this file run
+/// in parallel, and two pips installing into one venv at once fail.
 fn viewer_python() -> Result<PathBuf, String> {
+    static PYTHON: std::sync::OnceLock<Result<PathBuf, String>> = std::sync::OnceLock::new();
+    PYTHON.get_or_init(make_viewer_python).clone()
+}
+
+fn make_viewer_python() -> Result<PathBuf, String> {
     let target = std::env::var_os("CARGO_TARGET_DIR")
         .map_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("target"), PathBuf::from);
     let venv = target.join("live-viewer-venv");
