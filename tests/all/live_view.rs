@@ -17,28 +17,8 @@ const PLANNER: &str = env!("CARGO_BIN_EXE_planner");
 const WEBSOCKETS: &str = "websockets==15.0.1";
 const VIEWER: &str = "tests/support/live_viewer.py";
 
-/// The venv's Python with `websockets`, made once per test binary: the tests of this file run
-/// in parallel, and two pips installing into one venv at once fail.
-fn viewer_python() -> Result<PathBuf, String> {
-    static PYTHON: std::sync::OnceLock<Result<PathBuf, String>> = std::sync::OnceLock::new();
-    PYTHON.get_or_init(make_viewer_python).clone()
-}
-
-fn make_viewer_python() -> Result<PathBuf, String> {
-    let target = std::env::var_os("CARGO_TARGET_DIR")
-        .map_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("target"), PathBuf::from);
-    let venv = target.join("live-viewer-venv");
-    let python = venv.join("bin/python");
-    let ok = |c: &mut Command| c.output().is_ok_and(|o| o.status.success());
-    if !python.is_file() && !ok(Command::new("python3").args(["-m", "venv"]).arg(&venv)) {
-        return Err("python3 -m venv failed".into());
-    }
-    if !ok(Command::new(&python).args(["-c", "import websockets"]))
-        && !ok(Command::new(&python).args(["-m", "pip", "install", "--quiet", WEBSOCKETS]))
-    {
-        return Err(format!("pip install {WEBSOCKETS} failed"));
-    }
-    Ok(python)
+fn viewer_for(test: &str) -> Option<PathBuf> {
+    crate::environment::python_for(test, "live-viewer-venv", "websockets", WEBSOCKETS)
 }
 
 /// A recording's channels (topic → schema name and schema) and its messages in order.
@@ -110,15 +90,7 @@ fn start_live(
 fn a_foxglove_viewer_sees_the_channels_and_every_message_of_the_runs_recording() {
     const TEST: &str =
         "live_view::a_foxglove_viewer_sees_the_channels_and_every_message_of_the_runs_recording";
-    let python = match viewer_python() {
-        Ok(python) => python,
-        Err(why) => {
-            let why = format!("no websockets client (needs python3 with venv and pip): {why}");
-            crate::environment::cannot_run(TEST, &why);
-            return;
-        }
-    };
-    crate::environment::ran(TEST);
+    let Some(python) = viewer_for(TEST) else { return };
     let dir = tempfile::tempdir().unwrap();
     let record = dir.path().join("run.mcap");
     let seen = dir.path().join("seen.json");
@@ -267,15 +239,7 @@ fn the_foxglove_layout_shows_the_runs_channels_in_its_panels() {
 #[test]
 fn an_experiment_shows_the_run_it_is_told_to_and_only_that_one() {
     const TEST: &str = "live_view::an_experiment_shows_the_run_it_is_told_to_and_only_that_one";
-    let python = match viewer_python() {
-        Ok(python) => python,
-        Err(why) => {
-            let why = format!("no websockets client (needs python3 with venv and pip): {why}");
-            crate::environment::cannot_run(TEST, &why);
-            return;
-        }
-    };
-    crate::environment::ran(TEST);
+    let Some(python) = viewer_for(TEST) else { return };
     let dir = tempfile::tempdir().unwrap();
     let seen = dir.path().join("seen.json");
     let (mut run, addr, _stderr) = start_live(

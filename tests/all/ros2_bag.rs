@@ -13,44 +13,10 @@ const PLANNER: &str = env!("CARGO_BIN_EXE_planner");
 const ROSBAGS: &str = "rosbags==0.11.9";
 const DEMO: &str = "domains/kitchen/demos/grasp/grasp-0.mcap";
 
-/// The venv's Python with `rosbags`, made once per test binary: the tests of this file run in
-/// parallel, and two pips installing into one venv at once fail.
-fn writer_python() -> Result<PathBuf, String> {
-    static PYTHON: std::sync::OnceLock<Result<PathBuf, String>> = std::sync::OnceLock::new();
-    PYTHON.get_or_init(make_writer_python).clone()
-}
-
-fn make_writer_python() -> Result<PathBuf, String> {
-    let target = std::env::var_os("CARGO_TARGET_DIR")
-        .map_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("target"), PathBuf::from);
-    let venv = target.join("bag-writer-venv");
-    let python = venv.join("bin/python");
-    let ok = |c: &mut Command| c.output().is_ok_and(|o| o.status.success());
-    if !python.is_file() && !ok(Command::new("python3").args(["-m", "venv"]).arg(&venv)) {
-        return Err("python3 -m venv failed".into());
-    }
-    if !ok(Command::new(&python).args(["-c", "import rosbags.rosbag2"]))
-        && !ok(Command::new(&python).args(["-m", "pip", "install", "--quiet", ROSBAGS]))
-    {
-        return Err(format!("pip install {ROSBAGS} failed"));
-    }
-    Ok(python)
-}
-
 /// The writer's Python for `test`, or `None` when it cannot be made (a failure under CI:
 /// `tests/support/environment.rs`).
 fn writer_for(test: &str) -> Option<PathBuf> {
-    match writer_python() {
-        Ok(python) => {
-            crate::environment::ran(test);
-            Some(python)
-        }
-        Err(why) => {
-            let why = format!("no rosbags writer (needs python3 with venv and pip): {why}");
-            crate::environment::cannot_run(test, &why);
-            None
-        }
-    }
+    crate::environment::python_for(test, "bag-writer-venv", "rosbags.rosbag2", ROSBAGS)
 }
 
 /// `planner learn`'s summary line without the output path.

@@ -75,3 +75,47 @@ pub fn in_private_network(test: &str) -> bool {
     assert!(status.success(), "the test inside the namespace failed: {status}");
     false
 }
+
+/// The Python of the venv `target/<venv>` with `package` (from PyPI) importable as `module`, made
+/// on first use and once per test binary: tests run in parallel, and two pips installing into
+/// one venv at once fail. `Err` says why it cannot be made.
+pub fn venv_python(venv: &str, module: &str, package: &str) -> Result<PathBuf, String> {
+    use std::collections::BTreeMap;
+    use std::sync::Mutex;
+    static MADE: Mutex<BTreeMap<String, Result<PathBuf, String>>> = Mutex::new(BTreeMap::new());
+    let mut made = MADE.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+    made.entry(venv.to_string()).or_insert_with(|| make_venv(venv, module, package)).clone()
+}
+
+fn make_venv(venv: &str, module: &str, package: &str) -> Result<PathBuf, String> {
+    let target = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .parent()
+        .map(std::path::Path::to_path_buf)
+        .ok_or("no target folder")?;
+    let venv = target.join(venv);
+    let python = venv.join("bin/python");
+    let ok = |c: &mut Command| c.output().is_ok_and(|o| o.status.success());
+    if !python.is_file() && !ok(Command::new("python3").args(["-m", "venv"]).arg(&venv)) {
+        return Err("python3 -m venv failed".into());
+    }
+    if !ok(Command::new(&python).args(["-c", &format!("import {module}")]))
+        && !ok(Command::new(&python).args(["-m", "pip", "install", "--quiet", package]))
+    {
+        return Err(format!("pip install {package} failed"));
+    }
+    Ok(python)
+}
+
+/// [`venv_python`] for `test`: `None` when it cannot be made ([`cannot_run`] says why).
+pub fn python_for(test: &str, venv: &str, module: &str, package: &str) -> Option<PathBuf> {
+    match venv_python(venv, module, package) {
+        Ok(python) => {
+            ran(test);
+            Some(python)
+        }
+        Err(why) => {
+            cannot_run(test, &format!("no {package} (needs python3 with venv and pip): {why}"));
+            None
+        }
+    }
+}
