@@ -38,16 +38,33 @@ pub(crate) fn wait_at_most(child: &mut Child, seconds: u64) -> ExitStatus {
     }
 }
 
-/// Starts `planner ARGS`, sends SIG`signal` after `after`, and returns its exit status and
-/// standard error.
-fn stop(args: &[&std::ffi::OsStr], after: Duration, signal: &str) -> (ExitStatus, String) {
+/// The CPU time `pid` has used (user and system), from `/proc/PID/stat`.
+fn cpu_time(pid: u32) -> Option<Duration> {
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).ok()?;
+    // The fields after the parenthesised command name; utime and stime are the 12th and 13th.
+    let fields: Vec<&str> = stat.rsplit_once(')')?.1.split_whitespace().collect();
+    let ticks: u64 = fields.get(11)?.parse::<u64>().ok()? + fields.get(12)?.parse::<u64>().ok()?;
+    // USER_HZ is 100 on Linux.
+    Some(Duration::from_millis(ticks * 10))
+}
+
+/// Starts `planner ARGS`, sends SIG`signal` once the command has worked for `work` of CPU time
+/// (at work, its handlers long installed; a quiet machine finishes sooner in wall time than a
+/// loaded one, so no fixed wall-clock wait fits both), and returns its exit status and standard
+/// error.
+fn stop(args: &[&std::ffi::OsStr], work: Duration, signal: &str) -> (ExitStatus, String) {
     let mut child = Command::new(assert_cmd::cargo::cargo_bin("planner"))
         .args(args)
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
         .spawn()
         .expect("planner starts");
-    std::thread::sleep(after);
+    let work = work.min(Duration::from_millis(300));
+    let deadline = Instant::now() + Duration::from_secs(60);
+    while cpu_time(child.id()).is_some_and(|used| used < work) && Instant::now() < deadline {
+        assert!(child.try_wait().unwrap().is_none(), "the command ended before the signal");
+        std::thread::sleep(Duration::from_millis(10));
+    }
     assert!(child.try_wait().unwrap().is_none(), "the command ended before the signal");
     send(&child, signal);
     let status = wait_at_most(&mut child, 20);
