@@ -4,7 +4,7 @@
 //! fixpoint, gives negation as failure its meaning (as Fast Downward's axiom evaluator does).
 //! No such layers exist when a predicate depends on its own negation through a cycle.
 
-use crate::ast::{Condition, Domain, Span};
+use crate::ast::{Condition, DerivedRule, Domain, Span, TypeRef, TypedName};
 
 /// The layer of each of `n` derived predicates given the dependencies `(body, head, negative)`
 /// among them; `Err(p)` names a predicate on a cycle through a negative dependency.
@@ -68,8 +68,10 @@ pub(crate) struct Unstratifiable {
     pub(crate) span: Span,
 }
 
-/// Checks that the domain's derived predicates can be stratified.
-pub(crate) fn check(domain: &Domain) -> Result<(), Unstratifiable> {
+/// The domain's derived predicates, sorted, and the layer of each ([`layers`]' answer: `Err`
+/// names the predicate on a negative cycle). The domain check and the validator stratify with
+/// it.
+pub(crate) fn rule_layers(domain: &Domain) -> (Vec<&str>, Result<Vec<usize>, usize>) {
     let mut names: Vec<&str> = domain.derived.iter().map(|r| r.predicate.as_str()).collect();
     names.sort_unstable();
     names.dedup();
@@ -81,7 +83,33 @@ pub(crate) fn check(domain: &Domain) -> Result<(), Unstratifiable> {
         uses(&rule.condition, &names, false, &mut found);
         edges.extend(found.iter().map(|&(body, negative)| (body, head, negative)));
     }
-    layers(names.len(), &edges).map(|_| ()).map_err(|p| {
+    let layer = layers(names.len(), &edges);
+    (names, layer)
+}
+
+/// A rule's head variables, typed as the predicate's declaration where the head leaves them
+/// untyped (`object`): the grounder and the validator read a rule's parameters through it.
+pub(crate) fn head_parameters(domain: &Domain, rule: &DerivedRule) -> Vec<TypedName> {
+    let declared = domain.predicate(&rule.predicate).map(|p| &p.parameters);
+    rule.parameters
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let mut p = p.clone();
+            if p.ty.names() == [TypeRef::OBJECT]
+                && let Some(d) = declared.and_then(|d| d.get(i))
+            {
+                p.ty = d.ty.clone();
+            }
+            p
+        })
+        .collect()
+}
+
+/// Checks that the domain's derived predicates can be stratified.
+pub(crate) fn check(domain: &Domain) -> Result<(), Unstratifiable> {
+    let (names, layers) = rule_layers(domain);
+    layers.map(|_| ()).map_err(|p| {
         let predicate = names[p].to_owned();
         let span = domain
             .derived

@@ -414,37 +414,12 @@ impl<'a> World<'a> {
             .collect();
         // Strata as the planner computes them; a domain that cannot be stratified (refused by
         // the domain check) is evaluated in one stratum.
-        let mut names: Vec<&str> = domain.derived.iter().map(|r| r.predicate.as_str()).collect();
-        names.sort_unstable();
-        names.dedup();
-        let mut edges = Vec::new();
-        let mut found = Vec::new();
-        for rule in &domain.derived {
-            let head = names.iter().position(|n| *n == rule.predicate).unwrap_or_default();
-            found.clear();
-            crate::stratify::uses(&rule.condition, &names, false, &mut found);
-            edges.extend(found.iter().map(|&(body, negative)| (body, head, negative)));
-        }
-        let layer =
-            crate::stratify::layers(names.len(), &edges).unwrap_or_else(|_| vec![0; names.len()]);
+        let (names, layers) = crate::stratify::rule_layers(domain);
+        let layer = layers.unwrap_or_else(|_| vec![0; names.len()]);
         let mut strata: Vec<Vec<_>> = vec![Vec::new(); layer.iter().max().map_or(0, |m| m + 1)];
         for rule in &domain.derived {
             let l = layer[names.iter().position(|n| *n == rule.predicate).unwrap_or_default()];
-            let declared = domain.predicate(&rule.predicate).map(|p| &p.parameters);
-            let parameters = rule
-                .parameters
-                .iter()
-                .enumerate()
-                .map(|(i, p)| {
-                    let mut p = p.clone();
-                    if p.ty.names() == [TypeRef::OBJECT]
-                        && let Some(d) = declared.and_then(|d| d.get(i))
-                    {
-                        p.ty = d.ty.clone();
-                    }
-                    p
-                })
-                .collect();
+            let parameters = crate::stratify::head_parameters(domain, rule);
             strata[l].push((rule, parameters));
         }
         Self { domain, types, objects, functions, strata }

@@ -15,8 +15,7 @@ use super::formula::{Argument, Formula, Literal, MAX_DNF, dnf, dnf_size};
 use super::symbols::Symbols;
 use super::unsupported;
 use crate::ast::{
-    Action, Atom, Condition, CostExpr, DerivedRule, Domain, Effect, Problem, Span, Term, TypeRef,
-    TypedName,
+    Action, Atom, Condition, CostExpr, DerivedRule, Domain, Effect, Problem, Span, Term, TypedName,
 };
 use crate::error::Error;
 
@@ -315,21 +314,7 @@ impl Normaliser<'_> {
     /// parameters (typed as the predicate's declaration when the head leaves them untyped), the
     /// rule's condition its precondition, the head its one add effect.
     fn derived(&mut self, rule: &DerivedRule) -> Result<(), Error> {
-        let declared = self.domain.predicate(&rule.predicate).map(|p| &p.parameters);
-        let parameters = rule
-            .parameters
-            .iter()
-            .enumerate()
-            .map(|(i, p)| {
-                let mut p = p.clone();
-                if p.ty.names() == [TypeRef::OBJECT]
-                    && let Some(d) = declared.and_then(|d| d.get(i))
-                {
-                    p.ty = d.ty.clone();
-                }
-                p
-            })
-            .collect::<Vec<_>>();
+        let parameters = crate::stratify::head_parameters(self.domain, rule);
         let head = Atom {
             predicate: rule.predicate.clone(),
             terms: parameters.iter().map(|p| Term::Variable(p.name.clone())).collect(),
