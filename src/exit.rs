@@ -118,13 +118,13 @@ fn skills_code(error: &skills::Error) -> Exit {
 }
 
 /// The exit code of a plan search that ended without a plan, as `planner plan` exits.
-fn outcome_code(outcome: &planner::Outcome) -> Exit {
+fn outcome_code(outcome: &planner::plan::SearchOutcome) -> Exit {
     match outcome {
-        planner::Outcome::Solved(_) => Exit::Success,
-        planner::Outcome::Unsolvable => Exit::Unsolvable,
-        planner::Outcome::Incomplete => Exit::Incomplete,
-        planner::Outcome::OutOfTime => Exit::OutOfTime,
-        planner::Outcome::OutOfMemory => Exit::OutOfMemory,
+        planner::plan::SearchOutcome::Solved(_) => Exit::Success,
+        planner::plan::SearchOutcome::Unsolvable => Exit::Unsolvable,
+        planner::plan::SearchOutcome::Incomplete => Exit::Incomplete,
+        planner::plan::SearchOutcome::OutOfTime => Exit::OutOfTime,
+        planner::plan::SearchOutcome::OutOfMemory => Exit::OutOfMemory,
     }
 }
 
@@ -154,7 +154,7 @@ impl From<executor::Error> for Failure {
     /// domain needing `:durative-actions` exits 34 from `planner run` as from `planner plan`,
     /// an unsolvable task 11, a skill file of another version 34.
     fn from(error: executor::Error) -> Self {
-        use executor::{Error, MonitorError};
+        use executor::{Error, monitor::MonitorError};
         // The planner's own diagnostic, with its source snippet.
         if let Error::Planner(e) = error {
             return Self::from(*e);

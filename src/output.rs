@@ -57,10 +57,10 @@ pub fn refuse_overwriting(output: &Path, inputs: &[&Path]) -> Result<(), Failure
 }
 
 /// Writes `bytes` to `path` through a temporary file in the same folder, renamed into place
-/// only once it is complete ([`executor::PendingFile::write`], the rule recordings and skill
+/// only once it is complete ([`executor::pending_file::PendingFile::write`], the rule recordings and skill
 /// caches follow too), so that a failed write (a full disk) never leaves a truncated or emptied
 /// `path`. A failure exits 31, as every command's unwritable output does.
 pub fn write_atomically(path: &Path, bytes: impl AsRef<[u8]>) -> Result<(), Failure> {
-    executor::PendingFile::write(path, bytes.as_ref())?;
+    executor::pending_file::PendingFile::write(path, bytes.as_ref())?;
     Ok(())
 }

@@ -19,8 +19,8 @@ pub fn shown(json: bool) -> bool {
 pub fn load_executor(
     problem: &Path,
     domain: Option<&Path>,
-    reader: &executor::DemoReader,
-    stop: skills::Stop,
+    reader: &executor::demo_reader::DemoReader,
+    stop: skills::stop::Stop,
     json: bool,
 ) -> Result<executor::Executor, Failure> {
     let mut bar: Option<ProgressBar> = None;

@@ -1,8 +1,8 @@
 //! SIGINT and SIGTERM set one flag instead of killing the process, so that every command polls
 //! it, stops at its next check and leaves no partial output (a run first finishes its
 //! recording: a valid MCAP with its summary). The library work reads the same flag: the
-//! planner's grounding and search through [`planner::Limits::with_stop`], skill learning and
-//! evaluation through [`skills::Stop`]. A second flag remembers whether SIGTERM was among the
+//! planner's grounding and search through [`planner::limits::Limits::with_stop`], skill learning and
+//! evaluation through [`skills::stop::Stop`]. A second flag remembers whether SIGTERM was among the
 //! signals, for the exit code.
 
 use std::sync::Arc;

@@ -1,6 +1,6 @@
 //! One control cycle of the kitchen (experiment 3) mid-action: observe the world (fresh sensor
 //! noise), abstract it into facts, value the skill's high-level states, infer the movement from
-//! the Bayesian networks (rim guard included) and step the world: [`executor::ActionCycle::cycle`].
+//! the Bayesian networks (rim guard included) and step the world: [`executor::cycle::ActionCycle::cycle`].
 //!
 //! Each action is first run for 1 s (50 cycles) from the scene's start; every sample then runs
 //! one cycle from a clone of that state (the clone is not timed), so all samples measure the
@@ -10,7 +10,7 @@
 
 use std::path::{Path, PathBuf};
 
-use executor::{ActionCycle, Executor};
+use executor::{Executor, cycle::ActionCycle};
 
 fn problem() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../domains/kitchen/heat_croissant.pddl")

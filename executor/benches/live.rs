@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
-use executor::{Executor, LiveServer, RunConfig};
+use executor::{Executor, RunConfig, live::LiveServer};
 use tungstenite::client::IntoClientRequest;
 use tungstenite::http::HeaderValue;
 use tungstenite::{Message, WebSocket};
@@ -40,7 +40,8 @@ fn recorded(bencher: divan::Bencher) {
     let dir = tempfile::tempdir().expect("a temporary folder");
     let path = dir.path().join("run.mcap");
     bencher.bench_local(|| {
-        let mut recorder = executor::RunRecorder::create(&path).expect("the file is created");
+        let mut recorder =
+            executor::record::RunRecorder::create(&path).expect("the file is created");
         let report = executor.run(&config, &mut recorder).expect("the run completes");
         recorder.finish().expect("the file is written");
         report

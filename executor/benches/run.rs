@@ -9,7 +9,7 @@
 
 use std::path::{Path, PathBuf};
 
-use executor::{Executor, RunConfig, RunObserver};
+use executor::{Executor, RunConfig, observer::RunObserver};
 
 struct Quiet;
 impl RunObserver for Quiet {}

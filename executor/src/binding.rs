@@ -86,7 +86,7 @@ struct RawBinding {
     /// networks resolve the relation finest; the demonstrations must record `target` at the
     /// same point (a teaching file's `reference_point`).
     #[serde(default)]
-    reference_point: sim::ReferencePoint,
+    reference_point: sim::reference_point::ReferencePoint,
     /// The action parameter (`?c`) naming an object the end-effector holds when the action
     /// starts: the relation state is then measured from that object (the tool point: where it
     /// is at the start, moved with the end-effector) instead of from the end-effector, so a
@@ -121,7 +121,7 @@ struct RawBinding {
     /// `side` metres around the reference (default 7 over 0.20 m). A skill that ends farther
     /// than `side / 2` from its reference (a container taken by its handle) needs a larger one.
     /// `fine: auto` (or `positions: auto`) chooses the positions when the skill is learned, by
-    /// learning and evaluating it with each of 7 to 17 (`skills::FINE_POSITIONS_CANDIDATES`).
+    /// learning and evaluating it with each of 7 to 17 (`skills::fine_resolution::FINE_POSITIONS_CANDIDATES`).
     fine: Option<RawFine>,
     /// Waypoints per demonstration, shared among its phases (default 10, 2 to 100): long
     /// demonstrations (a container carried across the table) need more.
@@ -239,7 +239,7 @@ pub enum BindingKind {
         /// demonstrator records it, or the demonstrations' only object).
         demo_reference: Option<String>,
         /// The point of the reference object the relation is measured to.
-        reference_point: sim::ReferencePoint,
+        reference_point: sim::reference_point::ReferencePoint,
         /// Index of the parameter naming the held object the relation is measured from
         /// (`None`: from the end-effector).
         tool: Option<usize>,
@@ -464,7 +464,7 @@ fn resolve(
                 || raw.effect.is_some()
                 || raw.demo_reference.is_some()
                 || raw.tool.is_some()
-                || raw.reference_point != sim::ReferencePoint::Base
+                || raw.reference_point != sim::reference_point::ReferencePoint::Base
             {
                 return Err("a `wait` binding moves nothing: drop `reference`, \
                             `reference_point`, `effect`, `states`, `tool`"
@@ -635,8 +635,8 @@ impl Binding {
             return Err(format!("the reference object `{name}` is not observed"));
         };
         match reference_point {
-            sim::ReferencePoint::Base => Ok(object.position),
-            sim::ReferencePoint::Handle => {
+            sim::reference_point::ReferencePoint::Base => Ok(object.position),
+            sim::reference_point::ReferencePoint::Handle => {
                 object.handle.map(|h| object.position + h).ok_or_else(|| {
                     format!("the reference object `{name}` has no handle (reference_point: handle)")
                 })
@@ -835,7 +835,7 @@ actions:
         let args = vec!["croissant".to_string(), "pan".to_string()];
         assert_eq!(grasp.tool(&args), Some("pan"));
         let BindingKind::Skill { reference_point, .. } = &grasp.kind else { panic!("a skill") };
-        assert_eq!(*reference_point, sim::ReferencePoint::Handle);
+        assert_eq!(*reference_point, sim::reference_point::ReferencePoint::Handle);
         for (extra, expected) in [
             ("tool: f", "`tool` names the reference"),
             ("tool: x", "`tool`: `?x` is not one of the action's parameters"),
@@ -866,11 +866,11 @@ actions:
         let set = BindingSet::from_yaml(text, Path::new("s.yaml"), &actions()).unwrap();
         let grasp = set.get("grasp").unwrap();
         let mut snapshot = Snapshot::empty();
-        let pan = sim::Shape::Container { radius: 0.095, height: 0.05, wall: 0.008 };
+        let pan = sim::shape::Shape::Container { radius: 0.095, height: 0.05, wall: 0.008 };
         let at = nalgebra::Vector3::new(0.6, -0.3, 0.01);
-        snapshot.objects.insert("pan".into(), crate::object_view(&pan, at));
-        let food = sim::Shape::Cylinder { radius: 0.03, height: 0.04 };
-        snapshot.objects.insert("croissant".into(), crate::object_view(&food, at));
+        snapshot.objects.insert("pan".into(), crate::robot::object_view(&pan, at));
+        let food = sim::shape::Shape::Cylinder { radius: 0.03, height: 0.04 };
+        snapshot.objects.insert("croissant".into(), crate::robot::object_view(&food, at));
         let handle = grasp
             .reference_position(&["croissant".to_string(), "pan".to_string()], &snapshot)
             .unwrap();

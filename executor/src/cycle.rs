@@ -1,14 +1,14 @@
 //! One perception-action cycle: observe the world, abstract it into facts, value the skill's
 //! high-level states, infer the movement (with the rim guard under it) and step the world.
 //!
-//! [`infer`] is the inference half the run loop and [`ActionCycle`] share; [`ActionCycle`] runs
+//! `infer` is the inference half the run loop and [`ActionCycle`] share; [`ActionCycle`] runs
 //! the whole cycle by hand, for benchmarks and custom loops, without the run's bookkeeping
 //! (progress and time-outs, gripper completion, rest-of-plan checks, observers).
 
 use std::collections::BTreeMap;
 
 use nalgebra::Vector3;
-use skills::{Movement, Skill, Stall};
+use skills::{Movement, Skill, skill::Stall};
 
 use crate::binding::{Binding, BindingKind};
 use crate::error::{Error, Result};
@@ -74,7 +74,7 @@ pub(crate) fn infer(
 ) -> std::result::Result<Inferred, Stall> {
     let snapshot = input.snapshot;
     binding.states_into(input.args, input.facts, snapshot, states);
-    let observation = skills::Observation {
+    let observation = skills::skill::SkillInput {
         end_effector: snapshot.end_effector + input.tool_offset,
         reference: input.reference,
         openness: snapshot.openness,

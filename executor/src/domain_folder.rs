@@ -66,12 +66,12 @@ impl DomainFolder {
     }
 
     /// The domain folder of `problem`: the domain is `domain` when given, else the one the
-    /// planner finds beside the problem (`planner::locate_domain`), else the problem file itself
+    /// planner finds beside the problem (`planner::load::locate_domain`), else the problem file itself
     /// (a file holding both). The folder is the domain file's.
     pub fn of_problem(problem: &Path, domain: Option<&Path>) -> Self {
         let domain = match domain {
             Some(d) => d.to_path_buf(),
-            None => planner::locate_domain(problem).unwrap_or_else(|| problem.to_path_buf()),
+            None => planner::load::locate_domain(problem).unwrap_or_else(|| problem.to_path_buf()),
         };
         let dir = domain.parent().or(problem.parent()).map(Path::to_path_buf).unwrap_or_default();
         Self { dir, problem: Some(problem.to_path_buf()), domain: Some(domain) }
@@ -93,7 +93,7 @@ impl DomainFolder {
         if let Some(d) = &self.domain {
             return Ok(d.clone());
         }
-        let candidates = planner::folder_domain_candidates(&self.dir);
+        let candidates = planner::load::folder_domain_candidates(&self.dir);
         candidates
             .iter()
             .find(|p| p.is_file())

@@ -5,7 +5,11 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
-use planner::{InitFact, Problem, SearchConfig, Term};
+use planner::{
+    Problem,
+    ast::{InitFact, Term},
+    search::SearchConfig,
+};
 use skills::Skill;
 
 use crate::binding::BindingSet;
@@ -70,7 +74,7 @@ impl Executor {
             problem,
             domain,
             &DemoReader::default(),
-            skills::Stop::NEVER,
+            skills::stop::Stop::NEVER,
             &mut |_, _, _| {},
         )
     }
@@ -84,14 +88,14 @@ impl Executor {
         problem: &Path,
         domain: Option<&Path>,
         reader: &DemoReader,
-        stop: skills::Stop,
+        stop: skills::stop::Stop,
         progress: &mut dyn FnMut(&str, usize, usize),
     ) -> Result<Self> {
         let folder = DomainFolder::of_problem(problem, domain);
         let domain_file = folder.domain()?;
         // Said without -v: a stale twin means the run plans with what the user did not edit.
         for file in [problem, &domain_file] {
-            if let Some(stale) = planner::stale_twin(file) {
+            if let Some(stale) = planner::stale_twin::stale_twin(file) {
                 tracing::warn!("{stale}");
             }
         }
@@ -150,7 +154,7 @@ impl Executor {
         })?;
 
         // Grounding, and the effect labels each action can ask of its skill.
-        let (task, _) = planner::ground(&domain, &problem)?;
+        let (task, _) = planner::ground::ground(&domain, &problem)?;
         let mut effects: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
         for op in task.operators() {
             if let Some(effect) = bindings.get(&op.name).and_then(|b| b.effect(&op.args)) {
@@ -159,7 +163,7 @@ impl Executor {
         }
         let skills =
             crate::skill_store::load_skills(&folder, &bindings, &effects, reader, stop, progress)?;
-        let goal_text = planner::write_condition(&problem.goal);
+        let goal_text = planner::write::write_condition(&problem.goal);
         let monitor = Monitor::new(domain, problem.clone(), task, SearchConfig::optimal());
         let executor = Self {
             folder,
@@ -261,7 +265,7 @@ impl Executor {
 fn check_static_relations(
     scene: &sim::Scene,
     domain: &planner::Domain,
-    perception: &crate::Perception,
+    perception: &crate::perception::Perception,
     init: &FactSet,
 ) -> std::result::Result<(), String> {
     const CONTROLS: &str = "controls";

@@ -97,7 +97,7 @@ pub fn run_seeds_watched(
 
 /// The summary of many runs of one problem.
 #[derive(Debug, Clone, Serialize)]
-pub struct Summary {
+pub struct ExperimentSummary {
     /// The problem's name.
     pub name: String,
     /// Runs made.
@@ -128,7 +128,7 @@ pub struct Summary {
     pub reports: Vec<RunReport>,
 }
 
-impl Summary {
+impl ExperimentSummary {
     /// Summarises reports; "effects reproduced" counts the initial plan's effects, each once,
     /// whether by the first attempt or after a replan.
     pub fn new(name: impl Into<String>, reports: Vec<RunReport>, final_errors: Vec<f64>) -> Self {
@@ -169,11 +169,12 @@ impl Summary {
 
 /// The initial plan's steps whose action was carried out `done` at some point, in order.
 fn effects_of_plan(report: &RunReport) -> usize {
-    let mut done = report.actions.iter().filter(|a| a.outcome == crate::Outcome::Done);
+    let mut done =
+        report.actions.iter().filter(|a| a.outcome == crate::report::ActionOutcome::Done);
     report.initial_plan.iter().take_while(|step| done.any(|a| &a.name == *step)).count()
 }
 
-impl fmt::Display for Summary {
+impl fmt::Display for ExperimentSummary {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(f, "{}: {} runs", self.name, self.runs)?;
         writeln!(f, "  effects reproduced per run (of {}):", self.plan_length)?;
@@ -231,7 +232,7 @@ pub enum Experiment {
     /// Experiment 2: the two perturbation tests, on `domains/kitchen/cold_to_pan.pddl` and
     /// `grasp_croissant.pddl`.
     PerturbationTests,
-    /// Experiment 3 in `count` kitchens laid out differently ([`sim::KitchenLayout`], seeds 1 to
+    /// Experiment 3 in `count` kitchens laid out differently ([`sim::kitchen_layout::KitchenLayout`], seeds 1 to
     /// `count`), with the skills of `domains/kitchen` (issue 11).
     KitchenLayouts {
         /// How many layouts.
@@ -266,7 +267,7 @@ impl Experiment {
             "maze2" => Ok(Self::Maze(2)),
             "perturbation-tests" => Ok(Self::PerturbationTests),
             "kitchen-layouts" => Ok(Self::KitchenLayouts { count: layouts }),
-            other if planner::Format::from_extension(Path::new(other)).is_some() => {
+            other if planner::load::Format::from_extension(Path::new(other)).is_some() => {
                 Ok(Self::Problem(PathBuf::from(other)))
             }
             other => Err(Error::UnknownExperiment(other.to_string())),
@@ -306,7 +307,7 @@ impl Experiment {
             .collect(),
             Self::KitchenLayouts { count } => (1..=*count)
                 .map(|seed| {
-                    let layout = sim::KitchenLayout::random(seed);
+                    let layout = sim::kitchen_layout::KitchenLayout::random(seed);
                     // Each problem with its own scene beside it, as the domain folder pairs them.
                     let problem = scratch.join(format!("{}.pddl", layout.name()));
                     let scene = DomainFolder::problem_scene(&problem);
@@ -340,7 +341,7 @@ pub fn maze_final_error(executor: &Executor, report: &RunReport) -> Option<f64> 
     // The first goal atom `(P ?o ?cell)` whose second argument names a cell of the grid.
     let inner = report.goal.trim().trim_start_matches("(and");
     let (object, (r, c)) = inner.split_inclusive(')').find_map(|atom| {
-        let goal = crate::Fact::parse(atom.trim())?;
+        let goal = crate::facts::Fact::parse(atom.trim())?;
         Some((goal.args.first()?.clone(), grid.parse_cell(goal.args.get(1)?)?))
     })?;
     let object = &object;

@@ -8,7 +8,7 @@ use std::path::Path;
 use plotters::prelude::*;
 
 use crate::error::{Error, Result};
-use crate::experiment::{Summary, wilson_interval};
+use crate::experiment::{ExperimentSummary, wilson_interval};
 use crate::report::RunReport;
 
 /// One bar group: its label and the three measures.
@@ -36,7 +36,7 @@ fn fallback_share(reports: &[RunReport]) -> f64 {
 }
 
 /// The bars of `summaries`: per problem, or per seed when there is one problem.
-pub fn experiment_bars(summaries: &[Summary]) -> Vec<ExperimentBar> {
+pub fn experiment_bars(summaries: &[ExperimentSummary]) -> Vec<ExperimentBar> {
     let bar = |label: String, reports: &[RunReport]| {
         let successes = reports.iter().filter(|r| r.goal_reached).count();
         let runs = reports.len();
@@ -72,7 +72,7 @@ const FALLBACK: RGBColor = RGBColor(255, 127, 14);
 /// Draws the bars of `summaries` into `path`; returns them.
 pub fn plot_experiment(
     title: &str,
-    summaries: &[Summary],
+    summaries: &[ExperimentSummary],
     path: &Path,
 ) -> Result<Vec<ExperimentBar>> {
     let err = |e: &dyn std::fmt::Display| Error::Plot {

@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 
 /// One ground atom, e.g. `(in croissant dish)`: the planner's own type, so that facts pass
 /// between perception, the monitor and the planner without conversion.
-pub use planner::GroundAtom as Fact;
+pub use planner::task::GroundAtom as Fact;
 
 /// A set of ground facts in sorted order, so that printing and JSON are deterministic.
 pub type FactSet = BTreeSet<Fact>;

@@ -61,7 +61,7 @@ impl SkillJob {
 
     /// Learns the skill; `progress(done, total)` is called as demonstrations are processed.
     pub fn learn(&self, progress: impl FnMut(usize, usize)) -> Result<Skill> {
-        self.learn_until(progress, skills::Stop::NEVER)
+        self.learn_until(progress, skills::stop::Stop::NEVER)
     }
 
     /// [`SkillJob::learn`] that ends early, with [`skills::Error::Stopped`] inside
@@ -69,7 +69,7 @@ impl SkillJob {
     pub fn learn_until(
         &self,
         progress: impl FnMut(usize, usize),
-        stop: skills::Stop,
+        stop: skills::stop::Stop,
     ) -> Result<Skill> {
         learn_skill(&self.skill, &self.demos, &self.config, self.choose, progress, stop)
     }
@@ -91,7 +91,7 @@ pub fn domain_skill_jobs(
     action: Option<&str>,
     reader: &DemoReader,
 ) -> Result<Vec<SkillJob>> {
-    let domain = planner::load_domain(&folder.domain()?)?;
+    let domain = planner::load::load_domain(&folder.domain()?)?;
     let bindings =
         BindingSet::from_file(&folder.skills()?, &crate::binding::Signature::of(&domain))?;
     let learnable =

@@ -4,7 +4,7 @@
 //! (`skills::SkillConfig::default()`): an override left out keeps it.
 //!
 //! ```
-//! use executor::{FinePositions, FineWithin, LearningOverrides};
+//! use executor::{learning::{FinePositions, FineWithin, LearningOverrides}};
 //!
 //! assert_eq!("auto".parse::<FineWithin>(), Ok(FineWithin::Auto));
 //! assert_eq!("0.12".parse::<FineWithin>(), Ok(FineWithin::Metres(0.12)));
@@ -21,7 +21,10 @@
 use std::fmt;
 use std::str::FromStr;
 
-use skills::{Score, SkillConfigBuilder, Structure};
+use skills::{
+    config::SkillConfigBuilder,
+    structure::{Score, Structure},
+};
 
 use crate::skill_store::DataChoices;
 
@@ -76,7 +79,7 @@ impl fmt::Display for FineWithin {
 }
 
 /// The fine network's relation positions a side, or `auto`: chosen by learning and evaluating
-/// the skill with each of `skills::FINE_POSITIONS_CANDIDATES`.
+/// the skill with each of `skills::fine_resolution::FINE_POSITIONS_CANDIDATES`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum FinePositions {
     /// This many (3 to 25).

@@ -7,7 +7,7 @@
 //! then run each step's bound skill in a closed loop until its effects are observed, replanning
 //! from observed facts when a skill stalls or the world leaves what the plan needs
 //! ([`Executor::run`]). The loop reaches the world only through the [`Robot`] trait: the
-//! simulator is [`SimulatedRobot`], any other robot goes to [`Executor::run_on`].
+//! simulator is [`robot::SimulatedRobot`], any other robot goes to [`Executor::run_on`].
 //!
 //! ```
 //! use executor::{Executor, RunConfig};
@@ -23,66 +23,40 @@
 
 #![warn(missing_docs)]
 
-mod binding;
+pub mod binding;
 mod body;
-mod cycle;
-mod demo_reader;
-mod domain_folder;
-mod error;
+pub mod cycle;
+pub mod demo_reader;
+pub mod domain_folder;
+pub mod error;
 mod executor;
-mod experiment;
-mod experiment_plot;
-mod facts;
+pub mod experiment;
+pub mod experiment_plot;
+pub mod facts;
 mod guard;
-mod learn;
-mod learning;
-mod live;
-mod monitor;
-mod observer;
-mod pending_file;
-mod perception;
-mod plot;
-mod record;
+pub mod learn;
+pub mod learning;
+pub mod live;
+pub mod monitor;
+pub mod observer;
+pub mod pending_file;
+pub mod perception;
+pub mod plot;
+pub mod record;
 mod repeller;
-mod report;
-mod robot;
-mod run;
-mod skill_plot;
-mod skill_store;
-mod snapshot;
-mod step_eval;
+pub mod report;
+pub mod robot;
+pub mod run;
+pub mod skill_plot;
+pub mod skill_store;
+pub mod snapshot;
+pub mod step_eval;
 mod text_file;
 
-pub use binding::{
-    Binding, BindingKind, BindingSet, Signature, StartPose, StateSource, skills_schema,
-};
-pub use cycle::{ActionCycle, CycleError};
-pub use demo_reader::{BagReader, DemoFormat, DemoReader};
-pub use domain_folder::{DomainFolder, MissingFile};
-pub use error::{Error, RecordError, Result};
+pub use domain_folder::DomainFolder;
+pub use error::{Error, Result};
 pub use executor::{DomainFiles, Executor};
-pub use experiment::{
-    Experiment, ExperimentProblem, Summary, maze_final_error, run_seeds, run_seeds_until,
-    run_seeds_watched, wilson_interval,
-};
-pub use experiment_plot::{ExperimentBar, experiment_bars, plot_experiment};
-pub use facts::{Fact, FactDiff, FactSet, format_facts};
-pub use learn::{SkillJob, domain_skill_jobs};
-pub use learning::{FinePositions, FineWithin, LearningOverrides, OverrideError};
-pub use live::{DEFAULT_ADDR as LIVE_DEFAULT_ADDR, LivePublisher, LiveServer, LiveStats};
-pub use monitor::{MonitorError, Step};
-pub use observer::{MovementRecord, Observers, RunObserver, RunStart};
-pub use pending_file::PendingFile;
-pub use perception::{
-    DEFAULT_SETTLE_CYCLES, MAX_SETTLE_CYCLES, Perceive, Perception, PerceptionBuilder,
-    PerceptionConfig, RuleConfig, Side, Universe,
-};
-pub use plot::RunTrace;
-pub use record::{ChannelDef, ChannelSink, RunChannels, RunRecorder, run_channels};
-pub use report::{ActionReport, KnockReport, Outcome, PerturbationReport, Replan, RunReport};
-pub use robot::{ArmState, Robot, RobotError, SimulatedRobot, object_view};
-pub use run::{Execution, PerturbationSource, RunConfig};
-pub use skill_plot::{Plane, SkillPlotConfig, SkillPlotSummary, plot_skill};
-pub use skill_store::DataChoices;
-pub use snapshot::{AttrValue, ObjectView, ShapeKind, Snapshot};
-pub use step_eval::{MAX_STEP_EVAL_STARTS, StepEvalConfig, StepEvalReport};
+
+pub use report::RunReport;
+pub use robot::Robot;
+pub use run::RunConfig;

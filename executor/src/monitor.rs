@@ -5,8 +5,12 @@ use std::collections::BTreeSet;
 use std::time::Duration;
 
 use planner::{
-    Atom, Condition, Domain, GroundAtom, Limits, Outcome, Plan, Problem, SearchConfig, State, Task,
-    Term,
+    Domain, Plan, Problem, Task,
+    ast::{Atom, Condition, Term},
+    limits::Limits,
+    plan::SearchOutcome,
+    search::SearchConfig,
+    task::{GroundAtom, State},
 };
 
 use crate::facts::{Fact, FactSet, format_facts};
@@ -20,10 +24,10 @@ pub enum MonitorError {
     Ground(#[source] Box<planner::Error>),
     /// The observed facts are not a state of the grounded task.
     #[error("the observed facts are not a state of the task: {0:?}")]
-    State(planner::StateMismatch),
+    State(planner::task::StateMismatch),
     /// The search ended without a plan (unsolvable, incomplete, out of time or memory).
     #[error("no plan from the observed facts ({})", .0.name())]
-    NoPlan(Outcome),
+    NoPlan(SearchOutcome),
     /// A step's preconditions do not hold in the observed facts.
     #[error("{}", not_applicable(.step, .failing))]
     NotApplicable {
@@ -63,7 +67,7 @@ fn not_applicable(step: &Step, failing: &[String]) -> String {
 
 /// One plan step as the executor carries it: the planner's ground action by name, which stays
 /// valid when the monitor grounds the task again (operator ids do not).
-pub type Step = planner::GroundAction;
+pub type Step = planner::ground_action::GroundAction;
 
 /// What a step changes when applied in a given state.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
@@ -143,7 +147,7 @@ impl Monitor {
             return Ok((std::borrow::Cow::Borrowed(&self.task), state));
         }
         let atoms: Vec<GroundAtom> = facts.iter().cloned().collect();
-        let (task, _) = planner::ground_with_init(&self.domain, &self.problem, &atoms)
+        let (task, _) = planner::ground::ground_with_init(&self.domain, &self.problem, &atoms)
             .map_err(|e| MonitorError::Ground(Box::new(e)))?;
         let state = task.initial_state().clone();
         Ok((std::borrow::Cow::Owned(task), state))
@@ -291,7 +295,7 @@ impl Monitor {
             };
         }
         let atoms: Vec<GroundAtom> = facts.iter().cloned().collect();
-        let (task, _) = planner::ground_with_init(&domain, &self.problem, &atoms)
+        let (task, _) = planner::ground::ground_with_init(&domain, &self.problem, &atoms)
             .map_err(|e| MonitorError::Ground(Box::new(e)))?;
         self.search(&task)
     }
@@ -311,9 +315,9 @@ impl Monitor {
 
     fn search(&self, task: &Task) -> Result<Plan, MonitorError> {
         let limits = Limits::new().with_timeout(self.timeout);
-        let result = planner::search(task, &self.search, &limits);
+        let result = planner::search::search(task, &self.search, &limits);
         match result.outcome {
-            Outcome::Solved(plan) => Ok(plan),
+            SearchOutcome::Solved(plan) => Ok(plan),
             other => Err(MonitorError::NoPlan(other)),
         }
     }

@@ -18,12 +18,12 @@ use crate::error::{Error, Result};
 /// let target = dir.path().join("plan.txt");
 /// std::fs::write(&target, "the old plan")?;
 ///
-/// let failed = executor::PendingFile::new(&target);
+/// let failed = executor::pending_file::PendingFile::new(&target);
 /// std::fs::write(failed.path(), "half a")?;
 /// drop(failed); // an error came up before the file was complete
 /// assert_eq!(std::fs::read_to_string(&target)?, "the old plan");
 ///
-/// let done = executor::PendingFile::new(&target);
+/// let done = executor::pending_file::PendingFile::new(&target);
 /// std::fs::write(done.path(), "the new plan")?;
 /// done.commit()?;
 /// assert_eq!(std::fs::read_to_string(&target)?, "the new plan");

@@ -38,7 +38,12 @@ impl RunObserver for RunTrace {
         self.last = start.world.objects.clone();
     }
 
-    fn step(&mut self, world: &Snapshot, action: usize, _: Option<&crate::MovementRecord>) {
+    fn step(
+        &mut self,
+        world: &Snapshot,
+        action: usize,
+        _: Option<&crate::observer::MovementRecord>,
+    ) {
         let p = (world.end_effector.x, world.end_effector.y);
         let path = self.paths.entry(action).or_default();
         if path.last().is_none_or(|q| ((q.0 - p.0).powi(2) + (q.1 - p.1).powi(2)).sqrt() > 0.002) {

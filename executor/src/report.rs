@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 /// How one executed action ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
-pub enum Outcome {
+pub enum ActionOutcome {
     /// Its effects were observed.
     Done,
     /// The skill inferred no movement (no data for the high-level state) or made no progress.
@@ -21,7 +21,7 @@ pub enum Outcome {
     Interrupted,
 }
 
-impl fmt::Display for Outcome {
+impl fmt::Display for ActionOutcome {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(match self {
             Self::Done => "done",
@@ -39,7 +39,7 @@ pub struct ActionReport {
     /// `(grasp croissant dish)`.
     pub name: String,
     /// How it ended.
-    pub outcome: Outcome,
+    pub outcome: ActionOutcome,
     /// Control cycles spent on it.
     pub steps: usize,
     /// Simulated seconds spent on it.
@@ -138,7 +138,7 @@ pub struct RunReport {
 impl RunReport {
     /// The number of actions whose effects were reproduced (paper Figure 11's y axis).
     pub fn effects_reproduced(&self) -> usize {
-        self.actions.iter().filter(|a| a.outcome == Outcome::Done).count()
+        self.actions.iter().filter(|a| a.outcome == ActionOutcome::Done).count()
     }
 }
 

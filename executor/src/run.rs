@@ -9,7 +9,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use sim::{RandomPerturbations, Schedule};
+use sim::perturbation::{RandomPerturbations, Schedule};
 
 use crate::binding::StartPose;
 use crate::error::{Error, Result};
@@ -17,7 +17,9 @@ use crate::executor::Executor;
 use crate::facts::FactSet;
 use crate::monitor::{Ban, Effects, Step};
 use crate::observer::{MovementRecord, RunObserver, RunStart};
-use crate::report::{ActionReport, KnockReport, Outcome, PerturbationReport, Replan, RunReport};
+use crate::report::{
+    ActionOutcome, ActionReport, KnockReport, PerturbationReport, Replan, RunReport,
+};
 use crate::robot::{ArmLimits, Robot, RobotError, SimulatedRobot, clip_displacement};
 
 mod attempt;
@@ -232,7 +234,7 @@ impl Executor {
         &self,
         robot: &mut dyn Robot,
         snapshot: &mut Snapshot,
-        perturbed: &mut Vec<crate::PerturbationReport>,
+        perturbed: &mut Vec<crate::report::PerturbationReport>,
     ) -> Result<std::result::Result<(crate::perception::FactBits, FactSet), String>> {
         robot.observe(snapshot)?;
         let mut bits = crate::perception::FactBits::default();
@@ -396,7 +398,7 @@ impl Run<'_> {
                         self.record_action(
                             &step,
                             self.time(),
-                            Attempt::new(Outcome::PreconditionFailed, Some(why.clone())),
+                            Attempt::new(ActionOutcome::PreconditionFailed, Some(why.clone())),
                         );
                         why
                     }
@@ -637,7 +639,7 @@ impl Run<'_> {
             self.record_action(
                 step,
                 start,
-                Attempt::new(Outcome::PreconditionFailed, Some(why.clone())),
+                Attempt::new(ActionOutcome::PreconditionFailed, Some(why.clone())),
             );
             return Some(why);
         };
@@ -663,7 +665,7 @@ impl Run<'_> {
             self.bans.push(Ban { step: step.clone(), facts: self.facts.clone(), hard: true });
         }
         let cause = match attempt.outcome {
-            Outcome::Done => None,
+            ActionOutcome::Done => None,
             outcome => {
                 Some(format!("{label} {outcome}: {}", attempt.reason.clone().unwrap_or_default()))
             }

@@ -15,7 +15,7 @@ use std::path::Path;
 use nalgebra::Vector3;
 use plotters::prelude::*;
 use rand::{Rng, SeedableRng};
-use skills::{NetworkKind, Observation, RolloutConfig, Skill};
+use skills::{Skill, network::NetworkKind, rollout::RolloutConfig, skill::SkillInput};
 
 use crate::error::{Error, Result};
 
@@ -184,7 +184,7 @@ pub fn plot_skill(
     for i in 0..cells {
         for j in 0..cells {
             let (u, v) = (-extent + i as f64 * cell, -extent + j as f64 * cell);
-            let observation = Observation {
+            let observation = SkillInput {
                 end_effector: point(u, v),
                 reference: Vector3::zeros(),
                 openness,
@@ -236,8 +236,9 @@ pub fn plot_skill(
         RolloutConfig { states: states.clone(), openness, ..RolloutConfig::default() };
     for _ in 0..config.rollouts {
         let start = point(rng.random_range(-extent..extent), rng.random_range(-extent..extent));
-        let report = skills::rollout(skill, start, Vector3::zeros(), &effect, &rollout_config)
-            .map_err(|e| Error::skill(name, e))?;
+        let report =
+            skills::rollout::rollout(skill, start, Vector3::zeros(), &effect, &rollout_config)
+                .map_err(|e| Error::skill(name, e))?;
         summary.rollouts += 1;
         summary.rollouts_reached += usize::from(report.succeeded());
         let line: Vec<(f64, f64)> = report.relation_path().iter().map(|r| (r[a], r[b])).collect();

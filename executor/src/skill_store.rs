@@ -36,7 +36,7 @@ pub(crate) fn load_skills(
     bindings: &BindingSet,
     effects: &BTreeMap<String, BTreeSet<String>>,
     reader: &DemoReader,
-    stop: skills::Stop,
+    stop: skills::stop::Stop,
     progress: &mut dyn FnMut(&str, usize, usize),
 ) -> Result<BTreeMap<String, Skill>> {
     let mut out = BTreeMap::new();
@@ -88,7 +88,7 @@ pub(crate) fn load_skills(
 }
 
 /// What a binding leaves to the data: chosen by evaluating the learned skill
-/// (`skills::evaluate`, 100 starts, seed 0, in the run's loop).
+/// (`skills::evaluation::evaluate`, 100 starts, seed 0, in the run's loop).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct DataChoices {
     /// `fine_within: auto`: the distance under which the fine network answers.
@@ -142,18 +142,18 @@ pub(crate) fn learn_skill(
     config: &SkillConfig,
     choose: DataChoices,
     mut progress: impl FnMut(usize, usize),
-    stop: skills::Stop,
+    stop: skills::stop::Stop,
 ) -> Result<Skill> {
-    let eval = skills::EvalConfig { stop, ..skills::EvalConfig::default() };
+    let eval = skills::evaluation::EvalConfig { stop, ..skills::evaluation::EvalConfig::default() };
     if choose.fine_resolution {
         // One learning per candidate: progress counts them, not demonstrations.
-        let total = skills::FINE_POSITIONS_CANDIDATES.len();
+        let total = skills::fine_resolution::FINE_POSITIONS_CANDIDATES.len();
         progress(0, total);
         let learned = Skill::learn_choosing_fine_resolution(
             demos,
             config,
             &eval,
-            &skills::FINE_POSITIONS_CANDIDATES,
+            &skills::fine_resolution::FINE_POSITIONS_CANDIDATES,
             choose.fine_within,
         )
         .map_err(|e| Error::skill(skill, e))?;
@@ -170,7 +170,7 @@ pub(crate) fn learn_skill(
 
 /// The demonstrations of a skill binding and the configuration `planner run` learns it with: the
 /// reference object named by `demo_reference`, else the one the demonstrations imply
-/// ([`skills::reference_object`]), the binding's states and fine radius.
+/// ([`skills::config_from_demos::reference_object`]), the binding's states and fine radius.
 pub(crate) fn learning_inputs(
     folder: &DomainFolder,
     bindings: &BindingSet,
@@ -200,7 +200,7 @@ pub(crate) fn learning_inputs(
     let demos = read_demos(skill, &dir, fixed, reader)?;
     let reference = match demo_reference {
         Some(r) => {
-            if let Some(doubt) = skills::check_reference(&demos, r) {
+            if let Some(doubt) = skills::config_from_demos::check_reference(&demos, r) {
                 tracing::warn!(
                     skills_yaml = %bindings.path.display(),
                     action = %binding.action,
@@ -209,7 +209,7 @@ pub(crate) fn learning_inputs(
             }
             r.clone()
         }
-        None => skills::reference_object(&demos).map_err(|e| match e {
+        None => skills::config_from_demos::reference_object(&demos).map_err(|e| match e {
             skills::Error::AmbiguousReference { objects } => Error::BindingMismatch {
                 path: bindings.path.clone(),
                 action: binding.action.clone(),
@@ -225,7 +225,7 @@ pub(crate) fn learning_inputs(
     };
     let mut builder = SkillConfig::builder(reference).states(states.keys().cloned());
     if tool.is_some() {
-        builder = builder.tool(skills::TOOL_OBJECT);
+        builder = builder.tool(skills::tool_point::TOOL_OBJECT);
     }
     let config = learning.apply(builder).build().map_err(|e| Error::skill(skill, e))?;
     let choose = learning.choices();
@@ -252,7 +252,7 @@ fn cached_or_learned(
     folder: &DomainFolder,
     skill: &str,
     inputs: &LearningInputs,
-    stop: skills::Stop,
+    stop: skills::stop::Stop,
     progress: &mut dyn FnMut(&str, usize, usize),
 ) -> Result<Skill> {
     let cache = folder.skill_cache(skill);

@@ -96,7 +96,7 @@ pub struct ObjectView {
     /// Its attributes (`lit`, `temperature`).
     pub attributes: BTreeMap<String, AttrValue>,
     /// Where a gripper takes it by its handle, relative to `position` (a container's handle,
-    /// `sim::Shape::handle`); `None` when it has none. Skills bound with `reference_point:
+    /// `sim::shape::Shape::handle`); `None` when it has none. Skills bound with `reference_point:
     /// handle` measure their relation to it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub handle: Option<Vector3<f64>>,
@@ -133,9 +133,9 @@ impl Snapshot {
         }
     }
 
-    /// Whether the gripper counts as open (openness ≥ `skills::OPEN_THRESHOLD`).
+    /// Whether the gripper counts as open (openness ≥ `skills::augmentation::OPEN_THRESHOLD`).
     pub fn gripper_open(&self) -> bool {
-        self.openness >= skills::OPEN_THRESHOLD
+        self.openness >= skills::augmentation::OPEN_THRESHOLD
     }
 
     /// The object of that name, if observed.

@@ -1,10 +1,10 @@
 //! A skill evaluated in the world it runs in (`planner skill eval-step PROBLEM STEP`): one plan
 //! step, started again and again from perturbed end-effector poses in the problem's simulated
-//! scene, each attempt executed by the run's own action loop ([`Executor::run_one_action`]: its
+//! scene, each attempt executed by the run's own action loop (`Executor::run_one_action`: its
 //! start pose, per-cycle inference under the rim guard and repellers, patience, time-out and
 //! gripper completion) and judged by the step's effects as perception observes them.
 //!
-//! `skills::evaluate` rolls a skill out over a free-space point model, where a pushed object
+//! `skills::evaluation::evaluate` rolls a skill out over a free-space point model, where a pushed object
 //! moves only while the hand stays within a switch tolerance of the demonstrated contact; the
 //! world pushes whatever the gripper's body touches. This evaluation measures the skill with the
 //! world's contacts, from the starts a plan can run it from: a drawn start counts only when the
@@ -24,7 +24,7 @@ use crate::binding::{BindingKind, StartPose};
 use crate::error::{Error, Result};
 use crate::executor::Executor;
 use crate::monitor::{MonitorError, Step};
-use crate::report::Outcome;
+use crate::report::ActionOutcome;
 use crate::robot::{Robot, SimulatedRobot};
 use crate::run::RunConfig;
 use crate::snapshot::Snapshot;
@@ -51,7 +51,7 @@ pub struct StepEvalConfig {
     pub run: RunConfig,
     /// Read before each draw and every control cycle of an attempt: a stop ends the
     /// evaluation with [`skills::Error::Stopped`] (inside [`Error::Skill`]).
-    pub stop: skills::Stop,
+    pub stop: skills::stop::Stop,
 }
 
 /// The most attempts of one evaluation ([`StepEvalConfig::starts`]).
@@ -66,7 +66,7 @@ impl Default for StepEvalConfig {
             max_draws: 1000,
             after: Vec::new(),
             run: RunConfig::default(),
-            stop: skills::Stop::NEVER,
+            stop: skills::stop::Stop::NEVER,
         }
     }
 }
@@ -116,13 +116,13 @@ impl Executor {
                 format!("--starts {} is not in 1..={MAX_STEP_EVAL_STARTS}", config.starts),
             ));
         }
-        if !(0.0..=skills::MAX_SPREAD).contains(&config.spread) {
+        if !(0.0..=skills::evaluation::MAX_SPREAD).contains(&config.spread) {
             return Err(Error::step(
                 &parsed,
                 format!(
                     "--spread {} is not a length in [0, {}] m",
                     config.spread,
-                    skills::MAX_SPREAD
+                    skills::evaluation::MAX_SPREAD
                 ),
             ));
         }
@@ -193,7 +193,7 @@ impl Executor {
                     return Err(stopped());
                 }
                 report.draws += 1;
-                let offset = skills::start_offset(&mut rng, s);
+                let offset = skills::evaluation::start_offset(&mut rng, s);
                 let seed = attempt_seed(config.seed, k, draw);
                 let mut world = if after.is_empty() {
                     // A random start pose replaces the drawn one: the attempt starts from the
@@ -271,7 +271,7 @@ impl Executor {
                 return Err(stopped());
             }
             total_time += attempt.sim_time;
-            if attempt.outcome == Outcome::Done {
+            if attempt.outcome == ActionOutcome::Done {
                 report.successes += 1;
             }
             *report.outcomes.entry(attempt.outcome.to_string()).or_insert(0) += 1;
@@ -326,7 +326,9 @@ impl Executor {
                 repellers: defaults.repellers,
                 ..run.clone()
             };
-            if self.run_one_action(world, &config, step, &effects, stop)?.outcome != Outcome::Done {
+            if self.run_one_action(world, &config, step, &effects, stop)?.outcome
+                != ActionOutcome::Done
+            {
                 return Ok(Setup::Failed);
             }
         }

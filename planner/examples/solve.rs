@@ -9,7 +9,11 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
-use planner::{HeuristicKind, Limits, SearchAlgorithm, SearchConfig};
+use planner::{
+    heuristic::HeuristicKind,
+    limits::Limits,
+    search::{SearchAlgorithm, SearchConfig},
+};
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -53,14 +57,14 @@ fn main() -> ExitCode {
             return ExitCode::from(31);
         }
     };
-    let (task, _) = match planner::ground(&d, &p) {
+    let (task, _) = match planner::ground::ground(&d, &p) {
         Ok(t) => t,
         Err(e) => {
             eprintln!("{e}");
             return ExitCode::from(31);
         }
     };
-    let result = planner::search(&task, &config, &Limits::default());
+    let result = planner::search::search(&task, &config, &Limits::default());
     let s = &result.stats;
     let cost = result.outcome.plan().map(|p| p.cost.to_string()).unwrap_or_else(|| "-".into());
     println!(

@@ -10,7 +10,7 @@ use serde::Serialize;
 /// [`Task::find_operator`](crate::Task::find_operator)).
 ///
 /// ```
-/// use planner::GroundAction;
+/// use planner::ground_action::GroundAction;
 /// let action = GroundAction::parse("(Press-On button stove4)").expect("an action");
 /// assert_eq!(action, GroundAction::new("press-on", &["button", "stove4"]));
 /// assert_eq!(action.to_string(), "(press-on button stove4)");
@@ -37,7 +37,7 @@ impl GroundAction {
     }
 
     /// Parses `(name a b)` or `name a b`, case-insensitively, as
-    /// [`GroundAtom::parse`](crate::GroundAtom::parse) does; `None` for anything else.
+    /// [`GroundAtom::parse`](crate::task::GroundAtom::parse) does; `None` for anything else.
     pub fn parse(text: &str) -> Option<Self> {
         let (name, args) = parse_call(text)?;
         Some(Self { name, args })

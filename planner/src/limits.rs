@@ -11,16 +11,16 @@ pub const DEFAULT_MEMORY_LIMIT_MB: u64 = 4096;
 /// How much time and memory a search may use, and whether it is to stop now.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Limits {
-    /// Wall-clock time: of the search for [`crate::search`], of grounding and search together
-    /// for [`crate::solve`]; `None` is unbounded.
+    /// Wall-clock time: of the search for [`crate::search::search`], of grounding and search together
+    /// for [`crate::solve()`]; `None` is unbounded.
     pub timeout: Option<Duration>,
     /// Bound on the search's own data (state registry, search nodes, open lists), in bytes, and
-    /// for [`crate::solve`] on grounding's tables before it. Each estimates its size from what
+    /// for [`crate::solve()`] on grounding's tables before it. Each estimates its size from what
     /// it stores and stops with an out-of-memory outcome.
     pub memory_bytes: u64,
     /// A flag another thread (a signal handler) sets to stop early: wherever the deadline is
     /// checked the flag is read too, and once it is set the time bound counts as passed (the
-    /// outcome is [`crate::Outcome::OutOfTime`]; the caller knows it set the flag).
+    /// outcome is [`crate::plan::SearchOutcome::OutOfTime`]; the caller knows it set the flag).
     pub stop: Option<StopFlag>,
 }
 

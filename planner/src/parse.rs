@@ -15,9 +15,13 @@ use crate::error::{Error, NameKind, Source};
 /// recursive-descent parser far from the stack's end on any input, on any thread.
 pub const MAX_NESTING: usize = 64;
 
-#[derive(pest_derive::Parser)]
-#[grammar = "pddl.pest"]
-struct PddlGrammar;
+/// The generated parser and its `Rule` enum stay private: they are the grammar's, not the API.
+mod grammar {
+    #[derive(pest_derive::Parser)]
+    #[grammar = "pddl.pest"]
+    pub(super) struct PddlGrammar;
+}
+use grammar::{PddlGrammar, Rule};
 
 /// Requirements planner knows and refuses, with what each stands for.
 const UNSUPPORTED_REQUIREMENTS: &[(&str, &str)] = &[
@@ -38,7 +42,7 @@ const NUMERIC_HELP: &str = "numeric functions are supported only as action costs
 /// Parses PDDL text holding a domain, a problem, or both.
 ///
 /// ```
-/// use planner::{Source, parse_pddl};
+/// use planner::{error::Source, parse::parse_pddl};
 ///
 /// let source = Source::new("d.pddl", "(define (domain d) (:predicates (on ?x)))");
 /// let domain = parse_pddl(&source)?.domain.ok_or("no domain")?;

@@ -87,7 +87,7 @@ impl Plan {
 
 /// How a search ended.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub enum Outcome {
+pub enum SearchOutcome {
     /// A plan was found.
     Solved(Plan),
     /// The task has no plan: the reachable state space was exhausted, or the goal is not even
@@ -101,11 +101,11 @@ pub enum Outcome {
     OutOfMemory,
 }
 
-impl Outcome {
+impl SearchOutcome {
     /// The plan, if solved.
     pub fn plan(&self) -> Option<&Plan> {
         match self {
-            Outcome::Solved(p) => Some(p),
+            SearchOutcome::Solved(p) => Some(p),
             _ => None,
         }
     }
@@ -113,11 +113,11 @@ impl Outcome {
     /// A short name: `solved`, `unsolvable`, `incomplete`, `out-of-time`, `out-of-memory`.
     pub fn name(&self) -> &'static str {
         match self {
-            Outcome::Solved(_) => "solved",
-            Outcome::Unsolvable => "unsolvable",
-            Outcome::Incomplete => "incomplete",
-            Outcome::OutOfTime => "out-of-time",
-            Outcome::OutOfMemory => "out-of-memory",
+            SearchOutcome::Solved(_) => "solved",
+            SearchOutcome::Unsolvable => "unsolvable",
+            SearchOutcome::Incomplete => "incomplete",
+            SearchOutcome::OutOfTime => "out-of-time",
+            SearchOutcome::OutOfMemory => "out-of-memory",
         }
     }
 }
@@ -155,7 +155,7 @@ pub struct SearchStats {
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct SearchResult {
     /// How it ended.
-    pub outcome: Outcome,
+    pub outcome: SearchOutcome,
     /// Its counters.
     pub stats: SearchStats,
 }

@@ -8,7 +8,7 @@ use crate::ast::{Domain, Problem};
 use crate::error::Error;
 use crate::ground::{GroundStats, Grounded, ground_bounded, problem_init};
 use crate::limits::{LimitChecker, LimitHit, Limits};
-use crate::plan::{Outcome, Plan, SearchResult, SearchStats};
+use crate::plan::{Plan, SearchOutcome, SearchResult, SearchStats};
 use crate::search::{SearchConfig, search_reporting};
 use crate::task::Task;
 
@@ -40,18 +40,18 @@ impl Solution {
 /// Grounds `problem` over `domain` and searches it with `config`. `limits.timeout` covers both
 /// (the search gets what grounding leaves); `limits.memory_bytes` bounds grounding's tables and
 /// then the grounded task and the search's states and open lists together. Running out of either is an outcome
-/// ([`Outcome::OutOfTime`], [`Outcome::OutOfMemory`]), not an error; errors are ill-defined
+/// ([`SearchOutcome::OutOfTime`], [`SearchOutcome::OutOfMemory`]), not an error; errors are ill-defined
 /// tasks only.
 ///
 /// ```
-/// use planner::{Limits, Outcome, SearchConfig, Source, parse_pddl, solve};
+/// use planner::{limits::Limits, plan::SearchOutcome, search::SearchConfig, error::Source, parse::parse_pddl, solve};
 ///
 /// let domain = parse_pddl(&Source::new("d.pddl", "(define (domain d) (:predicates (on))
 ///     (:action switch :parameters () :precondition (and) :effect (on)))"))?.domain.unwrap();
 /// let problem = parse_pddl(&Source::new("p.pddl",
 ///     "(define (problem p) (:domain d) (:init) (:goal (on)))"))?.problem.unwrap();
 /// let solution = solve(&domain, &problem, &SearchConfig::optimal(), &Limits::new())?;
-/// let Outcome::Solved(plan) = &solution.result.outcome else { panic!("unsolved") };
+/// let SearchOutcome::Solved(plan) = &solution.result.outcome else { panic!("unsolved") };
 /// assert_eq!(plan.to_ipc(), "(switch)\n; cost = 1 (unit cost)\n");
 /// # Ok::<(), planner::Error>(())
 /// ```
@@ -64,7 +64,7 @@ pub fn solve(
     solve_since(domain, problem, config, limits, Instant::now(), &mut |_| {})
 }
 
-/// [`crate::load`]s `problem` (with `domain`, or the domain found beside it) and [`solve`]s it;
+/// [`load`](fn@crate::load)s `problem` (with `domain`, or the domain found beside it) and [`solve`]s it;
 /// the timeout counts from before loading.
 pub fn solve_files(
     problem: &Path,
@@ -76,7 +76,7 @@ pub fn solve_files(
 }
 
 /// [`solve_files`], calling `report` with each plan as the search finds it (the first one, and
-/// with [`SearchConfig::anytime`] each cheaper one; see [`crate::search_reporting`]).
+/// with [`SearchConfig::anytime`] each cheaper one; see [`crate::search::search_reporting`]).
 pub fn solve_files_reporting(
     problem: &Path,
     domain: Option<&Path>,
@@ -146,8 +146,8 @@ fn solve_since(
 /// The result of a search that never ran because a bound was passed before it.
 fn stopped(hit: LimitHit) -> SearchResult {
     let outcome = match hit {
-        LimitHit::Time => Outcome::OutOfTime,
-        LimitHit::Memory => Outcome::OutOfMemory,
+        LimitHit::Time => SearchOutcome::OutOfTime,
+        LimitHit::Memory => SearchOutcome::OutOfMemory,
     };
     SearchResult { outcome, stats: SearchStats::default() }
 }

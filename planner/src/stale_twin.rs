@@ -42,10 +42,10 @@ impl std::fmt::Display for StaleTwin {
 /// std::fs::write(&pddl, "(define (domain e))")?;
 /// let old = std::time::SystemTime::now() - std::time::Duration::from_secs(60);
 /// std::fs::File::options().write(true).open(&yaml)?.set_modified(old)?;
-/// assert_eq!(planner::stale_twin(&yaml).map(|t| t.newer), Some(pddl.clone()));
-/// assert_eq!(planner::stale_twin(&pddl), None); // the YAML twin is older
+/// assert_eq!(planner::stale_twin::stale_twin(&yaml).map(|t| t.newer), Some(pddl.clone()));
+/// assert_eq!(planner::stale_twin::stale_twin(&pddl), None); // the YAML twin is older
 /// std::fs::write(&pddl, "(define (domain d))")?; // the same domain again
-/// assert_eq!(planner::stale_twin(&yaml), None);
+/// assert_eq!(planner::stale_twin::stale_twin(&yaml), None);
 /// # Ok::<(), std::io::Error>(())
 /// ```
 pub fn stale_twin(path: &Path) -> Option<StaleTwin> {
@@ -58,7 +58,8 @@ pub fn stale_twin(path: &Path) -> Option<StaleTwin> {
     others.iter().map(|ext| path.with_extension(ext)).find_map(|twin| {
         // Times alone would warn on every fresh clone (checkout order sets them); only a twin
         // that says something else counts.
-        let differs = || match (crate::load_document(path), crate::load_document(&twin)) {
+        let differs = || match (crate::load::load_document(path), crate::load::load_document(&twin))
+        {
             (Ok((a, _)), Ok((b, _))) => a != b,
             _ => true,
         };

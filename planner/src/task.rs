@@ -2,7 +2,7 @@
 //! positive and negative preconditions, add and delete effects, conditional effects and integer
 //! costs, the initial state as a bitset, and the goal.
 //!
-//! Built by [`crate::ground`] from a lifted domain and problem. Static facts (those no action
+//! Built by [`crate::ground::ground`] from a lifted domain and problem. Static facts (those no action
 //! changes) are folded away during grounding: they appear in no precondition here, and the
 //! [`Task::static_atoms`] remember them so a new initial state can be checked against them.
 
@@ -33,7 +33,7 @@ impl GroundAtom {
     /// anything else (nested parentheses, no predicate).
     ///
     /// ```
-    /// use planner::GroundAtom;
+    /// use planner::task::GroundAtom;
     /// let atom = GroundAtom::parse("(In Croissant dish)").expect("an atom");
     /// assert_eq!(atom, GroundAtom::new("in", &["croissant", "dish"]));
     /// assert_eq!(atom.to_string(), "(in croissant dish)");
@@ -566,7 +566,7 @@ impl Task {
     /// This task with another initial state given as ground atoms (replanning from observed
     /// facts). Cheap: the grounding is reused. Fails when the atoms need a new grounding (an atom
     /// the grounding never reached, or a changed static atom); then ground the problem again with
-    /// the observed atoms as its initial state ([`crate::ground_with_init`]).
+    /// the observed atoms as its initial state ([`crate::ground::ground_with_init`]).
     pub fn with_initial_atoms<'a>(
         &self,
         atoms: impl IntoIterator<Item = &'a GroundAtom>,

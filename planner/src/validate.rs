@@ -242,7 +242,7 @@ impl Validation {
 ///
 /// ```
 /// use std::path::Path;
-/// use planner::{PlanFailure, Source, parse_plan, validate};
+/// use planner::{validate::{PlanFailure, parse_plan}, error::Source, validate};
 ///
 /// let (domain, problem) = planner::load(Path::new("../domains/blocksworld/p01.pddl"), None)?;
 /// let good = parse_plan(&Source::new("good.plan", "(pick-up b2)\n(stack b2 b1)\n"))?;

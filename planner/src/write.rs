@@ -1,7 +1,7 @@
 //! AST -> PDDL text, such that parsing the text gives back the same AST.
 //!
 //! The writer builds a small S-expression tree and prints it: on one line when it fits in
-//! [`WIDTH`] columns, otherwise one child per line, indented. Every typed name is written with its
+//! `WIDTH` columns, otherwise one child per line, indented. Every typed name is written with its
 //! type, `- object` included, because a list of untyped names in PDDL would take the type of the
 //! typed names after it.
 
@@ -302,9 +302,9 @@ fn quantifier(head: &str, variables: &[TypedName], body: Sx) -> Sx {
 /// ```
 /// let text = "(define (problem p) (:domain d) (:objects a - object) (:init) \
 ///             (:goal (and (p a) (not (q a)))))";
-/// let document = planner::parse_pddl(&planner::Source::new("p.pddl", text)).expect("valid");
+/// let document = planner::parse::parse_pddl(&planner::error::Source::new("p.pddl", text)).expect("valid");
 /// let goal = &document.problem.expect("a problem").goal;
-/// assert_eq!(planner::write_condition(goal), "(and (p a) (not (q a)))");
+/// assert_eq!(planner::write::write_condition(goal), "(and (p a) (not (q a)))");
 /// ```
 pub fn write_condition(condition: &Condition) -> String {
     condition_sx(condition).flat()

@@ -14,11 +14,11 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
-use executor::{Robot, Snapshot};
+use executor::{Robot, snapshot::Snapshot};
 use planner_ros2::dds::Node;
 use planner_ros2::msg::builtin_interfaces::Time;
 use planner_ros2::msg::geometry_msgs::{PoseStamped, TwistStamped};
-use planner_ros2::{Pacing, RobotFile, Ros2Robot, SimServer};
+use planner_ros2::{Ros2Robot, SimServer, robot_config::RobotFile, serve::Pacing};
 
 const ROUNDS: usize = 1000;
 const PERIOD: Duration = Duration::from_millis(20);

@@ -20,7 +20,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use mcap::records::Record;
-use skills::{Demonstration, Sample};
+use skills::{Demonstration, demonstration::Sample};
 
 type Vector3 = nalgebra::Vector3<f64>;
 
@@ -29,7 +29,10 @@ use crate::msg::sensor_msgs::JointState;
 use crate::msg::std_msgs;
 use crate::msg::tf2_msgs::TFMessage;
 use crate::robot_config::{PoseConfig, PoseDefault, RobotConfig};
-use crate::{CdrError, Message, decode};
+use crate::{
+    cdr::{Message, decode},
+    error::CdrError,
+};
 
 /// Why a bag is not a demonstration.
 #[derive(Debug, thiserror::Error)]
@@ -286,7 +289,7 @@ pub fn read_bag(
         path: path.to_path_buf(),
         source: skills::Error::Io { path: path.to_path_buf(), source: e },
     })?;
-    let records = skills::bounded_records(&bytes, path)
+    let records = skills::mcap_bounds::bounded_records(&bytes, path)
         .map_err(|source| BagError::Read { path: path.to_path_buf(), source })?;
     let mut schemas: BTreeMap<u16, String> = BTreeMap::new();
     let mut channels: BTreeMap<u16, (String, String)> = BTreeMap::new();
@@ -429,7 +432,7 @@ mod tests {
     #![allow(clippy::unwrap_used)] // a failed setup is the test's failure
 
     use super::*;
-    use crate::encode;
+    use crate::cdr::encode;
     use crate::msg::builtin_interfaces::Time;
     use crate::msg::geometry_msgs::{Point, Pose};
     use crate::msg::std_msgs::Header;

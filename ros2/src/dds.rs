@@ -1,6 +1,6 @@
 //! The DDS transport: ROS 2 topics over RTPS with rustdds, pure Rust, no ROS install. A [`Node`]
 //! is one DDS participant; its publications and subscriptions carry [`Message`]s in the CDR of
-//! [`crate::encode`], with ROS 2's default QoS (reliable, volatile, keep last 10) and ROS 2's
+//! [`crate::cdr::encode`], with ROS 2's default QoS (reliable, volatile, keep last 10) and ROS 2's
 //! names on the wire (`rt/<topic>`, `pkg::msg::dds_::Type_`), so ROS 2 nodes see them as their
 //! own. Discovery multicasts: tests open participants only inside a private network namespace.
 

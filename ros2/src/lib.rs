@@ -3,13 +3,13 @@
 //! (poses, transforms, twists, joint states, ROSPlan-style attribute topics, gripper commands),
 //! with their ROS 2 names and their CDR encoding as ROS 2 puts them on the wire (XCDR1,
 //! little-endian, after the 4-byte encapsulation header). `robot.yaml` ([`RobotConfig`], resolved
-//! against a scene into a [`TopicMap`]) says which topics carry the world; [`read_bag`] reads a
+//! against a scene into a [`TopicMap`]) says which topics carry the world; [`bag::read_bag`] reads a
 //! rosbag2 MCAP recording through it as a demonstration. With the `dds` feature, [`dds`] carries
 //! the messages over RTPS (rustdds), [`Ros2Robot`] is an `executor::Robot` on those topics and
 //! [`SimServer`] serves the simulator on them.
 //!
 //! ```
-//! use planner_ros2::{Message, decode, encode};
+//! use planner_ros2::{cdr::{Message, decode, encode}};
 //! use planner_ros2::msg::geometry_msgs::{Twist, TwistStamped, Vector3};
 //! use planner_ros2::msg::std_msgs::Header;
 //!
@@ -22,34 +22,26 @@
 //! // Hostile bytes give a typed error, never a panic.
 //! assert!(decode::<TwistStamped>(&bytes[..bytes.len() - 1]).is_err());
 //! # let _ = Vector3::default();
-//! # Ok::<(), planner_ros2::CdrError>(())
+//! # Ok::<(), planner_ros2::error::CdrError>(())
 //! ```
 
 #![warn(missing_docs)]
 
-mod bag;
-mod cdr;
+pub mod bag;
+pub mod cdr;
 #[cfg(feature = "dds")]
 pub mod dds;
-mod error;
+pub mod error;
 pub mod msg;
 #[cfg(feature = "dds")]
 mod robot;
-mod robot_config;
+pub mod robot_config;
 #[cfg(feature = "dds")]
-mod serve;
-mod topic;
+pub mod serve;
+pub mod topic;
 
-pub use bag::{BagError, is_rosbag, read_bag};
-pub use cdr::{CDR_BE, CDR_LE, Message, decode, encode};
-pub use error::CdrError;
 #[cfg(feature = "dds")]
 pub use robot::Ros2Robot;
-pub use robot_config::{
-    AttributeKind, AttributeTopic, GripperCommandConfig, GripperCommandTopic, GripperConfig,
-    ObjectTopic, PoseConfig, PoseDefault, PoseTopic, RobotConfig, RobotConfigError, RobotFile,
-    TfGroup, Topic, TopicMap,
-};
+pub use robot_config::{RobotConfig, TopicMap};
 #[cfg(feature = "dds")]
-pub use serve::{Pacing, ServeError, SimServer};
-pub use topic::dds_topic_name;
+pub use serve::SimServer;

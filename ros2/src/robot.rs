@@ -22,7 +22,11 @@
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
-use executor::{ArmState, AttrValue, ObjectView, Robot, RobotError, Snapshot};
+use executor::{
+    Robot,
+    robot::{ArmState, RobotError},
+    snapshot::{AttrValue, ObjectView, Snapshot},
+};
 use nalgebra::Vector3;
 
 use crate::dds::{DdsError, Node, Publication, Subscription};
@@ -163,7 +167,7 @@ impl Ros2Robot {
         let views = world
             .objects
             .iter()
-            .map(|o| (o.name.clone(), executor::object_view(&o.shape, o.position)))
+            .map(|o| (o.name.clone(), executor::robot::object_view(&o.shape, o.position)))
             .collect();
         Ok(Self {
             period: world.control_period,
@@ -483,11 +487,11 @@ impl Robot for Ros2Robot {
     }
 
     /// Waits for the end-effector pose one period on, sending the commands again every period
-    /// meanwhile: the last twist once, while the pose is less than [`WATCHDOG_PERIODS`] late,
+    /// meanwhile: the last twist once, while the pose is less than `WATCHDOG_PERIODS` late,
     /// then zero; no such pose within `lost_timeout` ends the run.
     fn advance(
         &mut self,
-        _perturbed: &mut Vec<executor::PerturbationReport>,
+        _perturbed: &mut Vec<executor::report::PerturbationReport>,
     ) -> Result<(), RobotError> {
         let target = self.stamp() + self.period / 2.0;
         let period = Duration::from_secs_f64(self.period);

@@ -20,7 +20,7 @@
 //! Unknown keys, message types, objects and attributes are errors at their line and column.
 //!
 //! ```
-//! use planner_ros2::{PoseTopic, RobotConfig, RobotFile};
+//! use planner_ros2::{robot_config::{PoseTopic, RobotFile}, RobotConfig};
 //!
 //! // The world the robot works in: here the kitchen scene's description.
 //! let scene = sim::Scene::from_yaml_file("../domains/kitchen/scene.yaml")?.description();

@@ -15,7 +15,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use nalgebra::Vector3;
-use sim::{Command, Observation, World};
+use sim::{World, command::Command, observation::Observation};
 
 use crate::dds::{DdsError, Node, Publication, Subscription};
 use crate::msg::builtin_interfaces::Time;
@@ -159,7 +159,7 @@ impl SimServer {
             let a = &self.map.attributes[*index];
             let value =
                 self.observation.object(&a.object).and_then(|o| o.attributes.get(&a.attribute));
-            if let Some(sim::AttributeValue::Bool(data)) = value {
+            if let Some(sim::observation::AttributeValue::Bool(data)) = value {
                 publication.publish(std_msgs::Bool { data })?;
             }
         }

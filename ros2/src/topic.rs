@@ -5,8 +5,8 @@
 /// `rt/servo_node/delta_twist_cmds`.
 ///
 /// ```
-/// assert_eq!(planner_ros2::dds_topic_name("/tf"), "rt/tf");
-/// assert_eq!(planner_ros2::dds_topic_name("stove4/lit"), "rt/stove4/lit");
+/// assert_eq!(planner_ros2::topic::dds_topic_name("/tf"), "rt/tf");
+/// assert_eq!(planner_ros2::topic::dds_topic_name("stove4/lit"), "rt/stove4/lit");
 /// ```
 pub fn dds_topic_name(topic: &str) -> String {
     format!("rt/{}", topic.trim_start_matches('/'))

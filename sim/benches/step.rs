@@ -5,7 +5,7 @@
 
 use divan::{AllocProfiler, Bencher, black_box};
 use nalgebra::Vector3;
-use sim::{Command, Scene, World};
+use sim::{Scene, World, command::Command};
 
 #[global_allocator]
 static ALLOC: AllocProfiler = AllocProfiler::system();

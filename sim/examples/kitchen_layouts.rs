@@ -1,4 +1,4 @@
-//! Writes generated kitchen layouts (`sim::KitchenLayout`) into a domain folder: for each, a
+//! Writes generated kitchen layouts (`sim::kitchen_layout::KitchenLayout`) into a domain folder: for each, a
 //! problem `layout-<seed>.pddl` and its scene `layout-<seed>.scene.yaml`, which `planner run`
 //! picks up by name. Into a copy of `domains/kitchen`, so the skills learned there are reused:
 //!
@@ -23,7 +23,7 @@ fn main() -> ExitCode {
     };
     let folder = PathBuf::from(folder);
     for seed in first_seed..first_seed + count {
-        let layout = sim::KitchenLayout::random(seed);
+        let layout = sim::kitchen_layout::KitchenLayout::random(seed);
         if let Err((path, e)) = layout.write_to(&folder) {
             eprintln!("{}: {e}", path.display());
             return ExitCode::from(31);

@@ -6,7 +6,7 @@ use crate::object::ObjectId;
 
 /// Open means openness ≥ this: the skills crate's threshold, the one its networks discretise
 /// the gripper with (paper 4.1).
-pub use skills::OPEN_THRESHOLD;
+pub use skills::augmentation::OPEN_THRESHOLD;
 
 /// The end-effector's true state.
 #[derive(Debug, Clone, PartialEq)]

@@ -115,7 +115,7 @@ pub enum Error {
     /// A parameter given to the crate (not read from a file) is outside its documented range.
     #[error("{parameter} = {value}, expected {expected}")]
     OutOfRange {
-        /// The parameter (`count` of [`demonstrate`](crate::demonstrate), ...).
+        /// The parameter (`count` of [`demonstrate`](crate::demonstrator::demonstrate), ...).
         parameter: &'static str,
         /// The value given.
         value: String,

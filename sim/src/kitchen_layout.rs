@@ -4,8 +4,8 @@
 //! `heat-croissant` problem of `domains/kitchen/domain.pddl` that matches it, drawn from a seed.
 //!
 //! ```
-//! let layout = sim::KitchenLayout::random(7);
-//! assert_eq!(layout, sim::KitchenLayout::random(7)); // the same seed, the same kitchen
+//! let layout = sim::kitchen_layout::KitchenLayout::random(7);
+//! assert_eq!(layout, sim::kitchen_layout::KitchenLayout::random(7)); // the same seed, the same kitchen
 //! assert_ne!(layout.dish_stove, layout.pan_stove);
 //! let scene = sim::Scene::from_yaml_str(&layout.scene_yaml(), "layout.scene.yaml")?;
 //! assert!(scene.object_id("button").is_some());
@@ -101,8 +101,11 @@ impl KitchenLayout {
     /// The scene file: the shipped kitchen's table, arm, rules and objects, placed as drawn.
     pub fn scene_yaml(&self) -> String {
         let mut out = String::new();
-        let _ =
-            writeln!(out, "# A generated kitchen layout (sim::KitchenLayout, seed {}).", self.seed);
+        let _ = writeln!(
+            out,
+            "# A generated kitchen layout (sim::kitchen_layout::KitchenLayout, seed {}).",
+            self.seed
+        );
         out.push_str(concat!(
             "name: kitchen\n",
             "time_step: 0.02\n",
@@ -172,7 +175,7 @@ impl KitchenLayout {
     /// croissant in the pan, bring it back to the dish, switch the stove off.
     pub fn problem_pddl(&self) -> String {
         format!(
-            "; Experiment 3 in a generated kitchen layout (sim::KitchenLayout, seed {seed}).\n\
+            "; Experiment 3 in a generated kitchen layout (sim::kitchen_layout::KitchenLayout, seed {seed}).\n\
              (define (problem {name})\n  (:domain kitchen)\n  (:objects\n    croissant - food\n    \
              dish pan - container\n    stove1 stove2 stove3 stove4 - stove\n    button - button)\n  \
              (:init\n    (in croissant dish)\n    (hand-empty)\n    (on-stove dish stove{dish})\n    \

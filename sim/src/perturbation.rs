@@ -6,7 +6,7 @@
 //! fired, and each fires once. Triggers: a time, an action (phase, see [`crate::World::set_phase`])
 //! having run for some seconds, or the end-effector coming within a distance of an object's
 //! centre (optionally only during a phase). Every perturbation applied is reported as
-//! [`crate::Event::Perturbed`].
+//! [`crate::event::Event::Perturbed`].
 //!
 //! Schedule files (YAML):
 //!

@@ -30,7 +30,7 @@ impl ReferencePoint {
     /// such point (a handle of anything but a container).
     ///
     /// ```
-    /// use sim::{ReferencePoint, Shape};
+    /// use sim::{reference_point::ReferencePoint, shape::Shape};
     /// let pan = Shape::Container { radius: 0.095, height: 0.05, wall: 0.008 };
     /// assert_eq!(ReferencePoint::Base.offset(&pan), Some(nalgebra::Vector3::zeros()));
     /// assert_eq!(ReferencePoint::Handle.offset(&pan), pan.handle());

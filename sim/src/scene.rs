@@ -47,7 +47,7 @@ pub struct Table {
 /// The arm: where it starts, how fast and how far it moves, how it grips.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
-pub struct Robot {
+pub struct Arm {
     /// End-effector start position.
     pub start: [f64; 3],
     /// Gripper openness at the start, 0 (closed) to 100 (open).
@@ -67,7 +67,7 @@ pub struct Robot {
     pub grasp_tolerance: f64,
 }
 
-impl Default for Robot {
+impl Default for Arm {
     fn default() -> Self {
         Self {
             start: [0.45, -0.10, 0.30],
@@ -181,7 +181,7 @@ pub struct Scene {
     pub(crate) origin: String,
     pub(crate) time_step: f64,
     pub(crate) table: Table,
-    pub(crate) robot: Robot,
+    pub(crate) robot: Arm,
     pub(crate) heat: Heat,
     pub(crate) sensing: Sensing,
     pub(crate) start_region: StartRegion,
@@ -205,7 +205,7 @@ struct SceneFile {
     table: Table,
     /// The arm (defaults: Baxter's right arm in the kitchen).
     #[serde(default)]
-    robot: Robot,
+    robot: Arm,
     /// How food heats and cools.
     #[serde(default)]
     heat: Heat,
@@ -307,7 +307,7 @@ impl Scene {
     }
 
     /// The arm.
-    pub fn robot(&self) -> &Robot {
+    pub fn robot(&self) -> &Arm {
         &self.robot
     }
 
@@ -352,8 +352,12 @@ impl Scene {
                     .iter()
                     .map(|(name, value)| {
                         let kind = match value {
-                            crate::AttributeValue::Bool(_) => ::world::AttributeKind::Bool,
-                            crate::AttributeValue::Level(_) => ::world::AttributeKind::Text,
+                            crate::observation::AttributeValue::Bool(_) => {
+                                ::world::AttributeKind::Bool
+                            }
+                            crate::observation::AttributeValue::Level(_) => {
+                                ::world::AttributeKind::Text
+                            }
                         };
                         (name.to_owned(), kind)
                     })
@@ -846,7 +850,7 @@ fn check_overlaps(objects: &[Object], origin: &str) -> Result<(), Error> {
     Ok(())
 }
 
-fn check_reach(objects: &[Object], robot: &Robot, origin: &str) -> Result<(), Error> {
+fn check_reach(objects: &[Object], robot: &Arm, origin: &str) -> Result<(), Error> {
     let shoulder = Vector3::from(robot.shoulder);
     for o in objects {
         // Walls are never touched. Stoves are checked although the gripper never touches them:

@@ -22,7 +22,7 @@ use crate::object::{Object, ObjectId, Support};
 use crate::observation::{Attributes, ObjectObservation, Observation};
 use crate::perturbation::{ArmedSchedule, Schedule};
 use crate::rules;
-use crate::scene::{Heat, Robot, Scene, Table, highest_support};
+use crate::scene::{Arm, Heat, Scene, Table, highest_support};
 
 /// A simulated table-top world built from a [`Scene`].
 #[derive(Debug, Clone)]
@@ -30,7 +30,7 @@ pub struct World {
     pub(crate) time_step: f64,
     pub(crate) steps: u64,
     pub(crate) table: Table,
-    pub(crate) robot: Robot,
+    pub(crate) robot: Arm,
     pub(crate) heat: Heat,
     pub(crate) ee: EndEffector,
     pub(crate) objects: Vec<Object>,
@@ -186,7 +186,7 @@ impl World {
     }
 
     /// The arm's parameters.
-    pub fn robot(&self) -> &Robot {
+    pub fn robot(&self) -> &Arm {
         &self.robot
     }
 

@@ -6,8 +6,8 @@
 use std::hint::black_box;
 
 use nalgebra::Vector3;
+use skills::diffeomorphism::{Diffeomorphism, FitConfig};
 use skills::synthetic::lifted_reach;
-use skills::{Diffeomorphism, FitConfig};
 
 fn main() {
     divan::main();

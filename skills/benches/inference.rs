@@ -11,7 +11,7 @@ use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use skills::synthetic::{OBJECT, START, reach_demos};
-use skills::{NetworkKind, Observation, Skill, SkillConfig};
+use skills::{Skill, SkillConfig, network::NetworkKind, skill::SkillInput};
 
 fn main() {
     divan::main();
@@ -19,9 +19,9 @@ fn main() {
 
 struct Fixture {
     skill: Skill,
-    coarse: Vec<Observation>,
-    fine: Vec<Observation>,
-    fallback: Vec<Observation>,
+    coarse: Vec<SkillInput>,
+    fine: Vec<SkillInput>,
+    fallback: Vec<SkillInput>,
 }
 
 /// A skill learned from 5 synthetic reaches, and observations sorted by how they are answered.
@@ -41,7 +41,7 @@ static FIXTURE: LazyLock<Fixture> = LazyLock::new(|| {
             rng.random_range(-0.15..0.15),
             rng.random_range(-0.15..0.15),
         );
-        let observation = Observation {
+        let observation = SkillInput {
             end_effector: START + (OBJECT - START) * s + jitter,
             reference: OBJECT,
             openness: 100.0,
@@ -66,7 +66,7 @@ static FIXTURE: LazyLock<Fixture> = LazyLock::new(|| {
 /// For `bench/skills/peer.sh`: with `IS2L_BENCH_SKILL` set, the benchmarked skill is saved
 /// there, and with `IS2L_BENCH_QUERIES` the parent configurations of the benchmarked
 /// observations, so that the peers answer the very same queries on the very same CPDs.
-fn export(skill: &Skill, coarse: &[Observation], fine: &[Observation], fallback: &[Observation]) {
+fn export(skill: &Skill, coarse: &[SkillInput], fine: &[SkillInput], fallback: &[SkillInput]) {
     if let Ok(path) = std::env::var("IS2L_BENCH_SKILL") {
         skill.save(&path).expect("write the skill file for the peers");
     }
@@ -96,7 +96,7 @@ fn export(skill: &Skill, coarse: &[Observation], fine: &[Observation], fallback:
     std::fs::write(&path, text).expect("write the queries for the peers");
 }
 
-fn run(bencher: divan::Bencher, pick: fn(&Fixture) -> &[Observation]) {
+fn run(bencher: divan::Bencher, pick: fn(&Fixture) -> &[SkillInput]) {
     let fixture = &*FIXTURE;
     let observations = pick(fixture);
     let mut k = 0usize;

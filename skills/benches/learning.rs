@@ -7,7 +7,7 @@
 use std::hint::black_box;
 
 use skills::synthetic::reach_demos;
-use skills::{Skill, SkillConfig, Structure};
+use skills::{Skill, SkillConfig, structure::Structure};
 
 fn main() {
     divan::main();

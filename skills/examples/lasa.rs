@@ -48,7 +48,7 @@ use std::time::Instant;
 use nalgebra::Vector2;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use skills::{Diffeomorphism, FitConfig};
+use skills::diffeomorphism::{Diffeomorphism, FitConfig};
 
 /// Points both curves are resampled to before RMSE and DTW.
 const COMPARE_SAMPLES: usize = 200;

@@ -25,7 +25,7 @@ use nalgebra::Vector3;
 use crate::diffeomorphism::{Diffeomorphism, FitConfig};
 use crate::discretisation::Bins;
 use crate::network::{Blocks, FIRST_STATE};
-use crate::{Demonstration, Error, Sample, VicinityConfig};
+use crate::{Demonstration, Error, config::VicinityConfig, demonstration::Sample};
 
 /// The pseudo-state derived from the gripper openness when a demonstration or an observation
 /// carries no state of that name: `open` (openness ≥ 50) or `closed`.

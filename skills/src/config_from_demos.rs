@@ -20,7 +20,7 @@ pub const REFERENCE_OBJECT: &str = "target";
 ///
 /// ```
 /// let demos = skills::synthetic::grasp_demos(2, 1);
-/// assert_eq!(skills::reference_object(&demos)?, "croissant");
+/// assert_eq!(skills::config_from_demos::reference_object(&demos)?, "croissant");
 /// # Ok::<(), skills::Error>(())
 /// ```
 pub fn reference_object(demos: &[Demonstration]) -> Result<String, Error> {
@@ -74,7 +74,7 @@ impl std::fmt::Display for ReferenceDoubt {
 ///
 /// ```
 /// let demos = skills::synthetic::grasp_demos(4, 1);
-/// assert_eq!(skills::check_reference(&demos, "croissant"), None);
+/// assert_eq!(skills::config_from_demos::check_reference(&demos, "croissant"), None);
 /// ```
 pub fn check_reference(demos: &[Demonstration], reference: &str) -> Option<ReferenceDoubt> {
     let spread = |object: &str| final_relation_spread(demos, object);

@@ -1,6 +1,6 @@
 //! What a demonstration did to the world besides moving the end-effector: where its high-level
 //! states switched, and where the reference object moved along with the end-effector (pushed or
-//! carried). [`crate::rollout`] replays these events over its point model, so that an evaluation
+//! carried). [`crate::rollout::rollout`] replays these events over its point model, so that an evaluation
 //! drives the world through the skill's phases the way the demonstration did.
 //!
 //! Detection (generic: the crate knows nothing of grasps or pushes):

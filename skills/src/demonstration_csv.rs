@@ -17,7 +17,7 @@ use std::path::Path;
 
 use nalgebra::Vector3;
 
-use crate::{Demonstration, Error, Sample};
+use crate::{Demonstration, Error, demonstration::Sample};
 
 const FIXED: [&str; 5] = ["t", "ee_x", "ee_y", "ee_z", "openness"];
 

@@ -15,7 +15,7 @@ use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
 use crate::mcap_bounds::{check_record_sizes, read_records};
-use crate::{Demonstration, Error, Sample};
+use crate::{Demonstration, Error, demonstration::Sample};
 
 /// Topic of the end-effector poses (`foxglove.PoseInFrame`, frame `base`).
 pub const END_EFFECTOR_TOPIC: &str = "/end_effector";

@@ -202,7 +202,7 @@ pub enum Error {
     #[error("no demonstrations to learn from")]
     NoDemonstrations,
 
-    /// A [`crate::Stop`] was requested (Ctrl-C): the learning or evaluation ended early and
+    /// A [`crate::stop::Stop`] was requested (Ctrl-C): the learning or evaluation ended early and
     /// produced nothing.
     #[error("stopped before the work was done")]
     Stopped,

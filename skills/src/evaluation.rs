@@ -1,7 +1,7 @@
 //! Evaluation of a skill under perturbed starts (`planner skill eval`): closed-loop rollouts over
 //! the free-space point model from starts spread around each demonstrated start, each replaying
 //! the events of the demonstration it starts from (its state switches and carries; see
-//! [`crate::rollout`]).
+//! [`crate::rollout::rollout`]).
 
 use std::collections::BTreeMap;
 
@@ -10,7 +10,10 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 
-use crate::{Error, RolloutConfig, RolloutEnd, Skill, rollout};
+use crate::{
+    Error, Skill,
+    rollout::{RolloutConfig, RolloutEnd, rollout},
+};
 
 /// Parameters of an evaluation.
 #[derive(Debug, Clone, PartialEq)]
@@ -29,7 +32,7 @@ pub struct EvalConfig {
     pub replay: bool,
     /// Checked before each rollout (and, where learning uses this configuration, before each
     /// vicinity it builds): a stop ends the work with [`Error::Stopped`].
-    pub stop: crate::Stop,
+    pub stop: crate::stop::Stop,
 }
 
 /// The most rollouts per effect ([`EvalConfig::starts`]).
@@ -70,14 +73,14 @@ impl Default for EvalConfig {
             spread: 0.10,
             rollout: RolloutConfig::default(),
             replay: true,
-            stop: crate::Stop::NEVER,
+            stop: crate::stop::Stop::NEVER,
         }
     }
 }
 
 /// Mean, median and largest of a sample.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Summary {
+pub struct EvalSummary {
     /// The mean.
     pub mean: f64,
     /// The median.
@@ -86,7 +89,7 @@ pub struct Summary {
     pub max: f64,
 }
 
-impl Summary {
+impl EvalSummary {
     fn of(values: &[f64]) -> Self {
         if values.is_empty() {
             return Self { mean: f64::NAN, median: f64::NAN, max: f64::NAN };
@@ -112,24 +115,24 @@ pub struct EvalReport {
     /// successes / starts.
     pub success_rate: f64,
     /// ‖Δ − Δ_end‖ at the end of each rollout, m.
-    pub final_error: Summary,
+    pub final_error: EvalSummary,
     /// ‖pushed − demonstrated displacement‖ of the reference object at the end, m, over the
     /// rollouts whose demonstration pushed it (NaN when none did).
-    pub object_error: Summary,
+    pub object_error: EvalSummary,
     /// Rollouts that ended before every required event of their demonstration had fired.
     pub events_missed: usize,
     /// Rollout path length / demonstrated path length.
-    pub path_length_ratio: Summary,
+    pub path_length_ratio: EvalSummary,
     /// RMSE from the rollout's relation path to the demonstrated one, m (successful rollouts).
-    pub path_rmse: Summary,
+    pub path_rmse: EvalSummary,
     /// Moves per rollout.
-    pub moves: Summary,
+    pub moves: EvalSummary,
     /// Rollouts that ended in a stall, by reason.
     pub stalls: BTreeMap<String, usize>,
     /// Rollouts that hit the move limit.
     pub move_limit: usize,
     /// Rollouts that made no progress for the patience of a per-cycle execution
-    /// ([`crate::RolloutExecution::PerCycle`]).
+    /// ([`crate::rollout::RolloutExecution::PerCycle`]).
     pub no_progress: usize,
     /// Moves answered by the neighbour fallback or the other network, over all rollouts.
     pub fallback_moves: usize,
@@ -232,12 +235,12 @@ pub fn evaluate(skill: &Skill, config: &EvalConfig) -> Result<Vec<EvalReport>, E
             } else {
                 0.0
             },
-            final_error: Summary::of(&errors),
-            object_error: Summary::of(&object_errors),
+            final_error: EvalSummary::of(&errors),
+            object_error: EvalSummary::of(&object_errors),
             events_missed,
-            path_length_ratio: Summary::of(&ratios),
-            path_rmse: Summary::of(&rmses),
-            moves: Summary::of(&moves),
+            path_length_ratio: EvalSummary::of(&ratios),
+            path_rmse: EvalSummary::of(&rmses),
+            moves: EvalSummary::of(&moves),
             stalls,
             move_limit,
             no_progress,

@@ -1,6 +1,6 @@
 //! The fine network's resolution chosen from the data: instead of the default 7 relation
 //! positions a side, the skill is learned with each of [`FINE_POSITIONS_CANDIDATES`] over the
-//! same side, each learned skill is evaluated ([`crate::evaluate`], in the run's loop) and the
+//! same side, each learned skill is evaluated ([`crate::evaluation::evaluate`], in the run's loop) and the
 //! one with the most successes is kept. A skill that must end precisely beside its reference
 //! (the maze's sets, 7 cm from the object, where the default's 3.3 cm distance bins leave the
 //! hand oscillating 1.5 cm off) needs finer bins; one whose data are sparse (a push) is better
@@ -11,7 +11,7 @@
 //! # fn main() -> Result<(), skills::Error> {
 //! let demos = skills::synthetic::grasp_demos(3, 1);
 //! let config = skills::SkillConfig::builder("croissant").states(["grasped"]).build()?;
-//! let eval = skills::EvalConfig { starts: 10, ..skills::EvalConfig::default() };
+//! let eval = skills::evaluation::EvalConfig { starts: 10, ..skills::evaluation::EvalConfig::default() };
 //! let candidates = [7, 9];
 //! let skill = skills::Skill::learn_choosing_fine_resolution(&demos, &config, &eval, &candidates, false)?;
 //! let choice = skill.fine_resolution().expect("chosen");
@@ -23,7 +23,11 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::{Error, EvalConfig, Skill, SkillConfig, VicinityConfig, evaluate};
+use crate::{
+    Error, Skill, SkillConfig,
+    config::VicinityConfig,
+    evaluation::{EvalConfig, evaluate},
+};
 
 /// The fine networks' relation positions a side (P) that `fine: auto` tries: from the default
 /// 7 (3.3 cm distance bins over 0.20 m) to 17 (1.25 cm). Learning time grows with P³ (17: four

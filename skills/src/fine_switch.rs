@@ -1,5 +1,5 @@
 //! The coarse/fine switch chosen from the data: instead of a hand-set `fine_within`, the skill
-//! is evaluated ([`crate::evaluate`]: closed-loop rollouts from starts around its
+//! is evaluated ([`crate::evaluation::evaluate`]: closed-loop rollouts from starts around its
 //! demonstrations) with each candidate distance under which the fine network answers, and
 //! keeps the one with the most successes. The trials are kept in the skill file, so `planner
 //! skill show` says what was chosen and why.
@@ -9,9 +9,9 @@
 //! let demos = skills::synthetic::grasp_demos(3, 1);
 //! let config = skills::SkillConfig::builder("croissant").states(["grasped"]).build()?;
 //! let mut skill = skills::Skill::learn(&demos, &config)?;
-//! let eval = skills::EvalConfig { starts: 20, ..skills::EvalConfig::default() };
+//! let eval = skills::evaluation::EvalConfig { starts: 20, ..skills::evaluation::EvalConfig::default() };
 //! let choice = skill.choose_fine_within(&eval)?.clone();
-//! assert_eq!(choice.trials.len(), skills::FINE_WITHIN_CANDIDATES.len());
+//! assert_eq!(choice.trials.len(), skills::fine_switch::FINE_WITHIN_CANDIDATES.len());
 //! assert_eq!(skill.config().fine_within, choice.chosen);
 //! // No candidate did better than the one chosen.
 //! let best = choice.trials.iter().map(|t| t.successes).max();
@@ -22,7 +22,10 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::{Error, EvalConfig, Skill, evaluate};
+use crate::{
+    Error, Skill,
+    evaluation::{EvalConfig, evaluate},
+};
 
 /// The distances, metres, under which the fine network may be chosen to answer: from 3 cm (the
 /// maze's pushes, whose contact is 5 cm from the object, do best with the fine network only at
@@ -59,7 +62,7 @@ pub struct FineSwitchChoice {
 impl Skill {
     /// Evaluates the skill with each of [`FINE_WITHIN_CANDIDATES`] as its `fine_within` and keeps
     /// the one whose rollouts succeed most often (ties: the nearest to the default 0.10 m, then
-    /// the smaller), if it does significantly better than the default ([`beats`]); else the
+    /// the smaller), if it does significantly better than the default (`beats`); else the
     /// default. The networks do not change; only the distance at which the executor and the
     /// rollouts switch from the coarse to the fine one.
     ///

@@ -4,19 +4,19 @@
 //!
 //! Data flow: [`Demonstration`]s (MCAP or CSV) -> augmented, discretised blocks (waypoints,
 //! vicinities, the diffeomorphic field's directions) -> the CPDs of a coarse and a fine network
-//! -> a [`Skill`] whose [`Skill::next_movement`] answers an [`Observation`] with a [`Movement`]
-//! or a [`Stall`]. [`rollout`] runs a skill in a closed loop over a free-space point model.
+//! -> a [`Skill`] whose [`Skill::next_movement`] answers a [`skill::SkillInput`] with a [`Movement`]
+//! or a [`skill::Stall`]. [`rollout::rollout`] runs a skill in a closed loop over a free-space point model.
 //!
 //! Learn a skill from three synthetic reaches and ask it for the first movement:
 //!
 //! ```
 //! use skills::synthetic::{OBJECT, START, reach_demos};
-//! use skills::{Observation, Skill, SkillConfig};
+//! use skills::{Skill, SkillConfig, skill::SkillInput};
 //!
 //! let demos = reach_demos(3, 7, "reached");
 //! let config = SkillConfig::builder("croissant").states(["grasped"]).build()?;
 //! let skill = Skill::learn(&demos, &config)?;
-//! let observation = Observation {
+//! let observation = SkillInput {
 //!     end_effector: START,
 //!     reference: OBJECT,
 //!     openness: 100.0,
@@ -30,66 +30,36 @@
 
 #![warn(missing_docs)]
 
-mod augmentation;
-mod config;
-mod config_from_demos;
-mod demo_event;
-mod demonstration;
+pub mod augmentation;
+pub mod config;
+pub mod config_from_demos;
+pub mod demo_event;
+pub mod demonstration;
 mod demonstration_csv;
-mod demonstration_mcap;
-mod diffeomorphism;
-mod discretisation;
+pub mod demonstration_mcap;
+pub mod diffeomorphism;
+pub mod discretisation;
 mod error;
-mod evaluation;
-mod fine_resolution;
-mod fine_switch;
-mod mcap_bounds;
-mod network;
-mod rollout;
+pub mod evaluation;
+pub mod fine_resolution;
+pub mod fine_switch;
+pub mod mcap_bounds;
+pub mod network;
+pub mod rollout;
 mod shallow_pretty;
-mod skill;
-mod skill_file;
-mod skill_summary;
-mod stop;
-mod structure;
+pub mod skill;
+pub mod skill_file;
+pub mod skill_summary;
+pub mod stop;
+pub mod structure;
 pub mod synthetic;
-mod tool_point;
-mod translation;
+pub mod tool_point;
+pub mod translation;
 
-pub use augmentation::{GRIPPER_STATE, OPEN_THRESHOLD};
-pub use config::{
-    MAX_DEMO_MOVE_WEIGHT, MAX_LENGTH, MAX_NEIGHBOURS, MAX_PRIOR, MAX_WAYPOINTS, SkillConfig,
-    SkillConfigBuilder, VicinityConfig,
-};
-pub use config_from_demos::{
-    REFERENCE_OBJECT, ReferenceDoubt, check_reference, recorded_states, reference_object,
-};
-pub use demo_event::{ALONG, DemoEvent, MOVED};
-pub use demonstration::{Demonstration, Sample};
-pub use demonstration_mcap::{
-    BASE_FRAME, DEMO_FORMAT_VERSION, END_EFFECTOR_TOPIC, GRIPPER_TOPIC, METADATA_NAME,
-    OBJECT_TOPIC_PREFIX, STATES_TOPIC,
-};
-pub use diffeomorphism::{Diffeomorphism, FitConfig, FitReport, Rollout, SourceTiming};
-pub use discretisation::{Bins, Spherical};
+pub use config::SkillConfig;
+
+pub use demonstration::Demonstration;
+
 pub use error::Error;
-pub use evaluation::{
-    EvalConfig, EvalReport, MAX_EVAL_STARTS, MAX_SPREAD, Summary, evaluate, rmse_to_polyline,
-    start_offset,
-};
-pub use fine_resolution::{FINE_POSITIONS_CANDIDATES, FineResolutionChoice, FineResolutionTrial};
-pub use fine_switch::{FINE_WITHIN_CANDIDATES, FineSwitchChoice, FineSwitchTrial};
-pub use mcap_bounds::bounded_records;
-pub use network::{CHILD_NAMES, Network, NetworkKind, Variable};
-pub use rollout::{
-    MAX_ROLLOUT_MOVES, MAX_TOLERANCE, PROGRESS, Perturbation, RUN_GRASP_TOLERANCE, RUN_MAX_CYCLES,
-    RUN_MAX_STEP, RUN_PATIENCE_CYCLES, RolloutConfig, RolloutEnd, RolloutExecution, RolloutReport,
-    rollout,
-};
-pub use skill::{DemoSummary, Movement, Observation, Skill, Stall};
-pub use skill_file::{SKILL_FORMAT, SKILL_FORMAT_VERSION};
-pub use skill_summary::{ChildSummary, NetworkSummary, SkillSummary};
-pub use stop::Stop;
-pub use structure::{Score, Structure};
-pub use tool_point::{TOOL_OBJECT, from_tool_point, tool_offset};
-pub use translation::{LocalTranslation, VALIDITY_BOUND, rho_max};
+
+pub use skill::{Movement, Skill};

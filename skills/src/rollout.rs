@@ -30,11 +30,15 @@ use std::collections::BTreeMap;
 
 use nalgebra::Vector3;
 
-use crate::{DemoEvent, Error, Movement, Observation, Skill, Stall};
+use crate::{
+    Error, Movement, Skill,
+    demo_event::DemoEvent,
+    skill::{SkillInput, Stall},
+};
 
 /// A perturbation applied before the move of step `at` (0-based).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Perturbation {
+pub enum Disturbance {
     /// The reference object is displaced by this vector.
     MoveReference {
         /// The step (0-based) before whose move it applies.
@@ -124,11 +128,11 @@ pub struct RolloutConfig {
     /// The gripper openness at the start (100, open).
     pub openness: f64,
     /// Perturbations, applied in order.
-    pub perturbations: Vec<Perturbation>,
+    pub perturbations: Vec<Disturbance>,
     /// A demonstration's events to replay, in order ([`DemoSummary::events`]; none: the
     /// states stay fixed and the object is never carried).
     ///
-    /// [`DemoSummary::events`]: crate::DemoSummary::events
+    /// [`DemoSummary::events`]: crate::skill::DemoSummary::events
     pub events: Vec<DemoEvent>,
     /// A state event or a push's start fires within this of its relation, metres (0.02; an
     /// attachment within [`RolloutConfig::attach_tolerance`]).
@@ -289,7 +293,7 @@ pub fn rollout(
         });
     };
     let (required, demonstrated, effect_at_event) = requirements(&config.events);
-    let mut observation = Observation {
+    let mut observation = SkillInput {
         end_effector: start,
         reference,
         openness: config.openness,
@@ -304,7 +308,7 @@ pub fn rollout(
     let mut carried = Vector3::zeros();
     // The end-effector's last move (zero before the first and while held).
     let mut last_move = Vector3::zeros();
-    let error = |o: &Observation| (o.end_effector - o.reference - target).norm();
+    let error = |o: &SkillInput| (o.end_effector - o.reference - target).norm();
     // The best distance to the end so far and the move it was reached at (the patience).
     let mut best = (f64::INFINITY, 0usize);
     let end = loop {
@@ -343,11 +347,11 @@ pub fn rollout(
         }
         for p in &config.perturbations {
             match *p {
-                Perturbation::MoveReference { at, by } if at == step => observation.reference += by,
-                Perturbation::DisplaceEndEffector { at, by } if at == step => {
+                Disturbance::MoveReference { at, by } if at == step => observation.reference += by,
+                Disturbance::DisplaceEndEffector { at, by } if at == step => {
                     observation.end_effector += by;
                 }
-                Perturbation::Hold { at, steps } if at == step => held = steps,
+                Disturbance::Hold { at, steps } if at == step => held = steps,
                 _ => {}
             }
         }
@@ -460,7 +464,7 @@ impl Carry {
     /// every move.)
     fn object_motion(
         &self,
-        observation: &Observation,
+        observation: &SkillInput,
         last_move: &Vector3<f64>,
         first: bool,
         config: &RolloutConfig,
@@ -490,7 +494,7 @@ impl Carry {
 /// Fires the leading `events` whose trigger holds now; returns how many fired.
 fn replay(
     events: &[DemoEvent],
-    observation: &mut Observation,
+    observation: &mut SkillInput,
     carry: &mut Option<Carry>,
     carried: &mut Vector3<f64>,
     last_move: &Vector3<f64>,

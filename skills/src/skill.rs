@@ -14,7 +14,7 @@ use crate::network::{
     Blocks, CHILD_NAMES, Cpd, FIRST_STATE, Lookup, Network, NetworkKind, Variable,
 };
 use crate::structure;
-use crate::{DemoEvent, Demonstration, Error, SkillConfig};
+use crate::{Demonstration, Error, SkillConfig, demo_event::DemoEvent};
 
 /// What a skill knows about one source demonstration (kept in the skill file).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -48,7 +48,7 @@ impl DemoSummary {
 
 /// What the skill sees: positions in the robot base frame.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Observation {
+pub struct SkillInput {
     /// End-effector position, metres.
     pub end_effector: Vector3<f64>,
     /// The reference object's position, metres.
@@ -156,10 +156,10 @@ pub struct Skill {
     pub(crate) ends: Vec<Vector3<f64>>,
     /// How `config.fine_within` was chosen from the data, if it was
     /// ([`Skill::choose_fine_within`]).
-    pub(crate) fine_switch: Option<crate::FineSwitchChoice>,
+    pub(crate) fine_switch: Option<crate::fine_switch::FineSwitchChoice>,
     /// How `config.fine.positions` was chosen from the data, when it was
     /// ([`Skill::learn_choosing_fine_resolution`]).
-    pub(crate) fine_resolution: Option<crate::FineResolutionChoice>,
+    pub(crate) fine_resolution: Option<crate::fine_resolution::FineResolutionChoice>,
 }
 
 impl Skill {
@@ -178,7 +178,7 @@ impl Skill {
         config: &SkillConfig,
         progress: impl FnMut(usize, usize),
     ) -> Result<Skill, Error> {
-        Self::learn_until(demos, config, progress, crate::Stop::NEVER)
+        Self::learn_until(demos, config, progress, crate::stop::Stop::NEVER)
     }
 
     /// [`Skill::learn_with_progress`] that ends with [`Error::Stopped`] once `stop` is
@@ -187,7 +187,7 @@ impl Skill {
         demos: &[Demonstration],
         config: &SkillConfig,
         mut progress: impl FnMut(usize, usize),
-        stop: crate::Stop,
+        stop: crate::stop::Stop,
     ) -> Result<Skill, Error> {
         config.validate()?;
         if demos.is_empty() {
@@ -235,7 +235,7 @@ impl Skill {
             })
             .collect();
 
-        let bins = |v: crate::VicinityConfig| {
+        let bins = |v: crate::config::VicinityConfig| {
             Bins::new(
                 v.positions,
                 v.side,
@@ -413,11 +413,7 @@ impl Skill {
     /// The next movement for an observation and the wanted effect: the argmax of each movement
     /// variable given (effect, relation, states), falling back to pooled neighbouring relation
     /// bins, then to the other network. No allocation on the success path.
-    pub fn next_movement(
-        &self,
-        observation: &Observation,
-        effect: &str,
-    ) -> Result<Movement, Stall> {
+    pub fn next_movement(&self, observation: &SkillInput, effect: &str) -> Result<Movement, Stall> {
         self.next_movement_with(observation, effect, true)
     }
 
@@ -426,7 +422,7 @@ impl Skill {
     /// on to the other network, then stalls (the ablation of issue 11).
     pub fn next_movement_with(
         &self,
-        observation: &Observation,
+        observation: &SkillInput,
         effect: &str,
         neighbour_fallback: bool,
     ) -> Result<Movement, Stall> {
@@ -511,7 +507,7 @@ impl Skill {
         })
     }
 
-    fn no_data(&self, effect: &str, observation: &Observation) -> Stall {
+    fn no_data(&self, effect: &str, observation: &SkillInput) -> Stall {
         let states = self
             .config
             .states

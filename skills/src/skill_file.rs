@@ -49,10 +49,10 @@ struct SkillFile {
     networks: BTreeMap<NetworkKind, NetworkFile>,
     /// How `config.fine_within` was chosen from the data; absent when it was set.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    fine_switch: Option<crate::FineSwitchChoice>,
+    fine_switch: Option<crate::fine_switch::FineSwitchChoice>,
     /// How `config.fine.positions` was chosen from the data; absent when it was set.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    fine_resolution: Option<crate::FineResolutionChoice>,
+    fine_resolution: Option<crate::fine_resolution::FineResolutionChoice>,
 }
 
 #[derive(Debug, Serialize, Deserialize)]

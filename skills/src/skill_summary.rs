@@ -20,7 +20,7 @@ use crate::structure::Structure;
 /// let demos = skills::synthetic::grasp_demos(3, 1);
 /// let config = skills::SkillConfig::builder("croissant").states(["grasped"]).build()?;
 /// let skill = skills::Skill::learn(&demos, &config)?;
-/// let summary = skills::SkillSummary::of(&skill, "grasp.skill.json");
+/// let summary = skills::skill_summary::SkillSummary::of(&skill, "grasp.skill.json");
 /// assert_eq!(summary.networks.len(), 2);
 /// assert!(summary.to_string().contains("reference object: croissant"));
 /// # Ok(())
@@ -51,9 +51,9 @@ pub struct SkillSummary {
     /// The distance to the reference under which the fine network answers, metres.
     pub fine_within: f64,
     /// How it was chosen from the data (`None`: set by hand or by default).
-    pub fine_switch: Option<crate::FineSwitchChoice>,
+    pub fine_switch: Option<crate::fine_switch::FineSwitchChoice>,
     /// How the fine network's P was chosen from the data (`None`: set by hand or by default).
-    pub fine_resolution: Option<crate::FineResolutionChoice>,
+    pub fine_resolution: Option<crate::fine_resolution::FineResolutionChoice>,
 }
 
 /// The summary of one network of a skill.

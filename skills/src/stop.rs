@@ -13,11 +13,11 @@ use crate::Error;
 /// use std::sync::atomic::{AtomicBool, Ordering};
 ///
 /// static FLAG: AtomicBool = AtomicBool::new(false);
-/// let stop = skills::Stop::on(&FLAG);
+/// let stop = skills::stop::Stop::on(&FLAG);
 /// assert!(!stop.requested());
 /// FLAG.store(true, Ordering::Relaxed);
 /// assert!(stop.requested());
-/// assert!(!skills::Stop::NEVER.requested());
+/// assert!(!skills::stop::Stop::NEVER.requested());
 /// ```
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Stop(Option<&'static AtomicBool>);

@@ -8,7 +8,7 @@ use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use crate::{Demonstration, Sample};
+use crate::{Demonstration, demonstration::Sample};
 
 /// Where the synthetic object sits.
 pub const OBJECT: Vector3<f64> = Vector3::new(0.60, 0.10, 0.05);
@@ -169,7 +169,7 @@ pub fn release_demos(count: usize, seed: u64) -> Vec<Demonstration> {
             let dropped = PAN + Vector3::new(0.0, 0.0, 0.01);
             for i in 1..=5 {
                 let openness = 20.0 * i as f64;
-                let grasped = openness < crate::OPEN_THRESHOLD;
+                let grasped = openness < crate::augmentation::OPEN_THRESHOLD;
                 let croissant = if grasped { release + held } else { dropped };
                 samples.push(at(t, release, openness, croissant, grasped));
                 t += 0.05;

@@ -37,7 +37,7 @@ pub const TOOL_OBJECT: &str = "held";
 /// for s in &mut demo.samples {
 ///     s.objects.insert("held".into(), s.end_effector + Vector3::new(0.1, 0.0, -0.02));
 /// }
-/// let offset = skills::tool_offset(&demo, "held")?;
+/// let offset = skills::tool_point::tool_offset(&demo, "held")?;
 /// assert!((offset - Vector3::new(0.1, 0.0, -0.02)).norm() < 1e-12);
 /// # Ok::<(), skills::Error>(())
 /// ```

@@ -7,7 +7,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, OnceLock};
 
-use executor::{BagReader, DemoReader};
+use executor::demo_reader::{BagReader, DemoReader};
 use skills::Demonstration;
 
 /// The bag reader of `robot.yaml` at `robot_config` (the defaults when `None`), read on the
@@ -15,7 +15,9 @@ use skills::Demonstration;
 #[derive(Debug)]
 struct RobotBags {
     robot_config: Option<PathBuf>,
-    config: OnceLock<Result<planner_ros2::RobotConfig, Arc<planner_ros2::RobotConfigError>>>,
+    config: OnceLock<
+        Result<planner_ros2::RobotConfig, Arc<planner_ros2::robot_config::RobotConfigError>>,
+    >,
 }
 
 impl BagReader for RobotBags {
@@ -31,13 +33,13 @@ impl BagReader for RobotBags {
             None => Ok(planner_ros2::RobotConfig::default()),
         });
         let config = config.as_ref().map_err(|e| Box::new(ArcError(e.clone())))?;
-        Ok(planner_ros2::read_bag(path, config, effect)?)
+        Ok(planner_ros2::bag::read_bag(path, config, effect)?)
     }
 }
 
 /// A shared robot.yaml error, reported by every bag that needed the file.
 #[derive(Debug)]
-struct ArcError(Arc<planner_ros2::RobotConfigError>);
+struct ArcError(Arc<planner_ros2::robot_config::RobotConfigError>);
 
 impl std::fmt::Display for ArcError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {

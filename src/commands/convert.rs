@@ -31,13 +31,13 @@ pub struct ConvertArgs {
 struct Config {
     input: PathBuf,
     output: Option<PathBuf>,
-    to: planner::Format,
+    to: planner::load::Format,
 }
 
 impl Config {
     fn from_args(args: ConvertArgs) -> Result<Self, Failure> {
         let from_output = match &args.output {
-            Some(path) => match planner::Format::from_extension(path) {
+            Some(path) => match planner::load::Format::from_extension(path) {
                 Some(format) => Some(format),
                 None if args.to.is_some() => None,
                 None => {
@@ -50,14 +50,14 @@ impl Config {
             None => None,
         };
         let asked = args.to.map(|t| match t {
-            Target::Pddl => planner::Format::Pddl,
-            Target::Yaml => planner::Format::Yaml,
+            Target::Pddl => planner::load::Format::Pddl,
+            Target::Yaml => planner::load::Format::Yaml,
         });
         let to = match (asked, from_output) {
             (Some(asked), Some(ext)) if asked != ext => {
                 return Err(Failure::config(format!(
                     "--to {} contradicts the extension of {}",
-                    if asked == planner::Format::Pddl { "pddl" } else { "yaml" },
+                    if asked == planner::load::Format::Pddl { "pddl" } else { "yaml" },
                     args.output
                         .as_deref()
                         .map(Path::display)
@@ -67,9 +67,9 @@ impl Config {
             }
             (Some(format), _) | (None, Some(format)) => format,
             // No hint: the other format than the input's.
-            (None, None) => match planner::Format::from_extension(&args.input) {
-                Some(planner::Format::Yaml) => planner::Format::Pddl,
-                _ => planner::Format::Yaml,
+            (None, None) => match planner::load::Format::from_extension(&args.input) {
+                Some(planner::load::Format::Yaml) => planner::load::Format::Pddl,
+                _ => planner::load::Format::Yaml,
             },
         };
         Ok(Self { input: args.input, output: args.output, to })
@@ -89,19 +89,19 @@ pub fn run(args: ConvertArgs) -> CommandResult {
     }
     // A signal is seen between the phases, each one pass over the input; -o is written whole
     // or not at all.
-    let (document, source) = planner::load_document(&config.input).map_err(failure)?;
+    let (document, source) = planner::load::load_document(&config.input).map_err(failure)?;
     crate::signals::check("nothing was written")?;
     // A domain is self-contained: check it, so a converted file is a valid one. A problem is
     // checked when its domain is in the same file.
     if let Some(domain) = &document.domain {
-        planner::check_domain(domain, &source).map_err(failure)?;
+        planner::check::check_domain(domain, &source).map_err(failure)?;
         if let Some(problem) = &document.problem {
-            planner::check_problem(domain, problem, &source).map_err(failure)?;
+            planner::check::check_problem(domain, problem, &source).map_err(failure)?;
         }
     }
     let text = match config.to {
-        planner::Format::Pddl => planner::write_document(&document),
-        planner::Format::Yaml => planner::to_yaml(&document).map_err(failure)?,
+        planner::load::Format::Pddl => planner::write::write_document(&document),
+        planner::load::Format::Yaml => planner::yaml::to_yaml(&document).map_err(failure)?,
     };
     crate::signals::check("nothing was written")?;
     match &config.output {

@@ -24,7 +24,7 @@ pub struct DemoArgs {
     /// A domain folder: the scene defaults to DIR/scene.yaml and the output to DIR/demos/SKILL.
     #[arg(long, value_name = "DIR")]
     pub domain: Option<PathBuf>,
-    /// How many demonstrations to record (1 to 1000, `sim::MAX_DEMONSTRATIONS`).
+    /// How many demonstrations to record (1 to 1000, `sim::demonstrator::MAX_DEMONSTRATIONS`).
     #[arg(short = 'n', long = "count", default_value_t = 3, value_name = "K")]
     pub count: usize,
     /// Seed of the teacher's variation and of the sensor noise.
@@ -43,7 +43,7 @@ pub struct DemoArgs {
 #[derive(Debug)]
 enum Source {
     /// A script built into `sim`.
-    BuiltIn(sim::DemoSkill),
+    BuiltIn(sim::demonstrator::DemoSkill),
     /// A teaching file.
     Taught(PathBuf),
 }
@@ -67,7 +67,7 @@ impl DemoArgs {
         let source = match (self.teach, found) {
             (Some(file), _) => Source::Taught(file),
             (None, Some(file)) if file.is_file() => Source::Taught(file),
-            (None, found) => match sim::DemoSkill::parse(&self.skill) {
+            (None, found) => match sim::demonstrator::DemoSkill::parse(&self.skill) {
                 Ok(skill) => Source::BuiltIn(skill),
                 Err(e) => {
                     let hint = found.map_or_else(
@@ -114,13 +114,13 @@ pub fn run(args: DemoArgs) -> CommandResult {
     // The folder itself, and every file it will hold, must not be one of the inputs.
     crate::output::refuse_overwriting(&config.output, &inputs)?;
     let paths: Vec<PathBuf> = (config.first_index..config.first_index.saturating_add(config.count))
-        .take(sim::MAX_DEMONSTRATIONS)
-        .map(|index| config.output.join(sim::demo_file_name(&config.skill, index)))
+        .take(sim::demonstrator::MAX_DEMONSTRATIONS)
+        .map(|index| config.output.join(sim::demonstrator::demo_file_name(&config.skill, index)))
         .collect();
     for path in &paths {
         crate::output::refuse_overwriting(path, &inputs)?;
     }
-    let stop = skills::Stop::on(crate::signals::stop_flag());
+    let stop = skills::stop::Stop::on(crate::signals::stop_flag());
     let scene = sim::Scene::from_yaml_file(&config.scene).map_err(|e| match e {
         // --scene names a file that cannot be read.
         sim::Error::Io { .. } => Failure::config_error("--scene cannot be read", e),
@@ -129,18 +129,17 @@ pub fn run(args: DemoArgs) -> CommandResult {
     let (first, count, seed) = (config.first_index, config.count, config.seed);
     let recordings = match &config.source {
         Source::BuiltIn(skill) => {
-            sim::demonstrate_from_until(&scene, *skill, first, count, seed, stop)
+            sim::demonstrator::demonstrate_from_until(&scene, *skill, first, count, seed, stop)
                 .map_err(demo_failure)?
         }
         Source::Taught(file) => {
-            let teaching = sim::Teaching::from_yaml_file(file, &config.skill, &scene).map_err(
-                |e| match e {
+            let teaching = sim::demonstrator::Teaching::from_yaml_file(file, &config.skill, &scene)
+                .map_err(|e| match e {
                     sim::Error::Io { .. } => Failure::config_error("--teach cannot be read", e),
                     other => Failure::from(other),
-                },
-            )?;
-            sim::demonstrate_taught_until(&scene, &teaching, first, count, seed, stop).map_err(
-                |e| match e {
+                })?;
+            sim::demonstrator::demonstrate_taught_until(&scene, &teaching, first, count, seed, stop)
+                .map_err(|e| match e {
                     // The teaching file's moves do not do what it expects: the file is wrong.
                     sim::Error::DemonstrationFailed { .. } => {
                         Failure::input(miette::Report::from_err(e).wrap_err(format!(
@@ -149,8 +148,7 @@ pub fn run(args: DemoArgs) -> CommandResult {
                         )))
                     }
                     other => demo_failure(other),
-                },
-            )?
+                })?
         }
     };
     // An output that cannot be written exits 31, as in every command.

@@ -6,8 +6,11 @@
 use std::path::{Path, PathBuf};
 
 use executor::{
-    Executor, Experiment, ExperimentProblem, RunConfig, Summary, maze_final_error, run_seeds_until,
-    run_seeds_watched,
+    Executor, RunConfig,
+    experiment::{
+        Experiment, ExperimentProblem, ExperimentSummary, maze_final_error, run_seeds_until,
+        run_seeds_watched,
+    },
 };
 
 use crate::commands::run::PerturbArgs;
@@ -19,7 +22,7 @@ pub struct ExperimentArgs {
     /// (experiment 2), kitchen-layouts (experiment 3 in generated kitchens), or a problem file
     /// (PDDL or YAML) of any domain folder.
     pub input: String,
-    /// kitchen-layouts: how many layouts (seeds 1 to N of sim::KitchenLayout), 1 to 1000.
+    /// kitchen-layouts: how many layouts (seeds 1 to N of sim::kitchen_layout::KitchenLayout), 1 to 1000.
     #[arg(long, default_value_t = 20, value_name = "N")]
     pub layouts: u64,
     /// Runs (seeds) per problem.
@@ -98,7 +101,7 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
             break;
         }
         bar.set_message(name.clone());
-        let stop = skills::Stop::on(crate::signals::stop_flag());
+        let stop = skills::stop::Stop::on(crate::signals::stop_flag());
         let folder = executor::DomainFolder::of_problem(&problem, domain.as_deref());
         let reader = super::bag::folder_demo_reader(&folder);
         // Learning a skill no cache holds shows on the experiment's bar.
@@ -143,12 +146,16 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
         } else {
             Vec::new()
         };
-        summaries.push(Summary::new(name, reports, errors));
+        summaries.push(ExperimentSummary::new(name, reports, errors));
     }
     bar.finish_and_clear();
     crate::commands::run::finish_live(live, args.json);
     if let Some(plot) = &args.plot {
-        executor::plot_experiment(&format!("planner experiment {}", args.input), &summaries, plot)?;
+        executor::experiment_plot::plot_experiment(
+            &format!("planner experiment {}", args.input),
+            &summaries,
+            plot,
+        )?;
         if !args.json {
             eprintln!("plotted {}", plot.display());
         }
@@ -163,7 +170,7 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
         if summaries.len() > 1 {
             let runs: usize = summaries.iter().map(|s| s.runs).sum();
             let successes: usize = summaries.iter().map(|s| s.successes).sum();
-            let (low, high) = executor::wilson_interval(successes, runs);
+            let (low, high) = executor::experiment::wilson_interval(successes, runs);
             crate::output::println(format_args!(
                 "all {} problems: {successes}/{runs} runs reached the goal (95% Wilson interval {:.1}%–{:.1}%)",
                 summaries.len(),

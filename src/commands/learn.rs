@@ -10,9 +10,16 @@
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
-use executor::{DataChoices, FinePositions, FineWithin, LearningOverrides, SkillJob};
+use executor::{
+    learn::SkillJob,
+    learning::{FinePositions, FineWithin, LearningOverrides},
+    skill_store::DataChoices,
+};
 use indicatif::{ProgressBar, ProgressStyle};
-use skills::{Demonstration, Score, SkillConfig, Structure};
+use skills::{
+    Demonstration, SkillConfig,
+    structure::{Score, Structure},
+};
 
 use crate::exit::{CommandResult, Exit, Failure};
 
@@ -69,7 +76,7 @@ pub struct LearnArgs {
     /// The topic map of ROS 2 bags among the demos (default: robot.yaml's defaults).
     #[arg(long, value_name = "FILE", conflicts_with = "domain")]
     pub robot_config: Option<std::path::PathBuf>,
-    /// Waypoints per demonstration (2 to 1000, `skills::MAX_WAYPOINTS`).
+    /// Waypoints per demonstration (2 to 1000, `skills::config::MAX_WAYPOINTS`).
     #[arg(long, default_value_t = defaults().waypoints)]
     pub waypoints: usize,
     /// The coarse vicinity: P grid values a side (2 to 64).
@@ -95,7 +102,7 @@ pub struct LearnArgs {
     #[arg(long, default_value_t = defaults().move_distance_bins, value_name = "N")]
     pub move_distance_bins: usize,
     /// The largest neighbour-fallback radius, in relation bins (0 to 16,
-    /// `skills::MAX_NEIGHBOURS`).
+    /// `skills::config::MAX_NEIGHBOURS`).
     #[arg(long, default_value_t = defaults().neighbours, value_name = "N")]
     pub neighbours: u16,
     /// The Dirichlet pseudo-count per CPD cell (1 = Laplace; > 0, at most 1e6).
@@ -105,7 +112,7 @@ pub struct LearnArgs {
     #[arg(long)]
     pub no_clamp: bool,
     /// Count the demonstrated move at each waypoint this many extra times (an ablation; the
-    /// authors tried 3; at most 100, `skills::MAX_DEMO_MOVE_WEIGHT`).
+    /// authors tried 3; at most 100, `skills::config::MAX_DEMO_MOVE_WEIGHT`).
     #[arg(long, default_value_t = defaults().demo_move_weight, value_name = "N")]
     pub demo_move_weight: u32,
 }
@@ -154,7 +161,7 @@ pub fn run(args: LearnArgs) -> CommandResult {
     let inputs: Vec<&Path> =
         args.demos.iter().chain(&args.robot_config).map(PathBuf::as_path).collect();
     crate::output::refuse_overwriting(&output, &inputs)?;
-    let stop = skills::Stop::on(crate::signals::stop_flag());
+    let stop = skills::stop::Stop::on(crate::signals::stop_flag());
     let reader = super::bag::demo_reader(args.robot_config.as_deref());
     // Checked whatever the demos are, as `run` checks it: a robot.yaml one command refuses,
     // none accepts.
@@ -182,7 +189,8 @@ pub fn run(args: LearnArgs) -> CommandResult {
     let job = job(&args, demos, &output)?;
     let config = &job.config;
     if args.reference.is_some()
-        && let Some(doubt) = skills::check_reference(&job.demos, &config.reference)
+        && let Some(doubt) =
+            skills::config_from_demos::check_reference(&job.demos, &config.reference)
     {
         progress.suspend(|| tracing::warn!("--reference {}: {doubt}", config.reference));
     }
@@ -199,8 +207,8 @@ pub fn run(args: LearnArgs) -> CommandResult {
     })?;
     progress.finish_and_clear();
     job.save(&skill, &output)?;
-    let coarse = skill.network(skills::NetworkKind::Coarse);
-    let fine = skill.network(skills::NetworkKind::Fine);
+    let coarse = skill.network(skills::network::NetworkKind::Coarse);
+    let fine = skill.network(skills::network::NetworkKind::Fine);
     crate::output::println(format_args!(
         "learned a skill from {} demonstration(s): effects {}; reference `{}`; states [{}]; {} coarse and {} fine blocks; wrote {}",
         job.demos.len(),
@@ -218,12 +226,13 @@ pub fn run(args: LearnArgs) -> CommandResult {
 fn run_domain(dir: &Path, action: Option<&str>, out_dir: Option<&Path>) -> CommandResult {
     let folder = executor::DomainFolder::at(dir);
     let reader = super::bag::folder_demo_reader(&folder);
-    let jobs = executor::domain_skill_jobs(&folder, action, &reader).map_err(|e| match e {
-        executor::Error::UnknownAction { .. } => {
-            Failure::config_error("ACTION names no action of the domain", e)
-        }
-        other => Failure::from(other),
-    })?;
+    let jobs =
+        executor::learn::domain_skill_jobs(&folder, action, &reader).map_err(|e| match e {
+            executor::Error::UnknownAction { .. } => {
+                Failure::config_error("ACTION names no action of the domain", e)
+            }
+            other => Failure::from(other),
+        })?;
     if jobs.is_empty() {
         crate::output::println(format_args!(
             "{}: no action is bound to a skill learned from demos",
@@ -231,7 +240,7 @@ fn run_domain(dir: &Path, action: Option<&str>, out_dir: Option<&Path>) -> Comma
         ))?;
         return Ok(Exit::Success);
     }
-    let path_of = |job: &executor::SkillJob| match out_dir {
+    let path_of = |job: &executor::learn::SkillJob| match out_dir {
         Some(d) => executor::DomainFolder::skill_file_in(d, &job.skill),
         None => job.cache.clone(),
     };
@@ -247,7 +256,7 @@ fn run_domain(dir: &Path, action: Option<&str>, out_dir: Option<&Path>) -> Comma
     for job in &jobs {
         crate::output::refuse_overwriting(&path_of(job), &inputs)?;
     }
-    let stop = skills::Stop::on(crate::signals::stop_flag());
+    let stop = skills::stop::Stop::on(crate::signals::stop_flag());
     let progress = progress_bar(jobs.iter().map(|j| j.demos.len() as u64).sum());
     let mut lines = Vec::new();
     for job in &jobs {
@@ -302,7 +311,7 @@ fn skill_name(output: &Path) -> String {
     stem.strip_suffix(".skill").unwrap_or(&stem).to_owned()
 }
 
-/// The job `--demos` learns, built as a `skills.yaml` binding's is (`executor::SkillJob`): the
+/// The job `--demos` learns, built as a `skills.yaml` binding's is (`executor::learn::SkillJob`): the
 /// reference object and the states default to what the demonstrations record.
 fn job(args: &LearnArgs, demos: Vec<Demonstration>, output: &Path) -> Result<SkillJob, Failure> {
     // `--states ''` (an empty list) parses as one empty name: no state.

@@ -5,7 +5,12 @@
 use std::path::PathBuf;
 use std::time::Duration;
 
-use planner::{CostType, HeuristicKind, Limits, Outcome, SearchAlgorithm, SearchConfig};
+use planner::{
+    heuristic::HeuristicKind,
+    limits::Limits,
+    plan::SearchOutcome,
+    search::{CostType, SearchAlgorithm, SearchConfig},
+};
 
 use crate::exit::{CommandResult, Exit, Failure};
 
@@ -93,7 +98,7 @@ pub struct PlanArgs {
     pub timeout: Option<f64>,
     /// Stop when grounding's tables, or then the search's states and open lists, exceed this
     /// many MiB, with exit code 22.
-    #[arg(long, value_name = "MB", default_value_t = planner::DEFAULT_MEMORY_LIMIT_MB)]
+    #[arg(long, value_name = "MB", default_value_t = planner::limits::DEFAULT_MEMORY_LIMIT_MB)]
     pub memory_limit: u64,
     /// Only look for plans cheaper than this; none found gives exit code 12.
     #[arg(long, value_name = "COST")]
@@ -240,7 +245,7 @@ pub fn run(args: PlanArgs) -> CommandResult {
     let config = Config::from_args(args)?;
     if let Some(output) = &config.output {
         let mut inputs = vec![config.problem.as_path()];
-        let candidates = planner::domain_candidates(&config.problem);
+        let candidates = planner::load::domain_candidates(&config.problem);
         match &config.domain {
             Some(domain) => inputs.push(domain),
             None => inputs.extend(candidates.iter().map(PathBuf::as_path)),
@@ -248,9 +253,9 @@ pub fn run(args: PlanArgs) -> CommandResult {
         crate::output::refuse_overwriting(output, &inputs)?;
     }
     // Said without -v: a stale twin means the plan is for what the user did not edit.
-    let domain = config.domain.clone().or_else(|| planner::locate_domain(&config.problem));
+    let domain = config.domain.clone().or_else(|| planner::load::locate_domain(&config.problem));
     for file in std::iter::once(&config.problem).chain(domain.as_ref()) {
-        if let Some(stale) = planner::stale_twin(file) {
+        if let Some(stale) = planner::stale_twin::stale_twin(file) {
             tracing::warn!("{stale}");
         }
     }
@@ -275,7 +280,7 @@ pub fn run(args: PlanArgs) -> CommandResult {
             );
         }
     };
-    let solution = planner::solve_files_reporting(
+    let solution = planner::solve::solve_files_reporting(
         &config.problem,
         config.domain.as_deref(),
         &config.search,
@@ -359,16 +364,16 @@ pub fn run(args: PlanArgs) -> CommandResult {
         }
     }
     Ok(match result.outcome {
-        Outcome::Solved(_) => Exit::Success,
-        Outcome::Unsolvable => {
+        SearchOutcome::Solved(_) => Exit::Success,
+        SearchOutcome::Unsolvable => {
             eprintln!("no plan: the task is unsolvable (search space exhausted)");
             Exit::Unsolvable
         }
-        Outcome::Incomplete => {
+        SearchOutcome::Incomplete => {
             eprintln!("no plan within the bound: the search ended without a plan (incomplete)");
             Exit::Incomplete
         }
-        Outcome::OutOfTime => {
+        SearchOutcome::OutOfTime => {
             eprintln!(
                 "no plan: out of time after {:.3} s{}",
                 solution.time.as_secs_f64(),
@@ -376,7 +381,7 @@ pub fn run(args: PlanArgs) -> CommandResult {
             );
             Exit::OutOfTime
         }
-        Outcome::OutOfMemory => {
+        SearchOutcome::OutOfMemory => {
             let stage = if solution.stopped_in_grounding() { "grounding" } else { "the search" };
             eprintln!("no plan: {stage} exceeded the memory bound of {} MiB", config.memory_mb);
             Exit::OutOfMemory

@@ -7,7 +7,10 @@
 
 use std::path::PathBuf;
 
-use executor::{Executor, Observers, PerturbationSource, RunConfig, RunRecorder, RunTrace};
+use executor::{
+    Executor, RunConfig, observer::Observers, plot::RunTrace, record::RunRecorder,
+    run::PerturbationSource,
+};
 
 use crate::exit::{CommandResult, Exit, Failure};
 
@@ -67,7 +70,7 @@ pub struct LiveArgs {
     /// 127.0.0.1:8765, loopback only) with the recording's channels (/tf, /scene, /log,
     /// /is2l/*). A slow or absent viewer never slows the run: it misses messages instead.
     #[arg(long, value_name = "ADDR", num_args = 0..=1,
-          default_missing_value = executor::LIVE_DEFAULT_ADDR)]
+          default_missing_value = executor::live::DEFAULT_ADDR)]
     pub live: Option<String>,
     /// With --live: start only once a viewer has connected and subscribed.
     #[arg(long, requires = "live")]
@@ -78,9 +81,9 @@ impl LiveArgs {
     /// The server, listening, when `--live` was given: its address said on stderr (the port
     /// chosen when ADDR's is 0), and with `--live-wait` a viewer waited for. `Ok(None)` also
     /// when a signal stopped the wait.
-    pub fn serve(&self) -> Result<Option<executor::LiveServer>, Failure> {
+    pub fn serve(&self) -> Result<Option<executor::live::LiveServer>, Failure> {
         let Some(addr) = &self.live else { return Ok(None) };
-        let server = executor::LiveServer::bind(addr)?;
+        let server = executor::live::LiveServer::bind(addr)?;
         eprintln!(
             "live view on ws://{} (Foxglove: Open connection, Foxglove WebSocket)",
             server.local_addr()
@@ -97,7 +100,7 @@ impl LiveArgs {
 
 /// Ends the live view after the run: its viewers get what is queued; what a slow viewer
 /// missed is said, unless `quiet`.
-pub fn finish_live(server: Option<executor::LiveServer>, quiet: bool) {
+pub fn finish_live(server: Option<executor::live::LiveServer>, quiet: bool) {
     if let Some(server) = server {
         let stats = server.finish();
         if !quiet && stats.dropped > 0 {
@@ -161,7 +164,7 @@ pub enum ExecutionFlag {
     Paper,
 }
 
-impl From<ExecutionFlag> for executor::Execution {
+impl From<ExecutionFlag> for executor::run::Execution {
     fn from(flag: ExecutionFlag) -> Self {
         match flag {
             ExecutionFlag::PerCycle => Self::PerCycle,
@@ -189,9 +192,9 @@ impl PerturbArgs {
     pub fn source(&self) -> PerturbationSource {
         match self.perturb.as_deref() {
             None => PerturbationSource::None,
-            Some("random") => PerturbationSource::Random(sim::RandomPerturbations {
+            Some("random") => PerturbationSource::Random(sim::perturbation::RandomPerturbations {
                 count: self.random_count,
-                ..sim::RandomPerturbations::default()
+                ..sim::perturbation::RandomPerturbations::default()
             }),
             Some(v) if std::path::Path::new(v).is_file() => PerturbationSource::File(v.into()),
             Some(name) => PerturbationSource::Named(name.to_string()),
@@ -200,8 +203,8 @@ impl PerturbArgs {
 }
 
 /// The steps of an IPC plan file, read by the planner's plan reader (errors name the line).
-fn read_plan(path: &std::path::Path) -> Result<Vec<planner::GroundAction>, Failure> {
-    Ok(planner::read_ipc_plan(path)?.into_iter().map(|line| line.action).collect())
+fn read_plan(path: &std::path::Path) -> Result<Vec<planner::ground_action::GroundAction>, Failure> {
+    Ok(planner::validate::read_ipc_plan(path)?.into_iter().map(|line| line.action).collect())
 }
 
 pub fn run(args: RunArgs) -> CommandResult {
@@ -233,7 +236,7 @@ pub fn run(args: RunArgs) -> CommandResult {
     let folder = executor::DomainFolder::of_problem(&args.input, args.domain.as_deref());
     let robot_config = args.robot_config.clone().or_else(|| folder.robot());
     let reader = super::bag::demo_reader(robot_config.as_deref());
-    let stop = skills::Stop::on(crate::signals::stop_flag());
+    let stop = skills::stop::Stop::on(crate::signals::stop_flag());
     let executor = crate::progress::load_executor(
         &args.input,
         args.domain.as_deref(),
@@ -248,7 +251,7 @@ pub fn run(args: RunArgs) -> CommandResult {
     let mut recorder = args.record.as_deref().map(RunRecorder::create).transpose()?;
     let mut trace = RunTrace::default();
     let live = args.live.serve()?;
-    let mut live_view = live.as_ref().map(executor::LiveServer::observer);
+    let mut live_view = live.as_ref().map(executor::live::LiveServer::observer);
     let report = {
         let mut observers = Observers::default();
         if let Some(r) = recorder.as_mut() {
@@ -268,7 +271,7 @@ pub fn run(args: RunArgs) -> CommandResult {
         }
     };
     // The last path, then the viewers get what is queued.
-    drop(live_view.map(executor::RunChannels::into_sink));
+    drop(live_view.map(executor::record::RunChannels::into_sink));
     finish_live(live, args.json);
     // A run the robot ended still leaves its recording (the observers saw it finish); any
     // other failure leaves none, and the file that was there stays.

@@ -32,11 +32,11 @@ impl SchemaKind {
     /// The schema as pretty JSON text, with a final newline.
     pub fn text(self) -> Result<String, Failure> {
         let schema = match self {
-            SchemaKind::Scene => sim::scene_schema(),
-            SchemaKind::Skills => executor::skills_schema(),
-            SchemaKind::Perception => executor::PerceptionConfig::schema(),
-            SchemaKind::Perturbation => sim::perturbation_schema(),
-            SchemaKind::Teach => sim::teach_schema(),
+            SchemaKind::Scene => sim::scene::scene_schema(),
+            SchemaKind::Skills => executor::binding::skills_schema(),
+            SchemaKind::Perception => executor::perception::PerceptionConfig::schema(),
+            SchemaKind::Perturbation => sim::perturbation::perturbation_schema(),
+            SchemaKind::Teach => sim::demonstrator::teach_schema(),
             SchemaKind::Robot => planner_ros2::RobotConfig::schema(),
         };
         serde_json::to_string_pretty(&schema)

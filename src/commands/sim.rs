@@ -46,7 +46,7 @@ pub fn topic_map(
 ) -> Result<planner_ros2::TopicMap, Failure> {
     let file = match explicit.map(Path::to_path_buf).or_else(|| folder.robot()) {
         Some(path) => planner_ros2::RobotConfig::from_file(&path),
-        None => Ok(planner_ros2::RobotFile::defaults()),
+        None => Ok(planner_ros2::robot_config::RobotFile::defaults()),
     };
     let map = file.and_then(|f| f.resolve(world));
     map.map_err(|e| Failure::input(miette::Report::from_err(e)))
@@ -77,8 +77,11 @@ fn serve(args: ServeArgs) -> CommandResult {
     };
     let scene = sim::Scene::from_yaml_file(&path)?;
     let map = topic_map(args.robot_config.as_deref(), &folder, &scene.description())?;
-    let pacing =
-        if args.lockstep { planner_ros2::Pacing::Lockstep } else { planner_ros2::Pacing::RealTime };
+    let pacing = if args.lockstep {
+        planner_ros2::serve::Pacing::Lockstep
+    } else {
+        planner_ros2::serve::Pacing::RealTime
+    };
     eprintln!(
         "serving {} over ROS 2 (domain {}): end-effector {}, twists on {}",
         scene.name(),
@@ -87,7 +90,7 @@ fn serve(args: ServeArgs) -> CommandResult {
         map.twist_topic
     );
     let robot =
-        |e: planner_ros2::ServeError| Failure::new(Exit::Robot, miette::Report::from_err(e));
+        |e: planner_ros2::serve::ServeError| Failure::new(Exit::Robot, miette::Report::from_err(e));
     let mut server = planner_ros2::SimServer::new(&scene, map, args.seed).map_err(robot)?;
     let steps = server.run(pacing, args.max_time, crate::signals::stop_flag()).map_err(robot)?;
     eprintln!("served {steps} steps ({:.2} s simulated)", server.world().time());

@@ -4,7 +4,12 @@
 
 use std::path::PathBuf;
 
-use skills::{EvalConfig, RolloutConfig, RolloutExecution, Skill, SkillSummary};
+use skills::{
+    Skill,
+    evaluation::EvalConfig,
+    rollout::{RolloutConfig, RolloutExecution},
+    skill_summary::SkillSummary,
+};
 
 use crate::exit::{CommandResult, Exit, Failure};
 
@@ -84,7 +89,7 @@ pub struct EvalStepArgs {
     /// The domain file (default: found beside the problem).
     #[arg(long)]
     pub domain: Option<PathBuf>,
-    /// Attempts (1 to 10,000, `executor::MAX_STEP_EVAL_STARTS`).
+    /// Attempts (1 to 10,000, `executor::step_eval::MAX_STEP_EVAL_STARTS`).
     #[arg(long, default_value_t = 100)]
     pub starts: usize,
     /// Seed of the start draws and of each attempt's sensor noise.
@@ -121,7 +126,7 @@ pub struct EvalStepArgs {
 pub struct EvalArgs {
     /// The skill file.
     pub skill: PathBuf,
-    /// Rollouts per effect (1 to 10,000, `skills::MAX_EVAL_STARTS`).
+    /// Rollouts per effect (1 to 10,000, `skills::evaluation::MAX_EVAL_STARTS`).
     #[arg(long, default_value_t = 100)]
     pub starts: usize,
     /// Seed of the start perturbations.
@@ -140,13 +145,13 @@ pub struct EvalArgs {
     pub execution: EvalExecution,
     /// With `--execution per-cycle`: the longest move of one cycle, metres (the robot's speed
     /// limit times its control period; 0.5 m/s × 20 ms in the shipped robots).
-    #[arg(long, default_value_t = skills::RUN_MAX_STEP, value_name = "METRES")]
+    #[arg(long, default_value_t = skills::rollout::RUN_MAX_STEP, value_name = "METRES")]
     pub max_step: f64,
     /// With `--execution per-cycle`: a rollout ends after this many cycles without coming 3 mm
     /// closer to its end (0: never), as a run stalls after its binding's patience (4 s).
-    #[arg(long, default_value_t = skills::RUN_PATIENCE_CYCLES, value_name = "CYCLES")]
+    #[arg(long, default_value_t = skills::rollout::RUN_PATIENCE_CYCLES, value_name = "CYCLES")]
     pub patience: usize,
-    /// The most moves per rollout (at most 10,000, `skills::MAX_ROLLOUT_MOVES`): control
+    /// The most moves per rollout (at most 10,000, `skills::rollout::MAX_ROLLOUT_MOVES`): control
     /// cycles with `--execution per-cycle` (default 1500, the run's 30 s time-out), whole
     /// movements with `--execution paper` (default 60).
     #[arg(long)]
@@ -157,7 +162,7 @@ pub struct EvalArgs {
     pub switch_tolerance: f64,
     /// A replayed attachment (a grasp) takes hold within this distance of the relation where
     /// the demonstration's did, metres (0 to 1; the shipped robots' grasp tolerance).
-    #[arg(long, default_value_t = skills::RUN_GRASP_TOLERANCE, value_name = "METRES")]
+    #[arg(long, default_value_t = skills::rollout::RUN_GRASP_TOLERANCE, value_name = "METRES")]
     pub attach_tolerance: f64,
     /// A replayed carry ends, and its effect counts as reached, within this distance of the
     /// demonstrated displacement of the reference object, metres (0 to 1).
@@ -211,28 +216,28 @@ fn eval_step(args: &EvalStepArgs) -> CommandResult {
             args.max_draws
         )));
     }
-    if !(1..=executor::MAX_STEP_EVAL_STARTS).contains(&args.starts) {
+    if !(1..=executor::step_eval::MAX_STEP_EVAL_STARTS).contains(&args.starts) {
         return Err(Failure::config(format!(
             "--starts {}: expected 1 to {}",
             args.starts,
-            executor::MAX_STEP_EVAL_STARTS
+            executor::step_eval::MAX_STEP_EVAL_STARTS
         )));
     }
-    if !(0.0..=skills::MAX_SPREAD).contains(&args.spread) {
+    if !(0.0..=skills::evaluation::MAX_SPREAD).contains(&args.spread) {
         return Err(Failure::config(format!(
             "--spread {}: expected a length in [0, {}] m",
             args.spread,
-            skills::MAX_SPREAD
+            skills::evaluation::MAX_SPREAD
         )));
     }
     for step in std::iter::once(&args.step).chain(&args.after) {
-        if executor::Step::parse(step).is_none() {
+        if executor::monitor::Step::parse(step).is_none() {
             return Err(Failure::config(format!(
                 "`{step}`: expected a plan step `(action arg …)`"
             )));
         }
     }
-    let stop = skills::Stop::on(crate::signals::stop_flag());
+    let stop = skills::stop::Stop::on(crate::signals::stop_flag());
     let folder = executor::DomainFolder::of_problem(&args.problem, args.domain.as_deref());
     let reader = super::bag::folder_demo_reader(&folder);
     let executor = executor::Executor::load_with(
@@ -242,7 +247,7 @@ fn eval_step(args: &EvalStepArgs) -> CommandResult {
         stop,
         &mut |_, _, _| {},
     )?;
-    let config = executor::StepEvalConfig {
+    let config = executor::step_eval::StepEvalConfig {
         starts: args.starts,
         seed: args.seed,
         spread: args.spread,
@@ -252,7 +257,7 @@ fn eval_step(args: &EvalStepArgs) -> CommandResult {
             random_starts: !args.no_random_starts,
             ..executor::RunConfig::default()
         }),
-        stop: skills::Stop::on(crate::signals::stop_flag()),
+        stop: skills::stop::Stop::on(crate::signals::stop_flag()),
     };
     // The steps come from the command line: one that cannot run as written is a flag's error
     // (36), as an unknown action or a step that does not apply is.
@@ -326,11 +331,11 @@ fn plot(args: &PlotArgs) -> CommandResult {
             )));
         }
     }
-    let config = executor::SkillPlotConfig {
+    let config = executor::skill_plot::SkillPlotConfig {
         plane: match args.plane {
-            PlaneFlag::Xy => executor::Plane::Xy,
-            PlaneFlag::Xz => executor::Plane::Xz,
-            PlaneFlag::Yz => executor::Plane::Yz,
+            PlaneFlag::Xy => executor::skill_plot::Plane::Xy,
+            PlaneFlag::Xz => executor::skill_plot::Plane::Xz,
+            PlaneFlag::Yz => executor::skill_plot::Plane::Yz,
         },
         offset: args.offset,
         effect: args.effect.clone(),
@@ -338,10 +343,10 @@ fn plot(args: &PlotArgs) -> CommandResult {
         extent: args.extent,
         rollouts: args.rollouts,
         seed: args.seed,
-        ..executor::SkillPlotConfig::default()
+        ..executor::skill_plot::SkillPlotConfig::default()
     };
     let name = args.skill.display().to_string();
-    let summary = executor::plot_skill(&skill, &name, &config, &args.output)?;
+    let summary = executor::skill_plot::plot_skill(&skill, &name, &config, &args.output)?;
     if args.json {
         crate::output::println(format_args!("{}", crate::output::json(&summary)?))?;
     } else {
@@ -384,9 +389,9 @@ fn eval(args: &EvalArgs) -> CommandResult {
             ..RolloutConfig::default()
         },
         replay: !args.no_replay,
-        stop: skills::Stop::on(crate::signals::stop_flag()),
+        stop: skills::stop::Stop::on(crate::signals::stop_flag()),
     };
-    let reports = skills::evaluate(&skill, &config)?;
+    let reports = skills::evaluation::evaluate(&skill, &config)?;
     if args.json {
         crate::output::println(format_args!("{}", crate::output::json(&reports)?))?;
     } else {

@@ -30,7 +30,7 @@ pub fn run(args: ValidateArgs) -> CommandResult {
     let (domain, problem) =
         planner::load(&args.problem, args.domain.as_deref()).map_err(failure)?;
     crate::signals::check("no verdict")?;
-    let steps = planner::read_ipc_plan(&args.plan).map_err(failure)?;
+    let steps = planner::validate::read_ipc_plan(&args.plan).map_err(failure)?;
     crate::signals::check("no verdict")?;
     let verdict = planner::validate(&domain, &problem, &steps).map_err(failure)?;
     crate::signals::check("no verdict")?;

@@ -143,7 +143,7 @@ fn bad_inputs_have_their_exit_codes() {
     let skill = learn(dir.path(), &[]);
     let text = std::fs::read_to_string(&skill).expect("read");
     let v1 = dir.path().join("v1.json");
-    let current = format!("\"format_version\": {}", skills::SKILL_FORMAT_VERSION);
+    let current = format!("\"format_version\": {}", skills::skill_file::SKILL_FORMAT_VERSION);
     std::fs::write(&v1, text.replacen(&current, "\"format_version\": 1", 1)).expect("write");
     planner()
         .args(["skill", "show"])
@@ -248,7 +248,7 @@ fn learn_from_a_domain_folders_bindings_fills_the_executors_cache() {
     // says; the executor then reads the cache as it is (the hashes are the recorded files').
     let set_on = cache.join("set-on.skill.json");
     let learned = skills::Skill::load(&set_on).expect("set-on learned");
-    assert_eq!(learned.config().tool.as_deref(), Some(skills::TOOL_OBJECT));
+    assert_eq!(learned.config().tool.as_deref(), Some(skills::tool_point::TOOL_OBJECT));
     planner()
         .args(["skill", "show"])
         .arg(&set_on)
@@ -441,7 +441,7 @@ fn fine_within_auto_in_a_binding_is_chosen_once_and_cached() {
     let cache = kitchen.path().join(".cache/release.skill.json");
     let learned = skills::Skill::load(&cache).expect("the cached release skill");
     let choice = learned.fine_switch().expect("chosen by evaluation");
-    assert_eq!(choice.trials.len(), skills::FINE_WITHIN_CANDIDATES.len());
+    assert_eq!(choice.trials.len(), skills::fine_switch::FINE_WITHIN_CANDIDATES.len());
     assert_eq!(learned.config().fine_within, choice.chosen);
     let before = std::fs::read(&cache).expect("read");
     executor::Executor::load(&kitchen.path().join("heat_croissant.pddl"), None).expect("loads");
@@ -465,7 +465,7 @@ fn fine_resolution_auto_in_a_binding_is_chosen_once_and_cached() {
     let learned = skills::Skill::load(&cache).expect("the cached press skill");
     let choice = learned.fine_resolution().expect("chosen by evaluation");
     let tried: Vec<usize> = choice.trials.iter().map(|t| t.positions).collect();
-    assert_eq!(tried, skills::FINE_POSITIONS_CANDIDATES);
+    assert_eq!(tried, skills::fine_resolution::FINE_POSITIONS_CANDIDATES);
     assert_eq!(learned.config().fine.positions, choice.chosen);
     let best = choice.trials.iter().map(|t| t.successes).max();
     assert_eq!(

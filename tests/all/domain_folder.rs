@@ -5,7 +5,7 @@
 #![allow(clippy::unwrap_used)] // tests unwrap what they set up
 
 use assert_cmd::Command;
-use executor::{DomainFolder, Error, Executor, MissingFile};
+use executor::{DomainFolder, Error, Executor, domain_folder::MissingFile};
 
 use crate::run_errors::kitchen_copy;
 
@@ -76,8 +76,12 @@ fn learning_a_folder_without_a_domain_lists_the_candidates() {
     let message = format!("no domain file: looked for {}, {} or {}", names[0], names[1], names[2]);
     let err = DomainFolder::at(dir.path()).domain().unwrap_err();
     assert_eq!(err.to_string(), message);
-    let err = executor::domain_skill_jobs(&DomainFolder::at(dir.path()), None, &Default::default())
-        .unwrap_err();
+    let err = executor::learn::domain_skill_jobs(
+        &DomainFolder::at(dir.path()),
+        None,
+        &Default::default(),
+    )
+    .unwrap_err();
     assert_eq!(err.to_string(), message);
     planner()
         .args(["learn", "--domain", dir.path().to_str().unwrap()])

@@ -138,7 +138,7 @@ fn the_pddl_reader_never_panics() {
         read("domains/maze/domain.pddl"),
     ];
     fuzz("pddl", &seeds, |bytes| {
-        let _ = planner::parse_pddl(&planner::Source::new("fuzz.pddl", text(bytes)));
+        let _ = planner::parse::parse_pddl(&planner::error::Source::new("fuzz.pddl", text(bytes)));
     });
 }
 
@@ -146,7 +146,7 @@ fn the_pddl_reader_never_panics() {
 fn the_yaml_domain_reader_never_panics() {
     let seeds = [read("domains/kitchen/domain.yaml"), read("domains/kitchen/heat_croissant.yaml")];
     fuzz("yaml-domain", &seeds, |bytes| {
-        let _ = planner::parse_yaml(&planner::Source::new("fuzz.yaml", text(bytes)));
+        let _ = planner::yaml::parse_yaml(&planner::error::Source::new("fuzz.yaml", text(bytes)));
     });
 }
 
@@ -155,7 +155,8 @@ fn the_plan_reader_never_panics() {
     let seeds =
         [b"(press-on button stove4)\n(grasp croissant dish)\n; cost = 2 (unit cost)\n".to_vec()];
     fuzz("plan", &seeds, |bytes| {
-        let _ = planner::parse_plan(&planner::Source::new("fuzz.plan", text(bytes)));
+        let _ =
+            planner::validate::parse_plan(&planner::error::Source::new("fuzz.plan", text(bytes)));
     });
 }
 
@@ -167,19 +168,26 @@ fn the_scene_and_schedule_readers_never_panic() {
     });
     let schedule = b"perturbations:\n  - when: { phase: grasp, after: 1.0 }\n    do: { move: { object: croissant, onto: stove2 } }\n  - when: { at: 3.0 }\n    do: { displace_end_effector: [0.10, 0.0, 0.05] }\n".to_vec();
     fuzz("schedule", &[schedule], |bytes| {
-        let _ = sim::Schedule::from_yaml_str(&text(bytes), "fuzz.yaml", &scene);
+        let _ = sim::perturbation::Schedule::from_yaml_str(&text(bytes), "fuzz.yaml", &scene);
     });
 }
 
 #[test]
 fn the_bindings_and_perception_readers_never_panic() {
-    let domain = planner::load_domain(&repo("domains/kitchen/domain.pddl")).expect("domain");
-    let signature = executor::Signature::of(&domain);
+    let domain = planner::load::load_domain(&repo("domains/kitchen/domain.pddl")).expect("domain");
+    let signature = executor::binding::Signature::of(&domain);
     fuzz("skills.yaml", &[read("domains/kitchen/skills.yaml")], |bytes| {
-        let _ = executor::BindingSet::from_yaml(&text(bytes), Path::new("skills.yaml"), &signature);
+        let _ = executor::binding::BindingSet::from_yaml(
+            &text(bytes),
+            Path::new("skills.yaml"),
+            &signature,
+        );
     });
     fuzz("perception.yaml", &[read("domains/kitchen/perception.yaml")], |bytes| {
-        let _ = executor::PerceptionConfig::from_yaml(&text(bytes), Path::new("perception.yaml"));
+        let _ = executor::perception::PerceptionConfig::from_yaml(
+            &text(bytes),
+            Path::new("perception.yaml"),
+        );
     });
 }
 

@@ -213,10 +213,10 @@ fn the_foxglove_layout_shows_the_runs_channels_in_its_panels() {
     let mut configured: Vec<String> = config.keys().cloned().collect();
     configured.sort();
     assert_eq!(panels, configured, "every panel laid out is configured, and only those");
-    let topics: Vec<&str> = executor::run_channels().iter().map(|c| c.topic).collect();
+    let topics: Vec<&str> = executor::record::run_channels().iter().map(|c| c.topic).collect();
     // The topics the panels read, each one of the run's channels.
     let three_d = &config["3D!is2lscene"];
-    assert_eq!(three_d["followTf"], skills::BASE_FRAME);
+    assert_eq!(three_d["followTf"], skills::demonstration_mcap::BASE_FRAME);
     let mut read: Vec<String> = three_d["topics"].as_object().unwrap().keys().cloned().collect();
     read.push(config["RosOut!is2llog"]["topicToRender"].as_str().unwrap().to_string());
     for id in ["RawMessages!is2lfacts", "RawMessages!is2lplan"] {

@@ -126,8 +126,8 @@ fn a_rosbag_in_a_demos_folder_is_learned_by_run_and_learn_domain() {
     let bag = bag_of(&python, &fetch.join("fetch-0.mcap"), scratch.path());
     std::fs::copy(&bag, fetch.join("fetch-0.mcap")).unwrap();
     assert_eq!(
-        executor::DemoFormat::of_file(&fetch.join("fetch-0.mcap")).unwrap(),
-        executor::DemoFormat::Rosbag2
+        executor::demo_reader::DemoFormat::of_file(&fetch.join("fetch-0.mcap")).unwrap(),
+        executor::demo_reader::DemoFormat::Rosbag2
     );
 
     let out = Command::new(PLANNER).arg("run").arg(&problem).output().unwrap();

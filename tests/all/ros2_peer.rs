@@ -42,17 +42,17 @@ fn peer_python() -> Result<PathBuf, String> {
 fn scene_json() -> serde_json::Value {
     let scene = sim::Scene::from_yaml_file("domains/kitchen/scene.yaml").unwrap();
     let world = sim::World::new(&scene, 0);
-    let name = |id: sim::ObjectId| world.object(id).name().to_string();
+    let name = |id: sim::object::ObjectId| world.object(id).name().to_string();
     let objects: Vec<serde_json::Value> = world
         .objects()
         .iter()
         .map(|o| {
             let travel = match o.shape() {
-                sim::Shape::Button { travel, .. } => *travel,
+                sim::shape::Shape::Button { travel, .. } => *travel,
                 _ => 0.0,
             };
             let on = match o.support() {
-                sim::Support::Object(id) => Some(name(id)),
+                sim::object::Support::Object(id) => Some(name(id)),
                 _ => None,
             };
             let kind = o.kind();
@@ -66,8 +66,8 @@ fn scene_json() -> serde_json::Value {
                 "travel": travel,
                 "on": on,
                 "temperature": o.temperature().map(|t| t.as_str()),
-                "lit": (kind == sim::Kind::Stove).then_some(o.is_lit()),
-                "pressed": (kind == sim::Kind::Button).then_some(o.is_pressed()),
+                "lit": (kind == sim::object::Kind::Stove).then_some(o.is_lit()),
+                "pressed": (kind == sim::object::Kind::Button).then_some(o.is_pressed()),
                 "controls": o.controls().iter().map(|&id| name(id)).collect::<Vec<_>>(),
             })
         })

@@ -268,7 +268,7 @@ fn a_world_that_disagrees_with_the_problem_after_settling_is_its_own_error() {
     let text = std::fs::read_to_string(dir.path().join("scene.yaml")).unwrap();
     let moved = text.replacen("    on: dish\n", "    on: pan\n", 1);
     let world = sim::Scene::from_yaml_str(&moved, "moved.yaml").unwrap();
-    let mut robot = executor::SimulatedRobot::new(&world, 0, None);
+    let mut robot = executor::robot::SimulatedRobot::new(&world, 0, None);
     let stop = std::sync::atomic::AtomicBool::new(false);
     let config = executor::RunConfig::default();
     let err = executor.run_on(&mut robot, &config, &mut (), &stop).unwrap_err();

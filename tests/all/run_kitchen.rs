@@ -7,7 +7,8 @@
 use std::path::Path;
 
 use executor::{
-    Executor, Outcome, PerturbationSource, RunConfig, RunObserver, RunRecorder, Step, run_seeds,
+    Executor, RunConfig, experiment::run_seeds, monitor::Step, observer::RunObserver,
+    record::RunRecorder, report::ActionOutcome, run::PerturbationSource,
 };
 
 const PROBLEM: &str = "domains/kitchen/heat_croissant.pddl";
@@ -82,7 +83,7 @@ fn a_forced_cold_grasp_stalls_and_the_run_reaches_the_goal_through_a_replan() {
         .iter()
         .find(|a| a.name == "(grasp croissant pan)")
         .expect("the forced grasp was attempted");
-    assert_eq!(grasp.outcome, Outcome::Stalled, "{grasp:?}");
+    assert_eq!(grasp.outcome, ActionOutcome::Stalled, "{grasp:?}");
     let reason = grasp.reason.as_deref().unwrap_or_default();
     assert!(reason.contains("temperature=cold"), "stall reason: {reason}");
     let replan = report.replans.first().expect("a replan after the stall");
@@ -109,7 +110,7 @@ fn a_stove_switched_off_during_heating_leads_to_a_replan_that_presses_the_button
     let report = executor.run(&config, &mut Quiet).unwrap();
     assert_eq!(report.perturbations.len(), 1, "{:?}", report.perturbations);
     let heat = report.actions.iter().find(|a| a.name.starts_with("(heat")).unwrap();
-    assert_eq!(heat.outcome, Outcome::Interrupted, "{heat:?}");
+    assert_eq!(heat.outcome, ActionOutcome::Interrupted, "{heat:?}");
     let replan = report.replans.first().expect("a replan after the stove went off");
     assert!(replan.cause.contains("(heat croissant pan stove4) interrupted"), "{}", replan.cause);
     assert_eq!(replan.new_plan.first().map(String::as_str), Some("(press-on button stove4)"));
@@ -143,7 +144,7 @@ fn a_pan_knocked_off_its_stove_is_fetched_and_set_on_a_stove_before_the_task() {
     for report in &reports {
         assert!(report.goal_reached, "seed {}: {}", report.seed, report.end_reason);
         assert_eq!(report.initial_plan[..2], ["(fetch pan)", "(set-on pan stove4)"]);
-        assert!(report.actions[..2].iter().all(|a| a.outcome == Outcome::Done), "{report:?}");
+        assert!(report.actions[..2].iter().all(|a| a.outcome == ActionOutcome::Done), "{report:?}");
         assert!(report.final_facts.contains(&"(on-stove pan stove4)".to_string()));
     }
 }

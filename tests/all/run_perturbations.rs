@@ -6,7 +6,7 @@
 
 use std::path::Path;
 
-use executor::{Executor, PerturbationSource, RunConfig, RunObserver};
+use executor::{Executor, RunConfig, observer::RunObserver, run::PerturbationSource};
 
 struct Quiet;
 impl RunObserver for Quiet {}
@@ -45,7 +45,7 @@ fn end_effector_displaced_and_croissant_moved_twice_during_one_grasp() {
     assert!(report.goal_reached, "{}", report.end_reason);
     assert!(absorbed(&report), "absorbed by the skills: {:#?}", report.replans);
     let grasp = report.actions.iter().find(|a| a.name == "(grasp croissant dish)").unwrap();
-    assert_eq!(grasp.outcome, executor::Outcome::Done);
+    assert_eq!(grasp.outcome, executor::report::ActionOutcome::Done);
     assert!(report.final_facts.contains(&"(holding croissant)".to_string()));
 }
 
@@ -72,7 +72,7 @@ fn a_croissant_knocked_onto_a_bare_stove_is_picked_up_after_a_replan() {
     assert!(replan.cause.contains("(in croissant dish)"), "{}", replan.cause);
     assert!(replan.new_plan.contains(&"(pick croissant)".to_string()), "{:?}", replan.new_plan);
     let pick = report.actions.iter().find(|a| a.name == "(pick croissant)").unwrap();
-    assert_eq!(pick.outcome, executor::Outcome::Done);
+    assert_eq!(pick.outcome, executor::report::ActionOutcome::Done);
     assert!(report.goal_reached, "{}", report.end_reason);
 }
 
@@ -93,10 +93,9 @@ fn a_pan_moved_off_its_stove_is_fetched_and_set_down_after_a_replan() {
         let replan = report.replans.first().expect("a replan once the pan left its stove");
         assert!(replan.new_plan.iter().any(|s| s == "(fetch pan)"), "{:?}", replan.new_plan);
         for action in ["(fetch pan)", "(set-on pan "] {
-            let done = report
-                .actions
-                .iter()
-                .any(|a| a.name.starts_with(action) && a.outcome == executor::Outcome::Done);
+            let done = report.actions.iter().any(|a| {
+                a.name.starts_with(action) && a.outcome == executor::report::ActionOutcome::Done
+            });
             assert!(done, "{action} done at {at}: {:#?}", report.actions);
         }
         assert!(report.goal_reached, "{at}: {}", report.end_reason);
@@ -114,10 +113,13 @@ fn a_step_whose_skill_has_no_data_is_not_planned_again_in_the_same_state() {
          do: { move: { object: croissant, onto: stove4 } }\n",
         5,
     );
-    let stalls: Vec<&executor::ActionReport> = report
+    let stalls: Vec<&executor::report::ActionReport> = report
         .actions
         .iter()
-        .filter(|a| a.name == "(grasp croissant pan)" && a.outcome == executor::Outcome::Stalled)
+        .filter(|a| {
+            a.name == "(grasp croissant pan)"
+                && a.outcome == executor::report::ActionOutcome::Stalled
+        })
         .collect();
     assert!(!stalls.is_empty(), "{:#?}", report.actions);
     assert!(stalls.iter().all(|a| a.reason.as_deref().unwrap_or("").contains("temperature=cold")));

@@ -13,10 +13,10 @@ use crate::snapshot::Snapshot;
 /// against the problem before the run.
 ///
 /// A custom rule for a predicate the built-ins cannot express (say, `(upright ?cup)` from an
-/// orientation sensor) is registered with [`crate::PerceptionBuilder::rule`]:
+/// orientation sensor) is registered with [`crate::perception::PerceptionBuilder::rule`]:
 ///
 /// ```
-/// use executor::{Perceive, Snapshot};
+/// use executor::{perception::Perceive, snapshot::Snapshot};
 ///
 /// /// `(high ?o)`: the object's base is more than 10 cm above the table.
 /// #[derive(Debug)]

@@ -10,11 +10,11 @@ use serde_json::{Value, json};
 use crate::facts::{FactSet, format_facts};
 use crate::observer::{MovementRecord, RunObserver, RunStart};
 use crate::record::schemas;
-use crate::report::{ActionReport, Outcome, PerturbationReport, Replan, RunReport};
+use crate::report::{ActionOutcome, ActionReport, PerturbationReport, Replan, RunReport};
 use crate::snapshot::{AttrValue, ObjectView, ShapeKind, Snapshot};
 
 /// The robot base frame, which demonstrations are recorded in too: every pose is `base_from_…`.
-const BASE: &str = skills::BASE_FRAME;
+const BASE: &str = skills::demonstration_mcap::BASE_FRAME;
 /// How often poses and the growing paths are published, in simulated seconds.
 const POSE_PERIOD: f64 = 0.05;
 const PATH_PERIOD: f64 = 0.25;
@@ -284,8 +284,8 @@ impl<S: ChannelSink> RunChannels<S> {
 /// The attachment name (`problem.pddl`, `domain.yaml`, …) and media type of a domain or
 /// problem file, by its real format.
 fn source_attachment(role: &str, path: &std::path::Path) -> (String, &'static str) {
-    match planner::Format::from_extension(path) {
-        Some(planner::Format::Yaml) => (format!("{role}.yaml"), "application/yaml"),
+    match planner::load::Format::from_extension(path) {
+        Some(planner::load::Format::Yaml) => (format!("{role}.yaml"), "application/yaml"),
         // The loader reads a file of no known extension by its content; so does a reader of
         // the recording, whose copy is named as PDDL, the loader's first guess.
         _ => (format!("{role}.pddl"), "text/x-pddl"),
@@ -427,7 +427,7 @@ impl<S: ChannelSink> RunObserver for RunChannels<S> {
             "movements": report.movements, "fallback_movements": report.fallback_movements
         });
         self.publish("/is2l/action", end, &msg);
-        let level = if report.outcome == Outcome::Done { 2 } else { 3 };
+        let level = if report.outcome == ActionOutcome::Done { 2 } else { 3 };
         let why = report.reason.as_deref().map(|r| format!(": {r}")).unwrap_or_default();
         self.log(end, level, &format!("{} {}{why}", report.name, report.outcome));
     }

@@ -129,7 +129,10 @@ fn a_run_that_stalls_clips_every_command_to_the_speed_limit_and_ends_with_a_zero
         .run_on(&mut robot, &QUICK, &mut (), &AtomicBool::new(false))
         .unwrap_or_else(|e| panic!("the run ends by itself: {e}"));
     assert!(!report.goal_reached);
-    assert!(report.actions.iter().any(|a| a.outcome == crate::Outcome::Stalled), "{report:?}");
+    assert!(
+        report.actions.iter().any(|a| a.outcome == crate::report::ActionOutcome::Stalled),
+        "{report:?}"
+    );
     let max = executor.scene().robot().speed_limit * period;
     let longest = robot.moves().map(|d| d.norm()).fold(0.0, f64::max);
     assert!(longest <= max * (1.0 + 1e-12), "{longest} m per period, limit {max} m");

@@ -5,7 +5,14 @@
 use std::collections::BTreeMap;
 
 use nalgebra::Vector3;
-use sim::{Command, Event, Observation, Perturbation, Schedule, Shape, World};
+use sim::{
+    World,
+    command::Command,
+    event::Event,
+    observation::Observation,
+    perturbation::{Perturbation, Schedule},
+    shape::Shape,
+};
 
 use super::{ArmLimits, ArmState, Robot, RobotError};
 use crate::report::{KnockReport, PerturbationReport};
@@ -131,14 +138,20 @@ impl Robot for SimulatedRobot {
             view.position = o.position;
             for (key, value) in o.attributes.iter() {
                 let same = match (view.attributes.get(key), value) {
-                    (Some(AttrValue::Bool(a)), sim::AttributeValue::Bool(b)) => *a == b,
-                    (Some(AttrValue::Text(a)), sim::AttributeValue::Level(t)) => a == t.as_str(),
+                    (Some(AttrValue::Bool(a)), sim::observation::AttributeValue::Bool(b)) => {
+                        *a == b
+                    }
+                    (Some(AttrValue::Text(a)), sim::observation::AttributeValue::Level(t)) => {
+                        a == t.as_str()
+                    }
                     _ => false,
                 };
                 if !same {
                     let value = match value {
-                        sim::AttributeValue::Bool(b) => AttrValue::Bool(b),
-                        sim::AttributeValue::Level(t) => AttrValue::Text(t.as_str().to_string()),
+                        sim::observation::AttributeValue::Bool(b) => AttrValue::Bool(b),
+                        sim::observation::AttributeValue::Level(t) => {
+                            AttrValue::Text(t.as_str().to_string())
+                        }
                     };
                     view.attributes.insert(key.to_string(), value);
                 }
@@ -172,7 +185,11 @@ impl Robot for SimulatedRobot {
         let before_ee = self.world.end_effector().position();
         let before: Vec<Vector3<f64>> = self.world.objects().iter().map(|o| o.position()).collect();
         let mut fired: Vec<Perturbation> = Vec::new();
-        let mut displaced: Vec<(sim::ObjectId, sim::Support, sim::Support)> = Vec::new();
+        let mut displaced: Vec<(
+            sim::object::ObjectId,
+            sim::object::Support,
+            sim::object::Support,
+        )> = Vec::new();
         for event in self.world.step(&self.command) {
             match *event {
                 Event::Perturbed { perturbation } => fired.push(perturbation),
@@ -181,17 +198,17 @@ impl Robot for SimulatedRobot {
             }
         }
         let world = &self.world;
-        let support = |s: sim::Support| match s {
-            sim::Support::Table => "table".to_string(),
-            sim::Support::Gripper => "gripper".to_string(),
-            sim::Support::Object(id) => world.object(id).name().to_string(),
+        let support = |s: sim::object::Support| match s {
+            sim::object::Support::Table => "table".to_string(),
+            sim::object::Support::Gripper => "gripper".to_string(),
+            sim::object::Support::Object(id) => world.object(id).name().to_string(),
         };
         for (object, from, to) in displaced {
             let o = world.object(object);
             self.knocks.push(KnockReport {
                 time: world.time(),
                 object: o.name().to_string(),
-                container: o.kind() == sim::Kind::Container,
+                container: o.kind() == sim::object::Kind::Container,
                 from: support(from),
                 to: support(to),
             });

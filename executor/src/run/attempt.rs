@@ -15,7 +15,7 @@ use skills::Skill;
 use crate::binding::{Binding, BindingKind};
 use crate::monitor::{Effects, Step};
 use crate::observer::MovementRecord;
-use crate::report::Outcome;
+use crate::report::ActionOutcome;
 use crate::robot::clip_displacement;
 
 use super::{Execution, Run};
@@ -33,10 +33,10 @@ pub(super) struct Tally {
     pub fallback: usize,
 }
 
-/// How an action attempt ended, before it becomes an [`ActionReport`](crate::ActionReport).
+/// How an action attempt ended, before it becomes an [`ActionReport`](crate::report::ActionReport).
 #[derive(Debug)]
 pub(super) struct Attempt {
-    pub outcome: Outcome,
+    pub outcome: ActionOutcome,
     pub reason: Option<String>,
     /// The skill had no data for the high-level states: the same state would stall it again.
     pub no_data: bool,
@@ -46,16 +46,16 @@ pub(super) struct Attempt {
 }
 
 impl Attempt {
-    pub fn new(outcome: Outcome, reason: Option<String>) -> Self {
+    pub fn new(outcome: ActionOutcome, reason: Option<String>) -> Self {
         Self { outcome, reason, no_data: false, unreachable: false, tally: Tally::default() }
     }
 
-    fn ended(outcome: Outcome, why: impl Into<String>) -> Self {
+    fn ended(outcome: ActionOutcome, why: impl Into<String>) -> Self {
         Self::new(outcome, Some(why.into()))
     }
 
     fn done() -> Self {
-        Self::new(Outcome::Done, None)
+        Self::new(ActionOutcome::Done, None)
     }
 }
 
@@ -185,7 +185,7 @@ impl<'a> Run<'a> {
                     _ => {
                         let why =
                             format!("{label}: the binding's skill, reference or effect is missing");
-                        return Err(Attempt::ended(Outcome::Stalled, why));
+                        return Err(Attempt::ended(ActionOutcome::Stalled, why));
                     }
                 }
             }
@@ -198,7 +198,7 @@ impl<'a> Run<'a> {
                 None => {
                     let why =
                         format!("the held object `{tool}` (the binding's tool) is not observed");
-                    return Err(Attempt::ended(Outcome::Stalled, why));
+                    return Err(Attempt::ended(ActionOutcome::Stalled, why));
                 }
             },
         };
@@ -217,7 +217,10 @@ impl<'a> Run<'a> {
                      {:.2} m",
                     self.limits.reach
                 );
-                return Err(Attempt { unreachable: true, ..Attempt::ended(Outcome::Stalled, why) });
+                return Err(Attempt {
+                    unreachable: true,
+                    ..Attempt::ended(ActionOutcome::Stalled, why)
+                });
             }
         }
         let end_relation = skill
@@ -254,15 +257,15 @@ impl<'a> Run<'a> {
             && now - since >= SETTLE
         {
             let why = format!("the observed facts left what the rest of the plan needs: {why}");
-            return Some(Attempt::ended(Outcome::Interrupted, why));
+            return Some(Attempt::ended(ActionOutcome::Interrupted, why));
         }
         if let Some(why) = self.halted() {
-            return Some(Attempt::ended(Outcome::Interrupted, why));
+            return Some(Attempt::ended(ActionOutcome::Interrupted, why));
         }
         // The run's own bound holds inside an action too, whatever the binding's time-out.
         if now >= self.config.max_time {
             let why = format!("the run reached its time limit ({} s)", self.config.max_time);
-            return Some(Attempt::ended(Outcome::TimedOut, why));
+            return Some(Attempt::ended(ActionOutcome::TimedOut, why));
         }
         if now - setup.start > binding.timeout {
             let why = format!(
@@ -270,11 +273,11 @@ impl<'a> Run<'a> {
                 binding.timeout,
                 effects.missing(&self.facts)
             );
-            return Some(Attempt::ended(Outcome::TimedOut, why));
+            return Some(Attempt::ended(ActionOutcome::TimedOut, why));
         }
         if setup.skill.is_some() && now - cycle.progress.since > binding.patience {
             let why = format!("no progress for {} s", binding.patience);
-            return Some(Attempt::ended(Outcome::Stalled, why));
+            return Some(Attempt::ended(ActionOutcome::Stalled, why));
         }
         None
     }
@@ -325,7 +328,7 @@ impl<'a> Run<'a> {
         let snapshot = &self.snapshot;
         let reference = binding
             .reference_position(&step.args, snapshot)
-            .map_err(|why| Attempt::ended(Outcome::Stalled, why))?;
+            .map_err(|why| Attempt::ended(ActionOutcome::Stalled, why))?;
         let input = crate::cycle::InferInput {
             args: &step.args,
             effect: &skill.effect,
@@ -343,8 +346,8 @@ impl<'a> Run<'a> {
             .map_err(|stall| {
                 let why = format!("the skill inferred no movement: {stall}");
                 // Only the relation state depends on where the arm happens to be.
-                let no_data = !matches!(stall, skills::Stall::UnseenRelation { .. });
-                Attempt { no_data, ..Attempt::ended(Outcome::Stalled, why) }
+                let no_data = !matches!(stall, skills::skill::Stall::UnseenRelation { .. });
+                Attempt { no_data, ..Attempt::ended(ActionOutcome::Stalled, why) }
             })?;
         let m = &inferred.movement;
         let tool_point = snapshot.end_effector + setup.tool_offset;
@@ -364,7 +367,7 @@ impl<'a> Run<'a> {
             cycle.tally.fallback += 1;
         }
         cycle.progress.update((tool_point - (reference + setup.end_relation)).norm(), now);
-        if snapshot.gripper_open() != (m.openness >= skills::OPEN_THRESHOLD) {
+        if snapshot.gripper_open() != (m.openness >= skills::augmentation::OPEN_THRESHOLD) {
             cycle.progress.reset(now);
             cycle.gripper_target = Some(m.openness);
         }

@@ -1,16 +1,16 @@
 //! Grounding: from a lifted domain and problem to a [`Task`], in the stages of Fast Downward's
 //! translator, one file each:
 //!
-//! 1. [`normalise`]: each action's precondition to negation normal form and then disjunctive
+//! 1. `normalise`: each action's precondition to negation normal form and then disjunctive
 //!    normal form, one *schema* per disjunct, quantifiers resolved; effects flattened; a goal
 //!    that is not a conjunction of ground literals compiled into one more, free, action.
-//! 2. [`reachability`]: relaxed reachability as a Datalog fixpoint, evaluated semi-naively
+//! 2. `reachability`: relaxed reachability as a Datalog fixpoint, evaluated semi-naively
 //!    atom at a time with argument indexes, never over the cross product of the objects.
-//! 3. [`instantiate`]: every reached schema binding becomes a ground operator; static atoms
+//! 3. `instantiate`: every reached schema binding becomes a ground operator; static atoms
 //!    (of predicates no action changes) are checked and folded away, fluent atoms become facts.
 //!
-//! [`symbols`] holds the name tables all three share, [`formula`] the normalised conditions and
-//! [`binding`] the variable bindings that reachability and instantiation join.
+//! `symbols` holds the name tables all three share, `formula` the normalised conditions and
+//! `binding` the variable bindings that reachability and instantiation join.
 
 mod binding;
 mod formula;
@@ -50,7 +50,7 @@ pub struct GroundStats {
 /// use std::path::Path;
 ///
 /// let (domain, problem) = planner::load(Path::new("../domains/blocksworld/p01.pddl"), None)?;
-/// let (task, stats) = planner::ground(&domain, &problem)?;
+/// let (task, stats) = planner::ground::ground(&domain, &problem)?;
 /// assert_eq!(stats.operators, task.operators().len());
 /// // Two blocks: pick-up and put-down of each, stack and unstack of each ordered pair (the
 /// // untyped domain does not forbid a block on itself, and relaxed reachability keeps it).

@@ -482,7 +482,7 @@ mod tests {
     use crate::heuristic::additive::{Combine, Exploration, INF};
     use crate::heuristic::relaxed::RelaxedTask;
     use crate::task::{Task, apply_into};
-    use crate::{Source, ground, parse_pddl};
+    use crate::{error::Source, ground::ground, parse::parse_pddl};
 
     fn task(domain: &str, problem: &str) -> Task {
         let d = parse_pddl(&Source::new("domain.pddl", domain)).expect("parses").domain;

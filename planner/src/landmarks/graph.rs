@@ -121,7 +121,7 @@ impl std::fmt::Display for Landmark {
     }
 }
 
-/// The landmarks of a task from its initial state, as [`crate::landmarks`] finds them.
+/// The landmarks of a task from its initial state, as [`crate::landmarks::landmarks`] finds them.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Landmarks {
     /// The landmarks, in the order they were found (goals first).

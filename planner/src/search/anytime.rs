@@ -22,7 +22,7 @@ use super::improve::{eliminate_actions, improve as neighbourhood};
 use super::{CostType, SearchAlgorithm, SearchConfig, eager, lama};
 use crate::heuristic::HeuristicKind;
 use crate::limits::{LimitChecker, Limits};
-use crate::plan::{Outcome, Plan, SearchResult};
+use crate::plan::{Plan, SearchOutcome, SearchResult};
 use crate::task::{OpId, Task};
 
 /// The weights of the successive searches (LAMA 2011's after its greedy first search).
@@ -45,7 +45,7 @@ pub(crate) fn improve(
     start: Instant,
     report: &mut dyn FnMut(&Plan),
 ) -> SearchResult {
-    let SearchResult { outcome: Outcome::Solved(mut best), mut stats } = first else {
+    let SearchResult { outcome: SearchOutcome::Solved(mut best), mut stats } = first else {
         return first;
     };
     let mut checker = LimitChecker::new(limits, start);
@@ -105,21 +105,23 @@ pub(crate) fn improve(
             stats.registered = stats.registered.max(s.registered);
             stats.peak_memory_bytes = stats.peak_memory_bytes.max(s.peak_memory_bytes);
             match result.outcome {
-                Outcome::Solved(plan) => {
+                SearchOutcome::Solved(plan) => {
                     better(plan.steps.iter().map(|s| s.op).collect(), &mut best, report);
                 }
                 // Eager A* exhausted under the bound with weight 1: nothing cheaper exists.
-                Outcome::Unsolvable | Outcome::Incomplete if weight == 1 && !is_lazy => {
-                    return SearchResult { outcome: Outcome::Solved(best), stats };
+                SearchOutcome::Unsolvable | SearchOutcome::Incomplete
+                    if weight == 1 && !is_lazy =>
+                {
+                    return SearchResult { outcome: SearchOutcome::Solved(best), stats };
                 }
-                Outcome::Unsolvable | Outcome::Incomplete => {}
+                SearchOutcome::Unsolvable | SearchOutcome::Incomplete => {}
                 // The expansion budget, unless the deadline is what passed.
-                Outcome::OutOfTime if !checker.deadline_passed() => {}
-                Outcome::OutOfTime | Outcome::OutOfMemory => {
-                    return SearchResult { outcome: Outcome::Solved(best), stats };
+                SearchOutcome::OutOfTime if !checker.deadline_passed() => {}
+                SearchOutcome::OutOfTime | SearchOutcome::OutOfMemory => {
+                    return SearchResult { outcome: SearchOutcome::Solved(best), stats };
                 }
             }
         }
     }
-    SearchResult { outcome: Outcome::Solved(best), stats }
+    SearchResult { outcome: SearchOutcome::Solved(best), stats }
 }

@@ -8,7 +8,7 @@ use super::space::Space;
 use super::{SearchConfig, limit_outcome};
 use crate::heuristic::{CostAdjust, Evaluator, HeuristicKind};
 use crate::limits::Limits;
-use crate::plan::{Outcome, SearchResult};
+use crate::plan::{SearchOutcome, SearchResult};
 use crate::task::Task;
 
 pub(crate) fn run(
@@ -29,7 +29,7 @@ pub(crate) fn run(
     }
     // A cheap proof for relaxed-unreachable goals, so an unsolvable task need not be exhausted.
     if Evaluator::new(task, HeuristicKind::Max, CostAdjust::Real).evaluate(init, None).is_none() {
-        return space.finish(Outcome::Unsolvable, 0);
+        return space.finish(SearchOutcome::Unsolvable, 0);
     }
     queue.push_back(root);
     while let Some(id) = queue.pop_front() {

@@ -20,7 +20,7 @@ use super::space::Space;
 use super::{SearchConfig, limit_outcome};
 use crate::heuristic::{CostAdjust, Evaluator, HeuristicKind};
 use crate::limits::Limits;
-use crate::plan::{Outcome, SearchResult};
+use crate::plan::{SearchOutcome, SearchResult};
 use crate::task::{OpId, Task};
 
 /// (primary key, secondary key, insertion order, g at insertion, state id).
@@ -72,11 +72,11 @@ pub(crate) fn run(
     space.stats.evaluated += 1;
     let Some(h0) = eval.evaluate_state(root, task.initial_state().words(), None, None) else {
         space.stats.dead_ends += 1;
-        return space.finish(Outcome::Unsolvable, 0);
+        return space.finish(SearchOutcome::Unsolvable, 0);
     };
     space.stats.initial_h = Some(h0);
     if space.out_of_time() {
-        return space.finish(Outcome::OutOfTime, 0);
+        return space.finish(SearchOutcome::OutOfTime, 0);
     }
     h_of.push(h0);
     exact.push(true);
@@ -109,7 +109,7 @@ pub(crate) fn run(
             let value = eval.evaluate_state(id, space.registry.get(id), Some(via), None);
             if timed_evaluations && space.out_of_time() {
                 let b = used(&open, n, &eval);
-                return space.finish(Outcome::OutOfTime, b);
+                return space.finish(SearchOutcome::OutOfTime, b);
             }
             let Some(h) = value else {
                 h_of[idu] = UNKNOWN;
@@ -132,7 +132,7 @@ pub(crate) fn run(
         if max_evaluations.is_some_and(|m| space.stats.evaluated >= m) {
             // The caller's budget (anytime rounds), reported as a time bound it tells apart.
             let b = used(&open, n, &eval);
-            return space.finish(Outcome::OutOfTime, b);
+            return space.finish(SearchOutcome::OutOfTime, b);
         }
         closed[idu] = true;
         space.stats.expanded += 1;
@@ -175,7 +175,7 @@ pub(crate) fn run(
                 }
                 if timed_evaluations && space.out_of_time() {
                     let b = used(&open, closed.len(), &eval);
-                    return space.finish(Outcome::OutOfTime, b);
+                    return space.finish(SearchOutcome::OutOfTime, b);
                 }
             } else if astar && new_g < space.nodes.g[su] && h_of[su] != UNKNOWN {
                 space.nodes.g[su] = new_g;

@@ -26,7 +26,7 @@ use super::{SearchConfig, limit_outcome};
 use crate::heuristic::landmark_count::LandmarkCount;
 use crate::heuristic::{CostAdjust, Evaluator, HeuristicKind};
 use crate::limits::Limits;
-use crate::plan::{Outcome, SearchResult};
+use crate::plan::{SearchOutcome, SearchResult};
 use crate::task::{OpId, Task};
 
 /// The ordered open lists: h_FF all, h_FF preferred, h_LM all, h_LM preferred.
@@ -58,7 +58,7 @@ pub(crate) fn run(
 
 /// With `weighted = Some((w, cap))`, LAMA's later searches (lazy weighted A*): entries are keyed
 /// by the successor's g (real costs) plus `w` times the parent's h, and the search gives up
-/// after `cap` evaluated states with [`Outcome::OutOfTime`] (the anytime rounds tell the two apart).
+/// after `cap` evaluated states with [`SearchOutcome::OutOfTime`] (the anytime rounds tell the two apart).
 /// States are not reopened, so running out of states proves nothing about cheaper plans.
 pub(crate) fn run_weighted(
     task: &Task,
@@ -78,7 +78,7 @@ pub(crate) fn run_weighted(
     let mut ff = Evaluator::new(task, HeuristicKind::Ff, adjust);
     let mut lm = LandmarkCount::new(task, adjust, &mut || space.out_of_time());
     if space.out_of_time() {
-        return space.finish(Outcome::OutOfTime, 0);
+        return space.finish(SearchOutcome::OutOfTime, 0);
     }
     lm.push_root(init);
     let mut lists: Lists = SET_OF.map(BatchedList::new);
@@ -109,20 +109,20 @@ pub(crate) fn run_weighted(
     space.stats.evaluated += 1;
     let Some(h_ff) = ff.evaluate(init, Some(&mut pref_ff)) else {
         space.stats.dead_ends += 1;
-        return space.finish(Outcome::Unsolvable, 0);
+        return space.finish(SearchOutcome::Unsolvable, 0);
     };
     space.expand(task, current);
     let h_lm = lm.evaluate(current, &space.state, &space.applicable, &mut pref_lm);
     let mut h = [h_ff, h_lm];
     space.stats.initial_h = Some(h_ff);
     if space.out_of_time() {
-        return space.finish(Outcome::OutOfTime, used(&lists, &arena, &lm, &explore));
+        return space.finish(SearchOutcome::OutOfTime, used(&lists, &arena, &lm, &explore));
     }
 
     loop {
         if weighted.is_some_and(|(_, cap)| space.stats.evaluated >= cap) {
             let b = used(&lists, &arena, &lm, &explore);
-            return space.finish(Outcome::OutOfTime, b);
+            return space.finish(SearchOutcome::OutOfTime, b);
         }
         space.stats.expanded += 1;
         let mut progress = false;
@@ -222,7 +222,7 @@ pub(crate) fn run_weighted(
             let evaluated = ff.evaluate(&space.buf, Some(&mut pref_ff));
             if space.out_of_time() {
                 let b = used(&lists, &arena, &lm, &explore);
-                return space.finish(Outcome::OutOfTime, b);
+                return space.finish(SearchOutcome::OutOfTime, b);
             }
             let Some(h_ff) = evaluated else {
                 space.stats.dead_ends += 1;

@@ -15,7 +15,7 @@ use super::space::Space;
 use super::{SearchConfig, limit_outcome};
 use crate::heuristic::{CostAdjust, Evaluator, HeuristicKind};
 use crate::limits::Limits;
-use crate::plan::{Outcome, SearchResult};
+use crate::plan::{SearchOutcome, SearchResult};
 use crate::task::{OpId, Task};
 
 /// How many picks a new best h gives the preferred open lists (Fast Downward's and LAMA's
@@ -56,11 +56,11 @@ pub(crate) fn run(
     space.stats.evaluated += 1;
     let Some(mut current_h) = eval.evaluate(init, use_pref.then_some(&mut pref)) else {
         space.stats.dead_ends += 1;
-        return space.finish(Outcome::Unsolvable, 0);
+        return space.finish(SearchOutcome::Unsolvable, 0);
     };
     space.stats.initial_h = Some(current_h);
     if space.out_of_time() {
-        return space.finish(Outcome::OutOfTime, 0);
+        return space.finish(SearchOutcome::OutOfTime, 0);
     }
 
     loop {
@@ -126,7 +126,7 @@ pub(crate) fn run(
             let evaluated = eval.evaluate(&space.buf, use_pref.then_some(&mut pref));
             if timed_evaluations && space.out_of_time() {
                 let b = used(&regular, &preferred_list, &arena);
-                return space.finish(Outcome::OutOfTime, b);
+                return space.finish(SearchOutcome::OutOfTime, b);
             }
             match evaluated {
                 Some(h) => {

@@ -4,9 +4,9 @@
 //! rounds of neighbourhood search and weighted A*; lazy greedy best-first search with one heuristic, eager greedy
 //! best-first, A* (with an admissible heuristic, cost-optimal) and breadth-first search.
 //!
-//! Every search stores states once, bit-packed, in a [`registry::Registry`], breaks ties
+//! Every search stores states once, bit-packed, in a `registry::Registry`, breaks ties
 //! deterministically (lower h, then first in), checks its time and memory bounds every few
-//! hundred steps, and ends with an [`Outcome`].
+//! hundred steps, and ends with an [`SearchOutcome`].
 
 mod anytime;
 mod batched;
@@ -27,7 +27,7 @@ use std::time::Instant;
 
 use crate::heuristic::HeuristicKind;
 use crate::limits::{LimitHit, Limits};
-use crate::plan::{Outcome, Plan, SearchResult, SearchStats};
+use crate::plan::{Plan, SearchOutcome, SearchResult, SearchStats};
 use crate::task::{OpId, Task};
 
 /// The search algorithm.
@@ -123,7 +123,7 @@ pub struct SearchConfig {
     /// Use the heuristic's preferred operators (greedy searches with h_FF).
     pub preferred_operators: bool,
     /// Only plans cheaper than this are searched for; a search that runs out of states under the
-    /// bound ends [`Outcome::Incomplete`].
+    /// bound ends [`SearchOutcome::Incomplete`].
     pub bound: Option<u64>,
     /// After the first plan of a satisficing search ([`SearchAlgorithm::Lama`] or
     /// [`SearchAlgorithm::Gbfs`]), keep looking for cheaper plans in rounds of plan
@@ -198,12 +198,12 @@ impl Default for SearchConfig {
 ///
 /// ```
 /// use std::path::Path;
-/// use planner::{Limits, Outcome, SearchConfig};
+/// use planner::{limits::Limits, plan::SearchOutcome, search::SearchConfig};
 ///
 /// let (domain, problem) = planner::load(Path::new("../domains/kitchen/heat_croissant.pddl"), None)?;
-/// let (task, _) = planner::ground(&domain, &problem)?;
-/// let result = planner::search(&task, &SearchConfig::optimal(), &Limits::new());
-/// let Outcome::Solved(plan) = result.outcome else { panic!("the kitchen is solvable") };
+/// let (task, _) = planner::ground::ground(&domain, &problem)?;
+/// let result = planner::search::search(&task, &SearchConfig::optimal(), &Limits::new());
+/// let SearchOutcome::Solved(plan) = result.outcome else { panic!("the kitchen is solvable") };
 /// assert_eq!(plan.cost, 7); // the paper's seven steps
 /// assert_eq!(plan.steps[0].label(), "(press-on button stove4)");
 /// # Ok::<(), planner::Error>(())
@@ -218,13 +218,13 @@ pub fn search(task: &Task, config: &SearchConfig, limits: &Limits) -> SearchResu
 ///
 /// ```
 /// use std::path::Path;
-/// use planner::{Limits, SearchConfig};
+/// use planner::{limits::Limits, search::SearchConfig};
 ///
 /// let (domain, problem) = planner::load(Path::new("../domains/transport/p01.pddl"), None)?;
-/// let (task, _) = planner::ground(&domain, &problem)?;
+/// let (task, _) = planner::ground::ground(&domain, &problem)?;
 /// let config = SearchConfig { anytime: true, ..SearchConfig::satisficing() };
 /// let mut costs = Vec::new();
-/// let result = planner::search_reporting(&task, &config, &Limits::new(), &mut |p| costs.push(p.cost));
+/// let result = planner::search::search_reporting(&task, &config, &Limits::new(), &mut |p| costs.push(p.cost));
 /// let plan = result.outcome.plan().expect("transport p01 is solvable");
 /// assert_eq!(costs.last(), Some(&plan.cost));
 /// assert!(costs.windows(2).all(|w| w[1] < w[0])); // each report is cheaper
@@ -238,7 +238,7 @@ pub fn search_reporting(
 ) -> SearchResult {
     let start = Instant::now();
     let mut result = if task.goal_unreachable() {
-        SearchResult { outcome: Outcome::Unsolvable, stats: SearchStats::default() }
+        SearchResult { outcome: SearchOutcome::Unsolvable, stats: SearchStats::default() }
     } else {
         let first = match config.algorithm {
             SearchAlgorithm::Lama => lama::run(task, config, limits, start),
@@ -277,7 +277,7 @@ pub fn search_reporting(
 /// elimination and plan neighbourhood graph search within a budget of generated successors that
 /// grows with the first search's effort (deterministic; see [`improve`]).
 fn improve_plan(task: &Task, first: SearchResult, limits: &Limits, start: Instant) -> SearchResult {
-    let SearchResult { outcome: Outcome::Solved(plan), mut stats } = first else {
+    let SearchResult { outcome: SearchOutcome::Solved(plan), mut stats } = first else {
         return first;
     };
     let ops: Vec<OpId> = plan.steps.iter().map(|s| s.op).collect();
@@ -287,7 +287,7 @@ fn improve_plan(task: &Task, first: SearchResult, limits: &Limits, start: Instan
     stats.first_plan_cost = Some(plan.cost);
     stats.expanded += istats.expanded;
     stats.generated += istats.generated;
-    SearchResult { outcome: Outcome::Solved(Plan::from_ops(task, &ops)), stats }
+    SearchResult { outcome: SearchOutcome::Solved(Plan::from_ops(task, &ops)), stats }
 }
 
 /// Plan improvement may generate this many successors, plus one per [`IMPROVE_BUDGET_DIVISOR`]
@@ -331,19 +331,19 @@ impl Nodes {
 }
 
 /// The outcome for a hit limit.
-pub(crate) fn limit_outcome(hit: LimitHit) -> Outcome {
+pub(crate) fn limit_outcome(hit: LimitHit) -> SearchOutcome {
     match hit {
-        LimitHit::Time => Outcome::OutOfTime,
-        LimitHit::Memory => Outcome::OutOfMemory,
+        LimitHit::Time => SearchOutcome::OutOfTime,
+        LimitHit::Memory => SearchOutcome::OutOfMemory,
     }
 }
 
 /// The outcome of an exhausted search: a proof, unless the bound cut some state off.
-pub(crate) fn exhausted(pruned_by_bound: bool) -> Outcome {
-    if pruned_by_bound { Outcome::Incomplete } else { Outcome::Unsolvable }
+pub(crate) fn exhausted(pruned_by_bound: bool) -> SearchOutcome {
+    if pruned_by_bound { SearchOutcome::Incomplete } else { SearchOutcome::Unsolvable }
 }
 
 /// The solved outcome for the path to `id`.
-pub(crate) fn solved(task: &Task, nodes: &Nodes, id: u32) -> Outcome {
-    Outcome::Solved(Plan::from_ops(task, &nodes.path(id)))
+pub(crate) fn solved(task: &Task, nodes: &Nodes, id: u32) -> SearchOutcome {
+    SearchOutcome::Solved(Plan::from_ops(task, &nodes.path(id)))
 }

@@ -9,7 +9,7 @@ use super::successors::SuccessorGenerator;
 use super::symmetry::Symmetry;
 use super::{Nodes, exhausted, solved};
 use crate::limits::{LimitChecker, LimitHit, Limits};
-use crate::plan::{Outcome, SearchResult, SearchStats};
+use crate::plan::{SearchOutcome, SearchResult, SearchStats};
 use crate::task::{OpId, Task, apply_into, words_for};
 
 #[derive(Debug)]
@@ -172,17 +172,17 @@ impl Space {
     }
 
     /// The solved outcome for the path to `id`.
-    pub(crate) fn solved(&self, task: &Task, id: u32) -> Outcome {
+    pub(crate) fn solved(&self, task: &Task, id: u32) -> SearchOutcome {
         solved(task, &self.nodes, id)
     }
 
     /// The outcome of running out of states: a proof, unless the bound cut some off.
-    pub(crate) fn exhausted(&self) -> Outcome {
+    pub(crate) fn exhausted(&self) -> SearchOutcome {
         exhausted(self.pruned)
     }
 
     /// The result; the space's bytes plus `extra` (the open lists) are its peak memory.
-    pub(crate) fn finish(self, outcome: Outcome, extra: u64) -> SearchResult {
+    pub(crate) fn finish(self, outcome: SearchOutcome, extra: u64) -> SearchResult {
         let bytes = self.bytes() + extra;
         let mut stats = self.stats;
         stats.registered = self.registry.len() as u64;

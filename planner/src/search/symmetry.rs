@@ -467,7 +467,7 @@ mod tests {
 
     fn task(problem: &str) -> Task {
         let (domain, problem) = crate::load(Path::new(problem), None).expect("a stored problem");
-        crate::ground(&domain, &problem).expect("it grounds").0
+        crate::ground::ground(&domain, &problem).expect("it grounds").0
     }
 
     fn applicable(task: &Task, words: &[u64]) -> Vec<OpId> {
@@ -547,8 +547,8 @@ mod tests {
         let plan = result.outcome.plan().expect("childsnack p01 is solvable");
         assert!(result.stats.symmetric_pruned > 0);
         let (domain, problem) = crate::load(path, None).expect("a stored problem");
-        let source = crate::Source::new("plan", plan.to_ipc());
-        let lines = crate::parse_plan(&source).expect("an IPC plan");
+        let source = crate::error::Source::new("plan", plan.to_ipc());
+        let lines = crate::validate::parse_plan(&source).expect("an IPC plan");
         let validation = crate::validate(&domain, &problem, &lines).expect("it validates");
         assert!(validation.is_valid(), "{validation:?}");
     }

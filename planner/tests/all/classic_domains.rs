@@ -5,8 +5,14 @@
 use std::path::PathBuf;
 
 use planner::{
-    HeuristicKind, Limits, PlanLine, SearchAlgorithm, SearchConfig, Source, ground, load,
-    parse_plan, search, validate,
+    error::Source,
+    ground::ground,
+    heuristic::HeuristicKind,
+    limits::Limits,
+    load,
+    search::{SearchAlgorithm, SearchConfig, search},
+    validate,
+    validate::{PlanLine, parse_plan},
 };
 
 const DOMAINS: [&str; 5] = ["blocksworld", "gripper", "logistics", "transport", "briefcase"];
@@ -59,7 +65,7 @@ fn optimal_searches_agree_on_small_problems() {
                     preferred_operators: false,
                     bound: None,
                     anytime: false,
-                    cost_type: planner::CostType::PlusOne,
+                    cost_type: planner::search::CostType::PlusOne,
                     type_based: false,
                     deferred_evaluation: true,
                 };

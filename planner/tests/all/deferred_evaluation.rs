@@ -5,7 +5,12 @@
 
 use std::path::PathBuf;
 
-use planner::{Limits, SearchConfig, ground, load, search};
+use planner::{
+    ground::ground,
+    limits::Limits,
+    load,
+    search::{SearchConfig, search},
+};
 
 fn task(path: &str) -> planner::Task {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..").join(path);
@@ -25,7 +30,7 @@ fn deferred_evaluation_keeps_the_optimal_cost_with_fewer_evaluations() {
         let eager = SearchConfig { deferred_evaluation: false, ..SearchConfig::optimal() };
         let now = search(&t, &eager, &Limits::default());
         let deferred = search(&t, &SearchConfig::optimal(), &Limits::default());
-        let plan = |r: &planner::SearchResult| r.outcome.plan().map(|p| p.cost);
+        let plan = |r: &planner::plan::SearchResult| r.outcome.plan().map(|p| p.cost);
         assert_eq!(plan(&now), Some(cost), "{path}: evaluating when generated");
         assert_eq!(plan(&deferred), Some(cost), "{path}: deferred");
         let counts = (now.stats.evaluated, deferred.stats.evaluated);

@@ -3,7 +3,15 @@
 //! would blow up), searched, and every plan checked by the validator, which evaluates derived
 //! predicates on its own (lifted) from the domain's rules.
 
-use planner::{Limits, SearchConfig, Source, ground, parse_pddl, parse_plan, search, validate};
+use planner::{
+    error::Source,
+    ground::ground,
+    limits::Limits,
+    parse::parse_pddl,
+    search::{SearchConfig, search},
+    validate,
+    validate::parse_plan,
+};
 
 use crate::common::{check, located};
 
@@ -100,12 +108,14 @@ fn the_validator_rejects_a_plan_that_ignores_derived_predicates() {
 #[test]
 fn derived_predicates_round_trip_through_yaml_and_pddl() {
     let (d, _) = parse(BLOCKS, BLOCKS_PROBLEM);
-    let yaml = planner::to_yaml(&planner::Document { domain: Some(d.clone()), problem: None })
-        .expect("writes YAML");
+    let yaml =
+        planner::yaml::to_yaml(&planner::Document { domain: Some(d.clone()), problem: None })
+            .expect("writes YAML");
     assert!(yaml.contains("derived:"), "{yaml}");
-    let back = planner::parse_yaml(&Source::new("d.yaml", yaml.as_str())).expect("reads YAML");
+    let back =
+        planner::yaml::parse_yaml(&Source::new("d.yaml", yaml.as_str())).expect("reads YAML");
     assert_eq!(back.domain.as_ref(), Some(&d));
-    let pddl = planner::write_domain(&d);
+    let pddl = planner::write::write_domain(&d);
     let again = parse_pddl(&Source::new("d.pddl", pddl.as_str())).expect("reads PDDL").domain;
     assert_eq!(again.as_ref(), Some(&d), "{pddl}");
 }

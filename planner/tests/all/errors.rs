@@ -5,7 +5,7 @@
 use crate::common;
 
 use common::render;
-use planner::{Error, Source};
+use planner::{Error, error::Source};
 
 const DOMAIN: &str = "(define (domain kitchen)
   (:requirements :strips :typing)
@@ -28,10 +28,10 @@ const PROBLEM: &str = "(define (problem warm)
 /// The rendered error for a PDDL domain text (checked) named `domain.pddl`.
 fn domain_error(text: &str) -> String {
     let source = Source::new("domain.pddl", text);
-    let error = planner::parse_pddl(&source)
+    let error = planner::parse::parse_pddl(&source)
         .and_then(|document| {
             let domain = document.domain.expect("a domain");
-            planner::check_domain(&domain, &source)
+            planner::check::check_domain(&domain, &source)
         })
         .expect_err("the domain is wrong");
     render(&error)
@@ -44,10 +44,10 @@ fn problem_error(text: &str) -> String {
 
 fn yaml_error(text: &str) -> String {
     let source = Source::new("domain.yaml", text);
-    let error = planner::parse_yaml(&source)
+    let error = planner::yaml::parse_yaml(&source)
         .and_then(|document| {
             let domain = document.domain.expect("a domain");
-            planner::check_domain(&domain, &source)
+            planner::check::check_domain(&domain, &source)
         })
         .expect_err("the YAML is wrong");
     render(&error)
@@ -61,13 +61,13 @@ fn the_fixtures_are_valid() {
 #[test]
 fn empty_file() {
     insta::assert_snapshot!(render(
-        &planner::parse_pddl(&Source::new("empty.pddl", "")).expect_err("empty")
+        &planner::parse::parse_pddl(&Source::new("empty.pddl", "")).expect_err("empty")
     ));
-    let error =
-        planner::parse_pddl(&Source::new("c.pddl", "; only a comment\n\n")).expect_err("blank");
+    let error = planner::parse::parse_pddl(&Source::new("c.pddl", "; only a comment\n\n"))
+        .expect_err("blank");
     assert!(matches!(error, Error::Empty { .. }));
-    let error =
-        planner::parse_yaml(&Source::new("e.yaml", "# nothing\n---\n")).expect_err("blank yaml");
+    let error = planner::yaml::parse_yaml(&Source::new("e.yaml", "# nothing\n---\n"))
+        .expect_err("blank yaml");
     assert!(matches!(error, Error::Empty { .. }));
 }
 
@@ -79,13 +79,13 @@ fn binary_garbage() {
     let mut bytes = b"(define (domain d)".to_vec();
     bytes.extend((0..=255u8).cycle().skip(128).take(4096));
     std::fs::write(&path, &bytes).expect("write");
-    let error = planner::load_document(&path).expect_err("binary");
+    let error = planner::load::load_document(&path).expect_err("binary");
     assert!(matches!(error, Error::NotText { offset: 18, .. }), "{error}");
     let rendered = render(&error).replace(&dir.display().to_string(), "[tmp]");
     let _ = std::fs::remove_dir_all(&dir);
     insta::assert_snapshot!(rendered);
     // Valid UTF-8 that is not PDDL is a syntax error, not a crash.
-    let error = planner::parse_pddl(&Source::new("x.pddl", "\u{0}\u{1}(define\u{7f}"))
+    let error = planner::parse::parse_pddl(&Source::new("x.pddl", "\u{0}\u{1}(define\u{7f}"))
         .expect_err("control bytes");
     assert!(matches!(error, Error::Unbalanced { .. } | Error::Syntax { .. }), "{error}");
 }

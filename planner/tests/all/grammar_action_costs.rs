@@ -3,7 +3,10 @@
 use crate::common;
 
 use common::{LOGISTICS, check, domain, located, parse, problem};
-use planner::{CostExpr, Effect, Error, FunctionTerm, InitFact, Metric, Term};
+use planner::{
+    Error,
+    ast::{CostExpr, Effect, FunctionTerm, InitFact, Metric, Term},
+};
 
 #[test]
 fn functions_increase_values_and_metric() {

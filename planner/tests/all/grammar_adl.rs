@@ -3,7 +3,11 @@
 use crate::common;
 
 use common::{check, domain, located};
-use planner::{Atom, Condition, Effect, Error, NameKind, Term, TypeRef, TypedName};
+use planner::{
+    Error,
+    ast::{Atom, Condition, Effect, Term, TypeRef, TypedName},
+    error::NameKind,
+};
 
 fn var(name: &str) -> Term {
     Term::Variable(name.to_owned())

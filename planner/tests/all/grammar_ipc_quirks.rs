@@ -5,7 +5,7 @@
 use crate::common;
 
 use common::{check, domain, parse, problem};
-use planner::{Atom, Condition, InitFact, Term};
+use planner::ast::{Atom, Condition, InitFact, Term};
 
 #[test]
 fn a_variable_glued_to_a_name() {

@@ -4,7 +4,7 @@
 use crate::common;
 
 use common::{domain, located, parse};
-use planner::{Error, Requirement};
+use planner::{Error, ast::Requirement};
 
 #[test]
 fn every_supported_flag_parses_in_order_once() {

@@ -3,7 +3,7 @@
 use crate::common;
 
 use common::{check, domain, located, problem};
-use planner::{Error, NameKind, TypeRef};
+use planner::{Error, ast::TypeRef, error::NameKind};
 
 fn parents(d: &planner::Domain, name: &str) -> Vec<String> {
     d.types.iter().find(|t| t.name == name).map(|t| t.parents.clone()).expect(name)

@@ -4,7 +4,11 @@
 
 use crate::common;
 
-use planner::{Condition, Effect, Error, Source, TypeRef};
+use planner::{
+    Error,
+    ast::{Condition, Effect, TypeRef},
+    error::Source,
+};
 
 const KITCHEN_YAML: &str = r#"
 # A hand-written YAML domain: the same AST as the PDDL below.
@@ -58,7 +62,7 @@ const KITCHEN_PDDL: &str = "
   (:action switch-off :effect (not (lit))))";
 
 fn yaml(text: &str) -> Result<planner::Document, Error> {
-    planner::parse_yaml(&Source::new("test.yaml", text))
+    planner::yaml::parse_yaml(&Source::new("test.yaml", text))
 }
 
 #[test]
@@ -71,7 +75,7 @@ fn hand_written_yaml_is_the_same_ast_as_pddl() {
     assert_eq!(domain.predicates[0].parameters[1].ty.names(), ["container", "pan"]);
     assert!(matches!(domain.actions[1].precondition, Condition::True), "absent means true");
     assert!(matches!(domain.actions[0].effect[1], Effect::Forall { .. }));
-    planner::check_domain(&domain, &Source::new("test.yaml", KITCHEN_YAML)).expect("checks");
+    planner::check::check_domain(&domain, &Source::new("test.yaml", KITCHEN_YAML)).expect("checks");
 }
 
 #[test]
@@ -87,7 +91,7 @@ fn problems_and_both_in_one_file() {
     );
     let document = yaml(&text).expect("both");
     let (domain, problem) = (document.domain.expect("domain"), document.problem.expect("problem"));
-    planner::check_problem(&domain, &problem, &Source::new("test.yaml", text.as_str()))
+    planner::check::check_problem(&domain, &problem, &Source::new("test.yaml", text.as_str()))
         .expect("checks");
     assert_eq!(problem.objects[1].ty, TypeRef::single("pan"));
 }
@@ -114,8 +118,8 @@ problem:
     )
     .expect("costs");
     let problem = document.problem.expect("problem");
-    assert_eq!(problem.metric, Some(planner::Metric::MinimizeTotalCost));
-    assert!(matches!(&problem.init[0], planner::InitFact::Value { value: 4, .. }));
+    assert_eq!(problem.metric, Some(planner::ast::Metric::MinimizeTotalCost));
+    assert!(matches!(&problem.init[0], planner::ast::InitFact::Value { value: 4, .. }));
 }
 
 #[test]

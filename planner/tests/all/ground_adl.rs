@@ -3,8 +3,14 @@
 //! static facts folded away, and replanning from observed atoms.
 
 use planner::{
-    GroundAtom, Limits, SearchConfig, Source, StateMismatch, ground, ground_with_init, parse_pddl,
-    parse_plan, search, validate,
+    error::Source,
+    ground::{ground, ground_with_init},
+    limits::Limits,
+    parse::parse_pddl,
+    search::{SearchConfig, search},
+    task::{GroundAtom, StateMismatch},
+    validate,
+    validate::parse_plan,
 };
 
 fn parse(domain: &str, problem: &str) -> (planner::Domain, planner::Problem) {

@@ -6,7 +6,7 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use planner::{Source, Task, ground, parse_pddl};
+use planner::{Task, error::Source, ground::ground, parse::parse_pddl};
 
 /// FNV-1a, 64 bits: stable across Rust versions, unlike `DefaultHasher`.
 fn fnv1a(text: &str) -> u64 {

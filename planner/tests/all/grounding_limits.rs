@@ -4,7 +4,10 @@
 
 use std::time::Duration;
 
-use planner::{Limits, Outcome, SearchConfig, Source, parse_pddl, solve};
+use planner::{
+    error::Source, limits::Limits, parse::parse_pddl, plan::SearchOutcome, search::SearchConfig,
+    solve,
+};
 
 /// `n`³ ground actions: one action over three free parameters, each adding its own fact.
 fn cube(n: usize) -> (planner::Domain, planner::Problem) {
@@ -27,7 +30,7 @@ fn a_memory_bound_grounding_alone_passes_ends_before_the_search() {
     let (d, p) = cube(60);
     let limits = Limits::new().with_memory_mb(10);
     let solution = solve(&d, &p, &SearchConfig::satisficing(), &limits).expect("well-defined");
-    assert_eq!(solution.result.outcome, Outcome::OutOfMemory);
+    assert_eq!(solution.result.outcome, SearchOutcome::OutOfMemory);
     assert!(solution.stopped_in_grounding());
     assert_eq!(solution.grounding.operators, 0);
 }
@@ -38,7 +41,7 @@ fn a_timeout_far_below_grounding_time_ends_before_the_search() {
     let (d, p) = cube(100);
     let limits = Limits::new().with_timeout(Duration::from_millis(10));
     let solution = solve(&d, &p, &SearchConfig::satisficing(), &limits).expect("well-defined");
-    assert_eq!(solution.result.outcome, Outcome::OutOfTime);
+    assert_eq!(solution.result.outcome, SearchOutcome::OutOfTime);
     assert!(solution.stopped_in_grounding());
 }
 

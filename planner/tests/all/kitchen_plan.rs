@@ -1,7 +1,14 @@
 //! The paper's kitchen (experiment 3): the optimal plan is the paper's seven steps, and the
 //! default satisficing planner finds a valid seven-step plan.
 
-use planner::{Domain, Limits, Problem, SearchConfig, Source, ground, parse_pddl, search};
+use planner::{
+    Domain, Problem,
+    error::Source,
+    ground::ground,
+    limits::Limits,
+    parse::parse_pddl,
+    search::{SearchConfig, search},
+};
 
 fn load(path: &str) -> planner::Document {
     let full = format!("{}/../{path}", env!("CARGO_MANIFEST_DIR"));

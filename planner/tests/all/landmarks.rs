@@ -6,8 +6,16 @@
 use std::path::PathBuf;
 
 use planner::{
-    Limits, Plan, SearchConfig, Source, ground, initial_landmark_count, landmarks, load,
-    parse_plan, search, search_reporting, validate,
+    Plan,
+    error::Source,
+    ground::ground,
+    heuristic::initial_landmark_count,
+    landmarks::landmarks,
+    limits::Limits,
+    load,
+    search::{SearchConfig, search, search_reporting},
+    validate,
+    validate::parse_plan,
 };
 
 use crate::common::{domain, problem};

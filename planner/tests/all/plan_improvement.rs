@@ -5,7 +5,13 @@
 use std::path::PathBuf;
 
 use planner::{
-    Limits, SearchConfig, Source, ground, load, parse_plan, search, search_reporting, validate,
+    error::Source,
+    ground::ground,
+    limits::Limits,
+    load,
+    search::{SearchConfig, search, search_reporting},
+    validate,
+    validate::parse_plan,
 };
 
 const DOMAINS: [&str; 5] = ["blocksworld", "gripper", "logistics", "transport", "briefcase"];

@@ -6,8 +6,15 @@
 use std::fmt::Write as _;
 
 use planner::{
-    HeuristicKind, Limits, Outcome, SearchAlgorithm, SearchConfig, Source, ground, parse_pddl,
-    parse_plan, search, validate,
+    error::Source,
+    ground::ground,
+    heuristic::HeuristicKind,
+    limits::Limits,
+    parse::parse_pddl,
+    plan::SearchOutcome,
+    search::{SearchAlgorithm, SearchConfig, search},
+    validate,
+    validate::parse_plan,
 };
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
@@ -96,7 +103,7 @@ fn config(algorithm: SearchAlgorithm, heuristic: HeuristicKind) -> SearchConfig 
         preferred_operators: heuristic == HeuristicKind::Ff,
         bound: None,
         anytime: false,
-        cost_type: planner::CostType::PlusOne,
+        cost_type: planner::search::CostType::PlusOne,
         type_based: false,
         deferred_evaluation: true,
     }
@@ -127,18 +134,19 @@ fn run_all(seed: u64, costs: bool) -> Result<(), TestCaseError> {
         config(SearchAlgorithm::Lama, HeuristicKind::Ff),
         config(SearchAlgorithm::EagerGbfs, HeuristicKind::Add),
     ];
-    let results: Vec<Outcome> = configs.iter().map(|c| search(&task, c, &limits).outcome).collect();
-    let solvable = matches!(results[0], Outcome::Solved(_));
+    let results: Vec<SearchOutcome> =
+        configs.iter().map(|c| search(&task, c, &limits).outcome).collect();
+    let solvable = matches!(results[0], SearchOutcome::Solved(_));
     for (c, r) in configs.iter().zip(&results) {
         match r {
-            Outcome::Solved(plan) => {
+            SearchOutcome::Solved(plan) => {
                 prop_assert!(solvable, "{:?} solved what BFS did not\n{dt}\n{pt}", c.algorithm);
                 let lines = parse_plan(&Source::new("plan", plan.to_ipc())).expect("parses");
                 let verdict = validate(&domain, &problem, &lines).expect("validates");
                 prop_assert!(verdict.is_valid(), "{c:?}: {:?}\n{dt}\n{pt}", verdict.failure);
                 prop_assert_eq!(verdict.cost, plan.cost);
             }
-            Outcome::Unsolvable => {
+            SearchOutcome::Unsolvable => {
                 prop_assert!(!solvable, "{c:?} says unsolvable, BFS solved it\n{dt}\n{pt}")
             }
             other => prop_assert!(false, "{c:?}: unexpected {other:?}"),
@@ -193,8 +201,8 @@ fn random_tasks_are_sometimes_solvable_and_sometimes_not() {
         let problem = parse_pddl(&Source::new("p", pt)).expect("parses").problem.expect("problem");
         let (task, _) = ground(&domain, &problem).expect("grounds");
         match search(&task, &SearchConfig::breadth_first(), &Limits::default()).outcome {
-            Outcome::Solved(p) if !p.is_empty() => solved += 1,
-            Outcome::Unsolvable => unsolvable += 1,
+            SearchOutcome::Solved(p) if !p.is_empty() => solved += 1,
+            SearchOutcome::Unsolvable => unsolvable += 1,
             _ => {}
         }
     }

@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use planner::{Document, Format};
+use planner::{Document, load::Format};
 
 fn domains_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../domains")
@@ -20,7 +20,9 @@ fn pddl_files(folder: &str) -> Vec<PathBuf> {
 }
 
 fn load(path: &Path) -> Document {
-    planner::load_document(path).unwrap_or_else(|error| panic!("{}: {error}", path.display())).0
+    planner::load::load_document(path)
+        .unwrap_or_else(|error| panic!("{}: {error}", path.display()))
+        .0
 }
 
 fn check_folder(folder: &str, problems: &[&str], with_yaml: bool) {
@@ -39,16 +41,18 @@ fn check_folder(folder: &str, problems: &[&str], with_yaml: bool) {
                 .unwrap_or_else(|error| panic!("{}: {error}", path.display()));
             assert_eq!(problem.domain, domain.name);
         } else {
-            planner::load_domain(path)
+            planner::load::load_domain(path)
                 .unwrap_or_else(|error| panic!("{}: {error}", path.display()));
         }
-        let written = planner::write_document(&document);
+        let written = planner::write::write_document(&document);
         let back =
-            planner::parse_pddl(&planner::Source::new("written.pddl", written)).expect("reparses");
+            planner::parse::parse_pddl(&planner::error::Source::new("written.pddl", written))
+                .expect("reparses");
         assert_eq!(back, document, "{}: PDDL round trip", path.display());
-        let yaml = planner::to_yaml(&document).expect("YAML");
-        let back = planner::parse_yaml(&planner::Source::new("written.yaml", yaml.clone()))
-            .expect("YAML reparses");
+        let yaml = planner::yaml::to_yaml(&document).expect("YAML");
+        let back =
+            planner::yaml::parse_yaml(&planner::error::Source::new("written.yaml", yaml.clone()))
+                .expect("YAML reparses");
         assert_eq!(back, document, "{}: YAML round trip", path.display());
         if with_yaml {
             let twin = path.with_extension("yaml");
@@ -86,7 +90,8 @@ fn maze_files_parse_and_check() {
 
 #[test]
 fn kitchen_vocabulary_is_what_the_executor_binds() {
-    let domain = planner::load_domain(&domains_dir().join("kitchen/domain.pddl")).expect("kitchen");
+    let domain =
+        planner::load::load_domain(&domains_dir().join("kitchen/domain.pddl")).expect("kitchen");
     let actions: Vec<&str> = domain.actions.iter().map(|a| a.name.as_str()).collect();
     assert_eq!(
         actions,
@@ -149,7 +154,7 @@ fn maze_grid_matches_the_readme() {
             .init
             .iter()
             .filter_map(|fact| match fact {
-                planner::InitFact::Atom(atom) if atom.predicate.starts_with("step-") => {
+                planner::ast::InitFact::Atom(atom) if atom.predicate.starts_with("step-") => {
                     Some((atom.terms[0].to_string(), atom.terms[1].to_string()))
                 }
                 _ => None,

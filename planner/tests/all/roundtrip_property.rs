@@ -2,9 +2,12 @@
 //! PDDL -> YAML -> PDDL gives back the same AST.
 
 use planner::{
-    Action, Atom, Condition, CostExpr, DerivedRule, Document, Domain, Effect, FunctionDecl,
-    FunctionTerm, InitFact, Metric, PredicateDecl, Problem, Requirement, Source, Span, Term,
-    TypeDecl, TypeRef, TypedName,
+    Document, Domain, Problem,
+    ast::{
+        Action, Atom, Condition, CostExpr, DerivedRule, Effect, FunctionDecl, FunctionTerm,
+        InitFact, Metric, PredicateDecl, Requirement, Span, Term, TypeDecl, TypeRef, TypedName,
+    },
+    error::Source,
 };
 use proptest::prelude::*;
 use proptest::sample::subsequence;
@@ -240,14 +243,14 @@ fn document() -> impl Strategy<Value = Document> {
 }
 
 fn reparse_pddl(document: &Document) -> Document {
-    let text = planner::write_document(document);
-    planner::parse_pddl(&Source::new("written.pddl", text.clone()))
+    let text = planner::write::write_document(document);
+    planner::parse::parse_pddl(&Source::new("written.pddl", text.clone()))
         .unwrap_or_else(|error| panic!("{error}\n{text}"))
 }
 
 fn reparse_yaml(document: &Document) -> Document {
-    let text = planner::to_yaml(document).expect("YAML serializes");
-    planner::parse_yaml(&Source::new("written.yaml", text.clone()))
+    let text = planner::yaml::to_yaml(document).expect("YAML serializes");
+    planner::yaml::parse_yaml(&Source::new("written.yaml", text.clone()))
         .unwrap_or_else(|error| panic!("{error}\n{text}"))
 }
 

@@ -4,7 +4,13 @@
 use std::path::PathBuf;
 use std::time::Duration;
 
-use planner::{Limits, Outcome, SearchConfig, ground, load, search};
+use planner::{
+    ground::ground,
+    limits::Limits,
+    load,
+    plan::SearchOutcome,
+    search::{SearchConfig, search},
+};
 
 fn task(path: &str) -> planner::Task {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..").join(path);
@@ -16,7 +22,7 @@ fn task(path: &str) -> planner::Task {
 fn memory_bound_ends_the_search() {
     let t = task("domains/logistics/p05.pddl");
     let r = search(&t, &SearchConfig::breadth_first(), &Limits::new().with_memory_mb(1));
-    assert_eq!(r.outcome, Outcome::OutOfMemory);
+    assert_eq!(r.outcome, SearchOutcome::OutOfMemory);
     assert!(r.stats.peak_memory_bytes > 1024 * 1024);
 }
 
@@ -25,7 +31,7 @@ fn timeout_ends_the_search() {
     let t = task("domains/logistics/p05.pddl");
     let limits = Limits::new().with_timeout(Duration::from_millis(50));
     let r = search(&t, &SearchConfig::breadth_first(), &limits);
-    assert_eq!(r.outcome, Outcome::OutOfTime);
+    assert_eq!(r.outcome, SearchOutcome::OutOfTime);
 }
 
 #[test]
@@ -33,7 +39,7 @@ fn cost_bound_below_the_optimum_is_incomplete() {
     let t = task("domains/kitchen/heat_croissant.pddl");
     for mut config in [SearchConfig::satisficing(), SearchConfig::optimal()] {
         config.bound = Some(7);
-        assert_eq!(search(&t, &config, &Limits::default()).outcome, Outcome::Incomplete);
+        assert_eq!(search(&t, &config, &Limits::default()).outcome, SearchOutcome::Incomplete);
         config.bound = Some(8);
         let r = search(&t, &config, &Limits::default());
         assert_eq!(r.outcome.plan().map(|p| p.cost), Some(7));
@@ -55,7 +61,7 @@ fn ipc_output_ends_with_the_cost_line() {
 /// `n`, and A* needs far more of them than any timeout below allows.
 fn reversed_tower(n: usize) -> planner::Task {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../domains/blocksworld/domain.pddl");
-    let (domain, _) = planner::load_document(&path).expect("loads");
+    let (domain, _) = planner::load::load_document(&path).expect("loads");
     let blocks: Vec<String> = (1..=n).map(|i| format!("b{i}")).collect();
     let mut init = vec!["(handempty)".to_owned(), format!("(ontable b1)"), format!("(clear b{n})")];
     let mut goal = vec![format!("(ontable b{n})")];
@@ -69,7 +75,7 @@ fn reversed_tower(n: usize) -> planner::Task {
         init.join(" "),
         goal.join(" ")
     );
-    let problem = planner::parse_pddl(&planner::Source::new("tower.pddl", text))
+    let problem = planner::parse::parse_pddl(&planner::error::Source::new("tower.pddl", text))
         .expect("parses")
         .problem
         .expect("a problem");
@@ -85,6 +91,6 @@ fn astar_with_lmcut_stops_at_the_timeout_between_evaluations() {
     let t = reversed_tower(60);
     let limits = Limits::new().with_timeout(Duration::from_nanos(1));
     let r = search(&t, &SearchConfig::optimal(), &limits);
-    assert_eq!(r.outcome, Outcome::OutOfTime);
+    assert_eq!(r.outcome, SearchOutcome::OutOfTime);
     assert!(r.stats.expanded <= 1, "stopped at its first check: {:?}", r.stats);
 }

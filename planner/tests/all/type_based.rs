@@ -5,7 +5,13 @@
 
 use std::path::PathBuf;
 
-use planner::{Limits, Outcome, SearchConfig, ground, load, search};
+use planner::{
+    ground::ground,
+    limits::Limits,
+    load,
+    plan::SearchOutcome,
+    search::{SearchConfig, search},
+};
 
 fn childsnack_p05() -> planner::Task {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../domains/childsnack/p05.pddl");
@@ -21,7 +27,7 @@ fn type_based_list_solves_a_dead_end_heavy_childsnack() {
     let t = childsnack_p05();
     let limits = Limits::new().with_memory_mb(16);
     let without = SearchConfig { type_based: false, ..SearchConfig::satisficing() };
-    assert_eq!(search(&t, &without, &limits).outcome, Outcome::OutOfMemory);
+    assert_eq!(search(&t, &without, &limits).outcome, SearchOutcome::OutOfMemory);
     let with = search(&t, &SearchConfig::satisficing(), &limits);
     let plan = with.outcome.plan().expect("solved under 16 MiB");
     assert!(plan.steps.len() >= 11 * 3, "makes, puts on a tray and serves 11 sandwiches");

@@ -1,7 +1,7 @@
 //! A goal that grounding proves unreachable holds in no state (a run that ended on such a
 //! replan once reported its goal reached).
 
-use planner::{Source, ground, parse_pddl};
+use planner::{error::Source, ground::ground, parse::parse_pddl};
 
 #[test]
 fn an_unreachable_goal_holds_in_no_state() {

@@ -9,11 +9,11 @@ pub mod sensor_msgs;
 pub mod std_msgs;
 pub mod tf2_msgs;
 
-/// Implements [`crate::Message`] for `$type` of ROS package `$package`, with its ROS 2 and
+/// Implements [`crate::cdr::Message`] for `$type` of ROS package `$package`, with its ROS 2 and
 /// DDS names.
 macro_rules! message {
     ($package:literal, $type:ident) => {
-        impl $crate::Message for $type {
+        impl $crate::cdr::Message for $type {
             const ROS_TYPE: &'static str = concat!($package, "/msg/", stringify!($type));
             const DDS_TYPE: &'static str =
                 concat!($package, "::msg::dds_::", stringify!($type), "_");

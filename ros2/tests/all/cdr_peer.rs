@@ -10,7 +10,7 @@ use std::fmt::Debug;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use planner_ros2::{Message, decode, encode};
+use planner_ros2::cdr::{Message, decode, encode};
 use serde_json::Value;
 
 use crate::samples;

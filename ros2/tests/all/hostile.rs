@@ -5,7 +5,10 @@ use planner_ros2::msg::geometry_msgs::TwistStamped;
 use planner_ros2::msg::sensor_msgs::JointState;
 use planner_ros2::msg::std_msgs::Bool;
 use planner_ros2::msg::tf2_msgs::TFMessage;
-use planner_ros2::{CDR_LE, CdrError, decode, encode};
+use planner_ros2::{
+    cdr::{CDR_LE, decode, encode},
+    error::CdrError,
+};
 use proptest::prelude::*;
 
 use crate::samples;

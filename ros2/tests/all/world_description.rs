@@ -4,7 +4,10 @@
 #![allow(clippy::unwrap_used)] // tests unwrap what they set up
 
 use nalgebra::Vector3;
-use planner_ros2::{AttributeKind, PoseTopic, RobotConfig, RobotFile};
+use planner_ros2::{
+    RobotConfig,
+    robot_config::{AttributeKind, PoseTopic, RobotFile},
+};
 use world::{ObjectDescription, Shape, WorldDescription};
 
 /// A world no scene file describes: a mug and a lamp on a real bench.

@@ -24,7 +24,7 @@
 //!   learned from demonstrations with different reference objects (release into the pan and
 //!   into the dish); and **`held`** in the demonstrations of a taught skill whose setup holds an
 //!   object: that object's position, from which a skill bound with `tool:` measures its
-//!   relation (`skills::TOOL_OBJECT`);
+//!   relation (`skills::tool_point::TOOL_OBJECT`);
 //! - states (kitchen-like scenes only): **`grasped`** `true`/`false` (a food is attached),
 //!   **`temperature`** `cold`/`warm`/`hot` (of the scene's first food), **`stove`** `on`/`off`
 //!   (the first stove the button controls). Scenes without food or button record no states.
@@ -50,7 +50,7 @@
 //! new skill needs no Rust, and the press skill is taught that way (its file reproduces the
 //! script it replaced byte for byte). The built-in scripts compute their points from the
 //! scene's shapes (rim heights, free maze cells), which a file cannot say: one file per skill
-//! script (`grasp.rs`, `release.rs`, `push.rs`, `set.rs`), each returning the [`Script`] of
+//! script (`grasp.rs`, `release.rs`, `push.rs`, `set.rs`), each returning the `Script` of
 //! one demonstration; `teacher.rs` holds the person and the
 //! minimum-jerk execution, `recorder.rs` the sampling, `expected_effect.rs` the check of the
 //! outcome, `setup.rs` and `block.rs` what several scripts share.
@@ -90,12 +90,12 @@ use teacher::{Move, Teacher, perform};
 pub const MAX_DEMONSTRATIONS: usize = 1000;
 
 /// The object name under which every sample records the skill's reference object, beside the
-/// scene's objects: the skills' convention, [`skills::REFERENCE_OBJECT`].
-pub const TARGET: &str = skills::REFERENCE_OBJECT;
+/// scene's objects: the skills' convention, [`skills::config_from_demos::REFERENCE_OBJECT`].
+pub const TARGET: &str = skills::config_from_demos::REFERENCE_OBJECT;
 
 /// The object name under which the samples of a taught skill whose setup holds an object record
-/// that object: the skills' tool-point convention, [`skills::TOOL_OBJECT`].
-pub const HELD: &str = skills::TOOL_OBJECT;
+/// that object: the skills' tool-point convention, [`skills::tool_point::TOOL_OBJECT`].
+pub const HELD: &str = skills::tool_point::TOOL_OBJECT;
 
 /// One recorded demonstration with what is needed to replay it.
 #[derive(Debug, Clone)]
@@ -142,7 +142,7 @@ pub fn demonstrate_from(
     count: usize,
     seed: u64,
 ) -> Result<Vec<Recording>, Error> {
-    demonstrate_from_until(scene, skill, first, count, seed, skills::Stop::NEVER)
+    demonstrate_from_until(scene, skill, first, count, seed, skills::stop::Stop::NEVER)
 }
 
 /// [`demonstrate_from`] that ends with [`skills::Error::Stopped`] (inside [`Error::Skills`])
@@ -156,7 +156,7 @@ pub fn demonstrate_from_until(
     first: usize,
     count: usize,
     seed: u64,
-    stop: skills::Stop,
+    stop: skills::stop::Stop,
 ) -> Result<Vec<Recording>, Error> {
     check_count(first, count)?;
     (first..first + count)
@@ -168,7 +168,7 @@ pub fn demonstrate_from_until(
 }
 
 /// The error of a requested stop.
-fn stopped(stop: skills::Stop) -> Result<(), Error> {
+fn stopped(stop: skills::stop::Stop) -> Result<(), Error> {
     if stop.requested() { Err(Error::Skills(skills::Error::Stopped)) } else { Ok(()) }
 }
 
@@ -269,7 +269,7 @@ pub fn demonstrate_taught(
     count: usize,
     seed: u64,
 ) -> Result<Vec<Recording>, Error> {
-    demonstrate_taught_until(scene, teaching, first, count, seed, skills::Stop::NEVER)
+    demonstrate_taught_until(scene, teaching, first, count, seed, skills::stop::Stop::NEVER)
 }
 
 /// [`demonstrate_taught`] that ends with [`skills::Error::Stopped`] (inside [`Error::Skills`])
@@ -283,7 +283,7 @@ pub fn demonstrate_taught_until(
     first: usize,
     count: usize,
     seed: u64,
-    stop: skills::Stop,
+    stop: skills::stop::Stop,
 ) -> Result<Vec<Recording>, Error> {
     check_count(first, count)?;
     (first..first + count)

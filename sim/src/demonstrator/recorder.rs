@@ -4,7 +4,7 @@
 use std::collections::BTreeMap;
 
 use nalgebra::Vector3;
-use skills::Sample;
+use skills::demonstration::Sample;
 
 use super::{HELD, TARGET};
 use crate::object::{Kind, ObjectId, Temperature};

@@ -376,7 +376,7 @@ pub(super) enum Step {
     Dwell { seconds: Amount, openness: Option<f64> },
 }
 
-/// A teaching file read and checked against a scene: what [`crate::demonstrate_taught`] performs.
+/// A teaching file read and checked against a scene: what [`crate::demonstrator::demonstrate_taught`] performs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Teaching {
     pub(super) skill: String,
@@ -413,13 +413,13 @@ impl Teaching {
     /// let text = "reference: button\neffect: pressed\nsetup: [ { start: random } ]\n\
     ///             moves: [ { to: [0, 0, 0.1] }, { to: [0, 0, -0.001] }, { to: [0, 0, 0.1] } ]\n\
     ///             expect: { toggled: stove4 }\n";
-    /// let teaching = sim::Teaching::from_yaml_str(text, "teach.yaml", "poke", &scene)?;
-    /// let demos = sim::demonstrate_taught(&scene, &teaching, 0, 2, 7)?;
+    /// let teaching = sim::demonstrator::Teaching::from_yaml_str(text, "teach.yaml", "poke", &scene)?;
+    /// let demos = sim::demonstrator::demonstrate_taught(&scene, &teaching, 0, 2, 7)?;
     /// assert_eq!(demos[1].demonstration.origin, "poke-1");
     /// assert_eq!(demos[1].demonstration.effect, "pressed");
     /// // A name the scene lacks is an error at its line.
     /// let typo = text.replace("stove4", "stove9");
-    /// let error = sim::Teaching::from_yaml_str(&typo, "teach.yaml", "poke", &scene).unwrap_err();
+    /// let error = sim::demonstrator::Teaching::from_yaml_str(&typo, "teach.yaml", "poke", &scene).unwrap_err();
     /// assert!(error.to_string().starts_with("teach.yaml:5: "), "{error}");
     /// # Ok::<(), sim::Error>(())
     /// ```

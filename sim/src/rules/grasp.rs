@@ -1,6 +1,6 @@
 //! Rule grasp: when the gripper closes (its openness falls below 50), the nearest graspable point
 //! within the robot's `grasp_tolerance` of the end-effector is taken: a food's centre, or a
-//! container's handle ([`crate::Shape::handle`]). The object is attached: from then on it moves
+//! container's handle ([`crate::shape::Shape::handle`]). The object is attached: from then on it moves
 //! rigidly with the end-effector, keeping the offset it had, and what rests in it moves along.
 //! Closing elsewhere grips nothing ([`Event::ClosedOnNothing`]).
 

@@ -50,7 +50,7 @@ pub(crate) fn move_end_effector(world: &mut World, displacement: Vector3<f64>) {
 }
 
 /// `p` pulled back onto the reach sphere around the shoulder when beyond it.
-pub(crate) fn clip_to_reach(p: Vector3<f64>, robot: &crate::scene::Robot) -> Vector3<f64> {
+pub(crate) fn clip_to_reach(p: Vector3<f64>, robot: &crate::scene::Arm) -> Vector3<f64> {
     let shoulder = Vector3::from(robot.shoulder);
     let arm = p - shoulder;
     let length = arm.norm();
@@ -66,7 +66,7 @@ pub(crate) fn clip_to_reach(p: Vector3<f64>, robot: &crate::scene::Robot) -> Vec
 /// away from a shoulder that is lower than the point, or along the sphere's surface outwards.
 pub(crate) fn clip_to_workspace(
     p: Vector3<f64>,
-    robot: &crate::scene::Robot,
+    robot: &crate::scene::Arm,
     table_top: f64,
 ) -> Vector3<f64> {
     let floor = table_top + robot.radius;
@@ -106,7 +106,9 @@ pub(crate) fn floor_under(
 ) -> f64 {
     let mut floor = f64::NEG_INFINITY;
     for (i, o) in objects.iter().enumerate() {
-        if Some(i) == except || matches!(o.kind, Kind::Food) || o.support == crate::Support::Gripper
+        if Some(i) == except
+            || matches!(o.kind, Kind::Food)
+            || o.support == crate::object::Support::Gripper
         {
             continue;
         }
@@ -173,13 +175,13 @@ mod tests {
     use rand_chacha::ChaCha8Rng;
 
     use super::clip_to_workspace;
-    use crate::scene::Robot;
+    use crate::scene::Arm;
 
     /// The clipped point is feasible, feasible points stay put, and no feasible point drawn at
     /// random is nearer the commanded one (the projection is exact, not one clip after another).
     #[test]
     fn the_workspace_projection_is_feasible_and_nearest() {
-        let robot = Robot::default();
+        let robot = Arm::default();
         let shoulder = Vector3::from(robot.shoulder);
         let feasible = |q: Vector3<f64>| {
             (q - shoulder).norm() <= robot.reach + 1e-12 && q.z >= robot.radius - 1e-12

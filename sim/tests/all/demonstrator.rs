@@ -4,7 +4,11 @@
 #![allow(clippy::unwrap_used)] // test helpers outside #[test] functions
 
 use nalgebra::Vector3;
-use sim::{Command, DemoSkill, Recording, Scene, TARGET, Teaching, World, demonstrate};
+use sim::{
+    Scene, World,
+    command::Command,
+    demonstrator::{DemoSkill, Recording, TARGET, Teaching, demonstrate},
+};
 use skills::Demonstration;
 
 fn scene(path: &str) -> Scene {
@@ -26,7 +30,7 @@ fn replay(recording: &Recording) -> (World, Demonstration) {
     (world, demo)
 }
 
-fn kitchen_ids(world: &World) -> [sim::ObjectId; 4] {
+fn kitchen_ids(world: &World) -> [sim::object::ObjectId; 4] {
     ["croissant", "dish", "pan", "stove4"].map(|n| world.object_id(n).unwrap())
 }
 
@@ -39,7 +43,7 @@ fn kitchen_skills_replay_open_loop_to_their_effects() {
             let file =
                 format!("{}/../domains/kitchen/demos/press/teach.yaml", env!("CARGO_MANIFEST_DIR"));
             let teaching = Teaching::from_yaml_file(file, name, &kitchen).unwrap();
-            sim::demonstrate_taught(&kitchen, &teaching, 0, 4, 11).unwrap()
+            sim::demonstrator::demonstrate_taught(&kitchen, &teaching, 0, 4, 11).unwrap()
         } else {
             demonstrate(&kitchen, DemoSkill::parse(name).unwrap(), 4, 11).unwrap()
         };
@@ -170,7 +174,7 @@ fn the_demonstration_count_is_bounded() {
     // Issue 14: `planner demo -n 2000` ran unbounded; 0 gave nothing to learn from.
     let kitchen = scene("kitchen/scene.yaml");
     let grasp = DemoSkill::parse("grasp").unwrap();
-    for count in [0, sim::MAX_DEMONSTRATIONS + 1] {
+    for count in [0, sim::demonstrator::MAX_DEMONSTRATIONS + 1] {
         let err = demonstrate(&kitchen, grasp, count, 0).unwrap_err();
         assert!(matches!(err, sim::Error::OutOfRange { parameter: "count", .. }), "{err}");
     }

@@ -3,7 +3,11 @@
 use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use sim::{Command, RandomPerturbations, Scene, Schedule, World};
+use sim::{
+    Scene, World,
+    command::Command,
+    perturbation::{RandomPerturbations, Schedule},
+};
 
 /// Runs 600 steps of seeded random commands under a random perturbation schedule and returns the
 /// observations and events as JSON lines.

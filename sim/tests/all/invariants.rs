@@ -6,7 +6,11 @@
 use nalgebra::Vector3;
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
-use sim::{Command, Kind, Scene, Support, World};
+use sim::{
+    Scene, World,
+    command::Command,
+    object::{Kind, Support},
+};
 
 fn scene(file: &str) -> Scene {
     Scene::from_yaml_file(format!("{}/../domains/{file}", env!("CARGO_MANIFEST_DIR"))).unwrap()

@@ -7,7 +7,7 @@
 use std::collections::BTreeSet;
 
 use nalgebra::Vector3;
-use sim::{Grid, Kind, Scene};
+use sim::{Scene, object::Kind, scene::Grid};
 
 fn domains() -> String {
     format!("{}/../domains", env!("CARGO_MANIFEST_DIR"))

@@ -4,8 +4,13 @@
 
 use nalgebra::{Vector2, Vector3};
 use sim::{
-    Command, Event, ObjectId, Perturbation, Placement, RandomPerturbations, SCHEDULE_NAMES, Scene,
-    Schedule, Support, Trigger, World,
+    Scene, World,
+    command::Command,
+    event::Event,
+    object::{ObjectId, Support},
+    perturbation::{
+        Perturbation, Placement, RandomPerturbations, SCHEDULE_NAMES, Schedule, Trigger,
+    },
 };
 
 fn kitchen() -> Scene {

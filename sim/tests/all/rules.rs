@@ -3,14 +3,20 @@
 #![allow(clippy::unwrap_used)] // test helpers outside #[test] functions
 
 use nalgebra::Vector3;
-use sim::{Command, Event, Perturbation, Placement, Scene, Support, Temperature, World};
+use sim::{
+    Scene, World,
+    command::Command,
+    event::Event,
+    object::{Support, Temperature},
+    perturbation::{Perturbation, Placement},
+};
 
 fn kitchen() -> Scene {
     Scene::from_yaml_file(concat!(env!("CARGO_MANIFEST_DIR"), "/../domains/kitchen/scene.yaml"))
         .unwrap()
 }
 
-fn id(world: &World, name: &str) -> sim::ObjectId {
+fn id(world: &World, name: &str) -> sim::object::ObjectId {
     world.object_id(name).unwrap()
 }
 
@@ -81,7 +87,10 @@ fn release_rests_in_the_container_within_its_rim_else_on_the_table() {
     assert!(events.contains(&Event::Released { object: croissant, onto: Support::Object(pan) }));
     assert!(world.rests_on(croissant, pan));
     let z = world.object(croissant).position().z;
-    assert!((z - (p.z + sim::CONTAINER_FLOOR)).abs() < 1e-9, "rests on the pan's floor, z = {z}");
+    assert!(
+        (z - (p.z + sim::shape::CONTAINER_FLOOR)).abs() < 1e-9,
+        "rests on the pan's floor, z = {z}"
+    );
 
     // Released over bare table: on the table.
     let c = world.object(croissant).centre();
@@ -251,7 +260,9 @@ fn a_container_taken_by_its_handle_carries_its_contents_and_is_set_down_on_a_sto
     });
     assert_eq!(world.object(dish).support(), Support::Table);
     let handle = world.object(dish).handle().expect("a container has a handle");
-    assert!((handle - Vector3::new(0.42 - 0.085 - sim::HANDLE_REACH, 0.20, 0.025)).norm() < 1e-9);
+    assert!(
+        (handle - Vector3::new(0.42 - 0.085 - sim::shape::HANDLE_REACH, 0.20, 0.025)).norm() < 1e-9
+    );
     // Closing 1 cm off the handle takes the dish, not the croissant.
     go_to(&mut world, handle + Vector3::new(0.0, 0.0, 0.08), 100.0);
     go_to(&mut world, handle + Vector3::new(0.005, 0.005, 0.008), 100.0);
@@ -264,7 +275,7 @@ fn a_container_taken_by_its_handle_carries_its_contents_and_is_set_down_on_a_sto
     let over = world.object(stove2).position() + offset + Vector3::new(0.0, 0.0, 0.06);
     go_to(&mut world, over, 0.0);
     let inside = world.object(croissant).position() - world.object(dish).position();
-    assert!(inside.xy().norm() < 0.01 && (inside.z - sim::CONTAINER_FLOOR).abs() < 1e-9);
+    assert!(inside.xy().norm() < 0.01 && (inside.z - sim::shape::CONTAINER_FLOOR).abs() < 1e-9);
     assert_eq!(world.object(croissant).support(), Support::Object(dish));
     // Lowered until its base is 1 cm above the stove and let go, it rests on stove 2.
     go_to(&mut world, over - Vector3::new(0.0, 0.0, 0.045), 0.0);

@@ -3,7 +3,11 @@
 
 #![allow(clippy::unwrap_used)] // test helpers outside #[test] functions
 
-use sim::{Error, Grid, Kind, Scene, Support};
+use sim::{
+    Error, Scene,
+    object::{Kind, Support},
+    scene::Grid,
+};
 
 const HEAD: &str = "name: t\ntable: { top: 0.0, min: [0.2, -0.5], max: [1.0, 0.5] }\n";
 
@@ -192,8 +196,11 @@ fn the_scenes_own_values_are_reported_at_their_line() {
 #[test]
 fn generated_kitchen_layouts_load_and_the_shipped_one_is_the_kitchen() {
     // The generator's shipped layout is domains/kitchen/scene.yaml, object for object.
-    let generated =
-        Scene::from_yaml_str(&sim::KitchenLayout::shipped().scene_yaml(), "shipped").unwrap();
+    let generated = Scene::from_yaml_str(
+        &sim::kitchen_layout::KitchenLayout::shipped().scene_yaml(),
+        "shipped",
+    )
+    .unwrap();
     let kitchen = shipped("kitchen/scene.yaml");
     assert_eq!(generated.objects().len(), kitchen.objects().len());
     for object in kitchen.objects() {
@@ -206,8 +213,8 @@ fn generated_kitchen_layouts_load_and_the_shipped_one_is_the_kitchen() {
     // Every drawn layout is a valid scene, each seed its own, the same seed the same.
     let mut distinct = std::collections::BTreeSet::new();
     for seed in 1..=50 {
-        let layout = sim::KitchenLayout::random(seed);
-        assert_eq!(layout, sim::KitchenLayout::random(seed));
+        let layout = sim::kitchen_layout::KitchenLayout::random(seed);
+        assert_eq!(layout, sim::kitchen_layout::KitchenLayout::random(seed));
         let scene = Scene::from_yaml_str(&layout.scene_yaml(), &layout.name()).unwrap();
         let pan = &scene.objects()[scene.object_id("pan").unwrap().index()];
         let stove = scene.object_id(&format!("stove{}", layout.pan_stove)).unwrap();

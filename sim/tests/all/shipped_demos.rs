@@ -10,7 +10,10 @@
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
-use sim::{DemoSkill, Scene, Teaching, demo_file_name, demonstrate_from, demonstrate_taught};
+use sim::{
+    Scene,
+    demonstrator::{DemoSkill, Teaching, demo_file_name, demonstrate_from, demonstrate_taught},
+};
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")

@@ -4,7 +4,10 @@
 
 use std::path::{Path, PathBuf};
 
-use sim::{Scene, Teaching, demonstrate_taught};
+use sim::{
+    Scene,
+    demonstrator::{Teaching, demonstrate_taught},
+};
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
@@ -53,7 +56,7 @@ fn a_new_skill_taught_by_a_file_records_demonstrations_of_its_effect() {
         assert_eq!(demo.samples[0].states["grasped"], "true");
         assert_eq!(demo.samples.last().expect("samples").states["grasped"], "false");
         assert!(recording.last.rests_on(croissant, stove2), "place {i}");
-        let target = demo.samples[0].objects[sim::TARGET];
+        let target = demo.samples[0].objects[sim::demonstrator::TARGET];
         let stove = recording.initial.object(stove2).position();
         assert!((target - stove).norm() < 0.005, "target is stove2: {target} vs {stove}");
     }
@@ -185,20 +188,23 @@ fn a_container_is_taught_by_its_handle_and_set_down_where_its_base_is_placed() {
     // the world has it; a skill bound with `tool:` measures its relation from it.
     for recording in &demos {
         for (k, sample) in recording.demonstration.samples.iter().enumerate().step_by(25) {
-            let (held, own) = (sample.objects[sim::HELD], sample.objects["dish"]);
+            let (held, own) = (sample.objects[sim::demonstrator::HELD], sample.objects["dish"]);
             assert!((held - own).norm() < 1e-9, "sample {k}: held {held} is the dish {own}");
         }
     }
-    assert!(!demo[0].demonstration.samples[0].objects.contains_key(sim::HELD), "nothing held");
+    assert!(
+        !demo[0].demonstration.samples[0].objects.contains_key(sim::demonstrator::HELD),
+        "nothing held"
+    );
     // `reference_point: handle` records `target` at the handle: where the fetch closes.
     let at_handle = fetch_text_at_handle();
     let fetch = Teaching::from_yaml_str(&at_handle, "teach.yaml", "fetch", &scene).expect("valid");
     let demo = demonstrate_taught(&scene, &fetch, 0, 1, 2).expect("recorded");
     let samples = &demo[0].demonstration.samples;
     let handle = demo[0].initial.object(dish).handle().expect("a container's handle");
-    assert!((samples[0].objects[sim::TARGET] - handle).norm() < 0.005);
+    assert!((samples[0].objects[sim::demonstrator::TARGET] - handle).norm() < 0.005);
     let closed = samples.iter().find(|s| s.openness < 50.0).expect("the gripper closes");
-    assert!((closed.end_effector - closed.objects[sim::TARGET]).norm() < 0.01);
+    assert!((closed.end_effector - closed.objects[sim::demonstrator::TARGET]).norm() < 0.01);
     // Without a move `from: handle`, the reference point alone needs a container.
     let on_food = at_handle
         .replace("reference: dish", "reference: croissant")

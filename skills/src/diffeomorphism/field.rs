@@ -33,7 +33,7 @@ impl<const D: usize> Diffeomorphism<D> {
     /// [`Diffeomorphism::direction`] at each of `points`, written to `directions` (cleared
     /// first; one entry per point, in order), with the same arithmetic per point, so the same
     /// bits. For the many grid points of the augmentation: points go through the translations
-    /// four ([`LANES`]) at a time, translation by translation, so that the lanes' independent Newton
+    /// four (`LANES`) at a time, translation by translation, so that the lanes' independent Newton
     /// chains overlap in the pipeline and each translation's constants are loaded once per
     /// batch; nothing is allocated beyond `directions`' growth.
     pub fn directions_into(

@@ -38,7 +38,7 @@ pub struct FitConfig {
     pub gain: f64,
     /// Golden-section steps of the 1-D search for ρ (each shrinks the interval by 0.618).
     pub search_steps: usize,
-    /// How to time the source points when [`Diffeomorphism::fit`] is given no time stamps.
+    /// How to time the source points when `Diffeomorphism::fit` is given no time stamps.
     pub untimed: SourceTiming,
 }
 

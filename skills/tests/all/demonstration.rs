@@ -4,7 +4,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 use nalgebra::Vector3;
-use skills::{Demonstration, Error, Sample};
+use skills::{Demonstration, Error, demonstration::Sample};
 
 fn sample(t: f64, x: f64) -> Sample {
     let mut objects = BTreeMap::new();

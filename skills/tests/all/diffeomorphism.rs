@@ -5,7 +5,11 @@ use nalgebra::{SMatrix, SVector, Vector2, Vector3};
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
 use skills::synthetic::lifted_reach;
-use skills::{Diffeomorphism, Error, FitConfig, LocalTranslation, VALIDITY_BOUND, rho_max};
+use skills::{
+    Error,
+    diffeomorphism::{Diffeomorphism, FitConfig},
+    translation::{LocalTranslation, VALIDITY_BOUND, rho_max},
+};
 
 /// A 2-D C-shaped curve (millimetres, like LASA): 12 waypoints, no time stamps.
 fn curve_2d() -> Vec<Vector2<f64>> {

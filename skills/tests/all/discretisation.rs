@@ -4,7 +4,7 @@
 use nalgebra::Vector3;
 use proptest::prelude::*;
 use proptest::test_runner::FileFailurePersistence;
-use skills::Bins;
+use skills::discretisation::Bins;
 
 fn networks() -> [Bins; 2] {
     [Bins::new(8, 0.40, 0.5, 16, 16, 4), Bins::new(7, 0.20, 0.5, 16, 16, 4)]

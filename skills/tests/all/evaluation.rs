@@ -6,8 +6,10 @@ use crate::common;
 use common::*;
 use nalgebra::Vector3;
 use skills::{
-    DemoEvent, EvalConfig, Perturbation, RolloutConfig, RolloutEnd, RolloutExecution, Skill,
-    SkillConfig, evaluate, rollout,
+    Skill, SkillConfig,
+    demo_event::DemoEvent,
+    evaluation::{EvalConfig, evaluate},
+    rollout::{Disturbance, RolloutConfig, RolloutEnd, RolloutExecution, rollout},
 };
 
 fn release_skill() -> Skill {
@@ -35,7 +37,7 @@ fn push_skill() -> Skill {
 }
 
 /// A rollout from the demonstration's start states and openness, replaying its events.
-fn replaying(demo: &skills::DemoSummary) -> RolloutConfig {
+fn replaying(demo: &skills::skill::DemoSummary) -> RolloutConfig {
     RolloutConfig {
         states: demo.start_states.clone(),
         openness: demo.start_openness,
@@ -44,7 +46,7 @@ fn replaying(demo: &skills::DemoSummary) -> RolloutConfig {
     }
 }
 
-fn rate(skill: &Skill, replay: bool) -> (f64, skills::EvalReport) {
+fn rate(skill: &Skill, replay: bool) -> (f64, skills::evaluation::EvalReport) {
     let config = EvalConfig { starts: 60, seed: 5, replay, ..EvalConfig::default() };
     let report = evaluate(skill, &config).expect("evaluate").remove(0);
     (report.success_rate, report)
@@ -264,7 +266,7 @@ fn per_cycle_rollouts_move_one_cycle_at_a_time() {
     let per_cycle = rollout(&skill, start, PAN, "released", &base).expect("rollout");
     assert!(per_cycle.succeeded(), "{:?}", per_cycle.end);
     let steps: Vec<f64> = per_cycle.path.windows(2).map(|w| (w[1] - w[0]).norm()).collect();
-    assert!(steps.iter().all(|s| *s <= skills::RUN_MAX_STEP + 1e-12), "{steps:?}");
+    assert!(steps.iter().all(|s| *s <= skills::rollout::RUN_MAX_STEP + 1e-12), "{steps:?}");
     let whole = RolloutConfig { execution: RolloutExecution::WholeMoves, max_moves: 60, ..base };
     let paper = rollout(&skill, start, PAN, "released", &whole).expect("rollout");
     assert!(paper.succeeded(), "{:?}", paper.end);
@@ -281,8 +283,11 @@ fn a_held_per_cycle_rollout_ends_without_progress() {
     let skill = release_skill();
     let demo = &skill.demos()[0];
     let config = RolloutConfig {
-        execution: RolloutExecution::PerCycle { max_step: skills::RUN_MAX_STEP, patience: 25 },
-        perturbations: vec![Perturbation::Hold { at: 3, steps: 1000 }],
+        execution: RolloutExecution::PerCycle {
+            max_step: skills::rollout::RUN_MAX_STEP,
+            patience: 25,
+        },
+        perturbations: vec![Disturbance::Hold { at: 3, steps: 1000 }],
         ..replaying(demo)
     };
     let start = demo.relation_path[0] + PAN;
@@ -332,7 +337,7 @@ fn a_state_switch_waits_for_the_gripper_as_the_demonstration_had_it() {
 #[test]
 fn a_release_skill_opens_where_the_demonstrations_opened_and_not_before() {
     let skill = release_skill();
-    let observe = |relation: Vector3<f64>| skills::Observation {
+    let observe = |relation: Vector3<f64>| skills::skill::SkillInput {
         end_effector: PAN + relation,
         reference: PAN,
         openness: 0.0,

@@ -6,7 +6,9 @@ use crate::common;
 use std::path::Path;
 
 use common::*;
-use skills::{Demonstration, Error, EvalConfig, RolloutConfig, Skill, SkillConfig};
+use skills::{
+    Demonstration, Error, Skill, SkillConfig, evaluation::EvalConfig, rollout::RolloutConfig,
+};
 
 /// A skill learned quickly: two reaches, few waypoints, small vicinities.
 fn small_skill() -> Skill {
@@ -68,7 +70,7 @@ fn an_mcap_record_longer_than_the_file_is_refused() {
 
 #[test]
 fn learning_flags_have_upper_bounds() {
-    let out_of_range = |builder: skills::SkillConfigBuilder, name: &str| {
+    let out_of_range = |builder: skills::config::SkillConfigBuilder, name: &str| {
         let err = builder.build().expect_err(name);
         assert!(matches!(&err, Error::OutOfRange { parameter, .. } if *parameter == name), "{err}");
     };
@@ -83,7 +85,7 @@ fn learning_flags_have_upper_bounds() {
 fn evaluation_parameters_have_ranges() {
     let skill = small_skill();
     let refused = |config: EvalConfig, name: &str| {
-        let err = skills::evaluate(&skill, &config).expect_err(name);
+        let err = skills::evaluation::evaluate(&skill, &config).expect_err(name);
         assert!(matches!(&err, Error::OutOfRange { parameter, .. } if *parameter == name), "{err}");
     };
     refused(EvalConfig { spread: 1e308, ..EvalConfig::default() }, "spread");
@@ -96,14 +98,20 @@ fn evaluation_parameters_have_ranges() {
 #[test]
 fn the_reference_object_is_inferred_only_when_unambiguous() {
     let demos = reach_demos(1, 1, "reached");
-    assert_eq!(skills::reference_object(&demos).expect("one object"), "croissant");
+    assert_eq!(
+        skills::config_from_demos::reference_object(&demos).expect("one object"),
+        "croissant"
+    );
     let mut two = demos.clone();
     for sample in &mut two[0].samples {
         sample.objects.insert("dish".to_owned(), OBJECT);
     }
-    let err = skills::reference_object(&two).expect_err("two objects");
+    let err = skills::config_from_demos::reference_object(&two).expect_err("two objects");
     assert!(matches!(&err, Error::AmbiguousReference { objects } if objects.len() == 2), "{err}");
-    assert!(matches!(skills::reference_object(&[]), Err(Error::NoReferenceObject)));
+    assert!(matches!(
+        skills::config_from_demos::reference_object(&[]),
+        Err(Error::NoReferenceObject)
+    ));
 }
 
 /// `Skill::from_json` of the skill file with `edit` applied to its JSON value.
@@ -160,9 +168,12 @@ fn recorded_target_is_the_reference_among_several_objects() {
     let mut demos = reach_demos(1, 1, "reached");
     for sample in &mut demos[0].samples {
         let croissant = sample.objects["croissant"];
-        sample.objects.insert(skills::REFERENCE_OBJECT.to_owned(), croissant);
+        sample.objects.insert(skills::config_from_demos::REFERENCE_OBJECT.to_owned(), croissant);
     }
-    assert_eq!(skills::reference_object(&demos).expect("target recorded"), "target");
+    assert_eq!(
+        skills::config_from_demos::reference_object(&demos).expect("target recorded"),
+        "target"
+    );
 }
 
 #[test]
@@ -181,11 +192,12 @@ fn a_reference_the_demonstrations_do_not_end_at_is_doubted() {
             sample.objects.insert("stove".to_owned(), stove);
         }
     }
-    assert_eq!(skills::check_reference(&demos, "croissant"), None);
-    let doubt = skills::check_reference(&demos, "stove").expect("the stove is doubted");
+    assert_eq!(skills::config_from_demos::check_reference(&demos, "croissant"), None);
+    let doubt =
+        skills::config_from_demos::check_reference(&demos, "stove").expect("the stove is doubted");
     assert_eq!(doubt.likely, "croissant");
     assert!(doubt.given_spread > 0.05 && doubt.likely_spread < 0.01, "{doubt}");
     assert!(doubt.to_string().contains("probably `croissant`"), "{doubt}");
     // A single demonstration per effect cannot tell.
-    assert_eq!(skills::check_reference(&demos[..1], "stove"), None);
+    assert_eq!(skills::config_from_demos::check_reference(&demos[..1], "stove"), None);
 }

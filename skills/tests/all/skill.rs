@@ -7,7 +7,10 @@ use common::*;
 use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use skills::{RolloutConfig, Skill, SkillConfig, rollout};
+use skills::{
+    Skill, SkillConfig,
+    rollout::{RolloutConfig, rollout},
+};
 
 fn reach_skill() -> (Skill, Vec<skills::Demonstration>) {
     let demos = reach_demos(5, 7, "reached");
@@ -28,7 +31,7 @@ fn closed_loop_reproduces_the_demonstration() {
     let rmse = rmse_to_polyline(&report.path, &demo_path);
     assert!(report.succeeded(), "{:?}", report.end);
     assert!(report.final_error <= 0.01);
-    let fine_bin = skill.network(skills::NetworkKind::Fine).bins().distance_bin;
+    let fine_bin = skill.network(skills::network::NetworkKind::Fine).bins().distance_bin;
     assert!(rmse <= fine_bin, "rmse {rmse} > {fine_bin}");
 }
 
@@ -58,7 +61,7 @@ fn adapts_when_the_object_moves_mid_run() {
     let by = Vector3::new(0.06, -0.05, 0.0);
     let config = RolloutConfig {
         states: states(),
-        perturbations: vec![skills::Perturbation::MoveReference { at: 4, by }],
+        perturbations: vec![skills::rollout::Disturbance::MoveReference { at: 4, by }],
         ..RolloutConfig::default()
     };
     let report = rollout(&skill, START, OBJECT, "reached", &config).expect("rollout");
@@ -73,8 +76,11 @@ fn adapts_when_the_object_moves_mid_run() {
 fn recovers_from_a_displaced_or_held_end_effector() {
     let (skill, _) = reach_skill();
     for perturbation in [
-        skills::Perturbation::DisplaceEndEffector { at: 3, by: Vector3::new(0.0, 0.08, -0.05) },
-        skills::Perturbation::Hold { at: 2, steps: 5 },
+        skills::rollout::Disturbance::DisplaceEndEffector {
+            at: 3,
+            by: Vector3::new(0.0, 0.08, -0.05),
+        },
+        skills::rollout::Disturbance::Hold { at: 2, steps: 5 },
     ] {
         let config = RolloutConfig {
             states: states(),
@@ -89,7 +95,7 @@ fn recovers_from_a_displaced_or_held_end_effector() {
 #[test]
 fn an_unseen_high_level_state_stalls_with_its_reason() {
     let (skill, _) = reach_skill();
-    let mut observation = skills::Observation {
+    let mut observation = skills::skill::SkillInput {
         end_effector: START,
         reference: OBJECT,
         openness: 100.0,
@@ -98,19 +104,19 @@ fn an_unseen_high_level_state_stalls_with_its_reason() {
     let stall = skill.next_movement(&observation, "reached").expect_err("grasped=true unseen");
     assert_eq!(
         stall,
-        skills::Stall::UnseenState { state: "grasped".to_owned(), value: "true".to_owned() }
+        skills::skill::Stall::UnseenState { state: "grasped".to_owned(), value: "true".to_owned() }
     );
     assert!(stall.to_string().contains("`grasped` = `true`"), "{stall}");
     observation.states.clear();
     let stall = skill.next_movement(&observation, "reached").expect_err("no state");
-    assert_eq!(stall, skills::Stall::MissingState { state: "grasped".to_owned() });
+    assert_eq!(stall, skills::skill::Stall::MissingState { state: "grasped".to_owned() });
     observation.states = states();
     let stall = skill.next_movement(&observation, "pushed").expect_err("unknown effect");
-    assert!(matches!(stall, skills::Stall::UnknownEffect { .. }));
+    assert!(matches!(stall, skills::skill::Stall::UnknownEffect { .. }));
     // Far beyond anything demonstrated there is nothing to pool from.
     observation.end_effector = OBJECT + Vector3::new(0.3, 0.3, -0.3);
     let stall = skill.next_movement(&observation, "reached").expect_err("far away");
-    assert!(matches!(stall, skills::Stall::UnseenRelation { .. }), "{stall:?}");
+    assert!(matches!(stall, skills::skill::Stall::UnseenRelation { .. }), "{stall:?}");
 }
 
 #[test]
@@ -127,7 +133,7 @@ fn no_data_for_a_combination_of_states_stalls() {
     let config = SkillConfig::builder("croissant").states(["grasped"]).build().expect("config");
     let skill = Skill::learn(&demos, &config).expect("learn");
     assert_eq!(skill.effects(), ["carried", "reached"]);
-    let observation = skills::Observation {
+    let observation = skills::skill::SkillInput {
         end_effector: START,
         reference: OBJECT,
         openness: 100.0,
@@ -135,7 +141,7 @@ fn no_data_for_a_combination_of_states_stalls() {
     };
     assert!(skill.next_movement(&observation, "carried").is_ok());
     let stall = skill.next_movement(&observation, "reached").expect_err("never reached grasped");
-    assert!(matches!(stall, skills::Stall::NoDataForStates { .. }), "{stall:?}");
+    assert!(matches!(stall, skills::skill::Stall::NoDataForStates { .. }), "{stall:?}");
     assert!(stall.to_string().contains("grasped=true"), "{stall}");
 }
 
@@ -160,7 +166,7 @@ fn save_load_gives_identical_inference() {
                 rng.random_range(-0.3..0.3),
                 rng.random_range(-0.1..0.3),
             );
-        let observation = skills::Observation {
+        let observation = skills::skill::SkillInput {
             end_effector: p,
             reference: OBJECT,
             openness: 100.0,
@@ -182,13 +188,17 @@ fn skill_file_errors_are_clear() {
     let dir = tempfile::tempdir().expect("tempdir");
     let json = skill.to_json().expect("json");
     let path = dir.path().join("v1.json");
-    let current = format!("\"format_version\": {}", skills::SKILL_FORMAT_VERSION);
+    let current = format!("\"format_version\": {}", skills::skill_file::SKILL_FORMAT_VERSION);
     std::fs::write(&path, json.replacen(&current, "\"format_version\": 1", 1)).expect("write");
     let err = Skill::load(&path).expect_err("version 1");
     assert!(
         matches!(
             err,
-            skills::Error::SkillVersion { found: 1, expected: skills::SKILL_FORMAT_VERSION, .. }
+            skills::Error::SkillVersion {
+                found: 1,
+                expected: skills::skill_file::SKILL_FORMAT_VERSION,
+                ..
+            }
         ),
         "{err}"
     );
@@ -229,7 +239,7 @@ fn the_demonstrated_move_can_be_counted_more() {
     let plain = Skill::learn(&demos, &base.clone().build().expect("config")).expect("learn");
     let weighted =
         Skill::learn(&demos, &base.demo_move_weight(3).build().expect("config")).expect("learn");
-    let fine = skills::NetworkKind::Fine;
+    let fine = skills::network::NetworkKind::Fine;
     let extra = weighted.network(fine).block_count() - plain.network(fine).block_count();
     // 3 demos × 9 waypoints with a successor × 3.
     assert_eq!(extra, 3 * 9 * 3);

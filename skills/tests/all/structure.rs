@@ -4,7 +4,7 @@
 use crate::common;
 
 use common::{grasp_demos, push_demos};
-use skills::{NetworkKind, Skill, SkillConfig, Structure};
+use skills::{Skill, SkillConfig, network::NetworkKind, structure::Structure};
 
 fn learned(demos: &[skills::Demonstration]) -> Skill {
     let config = SkillConfig::builder(OBJECT_NAME)

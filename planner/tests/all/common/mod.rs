@@ -1,11 +1,11 @@
 //! Helpers shared by the planner's front-end tests.
 #![allow(dead_code)]
 
-use planner::{Document, Domain, Error, Problem, Source};
+use planner::{Document, Domain, Error, Problem, error::Source};
 
 /// Parses PDDL text named `test.pddl`.
 pub fn parse(text: &str) -> Result<Document, Error> {
-    planner::parse_pddl(&Source::new("test.pddl", text))
+    planner::parse::parse_pddl(&Source::new("test.pddl", text))
 }
 
 /// Parses PDDL text holding a domain, panicking with the rendered error otherwise.
@@ -30,10 +30,10 @@ pub fn problem(text: &str) -> Problem {
 pub fn check(domain_text: &str, problem_text: &str) -> Result<(), Error> {
     let domain_source = Source::new("domain.pddl", domain_text);
     let problem_source = Source::new("problem.pddl", problem_text);
-    let domain = planner::parse_pddl(&domain_source)?.domain.expect("a domain");
-    planner::check_domain(&domain, &domain_source)?;
-    let problem = planner::parse_pddl(&problem_source)?.problem.expect("a problem");
-    planner::check_problem(&domain, &problem, &problem_source)
+    let domain = planner::parse::parse_pddl(&domain_source)?.domain.expect("a domain");
+    planner::check::check_domain(&domain, &domain_source)?;
+    let problem = planner::parse::parse_pddl(&problem_source)?.problem.expect("a problem");
+    planner::check::check_problem(&domain, &problem, &problem_source)
 }
 
 /// An error as the CLI shows it, without colours.
