@@ -40,6 +40,7 @@ use crate::error::{Error, Result};
 use crate::facts::{Fact, FactSet};
 use crate::learning::{FinePositions, FineWithin, LearningOverrides};
 use crate::snapshot::{AttrValue, Snapshot};
+use skills::structure::{Score, Structure};
 
 /// A domain folder's `skills.yaml`: which skill carries out each action of the domain, or that
 /// the action only waits.
@@ -123,9 +124,56 @@ struct RawBinding {
     /// `fine: auto` (or `positions: auto`) chooses the positions when the skill is learned, by
     /// learning and evaluating it with each of 7 to 17 (`skills::fine_resolution::FINE_POSITIONS_CANDIDATES`).
     fine: Option<RawFine>,
-    /// Waypoints per demonstration, shared among its phases (default 10, 2 to 100): long
+    /// Waypoints per demonstration, shared among its phases (default 10, 2 to 1000): long
     /// demonstrations (a container carried across the table) need more.
     waypoints: Option<usize>,
+    /// The coarse network's vicinity: `positions` relation positions per axis (2 to 64) over a
+    /// cube of `side` metres (default 8 over 0.40 m).
+    coarse: Option<RawCoarse>,
+    /// `fixed` (every state into every child, the paper's default) or `learned` (hill climbing).
+    structure: Option<RawStructure>,
+    /// The score of structure learning: `bic` (default) or `aic`.
+    score: Option<RawScore>,
+    /// Movement length bins over one grid spacing (1 to 64).
+    move_distance_bins: Option<usize>,
+    /// The largest neighbour-fallback radius, in relation bins (0 to 16).
+    neighbours: Option<u16>,
+    /// The Dirichlet pseudo-count per CPD cell (1 = Laplace; > 0, at most 1e6).
+    prior: Option<f64>,
+    /// `false`: inferred moves may carry the end-effector past the demonstrated end relation.
+    clamp_to_end: Option<bool>,
+    /// Count the demonstrated move at each waypoint this many extra times (at most 100).
+    demo_move_weight: Option<u32>,
+}
+
+/// `coarse: { positions: P, side: Q }`.
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+struct RawCoarse {
+    /// Relation positions per axis (2 to 64).
+    positions: Option<usize>,
+    /// The cube's side, metres.
+    side: Option<f64>,
+}
+
+/// `structure: fixed | learned`.
+#[derive(Debug, Clone, Copy, Deserialize, schemars::JsonSchema)]
+#[serde(rename_all = "lowercase")]
+enum RawStructure {
+    /// Every parent into every child.
+    Fixed,
+    /// Chosen by hill climbing on the score.
+    Learned,
+}
+
+/// `score: bic | aic`.
+#[derive(Debug, Clone, Copy, Deserialize, schemars::JsonSchema)]
+#[serde(rename_all = "lowercase")]
+enum RawScore {
+    /// Bayesian information criterion.
+    Bic,
+    /// Akaike information criterion.
+    Aic,
 }
 
 /// `fine_within: METRES | auto`.
@@ -573,18 +621,29 @@ fn learning_settings(raw: &RawBinding) -> std::result::Result<LearningOverrides,
             (Some(positions.map_err(|e| format!("`fine` {e}"))?), *side)
         }
     };
-    if let Some(n) = raw.waypoints
-        && !(2..=100).contains(&n)
-    {
-        return Err(format!("`waypoints` must be 2 to 100, got {n}"));
-    }
-    Ok(LearningOverrides {
+    let overrides = LearningOverrides {
         fine_within,
         fine_positions,
         fine_side,
+        coarse_positions: raw.coarse.as_ref().and_then(|c| c.positions),
+        coarse_side: raw.coarse.as_ref().and_then(|c| c.side),
         waypoints: raw.waypoints,
-        ..LearningOverrides::default()
-    })
+        structure: raw.structure.map(|s| match s {
+            RawStructure::Fixed => Structure::Fixed,
+            RawStructure::Learned => Structure::Learned,
+        }),
+        score: raw.score.map(|s| match s {
+            RawScore::Bic => Score::Bic,
+            RawScore::Aic => Score::Aic,
+        }),
+        move_distance_bins: raw.move_distance_bins,
+        neighbours: raw.neighbours,
+        prior: raw.prior,
+        clamp_to_end: raw.clamp_to_end,
+        demo_move_weight: raw.demo_move_weight,
+    };
+    overrides.check().map_err(|e| e.to_string())?;
+    Ok(overrides)
 }
 
 /// Every `{?x}` in a template must name a parameter.

@@ -214,6 +214,17 @@ impl LearningOverrides {
         builder
     }
 
+    /// Checks the overrides by the skills library's own bounds (the ones `planner learn --demos`
+    /// meets when it learns), so that `skills.yaml` refuses a bad value at its line, before any
+    /// demonstration is read.
+    pub fn check(&self) -> Result<(), OverrideError> {
+        match self.apply(skills::SkillConfig::builder("reference")).build() {
+            Ok(_) => Ok(()),
+            Err(skills::Error::Config { reason }) => Err(OverrideError(reason)),
+            Err(other) => Err(OverrideError(other.to_string())),
+        }
+    }
+
     /// What these overrides leave to the data, chosen by evaluation when the skill is learned.
     pub fn choices(&self) -> DataChoices {
         DataChoices {

@@ -13,7 +13,10 @@ fn planner() -> Command {
 }
 
 /// The kitchen's press binding with every override skills.yaml has, set.
-const OVERRIDES: &str = "    skill: press\n    fine_within: 0.12\n    fine: { positions: 9, side: 0.24 }\n    waypoints: 12\n";
+const OVERRIDES: &str = "    skill: press\n    fine_within: 0.12\n    fine: { positions: 9, side: 0.24 }\n    \
+    waypoints: 12\n    coarse: { positions: 6, side: 0.6 }\n    structure: learned\n    score: aic\n    \
+    move_distance_bins: 5\n    neighbours: 1\n    prior: 0.5\n    clamp_to_end: false\n    \
+    demo_move_weight: 2\n";
 
 #[test]
 fn learn_demos_and_a_binding_make_byte_identical_skills() {
@@ -45,7 +48,10 @@ fn learn_demos_and_a_binding_make_byte_identical_skills() {
         .arg("--demos")
         .args(&demos)
         .args(["--states", "stove", "--fine-within", "0.12", "--fine-positions", "9"])
-        .args(["--fine-side", "0.24", "--waypoints", "12", "-o"])
+        .args(["--fine-side", "0.24", "--waypoints", "12", "--coarse-positions", "6"])
+        .args(["--coarse-side", "0.6", "--structure", "learned", "--score", "aic"])
+        .args(["--move-distance-bins", "5", "--neighbours", "1", "--prior", "0.5", "--no-clamp"])
+        .args(["--demo-move-weight", "2", "-o"])
         .arg(&from_flags)
         .assert()
         .success();

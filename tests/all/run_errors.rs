@@ -161,8 +161,9 @@ fn an_expression_rule_perceives_a_predicate_and_its_typos_are_located() {
     assert!(stderr.contains("`radius` takes 1 argument(s): expected `)`, found `and`"), "{stderr}");
 }
 
-/// A skill's learning settings in skills.yaml (`fine_within`, `fine`, `waypoints`) are checked
-/// when the file is read: an impossible value names the action and what is allowed.
+/// A skill's learning settings in skills.yaml are checked when the file is read, by the skills
+/// library's own bounds (those `planner learn --demos` meets): an impossible value names the
+/// action and what is allowed.
 #[test]
 fn impossible_learning_settings_in_a_binding_are_refused() {
     for (setting, expected) in [
@@ -172,7 +173,16 @@ fn impossible_learning_settings_in_a_binding_are_refused() {
         ("fine: { positions: many }", "`fine` needs 3 to 25 positions or `auto`, got `many`"),
         ("fine: { positions: 9, side: 0 }", "`fine` needs a side > 0 m, got 0"),
         ("fine: finest", "`fine` must be `auto` or { positions, side }, got `finest`"),
-        ("waypoints: 1", "`waypoints` must be 2 to 100"),
+        ("waypoints: 1", "waypoints = 1, expected ≥ 2"),
+        ("waypoints: 5000", "`waypoints` = 5000, expected 2..=1000"),
+        ("coarse: { positions: 100 }", "coarse vicinity: P = 100, expected 2..=64"),
+        ("coarse: { side: -1 }", "coarse vicinity: Q = -1, expected a length > 0"),
+        ("prior: 0", "prior = 0, expected a finite number > 0"),
+        ("neighbours: 99", "`neighbours` = 99"),
+        ("demo_move_weight: 1000", "`demo_move_weight` = 1000"),
+        ("move_distance_bins: 0", "move_distance_bins"),
+        ("structure: random", "unknown variant `random`, expected `fixed` or `learned`"),
+        ("score: mdl", "unknown variant `mdl`, expected `bic` or `aic`"),
     ] {
         let (dir, problem) = kitchen_copy();
         let bindings = dir.path().join("skills.yaml");
