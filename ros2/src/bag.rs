@@ -79,16 +79,6 @@ pub enum BagError {
     },
 }
 
-/// Whether `bytes` are an MCAP file of rosbag2 (its Header record's profile `ros2`).
-pub fn is_rosbag(bytes: &[u8]) -> bool {
-    // Magic (8), opcode (1), record length (8), then the profile as a length-prefixed string.
-    let profile = bytes.get(17..21).map(|n| u32::from_le_bytes([n[0], n[1], n[2], n[3]]));
-    bytes.starts_with(b"\x89MCAP0\r\n")
-        && bytes.get(8) == Some(&0x01)
-        && profile == Some(4)
-        && bytes.get(21..25) == Some(b"ros2")
-}
-
 /// What one channel carries.
 #[derive(Debug, Clone)]
 enum Role {
