@@ -169,15 +169,21 @@ impl Executor {
     /// The scene's simulated world for a run of `config`: its seed drives the sensor noise, its
     /// perturbations are scheduled in the world.
     pub fn simulated_robot(&self, config: &RunConfig) -> Result<SimulatedRobot> {
-        let schedule = match &config.perturbations {
+        Ok(SimulatedRobot::new(&self.scene, config.seed, self.schedule(config)?))
+    }
+
+    /// The perturbation schedule of a run of `config` on this scene (`None` without
+    /// perturbations): what any robot that applies the simulator's schedules (the simulator,
+    /// the physics world) installs.
+    pub fn schedule(&self, config: &RunConfig) -> Result<Option<Schedule>> {
+        Ok(match &config.perturbations {
             PerturbationSource::None => None,
             PerturbationSource::Named(name) => Some(Schedule::named(name, &self.scene)?),
             PerturbationSource::File(path) => Some(Schedule::from_yaml_file(path, &self.scene)?),
             PerturbationSource::Random(spec) => {
                 Some(Schedule::random(&self.scene, config.seed ^ 0x5eed_cafe, spec))
             }
-        };
-        Ok(SimulatedRobot::new(&self.scene, config.seed, schedule))
+        })
     }
 
     /// Runs the problem once on `robot`, as [`Executor::run_until`] does on the simulator:

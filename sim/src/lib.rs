@@ -44,7 +44,7 @@ pub mod end_effector;
 mod error;
 pub mod event;
 pub mod kitchen_layout;
-mod noise;
+pub mod noise;
 pub mod object;
 pub mod observation;
 pub mod perturbation;

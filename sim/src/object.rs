@@ -48,6 +48,33 @@ impl Kind {
         matches!(self, Kind::Stove | Kind::Button | Kind::Wall)
     }
 
+    /// The mass a scene object of this kind has unless its entry gives `mass:`, kilograms, as a
+    /// real kitchen has them: a croissant weighs 30-60 g, a small pan about half a kilogram (a
+    /// dish less: the shipped kitchen gives its dish 0.3), a pushed maze block a few hundred
+    /// grams. Fixed kinds (stove, button, wall) are static in physics; the figure is their
+    /// moving part's (a button's cap).
+    pub fn default_mass(self) -> f64 {
+        match self {
+            Kind::Food => 0.04,
+            Kind::Container => 0.5,
+            Kind::Block => 0.3,
+            Kind::Button => 0.02,
+            Kind::Stove | Kind::Wall => 1.0,
+        }
+    }
+
+    /// The coefficient of sliding friction unless the entry gives `friction:`: pastry on a
+    /// gripper's rubber pads grips (0.9), steel cookware slides on a glass hob (0.4), a wooden
+    /// block on a table 0.5, anything else 0.6. A contact uses the larger of its two surfaces'.
+    pub fn default_friction(self) -> f64 {
+        match self {
+            Kind::Food => 0.9,
+            Kind::Container => 0.4,
+            Kind::Block => 0.5,
+            Kind::Stove | Kind::Button | Kind::Wall => 0.6,
+        }
+    }
+
     /// The lower-case name used in scene files and observations.
     pub fn as_str(self) -> &'static str {
         match self {
@@ -135,6 +162,10 @@ pub struct Object {
     pub(crate) lit: bool,
     pub(crate) pressed: bool,
     pub(crate) controls: Vec<ObjectId>,
+    /// Kilograms (`mass:` in the scene, else [`Kind::default_mass`]).
+    pub(crate) mass: f64,
+    /// Coefficient of sliding friction (`friction:`, else [`Kind::default_friction`]).
+    pub(crate) friction: f64,
     /// The 1-based line of the object's entry in its scene file (0 when built in code).
     pub(crate) line: usize,
 }
@@ -213,6 +244,16 @@ impl Object {
     /// The stoves a button toggles (empty for other kinds).
     pub fn controls(&self) -> &[ObjectId] {
         &self.controls
+    }
+
+    /// Its mass, kilograms: what a physics engine gives it (the kinematic rules ignore it).
+    pub fn mass(&self) -> f64 {
+        self.mass
+    }
+
+    /// Its coefficient of sliding friction, for a physics engine.
+    pub fn friction(&self) -> f64 {
+        self.friction
     }
 
     /// The 1-based line of the object's entry in its scene file, 0 when the scene was built in

@@ -253,6 +253,14 @@ struct ObjectEntry {
     /// The stoves a button switches.
     #[serde(default)]
     controls: Option<Vec<String>>,
+    /// Its mass, kilograms, for a physics engine (default by kind, [`Kind::default_mass`]: a
+    /// croissant 0.04, a pan 0.5, a block 0.3; fixed kinds do not move).
+    #[serde(default)]
+    mass: Option<f64>,
+    /// Its coefficient of sliding friction, for a physics engine (default by kind,
+    /// [`Kind::default_friction`]: food 0.9, a container 0.4, a block 0.5, else 0.6).
+    #[serde(default)]
+    friction: Option<f64>,
 }
 
 /// The JSON Schema of scene files (`scene.yaml`), generated from the types the loader reads, so
@@ -463,6 +471,8 @@ fn build(file: SceneFile, text: &str, origin: &str) -> Result<Scene, Error> {
             lit: entry.lit.unwrap_or(false),
             pressed: false,
             controls: Vec::new(),
+            mass: entry.mass.unwrap_or_else(|| entry.kind.default_mass()),
+            friction: entry.friction.unwrap_or_else(|| entry.kind.default_friction()),
             line,
         });
     }
@@ -662,6 +672,13 @@ fn check_kind_fields(entry: &ObjectEntry) -> Result<(), String> {
             _ => "a `cylinder` or `box` shape",
         };
         return Err(format!("a {kind} needs {expected}"));
+    }
+    for (what, value) in [("mass", entry.mass), ("friction", entry.friction)] {
+        if let Some(v) = value
+            && !(v.is_finite() && v > 0.0)
+        {
+            return Err(format!("`{what}` must be positive, not {v}"));
+        }
     }
     if entry.at.is_some_and(|xy| xy.iter().any(|v| !v.is_finite())) {
         return Err("`at` must be finite".to_owned());

@@ -53,8 +53,9 @@ pub struct RunArgs {
     pub max_time: f64,
     #[command(flatten)]
     pub skill_loop: crate::commands::run::LoopArgs,
-    /// The world to run in: the simulator of scene.yaml, or a ROS 2 robot over DDS on the
-    /// topics of robot.yaml (try it with `planner sim serve` in another terminal).
+    /// The world to run in: the simulator of scene.yaml, a ROS 2 robot over DDS on the topics of
+    /// robot.yaml (try it with `planner sim serve` in another terminal), or scene.yaml in the
+    /// MuJoCo physics engine (a build with the `mujoco` feature).
     #[arg(long, value_enum, default_value_t = RobotFlag::Sim)]
     pub robot: RobotFlag,
     /// The ROS 2 topic map for --robot ros2 (default: robot.yaml beside the problem, else the
@@ -149,6 +150,9 @@ pub enum RobotFlag {
     Sim,
     /// A ROS 2 robot over DDS (robot.yaml).
     Ros2,
+    /// The scene in the MuJoCo physics engine: rigid-body contact, a two-finger gripper that
+    /// holds by friction (needs a build with the `mujoco` feature).
+    Mujoco,
 }
 
 /// `--execution`, shared by `planner run` and `planner experiment`.
@@ -268,6 +272,7 @@ pub fn run(args: RunArgs) -> CommandResult {
                 executor.run_until(&config, &mut observers, crate::signals::stop_flag())
             }
             RobotFlag::Ros2 => run_ros2(&executor, &args, &config, &mut observers)?,
+            RobotFlag::Mujoco => run_mujoco(&executor, &config, &mut observers)?,
         }
     };
     // The last path, then the viewers get what is queued.
@@ -351,4 +356,53 @@ fn run_ros2(
     _observers: &mut Observers<'_>,
 ) -> Result<executor::Result<executor::RunReport>, Failure> {
     Err(Failure::config("this planner was built without ROS 2 (the `ros2` feature)"))
+}
+
+/// The run in the physics engine: the scene's model in MuJoCo, the simulator's perturbation
+/// schedules applied to it.
+#[cfg(feature = "mujoco")]
+fn run_mujoco(
+    executor: &Executor,
+    config: &RunConfig,
+    observers: &mut Observers<'_>,
+) -> Result<executor::Result<executor::RunReport>, Failure> {
+    let mut robot = mujoco_robot(executor, config)?;
+    Ok(executor.run_on(&mut robot, config, observers, crate::signals::stop_flag()))
+}
+
+/// The physics world of a run of `config`: a schedule file's error exits 31, a model MuJoCo
+/// refuses 35 (the model is generated: that is a bug).
+#[cfg(feature = "mujoco")]
+pub fn mujoco_robot(
+    executor: &Executor,
+    config: &RunConfig,
+) -> Result<physics::MujocoRobot, Failure> {
+    let schedule = executor.schedule(config)?;
+    physics::MujocoRobot::new(executor.scene(), config.seed, schedule)
+        .map_err(|e| Failure::new(Exit::Internal, miette::Report::from_err(e)))
+}
+
+#[cfg(not(feature = "mujoco"))]
+fn run_mujoco(
+    _executor: &Executor,
+    _config: &RunConfig,
+    _observers: &mut Observers<'_>,
+) -> Result<executor::Result<executor::RunReport>, Failure> {
+    Err(without_mujoco())
+}
+
+/// `--robot mujoco` in a build without the physics engine: exit 36, as `--robot ros2` in a
+/// build without ROS 2, and how to build with it.
+#[cfg(not(feature = "mujoco"))]
+pub fn without_mujoco() -> Failure {
+    Failure::new(
+        Exit::Config,
+        miette::miette!(
+            help = "install MuJoCo's library and build with the feature: eval \"$(bash \
+                    ci/install-mujoco.sh)\" && cargo install --path . --features mujoco \
+                    (README, \"In a physics simulator\")",
+            "--robot mujoco needs a planner built with the `mujoco` feature; this one was built \
+             without it"
+        ),
+    )
 }
