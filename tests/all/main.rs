@@ -31,6 +31,7 @@ mod ros2_robot;
 mod run_errors;
 mod run_kitchen;
 mod run_maze;
+mod run_mujoco;
 mod run_perturbations;
 mod schemas;
 mod signals;
