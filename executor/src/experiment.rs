@@ -15,6 +15,7 @@ use crate::error::{Error, Result};
 use crate::executor::Executor;
 use crate::observer::RunObserver;
 use crate::report::RunReport;
+use crate::robot::Robot;
 use crate::run::{PerturbationSource, RunConfig};
 
 /// The 95% Wilson score interval of `successes` out of `n`.
@@ -53,12 +54,24 @@ pub fn run_seeds_until(
     done: &(dyn Fn() + Sync),
     stop: &AtomicBool,
 ) -> Result<Vec<RunReport>> {
-    run_seeds_watched(executor, config, seed, runs, done, stop, None)
+    run_seeds_on(executor, config, seed, runs, done, stop, None, &open_simulated)
 }
 
-/// [`run_seeds_until`] with one run, the `watched.0`th, also told to `watched.1` (the live
-/// view of `planner experiment --live-run K`); the other runs go on in parallel beside it.
-pub fn run_seeds_watched(
+/// Opens the world of one run of an experiment (its config carries the run's seed): the
+/// simulator ([`open_simulated`]) or another robot.
+pub type OpenRobot<'a> = dyn Fn(&Executor, &RunConfig) -> Result<Box<dyn Robot>> + Sync + 'a;
+
+/// The simulator of the executor's scene for a run of `config` (its seed, its perturbations).
+pub fn open_simulated(executor: &Executor, config: &RunConfig) -> Result<Box<dyn Robot>> {
+    Ok(Box::new(executor.simulated_robot(config)?))
+}
+
+/// [`run_seeds_until`] on the robots `open` makes, one per run in the run's own thread (the
+/// physics world of `planner experiment --robot mujoco`), with one run, the `watched.0`th, also
+/// told to `watched.1` (the live view of `planner experiment --live-run K`); the other runs go
+/// on in parallel beside it.
+#[allow(clippy::too_many_arguments)]
+pub fn run_seeds_on(
     executor: &Executor,
     config: &RunConfig,
     seed: u64,
@@ -66,6 +79,7 @@ pub fn run_seeds_watched(
     done: &(dyn Fn() + Sync),
     stop: &AtomicBool,
     watched: Option<(usize, &mut (dyn RunObserver + Send))>,
+    open: &OpenRobot<'_>,
 ) -> Result<Vec<RunReport>> {
     let (index, observer) = match watched {
         Some((i, o)) => (Some(i as u64), Some(o)),
@@ -84,9 +98,10 @@ pub fn run_seeds_watched(
             } else {
                 None
             };
+            let mut robot = open(executor, &config)?;
             let report = match watching {
-                Some(o) => executor.run_until(&config, o, stop),
-                None => executor.run_until(&config, &mut (), stop),
+                Some(o) => executor.run_on(&mut *robot, &config, o, stop),
+                None => executor.run_on(&mut *robot, &config, &mut (), stop),
             };
             done();
             report.map(Some)

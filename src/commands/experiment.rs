@@ -8,12 +8,12 @@ use std::path::{Path, PathBuf};
 use executor::{
     Executor, RunConfig,
     experiment::{
-        Experiment, ExperimentProblem, ExperimentSummary, maze_final_error, run_seeds_until,
-        run_seeds_watched,
+        Experiment, ExperimentProblem, ExperimentSummary, OpenRobot, maze_final_error,
+        run_seeds_on,
     },
 };
 
-use crate::commands::run::PerturbArgs;
+use crate::commands::run::{PerturbArgs, RobotFlag};
 use crate::exit::{CommandResult, Exit, Failure};
 
 #[derive(Debug, clap::Args)]
@@ -57,10 +57,35 @@ pub struct ExperimentArgs {
     /// Print the summaries (with every run's report) as JSON.
     #[arg(long)]
     pub json: bool,
+    /// The world of every run: the simulator of the scene, or the scene in the MuJoCo physics
+    /// engine (a build with the `mujoco` feature); a ROS 2 robot runs one run at a time, with
+    /// `planner run --robot ros2`.
+    #[arg(long, value_enum, default_value_t = RobotFlag::Sim)]
+    pub robot: RobotFlag,
+}
+
+/// The world each run of `--robot` opens.
+// The openers return the executor's own error type, as its run functions do.
+#[allow(clippy::result_large_err)]
+fn opener(robot: RobotFlag) -> Result<Box<OpenRobot<'static>>, Failure> {
+    match robot {
+        RobotFlag::Sim => Ok(Box::new(executor::open_simulated)),
+        RobotFlag::Ros2 => Err(Failure::config(
+            "--robot ros2 drives one arm: run the problem with `planner run --robot ros2`",
+        )),
+        #[cfg(feature = "mujoco")]
+        RobotFlag::Mujoco => Ok(Box::new(|executor: &Executor, config: &RunConfig| {
+            Ok(Box::new(crate::commands::run::mujoco_world(executor, config)?)
+                as Box<dyn executor::Robot>)
+        })),
+        #[cfg(not(feature = "mujoco"))]
+        RobotFlag::Mujoco => Err(crate::commands::run::without_mujoco()),
+    }
 }
 
 pub fn run(args: ExperimentArgs) -> CommandResult {
     let experiment = Experiment::parse(&args.input, args.layouts)?;
+    let open = opener(args.robot)?;
     if args.runs == 0 {
         return Err(Failure::config("--runs must be at least 1"));
     }
@@ -126,7 +151,7 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
         let reports = match (live.as_ref(), watched) {
             (Some(server), Some(k)) => {
                 let mut view = server.observer();
-                let reports = run_seeds_watched(
+                let reports = run_seeds_on(
                     &executor,
                     &config,
                     args.seed,
@@ -134,12 +159,13 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
                     &done,
                     stop,
                     Some((k, &mut view)),
+                    &*open,
                 );
                 // The last path of the run shown.
                 drop(view.into_sink());
                 reports?
             }
-            _ => run_seeds_until(&executor, &config, args.seed, args.runs, &done, stop)?,
+            _ => run_seeds_on(&executor, &config, args.seed, args.runs, &done, stop, None, &*open)?,
         };
         let errors = if matches!(experiment, Experiment::Maze(_)) {
             reports.iter().filter_map(|r| maze_final_error(&executor, r)).collect()

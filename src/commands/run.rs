@@ -366,20 +366,25 @@ fn run_mujoco(
     config: &RunConfig,
     observers: &mut Observers<'_>,
 ) -> Result<executor::Result<executor::RunReport>, Failure> {
-    let mut robot = mujoco_robot(executor, config)?;
+    let mut robot = mujoco_world(executor, config)?;
     Ok(executor.run_on(&mut robot, config, observers, crate::signals::stop_flag()))
 }
 
-/// The physics world of a run of `config`: a schedule file's error exits 31, a model MuJoCo
-/// refuses 35 (the model is generated: that is a bug).
+/// The physics world of a run of `config`: a schedule file's error is the executor's (exit 31);
+/// a model MuJoCo refuses is a robot that cannot start (exit 40).
 #[cfg(feature = "mujoco")]
-pub fn mujoco_robot(
+#[allow(clippy::result_large_err)] // the executor's own error type, as its run functions return
+pub fn mujoco_world(
     executor: &Executor,
     config: &RunConfig,
-) -> Result<physics::MujocoRobot, Failure> {
+) -> executor::Result<physics::MujocoRobot> {
     let schedule = executor.schedule(config)?;
-    physics::MujocoRobot::new(executor.scene(), config.seed, schedule)
-        .map_err(|e| Failure::new(Exit::Internal, miette::Report::from_err(e)))
+    physics::MujocoRobot::new(executor.scene(), config.seed, schedule).map_err(|e| {
+        executor::Error::Robot(executor::RobotError::Invalid {
+            source_name: "MuJoCo".to_owned(),
+            why: e.to_string(),
+        })
+    })
 }
 
 #[cfg(not(feature = "mujoco"))]

@@ -1,4 +1,4 @@
-//! `planner run --robot mujoco`: the kitchen in the MuJoCo physics world, where the croissant
+//! `planner run --robot mujoco` and `planner experiment --robot mujoco`: the kitchen in the MuJoCo physics world, where the croissant
 //! stays in the hand only by the fingers' friction (a build with the `mujoco` feature); without
 //! the feature the flag is refused with how to build it.
 
@@ -49,4 +49,29 @@ fn without_the_feature_robot_mujoco_exits_36_and_says_how_to_build_it() {
         stderr.contains("`mujoco` feature") && stderr.contains("install-mujoco.sh"),
         "{stderr}"
     );
+}
+
+/// `planner experiment --robot mujoco` runs its seeds in parallel, each in its own MuJoCo world.
+#[cfg(feature = "mujoco")]
+#[test]
+fn an_experiment_in_mujoco_runs_every_seed_in_its_own_physics_world() {
+    let out = planner()
+        .args(["experiment", "domains/kitchen/grasp_croissant.pddl", "--robot", "mujoco"])
+        .args(["--runs", "3", "--seed", "4", "--json"])
+        .output()
+        .expect("experiment");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{stdout}{}", String::from_utf8_lossy(&out.stderr));
+    let summaries: serde_json::Value = serde_json::from_str(&stdout).expect("JSON summaries");
+    assert_eq!(summaries[0]["successes"], 3, "{stdout}");
+}
+
+#[test]
+fn an_experiment_refuses_a_ros2_robot_with_exit_36() {
+    let out = planner()
+        .args(["experiment", "domains/kitchen/grasp_croissant.pddl", "--robot", "ros2"])
+        .output()
+        .expect("experiment");
+    assert_eq!(out.status.code(), Some(36));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("drives one arm"));
 }
