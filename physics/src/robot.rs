@@ -20,9 +20,7 @@
 
 use std::sync::Arc;
 
-use executor::{
-    ArmState, AttrValue, KnockReport, PerturbationReport, Robot, RobotError, Snapshot, object_view,
-};
+use executor::{ArmState, AttrValue, PerturbationReport, Robot, RobotError, Snapshot, object_view};
 use mujoco_rs::prelude::*;
 use nalgebra::Vector3;
 use sim::{
@@ -190,11 +188,7 @@ impl MujocoRobot {
 
     /// The true position of the centre of scene object `index`'s base.
     pub fn position(&self, index: usize) -> Vector3<f64> {
-        let b = &self.bodies[index];
-        match b.motion {
-            Motion::Static => b.fixed,
-            _ => Vector3::from(self.data.xpos()[b.body]),
-        }
+        base_of(&self.bodies[index], &self.data)
     }
 
     /// The mass MuJoCo gives scene object `index`'s body, kilograms (`None` for a static one).
@@ -336,12 +330,13 @@ impl MujocoRobot {
         for s in toggles {
             self.bodies[s].lit = !self.bodies[s].lit;
         }
-        let heated: Vec<bool> = (0..self.bodies.len())
-            .map(|i| self.bodies[i].heating.is_some() && self.held != Some(i) && self.heated(i))
-            .collect();
         let (dt, heat) = (self.period, self.heat);
-        for (b, heated) in self.bodies.iter_mut().zip(heated) {
-            if let Some(h) = &mut b.heating {
+        for i in 0..self.bodies.len() {
+            if self.bodies[i].heating.is_none() {
+                continue;
+            }
+            let heated = self.held != Some(i) && self.heated(i);
+            if let Some(h) = &mut self.bodies[i].heating {
                 h.advance(dt, heated, &heat);
             }
         }
@@ -451,16 +446,14 @@ impl Robot for MujocoRobot {
 
     fn advance(&mut self, perturbed: &mut Vec<PerturbationReport>) -> Result<(), RobotError> {
         let slack = self.period / 2.0;
-        while let Some(p) = {
-            let hand = self.hand_position();
-            let now = self.time();
-            let centres: Vec<Vector3<f64>> = (0..self.bodies.len())
-                .map(|i| {
-                    self.position(i) + Vector3::new(0.0, 0.0, self.bodies[i].shape.height() / 2.0)
-                })
-                .collect();
-            self.schedule.due(now, slack, hand, |id: ObjectId| centres[id.index()])
-        } {
+        loop {
+            let (hand, now) = (self.hand_position(), self.time());
+            let (bodies, data) = (&self.bodies, &self.data);
+            let centre = |id: ObjectId| {
+                let b = &bodies[id.index()];
+                base_of(b, data) + Vector3::new(0.0, 0.0, b.shape.height() / 2.0)
+            };
+            let Some(p) = self.schedule.due(now, slack, hand, centre) else { break };
             let target = match p {
                 Perturbation::MoveObject { object, .. } => Some(object.index()),
                 _ => None,
@@ -525,8 +518,13 @@ impl Robot for MujocoRobot {
         let now = self.time();
         self.schedule.set_phase(label, now);
     }
+}
 
-    fn take_knocks(&mut self, out: &mut Vec<KnockReport>) {
-        let _ = out;
+/// The true position of the centre of an object's base: its body's frame, or a static
+/// object's place.
+fn base_of(b: &Body, data: &MjData<Arc<MjModel>>) -> Vector3<f64> {
+    match b.motion {
+        Motion::Static => b.fixed,
+        _ => Vector3::from(data.xpos()[b.body]),
     }
 }
