@@ -5,7 +5,11 @@
 //! what differs is that "resting" is read from where the bodies physically are.
 
 use nalgebra::Vector3;
-use sim::{CONTAINER_FLOOR, Heat, Shape, Temperature};
+use sim::{
+    object::Temperature,
+    scene::Heat,
+    shape::{CONTAINER_FLOOR, Shape},
+};
 
 /// How far above its support an object's base may be and still rest on it (contact
 /// penetration and a tilt of a few degrees), metres.

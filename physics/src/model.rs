@@ -3,7 +3,7 @@
 //! bodies, each button a cap on a spring-loaded slide joint, and the hand
 //! ([`crate::gripper`]): three velocity-servoed slide joints with a force limit and two
 //! position-servoed, force-limited fingers. Masses and friction are the scene's
-//! ([`sim::Object::mass`], [`sim::Object::friction`]).
+//! ([`sim::object::Object::mass`], [`sim::object::Object::friction`]).
 //!
 //! Bodies and geoms carry the scene objects' names; the hand's parts are named `gripper/…`,
 //! which no scene name can be (scene names are PDDL identifiers).
@@ -11,7 +11,11 @@
 use std::f64::consts::PI;
 use std::fmt::Write;
 
-use sim::{CONTAINER_FLOOR, HANDLE_REACH, Kind, Scene, Shape};
+use sim::{
+    Scene,
+    object::Kind,
+    shape::{CONTAINER_FLOOR, HANDLE_REACH, Shape},
+};
 
 use crate::gripper::*;
 

@@ -20,11 +20,21 @@
 
 use std::sync::Arc;
 
-use executor::{ArmState, AttrValue, PerturbationReport, Robot, RobotError, Snapshot, object_view};
+use executor::{
+    Robot,
+    report::PerturbationReport,
+    robot::{ArmState, RobotError, object_view},
+    snapshot::{AttrValue, Snapshot},
+};
 use mujoco_rs::prelude::*;
 use nalgebra::Vector3;
 use sim::{
-    Heat, Kind, Noise, ObjectId, Perturbation, Placement, Scene, Schedule, Shape, Temperature,
+    Scene,
+    noise::Noise,
+    object::{Kind, ObjectId, Temperature},
+    perturbation::{Perturbation, Placement, Schedule},
+    scene::Heat,
+    shape::Shape,
 };
 
 use crate::gripper::{gap_of_openness, openness_of_gap};
@@ -99,7 +109,7 @@ pub struct MujocoRobot {
     schedule: Armed,
     table_top: f64,
     /// The scene's objects as they started, for the perturbations' descriptions.
-    objects: Vec<sim::Object>,
+    objects: Vec<sim::object::Object>,
 }
 
 impl MujocoRobot {

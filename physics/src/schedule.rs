@@ -3,7 +3,10 @@
 //! order.
 
 use nalgebra::Vector3;
-use sim::{ObjectId, Perturbation, Schedule, Scheduled, Trigger};
+use sim::{
+    object::ObjectId,
+    perturbation::{Perturbation, Schedule, Scheduled, Trigger},
+};
 
 /// A schedule with its next entry and the running phase.
 #[derive(Debug, Clone, Default)]

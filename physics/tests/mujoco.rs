@@ -3,7 +3,7 @@
 
 #![allow(clippy::unwrap_used)]
 
-use executor::{Robot, Snapshot};
+use executor::{Robot, snapshot::Snapshot};
 use nalgebra::Vector3;
 use physics::MujocoRobot;
 use sim::Scene;

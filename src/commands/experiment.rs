@@ -8,8 +8,7 @@ use std::path::{Path, PathBuf};
 use executor::{
     Executor, RunConfig,
     experiment::{
-        Experiment, ExperimentProblem, ExperimentSummary, OpenRobot, maze_final_error,
-        run_seeds_on,
+        Experiment, ExperimentProblem, ExperimentSummary, OpenRobot, maze_final_error, run_seeds_on,
     },
 };
 
@@ -69,7 +68,7 @@ pub struct ExperimentArgs {
 #[allow(clippy::result_large_err)]
 fn opener(robot: RobotFlag) -> Result<Box<OpenRobot<'static>>, Failure> {
     match robot {
-        RobotFlag::Sim => Ok(Box::new(executor::open_simulated)),
+        RobotFlag::Sim => Ok(Box::new(executor::experiment::open_simulated)),
         RobotFlag::Ros2 => Err(Failure::config(
             "--robot ros2 drives one arm: run the problem with `planner run --robot ros2`",
         )),

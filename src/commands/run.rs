@@ -380,7 +380,7 @@ pub fn mujoco_world(
 ) -> executor::Result<physics::MujocoRobot> {
     let schedule = executor.schedule(config)?;
     physics::MujocoRobot::new(executor.scene(), config.seed, schedule).map_err(|e| {
-        executor::Error::Robot(executor::RobotError::Invalid {
+        executor::Error::Robot(executor::robot::RobotError::Invalid {
             source_name: "MuJoCo".to_owned(),
             why: e.to_string(),
         })

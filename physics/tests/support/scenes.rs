@@ -17,7 +17,10 @@ pub fn shipped_and_generated() -> Vec<Scene> {
     ];
     let shipped = files.iter().map(|f| Scene::from_yaml_file(format!("{root}/{f}")));
     let generated = (0..5).map(|seed| {
-        Scene::from_yaml_str(&sim::KitchenLayout::random(seed).scene_yaml(), "generated")
+        Scene::from_yaml_str(
+            &sim::kitchen_layout::KitchenLayout::random(seed).scene_yaml(),
+            "generated",
+        )
     });
     shipped.chain(generated).collect::<Result<_, _>>().expect("the shipped scenes load")
 }
