@@ -87,22 +87,25 @@ pub fn run(args: ConvertArgs) -> CommandResult {
     if let Some(output) = &config.output {
         crate::output::refuse_overwriting(output, &[&config.input])?;
     }
-    // A signal is seen between the phases, each one pass over the input; -o is written whole
-    // or not at all.
-    let (document, source) = planner::load::load_document(&config.input).map_err(failure)?;
-    crate::signals::check("nothing was written")?;
-    // A domain is self-contained: check it, so a converted file is a valid one. A problem is
-    // checked when its domain is in the same file.
-    if let Some(domain) = &document.domain {
-        planner::check::check_domain(domain, &source).map_err(failure)?;
-        if let Some(problem) = &document.problem {
-            planner::check::check_problem(domain, problem, &source).map_err(failure)?;
+    // Reading, checking and writing the text write nothing: a signal abandons them wherever
+    // they are (a huge file in the parser). -o is written whole or not at all, after.
+    let (input, to) = (config.input.clone(), config.to);
+    let text = crate::signals::abandon_on_stop("nothing was written", move || {
+        let (document, source) = planner::load::load_document(&input)?;
+        // A domain is self-contained: check it, so a converted file is a valid one. A problem
+        // is checked when its domain is in the same file.
+        if let Some(domain) = &document.domain {
+            planner::check::check_domain(domain, &source)?;
+            if let Some(problem) = &document.problem {
+                planner::check::check_problem(domain, problem, &source)?;
+            }
         }
-    }
-    let text = match config.to {
-        planner::load::Format::Pddl => planner::write::write_document(&document),
-        planner::load::Format::Yaml => planner::yaml::to_yaml(&document).map_err(failure)?,
-    };
+        match to {
+            planner::load::Format::Pddl => Ok(planner::write::write_document(&document)),
+            planner::load::Format::Yaml => planner::yaml::to_yaml(&document),
+        }
+    })?
+    .map_err(failure)?;
     crate::signals::check("nothing was written")?;
     match &config.output {
         Some(path) => crate::output::write_atomically(path, &text)?,

@@ -26,13 +26,16 @@ fn failure(error: planner::Error) -> Failure {
 }
 
 pub fn run(args: ValidateArgs) -> CommandResult {
-    // A signal is seen between the phases, each one pass over its input.
-    let (domain, problem) =
-        planner::load(&args.problem, args.domain.as_deref()).map_err(failure)?;
-    crate::signals::check("no verdict")?;
-    let steps = planner::validate::read_ipc_plan(&args.plan).map_err(failure)?;
-    crate::signals::check("no verdict")?;
-    let verdict = planner::validate(&domain, &problem, &steps).map_err(failure)?;
+    // Reading, checking and plan checking write nothing: a signal abandons them wherever they
+    // are (a huge problem in the parser, a `forall` over many objects).
+    let (problem, plan, domain) = (args.problem.clone(), args.plan.clone(), args.domain.clone());
+    let (steps, verdict) = crate::signals::abandon_on_stop("no verdict", move || {
+        let (domain, problem) = planner::load(&problem, domain.as_deref())?;
+        let steps = planner::validate::read_ipc_plan(&plan)?;
+        let verdict = planner::validate(&domain, &problem, &steps)?;
+        Ok::<_, planner::Error>((steps, verdict))
+    })?
+    .map_err(failure)?;
     crate::signals::check("no verdict")?;
     if args.json {
         let json = serde_json::json!({

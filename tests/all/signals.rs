@@ -250,6 +250,8 @@ pub(crate) fn gripper(dir: &Path, balls: usize) -> PathBuf {
     path
 }
 
+/// SIGTERM while `validate` and `convert` read 100,000 balls (seconds in the parser) ends them
+/// with 143 and nothing written: their work runs on a thread the command abandons on a signal.
 #[test]
 fn validate_and_convert_of_a_large_problem_stop_on_sigterm() {
     let dir = tempfile::tempdir().unwrap();
@@ -257,12 +259,35 @@ fn validate_and_convert_of_a_large_problem_stop_on_sigterm() {
     let plan = dir.path().join("empty.plan");
     std::fs::write(&plan, "").unwrap();
     let out = dir.path().join("gripper.yaml");
-    for args in [
-        vec![os("validate"), problem.as_os_str(), plan.as_os_str()],
-        vec![os("convert"), problem.as_os_str(), os("-o"), out.as_os_str()],
+    for (args, left) in [
+        (vec![os("validate"), problem.as_os_str(), plan.as_os_str()], "no verdict"),
+        (
+            vec![os("convert"), problem.as_os_str(), os("-o"), out.as_os_str()],
+            "nothing was written",
+        ),
     ] {
         let (status, stderr) = stop(&args, Duration::from_millis(300), "TERM");
         assert_eq!(status.code(), Some(143), "{args:?}: {stderr}");
+        assert!(stderr.contains(&format!("stopped by SIGTERM: {left}")), "{stderr}");
     }
-    assert!(!out.exists());
+    assert_eq!(files(dir.path()).len(), 3, "{:?}", files(dir.path()));
+}
+
+/// A goal quantified over three balls of 1,000 is a billion tuples for `validate` to check (it
+/// ran past 30 s unstopped): SIGINT stops it inside plan checking, within the 20 s the test
+/// allows, where a check between phases would wait for the whole billion.
+#[test]
+fn validate_stops_on_sigint_inside_plan_checking() {
+    let dir = tempfile::tempdir().unwrap();
+    let problem = gripper(dir.path(), 1000);
+    let text = std::fs::read_to_string(&problem).unwrap();
+    let (head, _) = text.split_once(" (:goal").unwrap();
+    let forall = format!("{head} (:goal (forall (?a ?b ?c - ball) (at ?a rooma))))\n");
+    std::fs::write(&problem, forall).unwrap();
+    let plan = dir.path().join("empty.plan");
+    std::fs::write(&plan, "").unwrap();
+    let args = [os("validate"), problem.as_os_str(), plan.as_os_str()];
+    let (status, stderr) = stop(&args, Duration::from_millis(300), "INT");
+    assert_eq!(status.code(), Some(130), "{stderr}");
+    assert!(stderr.contains("stopped by SIGINT: no verdict"), "{stderr}");
 }
