@@ -169,7 +169,11 @@ impl From<executor::Error> for Failure {
             // A step the caller asked for that does not apply in the observed world.
             Error::Monitor(_) | Error::NoStart { .. } => Exit::Config,
             // Inside a domain folder a skill's configuration comes from skills.yaml: a bad file.
-            Error::Skill { source: skills::Error::SkillVersion { .. }, .. } => Exit::Unsupported,
+            // A skill file of another version, a demo in a compression this build lacks.
+            Error::Skill {
+                source: skills::Error::SkillVersion { .. } | skills::Error::McapUnsupported { .. },
+                ..
+            } => Exit::Unsupported,
             Error::UnknownAction { .. } | Error::UnknownExperiment(_) => Exit::Config,
             // `--live ADDR` names an address this machine cannot listen on (or one in use).
             Error::Live { .. } => Exit::Config,

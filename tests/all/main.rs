@@ -21,6 +21,7 @@ mod experiments;
 mod fuzz_inputs;
 mod learning_path;
 mod live_view;
+mod lz4_mcap;
 mod output_safety;
 mod progress;
 mod ros2_bag;
@@ -36,4 +37,6 @@ mod schemas;
 mod signals;
 mod skill_eval_step;
 mod tutorial;
+#[cfg(feature = "ros2")]
+mod world_mismatch;
 mod yaml_nesting;
