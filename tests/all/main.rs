@@ -5,6 +5,10 @@
 
 #[path = "../support/environment.rs"]
 mod environment;
+/// The fuzz targets' entry points, replayed on stable by `fuzz_regressions`.
+#[path = "../../fuzz/src/readers.rs"]
+#[allow(dead_code)] // `seed_corpus` is the fuzz targets' alone
+mod fuzz_readers;
 
 mod cli_convert;
 mod cli_demo;
@@ -19,6 +23,7 @@ mod domain_folder;
 mod exit_codes;
 mod experiments;
 mod fuzz_inputs;
+mod fuzz_regressions;
 mod learning_path;
 mod live_view;
 mod lz4_mcap;
