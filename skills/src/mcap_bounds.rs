@@ -4,6 +4,10 @@
 //! both found by fuzzing) would abort the process instead of returning an error. So a scan checks
 //! the top-level sizes against the bytes there are, and the records are read with the crate's
 //! sans-io reader under a record length limit, which bounds the records inside chunks too.
+//! Two more trusted fields, found by `cargo fuzz` (`fuzz/regressions/`): a record inside an
+//! uncompressed chunk longer than the chunk (the reader's remaining count underflows: a panic
+//! with overflow checks, records read past the chunk without), and a string's length (the
+//! parser reserves it before reading: 2.16 GB for a channel's metadata). Both are checked here.
 
 use std::path::Path;
 
@@ -74,6 +78,10 @@ pub(crate) fn check_record_sizes(bytes: &[u8], path: &Path) -> Result<(), Error>
             if uncompressed > limit {
                 return Err(too_large("chunk uncompressed_size", uncompressed, limit));
             }
+            if let Some((value, limit)) = overrun_in_uncompressed_chunk(&bytes[content..][..length])
+            {
+                return Err(too_large("record length inside the chunk", value, limit));
+            }
         }
         if opcode == OPCODE_FOOTER {
             break;
@@ -94,10 +102,25 @@ pub(crate) fn check_record_sizes(bytes: &[u8], path: &Path) -> Result<(), Error>
 /// compressed data is corrupt, say), or [`Error::McapFormat`] when it was reading none.
 pub(crate) fn read_records(bytes: &[u8], path: &Path) -> Result<Vec<Record<'static>>, Error> {
     let mut fed = 0;
-    read_fed(bytes, &mut fed).map_err(|source| {
+    read_fed(bytes, &mut fed).map_err(|failure| {
         // The reader asks for a whole record before it decodes it, so the last byte fed lies
         // in the record it failed on.
         let record = fed.checked_sub(1).and_then(|last| record_at(bytes, last));
+        let source = match failure {
+            Failed::Reader(source) => source,
+            Failed::String { value, limit } => {
+                let (index, opcode, offset) = record.unwrap_or((0, 0, 0));
+                return Error::McapRecordSize {
+                    path: path.to_owned(),
+                    index,
+                    opcode,
+                    offset: offset as u64,
+                    field: "string length",
+                    value,
+                    limit,
+                };
+            }
+        };
         match (source, record) {
             (mcap::McapError::UnsupportedCompression(compression), record) => {
                 Error::McapUnsupported {
@@ -138,7 +161,19 @@ fn record_at(bytes: &[u8], position: usize) -> Option<(usize, u8, usize)> {
     None
 }
 
-fn read_fed(bytes: &[u8], fed: &mut usize) -> Result<Vec<Record<'static>>, mcap::McapError> {
+/// Why [`read_fed`] stopped: the reader's error, or a string longer than its record.
+enum Failed {
+    Reader(mcap::McapError),
+    String { value: u64, limit: u64 },
+}
+
+impl From<mcap::McapError> for Failed {
+    fn from(error: mcap::McapError) -> Self {
+        Failed::Reader(error)
+    }
+}
+
+fn read_fed(bytes: &[u8], fed: &mut usize) -> Result<Vec<Record<'static>>, Failed> {
     let limit = (bytes.len() as u64).saturating_mul(MAX_CHUNK_EXPANSION).min(MAX_CHUNK_BYTES);
     let options = LinearReaderOptions::default()
         .with_validate_chunk_crcs(true)
@@ -155,11 +190,115 @@ fn read_fed(bytes: &[u8], fed: &mut usize) -> Result<Vec<Record<'static>>, mcap:
                 *fed += n;
             }
             LinearReadEvent::Record { data, opcode } => {
+                if let Some((value, limit)) = overlong_string(opcode, data) {
+                    return Err(Failed::String { value, limit });
+                }
                 records.push(mcap::parse_record(opcode, data)?.into_owned());
             }
         }
     }
     Ok(records)
+}
+
+/// In a chunk record's `content` stored uncompressed (its compression the empty string), the
+/// first record whose prefix and length run past the chunk's records: (its size, the bytes left).
+fn overrun_in_uncompressed_chunk(content: &[u8]) -> Option<(u64, u64)> {
+    // uncompressed_crc (4 bytes) after uncompressed_size, then the compression string.
+    let compression_at = CHUNK_UNCOMPRESSED_SIZE_AT + 8 + 4;
+    if u32_at(content, compression_at)? != 0 {
+        return None;
+    }
+    // records: a u64 byte count, then the records; a count past the chunk is the reader's to
+    // refuse.
+    let count_at = compression_at + 4;
+    let count = u64::from_le_bytes(*content.get(count_at..)?.first_chunk()?);
+    let records = content.get(count_at + 8..)?;
+    let mut left = &records[..usize::try_from(count).ok().filter(|&n| n <= records.len())?];
+    while !left.is_empty() {
+        let size = match left.get(1..RECORD_PREFIX) {
+            Some(length) => u64_at(length, 0).saturating_add(RECORD_PREFIX as u64),
+            None => RECORD_PREFIX as u64,
+        };
+        if size > left.len() as u64 {
+            return Some((size, left.len() as u64));
+        }
+        // size ≤ left.len(), a slice length: the cast is exact.
+        left = &left[size as usize..];
+    }
+    None
+}
+
+/// The fields of a record up to its last string, as the MCAP specification lays them out.
+#[derive(Clone, Copy)]
+enum Field {
+    Fixed(usize),
+    /// A u32 length, then that many bytes of UTF-8: the length is what the parser reserves.
+    String,
+    /// A u32 byte count, then entries of fixed size.
+    IntMap,
+    /// A u32 byte count, then string keys and values.
+    StringMap,
+}
+
+/// The fields of each record kind with a string, by opcode.
+fn string_fields(opcode: u8) -> &'static [Field] {
+    use Field::{Fixed, IntMap, String, StringMap};
+    match opcode {
+        0x01 => &[String, String],                      // header: profile, library
+        0x03 => &[Fixed(2), String, String],            // schema: id, name, encoding
+        0x04 => &[Fixed(4), String, String, StringMap], // channel: ids, topic, encoding, metadata
+        0x06 => &[Fixed(28), String],                   // chunk: compression
+        0x08 => &[Fixed(32), IntMap, Fixed(8), String], // chunk index: compression
+        0x09 => &[Fixed(16), String, String],           // attachment: name, media type
+        0x0A => &[Fixed(40), String, String],           // attachment index: name, media type
+        0x0C => &[String, StringMap],                   // metadata: name, metadata
+        0x0D => &[Fixed(16), String],                   // metadata index: name
+        _ => &[],
+    }
+}
+
+/// The first string in record `data` (of `opcode`) longer than the bytes after its length:
+/// (its length, those bytes). A field cut short is left to the parser, which reports it
+/// without allocating by it.
+fn overlong_string(opcode: u8, data: &[u8]) -> Option<(u64, u64)> {
+    let length_at = |at: usize| u32_at(data, at).and_then(|n| usize::try_from(n).ok());
+    // The end of the string at `at`; `Err(Some(..))` when it is too long, `Err(None)` when cut.
+    let string = |at: usize| -> Result<usize, Option<(u64, u64)>> {
+        let length = length_at(at).ok_or(None)?;
+        let left = data.len().saturating_sub(at + 4);
+        if length > left { Err(Some((length as u64, left as u64))) } else { Ok(at + 4 + length) }
+    };
+    let mut at = 0;
+    for field in string_fields(opcode) {
+        at = match *field {
+            Field::Fixed(n) => at + n,
+            Field::IntMap => at + 4 + length_at(at)?,
+            Field::String => match string(at) {
+                Ok(next) => next,
+                Err(found) => return found,
+            },
+            Field::StringMap => {
+                let end = (at + 4 + length_at(at)?).min(data.len());
+                at += 4;
+                while at < end {
+                    match string(at).and_then(string) {
+                        Ok(next) => at = next,
+                        Err(found) => return found,
+                    }
+                }
+                at
+            }
+        };
+        if at > data.len() {
+            return None;
+        }
+    }
+    None
+}
+
+/// The little-endian u32 at `at`, if the 4 bytes are there.
+fn u32_at(bytes: &[u8], at: usize) -> Option<u32> {
+    Some(u32::from_le_bytes(*bytes.get(at..)?.first_chunk()?))
 }
 
 /// The little-endian u64 at `at` (the caller checked the 8 bytes are there).
