@@ -95,7 +95,7 @@ fn shipped_domains() -> &'static BTreeMap<String, planner::Domain> {
         let shipped =
             ["domains", "docs/tutorial"].map(|d| files_under(&repo(d), named("domain.pddl")));
         for path in shipped.iter().flatten() {
-            let domain = planner::load_domain(path).expect("a shipped domain");
+            let domain = planner::load::load_domain(path).expect("a shipped domain");
             domains.insert(domain.name.clone(), domain);
         }
         domains
@@ -115,18 +115,19 @@ fn kitchen_scene() -> &'static sim::Scene {
 /// user's, by `--timeout` and `--memory-limit`).
 fn domain_or_problem(bytes: &[u8], extension: &str) -> Outcome {
     let file = Scratch::new(extension, bytes);
-    let (document, source) = planner::load_document(&file.path).map_err(planner_error)?;
+    let (document, source) = planner::load::load_document(&file.path).map_err(planner_error)?;
     if let Some(domain) = &document.domain {
-        planner::check_domain(domain, &source).map_err(planner_error)?;
+        planner::check::check_domain(domain, &source).map_err(planner_error)?;
     }
     let Some(problem) = &document.problem else { return Ok(()) };
     let Some(domain) = document.domain.as_ref().or_else(|| shipped_domains().get(&problem.domain))
     else {
         return Ok(());
     };
-    planner::check_problem(domain, problem, &source).map_err(planner_error)?;
-    let limits = planner::Limits::new().with_timeout(Duration::from_millis(100)).with_memory_mb(64);
-    planner::solve(domain, problem, &planner::SearchConfig::default(), &limits)
+    planner::check::check_problem(domain, problem, &source).map_err(planner_error)?;
+    let limits =
+        planner::limits::Limits::new().with_timeout(Duration::from_millis(100)).with_memory_mb(64);
+    planner::solve(domain, problem, &planner::search::SearchConfig::default(), &limits)
         .map_err(planner_error)?;
     Ok(())
 }
@@ -152,31 +153,32 @@ pub fn scene(bytes: &[u8]) -> Outcome {
 /// A perturbation schedule (`--perturb FILE`) against the kitchen scene.
 pub fn perturbation(bytes: &[u8]) -> Outcome {
     let file = Scratch::new("yaml", bytes);
-    sim::Schedule::from_yaml_file(&file.path, kitchen_scene()).map_err(error)?;
+    sim::perturbation::Schedule::from_yaml_file(&file.path, kitchen_scene()).map_err(error)?;
     Ok(())
 }
 
 /// A teaching file (`demos/<skill>/teach.yaml`) against the kitchen scene.
 pub fn teach(bytes: &[u8]) -> Outcome {
     let file = Scratch::new("teach.yaml", bytes);
-    sim::Teaching::from_yaml_file(&file.path, "fuzz", kitchen_scene()).map_err(error)?;
+    sim::demonstrator::Teaching::from_yaml_file(&file.path, "fuzz", kitchen_scene())
+        .map_err(error)?;
     Ok(())
 }
 
 /// A `skills.yaml` against the kitchen domain's signature.
 pub fn skills_yaml(bytes: &[u8]) -> Outcome {
-    static SIGNATURE: OnceLock<executor::Signature> = OnceLock::new();
+    static SIGNATURE: OnceLock<executor::binding::Signature> = OnceLock::new();
     let signature =
-        SIGNATURE.get_or_init(|| executor::Signature::of(&shipped_domains()["kitchen"]));
+        SIGNATURE.get_or_init(|| executor::binding::Signature::of(&shipped_domains()["kitchen"]));
     let file = Scratch::new("skills.yaml", bytes);
-    executor::BindingSet::from_file(&file.path, signature).map_err(error)?;
+    executor::binding::BindingSet::from_file(&file.path, signature).map_err(error)?;
     Ok(())
 }
 
 /// A `perception.yaml`.
 pub fn perception_yaml(bytes: &[u8]) -> Outcome {
     let file = Scratch::new("perception.yaml", bytes);
-    executor::PerceptionConfig::from_file(&file.path).map_err(error)?;
+    executor::perception::PerceptionConfig::from_file(&file.path).map_err(error)?;
     Ok(())
 }
 
@@ -193,13 +195,13 @@ pub fn robot_yaml(bytes: &[u8]) -> Outcome {
 #[derive(Debug)]
 struct DefaultBags;
 
-impl executor::BagReader for DefaultBags {
+impl executor::demo_reader::BagReader for DefaultBags {
     fn read_bag(
         &self,
         path: &Path,
         effect: &str,
     ) -> Result<skills::Demonstration, Box<dyn std::error::Error + Send + Sync>> {
-        Ok(planner_ros2::read_bag(path, &planner_ros2::RobotConfig::default(), effect)?)
+        Ok(planner_ros2::bag::read_bag(path, &planner_ros2::RobotConfig::default(), effect)?)
     }
 }
 
@@ -207,14 +209,14 @@ impl executor::BagReader for DefaultBags {
 /// as `planner learn --demos` tells it.
 pub fn demo(bytes: &[u8]) -> Outcome {
     let file = Scratch::new("mcap", bytes);
-    let reader = executor::DemoReader::with_bags(Arc::new(DefaultBags));
+    let reader = executor::demo_reader::DemoReader::with_bags(Arc::new(DefaultBags));
     reader.read("fuzz", &file.path, Some("fuzzed")).map_err(error)?;
     Ok(())
 }
 
 /// The MCAP records with every size bounded, which the demo and bag readers read through.
 pub fn mcap_records(bytes: &[u8]) -> Outcome {
-    skills::bounded_records(bytes, Path::new("fuzz-input.mcap")).map_err(error)?;
+    skills::mcap_bounds::bounded_records(bytes, Path::new("fuzz-input.mcap")).map_err(error)?;
     Ok(())
 }
 
@@ -226,8 +228,8 @@ const CDR_TYPES: usize = 8;
 pub fn cdr(bytes: &[u8]) -> Outcome {
     use planner_ros2::msg::{geometry_msgs, sensor_msgs, std_msgs, tf2_msgs};
     let Some((&kind, message)) = bytes.split_first() else { return Ok(()) };
-    fn decoded<M: planner_ros2::Message>(bytes: &[u8]) -> Outcome {
-        planner_ros2::decode::<M>(bytes).map(drop).map_err(error)
+    fn decoded<M: planner_ros2::cdr::Message>(bytes: &[u8]) -> Outcome {
+        planner_ros2::cdr::decode::<M>(bytes).map(drop).map_err(error)
     }
     match usize::from(kind) % CDR_TYPES {
         0 => decoded::<geometry_msgs::PoseStamped>(message),
@@ -267,7 +269,7 @@ fn extension(ext: &str) -> impl Fn(&Path) -> bool + Copy + '_ {
 
 /// The seed corpus of `target`: the repository's own files of its kind (the shipped domains,
 /// scenes, bindings, demonstrations), and where the repository ships none, inputs made from them
-/// (a CSV table of a shipped demonstration, the schedule of `sim::Schedule`'s documentation, each
+/// (a CSV table of a shipped demonstration, the schedule of `sim::perturbation::Schedule`'s documentation, each
 /// message type encoded, a bag in `fuzz/seeds/`). Each is read whole by its entry point.
 pub fn seeds(target: &str) -> Vec<(String, Vec<u8>)> {
     let files = |dirs: &[&str], keep: &dyn Fn(&Path) -> bool| -> Vec<(String, Vec<u8>)> {
@@ -311,7 +313,7 @@ fn is_folder_file(path: &Path) -> bool {
     ["skills.yaml", "perception.yaml", "robot.yaml", "teach.yaml"].iter().any(|n| named(n)(path))
 }
 
-/// The schedule of `sim::Schedule`'s documentation (`sim/src/perturbation.rs`).
+/// The schedule of `sim::perturbation::Schedule`'s documentation (`sim/src/perturbation.rs`).
 const DOCUMENTED_SCHEDULE: &str = "perturbations:
   - when: { phase: grasp, after: 1.0 }
     do: { move: { object: croissant, onto: stove2 } }
@@ -368,7 +370,7 @@ fn cdr_messages() -> Vec<(String, Vec<u8>)> {
         child_frame_id: "croissant".into(),
         ..Default::default()
     };
-    let encoded = |kind: u8, bytes: Result<Vec<u8>, planner_ros2::CdrError>| {
+    let encoded = |kind: u8, bytes: Result<Vec<u8>, planner_ros2::error::CdrError>| {
         let mut out = vec![kind];
         out.extend(bytes.expect("a sample message encodes"));
         (format!("type-{kind}"), out)
@@ -376,22 +378,22 @@ fn cdr_messages() -> Vec<(String, Vec<u8>)> {
     vec![
         encoded(
             0,
-            planner_ros2::encode(&geometry_msgs::PoseStamped {
+            planner_ros2::cdr::encode(&geometry_msgs::PoseStamped {
                 header: header.clone(),
                 ..Default::default()
             }),
         ),
         encoded(
             1,
-            planner_ros2::encode(&geometry_msgs::TwistStamped {
+            planner_ros2::cdr::encode(&geometry_msgs::TwistStamped {
                 header: header.clone(),
                 ..Default::default()
             }),
         ),
-        encoded(2, planner_ros2::encode(&transform)),
+        encoded(2, planner_ros2::cdr::encode(&transform)),
         encoded(
             3,
-            planner_ros2::encode(&sensor_msgs::JointState {
+            planner_ros2::cdr::encode(&sensor_msgs::JointState {
                 header,
                 name: vec!["finger".into()],
                 position: vec![0.04],
@@ -399,10 +401,10 @@ fn cdr_messages() -> Vec<(String, Vec<u8>)> {
                 effort: vec![],
             }),
         ),
-        encoded(4, planner_ros2::encode(&tf2_msgs::TFMessage { transforms: vec![transform] })),
-        encoded(5, planner_ros2::encode(&std_msgs::Bool { data: true })),
-        encoded(6, planner_ros2::encode(&std_msgs::String { data: "hot".into() })),
-        encoded(7, planner_ros2::encode(&std_msgs::Float64 { data: 0.25 })),
+        encoded(4, planner_ros2::cdr::encode(&tf2_msgs::TFMessage { transforms: vec![transform] })),
+        encoded(5, planner_ros2::cdr::encode(&std_msgs::Bool { data: true })),
+        encoded(6, planner_ros2::cdr::encode(&std_msgs::String { data: "hot".into() })),
+        encoded(7, planner_ros2::cdr::encode(&std_msgs::Float64 { data: 0.25 })),
     ]
 }
 

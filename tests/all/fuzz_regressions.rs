@@ -68,7 +68,8 @@ fn an_mcap_string_longer_than_its_record_is_refused_before_allocating() {
     channel.extend(4u32.to_le_bytes()); // the metadata map's byte count
     channel.extend(2_000_000_000u32.to_le_bytes()); // its first key's length
     let bytes = mcap(&[header(), (0x04, channel)]);
-    let err = skills::bounded_records(&bytes, std::path::Path::new("s.mcap")).unwrap_err();
+    let err =
+        skills::mcap_bounds::bounded_records(&bytes, std::path::Path::new("s.mcap")).unwrap_err();
     assert!(
         matches!(err, skills::Error::McapRecordSize { field: "string length", index: 1, .. }),
         "{err}"
@@ -90,7 +91,8 @@ fn a_record_running_past_its_uncompressed_chunk_is_refused() {
     chunk.extend((inner.len() as u64).to_le_bytes());
     chunk.extend(&inner);
     let bytes = mcap(&[header(), (0x06, chunk)]);
-    let err = skills::bounded_records(&bytes, std::path::Path::new("c.mcap")).unwrap_err();
+    let err =
+        skills::mcap_bounds::bounded_records(&bytes, std::path::Path::new("c.mcap")).unwrap_err();
     assert!(
         matches!(
             err,
