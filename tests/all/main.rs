@@ -5,6 +5,10 @@
 
 #[path = "../support/environment.rs"]
 mod environment;
+/// The fuzz targets' entry points, replayed on stable by `fuzz_regressions`.
+#[path = "../../fuzz/src/readers.rs"]
+#[allow(dead_code)] // `seed_corpus` is the fuzz targets' alone
+mod fuzz_readers;
 
 mod cli_convert;
 mod cli_demo;
@@ -19,8 +23,10 @@ mod domain_folder;
 mod exit_codes;
 mod experiments;
 mod fuzz_inputs;
+mod fuzz_regressions;
 mod learning_path;
 mod live_view;
+mod lz4_mcap;
 mod output_safety;
 mod progress;
 mod ros2_bag;
@@ -37,4 +43,6 @@ mod schemas;
 mod signals;
 mod skill_eval_step;
 mod tutorial;
+#[cfg(feature = "ros2")]
+mod world_mismatch;
 mod yaml_nesting;
