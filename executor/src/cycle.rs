@@ -59,18 +59,21 @@ pub(crate) struct InferInput<'a> {
     pub time_step: f64,
     /// Whether the rim guard may replace the movement.
     pub rim_guard: bool,
-    /// Whether the skill may answer from neighbouring configurations.
-    pub neighbour_fallback: bool,
+    /// How the skill answers configurations the demonstrations did not visit.
+    pub fallback: skills::Fallback,
     /// Whether containers' walls repel the movement (`repeller.rs`).
     pub repellers: bool,
 }
 
-/// The skill's next movement for the observed world; `states` is a reused buffer.
+/// The skill's next movement for the observed world; `states` is a reused buffer. `visit` is
+/// set to the configuration the observation visits, when the skill got as far as the relation
+/// (also when it then stalled).
 pub(crate) fn infer(
     skill: &Skill,
     binding: &Binding,
     input: &InferInput<'_>,
     states: &mut BTreeMap<String, String>,
+    visit: &mut Option<skills::Visit>,
 ) -> std::result::Result<Inferred, Stall> {
     let snapshot = input.snapshot;
     binding.states_into(input.args, input.facts, snapshot, states);
@@ -80,7 +83,8 @@ pub(crate) fn infer(
         openness: snapshot.openness,
         states: std::mem::take(states),
     };
-    let answer = skill.next_movement_with(&observation, input.effect, input.neighbour_fallback);
+    let answer = skill.next_movement_with(&observation, input.effect, input.fallback);
+    *visit = skill.visit(&observation, input.effect).ok();
     *states = observation.states;
     let movement = answer?;
     let max_step = input.limits.speed_limit * input.time_step;
@@ -219,11 +223,11 @@ impl<R: Robot> ActionCycle<'_, R> {
             snapshot,
             limits: &self.limits,
             rim_guard: true,
-            neighbour_fallback: true,
+            fallback: skills::Fallback::Default,
             repellers: true,
             time_step: self.robot.period(),
         };
-        let inferred = infer(self.skill, self.binding, &input, &mut self.states)?;
+        let inferred = infer(self.skill, self.binding, &input, &mut self.states, &mut None)?;
         let max = self.limits.speed_limit * self.robot.period();
         let displacement = clip_displacement(inferred.displacement, max);
         self.robot.move_end_effector(displacement)?;

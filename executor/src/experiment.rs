@@ -114,6 +114,16 @@ pub struct Summary {
     pub effects_histogram: Vec<usize>,
     /// Mean replans per run.
     pub mean_replans: f64,
+    /// Runs that replanned at least once.
+    pub runs_with_replans: usize,
+    /// The most replans of one run.
+    pub max_replans: usize,
+    /// Per action (the plan step's action name), how often its first attempt in a run was
+    /// done: a step replanning recovered still counts as failed at its first try.
+    pub first_tries: Vec<FirstTries>,
+    /// Per skill, the share of the configurations the runs visited that the networks saw
+    /// (summed over the runs).
+    pub coverage: Vec<crate::SkillCoverage>,
     /// Mean simulated seconds per run.
     pub mean_sim_time: f64,
     /// Containers the arm knocked off their support, over all runs (issue 11's measure of what
@@ -152,6 +162,10 @@ impl Summary {
             plan_length,
             effects_histogram,
             mean_replans: mean(&|r| r.replans.len() as f64),
+            runs_with_replans: reports.iter().filter(|r| !r.replans.is_empty()).count(),
+            max_replans: reports.iter().map(|r| r.replans.len()).max().unwrap_or(0),
+            first_tries: FirstTries::of(&reports),
+            coverage: crate::SkillCoverage::summed(reports.iter().map(|r| &r.coverage[..])),
             mean_sim_time: mean(&|r| r.sim_time),
             containers_knocked: reports
                 .iter()
@@ -164,6 +178,40 @@ impl Summary {
             final_errors,
             reports,
         }
+    }
+}
+
+/// How often an action's first attempt at a plan step was done.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct FirstTries {
+    /// The action's name (`grasp`).
+    pub action: String,
+    /// Plan steps of this action attempted, each counted once per run (its first attempt).
+    pub tries: usize,
+    /// Of those, first attempts that were done.
+    pub done: usize,
+}
+
+impl FirstTries {
+    /// Per action name, over every run: the first attempt of each distinct step
+    /// (`(grasp croissant dish)`) in a run, and whether it was done. Preconditions that failed
+    /// are not tries: the skill never ran.
+    fn of(reports: &[RunReport]) -> Vec<Self> {
+        let mut by_action: std::collections::BTreeMap<String, (usize, usize)> =
+            std::collections::BTreeMap::new();
+        for report in reports {
+            let mut tried = std::collections::HashSet::new();
+            for a in &report.actions {
+                if a.outcome == crate::Outcome::PreconditionFailed || !tried.insert(&a.name) {
+                    continue;
+                }
+                let action = a.name.trim_start_matches('(').split([' ', ')']).next().unwrap_or("");
+                let entry = by_action.entry(action.to_owned()).or_default();
+                entry.0 += 1;
+                entry.1 += usize::from(a.outcome == crate::Outcome::Done);
+            }
+        }
+        by_action.into_iter().map(|(action, (tries, done))| Self { action, tries, done }).collect()
     }
 }
 
@@ -197,9 +245,21 @@ impl fmt::Display for Summary {
         )?;
         writeln!(
             f,
-            "  mean replans per run {:.2}, mean simulated time {:.1} s",
-            self.mean_replans, self.mean_sim_time
+            "  replans: mean {:.2} per run, {} runs replanned, at most {} in a run; mean \
+             simulated time {:.1} s",
+            self.mean_replans, self.runs_with_replans, self.max_replans, self.mean_sim_time
         )?;
+        if !self.first_tries.is_empty() {
+            let tries: Vec<String> = self
+                .first_tries
+                .iter()
+                .map(|t| format!("{} {}/{}", t.action, t.done, t.tries))
+                .collect();
+            writeln!(f, "  first try done: {}", tries.join(", "))?;
+        }
+        for c in &self.coverage {
+            writeln!(f, "  coverage {c}")?;
+        }
         writeln!(
             f,
             "  containers knocked off their support by the arm: {} in {} runs",

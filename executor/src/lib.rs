@@ -25,6 +25,7 @@
 
 mod binding;
 mod body;
+mod coverage;
 mod cycle;
 mod demo_reader;
 mod domain_folder;
@@ -56,14 +57,15 @@ mod text_file;
 pub use binding::{
     Binding, BindingKind, BindingSet, Signature, StartPose, StateSource, skills_schema,
 };
+pub use coverage::SkillCoverage;
 pub use cycle::{ActionCycle, CycleError};
 pub use demo_reader::{BagReader, DemoFormat, DemoReader};
 pub use domain_folder::{DomainFolder, MissingFile};
 pub use error::{Error, RecordError, Result};
 pub use executor::{DomainFiles, Executor};
 pub use experiment::{
-    Experiment, ExperimentProblem, Summary, maze_final_error, run_seeds, run_seeds_until,
-    run_seeds_watched, wilson_interval,
+    Experiment, ExperimentProblem, FirstTries, Summary, maze_final_error, run_seeds,
+    run_seeds_until, run_seeds_watched, wilson_interval,
 };
 pub use experiment_plot::{ExperimentBar, experiment_bars, plot_experiment};
 pub use facts::{Fact, FactDiff, FactSet, format_facts};

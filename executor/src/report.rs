@@ -125,6 +125,10 @@ pub struct RunReport {
     /// simulator can: its push rule reports it).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub knocked: Vec<KnockReport>,
+    /// Per skill, the share of the configurations the run visited that the networks saw in
+    /// their demonstrations (`coverage.rs`).
+    #[serde(default)]
+    pub coverage: Vec<crate::SkillCoverage>,
     /// The observed facts at the end.
     pub final_facts: Vec<String>,
     /// Where each object ended, as observed (metres, base frame).
@@ -180,6 +184,12 @@ impl fmt::Display for RunReport {
             writeln!(f, "perturbations:")?;
             for p in &self.perturbations {
                 writeln!(f, "  t={:>6.2}s  {}", p.time, p.description)?;
+            }
+        }
+        if !self.coverage.is_empty() {
+            writeln!(f, "coverage of the skills' networks:")?;
+            for c in &self.coverage {
+                writeln!(f, "  {c}")?;
             }
         }
         writeln!(f, "end state: {}", self.final_facts.join(" "))?;

@@ -62,9 +62,10 @@ pub struct RunConfig {
     pub max_time: f64,
     /// How inferred movements are executed.
     pub execution: Execution,
-    /// Whether a skill may answer from neighbouring configurations when the observed one has
-    /// no data ([`skills::Skill::next_movement_with`]); off for the ablation.
-    pub neighbour_fallback: bool,
+    /// How a skill answers a relation configuration the demonstrations did not visit
+    /// ([`skills::Skill::next_movement_with`]): the default rule, the paper's ±1-bin mean, or
+    /// not at all (the ablations of issues 11 and 26).
+    pub fallback: skills::Fallback,
     /// Whether containers' walls bend the skills' movements away before the hand touches them
     /// (`repeller.rs`, issue 11); on by default, off for the ablation.
     pub repellers: bool,
@@ -101,7 +102,7 @@ impl Default for RunConfig {
             forced_plan: None,
             max_time: 600.0,
             execution: Execution::PerCycle,
-            neighbour_fallback: true,
+            fallback: skills::Fallback::Default,
             repellers: true,
         }
     }
@@ -135,6 +136,8 @@ struct Run<'a> {
     states: BTreeMap<String, String>,
     /// Steps whose skill found no data in a state, not to be planned again in it.
     bans: Vec<Ban>,
+    /// The configurations the skills' inferences visited.
+    coverage: crate::coverage::CoverageTally,
 }
 
 /// What one run drives and reports to.
@@ -322,6 +325,7 @@ impl<'a> Run<'a> {
             stop,
             states: BTreeMap::new(),
             bans: Vec::new(),
+            coverage: Default::default(),
         }
     }
 }
@@ -468,6 +472,7 @@ impl Run<'_> {
             replans: std::mem::take(&mut self.replans),
             perturbations: std::mem::take(&mut self.perturbations),
             knocked: std::mem::take(&mut self.knocked),
+            coverage: self.coverage.report(),
             final_facts: self.facts.iter().map(ToString::to_string).collect(),
             final_positions: self
                 .snapshot

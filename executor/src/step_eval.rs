@@ -322,7 +322,7 @@ impl Executor {
             let config = RunConfig {
                 seed: seed ^ (i as u64 + 1),
                 execution: defaults.execution,
-                neighbour_fallback: defaults.neighbour_fallback,
+                fallback: defaults.fallback,
                 repellers: defaults.repellers,
                 ..run.clone()
             };

@@ -41,6 +41,7 @@ mod diffeomorphism;
 mod discretisation;
 mod error;
 mod evaluation;
+mod fallback;
 mod fine_resolution;
 mod fine_switch;
 mod mcap_bounds;
@@ -77,6 +78,7 @@ pub use evaluation::{
     EvalConfig, EvalReport, MAX_EVAL_STARTS, MAX_SPREAD, Summary, evaluate, rmse_to_polyline,
     start_offset,
 };
+pub use fallback::Fallback;
 pub use fine_resolution::{FINE_POSITIONS_CANDIDATES, FineResolutionChoice, FineResolutionTrial};
 pub use fine_switch::{FINE_WITHIN_CANDIDATES, FineSwitchChoice, FineSwitchTrial};
 pub use mcap_bounds::bounded_records;
@@ -86,7 +88,7 @@ pub use rollout::{
     RUN_MAX_STEP, RUN_PATIENCE_CYCLES, RolloutConfig, RolloutEnd, RolloutExecution, RolloutReport,
     rollout,
 };
-pub use skill::{DemoSummary, Movement, Observation, Skill, Stall};
+pub use skill::{DemoSummary, Movement, Observation, Skill, Stall, Visit};
 pub use skill_file::{SKILL_FORMAT, SKILL_FORMAT_VERSION};
 pub use skill_summary::{ChildSummary, NetworkSummary, SkillSummary};
 pub use stop::Stop;

@@ -99,6 +99,10 @@ pub(crate) struct Cpd {
     /// The answer for each configuration after the neighbour fallback: (value or [`UNSEEN`],
     /// radius pooled, 0 when exact). Filled by [`Network::prepare`].
     answer: Vec<(u8, u8)>,
+    /// The paper's answer for each configuration: the argmax of the mean of the rows with data
+    /// over the ±1 relation bins around it, or [`UNSEEN`] when none has data
+    /// ([`crate::Fallback::Paper`]). Filled by [`Network::prepare`].
+    paper: Vec<u8>,
 }
 
 impl Cpd {
@@ -116,6 +120,7 @@ impl Cpd {
             counts: vec![0; configs * card],
             best: vec![UNSEEN; configs],
             answer: vec![(UNSEEN, 0); configs],
+            paper: vec![UNSEEN; configs],
         }
     }
 
@@ -167,6 +172,48 @@ impl Cpd {
 
     pub(crate) fn seen_configs(&self) -> usize {
         self.best.iter().filter(|&&b| b != UNSEEN).count()
+    }
+
+    /// The paper's table: each configuration's row as probabilities (n + α) / (N + α·|X|) when
+    /// it has data (rows without data are uniform, which moves no argmax, and are left out),
+    /// summed over the ±1 relation bins, and its argmax.
+    fn prepare_paper(&mut self, cards: &[usize], prior: f64) {
+        let mut rows = vec![0.0f64; self.counts.len()];
+        let mut with_data = vec![0u32; self.configs()];
+        for config in 0..self.configs() {
+            let row = self.row(config);
+            let n: u32 = row.iter().sum();
+            if n == 0 {
+                continue;
+            }
+            with_data[config] = 1;
+            let denominator = f64::from(n) + prior * self.card as f64;
+            for (p, &c) in rows[config * self.card..(config + 1) * self.card].iter_mut().zip(row) {
+                *p = (f64::from(c) + prior) / denominator;
+            }
+        }
+        for (k, &p) in self.parents.iter().enumerate() {
+            if (RELATION..RELATION + 3).contains(&p) {
+                let wrap = p == RELATION + 1;
+                rows = box_pass(&rows, self.card, self.strides[k], cards[p], 1, wrap);
+                with_data = box_pass(&with_data, 1, self.strides[k], cards[p], 1, wrap);
+            }
+        }
+        self.paper = (0..self.configs())
+            .map(|config| {
+                if with_data[config] == 0 {
+                    return UNSEEN;
+                }
+                let row = &rows[config * self.card..(config + 1) * self.card];
+                let mut best = 0;
+                for (k, &p) in row.iter().enumerate() {
+                    if p > row[best] {
+                        best = k;
+                    }
+                }
+                best as u8
+            })
+            .collect();
     }
 }
 
@@ -276,9 +323,12 @@ impl Network {
     /// table read per child even when it falls back. The pooled counts of every configuration at
     /// radius r are a box sum over the relation bins, computed with one separable pass per
     /// relation parent (orientation wraps around, distance and inclination stop at their ends).
-    pub(crate) fn prepare(&mut self, radius: u16, margin: f64) {
+    ///
+    /// It fills the paper's table too ([`crate::Fallback::Paper`], with the prior α).
+    pub(crate) fn prepare(&mut self, radius: u16, margin: f64, prior: f64) {
         let cards: Vec<usize> = self.parents.iter().map(Variable::card).collect();
         for cpd in &mut self.cpds {
+            cpd.prepare_paper(&cards, prior);
             let mut answers: Vec<(u8, u8)> =
                 cpd.best.iter().map(|&b| if b == UNSEEN { (UNSEEN, 0) } else { (b, 0) }).collect();
             let mut pending: Vec<usize> =
@@ -325,6 +375,27 @@ impl Network {
         }
     }
 
+    /// The paper's value of `child` for a full parent assignment: `Exact` when the
+    /// configuration itself has data (the value is still the ±1 mean), `Pooled(v, 1)` when
+    /// only its neighbours have.
+    #[inline]
+    pub(crate) fn lookup_paper(&self, child: usize, assignment: &[u16]) -> Lookup {
+        let cpd = &self.cpds[child];
+        let config = cpd.config(assignment);
+        match (cpd.paper[config], cpd.best[config]) {
+            (UNSEEN, _) => Lookup::Unseen,
+            (v, UNSEEN) => Lookup::Pooled(u16::from(v), 1),
+            (v, _) => Lookup::Exact(u16::from(v)),
+        }
+    }
+
+    /// Whether the demonstrations visited this parent configuration: every child's CPD has data
+    /// for it.
+    #[inline]
+    pub(crate) fn saw(&self, assignment: &[u16]) -> bool {
+        self.cpds.iter().all(|cpd| cpd.best[cpd.config(assignment)] != UNSEEN)
+    }
+
     /// The relation bins of Δ in this network.
     #[inline]
     pub(crate) fn relation(&self, delta: &nalgebra::Vector3<f64>) -> Spherical {
@@ -333,15 +404,15 @@ impl Network {
 }
 
 /// One pass of a box sum of half-width `radius` along one parent dimension (stride, card).
-fn box_pass(
-    counts: &[u32],
+fn box_pass<T: Copy + Default + std::ops::AddAssign>(
+    counts: &[T],
     card: usize,
     stride: usize,
     dimension: usize,
     radius: u16,
     wrap: bool,
-) -> Vec<u32> {
-    let mut out = vec![0u32; counts.len()];
+) -> Vec<T> {
+    let mut out = vec![T::default(); counts.len()];
     let configs = counts.len() / card;
     let mut r = i64::from(radius);
     if wrap {
@@ -366,4 +437,51 @@ fn box_pass(
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A CPD over (distance 5, orientation 4, inclination 3) bins with three rows of data.
+    fn cpd() -> (Cpd, Vec<usize>) {
+        let cards = vec![1, 5, 4, 3];
+        let mut cpd = Cpd::new(vec![1, 2, 3], &cards, 3);
+        for (d, o, i, row) in [(1, 0, 1, [0, 5, 0]), (0, 3, 1, [2, 0, 0]), (2, 1, 2, [0, 0, 4])] {
+            let config = cpd.config(&[0, d, o, i]);
+            cpd.counts[config * 3..config * 3 + 3].copy_from_slice(&row);
+        }
+        cpd.refresh();
+        (cpd, cards)
+    }
+
+    #[test]
+    fn the_papers_rule_is_the_argmax_of_the_mean_over_one_bin_on_each_side_and_nothing_wider() {
+        let (mut cpd, cards) = cpd();
+        cpd.prepare_paper(&cards, 1.0);
+        let paper = |d: u16, o: u16, i: u16| cpd.paper[cpd.config(&[0, d, o, i])];
+        // All three rows around (d1, o0, i1), the orientation wrapping to o3: the mean of
+        // (1/8, 6/8, 1/8), (3/5, 1/5, 1/5) and (1/7, 1/7, 5/7) is largest for value 1.
+        assert_eq!(paper(1, 0, 1), 1);
+        // Beside only (d0, o3, i1): its value, though this configuration has no data itself.
+        assert_eq!(paper(0, 2, 1), 0);
+        // Two bins from every row: nothing, where the default rule (radius 2) would answer.
+        assert_eq!(paper(4, 2, 0), UNSEEN);
+        assert_eq!(paper(4, 1, 2), UNSEEN);
+        assert_eq!(paper(3, 2, 1), 2);
+        // The mean weighs each bin alike, not each block: twenty blocks in one neighbour do not
+        // outvote two neighbours.
+        let config = cpd.config(&[0, 1, 2, 0]);
+        cpd.counts[config * 3..config * 3 + 3].copy_from_slice(&[0, 0, 20]);
+        let (near, far) = (cpd.config(&[0, 1, 1, 0]), cpd.config(&[0, 0, 1, 0]));
+        for c in [near, far] {
+            cpd.counts[c * 3..c * 3 + 3].copy_from_slice(&[3, 0, 0]);
+        }
+        cpd.refresh();
+        cpd.prepare_paper(&cards, 1.0);
+        // Around (d0, o1, i0) four rows have data: the two [3, 0, 0] and (d1, o0, i1) give
+        // value 0 a mean of 1.50/4 against 1.37/4 for value 2, which pooled counts (20 to 6)
+        // would pick.
+        assert_eq!(cpd.paper[cpd.config(&[0, 0, 1, 0])], 0);
+    }
 }

@@ -14,7 +14,7 @@ use crate::network::{
     Blocks, CHILD_NAMES, Cpd, FIRST_STATE, Lookup, Network, NetworkKind, Variable,
 };
 use crate::structure;
-use crate::{DemoEvent, Demonstration, Error, SkillConfig};
+use crate::{DemoEvent, Demonstration, Error, Fallback, SkillConfig};
 
 /// What a skill knows about one source demonstration (kept in the skill file).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -78,6 +78,20 @@ pub struct Movement {
     /// Whether the displacement was shortened so as not to pass the demonstrated end relation
     /// ([`SkillConfig::clamp_to_end`]).
     pub clamped: bool,
+    /// Whether the demonstrations visited the observed configuration of the network Δ selects
+    /// (every child's CPD has data for it), whichever rule or network answered.
+    pub seen: bool,
+}
+
+/// One configuration an observation visits ([`Skill::visit`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Visit {
+    /// The network Δ selects.
+    pub network: NetworkKind,
+    /// The parent configuration (effect, relation bins, states) as one mixed-radix index.
+    pub configuration: u64,
+    /// Whether the demonstrations visited it.
+    pub seen: bool,
 }
 
 /// Why a skill gives no movement: the skill stalls, and an executor replans.
@@ -418,18 +432,73 @@ impl Skill {
         observation: &Observation,
         effect: &str,
     ) -> Result<Movement, Stall> {
-        self.next_movement_with(observation, effect, true)
+        self.next_movement_with(observation, effect, Fallback::Default)
     }
 
-    /// [`Skill::next_movement`], with the neighbour fallback on or off: off, a configuration
-    /// the demonstrations never visited answers nothing from its neighbours, and the lookup goes
-    /// on to the other network, then stalls (the ablation of issue 11).
+    /// [`Skill::next_movement`] under a neighbour rule ([`Fallback`]): with `None` a
+    /// configuration the demonstrations never visited answers nothing from its neighbours, and
+    /// the lookup goes on to the other network, then stalls (the ablation of issue 11); with
+    /// `Paper` every answer is the ±1-bin mean (issue 26). Every rule consults the other network
+    /// the same way, so that the ablation compares the neighbour rules alone.
     pub fn next_movement_with(
         &self,
         observation: &Observation,
         effect: &str,
-        neighbour_fallback: bool,
+        fallback: Fallback,
     ) -> Result<Movement, Stall> {
+        let (mut assignment, effect_index) = self.assign(observation, effect)?;
+        let delta = observation.end_effector - observation.reference;
+        let (primary, secondary) = self.networks_for(&delta);
+        let n = FIRST_STATE + self.config.states.len();
+        assignment[1..4].copy_from_slice(&primary.relation(&delta));
+        let seen = primary.saw(&assignment[..n]);
+        let found = self
+            .infer(primary, &delta, &mut assignment, n, false, fallback)
+            .or_else(|| self.infer(secondary, &delta, &mut assignment, n, true, fallback));
+        if let Some(mut m) = found {
+            m.seen = seen;
+            if self.config.clamp_to_end {
+                let remaining = (self.ends[effect_index] - delta).norm();
+                let length = m.displacement.norm();
+                if length > remaining {
+                    m.displacement *= remaining / length;
+                    m.clamped = true;
+                }
+            }
+            return Ok(m);
+        }
+        Err(Stall::UnseenRelation { network: primary.kind, relation: primary.relation(&delta) })
+    }
+
+    /// Which configuration of which network an observation visits, and whether the
+    /// demonstrations did (whatever the neighbour rule makes of it): what a run's coverage
+    /// report counts. `Err` when the skill would stall before looking at the relation (an
+    /// unknown effect, an unseen state, no data for the states).
+    pub fn visit(&self, observation: &Observation, effect: &str) -> Result<Visit, Stall> {
+        let (mut assignment, _) = self.assign(observation, effect)?;
+        let delta = observation.end_effector - observation.reference;
+        let (primary, _) = self.networks_for(&delta);
+        let n = FIRST_STATE + self.config.states.len();
+        assignment[1..4].copy_from_slice(&primary.relation(&delta));
+        let mut configuration = 0u64;
+        for (value, variable) in assignment[..n].iter().zip(&primary.parents) {
+            configuration = configuration * variable.card() as u64 + u64::from(*value);
+        }
+        Ok(Visit { network: primary.kind, configuration, seen: primary.saw(&assignment[..n]) })
+    }
+
+    /// The network Δ selects (fine within `fine_within`), then the other.
+    fn networks_for(&self, delta: &Vector3<f64>) -> (&Network, &Network) {
+        if delta.norm() < self.config.fine_within {
+            (&self.fine, &self.coarse)
+        } else {
+            (&self.coarse, &self.fine)
+        }
+    }
+
+    /// The parent assignment of the effect and the high-level states (the relation left at 0),
+    /// and the effect's index; a stall when the skill has no data for them.
+    fn assign(&self, observation: &Observation, effect: &str) -> Result<([u16; 16], usize), Stall> {
         let Some(effect_index) = self.effects.iter().position(|e| e == effect) else {
             return Err(Stall::UnknownEffect { effect: effect.to_owned() });
         };
@@ -451,27 +520,7 @@ impl Skill {
         if !self.contexts.get(context).copied().unwrap_or(false) {
             return Err(self.no_data(effect, observation));
         }
-        let delta = observation.end_effector - observation.reference;
-        let primary =
-            if delta.norm() < self.config.fine_within { &self.fine } else { &self.coarse };
-        let secondary = if primary.kind == NetworkKind::Fine { &self.coarse } else { &self.fine };
-        let n = FIRST_STATE + self.config.states.len();
-        let found =
-            self.infer(primary, &delta, &mut assignment, n, false, neighbour_fallback).or_else(
-                || self.infer(secondary, &delta, &mut assignment, n, true, neighbour_fallback),
-            );
-        if let Some(mut m) = found {
-            if self.config.clamp_to_end {
-                let remaining = (self.ends[effect_index] - delta).norm();
-                let length = m.displacement.norm();
-                if length > remaining {
-                    m.displacement *= remaining / length;
-                    m.clamped = true;
-                }
-            }
-            return Ok(m);
-        }
-        Err(Stall::UnseenRelation { network: primary.kind, relation: primary.relation(&delta) })
+        Ok((assignment, effect_index))
     }
 
     #[inline]
@@ -482,16 +531,20 @@ impl Skill {
         assignment: &mut [u16; 16],
         n: usize,
         switched: bool,
-        neighbour_fallback: bool,
+        fallback_rule: Fallback,
     ) -> Option<Movement> {
         let relation = network.relation(delta);
         assignment[1..4].copy_from_slice(&relation);
         let mut values = [0u16; 4];
         let mut fallback: Option<u16> = None;
         for (child, value) in values.iter_mut().enumerate() {
-            match network.lookup(child, &assignment[..n]) {
+            let lookup = match fallback_rule {
+                Fallback::Paper => network.lookup_paper(child, &assignment[..n]),
+                Fallback::Default | Fallback::None => network.lookup(child, &assignment[..n]),
+            };
+            match lookup {
                 Lookup::Exact(v) => *value = v,
-                Lookup::Pooled(..) if !neighbour_fallback => return None,
+                Lookup::Pooled(..) if fallback_rule == Fallback::None => return None,
                 Lookup::Pooled(v, r) => {
                     *value = v;
                     fallback = Some(fallback.map_or(r, |f| f.max(r)));
@@ -508,6 +561,7 @@ impl Skill {
             switched,
             bins,
             clamped: false,
+            seen: false,
         })
     }
 
@@ -618,6 +672,6 @@ fn network(
         cpd
     });
     let mut network = Network { kind, bins, parents, children, cpds, blocks: blocks.len() };
-    network.prepare(config.neighbours, config.clear_margin);
+    network.prepare(config.neighbours, config.clear_margin, config.prior);
     network
 }

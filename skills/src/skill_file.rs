@@ -399,6 +399,6 @@ fn load_network(
     let cpds: [Cpd; 4] = cpds.try_into().map_err(|_| "4 CPDs expected".to_owned())?;
     let mut network =
         Network { kind, bins: file.bins, parents, children, cpds, blocks: file.blocks };
-    network.prepare(config.neighbours, config.clear_margin);
+    network.prepare(config.neighbours, config.clear_margin, config.prior);
     Ok(network)
 }

@@ -116,9 +116,15 @@ pub struct LoopArgs {
     /// How the skills' movements are executed (issue 11's ablation).
     #[arg(long, value_enum, default_value_t = ExecutionFlag::PerCycle)]
     pub execution: ExecutionFlag,
-    /// Skills answer only from configurations the demonstrations visited, never from their
-    /// neighbours (issue 11's ablation).
-    #[arg(long)]
+    /// How a skill answers a relation configuration: `default` (its own counts when the
+    /// demonstrations visited it, else pooled neighbours up to the skill's `neighbours` bins
+    /// with a margin rule), `paper` (always the mean over the current relation bin and its
+    /// neighbours, one on each side: the paper's N=1 rule), `none` (visited configurations
+    /// only). The ablation of issues 11 and 26.
+    #[arg(long, value_enum, default_value_t = FallbackFlag::Default)]
+    pub fallback: FallbackFlag,
+    /// The same as --fallback none.
+    #[arg(long, conflicts_with = "fallback")]
     pub no_fallback: bool,
     /// Containers' walls no longer bend the skills' movements away before the hand touches
     /// them (the repellers of issue 11, on by default with any --execution; the ablation).
@@ -131,9 +137,31 @@ impl LoopArgs {
     pub fn apply(&self, config: RunConfig) -> RunConfig {
         RunConfig {
             execution: self.execution.into(),
-            neighbour_fallback: !self.no_fallback,
+            fallback: if self.no_fallback { skills::Fallback::None } else { self.fallback.into() },
             repellers: !self.no_repellers,
             ..config
+        }
+    }
+}
+
+/// `--fallback`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum FallbackFlag {
+    /// Own counts when visited, else neighbours pooled up to the skill's radius.
+    #[default]
+    Default,
+    /// The paper's rule: the mean over the bin and its neighbours, one on each side.
+    Paper,
+    /// Visited configurations only.
+    None,
+}
+
+impl From<FallbackFlag> for skills::Fallback {
+    fn from(flag: FallbackFlag) -> Self {
+        match flag {
+            FallbackFlag::Default => Self::Default,
+            FallbackFlag::Paper => Self::Paper,
+            FallbackFlag::None => Self::None,
         }
     }
 }

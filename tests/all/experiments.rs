@@ -18,6 +18,22 @@ fn a_problem_file_is_an_experiment() {
     assert_eq!(summaries[0]["name"], "cold_to_pan");
     assert_eq!(summaries[0]["runs"], 2);
     assert_eq!(summaries[0]["successes"], 2);
+    // Beside the goal count: replans, each action's first tries, and per skill the share of
+    // visited configurations the networks saw (issue 26).
+    let first_tries = summaries[0]["first_tries"].as_array().expect("first_tries");
+    let grasp = first_tries.iter().find(|t| t["action"] == "grasp").expect("a grasp was tried");
+    assert_eq!(grasp["tries"], 2, "one first try per run: {grasp}");
+    assert!(grasp["done"].as_u64() <= grasp["tries"].as_u64());
+    assert!(summaries[0]["max_replans"].as_u64().is_some());
+    let coverage = summaries[0]["coverage"].as_array().expect("coverage");
+    let skills: Vec<&str> = coverage.iter().filter_map(|c| c["skill"].as_str()).collect();
+    assert!(skills.contains(&"grasp") && skills.contains(&"release"), "{skills:?}");
+    for c in coverage {
+        let n = |k: &str| c[k].as_u64().unwrap_or_else(|| panic!("{k} in {c}"));
+        assert!(n("inferences") > 0 && n("seen_inferences") <= n("inferences"), "{c}");
+        assert!(n("seen_configurations") <= n("configurations"), "{c}");
+        assert!(n("configurations") <= n("inferences"), "{c}");
+    }
     // A problem file that is not there is a bad input, named.
     planner()
         .args(["experiment", "domains/kitchen/no_such_problem.pddl", "--runs", "1"])
@@ -105,6 +121,23 @@ fn without_the_neighbour_fallback_a_skill_stalls_where_no_demonstration_was() {
     let report: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
     let reason = report["end_reason"].as_str().expect("end_reason");
     assert!(reason.contains("inferred no movement"), "{reason}");
+    // `--fallback none` is the same switch; it cannot be given with --no-fallback.
+    let out = planner()
+        .args(["run", "domains/kitchen/heat_croissant.pddl", "--fallback", "none", "--json"])
+        .output()
+        .expect("run");
+    let again: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(again["end_reason"], report["end_reason"]);
+    planner()
+        .args([
+            "run",
+            "domains/kitchen/heat_croissant.pddl",
+            "--fallback",
+            "paper",
+            "--no-fallback",
+        ])
+        .assert()
+        .code(2);
 }
 
 /// The repellers (issue 11): in run 420 of the random perturbations, a shove leaves the hand

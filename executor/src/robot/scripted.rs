@@ -115,7 +115,7 @@ const QUICK: RunConfig = RunConfig {
     forced_plan: None,
     max_time: 30.0,
     execution: crate::run::Execution::PerCycle,
-    neighbour_fallback: true,
+    fallback: skills::Fallback::Default,
     repellers: true,
 };
 

@@ -84,8 +84,9 @@ impl Progress {
     }
 }
 
-/// The step's skill, the object its relation is measured to and the effect it is asked for.
+/// The step's skill (and its name), and the effect it is asked for.
 struct SkillUse<'e> {
+    name: &'e str,
     skill: &'e Skill,
     effect: String,
 }
@@ -177,11 +178,13 @@ impl<'a> Run<'a> {
         let skill = match &binding.kind {
             BindingKind::Skill { skill, .. } => {
                 match (
-                    exec.skills.get(skill),
+                    exec.skills.get_key_value(skill),
                     binding.reference(&step.args),
                     binding.effect(&step.args),
                 ) {
-                    (Some(skill), Some(_), Some(effect)) => Some(SkillUse { skill, effect }),
+                    (Some((name, skill)), Some(_), Some(effect)) => {
+                        Some(SkillUse { name, skill, effect })
+                    }
                     _ => {
                         let why =
                             format!("{label}: the binding's skill, reference or effect is missing");
@@ -336,16 +339,21 @@ impl<'a> Run<'a> {
             limits: &self.limits,
             time_step: self.robot.period(),
             rim_guard: self.config.execution.rim_guard(),
-            neighbour_fallback: self.config.neighbour_fallback,
+            fallback: self.config.fallback,
             repellers: self.config.repellers,
         };
-        let inferred = crate::cycle::infer(skill.skill, binding, &input, &mut self.states)
-            .map_err(|stall| {
-                let why = format!("the skill inferred no movement: {stall}");
-                // Only the relation state depends on where the arm happens to be.
-                let no_data = !matches!(stall, skills::Stall::UnseenRelation { .. });
-                Attempt { no_data, ..Attempt::ended(Outcome::Stalled, why) }
-            })?;
+        let mut visit = None;
+        let inferred =
+            crate::cycle::infer(skill.skill, binding, &input, &mut self.states, &mut visit);
+        if let Some(visit) = visit {
+            self.coverage.count(skill.name, visit);
+        }
+        let inferred = inferred.map_err(|stall| {
+            let why = format!("the skill inferred no movement: {stall}");
+            // Only the relation state depends on where the arm happens to be.
+            let no_data = !matches!(stall, skills::Stall::UnseenRelation { .. });
+            Attempt { no_data, ..Attempt::ended(Outcome::Stalled, why) }
+        })?;
         let m = &inferred.movement;
         let tool_point = snapshot.end_effector + setup.tool_offset;
         tracing::trace!(

@@ -19,6 +19,25 @@ fn states() -> std::collections::BTreeMap<String, String> {
     [("grasped".to_owned(), "false".to_owned())].into_iter().collect()
 }
 
+/// The skill saved to a file in a fresh folder (kept while the second value lives) and read back.
+fn saved_and_loaded(skill: &Skill) -> (Skill, tempfile::TempDir) {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let path = dir.path().join("reach.skill.json");
+    skill.save(&path).expect("save");
+    (Skill::load(&path).expect("load"), dir)
+}
+
+/// The hand drawn at OBJECT plus an offset within `ranges` on each axis, not grasping, open.
+fn observed_near(rng: &mut ChaCha8Rng, ranges: [(f64, f64); 3]) -> skills::Observation {
+    let offset = Vector3::from_fn(|k, _| rng.random_range(ranges[k].0..ranges[k].1));
+    skills::Observation {
+        end_effector: OBJECT + offset,
+        reference: OBJECT,
+        openness: 100.0,
+        states: states(),
+    }
+}
+
 #[test]
 fn closed_loop_reproduces_the_demonstration() {
     let (skill, demos) = reach_skill();
@@ -142,10 +161,7 @@ fn no_data_for_a_combination_of_states_stalls() {
 #[test]
 fn save_load_gives_identical_inference() {
     let (skill, demos) = reach_skill();
-    let dir = tempfile::tempdir().expect("tempdir");
-    let path = dir.path().join("reach.skill.json");
-    skill.save(&path).expect("save");
-    let loaded = Skill::load(&path).expect("load");
+    let (loaded, _dir) = saved_and_loaded(&skill);
     assert_eq!(
         loaded.to_json().expect("json"),
         skill.to_json().expect("json"),
@@ -154,18 +170,7 @@ fn save_load_gives_identical_inference() {
     loaded.check_demos(&demos).expect("same demos");
     let mut rng = ChaCha8Rng::seed_from_u64(5);
     for _ in 0..500 {
-        let p = OBJECT
-            + Vector3::new(
-                rng.random_range(-0.4..0.1),
-                rng.random_range(-0.3..0.3),
-                rng.random_range(-0.1..0.3),
-            );
-        let observation = skills::Observation {
-            end_effector: p,
-            reference: OBJECT,
-            openness: 100.0,
-            states: states(),
-        };
+        let observation = observed_near(&mut rng, [(-0.4, 0.1), (-0.3, 0.3), (-0.1, 0.3)]);
         assert_eq!(
             skill.next_movement(&observation, "reached"),
             loaded.next_movement(&observation, "reached")
@@ -236,4 +241,49 @@ fn the_demonstrated_move_can_be_counted_more() {
     let config = RolloutConfig { states: states(), ..RolloutConfig::default() };
     let report = rollout(&weighted, START, OBJECT, "reached", &config).expect("rollout");
     assert!(report.succeeded(), "{:?}", report.end);
+}
+
+/// The three neighbour rules of the ablation (issue 26) on observations all around the object:
+/// the default answers a seen configuration from its own counts and marks pooled answers; `None`
+/// answers only where the demonstrations were (or the other network is asked); the paper's rule
+/// answers wherever a bin within one on each side has data, and a saved skill gives the same.
+#[test]
+fn the_three_neighbour_rules_answer_as_documented_and_visits_say_what_was_seen() {
+    use skills::Fallback;
+    let (skill, _) = reach_skill();
+    let (loaded, _dir) = saved_and_loaded(&skill);
+    let mut rng = ChaCha8Rng::seed_from_u64(26);
+    let (mut seen, mut paper_only, mut differ) = (0, 0, 0);
+    for _ in 0..2000 {
+        let observation = observed_near(&mut rng, [(-0.45, 0.2), (-0.4, 0.4), (-0.1, 0.4)]);
+        let visit = skill.visit(&observation, "reached").expect("the states have data");
+        let default = skill.next_movement_with(&observation, "reached", Fallback::Default);
+        let none = skill.next_movement_with(&observation, "reached", Fallback::None);
+        let paper = skill.next_movement_with(&observation, "reached", Fallback::Paper);
+        assert_eq!(paper, loaded.next_movement_with(&observation, "reached", Fallback::Paper));
+        if let Ok(m) = &default {
+            assert_eq!(m.seen, visit.seen);
+            if visit.seen {
+                assert!(m.fallback.is_none() && !m.switched, "a seen configuration answers itself");
+                assert_eq!(none.as_ref().ok(), Some(m), "without pooling, the same answer");
+            }
+        }
+        if let Ok(m) = &none {
+            assert!(m.fallback.is_none());
+            assert!(m.seen || m.switched, "only visited configurations answer");
+        }
+        if let Ok(m) = &paper {
+            assert!(m.fallback.is_none_or(|r| r == 1), "never wider than one bin");
+            assert_eq!(m.fallback.is_none() && !m.switched, visit.seen);
+        }
+        seen += usize::from(visit.seen);
+        paper_only += usize::from(paper.is_ok() && none.is_err());
+        differ += usize::from(
+            visit.seen
+                && paper.as_ref().ok().map(|m| m.bins) != default.as_ref().ok().map(|m| m.bins),
+        );
+    }
+    // Not vacuous: some observations were seen, some were answered only by the ±1 mean, and
+    // on some seen configurations the mean picks another move than the bin's own counts.
+    assert!(seen > 50 && paper_only > 50 && differ > 0, "{seen} {paper_only} {differ}");
 }
