@@ -101,7 +101,7 @@ pub struct EvalStepArgs {
     #[command(flatten)]
     pub skill_loop: crate::commands::run::LoopArgs,
     /// Run this plan step first in each attempt (repeatable, in order), in the default
-    /// execution whatever --execution, --no-fallback and --no-repellers say, and evaluate STEP
+    /// execution whatever --execution, --fallback and --no-repellers say, and evaluate STEP
     /// from where it leaves the world: `--after "(grasp croissant dish)"` before a release.
     /// The end-effector is then displaced within ±SPREAD from there.
     #[arg(long, value_name = "STEP")]
