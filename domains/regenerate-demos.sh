@@ -7,10 +7,13 @@ cd "$(dirname "$0")/.."
 demo() { cargo run --quiet --release -- demo "$@"; }
 
 # Kitchen (experiments 2 and 3): press the button, grasp from the dish and the pan, release into
-# the pan and the dish; the release also in the kitchen mirrored left to right, so that it has
-# carried food in both directions (kitchens with the pan left of the dish, issue 11).
+# the pan and the dish; each also in the kitchen mirrored left to right, so that the release has
+# carried food in both directions (kitchens with the pan left of the dish, issue 11) and the
+# grasp and the press have reached their object from either side (issue 26).
 demo press --domain domains/kitchen -n 4 --seed 1
+demo press --domain domains/kitchen --scene domains/kitchen/mirrored.scene.yaml -n 4 --seed 1 --first-index 4
 demo grasp --scene domains/kitchen/scene.yaml -n 4 --seed 2 -o domains/kitchen/demos/grasp
+demo grasp --scene domains/kitchen/mirrored.scene.yaml -n 4 --seed 2 --first-index 4 -o domains/kitchen/demos/grasp
 demo release --scene domains/kitchen/scene.yaml -n 4 --seed 3 -o domains/kitchen/demos/release
 demo release --scene domains/kitchen/mirrored.scene.yaml -n 4 --seed 3 --first-index 4 -o domains/kitchen/demos/release
 demo fetch --domain domains/kitchen -n 12 --seed 1

@@ -13,6 +13,7 @@ rules=("$@")
 experiments=(
   "heat-croissant --runs 20"
   "heat-croissant --runs 20 --seed 1000"
+  "domains/kitchen/mirrored.pddl --runs 20"
   "kitchen-layouts --layouts 20 --runs 1 --seed 1"
   "maze1 --runs 20 --seed 1"
   "maze2 --runs 20 --seed 1"

@@ -1,8 +1,9 @@
 # The shipped kitchen (scene.yaml) mirrored left to right: every object's y negated, the arm
-# unchanged (Baxter's right arm). Half of the release demonstrations were recorded here, so that
-# the release skill has carried food in both directions; with the shipped scene alone it had seen
-# the pan only to the right of the dish and stalled in kitchens where the pan stands left of it
-# (issue 11). demos/README.md has the commands.
+# unchanged (Baxter's right arm). Half of the release, grasp and press demonstrations were
+# recorded here, so that the release skill has carried food in both directions (with the shipped
+# scene alone it had seen the pan only to the right of the dish and stalled in kitchens where the
+# pan stands left of it, issue 11) and the grasp and the press have reached their object from
+# either side (issue 26). mirrored.pddl is experiment 3 in it. demos/README.md has the commands.
 name: kitchen
 time_step: 0.02          # 50 Hz, as the demonstrations are sampled
 table:
