@@ -3,11 +3,13 @@
 # each bound action, 100 attempts each, for the seeds given (default 0 and 4242). Steps that need
 # a held object or a moved one run their plan's earlier steps first (`--after`). Prints one line
 # per step. Usage: bash bench/skills/eval_steps.sh [SEED...] (after `cargo build --release`);
-# EVAL_ARGS adds flags to every evaluation (EVAL_ARGS="--execution paper" for the ablation).
+# EVAL_ARGS adds flags to every evaluation (EVAL_ARGS="--execution paper" for the ablation);
+# KITCHEN_ONLY=1 evaluates the heat-croissant steps alone, in KITCHEN (default
+# heat_croissant.pddl; domains/kitchen/mirrored.pddl for the other side).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 planner=${PLANNER:-target/release/planner}
-kitchen=domains/kitchen/heat_croissant.pddl
+kitchen=${KITCHEN:-domains/kitchen/heat_croissant.pddl}
 knocked=domains/kitchen/pan_knocked_off.pddl
 maze1=domains/maze/maze1.pddl
 maze2=domains/maze/maze2.pddl
@@ -32,6 +34,7 @@ for seed in "${seeds[@]}"; do
   eval_step $kitchen "(release croissant dish stove1)" "${before[@]}"
   before+=(--after "(release croissant dish stove1)")
   eval_step $kitchen "(press-off button stove4)" "${before[@]}"
+  [ -z "${KITCHEN_ONLY:-}" ] || continue
   eval_step $knocked "(fetch pan)"
   eval_step $knocked "(set-on pan stove4)" --after "(fetch pan)"
   for side in front left right back; do
