@@ -140,15 +140,37 @@ fn without_the_neighbour_fallback_a_skill_stalls_where_no_demonstration_was() {
         .code(2);
 }
 
-/// The repellers (issue 11): in run 420 of the random perturbations, a shove leaves the hand
-/// beside the dish during the grasp; without the rim guard and the repellers the arm drags the
-/// dish off its stove (the run's report lists it under `knocked`), with the repellers it does not.
+/// The paper's neighbour rule (the mean over ±1 relation bin, issue 26) carries the kitchen's
+/// task by itself, and in the mirrored kitchen too now that the grasp and the press are taught on
+/// both sides; its run reports what share of each skill's visits the networks saw.
+#[test]
+fn the_papers_neighbour_rule_carries_the_kitchen_on_both_sides() {
+    for problem in ["domains/kitchen/heat_croissant.pddl", "domains/kitchen/mirrored.pddl"] {
+        let out = planner()
+            .args(["run", problem, "--fallback", "paper", "--json"])
+            .output()
+            .expect("run");
+        assert!(out.status.success(), "{problem}: {}", String::from_utf8_lossy(&out.stderr));
+        let report: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+        let coverage = report["coverage"].as_array().expect("coverage");
+        let grasp = coverage.iter().find(|c| c["skill"] == "grasp").expect("the grasp ran");
+        let share = grasp["seen_inferences"].as_f64().expect("seen")
+            / grasp["inferences"].as_f64().expect("inferences");
+        // Taught on one side only, the grasp saw 36% of its visits in the mirrored kitchen.
+        assert!(share > 0.6, "{problem}: the grasp saw {share:.2} of its visits");
+    }
+}
+
+/// The repellers (issue 11): in run 115 of the random perturbations (the grasp taught on both
+/// sides, issue 26; it was run 420 before), the hand is held still during the grasp; without the
+/// rim guard and the repellers the arm then drags the dish off its stove (the run's report lists
+/// it under `knocked`), with the repellers it does not.
 #[test]
 fn the_repellers_keep_a_shoved_arm_from_knocking_the_dish_off_its_stove() {
     let knocked = |extra: &[&str]| {
         let out = planner()
             .args(["run", "domains/kitchen/heat_croissant.pddl", "--perturb", "random"])
-            .args(["--seed", "420", "--execution", "unguarded", "--json"])
+            .args(["--seed", "115", "--execution", "unguarded", "--json"])
             .args(extra)
             .output()
             .expect("run");

@@ -38,7 +38,7 @@ fn learn_demos_and_a_binding_make_byte_identical_skills() {
         .filter(|p| p.extension().is_some_and(|x| x == "mcap"))
         .collect();
     demos.sort();
-    assert_eq!(demos.len(), 4);
+    assert_eq!(demos.len(), 8, "press taught on both sides");
     let from_flags = dir.path().join("flags.skill.json");
     planner()
         .arg("learn")
