@@ -14,6 +14,10 @@ demo press --domain domains/kitchen -n 4 --seed 1
 demo press --domain domains/kitchen --scene domains/kitchen/mirrored.scene.yaml -n 4 --seed 1 --first-index 4
 demo grasp --scene domains/kitchen/scene.yaml -n 4 --seed 2 -o domains/kitchen/demos/grasp
 demo grasp --scene domains/kitchen/mirrored.scene.yaml -n 4 --seed 2 --first-index 4 -o domains/kitchen/demos/grasp
+# The grasp from the dish also of warm and hot food, which `pick` needs for food knocked out
+# during or after heating (issue 26).
+demo grasp-from-dish --scene domains/kitchen/warm.scene.yaml -n 2 --seed 6 --first-index 8 -o domains/kitchen/demos/grasp
+demo grasp-from-dish --scene domains/kitchen/hot.scene.yaml -n 2 --seed 5 --first-index 10 -o domains/kitchen/demos/grasp
 demo release --scene domains/kitchen/scene.yaml -n 4 --seed 3 -o domains/kitchen/demos/release
 demo release --scene domains/kitchen/mirrored.scene.yaml -n 4 --seed 3 --first-index 4 -o domains/kitchen/demos/release
 demo fetch --domain domains/kitchen -n 12 --seed 1

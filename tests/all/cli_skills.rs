@@ -235,7 +235,7 @@ fn learn_from_a_domain_folders_bindings_fills_the_executors_cache() {
         .arg(kitchen.path())
         .assert()
         .success()
-        .stdout(predicate::str::contains("learned `grasp` (actions grasp, pick) from 8"))
+        .stdout(predicate::str::contains("learned `grasp` (actions grasp, pick) from 12"))
         .stdout(predicate::str::contains("learned `press` (actions press-off, press-on)"))
         .stdout(predicate::str::contains("states [grasped, temperature]"));
     let cache = kitchen.path().join(".cache");

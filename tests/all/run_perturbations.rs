@@ -76,6 +76,33 @@ fn a_croissant_knocked_onto_a_bare_stove_is_picked_up_after_a_replan() {
     assert!(report.goal_reached, "{}", report.end_reason);
 }
 
+/// `pick` reuses the grasp's from-dish effect, taught with cold, warm and hot food (issue 26):
+/// a croissant knocked out of the pan while it heats (warm) or out of the dish at the end (hot)
+/// is picked up and the task goes on. Taught with cold food only, both stalled ("state
+/// `temperature` = `warm` was never demonstrated").
+#[test]
+fn warm_or_hot_food_knocked_onto_the_table_is_picked_up() {
+    for when in ["{ at: 13.0 }", "{ phase: press-off, after: 0.1 }"] {
+        let report = heat_croissant_with(
+            &format!(
+                "perturbations:\n  - when: {when}\n    \
+                 do: {{ move: {{ object: croissant, at: [0.60, 0.05] }} }}\n"
+            ),
+            0,
+        );
+        assert_eq!(report.perturbations.len(), 1, "{when}: {:#?}", report.perturbations);
+        let picks: Vec<_> =
+            report.actions.iter().filter(|a| a.name == "(pick croissant)").collect();
+        assert!(
+            !picks.is_empty(),
+            "{when}: the replan picks the croissant up: {:#?}",
+            report.actions
+        );
+        assert!(picks.iter().all(|a| a.outcome == executor::Outcome::Done), "{when}: {picks:#?}");
+        assert!(report.goal_reached, "{when}: {}", report.end_reason);
+    }
+}
+
 /// A container moved off its stove is taken by its handle (`fetch`, measured to the handle)
 /// and set down on a free stove (`set-on`, measured from the carried container), both taught by
 /// teaching files; then the task goes on.

@@ -16,8 +16,8 @@ fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
-/// One `demo SKILL (--scene FILE -o DIR | --domain DIR) -n K --seed S [--first-index N]` line
-/// of the script.
+/// One `demo SKILL (--scene FILE -o DIR | --domain DIR [--scene FILE]) -n K --seed S
+/// [--first-index N]` line of the script.
 #[derive(Debug)]
 struct Call {
     skill: String,
@@ -40,9 +40,15 @@ fn calls() -> Vec<Call> {
             let flag = |name: &str| optional(name).unwrap();
             let skill = words[0].to_owned();
             let domain = optional("--domain").map(|d| root().join(d));
+            // `--scene` and `-o` override what `--domain` implies, as `planner demo` takes them.
+            let scene = optional("--scene").map(|s| root().join(s));
+            let output = optional("-o").map(|o| root().join(o));
             let (scene, output) = match &domain {
-                Some(d) => (d.join("scene.yaml"), d.join("demos").join(&skill)),
-                None => (root().join(flag("--scene")), root().join(flag("-o"))),
+                Some(d) => (
+                    scene.unwrap_or_else(|| d.join("scene.yaml")),
+                    output.unwrap_or_else(|| d.join("demos").join(&skill)),
+                ),
+                None => (scene.unwrap(), output.unwrap()),
             };
             let teaching =
                 Some(output.join("teach.yaml")).filter(|t| domain.is_some() && t.is_file());
