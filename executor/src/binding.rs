@@ -40,6 +40,7 @@ use crate::error::{Error, Result};
 use crate::facts::{Fact, FactSet};
 use crate::learning::{FinePositions, FineWithin, LearningOverrides};
 use crate::snapshot::{AttrValue, Snapshot};
+use skills::structure::{Score, Structure};
 
 /// A domain folder's `skills.yaml`: which skill carries out each action of the domain, or that
 /// the action only waits.
@@ -86,7 +87,7 @@ struct RawBinding {
     /// networks resolve the relation finest; the demonstrations must record `target` at the
     /// same point (a teaching file's `reference_point`).
     #[serde(default)]
-    reference_point: sim::ReferencePoint,
+    reference_point: sim::reference_point::ReferencePoint,
     /// The action parameter (`?c`) naming an object the end-effector holds when the action
     /// starts: the relation state is then measured from that object (the tool point: where it
     /// is at the start, moved with the end-effector) instead of from the end-effector, so a
@@ -121,11 +122,58 @@ struct RawBinding {
     /// `side` metres around the reference (default 7 over 0.20 m). A skill that ends farther
     /// than `side / 2` from its reference (a container taken by its handle) needs a larger one.
     /// `fine: auto` (or `positions: auto`) chooses the positions when the skill is learned, by
-    /// learning and evaluating it with each of 7 to 17 (`skills::FINE_POSITIONS_CANDIDATES`).
+    /// learning and evaluating it with each of 7 to 17 (`skills::fine_resolution::FINE_POSITIONS_CANDIDATES`).
     fine: Option<RawFine>,
-    /// Waypoints per demonstration, shared among its phases (default 10, 2 to 100): long
+    /// Waypoints per demonstration, shared among its phases (default 10, 2 to 1000): long
     /// demonstrations (a container carried across the table) need more.
     waypoints: Option<usize>,
+    /// The coarse network's vicinity: `positions` relation positions per axis (2 to 64) over a
+    /// cube of `side` metres (default 8 over 0.40 m).
+    coarse: Option<RawCoarse>,
+    /// `fixed` (every state into every child, the paper's default) or `learned` (hill climbing).
+    structure: Option<RawStructure>,
+    /// The score of structure learning: `bic` (default) or `aic`.
+    score: Option<RawScore>,
+    /// Movement length bins over one grid spacing (1 to 64).
+    move_distance_bins: Option<usize>,
+    /// The largest neighbour-fallback radius, in relation bins (0 to 16).
+    neighbours: Option<u16>,
+    /// The Dirichlet pseudo-count per CPD cell (1 = Laplace; > 0, at most 1e6).
+    prior: Option<f64>,
+    /// `false`: inferred moves may carry the end-effector past the demonstrated end relation.
+    clamp_to_end: Option<bool>,
+    /// Count the demonstrated move at each waypoint this many extra times (at most 100).
+    demo_move_weight: Option<u32>,
+}
+
+/// `coarse: { positions: P, side: Q }`.
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+struct RawCoarse {
+    /// Relation positions per axis (2 to 64).
+    positions: Option<usize>,
+    /// The cube's side, metres.
+    side: Option<f64>,
+}
+
+/// `structure: fixed | learned`.
+#[derive(Debug, Clone, Copy, Deserialize, schemars::JsonSchema)]
+#[serde(rename_all = "lowercase")]
+enum RawStructure {
+    /// Every parent into every child.
+    Fixed,
+    /// Chosen by hill climbing on the score.
+    Learned,
+}
+
+/// `score: bic | aic`.
+#[derive(Debug, Clone, Copy, Deserialize, schemars::JsonSchema)]
+#[serde(rename_all = "lowercase")]
+enum RawScore {
+    /// Bayesian information criterion.
+    Bic,
+    /// Akaike information criterion.
+    Aic,
 }
 
 /// `fine_within: METRES | auto`.
@@ -239,7 +287,7 @@ pub enum BindingKind {
         /// demonstrator records it, or the demonstrations' only object).
         demo_reference: Option<String>,
         /// The point of the reference object the relation is measured to.
-        reference_point: sim::ReferencePoint,
+        reference_point: sim::reference_point::ReferencePoint,
         /// Index of the parameter naming the held object the relation is measured from
         /// (`None`: from the end-effector).
         tool: Option<usize>,
@@ -464,7 +512,7 @@ fn resolve(
                 || raw.effect.is_some()
                 || raw.demo_reference.is_some()
                 || raw.tool.is_some()
-                || raw.reference_point != sim::ReferencePoint::Base
+                || raw.reference_point != sim::reference_point::ReferencePoint::Base
             {
                 return Err("a `wait` binding moves nothing: drop `reference`, \
                             `reference_point`, `effect`, `states`, `tool`"
@@ -573,18 +621,29 @@ fn learning_settings(raw: &RawBinding) -> std::result::Result<LearningOverrides,
             (Some(positions.map_err(|e| format!("`fine` {e}"))?), *side)
         }
     };
-    if let Some(n) = raw.waypoints
-        && !(2..=100).contains(&n)
-    {
-        return Err(format!("`waypoints` must be 2 to 100, got {n}"));
-    }
-    Ok(LearningOverrides {
+    let overrides = LearningOverrides {
         fine_within,
         fine_positions,
         fine_side,
+        coarse_positions: raw.coarse.as_ref().and_then(|c| c.positions),
+        coarse_side: raw.coarse.as_ref().and_then(|c| c.side),
         waypoints: raw.waypoints,
-        ..LearningOverrides::default()
-    })
+        structure: raw.structure.map(|s| match s {
+            RawStructure::Fixed => Structure::Fixed,
+            RawStructure::Learned => Structure::Learned,
+        }),
+        score: raw.score.map(|s| match s {
+            RawScore::Bic => Score::Bic,
+            RawScore::Aic => Score::Aic,
+        }),
+        move_distance_bins: raw.move_distance_bins,
+        neighbours: raw.neighbours,
+        prior: raw.prior,
+        clamp_to_end: raw.clamp_to_end,
+        demo_move_weight: raw.demo_move_weight,
+    };
+    overrides.check().map_err(|e| e.to_string())?;
+    Ok(overrides)
 }
 
 /// Every `{?x}` in a template must name a parameter.
@@ -635,8 +694,8 @@ impl Binding {
             return Err(format!("the reference object `{name}` is not observed"));
         };
         match reference_point {
-            sim::ReferencePoint::Base => Ok(object.position),
-            sim::ReferencePoint::Handle => {
+            sim::reference_point::ReferencePoint::Base => Ok(object.position),
+            sim::reference_point::ReferencePoint::Handle => {
                 object.handle.map(|h| object.position + h).ok_or_else(|| {
                     format!("the reference object `{name}` has no handle (reference_point: handle)")
                 })
@@ -835,7 +894,7 @@ actions:
         let args = vec!["croissant".to_string(), "pan".to_string()];
         assert_eq!(grasp.tool(&args), Some("pan"));
         let BindingKind::Skill { reference_point, .. } = &grasp.kind else { panic!("a skill") };
-        assert_eq!(*reference_point, sim::ReferencePoint::Handle);
+        assert_eq!(*reference_point, sim::reference_point::ReferencePoint::Handle);
         for (extra, expected) in [
             ("tool: f", "`tool` names the reference"),
             ("tool: x", "`tool`: `?x` is not one of the action's parameters"),
@@ -866,11 +925,11 @@ actions:
         let set = BindingSet::from_yaml(text, Path::new("s.yaml"), &actions()).unwrap();
         let grasp = set.get("grasp").unwrap();
         let mut snapshot = Snapshot::empty();
-        let pan = sim::Shape::Container { radius: 0.095, height: 0.05, wall: 0.008 };
+        let pan = sim::shape::Shape::Container { radius: 0.095, height: 0.05, wall: 0.008 };
         let at = nalgebra::Vector3::new(0.6, -0.3, 0.01);
-        snapshot.objects.insert("pan".into(), crate::object_view(&pan, at));
-        let food = sim::Shape::Cylinder { radius: 0.03, height: 0.04 };
-        snapshot.objects.insert("croissant".into(), crate::object_view(&food, at));
+        snapshot.objects.insert("pan".into(), crate::robot::object_view(&pan, at));
+        let food = sim::shape::Shape::Cylinder { radius: 0.03, height: 0.04 };
+        snapshot.objects.insert("croissant".into(), crate::robot::object_view(&food, at));
         let handle = grasp
             .reference_position(&["croissant".to_string(), "pan".to_string()], &snapshot)
             .unwrap();

@@ -77,12 +77,12 @@ fn share(part: usize, whole: usize) -> f64 {
 /// The visits of one run, per skill.
 #[derive(Debug, Default)]
 pub(crate) struct CoverageTally {
-    skills: BTreeMap<String, (usize, usize, HashSet<skills::Visit>)>,
+    skills: BTreeMap<String, (usize, usize, HashSet<skills::skill::Visit>)>,
 }
 
 impl CoverageTally {
     /// Counts one inference of `skill` that visited `visit`.
-    pub fn count(&mut self, skill: &str, visit: skills::Visit) {
+    pub fn count(&mut self, skill: &str, visit: skills::skill::Visit) {
         if !self.skills.contains_key(skill) {
             self.skills.insert(skill.to_owned(), Default::default());
         }
@@ -112,8 +112,8 @@ impl CoverageTally {
 mod tests {
     use super::*;
 
-    fn visit(configuration: u64, seen: bool) -> skills::Visit {
-        skills::Visit { network: skills::NetworkKind::Coarse, configuration, seen }
+    fn visit(configuration: u64, seen: bool) -> skills::skill::Visit {
+        skills::skill::Visit { network: skills::network::NetworkKind::Coarse, configuration, seen }
     }
 
     #[test]

@@ -1,14 +1,14 @@
 //! One perception-action cycle: observe the world, abstract it into facts, value the skill's
 //! high-level states, infer the movement (with the rim guard under it) and step the world.
 //!
-//! [`infer`] is the inference half the run loop and [`ActionCycle`] share; [`ActionCycle`] runs
+//! `infer` is the inference half the run loop and [`ActionCycle`] share; [`ActionCycle`] runs
 //! the whole cycle by hand, for benchmarks and custom loops, without the run's bookkeeping
 //! (progress and time-outs, gripper completion, rest-of-plan checks, observers).
 
 use std::collections::BTreeMap;
 
 use nalgebra::Vector3;
-use skills::{Movement, Skill, Stall};
+use skills::{Movement, Skill, skill::Stall};
 
 use crate::binding::{Binding, BindingKind};
 use crate::error::{Error, Result};
@@ -60,7 +60,7 @@ pub(crate) struct InferInput<'a> {
     /// Whether the rim guard may replace the movement.
     pub rim_guard: bool,
     /// How the skill answers configurations the demonstrations did not visit.
-    pub fallback: skills::Fallback,
+    pub fallback: skills::fallback::Fallback,
     /// Whether containers' walls repel the movement (`repeller.rs`).
     pub repellers: bool,
 }
@@ -73,11 +73,11 @@ pub(crate) fn infer(
     binding: &Binding,
     input: &InferInput<'_>,
     states: &mut BTreeMap<String, String>,
-    visit: &mut Option<skills::Visit>,
+    visit: &mut Option<skills::skill::Visit>,
 ) -> std::result::Result<Inferred, Stall> {
     let snapshot = input.snapshot;
     binding.states_into(input.args, input.facts, snapshot, states);
-    let observation = skills::Observation {
+    let observation = skills::skill::SkillInput {
         end_effector: snapshot.end_effector + input.tool_offset,
         reference: input.reference,
         openness: snapshot.openness,
@@ -223,7 +223,7 @@ impl<R: Robot> ActionCycle<'_, R> {
             snapshot,
             limits: &self.limits,
             rim_guard: true,
-            fallback: skills::Fallback::Default,
+            fallback: skills::fallback::Fallback::Default,
             repellers: true,
             time_step: self.robot.period(),
         };

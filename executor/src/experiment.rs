@@ -97,7 +97,7 @@ pub fn run_seeds_watched(
 
 /// The summary of many runs of one problem.
 #[derive(Debug, Clone, Serialize)]
-pub struct Summary {
+pub struct ExperimentSummary {
     /// The problem's name.
     pub name: String,
     /// Runs made.
@@ -123,7 +123,7 @@ pub struct Summary {
     pub first_tries: Vec<FirstTries>,
     /// Per skill, the share of the configurations the runs visited that the networks saw
     /// (summed over the runs).
-    pub coverage: Vec<crate::SkillCoverage>,
+    pub coverage: Vec<crate::coverage::SkillCoverage>,
     /// Mean simulated seconds per run.
     pub mean_sim_time: f64,
     /// Containers the arm knocked off their support, over all runs (issue 11's measure of what
@@ -138,7 +138,7 @@ pub struct Summary {
     pub reports: Vec<RunReport>,
 }
 
-impl Summary {
+impl ExperimentSummary {
     /// Summarises reports; "effects reproduced" counts the initial plan's effects, each once,
     /// whether by the first attempt or after a replan.
     pub fn new(name: impl Into<String>, reports: Vec<RunReport>, final_errors: Vec<f64>) -> Self {
@@ -165,7 +165,9 @@ impl Summary {
             runs_with_replans: reports.iter().filter(|r| !r.replans.is_empty()).count(),
             max_replans: reports.iter().map(|r| r.replans.len()).max().unwrap_or(0),
             first_tries: FirstTries::of(&reports),
-            coverage: crate::SkillCoverage::summed(reports.iter().map(|r| &r.coverage[..])),
+            coverage: crate::coverage::SkillCoverage::summed(
+                reports.iter().map(|r| &r.coverage[..]),
+            ),
             mean_sim_time: mean(&|r| r.sim_time),
             containers_knocked: reports
                 .iter()
@@ -202,13 +204,15 @@ impl FirstTries {
         for report in reports {
             let mut tried = std::collections::HashSet::new();
             for a in &report.actions {
-                if a.outcome == crate::Outcome::PreconditionFailed || !tried.insert(&a.name) {
+                if a.outcome == crate::report::ActionOutcome::PreconditionFailed
+                    || !tried.insert(&a.name)
+                {
                     continue;
                 }
                 let action = a.name.trim_start_matches('(').split([' ', ')']).next().unwrap_or("");
                 let entry = by_action.entry(action.to_owned()).or_default();
                 entry.0 += 1;
-                entry.1 += usize::from(a.outcome == crate::Outcome::Done);
+                entry.1 += usize::from(a.outcome == crate::report::ActionOutcome::Done);
             }
         }
         by_action.into_iter().map(|(action, (tries, done))| Self { action, tries, done }).collect()
@@ -217,11 +221,12 @@ impl FirstTries {
 
 /// The initial plan's steps whose action was carried out `done` at some point, in order.
 fn effects_of_plan(report: &RunReport) -> usize {
-    let mut done = report.actions.iter().filter(|a| a.outcome == crate::Outcome::Done);
+    let mut done =
+        report.actions.iter().filter(|a| a.outcome == crate::report::ActionOutcome::Done);
     report.initial_plan.iter().take_while(|step| done.any(|a| &a.name == *step)).count()
 }
 
-impl fmt::Display for Summary {
+impl fmt::Display for ExperimentSummary {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(f, "{}: {} runs", self.name, self.runs)?;
         writeln!(f, "  effects reproduced per run (of {}):", self.plan_length)?;
@@ -291,7 +296,7 @@ pub enum Experiment {
     /// Experiment 2: the two perturbation tests, on `domains/kitchen/cold_to_pan.pddl` and
     /// `grasp_croissant.pddl`.
     PerturbationTests,
-    /// Experiment 3 in `count` kitchens laid out differently ([`sim::KitchenLayout`], seeds 1 to
+    /// Experiment 3 in `count` kitchens laid out differently ([`sim::kitchen_layout::KitchenLayout`], seeds 1 to
     /// `count`), with the skills of `domains/kitchen` (issue 11).
     KitchenLayouts {
         /// How many layouts.
@@ -326,7 +331,7 @@ impl Experiment {
             "maze2" => Ok(Self::Maze(2)),
             "perturbation-tests" => Ok(Self::PerturbationTests),
             "kitchen-layouts" => Ok(Self::KitchenLayouts { count: layouts }),
-            other if planner::Format::from_extension(Path::new(other)).is_some() => {
+            other if planner::load::Format::from_extension(Path::new(other)).is_some() => {
                 Ok(Self::Problem(PathBuf::from(other)))
             }
             other => Err(Error::UnknownExperiment(other.to_string())),
@@ -366,7 +371,7 @@ impl Experiment {
             .collect(),
             Self::KitchenLayouts { count } => (1..=*count)
                 .map(|seed| {
-                    let layout = sim::KitchenLayout::random(seed);
+                    let layout = sim::kitchen_layout::KitchenLayout::random(seed);
                     // Each problem with its own scene beside it, as the domain folder pairs them.
                     let problem = scratch.join(format!("{}.pddl", layout.name()));
                     let scene = DomainFolder::problem_scene(&problem);
@@ -400,7 +405,7 @@ pub fn maze_final_error(executor: &Executor, report: &RunReport) -> Option<f64> 
     // The first goal atom `(P ?o ?cell)` whose second argument names a cell of the grid.
     let inner = report.goal.trim().trim_start_matches("(and");
     let (object, (r, c)) = inner.split_inclusive(')').find_map(|atom| {
-        let goal = crate::Fact::parse(atom.trim())?;
+        let goal = crate::facts::Fact::parse(atom.trim())?;
         Some((goal.args.first()?.clone(), grid.parse_cell(goal.args.get(1)?)?))
     })?;
     let object = &object;

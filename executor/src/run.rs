@@ -9,7 +9,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use nalgebra::Vector3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use sim::{RandomPerturbations, Schedule};
+use sim::perturbation::{RandomPerturbations, Schedule};
 
 use crate::binding::StartPose;
 use crate::error::{Error, Result};
@@ -17,7 +17,9 @@ use crate::executor::Executor;
 use crate::facts::FactSet;
 use crate::monitor::{Ban, Effects, Step};
 use crate::observer::{MovementRecord, RunObserver, RunStart};
-use crate::report::{ActionReport, KnockReport, Outcome, PerturbationReport, Replan, RunReport};
+use crate::report::{
+    ActionOutcome, ActionReport, KnockReport, PerturbationReport, Replan, RunReport,
+};
 use crate::robot::{ArmLimits, Robot, RobotError, SimulatedRobot, clip_displacement};
 
 mod attempt;
@@ -65,7 +67,7 @@ pub struct RunConfig {
     /// How a skill answers a relation configuration the demonstrations did not visit
     /// ([`skills::Skill::next_movement_with`]): the default rule, the paper's ±1-bin mean, or
     /// not at all (the ablations of issues 11 and 26).
-    pub fallback: skills::Fallback,
+    pub fallback: skills::fallback::Fallback,
     /// Whether containers' walls bend the skills' movements away before the hand touches them
     /// (`repeller.rs`, issue 11); on by default, off for the ablation.
     pub repellers: bool,
@@ -102,7 +104,7 @@ impl Default for RunConfig {
             forced_plan: None,
             max_time: 600.0,
             execution: Execution::PerCycle,
-            fallback: skills::Fallback::Default,
+            fallback: skills::fallback::Fallback::Default,
             repellers: true,
         }
     }
@@ -235,7 +237,7 @@ impl Executor {
         &self,
         robot: &mut dyn Robot,
         snapshot: &mut Snapshot,
-        perturbed: &mut Vec<crate::PerturbationReport>,
+        perturbed: &mut Vec<crate::report::PerturbationReport>,
     ) -> Result<std::result::Result<(crate::perception::FactBits, FactSet), String>> {
         robot.observe(snapshot)?;
         let mut bits = crate::perception::FactBits::default();
@@ -400,7 +402,7 @@ impl Run<'_> {
                         self.record_action(
                             &step,
                             self.time(),
-                            Attempt::new(Outcome::PreconditionFailed, Some(why.clone())),
+                            Attempt::new(ActionOutcome::PreconditionFailed, Some(why.clone())),
                         );
                         why
                     }
@@ -642,7 +644,7 @@ impl Run<'_> {
             self.record_action(
                 step,
                 start,
-                Attempt::new(Outcome::PreconditionFailed, Some(why.clone())),
+                Attempt::new(ActionOutcome::PreconditionFailed, Some(why.clone())),
             );
             return Some(why);
         };
@@ -668,7 +670,7 @@ impl Run<'_> {
             self.bans.push(Ban { step: step.clone(), facts: self.facts.clone(), hard: true });
         }
         let cause = match attempt.outcome {
-            Outcome::Done => None,
+            ActionOutcome::Done => None,
             outcome => {
                 Some(format!("{label} {outcome}: {}", attempt.reason.clone().unwrap_or_default()))
             }

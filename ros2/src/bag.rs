@@ -20,7 +20,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use mcap::records::Record;
-use skills::{Demonstration, Sample};
+use skills::{Demonstration, demonstration::Sample};
 
 type Vector3 = nalgebra::Vector3<f64>;
 
@@ -29,7 +29,10 @@ use crate::msg::sensor_msgs::JointState;
 use crate::msg::std_msgs;
 use crate::msg::tf2_msgs::TFMessage;
 use crate::robot_config::{PoseConfig, PoseDefault, RobotConfig};
-use crate::{CdrError, Message, decode};
+use crate::{
+    cdr::{Message, decode},
+    error::CdrError,
+};
 
 /// Why a bag is not a demonstration.
 #[derive(Debug, thiserror::Error)]
@@ -74,16 +77,6 @@ pub enum BagError {
         #[source]
         source: skills::Error,
     },
-}
-
-/// Whether `bytes` are an MCAP file of rosbag2 (its Header record's profile `ros2`).
-pub fn is_rosbag(bytes: &[u8]) -> bool {
-    // Magic (8), opcode (1), record length (8), then the profile as a length-prefixed string.
-    let profile = bytes.get(17..21).map(|n| u32::from_le_bytes([n[0], n[1], n[2], n[3]]));
-    bytes.starts_with(b"\x89MCAP0\r\n")
-        && bytes.get(8) == Some(&0x01)
-        && profile == Some(4)
-        && bytes.get(21..25) == Some(b"ros2")
 }
 
 /// What one channel carries.
@@ -286,7 +279,7 @@ pub fn read_bag(
         path: path.to_path_buf(),
         source: skills::Error::Io { path: path.to_path_buf(), source: e },
     })?;
-    let records = skills::bounded_records(&bytes, path)
+    let records = skills::mcap_bounds::bounded_records(&bytes, path)
         .map_err(|source| BagError::Read { path: path.to_path_buf(), source })?;
     let mut schemas: BTreeMap<u16, String> = BTreeMap::new();
     let mut channels: BTreeMap<u16, (String, String)> = BTreeMap::new();
@@ -429,7 +422,7 @@ mod tests {
     #![allow(clippy::unwrap_used)] // a failed setup is the test's failure
 
     use super::*;
-    use crate::encode;
+    use crate::cdr::encode;
     use crate::msg::builtin_interfaces::Time;
     use crate::msg::geometry_msgs::{Point, Pose};
     use crate::msg::std_msgs::Header;

@@ -101,7 +101,7 @@ pub(crate) struct Cpd {
     answer: Vec<(u8, u8)>,
     /// The paper's answer for each configuration: the argmax of the mean of the rows with data
     /// over the ±1 relation bins around it, or [`UNSEEN`] when none has data
-    /// ([`crate::Fallback::Paper`]). Filled by [`Network::prepare`].
+    /// ([`crate::fallback::Fallback::Paper`]). Filled by [`Network::prepare`].
     paper: Vec<u8>,
 }
 
@@ -324,7 +324,7 @@ impl Network {
     /// radius r are a box sum over the relation bins, computed with one separable pass per
     /// relation parent (orientation wraps around, distance and inclination stop at their ends).
     ///
-    /// It fills the paper's table too ([`crate::Fallback::Paper`], with the prior α).
+    /// It fills the paper's table too ([`crate::fallback::Fallback::Paper`], with the prior α).
     pub(crate) fn prepare(&mut self, radius: u16, margin: f64, prior: f64) {
         let cards: Vec<usize> = self.parents.iter().map(Variable::card).collect();
         for cpd in &mut self.cpds {

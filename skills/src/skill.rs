@@ -14,7 +14,7 @@ use crate::network::{
     Blocks, CHILD_NAMES, Cpd, FIRST_STATE, Lookup, Network, NetworkKind, Variable,
 };
 use crate::structure;
-use crate::{DemoEvent, Demonstration, Error, Fallback, SkillConfig};
+use crate::{Demonstration, Error, SkillConfig, demo_event::DemoEvent, fallback::Fallback};
 
 /// What a skill knows about one source demonstration (kept in the skill file).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -48,7 +48,7 @@ impl DemoSummary {
 
 /// What the skill sees: positions in the robot base frame.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Observation {
+pub struct SkillInput {
     /// End-effector position, metres.
     pub end_effector: Vector3<f64>,
     /// The reference object's position, metres.
@@ -170,10 +170,10 @@ pub struct Skill {
     pub(crate) ends: Vec<Vector3<f64>>,
     /// How `config.fine_within` was chosen from the data, if it was
     /// ([`Skill::choose_fine_within`]).
-    pub(crate) fine_switch: Option<crate::FineSwitchChoice>,
+    pub(crate) fine_switch: Option<crate::fine_switch::FineSwitchChoice>,
     /// How `config.fine.positions` was chosen from the data, when it was
     /// ([`Skill::learn_choosing_fine_resolution`]).
-    pub(crate) fine_resolution: Option<crate::FineResolutionChoice>,
+    pub(crate) fine_resolution: Option<crate::fine_resolution::FineResolutionChoice>,
 }
 
 impl Skill {
@@ -192,7 +192,7 @@ impl Skill {
         config: &SkillConfig,
         progress: impl FnMut(usize, usize),
     ) -> Result<Skill, Error> {
-        Self::learn_until(demos, config, progress, crate::Stop::NEVER)
+        Self::learn_until(demos, config, progress, crate::stop::Stop::NEVER)
     }
 
     /// [`Skill::learn_with_progress`] that ends with [`Error::Stopped`] once `stop` is
@@ -201,7 +201,7 @@ impl Skill {
         demos: &[Demonstration],
         config: &SkillConfig,
         mut progress: impl FnMut(usize, usize),
-        stop: crate::Stop,
+        stop: crate::stop::Stop,
     ) -> Result<Skill, Error> {
         config.validate()?;
         if demos.is_empty() {
@@ -249,7 +249,7 @@ impl Skill {
             })
             .collect();
 
-        let bins = |v: crate::VicinityConfig| {
+        let bins = |v: crate::config::VicinityConfig| {
             Bins::new(
                 v.positions,
                 v.side,
@@ -427,11 +427,7 @@ impl Skill {
     /// The next movement for an observation and the wanted effect: the argmax of each movement
     /// variable given (effect, relation, states), falling back to pooled neighbouring relation
     /// bins, then to the other network. No allocation on the success path.
-    pub fn next_movement(
-        &self,
-        observation: &Observation,
-        effect: &str,
-    ) -> Result<Movement, Stall> {
+    pub fn next_movement(&self, observation: &SkillInput, effect: &str) -> Result<Movement, Stall> {
         self.next_movement_with(observation, effect, Fallback::Default)
     }
 
@@ -442,7 +438,7 @@ impl Skill {
     /// the same way, so that the ablation compares the neighbour rules alone.
     pub fn next_movement_with(
         &self,
-        observation: &Observation,
+        observation: &SkillInput,
         effect: &str,
         fallback: Fallback,
     ) -> Result<Movement, Stall> {
@@ -474,7 +470,7 @@ impl Skill {
     /// demonstrations did (whatever the neighbour rule makes of it): what a run's coverage
     /// report counts. `Err` when the skill would stall before looking at the relation (an
     /// unknown effect, an unseen state, no data for the states).
-    pub fn visit(&self, observation: &Observation, effect: &str) -> Result<Visit, Stall> {
+    pub fn visit(&self, observation: &SkillInput, effect: &str) -> Result<Visit, Stall> {
         let (mut assignment, _) = self.assign(observation, effect)?;
         let delta = observation.end_effector - observation.reference;
         let (primary, _) = self.networks_for(&delta);
@@ -498,7 +494,7 @@ impl Skill {
 
     /// The parent assignment of the effect and the high-level states (the relation left at 0),
     /// and the effect's index; a stall when the skill has no data for them.
-    fn assign(&self, observation: &Observation, effect: &str) -> Result<([u16; 16], usize), Stall> {
+    fn assign(&self, observation: &SkillInput, effect: &str) -> Result<([u16; 16], usize), Stall> {
         let Some(effect_index) = self.effects.iter().position(|e| e == effect) else {
             return Err(Stall::UnknownEffect { effect: effect.to_owned() });
         };
@@ -565,7 +561,7 @@ impl Skill {
         })
     }
 
-    fn no_data(&self, effect: &str, observation: &Observation) -> Stall {
+    fn no_data(&self, effect: &str, observation: &SkillInput) -> Stall {
         let states = self
             .config
             .states
