@@ -25,6 +25,7 @@
 
 pub mod binding;
 mod body;
+pub mod coverage;
 pub mod cycle;
 pub mod demo_reader;
 pub mod domain_folder;

@@ -41,6 +41,7 @@ pub mod diffeomorphism;
 pub mod discretisation;
 mod error;
 pub mod evaluation;
+pub mod fallback;
 pub mod fine_resolution;
 pub mod fine_switch;
 pub mod mcap_bounds;
