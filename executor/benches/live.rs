@@ -4,7 +4,9 @@
 //! everything, as Foxglove would). The three should differ by the messages' serialisation
 //! only: the loop never waits for a viewer.
 //!
-//! `cargo bench -p executor --bench live`
+//! `bash bench/live/run.sh` (makes the Python viewer's venv, then `cargo bench -p executor
+//! --bench live`); `LIVE_VIEWER_PYTHON` names a Python with `websockets` for the viewer
+//! written from the published protocol (`tests/support/live_viewer.py`).
 
 use std::net::TcpStream;
 use std::path::{Path, PathBuf};
@@ -21,6 +23,10 @@ fn problem() -> PathBuf {
 }
 
 fn main() {
+    let executor = Executor::load(&problem(), None).expect("the kitchen loads");
+    let report = executor.run(&RunConfig::default(), &mut ()).expect("the run completes");
+    // Each figure below is one whole run: divide by this for the time per control cycle.
+    eprintln!("one run is {} control cycles", report.steps);
     divan::main();
 }
 
@@ -114,6 +120,42 @@ fn live_view_one_viewer(bencher: divan::Bencher) {
     eprintln!(
         "viewer read {} messages of {} published, {} dropped",
         read.load(Ordering::Relaxed),
+        stats.published,
+        stats.dropped
+    );
+}
+
+/// The viewer the tests use, Python `websockets` written from the published protocol: the
+/// cost of a real client subscribed to every channel, decoding every message.
+#[divan::bench(sample_count = 15)]
+fn live_view_python_viewer(bencher: divan::Bencher) {
+    let python = std::env::var("LIVE_VIEWER_PYTHON")
+        .expect("LIVE_VIEWER_PYTHON names a Python with websockets (bench/live/run.sh sets it)");
+    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/support/live_viewer.py");
+    let executor = Executor::load(&problem(), None).expect("the kitchen loads");
+    let config = RunConfig::default();
+    let server = LiveServer::bind("127.0.0.1:0").expect("loopback listens");
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let out = dir.path().join("seen.json");
+    let mut client = std::process::Command::new(python)
+        .arg(script)
+        .arg(format!("ws://{}", server.local_addr()))
+        .arg(&out)
+        .spawn()
+        .expect("the Python viewer starts");
+    assert!(server.wait_for_viewer(&AtomicBool::new(false)));
+    bencher.bench_local(|| {
+        let mut observer = server.observer();
+        executor.run(&config, &mut observer).expect("the run completes")
+    });
+    let stats = server.finish();
+    assert!(client.wait().expect("the viewer ends").success(), "the Python viewer failed");
+    let seen: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(&out).expect("the viewer wrote what it saw"))
+            .expect("JSON");
+    eprintln!(
+        "Python viewer read {} messages of {} published, {} dropped",
+        seen["messages"].as_array().map_or(0, Vec::len),
         stats.published,
         stats.dropped
     );

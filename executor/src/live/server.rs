@@ -198,11 +198,11 @@ pub struct LivePublisher {
 }
 
 impl ChannelSink for LivePublisher {
-    /// What a late viewer gets is always wanted; the rest only while a viewer is connected.
+    /// The latched topics (rare messages a late viewer gets) always; the rest, `/scene` too,
+    /// only while a viewer is connected: the run's channels publish the whole scene again
+    /// when the first viewer comes.
     fn wants(&self, topic: &'static str) -> bool {
-        topic == "/scene"
-            || LATCHED.contains(&topic)
-            || self.shared.connected.load(Ordering::Relaxed) > 0
+        LATCHED.contains(&topic) || self.shared.connected.load(Ordering::Relaxed) > 0
     }
 
     fn publish(&mut self, topic: &'static str, time: f64, message: &Value) {
@@ -220,10 +220,6 @@ impl ChannelSink for LivePublisher {
                 if let Some(id) = entity.get("id").and_then(Value::as_str) {
                     l.entities.insert(id.to_string(), (time_ns, entity.clone()));
                 }
-            }
-            // Kept for a later viewer; serialised only for a viewer now.
-            if shared.connected.load(Ordering::Relaxed) == 0 {
-                return;
             }
         }
         let Ok(payload) = serde_json::to_vec(message) else { return };

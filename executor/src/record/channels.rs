@@ -55,8 +55,9 @@ pub fn run_channels() -> Vec<ChannelDef> {
 /// Where the run's messages go: an MCAP file, WebSocket viewers. A sink must not block the
 /// control loop that calls it.
 pub trait ChannelSink {
-    /// Whether messages on `topic` are wanted now; the hot per-cycle ones (`/tf`,
+    /// Whether messages on `topic` are wanted now; the per-cycle ones (`/tf`, `/scene`,
     /// `/is2l/movement`, `/log`) are not even built when not (a live view with no viewer).
+    /// When `/scene` is wanted again, the whole scene is published once more.
     fn wants(&self, topic: &'static str) -> bool {
         let _ = topic;
         true
@@ -81,7 +82,12 @@ pub struct RunChannels<S> {
     action_names: BTreeMap<usize, String>,
     current_action: usize,
     time: f64,
-    perturbations: usize,
+    /// The entities that never move (the table, the gripper locked to its frame), built once.
+    fixed: Vec<Value>,
+    /// The perturbation arrows so far, to show again with the whole scene.
+    arrows: Vec<Value>,
+    /// `/scene` went unpublished while the sink did not want it: what is out there is stale.
+    scene_stale: bool,
 }
 
 impl<S: std::fmt::Debug> std::fmt::Debug for RunChannels<S> {
@@ -167,7 +173,9 @@ impl<S: ChannelSink> RunChannels<S> {
             action_names: BTreeMap::new(),
             current_action: 0,
             time: 0.0,
-            perturbations: 0,
+            fixed: Vec::new(),
+            arrows: Vec::new(),
+            scene_stale: false,
         }
     }
 
@@ -275,9 +283,34 @@ impl<S: ChannelSink> RunChannels<S> {
     }
 
     fn publish_paths(&mut self, time: f64) {
+        self.last_path_time = time;
+        if !self.scene_wanted() {
+            return;
+        }
         let entity = self.path_entity(time, self.current_action);
         self.publish_scene(time, entity.into_iter().collect());
-        self.last_path_time = time;
+    }
+
+    /// Whether `/scene` is wanted now; when not, what a viewer has will be stale.
+    fn scene_wanted(&mut self) -> bool {
+        let wanted = self.sink.wants("/scene");
+        self.scene_stale |= !wanted;
+        wanted
+    }
+
+    /// The whole scene as it is now, for a sink that did not want `/scene` for a while (a
+    /// live view whose first viewer just connected): the fixed entities, every object, every
+    /// path and arrow so far.
+    fn publish_whole_scene(&mut self, world: &Snapshot) {
+        let t = world.time;
+        let mut entities = self.fixed.clone();
+        entities.extend(world.objects.iter().map(|(n, o)| Self::object_entity(t, n, o)));
+        let paths: Vec<usize> = self.paths.keys().copied().collect();
+        entities.extend(paths.into_iter().filter_map(|i| self.path_entity(t, i)));
+        entities.extend(self.arrows.iter().cloned());
+        self.emitted = world.objects.clone();
+        self.scene_stale = false;
+        self.publish_scene(t, entities);
     }
 }
 
@@ -324,13 +357,13 @@ impl<S: ChannelSink> RunObserver for RunChannels<S> {
                 hi[k] = hi[k].max(o.position[k] + o.radius);
             }
         }
+        self.fixed.clear();
         if lo[0].is_finite() {
             let table = json!({ "cubes": [{
                 "pose": pose_at([(lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0, -0.01]),
                 "size": v3([hi[0] - lo[0] + 0.3, hi[1] - lo[1] + 0.3, 0.02]),
                 "color": rgba([0.76, 0.6, 0.42, 1.0]) }] });
-            let e = Self::entity(t, "table", table);
-            self.publish_scene(t, vec![e]);
+            self.fixed.push(Self::entity(t, "table", table));
         }
         let gripper = Self::entity(
             t,
@@ -344,16 +377,24 @@ impl<S: ChannelSink> RunObserver for RunChannels<S> {
             g.insert("frame_id".into(), json!("gripper"));
             g.insert("frame_locked".into(), json!(true));
         }
-        let objects: Vec<Value> = start
-            .world
-            .objects
-            .iter()
-            .map(|(n, o)| Self::object_entity(t, n, o))
-            .chain(std::iter::once(gripper))
-            .collect();
-        self.emitted = start.world.objects.clone();
-        self.publish_scene(t, objects);
-        self.publish_tf(start.world);
+        self.fixed.push(gripper);
+        if self.scene_wanted() {
+            // The table alone first, then the objects with the gripper, as recordings have it.
+            let table = self.fixed[..self.fixed.len() - 1].to_vec();
+            self.publish_scene(t, table);
+            let objects: Vec<Value> = start
+                .world
+                .objects
+                .iter()
+                .map(|(n, o)| Self::object_entity(t, n, o))
+                .chain(self.fixed.last().cloned())
+                .collect();
+            self.emitted = start.world.objects.clone();
+            self.publish_scene(t, objects);
+        }
+        if self.sink.wants("/tf") {
+            self.publish_tf(start.world);
+        }
         self.publish(
             "/is2l/plan",
             t,
@@ -385,20 +426,25 @@ impl<S: ChannelSink> RunObserver for RunChannels<S> {
             if self.sink.wants("/tf") {
                 self.publish_tf(world);
             }
-            let changed: Vec<Value> = world
-                .objects
-                .iter()
-                .filter(|(n, o)| {
-                    self.emitted.get(*n).is_none_or(|e| {
+            let stale = self.scene_stale;
+            if !self.scene_wanted() {
+                // Built again whole when it is wanted.
+            } else if stale {
+                self.publish_whole_scene(world);
+            } else {
+                // Only the objects that moved or changed since they were last published.
+                let mut changed = Vec::new();
+                for (n, o) in &world.objects {
+                    let moved = self.emitted.get(n).is_none_or(|e| {
                         (e.position - o.position).norm() > 0.002 || e.attributes != o.attributes
-                    })
-                })
-                .map(|(n, o)| Self::object_entity(world.time, n, o))
-                .collect();
-            for (n, o) in &world.objects {
-                self.emitted.insert(n.clone(), o.clone());
+                    });
+                    if moved {
+                        changed.push(Self::object_entity(world.time, n, o));
+                        self.emitted.insert(n.clone(), o.clone());
+                    }
+                }
+                self.publish_scene(world.time, changed);
             }
-            self.publish_scene(world.time, changed);
         }
         if world.time - self.last_path_time >= PATH_PERIOD {
             self.publish_paths(world.time);
@@ -470,10 +516,12 @@ impl<S: ChannelSink> RunObserver for RunChannels<S> {
                     "shaft_length": (len - head).max(0.0), "shaft_diameter": 0.006,
                     "head_length": head, "head_diameter": 0.02,
                     "color": rgba([1.0, 0.55, 0.0, 1.0]) }] });
-                self.perturbations += 1;
-                let e =
-                    Self::entity(p.time, &format!("perturbation/{}", self.perturbations), arrow);
-                self.publish_scene(p.time, vec![e]);
+                let id = format!("perturbation/{}", self.arrows.len() + 1);
+                let e = Self::entity(p.time, &id, arrow);
+                self.arrows.push(e.clone());
+                if self.scene_wanted() {
+                    self.publish_scene(p.time, vec![e]);
+                }
             }
         }
     }
@@ -496,5 +544,63 @@ impl<S: ChannelSink> RunObserver for RunChannels<S> {
         if let Ok(text) = serde_json::to_vec_pretty(report) {
             self.attach(t, "report.json", "application/json", &text);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::cell::Cell;
+
+    use super::*;
+
+    /// A sink like a live view whose first viewer comes after the loop asked `asks` times
+    /// whether `/scene` is wanted; it keeps the `/scene` messages.
+    struct LateViewer {
+        asks: Cell<usize>,
+        scenes: Vec<Value>,
+    }
+
+    impl ChannelSink for LateViewer {
+        fn wants(&self, topic: &'static str) -> bool {
+            if topic != "/scene" {
+                return self.asks.get() == 0;
+            }
+            let left = self.asks.get().saturating_sub(1);
+            self.asks.set(left);
+            left == 0
+        }
+
+        fn publish(&mut self, topic: &'static str, _time: f64, message: &Value) {
+            if topic == "/scene" {
+                assert_eq!(self.asks.get(), 0, "/scene was published while not wanted");
+                self.scenes.push(message.clone());
+            }
+        }
+    }
+
+    #[test]
+    fn a_sink_that_starts_wanting_the_scene_gets_all_of_it_once_then_only_changes() {
+        let problem = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../domains/kitchen/heat_croissant.pddl");
+        let executor = crate::Executor::load(&problem, None).expect("the kitchen loads");
+        let sink = LateViewer { asks: Cell::new(100), scenes: Vec::new() };
+        let mut channels = RunChannels::new(sink);
+        executor.run(&crate::RunConfig::default(), &mut channels).expect("the run completes");
+        let scenes = channels.into_sink().scenes;
+        let ids = |m: &Value| -> Vec<String> {
+            m["entities"]
+                .as_array()
+                .into_iter()
+                .flatten()
+                .filter_map(|e| e["id"].as_str().map(str::to_string))
+                .collect()
+        };
+        let first = ids(&scenes[0]);
+        for id in ["table", "gripper", "object/croissant", "path/0"] {
+            assert!(first.iter().any(|i| i == id), "{id} is not in the first scene: {first:?}");
+        }
+        // After the whole scene, messages carry a few entities: what moved, a path.
+        assert!(scenes.len() > 10);
+        assert!(scenes[1..].iter().all(|m| ids(m).len() < first.len()));
     }
 }
