@@ -28,7 +28,7 @@ use crate::msg::geometry_msgs::{PoseStamped, Quaternion};
 use crate::msg::sensor_msgs::JointState;
 use crate::msg::std_msgs;
 use crate::msg::tf2_msgs::TFMessage;
-use crate::robot_config::{PoseConfig, PoseDefault, RobotConfig};
+use crate::robot_config::{PoseDefault, PoseTopic, RobotConfig};
 use crate::{
     cdr::{Message, decode},
     error::CdrError,
@@ -187,26 +187,23 @@ fn roles(
     config: &RobotConfig,
     channels: &BTreeMap<u16, (String, String)>,
 ) -> Result<BTreeMap<u16, Role>, String> {
-    let (ee_topic, ee_child) = match &config.end_effector {
-        PoseConfig::PoseStamped { topic } => {
-            (topic.as_ref().map_or("/end_effector/pose", |t| t.as_str()).to_string(), None)
-        }
-        PoseConfig::Tf { topic, child_frame_id } => (
-            topic.as_ref().map_or("/tf", |t| t.as_str()).to_string(),
-            Some(child_frame_id.clone().unwrap_or_else(|| "end_effector".into())),
-        ),
+    let split = |source: PoseTopic| match source {
+        PoseTopic::PoseStamped { topic } => (topic, None),
+        PoseTopic::Tf { topic, child_frame_id } => (topic, Some(child_frame_id)),
     };
+    let (ee_topic, ee_child) = split(config.end_effector.source(
+        PoseDefault::PoseStamped,
+        "end_effector",
+        "/end_effector/pose".into(),
+    ));
     let mut named_tf: BTreeMap<String, BTreeMap<String, String>> = BTreeMap::new();
     let mut named_pose: BTreeMap<String, String> = BTreeMap::new();
     for (name, source) in &config.objects {
-        match source {
-            PoseConfig::PoseStamped { topic } => {
-                let topic = topic.as_ref().map_or(format!("/{name}/pose"), |t| t.as_str().into());
+        match split(source.source(config.poses, name, format!("/{name}/pose"))) {
+            (topic, None) => {
                 named_pose.insert(topic, name.clone());
             }
-            PoseConfig::Tf { topic, child_frame_id } => {
-                let topic = topic.as_ref().map_or("/tf".to_string(), |t| t.as_str().into());
-                let child = child_frame_id.clone().unwrap_or_else(|| name.clone());
+            (topic, Some(child)) => {
                 named_tf.entry(topic).or_default().insert(child, name.clone());
             }
         }

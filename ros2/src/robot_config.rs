@@ -123,30 +123,42 @@ fn is_topic_name(name: &str) -> bool {
         })
 }
 
-/// Where a pose comes from, by its message type.
-#[derive(Debug, Clone, PartialEq, Eq, Deserialize, schemars::JsonSchema)]
-#[serde(tag = "type", deny_unknown_fields)]
-pub enum PoseConfig {
-    /// One topic per rigid body, as motion-capture drivers (`mocap4r2`, `vrpn_mocap`) publish.
-    #[serde(rename = "geometry_msgs/msg/PoseStamped")]
-    PoseStamped {
-        /// Default `/<object>/pose` (`/end_effector/pose` for the end-effector).
-        #[serde(default)]
-        topic: Option<Topic>,
-    },
-    /// A transform from `base_frame` to `child_frame_id` on a TF topic.
-    #[serde(rename = "tf2_msgs/msg/TFMessage")]
-    Tf {
-        /// Default `/tf`.
-        #[serde(default)]
-        topic: Option<Topic>,
-        /// Default the object's name (`end_effector` for the end-effector).
-        #[serde(default)]
-        child_frame_id: Option<String>,
-    },
+/// Where a pose comes from: its message type and topic, each the default when left out, so
+/// `{topic: /tool0/pose}` changes the topic alone.
+#[derive(Debug, Clone, PartialEq, Eq, Default, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PoseConfig {
+    /// The message type: default `poses` for an object, `geometry_msgs/msg/PoseStamped` for the
+    /// end-effector.
+    #[serde(rename = "type", default)]
+    pub kind: Option<PoseDefault>,
+    /// Default `/<object>/pose` (`/end_effector/pose`) for a `PoseStamped`, `/tf` for a
+    /// `TFMessage`.
+    #[serde(default)]
+    pub topic: Option<Topic>,
+    /// For a `tf2_msgs/msg/TFMessage` only: the transform's child frame, default the object's
+    /// name (`end_effector` for the end-effector).
+    #[serde(default)]
+    pub child_frame_id: Option<String>,
 }
 
-/// How objects without an entry under `objects` publish their poses.
+impl PoseConfig {
+    /// The source of body `name`, its type `kind` unless the entry gives one, its
+    /// `PoseStamped` topic `stamped_topic` unless the entry gives one.
+    pub fn source(&self, kind: PoseDefault, name: &str, stamped_topic: String) -> PoseTopic {
+        match self.kind.unwrap_or(kind) {
+            PoseDefault::PoseStamped => PoseTopic::PoseStamped {
+                topic: self.topic.as_ref().map_or(stamped_topic, |t| t.0.clone()),
+            },
+            PoseDefault::Tf => PoseTopic::Tf {
+                topic: self.topic.as_ref().map_or("/tf".to_string(), |t| t.0.clone()),
+                child_frame_id: self.child_frame_id.clone().unwrap_or_else(|| name.to_string()),
+            },
+        }
+    }
+}
+
+/// A pose's message type; as `poses`, the type of objects without an entry under `objects`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, schemars::JsonSchema)]
 pub enum PoseDefault {
     /// `geometry_msgs/msg/PoseStamped` on `/<object>/pose`.
@@ -177,10 +189,7 @@ pub struct GripperConfig {
 impl GripperConfig {
     /// The command's effort limit (0 for a `Float64` command, which has none).
     fn max_effort(&self) -> f64 {
-        match self.command {
-            GripperCommandConfig::Float64 { .. } => 0.0,
-            GripperCommandConfig::GripperCommand { max_effort, .. } => max_effort,
-        }
+        self.command.max_effort.unwrap_or(0.0)
     }
 }
 
@@ -196,33 +205,33 @@ impl Default for GripperConfig {
     }
 }
 
-/// The gripper command's message: the target joint position, `closed` … `open`.
-#[derive(Debug, Clone, PartialEq, Deserialize, schemars::JsonSchema)]
-#[serde(tag = "type", deny_unknown_fields)]
-pub enum GripperCommandConfig {
-    /// The position alone (a position controller's command topic).
-    #[serde(rename = "std_msgs/msg/Float64")]
-    Float64 {
-        /// Default `/gripper/command`.
-        #[serde(default)]
-        topic: Option<Topic>,
-    },
-    /// `control_msgs/msg/GripperCommand`: the position and an effort limit.
-    #[serde(rename = "control_msgs/msg/GripperCommand")]
-    GripperCommand {
-        /// Default `/gripper/command`.
-        #[serde(default)]
-        topic: Option<Topic>,
-        /// The effort limit; 0 (the default) for none.
-        #[serde(default)]
-        max_effort: f64,
-    },
+/// The gripper command: the target joint position, `closed` … `open`, its message type and
+/// topic each the default when left out.
+#[derive(Debug, Clone, PartialEq, Default, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct GripperCommandConfig {
+    /// The message type (default `std_msgs/msg/Float64`).
+    #[serde(rename = "type", default)]
+    pub kind: GripperCommandType,
+    /// Default `/gripper/command`.
+    #[serde(default)]
+    pub topic: Option<Topic>,
+    /// For a `control_msgs/msg/GripperCommand` only: the effort limit; 0 (the default) for
+    /// none.
+    #[serde(default)]
+    pub max_effort: Option<f64>,
 }
 
-impl Default for GripperCommandConfig {
-    fn default() -> Self {
-        Self::Float64 { topic: None }
-    }
+/// The gripper command's message type.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, schemars::JsonSchema)]
+pub enum GripperCommandType {
+    /// The position alone (a position controller's command topic).
+    #[default]
+    #[serde(rename = "std_msgs/msg/Float64")]
+    Float64,
+    /// `control_msgs/msg/GripperCommand`: the position and an effort limit.
+    #[serde(rename = "control_msgs/msg/GripperCommand")]
+    GripperCommand,
 }
 
 /// `robot.yaml`. See the module's table for every default.
@@ -267,7 +276,7 @@ impl Default for RobotConfig {
             connect_timeout: 30.0,
             poses: PoseDefault::PoseStamped,
             objects: BTreeMap::new(),
-            end_effector: PoseConfig::PoseStamped { topic: None },
+            end_effector: PoseConfig::default(),
             gripper: GripperConfig::default(),
             attributes: BTreeMap::new(),
             twist_topic: Topic("/servo_node/delta_twist_cmds".into()),
@@ -604,6 +613,30 @@ impl RobotFile {
                 ),
             ));
         }
+        if g.command.kind == GripperCommandType::Float64 && g.command.max_effort.is_some() {
+            return Err(self.invalid(
+                &["gripper", "command", "max_effort"],
+                "gripper: max_effort is for a control_msgs/msg/GripperCommand command; \
+                 std_msgs/msg/Float64 carries the position alone"
+                    .into(),
+            ));
+        }
+        let poses =
+            std::iter::once((vec!["end_effector"], &c.end_effector, PoseDefault::PoseStamped))
+                .chain(c.objects.iter().map(|(n, p)| (vec!["objects", n.as_str()], p, c.poses)));
+        for (mut key, p, kind) in poses {
+            if p.kind.unwrap_or(kind) == PoseDefault::PoseStamped && p.child_frame_id.is_some() {
+                key.push("child_frame_id");
+                return Err(self.invalid(
+                    &key,
+                    format!(
+                        "{}: child_frame_id is for a tf2_msgs/msg/TFMessage pose; a \
+                         geometry_msgs/msg/PoseStamped is the body's own topic",
+                        key[..key.len() - 1].join(".")
+                    ),
+                ));
+            }
+        }
         if !(g.max_effort().is_finite() && g.max_effort() >= 0.0) {
             return Err(self.invalid(
                 &["gripper", "command", "max_effort"],
@@ -634,27 +667,24 @@ impl RobotFile {
                 self.invalid(key, format!("{why}: give `{name}` a topic of its own in robot.yaml"))
             })
         };
-        let pose = |config: Option<&PoseConfig>, name: &str, suffix: &str, key: &[&str]| {
-            Ok(match config {
-                None if c.poses == PoseDefault::Tf => {
-                    PoseTopic::Tf { topic: "/tf".into(), child_frame_id: name.to_string() }
-                }
-                None | Some(PoseConfig::PoseStamped { topic: None }) => {
-                    PoseTopic::PoseStamped { topic: default_topic(name, suffix, key)? }
-                }
-                Some(PoseConfig::PoseStamped { topic: Some(t) }) => {
-                    PoseTopic::PoseStamped { topic: t.0.clone() }
-                }
-                Some(PoseConfig::Tf { topic, child_frame_id }) => PoseTopic::Tf {
-                    topic: topic.as_ref().map_or("/tf".to_string(), |t| t.0.clone()),
-                    child_frame_id: child_frame_id.clone().unwrap_or_else(|| name.to_string()),
-                },
-            })
+        let pose = |config: Option<&PoseConfig>, kind: PoseDefault, name: &str, key: &[&str]| {
+            let given = config.cloned().unwrap_or_default();
+            // The default topic is checked only when it is the one used.
+            let stamped = match (given.kind.unwrap_or(kind), &given.topic) {
+                (PoseDefault::PoseStamped, None) => default_topic(name, "pose", key)?,
+                _ => String::new(),
+            };
+            Ok(given.source(kind, name, stamped))
         };
-        let end_effector = pose(Some(&c.end_effector), "end_effector", "pose", &["end_effector"])?;
+        let end_effector = pose(
+            Some(&c.end_effector),
+            PoseDefault::PoseStamped,
+            "end_effector",
+            &["end_effector"],
+        )?;
         let mut objects = Vec::new();
         for name in &names {
-            let source = pose(c.objects.get(*name), name, "pose", &["objects", name])?;
+            let source = pose(c.objects.get(*name), c.poses, name, &["objects", name])?;
             objects.push(ObjectTopic { name: name.to_string(), source });
         }
         let mut attributes = Vec::new();
@@ -688,13 +718,11 @@ impl RobotFile {
             }
         }
         let command_topic =
-            |t: &Option<Topic>| t.as_ref().map_or("/gripper/command".into(), |t| t.0.clone());
-        let gripper_command = match &g.command {
-            GripperCommandConfig::Float64 { topic } => {
-                GripperCommandTopic::Float64(command_topic(topic))
-            }
-            GripperCommandConfig::GripperCommand { topic, max_effort } => {
-                GripperCommandTopic::GripperCommand(command_topic(topic), *max_effort)
+            g.command.topic.as_ref().map_or("/gripper/command".into(), |t| t.0.clone());
+        let gripper_command = match g.command.kind {
+            GripperCommandType::Float64 => GripperCommandTopic::Float64(command_topic),
+            GripperCommandType::GripperCommand => {
+                GripperCommandTopic::GripperCommand(command_topic, g.max_effort())
             }
         };
         let map = TopicMap {
@@ -763,5 +791,72 @@ impl RobotFile {
             claim(held, "what is held".into(), "held")?;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn kitchen() -> WorldDescription {
+        sim::Scene::from_yaml_file("../domains/kitchen/scene.yaml").unwrap().description()
+    }
+
+    fn map(text: &str) -> TopicMap {
+        RobotConfig::from_yaml(text, "robot.yaml".as_ref()).unwrap().resolve(&kitchen()).unwrap()
+    }
+
+    fn refused(text: &str) -> String {
+        let file = RobotConfig::from_yaml(text, "robot.yaml".as_ref());
+        file.and_then(|f| f.resolve(&kitchen())).expect_err(text).to_string()
+    }
+
+    fn pose_of<'m>(map: &'m TopicMap, name: &str) -> &'m PoseTopic {
+        &map.objects.iter().find(|o| o.name == name).unwrap().source
+    }
+
+    #[test]
+    fn a_topic_alone_keeps_the_default_type() {
+        let m = map("end_effector: {topic: /tool0/pose}\n");
+        assert_eq!(m.end_effector, PoseTopic::PoseStamped { topic: "/tool0/pose".into() });
+        let m = map("objects:\n  croissant: {topic: /mocap/croissant}\n");
+        let expected = PoseTopic::PoseStamped { topic: "/mocap/croissant".into() };
+        assert_eq!(*pose_of(&m, "croissant"), expected);
+        // An object's entry without a type takes `poses`, as objects without an entry do.
+        let m = map("poses: tf2_msgs/msg/TFMessage\nobjects:\n  croissant: {child_frame_id: c1}\n");
+        let expected = PoseTopic::Tf { topic: "/tf".into(), child_frame_id: "c1".into() };
+        assert_eq!(*pose_of(&m, "croissant"), expected);
+        let m = map("end_effector: {type: tf2_msgs/msg/TFMessage}\n");
+        let expected = PoseTopic::Tf { topic: "/tf".into(), child_frame_id: "end_effector".into() };
+        assert_eq!(m.end_effector, expected);
+    }
+
+    #[test]
+    fn a_gripper_command_topic_alone_keeps_the_float64_type() {
+        let m = map("gripper:\n  command: {topic: /hand/position}\n");
+        assert_eq!(m.gripper_command, GripperCommandTopic::Float64("/hand/position".into()));
+        let m =
+            map("gripper:\n  command: {type: control_msgs/msg/GripperCommand, max_effort: 5}\n");
+        let expected = GripperCommandTopic::GripperCommand("/gripper/command".into(), 5.0);
+        assert_eq!(m.gripper_command, expected);
+    }
+
+    #[test]
+    fn what_belongs_to_the_other_type_is_refused_at_its_place() {
+        let e = refused("end_effector:\n  topic: /tool0/pose\n  child_frame_id: tool0\n");
+        assert!(e.starts_with("robot.yaml:3:3: end_effector: child_frame_id is for a tf2"), "{e}");
+        let e = refused("objects:\n  pan:\n    child_frame_id: pan\n");
+        assert!(e.starts_with("robot.yaml:3:5: objects.pan: child_frame_id"), "{e}");
+        let e = refused("gripper:\n  command:\n    max_effort: 2\n");
+        assert!(e.starts_with("robot.yaml:3:5: gripper: max_effort is for a control_msgs"), "{e}");
+        let e = refused("end_effector: {type: geometry_msgs/msg/Pose}\n");
+        assert!(
+            e.starts_with(
+                "robot.yaml:1:22: not a valid robot.yaml: end_effector.type: unknown variant"
+            ),
+            "{e}"
+        );
+        let e = refused("gripper:\n  command: {topic: /a, colour: red}\n");
+        assert!(e.contains("robot.yaml:2:") && e.contains("unknown field `colour`"), "{e}");
     }
 }
