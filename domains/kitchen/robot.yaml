@@ -1,6 +1,7 @@
 # The kitchen's robot on ROS 2 (`planner run heat_croissant.pddl --robot ros2`): which topics carry
 # the world, and the bounds the robot is held to. Every value here is the default; a robot whose
-# drivers publish elsewhere changes only what differs. `planner sim serve scene.yaml` serves the
+# drivers publish elsewhere changes only what differs, down to one key: `end_effector: {topic:
+# /tool0/pose}` keeps the PoseStamped type. `planner sim serve scene.yaml` serves the
 # simulated kitchen on these same topics. Schema: `planner schema robot` (docs/schema/).
 domain_id: 0                 # ROS_DOMAIN_ID
 base_frame: base_link        # every pose, transform and twist is in this frame (checked)
@@ -25,8 +26,11 @@ gripper:
     topic: /gripper/command
 # Attributes come ROSPlan style, one topic per attribute of the scene: std_msgs/msg/Bool for
 # `lit` and `pressed` (/stove4/lit, /button/pressed), std_msgs/msg/String for `temperature`
-# (/croissant/temperature). Other topics go here, by object and attribute.
+# (/croissant/temperature); the run waits for each. Other topics go here, by object and
+# attribute; `none` for one nothing publishes (not read, not waited for; perception sees it
+# absent: the kitchen's predicates never read `pressed`).
 attributes: {}
   # croissant: {temperature: /kitchen/croissant_temperature}
+  # button: {pressed: none}
 twist_topic: /servo_node/delta_twist_cmds   # geometry_msgs/msg/TwistStamped, MoveIt Servo's default
 # held: /gripper/held        # std_msgs/msg/String naming the object held (empty: none); unset: geometry decides

@@ -67,7 +67,7 @@ pub(crate) struct ArmLimits {
 #[non_exhaustive]
 pub enum RobotError {
     /// A source of observations went silent (its publisher vanished, the link dropped).
-    #[error("{source_name} stopped answering {after} s into the run")]
+    #[error("{source_name} stopped answering {after:.3} s into the run")]
     Lost {
         /// The source (a topic, an object's pose).
         source_name: String,
@@ -75,7 +75,7 @@ pub enum RobotError {
         after: f64,
     },
     /// An observation is older than the robot accepts: the arm is stopped rather than driven blind.
-    #[error("{source_name} is {age} s old (at most {max_age} s accepted)")]
+    #[error("{source_name} is {age:.3} s old (at most {max_age} s accepted)")]
     Stale {
         /// The source.
         source_name: String,
@@ -91,6 +91,21 @@ pub enum RobotError {
         source_name: String,
         /// What is wrong with it.
         why: String,
+    },
+    /// Sources that sent nothing from the start: a topic nobody publishes, a wrong name or
+    /// domain, a QoS mismatch.
+    #[error("never heard from {sources} within {within} s")]
+    NeverHeard {
+        /// The sources, comma-separated.
+        sources: String,
+        /// How long the robot waited, seconds.
+        within: f64,
+    },
+    /// A stop request (SIGINT, SIGTERM) ended a wait for the robot before the run began.
+    #[error("interrupted while waiting for {waiting_for}")]
+    Interrupted {
+        /// What was being waited for.
+        waiting_for: String,
     },
     /// The transport under the robot failed.
     #[error("the robot's transport failed")]

@@ -7,8 +7,9 @@
 //! each with the arm told to stop (a zero twist) before the error returns: every pose in the base
 //! frame and finite ([`RobotError::Invalid`]), no object pose older than `max_pose_age` by the
 //! stamps ([`RobotError::Stale`]), an end-effector pose a period on within `lost_timeout` of wall
-//! time of each command and every topic heard from within `connect_timeout`
-//! ([`RobotError::Lost`]). Dropping the robot sends a last zero twist too.
+//! time of each command ([`RobotError::Lost`]) and every topic heard from within
+//! `connect_timeout` ([`RobotError::NeverHeard`]; a stop request meanwhile is
+//! [`RobotError::Interrupted`]). Dropping the robot sends a last zero twist too.
 //!
 //! While it waits, the commands go out again every period, as a servo client streams them: DDS
 //! delivers nothing to a reader it has not matched yet (volatile durability), so the first
@@ -46,11 +47,6 @@ const STOP_WAIT: Duration = Duration::from_millis(200);
 /// From this many control periods without the next end-effector pose on, the twist sent is
 /// zero: no moving twist goes out later than two periods after the last pose.
 const WATCHDOG_PERIODS: f64 = 2.0;
-
-/// The wait for the first messages was cut short by a stop request (Ctrl-C).
-#[derive(Debug, thiserror::Error)]
-#[error("interrupted while waiting for the robot's topics")]
-pub struct Interrupted;
 
 /// A position as of a stamp (seconds, the publisher's clock).
 #[derive(Debug, Clone, Copy)]
@@ -327,16 +323,13 @@ impl Ros2Robot {
                 return Ok(());
             }
             if self.interrupted() {
-                return Err(RobotError::Transport(Box::new(Interrupted)));
+                let waiting_for = format!("the robot's first messages: {}", missing.join(", "));
+                return Err(RobotError::Interrupted { waiting_for });
             }
             if Instant::now() >= deadline {
-                return Err(RobotError::Lost {
-                    source_name: format!(
-                        "{} (nothing within connect_timeout, {} s)",
-                        missing.join(", "),
-                        self.map.connect_timeout
-                    ),
-                    after: 0.0,
+                return Err(RobotError::NeverHeard {
+                    sources: missing.join(", "),
+                    within: self.map.connect_timeout,
                 });
             }
             std::thread::sleep(POLL);

@@ -7,7 +7,7 @@
 //! | each object's pose    | `geometry_msgs/msg/PoseStamped` on `/<object>/pose` (motion capture drivers' one topic per rigid body), or `tf2_msgs/msg/TFMessage` on `/tf` with `poses: tf2_msgs/msg/TFMessage` |
 //! | the end-effector pose | `geometry_msgs/msg/PoseStamped` on `/end_effector/pose`           |
 //! | the gripper's state   | `sensor_msgs/msg/JointState` on `/joint_states`, joint `gripper_joint` from `closed: 0.0` to `open: 0.04` (openness 0 … 100) |
-//! | attributes            | per scene attribute, ROSPlan style: `std_msgs/msg/Bool` (`lit`, `pressed`) or `std_msgs/msg/String` (`temperature`) on `/<object>/<attribute>` |
+//! | attributes            | per scene attribute, ROSPlan style: `std_msgs/msg/Bool` (`lit`, `pressed`) or `std_msgs/msg/String` (`temperature`) on `/<object>/<attribute>`; `none`: not published (not read, not waited for) |
 //! | what the gripper holds| not read (perception falls back to geometry); `held: /gripper/held` reads a `std_msgs/msg/String` (empty: nothing) |
 //! | end-effector command  | `geometry_msgs/msg/TwistStamped` on `/servo_node/delta_twist_cmds` (MoveIt Servo's default) |
 //! | gripper command       | `std_msgs/msg/Float64` on `/gripper/command` (the joint position), or `control_msgs/msg/GripperCommand` |
@@ -15,8 +15,10 @@
 //! Poses and transforms must be in `base_frame` (default `base_link`); a pose older than
 //! `max_pose_age` seconds (by the message stamps, default 0.1) stops the arm; no end-effector
 //! pose a period on within `lost_timeout` seconds of wall time (default 1) ends the run as a lost
-//! publisher; the first message of every topic must arrive within `connect_timeout` seconds
-//! (default 30).
+//! publisher; the first message of every topic read must arrive within `connect_timeout`
+//! seconds (default 30). An entry changes only what it gives: `end_effector: {topic:
+//! /tool0/pose}` keeps the `PoseStamped` type, `gripper: {command: {topic: /hand}}` the
+//! `Float64`.
 //! Unknown keys, message types, objects and attributes are errors at their line and column.
 //!
 //! ```
@@ -122,6 +124,11 @@ fn is_topic_name(name: &str) -> bool {
                 && t.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
         })
 }
+
+/// An attribute's "topic" that says nothing publishes it (`attributes: {button: {pressed:
+/// none}}`). A word rather than YAML's null: a value left out by mistake (`pressed:`) is null,
+/// and stays an error at its place.
+pub const NOT_PUBLISHED: &str = "none";
 
 /// Where a pose comes from: its message type and topic, each the default when left out, so
 /// `{topic: /tool0/pose}` changes the topic alone.
@@ -258,7 +265,8 @@ pub struct RobotConfig {
     pub end_effector: PoseConfig,
     /// The gripper.
     pub gripper: GripperConfig,
-    /// Attribute topics other than `/<object>/<attribute>`: object name, then attribute name.
+    /// Attribute topics other than `/<object>/<attribute>`: object name, then attribute name;
+    /// `none` for an attribute nothing publishes (a topic named `none` is written `/none`).
     pub attributes: BTreeMap<String, BTreeMap<String, Topic>>,
     /// The end-effector velocity command's `geometry_msgs/msg/TwistStamped` topic.
     pub twist_topic: Topic,
@@ -415,8 +423,11 @@ pub struct TopicMap {
     pub end_effector: PoseTopic,
     /// Every scene object's pose, in scene order.
     pub objects: Vec<ObjectTopic>,
-    /// Every scene attribute's topic, in scene order.
+    /// Every published scene attribute's topic, in scene order.
     pub attributes: Vec<AttributeTopic>,
+    /// The scene attributes robot.yaml says nothing publishes, as (object, attribute): not
+    /// read, not waited for; perception sees them absent.
+    pub unpublished: Vec<(String, String)>,
     /// The gripper's `sensor_msgs/msg/JointState` topic.
     pub gripper_state_topic: String,
     /// The gripper's joint.
@@ -688,11 +699,16 @@ impl RobotFile {
             objects.push(ObjectTopic { name: name.to_string(), source });
         }
         let mut attributes = Vec::new();
+        let mut unpublished = Vec::new();
         for (object, name) in world.objects.iter().zip(&names) {
             let given = c.attributes.get(*name);
             for (attribute, kind) in &object.attributes {
                 let kind = *kind;
                 let topic = match given.and_then(|g| g.get(attribute)) {
+                    Some(t) if t.0 == NOT_PUBLISHED => {
+                        unpublished.push((name.to_string(), attribute.to_string()));
+                        continue;
+                    }
                     Some(t) => t.0.clone(),
                     None => default_topic(name, attribute, &["attributes", name])?,
                 };
@@ -734,6 +750,7 @@ impl RobotFile {
             end_effector,
             objects,
             attributes,
+            unpublished,
             gripper_state_topic: g.state_topic.0.clone(),
             gripper_joint: g.joint.clone(),
             gripper_closed: g.closed,
@@ -858,5 +875,19 @@ mod tests {
         );
         let e = refused("gripper:\n  command: {topic: /a, colour: red}\n");
         assert!(e.contains("robot.yaml:2:") && e.contains("unknown field `colour`"), "{e}");
+    }
+
+    #[test]
+    fn an_attribute_none_publishes_is_left_out_and_a_topic_named_none_is_written_absolute() {
+        let m = map("attributes:\n  button: {pressed: none}\n");
+        assert_eq!(m.unpublished, [("button".to_string(), "pressed".to_string())]);
+        assert!(!m.attributes.iter().any(|a| a.object == "button"), "{:?}", m.attributes);
+        assert!(m.attributes.iter().any(|a| a.topic == "/stove4/lit"));
+        let m = map("attributes:\n  button: {pressed: /none}\n");
+        assert!(m.unpublished.is_empty());
+        assert!(m.attributes.iter().any(|a| a.topic == "/none"));
+        // A value left out is YAML's null: still refused, at its place.
+        let e = refused("attributes:\n  button:\n    pressed:\n");
+        assert!(e.contains("robot.yaml:3:") && e.contains("a ROS 2 topic name"), "{e}");
     }
 }

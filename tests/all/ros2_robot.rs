@@ -155,8 +155,14 @@ fn the_kitchen_reaches_its_goal_over_ros2_with_the_simulators_plan_and_channels(
     let dir = tempfile::tempdir().unwrap();
     let started = Instant::now();
     let mut watch = ArmWatch::new(Node::new(0).unwrap());
-    let _server = Process::start(dir.path(), "serve", &["sim", "serve", SCENE, "--lockstep"]);
-    let patient = patient_robot_yaml(dir.path());
+    // Nothing publishes the button's `pressed` (the kitchen's predicates never read it): the
+    // server leaves the topic out and the run must not wait for it.
+    let patient = dir.path().join("robot.yaml");
+    let yaml = "lost_timeout: 5\nmax_pose_age: 1\nattributes:\n  button: {pressed: none}\n";
+    std::fs::write(&patient, yaml).unwrap();
+    let patient = patient.to_str().unwrap();
+    let serve = ["sim", "serve", SCENE, "--lockstep", "--robot-config", patient];
+    let _server = Process::start(dir.path(), "serve", &serve);
     let ros_mcap = dir.path().join("ros2.mcap");
     let sim_mcap = dir.path().join("sim.mcap");
     let ros_record = ros_mcap.to_str().unwrap();
@@ -172,7 +178,7 @@ fn the_kitchen_reaches_its_goal_over_ros2_with_the_simulators_plan_and_channels(
             "--record",
             ros_record,
             "--robot-config",
-            &patient,
+            patient,
         ],
     );
     let status = run.wait(started, || watch.take());

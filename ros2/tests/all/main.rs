@@ -6,6 +6,8 @@ mod environment;
 
 mod cdr_peer;
 #[cfg(feature = "dds")]
+mod connecting;
+#[cfg(feature = "dds")]
 mod dds_loopback;
 mod hostile;
 mod samples;
