@@ -21,26 +21,7 @@ const OVERRIDES: &str = "    skill: press\n    fine_within: 0.12\n    fine: { po
 #[test]
 fn learn_demos_and_a_binding_make_byte_identical_skills() {
     let (dir, _) = kitchen_copy();
-    let bindings = dir.path().join("skills.yaml");
-    let text = std::fs::read_to_string(&bindings).unwrap();
-    let edited = text.replace("    skill: press\n    fine_within: auto\n", OVERRIDES);
-    assert_eq!(edited.matches(OVERRIDES).count(), 2, "press-on and press-off");
-    std::fs::write(&bindings, edited).unwrap();
-
-    let from_binding = dir.path().join("binding");
-    planner()
-        .args(["learn", "press-on", "--domain"])
-        .arg(dir.path())
-        .arg("-o")
-        .arg(&from_binding)
-        .assert()
-        .success();
-    let mut demos: Vec<_> = std::fs::read_dir(dir.path().join("demos/press"))
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|x| x == "mcap"))
-        .collect();
-    demos.sort();
+    let (from_binding, demos) = learn_press_from_binding(dir.path(), OVERRIDES);
     assert_eq!(demos.len(), 8, "press taught on both sides");
     let from_flags = dir.path().join("flags.skill.json");
     planner()
@@ -105,26 +86,8 @@ fn both_doors_refuse_a_value_in_the_same_words() {
 #[test]
 fn fine_auto_is_the_same_choice_from_both_doors() {
     let (dir, _) = kitchen_copy();
-    let bindings = dir.path().join("skills.yaml");
-    let text = std::fs::read_to_string(&bindings).unwrap();
     let auto = "    skill: press\n    fine_within: 0.12\n    fine: auto\n";
-    let edited = text.replace("    skill: press\n    fine_within: auto\n", auto);
-    assert_eq!(edited.matches(auto).count(), 2, "press-on and press-off");
-    std::fs::write(&bindings, edited).unwrap();
-    let from_binding = dir.path().join("binding");
-    planner()
-        .args(["learn", "press-on", "--domain"])
-        .arg(dir.path())
-        .arg("-o")
-        .arg(&from_binding)
-        .assert()
-        .success();
-    let mut demos: Vec<_> = std::fs::read_dir(dir.path().join("demos/press"))
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|x| x == "mcap"))
-        .collect();
-    demos.sort();
+    let (from_binding, demos) = learn_press_from_binding(dir.path(), auto);
     let from_flags = dir.path().join("flags.skill.json");
     planner()
         .arg("learn")
@@ -143,4 +106,33 @@ fn fine_auto_is_the_same_choice_from_both_doors() {
         "the choice is recorded: {}",
         json["fine_resolution"]
     );
+}
+
+/// Gives the press bindings of the kitchen copy in `dir` the keys `press` (both press-on and
+/// press-off), learns press-on's skill through the binding, and returns the folder it was
+/// written to and the press demonstrations (MCAP, sorted) for the flags' side.
+fn learn_press_from_binding(
+    dir: &std::path::Path,
+    press: &str,
+) -> (std::path::PathBuf, Vec<std::path::PathBuf>) {
+    let bindings = dir.join("skills.yaml");
+    let text = std::fs::read_to_string(&bindings).unwrap();
+    let edited = text.replace("    skill: press\n    fine_within: auto\n", press);
+    assert_eq!(edited.matches(press).count(), 2, "press-on and press-off");
+    std::fs::write(&bindings, edited).unwrap();
+    let from_binding = dir.join("binding");
+    planner()
+        .args(["learn", "press-on", "--domain"])
+        .arg(dir)
+        .arg("-o")
+        .arg(&from_binding)
+        .assert()
+        .success();
+    let mut demos: Vec<_> = std::fs::read_dir(dir.join("demos/press"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "mcap"))
+        .collect();
+    demos.sort();
+    (from_binding, demos)
 }
