@@ -140,6 +140,9 @@ struct Run<'a> {
     bans: Vec<Ban>,
     /// The configurations the skills' inferences visited.
     coverage: crate::coverage::CoverageTally,
+    /// The gripper's last command, which moves between actions hold: a physical gripper closed
+    /// on a food stops at its width, and commanding that observed width would stop squeezing it.
+    commanded_openness: Option<f64>,
 }
 
 /// What one run drives and reports to.
@@ -334,6 +337,7 @@ impl<'a> Run<'a> {
             states: BTreeMap::new(),
             bans: Vec::new(),
             coverage: Default::default(),
+            commanded_openness: None,
         }
     }
 }
@@ -559,6 +563,7 @@ impl Run<'_> {
         }
         let max = self.limits.speed_limit * self.robot.period();
         let displacement = clip_displacement(displacement, max);
+        self.commanded_openness = Some(openness);
         let sent = self
             .robot
             .move_end_effector(displacement)
@@ -579,6 +584,12 @@ impl Run<'_> {
         fired
     }
 
+    /// The openness that holds the gripper as it is: its last command, or what it reads before
+    /// any command.
+    fn held_openness(&self) -> f64 {
+        self.commanded_openness.unwrap_or_else(|| self.robot.arm().openness)
+    }
+
     /// Drives the end-effector to a random start pose: up first, across, then to the height.
     fn go_to_random_start(&mut self, action: usize, label: &str) -> usize {
         let (min, max) = (self.limits.start_min, self.limits.start_max);
@@ -591,9 +602,9 @@ impl Run<'_> {
     }
 
     /// Drives the end-effector to `target` at its speed limit, up first when it must rise (so
-    /// nothing on the table is swept), holding the gripper as it is.
+    /// nothing on the table is swept), holding the gripper as last commanded.
     fn go_to(&mut self, target: Vector3<f64>, action: usize, label: &str) -> usize {
-        let openness = self.robot.arm().openness;
+        let openness = self.held_openness();
         let step_len = self.limits.speed_limit * self.robot.period();
         let mut steps = 0;
         for _ in 0..2000 {

@@ -190,3 +190,77 @@ fn a_stop_request_ends_the_run_at_the_next_cycle_with_a_zero_twist_and_the_gripp
     assert!(!tail.iter().any(|c| matches!(c, Call::Grip(_))), "{tail:?}");
     assert_eq!(tail.last(), Some(&Call::Move(Vector3::zeros())));
 }
+
+/// The simulator with a physical gripper's reading: closed on a food, the fingers stop at its
+/// width, so the openness reads [`StoppedFingers::WIDTH`] however hard they are told to close.
+struct StoppedFingers {
+    sim: SimulatedRobot,
+    holding: bool,
+    grips: Vec<f64>,
+}
+
+impl StoppedFingers {
+    /// Below the open threshold (50), as a real grip on a 5 cm food with 11 cm of travel reads.
+    const WIDTH: f64 = 40.0;
+
+    fn reading(&self, openness: f64) -> f64 {
+        if self.holding { openness.max(Self::WIDTH) } else { openness }
+    }
+}
+
+impl Robot for StoppedFingers {
+    fn time(&self) -> f64 {
+        self.sim.time()
+    }
+
+    fn period(&self) -> f64 {
+        self.sim.period()
+    }
+
+    fn observe(&mut self, snapshot: &mut Snapshot) -> Result<(), RobotError> {
+        self.sim.observe(snapshot)?;
+        self.holding = snapshot.held.is_some();
+        snapshot.openness = self.reading(snapshot.openness);
+        Ok(())
+    }
+
+    fn arm(&self) -> ArmState {
+        let arm = self.sim.arm();
+        ArmState { openness: self.reading(arm.openness), ..arm }
+    }
+
+    fn move_end_effector(&mut self, displacement: Vector3<f64>) -> Result<(), RobotError> {
+        self.sim.move_end_effector(displacement)
+    }
+
+    fn drive_gripper(&mut self, openness: f64) -> Result<(), RobotError> {
+        self.grips.push(openness);
+        self.sim.drive_gripper(openness)
+    }
+
+    fn advance(&mut self, perturbed: &mut Vec<PerturbationReport>) -> Result<(), RobotError> {
+        self.sim.advance(perturbed)
+    }
+}
+
+#[test]
+fn moves_between_actions_keep_commanding_a_closed_gripper_closed_not_the_width_it_reads() {
+    let executor = kitchen();
+    let sim = SimulatedRobot::new(executor.scene(), 3, None);
+    let mut robot = StoppedFingers { sim, holding: false, grips: Vec::new() };
+    let config = RunConfig { max_time: 12.0, ..QUICK };
+    let report = executor
+        .run_on(&mut robot, &config, &mut (), &AtomicBool::new(false))
+        .unwrap_or_else(|e| panic!("the run ends by itself: {e}"));
+    // The grasp ends once the food is held; the release then lifts it first (`start: {lift}`).
+    let grasp = report.actions.iter().position(|a| a.name.starts_with("(grasp"));
+    assert!(
+        grasp.is_some_and(|i| report.actions[i].outcome == crate::report::ActionOutcome::Done
+            && report.actions.get(i + 1).is_some_and(|a| a.name.starts_with("(release"))),
+        "{:?}",
+        report.actions
+    );
+    // Commanding the width it reads would stop the fingers squeezing: the food would slip.
+    let width = robot.grips.iter().filter(|&&g| (g - StoppedFingers::WIDTH).abs() < 0.5).count();
+    assert_eq!(width, 0, "{} gripper commands at the width the fingers read", width);
+}

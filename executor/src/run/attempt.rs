@@ -298,7 +298,7 @@ impl<'a> Run<'a> {
             cycle.gripper_target = None;
         }
         let Some(skill) = &setup.skill else {
-            return Ok(((Vector3::zeros(), openness), None));
+            return Ok(((Vector3::zeros(), self.held_openness()), None));
         };
         if let Some(target) = cycle.gripper_target {
             return Ok(((Vector3::zeros(), target), None));
