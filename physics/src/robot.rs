@@ -218,8 +218,11 @@ impl MujocoRobot {
         q[self.hand.finger_qpos[0]] + q[self.hand.finger_qpos[1]]
     }
 
-    /// The scene object both pads touch while the fingers are commanded closed further than they
-    /// are: what the gripper holds.
+    /// What the gripper holds: the scene object both pads touch while the fingers are commanded
+    /// closed further than they are (stalled on it, as a real gripper's joint reads). Once held,
+    /// an object stays held while the fingers stay stalled and no pad touches anything else:
+    /// pads that skid on it for a step (the food touching down, the hand pressing on) have not
+    /// let it go.
     fn gripped(&self) -> Option<usize> {
         let target = gap_of_openness(self.openness_target);
         if target > self.gap() - 0.002 {
@@ -240,9 +243,12 @@ impl MujocoRobot {
                 *slot = Some(geom_body[other] as usize);
             }
         }
+        let object = |body: usize| self.bodies.iter().position(|o| o.body == body);
         match touched {
-            [Some(a), Some(b)] if a == b && a != 0 => self.bodies.iter().position(|o| o.body == a),
-            _ => None,
+            [Some(a), Some(b)] if a == b && a != 0 => object(a),
+            _ => self
+                .held
+                .filter(|&h| touched.iter().flatten().all(|&body| body == self.bodies[h].body)),
         }
     }
 
