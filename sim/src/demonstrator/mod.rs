@@ -78,6 +78,7 @@ use crate::world::World;
 pub use demo_skill::{DEMO_SKILLS, DemoSkill, Direction, Vessel};
 use expected_effect::ExpectedEffect;
 use recorder::Recorder;
+pub use recorder::{round_position, round_time};
 pub use teach_file::{
     Amount, Expect, GripperName, GripperSpec, HoldSpec, Person, PointFrame, Put, RestsOn,
     SetupStep, StartName, StartSpec, Switch, TaughtMove, TeachFile, Teaching, Variant,
@@ -109,6 +110,24 @@ pub struct Recording {
     pub last: World,
     /// The reference object.
     pub reference: ObjectId,
+    /// The point of the reference recorded as [`TARGET`].
+    pub reference_point: ReferencePoint,
+    /// The object recorded as [`HELD`], if any.
+    pub held: Option<ObjectId>,
+    /// The teacher's motion, one step per sample after the first: what another world (the
+    /// physics engine) performs to be taught the same demonstration.
+    pub motion: Vec<TeacherStep>,
+}
+
+/// One control period of the teacher's motion.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TeacherStep {
+    /// Where the teacher moved the end-effector to (the minimum-jerk point, tremor included),
+    /// base frame, metres.
+    pub desired: nalgebra::Vector3<f64>,
+    /// What the teacher commanded the gripper (0 closed … 100 open): a teaching interface
+    /// records the command, as a physical gripper closed on a food stops at its width.
+    pub openness: f64,
 }
 
 /// Records `count` demonstrations of `skill` in `scene`; demonstration `i` is drawn from
@@ -317,6 +336,7 @@ fn record(
         index,
         reason,
     })?;
+    let motion = std::mem::take(&mut recorder.motion);
     let demonstration = Demonstration::new(effect, recorder.samples, format!("{skill}-{index}"))?;
-    Ok(Recording { demonstration, initial, last: world, reference })
+    Ok(Recording { demonstration, initial, last: world, reference, reference_point, held, motion })
 }

@@ -21,6 +21,8 @@ pub(super) struct Recorder {
     target_offset: Vector3<f64>,
     held: Option<ObjectId>,
     pub(super) samples: Vec<Sample>,
+    /// The teacher's motion, one step per sample after the first.
+    pub(super) motion: Vec<super::TeacherStep>,
     observation: Observation,
     food: Option<ObjectId>,
     stove: Option<ObjectId>,
@@ -48,6 +50,7 @@ impl Recorder {
             target_offset,
             held,
             samples: Vec::new(),
+            motion: Vec::new(),
             observation: Observation::default(),
             food: food.map(|i| ObjectId(i as u16)),
             stove,
@@ -94,11 +97,11 @@ impl Recorder {
 
 /// Positions rounded to 10 µm, far below the motion capture's noise: the digits beyond carry
 /// nothing and would triple the files' size.
-fn round_position(p: Vector3<f64>) -> Vector3<f64> {
+pub fn round_position(p: Vector3<f64>) -> Vector3<f64> {
     p.map(|v| (v * 1e5).round() / 1e5)
 }
 
 /// Times rounded to the microsecond so that steps × dt prints identically everywhere.
-fn round_time(t: f64) -> f64 {
+pub fn round_time(t: f64) -> f64 {
     (t * 1e6).round() / 1e6
 }

@@ -103,6 +103,7 @@ pub(super) fn perform(
             let d = desired - world.end_effector().position();
             world.step(&Command::new(d, openness));
             if let Some(r) = record.as_deref_mut() {
+                r.motion.push(super::TeacherStep { desired, openness });
                 r.sample(world);
             }
         }
