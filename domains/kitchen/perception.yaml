@@ -2,7 +2,7 @@
 # that the world may change behind the plan's back). `controls` and `cookware` have no rule: they
 # are static and come from the problem's :init.
 predicates:
-  in: { rule: inside }                 # the food's base lies within the container's rim
+  in: { rule: inside, floor: 0.015 }   # the food rests within the container's rim, on its floor
   holding: { rule: holding }           # the gripper's sensor reports the food attached
   carrying: { rule: holding }          # a container taken by its handle
   hand-empty: { rule: hand-empty }

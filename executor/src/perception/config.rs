@@ -43,7 +43,8 @@ fn default_settle_cycles() -> u32 {
 pub enum RuleConfig {
     /// `(P ?inner ?container)`: the inner object's base lies within the container's rim
     /// (horizontal distance ≤ radius − margin) and its base is between the container's base − `below`
-    /// and top + `above`; never while held.
+    /// and top + `above` (with `floor`, at most that far above the container's floor); never
+    /// while held.
     Inside {
         #[serde(default)]
         /// Metres the inner object must lie within the rim (default 0).
@@ -54,6 +55,11 @@ pub enum RuleConfig {
         #[serde(default = "default_above")]
         /// Metres above the container's top its base may be (default 0.04).
         above: f64,
+        #[serde(default)]
+        /// Metres above the container's floor its base may be at most: the object rests in the
+        /// container rather than hangs inside its rim (wedged between open fingers, leaning on
+        /// the wall). Default: no bound but `above`.
+        floor: Option<f64>,
     },
     /// `(P ?upper ?lower)`: the upper object rests on the lower: horizontal distance ≤ the lower's
     /// radius + `margin`, and the upper's base within `tolerance` of the lower's top.
@@ -289,9 +295,12 @@ impl RuleConfig {
             }
         };
         match self {
-            Self::Inside { margin, below, above } => {
+            Self::Inside { margin, below, above, floor } => {
                 finite_nonneg("below", *below)?;
                 finite_nonneg("above", *above)?;
+                if let Some(floor) = floor {
+                    finite_nonneg("floor", *floor)?;
+                }
                 if margin.is_finite() { Ok(()) } else { Err("`margin` must be finite".into()) }
             }
             Self::On { margin, tolerance } => {

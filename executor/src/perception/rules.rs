@@ -3,7 +3,7 @@
 use crate::perception::config::{RuleConfig, Side};
 use crate::perception::expression::{Expression, ExpressionError};
 use crate::perception::perceive::Perceive;
-use crate::snapshot::{AttrValue, ObjectView, Snapshot};
+use crate::snapshot::{AttrValue, ObjectView, ShapeKind, Snapshot};
 
 /// Builds the rule object for a configured built-in; `objects` are the problem's objects (what
 /// `cell-free` looks for).
@@ -12,7 +12,9 @@ pub(crate) fn build(
     objects: &[String],
 ) -> Result<Box<dyn Perceive>, ExpressionError> {
     Ok(match rule.clone() {
-        RuleConfig::Inside { margin, below, above } => Box::new(Inside { margin, below, above }),
+        RuleConfig::Inside { margin, below, above, floor } => {
+            Box::new(Inside { margin, below, above, floor })
+        }
         RuleConfig::On { margin, tolerance } => Box::new(On { margin, tolerance }),
         RuleConfig::Near { distance } => Box::new(Near { distance }),
         RuleConfig::Above { margin } => Box::new(Above { margin }),
@@ -70,6 +72,7 @@ struct Inside {
     margin: f64,
     below: f64,
     above: f64,
+    floor: Option<f64>,
 }
 
 impl Perceive for Inside {
@@ -79,9 +82,14 @@ impl Perceive for Inside {
             return false;
         }
         let dz = inner.position.z - container.position.z;
+        let floor = match container.kind {
+            ShapeKind::Container => world::shape::CONTAINER_FLOOR,
+            _ => 0.0,
+        };
         horizontal(inner, container) <= container.inner_radius - self.margin
             && dz >= -self.below
             && dz <= container.height + self.above
+            && self.floor.is_none_or(|within| dz <= floor + within)
     }
 }
 
@@ -376,7 +384,8 @@ pub(crate) mod tests {
     #[test]
     fn inside_on_and_attribute() {
         let w = world();
-        let inside = build_one(&RuleConfig::Inside { margin: 0.0, below: 0.02, above: 0.04 });
+        let inside =
+            build_one(&RuleConfig::Inside { margin: 0.0, below: 0.02, above: 0.04, floor: None });
         assert!(inside.holds(&args(&["croissant", "dish"]), &w));
         assert!(!inside.holds(&args(&["croissant", "stove4"]), &w));
         let on = build_one(&RuleConfig::On { margin: 0.0, tolerance: 0.01 });
@@ -388,6 +397,22 @@ pub(crate) mod tests {
         });
         assert!(lit.holds(&args(&["stove4"]), &w));
         assert!(!lit.holds(&args(&["stove1"]), &w));
+    }
+
+    #[test]
+    fn inside_with_a_floor_bound_wants_the_object_resting_not_held_up_within_the_rim() {
+        let mut w = world();
+        let resting = |floor| RuleConfig::Inside { margin: 0.0, below: 0.02, above: 0.04, floor };
+        let (rim, floor) = (build_one(&resting(None)), build_one(&resting(Some(0.015))));
+        let dish = w.objects["dish"].position;
+        let croissant = w.objects.get_mut("croissant").expect("the croissant");
+        croissant.position = dish + Vector3::new(0.0, 0.0, world::shape::CONTAINER_FLOOR);
+        let pair = args(&["croissant", "dish"]);
+        assert!(rim.holds(&pair, &w) && floor.holds(&pair, &w), "on the floor");
+        // Wedged between open fingers 2 cm above the floor: within the rim, not resting.
+        w.objects.get_mut("croissant").expect("the croissant").position.z += 0.02;
+        assert!(rim.holds(&pair, &w));
+        assert!(!floor.holds(&pair, &w));
     }
 
     #[test]
