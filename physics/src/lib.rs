@@ -19,6 +19,8 @@ mod model;
 mod robot;
 #[cfg(feature = "mujoco")]
 mod schedule;
+#[cfg(feature = "mujoco")]
+pub mod teach;
 #[cfg(test)]
 #[path = "../tests/support/scenes.rs"]
 mod test_scenes;

@@ -387,9 +387,58 @@ impl MujocoRobot {
         self.bodies[index].lit
     }
 
+    /// How scene object `index` moves in the model.
+    pub fn motion(&self, index: usize) -> Motion {
+        self.bodies[index].motion
+    }
+
     /// The scene object the gripper holds, as of the last period.
     pub fn holding(&self) -> Option<usize> {
         self.held
+    }
+
+    /// Puts the physics world in the kinematic world's state, as a person sets up a kinesthetic
+    /// demonstration: every free body where `world` has it (upright, at rest), stoves lit and
+    /// food temperatures as there, the hand at its end-effector with its openness, and a food
+    /// the kinematic gripper holds placed between the pads with the fingers closed on it
+    /// (commanded shut, stopped at its width). The time stays where it is.
+    pub fn arrange_like(&mut self, world: &sim::World) {
+        for (i, o) in world.objects().iter().enumerate() {
+            let b = &mut self.bodies[i];
+            b.lit = o.is_lit();
+            if let (Some(h), Some(t)) = (&mut b.heating, o.temperature()) {
+                *h = Heating::new(t);
+            }
+            if b.motion == Motion::Free {
+                self.place(i, o.position());
+            }
+        }
+        let ee = world.end_effector();
+        let offset = ee.position() - self.hand_position();
+        let held = ee.attached().map(|id| id.index());
+        // The pads close along y: on a food's width, on a container's handle.
+        let gap = match held.map(|i| self.bodies[i].shape) {
+            Some(Shape::Box { size }) => size[1],
+            Some(Shape::Cylinder { radius, .. }) => 2.0 * radius,
+            Some(Shape::Container { .. }) => 2.0 * crate::model::HANDLE_HALF_WIDTH,
+            _ => gap_of_openness(ee.openness()),
+        };
+        let q = self.data.qpos_mut();
+        for (k, adr) in self.hand.arm_qpos.iter().enumerate() {
+            q[*adr] += offset[k];
+        }
+        for adr in self.hand.finger_qpos {
+            q[adr] = gap / 2.0;
+        }
+        self.data.qvel_mut().fill(0.0);
+        let openness = if held.is_some() { 0.0 } else { ee.openness() };
+        (self.openness_command, self.openness_target) = (openness, openness);
+        for a in self.hand.finger_actuators {
+            self.data.ctrl_mut()[a] = gap_of_openness(openness) / 2.0;
+        }
+        self.velocity = Vector3::zeros();
+        self.data.forward();
+        self.held = held;
     }
 }
 

@@ -99,3 +99,25 @@ fn pressing_the_button_past_half_its_travel_toggles_its_stove_once() {
     drive_to(&mut robot, top + Vector3::new(0.0, 0.0, -0.01), 0.0, 60);
     assert!(!robot.is_lit(stove), "a second press switches it off");
 }
+
+/// Teaching in physics: the kinematic teacher's release (food in the hand after the setup)
+/// performed by MuJoCo's hand. The physics world starts with the croissant between the closed
+/// pads, `grasped` read from the fingers' own signals, and ends with it in the pan, the hand
+/// open; the recording is MuJoCo's (the croissant's path is its own, not the hand's).
+#[test]
+fn a_release_taught_in_physics_starts_with_the_food_held_by_the_pads_and_ends_in_the_pan() {
+    let scene = scene("kitchen/scene.yaml");
+    let skill = sim::demonstrator::DemoSkill::parse("release-into-pan").unwrap();
+    let recording = sim::demonstrator::demonstrate(&scene, skill, 1, 3).unwrap().remove(0);
+    let demo = physics::teach::perform_in_physics(&scene, &recording, 3).unwrap();
+    assert_eq!(demo.effect, recording.demonstration.effect);
+    assert_eq!(demo.samples.len(), recording.demonstration.samples.len());
+    let (first, last) = (&demo.samples[0], demo.samples.last().unwrap());
+    assert_eq!(first.states["grasped"], "true", "held by the pads after the setup");
+    assert_eq!(last.states["grasped"], "false");
+    let (food, pan) = (last.objects["croissant"], last.objects["pan"]);
+    assert!((food - pan).xy().norm() < 0.05 && food.z < pan.z + 0.03, "in the pan: {food:?}");
+    // Not a copy of the kinematic recording: the physical food's own positions.
+    let kinematic = recording.demonstration.samples.last().unwrap().objects["croissant"];
+    assert_ne!(food, kinematic);
+}

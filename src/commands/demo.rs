@@ -2,9 +2,14 @@
 //! record K demonstrations of a skill with the scripted teacher in a simulated scene, as MCAP
 //! files `DIR/<skill>-<i>.mcap`, i from N. A skill with a teaching file (`--teach FILE`, or
 //! `DIR/demos/SKILL/teach.yaml` with `--domain DIR`) is performed as that file says; the
-//! shipped skills without one have their scripts built in.
+//! shipped skills without one have their scripts built in. With `--robot mujoco` each
+//! demonstration is also performed by MuJoCo's gripper and recorded from it
+//! (`physics::teach`), kept only if it did what it did in the simulator.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+
+use sim::demonstrator::Recording;
+use skills::Demonstration;
 
 use crate::exit::{CommandResult, Exit, Failure};
 
@@ -37,6 +42,23 @@ pub struct DemoArgs {
     /// The folder to write the MCAP files to (created if missing).
     #[arg(short = 'o', long = "output", value_name = "DIR")]
     pub output: Option<PathBuf>,
+    /// The world the demonstrations are performed and recorded in: the kinematic simulator, or
+    /// the scene in MuJoCo (a build with the `mujoco` feature), where the teacher's moves are
+    /// performed by a gripper that holds by friction and a demonstration counts only if it did
+    /// what it did in the simulator (the food really lifted, the button really pressed); those
+    /// that did not are discarded and further ones drawn, up to 3K in all.
+    #[arg(long, value_enum, default_value_t = TeachIn::Sim)]
+    pub robot: TeachIn,
+}
+
+/// `planner demo --robot`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum TeachIn {
+    /// The kinematic simulator, built from scene.yaml.
+    #[default]
+    Sim,
+    /// The scene in the MuJoCo physics engine.
+    Mujoco,
 }
 
 /// How the teacher knows the skill.
@@ -58,6 +80,7 @@ struct DemoConfig {
     first_index: usize,
     seed: u64,
     output: PathBuf,
+    robot: TeachIn,
 }
 
 impl DemoArgs {
@@ -101,68 +124,100 @@ impl DemoArgs {
             first_index: self.first_index,
             seed: self.seed,
             output,
+            robot: self.robot,
         })
     }
 }
 
 pub fn run(args: DemoArgs) -> CommandResult {
     let config = args.validate()?;
-    let inputs: Vec<&std::path::Path> = match &config.source {
+    #[cfg(not(feature = "mujoco"))]
+    if config.robot == TeachIn::Mujoco {
+        return Err(super::run::without_mujoco());
+    }
+    let inputs: Vec<&Path> = match &config.source {
         Source::Taught(file) => vec![&config.scene, file],
         Source::BuiltIn(_) => vec![&config.scene],
     };
     // The folder itself, and every file it will hold, must not be one of the inputs.
     crate::output::refuse_overwriting(&config.output, &inputs)?;
-    let paths: Vec<PathBuf> = (config.first_index..config.first_index.saturating_add(config.count))
-        .take(sim::demonstrator::MAX_DEMONSTRATIONS)
-        .map(|index| config.output.join(sim::demonstrator::demo_file_name(&config.skill, index)))
-        .collect();
-    for path in &paths {
-        crate::output::refuse_overwriting(path, &inputs)?;
+    let path =
+        |index: usize| config.output.join(sim::demonstrator::demo_file_name(&config.skill, index));
+    for index in config.first_index..config.first_index.saturating_add(config.count) {
+        crate::output::refuse_overwriting(&path(index), &inputs)?;
     }
-    let stop = skills::stop::Stop::on(crate::signals::stop_flag());
     let scene = sim::Scene::from_yaml_file(&config.scene).map_err(|e| match e {
         // --scene names a file that cannot be read.
         sim::Error::Io { .. } => Failure::config_error("--scene cannot be read", e),
         other => Failure::from(other),
     })?;
-    let (first, count, seed) = (config.first_index, config.count, config.seed);
-    let recordings = match &config.source {
-        Source::BuiltIn(skill) => {
-            sim::demonstrator::demonstrate_from_until(&scene, *skill, first, count, seed, stop)
-                .map_err(demo_failure)?
-        }
+    let teaching = match &config.source {
+        Source::BuiltIn(_) => None,
         Source::Taught(file) => {
-            let teaching = sim::demonstrator::Teaching::from_yaml_file(file, &config.skill, &scene)
-                .map_err(|e| match e {
+            Some(sim::demonstrator::Teaching::from_yaml_file(file, &config.skill, &scene).map_err(
+                |e| match e {
                     sim::Error::Io { .. } => Failure::config_error("--teach cannot be read", e),
                     other => Failure::from(other),
-                })?;
-            sim::demonstrator::demonstrate_taught_until(&scene, &teaching, first, count, seed, stop)
-                .map_err(|e| match e {
+                },
+            )?)
+        }
+    };
+    let stop = skills::stop::Stop::on(crate::signals::stop_flag());
+    let record =
+        |first: usize, count: usize| -> Result<Vec<Recording>, Failure> {
+            match (&config.source, &teaching) {
+                (_, Some(teaching)) => sim::demonstrator::demonstrate_taught_until(
+                    &scene,
+                    teaching,
+                    first,
+                    count,
+                    config.seed,
+                    stop,
+                )
+                .map_err(|e| match (e, &config.source) {
                     // The teaching file's moves do not do what it expects: the file is wrong.
-                    sim::Error::DemonstrationFailed { .. } => {
+                    (e @ sim::Error::DemonstrationFailed { .. }, Source::Taught(file)) => {
                         Failure::input(miette::Report::from_err(e).wrap_err(format!(
                             "{}: the moves do not achieve `expect`",
                             file.display()
                         )))
                     }
-                    other => demo_failure(other),
-                })?
-        }
+                    (other, _) => demo_failure(other),
+                }),
+                (Source::BuiltIn(skill), None) => sim::demonstrator::demonstrate_from_until(
+                    &scene,
+                    *skill,
+                    first,
+                    count,
+                    config.seed,
+                    stop,
+                )
+                .map_err(demo_failure),
+                (Source::Taught(_), None) => unreachable!("a teaching file is read before"),
+            }
+        };
+    let demos: Vec<(usize, Demonstration)> = match config.robot {
+        TeachIn::Sim => record(config.first_index, config.count)?
+            .into_iter()
+            .enumerate()
+            .map(|(k, r)| (config.first_index + k, r.demonstration))
+            .collect(),
+        TeachIn::Mujoco => in_physics(&config, &scene, &record)?,
     };
-    // An output that cannot be written exits 31, as in every command.
-    std::fs::create_dir_all(&config.output)
-        .map_err(|source| executor::Error::Write { path: config.output.clone(), source })?;
-    for (written, (path, recording)) in paths.iter().zip(&recordings).enumerate() {
+    // An output that cannot be written exits 31, as in every command; none is made for nothing.
+    if !demos.is_empty() {
+        std::fs::create_dir_all(&config.output)
+            .map_err(|source| executor::Error::Write { path: config.output.clone(), source })?;
+    }
+    for (written, (index, demo)) in demos.iter().enumerate() {
         // Each file is complete or absent; a stop between two leaves the ones before it.
         crate::signals::check(format_args!(
             "{written} of {} demonstration(s) written to {}, each complete",
-            recordings.len(),
+            demos.len(),
             config.output.display()
         ))?;
-        let demo = &recording.demonstration;
-        crate::output::write_atomically(path, demo.to_mcap_bytes()?)?;
+        let path = path(*index);
+        crate::output::write_atomically(&path, demo.to_mcap_bytes()?)?;
         crate::output::println(format_args!(
             "{}  {} samples, {:.2} s, effect {}",
             path.display(),
@@ -171,7 +226,62 @@ pub fn run(args: DemoArgs) -> CommandResult {
             demo.effect
         ))?;
     }
+    if demos.len() < config.count {
+        return Err(Failure::new(
+            Exit::Negative,
+            miette::miette!(
+                "{} of {} demonstration(s) did in MuJoCo what they did in the simulator after {} \
+                 attempts; the others were discarded (above)",
+                demos.len(),
+                config.count,
+                config.count * 3
+            ),
+        ));
+    }
     Ok(Exit::Success)
+}
+
+/// The teacher's demonstrations performed in MuJoCo, one index at a time from the first, until
+/// K did what they did in the simulator or 3K were tried; each discarded one is said on stderr.
+/// The kept ones are numbered from the first index in the order kept.
+#[cfg(feature = "mujoco")]
+fn in_physics(
+    config: &DemoConfig,
+    scene: &sim::Scene,
+    record: &dyn Fn(usize, usize) -> Result<Vec<Recording>, Failure>,
+) -> Result<Vec<(usize, Demonstration)>, Failure> {
+    use physics::teach::{TeachError, perform_in_physics};
+    let mut kept = Vec::with_capacity(config.count);
+    for index in (config.first_index..).take(config.count.saturating_mul(3)) {
+        if kept.len() == config.count {
+            break;
+        }
+        crate::signals::check(format_args!("no demonstration was written"))?;
+        let Some(recording) = record(index, 1)?.pop() else { break };
+        // The noise of each demonstration its own stream, as in the simulator.
+        let seed = config.seed ^ (index as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+        match perform_in_physics(scene, &recording, seed) {
+            // Numbered as kept, so that K files are first..first+K as in the simulator.
+            Ok(demo) => kept.push((config.first_index + kept.len(), demo)),
+            Err(TeachError::Mismatch(why)) => {
+                eprintln!("discarded the demonstration drawn as index {index}: in MuJoCo {why}")
+            }
+            Err(TeachError::Skills(e)) => return Err(Failure::from(e)),
+            Err(e @ (TeachError::Model(_) | TeachError::Robot(_))) => {
+                return Err(Failure::new(Exit::Robot, miette::Report::from_err(e)));
+            }
+        }
+    }
+    Ok(kept)
+}
+
+#[cfg(not(feature = "mujoco"))]
+fn in_physics(
+    _: &DemoConfig,
+    _: &sim::Scene,
+    _: &dyn Fn(usize, usize) -> Result<Vec<Recording>, Failure>,
+) -> Result<Vec<(usize, Demonstration)>, Failure> {
+    Err(super::run::without_mujoco())
 }
 
 /// A demonstrator error that is not the teaching file's: flags that do not fit, or a bug.

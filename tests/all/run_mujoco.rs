@@ -75,3 +75,54 @@ fn an_experiment_refuses_a_ros2_robot_with_exit_36() {
     assert_eq!(out.status.code(), Some(36));
     assert!(String::from_utf8_lossy(&out.stderr).contains("drives one arm"));
 }
+
+/// `planner demo --robot mujoco`: the teacher's grasp performed by the physical gripper is kept
+/// and recorded from MuJoCo (the croissant held at the end by the fingers' own signals); the
+/// shipped press, taught with the gripper open, never presses the button with the real pads,
+/// so every attempt is discarded and the command exits 1 with nothing written.
+#[cfg(feature = "mujoco")]
+#[test]
+fn demos_taught_in_mujoco_are_kept_only_when_they_did_what_they_did_in_the_simulator() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let grasps = dir.path().join("grasp");
+    let out = planner()
+        .args(["demo", "grasp", "--scene", "domains/kitchen/scene.yaml", "-n", "1", "--seed", "2"])
+        .args(["--robot", "mujoco", "-o"])
+        .arg(&grasps)
+        .output()
+        .expect("demo");
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let demo = skills::Demonstration::read_mcap(grasps.join("grasp-0.mcap")).expect("a demo");
+    let last = demo.samples.last().expect("samples");
+    assert_eq!(last.states["grasped"], "true", "held by friction at the end");
+    let food = last.objects["croissant"];
+    assert!(food.z > 0.05, "lifted off the dish: {food:?}");
+    assert!((food - last.end_effector).xy().norm() < 0.03, "between the pads: {food:?}");
+
+    let presses = dir.path().join("press");
+    let out = planner()
+        .args(["demo", "press", "--domain", "domains/kitchen", "-n", "1", "--seed", "1"])
+        .args(["--robot", "mujoco", "-o"])
+        .arg(&presses)
+        .output()
+        .expect("demo");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert_eq!(stderr.matches("discarded the demonstration").count(), 3, "{stderr}");
+    assert!(stderr.contains("stove4 ended off"), "{stderr}");
+    assert!(std::fs::read_dir(&presses).map_or(true, |d| d.count() == 0), "nothing written");
+}
+
+#[cfg(not(feature = "mujoco"))]
+#[test]
+fn without_the_feature_demo_robot_mujoco_exits_36() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let out = planner()
+        .args(["demo", "grasp", "--scene", "domains/kitchen/scene.yaml", "-n", "1"])
+        .args(["--robot", "mujoco", "-o"])
+        .arg(dir.path())
+        .output()
+        .expect("demo");
+    assert_eq!(out.status.code(), Some(36));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("`mujoco` feature"));
+}
