@@ -314,12 +314,12 @@ impl MujocoRobot {
                     q[*adr] += by[k];
                 }
                 if let Some(h) = held {
-                    let p = self.position(h) + by;
+                    // Its frame moves with the hand, however it hangs in the grip.
                     let qpos = self.bodies[h].qpos;
                     let q = self.data.qpos_mut();
-                    q[qpos] = p.x;
-                    q[qpos + 1] = p.y;
-                    q[qpos + 2] = p.z;
+                    for k in 0..3 {
+                        q[qpos + k] += by[k];
+                    }
                 }
             }
             Perturbation::HoldEndEffector { seconds } => self.held_until = self.time() + seconds,
@@ -585,11 +585,36 @@ impl Robot for MujocoRobot {
     }
 }
 
-/// The true position of the centre of an object's base: its body's frame, or a static
-/// object's place.
+/// The true position of the centre of an object's base, where it rests: a static object's
+/// place; a button's frame; for a free body, the point under its centre at its lowest extent,
+/// wherever it has rotated (a croissant tipped onto its side in the pan rests on the floor, its
+/// base frame 2.5 cm up; the kinematic simulator's positions, which never rotate, are the same
+/// point).
 fn base_of(b: &Body, data: &MjData<Arc<MjModel>>) -> Vector3<f64> {
     match b.motion {
         Motion::Static => b.fixed,
-        _ => Vector3::from(data.xpos()[b.body]),
+        Motion::Button { .. } => Vector3::from(data.xpos()[b.body]),
+        Motion::Free => {
+            let m = data.xmat()[b.body];
+            let frame = Vector3::from(data.xpos()[b.body]);
+            // The body's z axis in the world (the third column), and the shape's half height.
+            let axis = Vector3::new(m[2], m[5], m[8]);
+            let centre = frame + axis * (b.shape.height() / 2.0);
+            centre - Vector3::new(0.0, 0.0, half_extent_z(&b.shape, &m))
+        }
+    }
+}
+
+/// How far a shape rotated by `m` (row-major) reaches below its centre.
+fn half_extent_z(shape: &Shape, m: &[f64; 9]) -> f64 {
+    // The world's z in the body's frame: the third row.
+    let up = [m[6].abs(), m[7].abs(), m[8].abs()];
+    match *shape {
+        Shape::Box { size } => (up[0] * size[0] + up[1] * size[1] + up[2] * size[2]) / 2.0,
+        Shape::Cylinder { radius, height }
+        | Shape::Container { radius, height, .. }
+        | Shape::Button { radius, height, .. } => {
+            up[2] * height / 2.0 + radius * (1.0 - up[2] * up[2]).max(0.0).sqrt()
+        }
     }
 }
