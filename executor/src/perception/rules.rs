@@ -62,7 +62,13 @@ pub(crate) fn held(world: &Snapshot, name: &str, max_distance: f64) -> bool {
     }
     !world.gripper_open()
         && world.object(name).is_some_and(|o| {
-            let grasp_point = o.position + nalgebra::Vector3::new(0.0, 0.0, o.height / 2.0);
+            // A container is taken by its handle: a hand closed on the food inside it, near
+            // its centre, carries the food, not the container.
+            let grasp_point = match (o.kind, o.handle) {
+                (ShapeKind::Container, Some(handle)) => o.position + handle,
+                (ShapeKind::Container, None) => return false,
+                _ => o.position + nalgebra::Vector3::new(0.0, 0.0, o.height / 2.0),
+            };
             (grasp_point - world.end_effector).norm() <= max_distance
         })
 }
@@ -430,6 +436,24 @@ pub(crate) mod tests {
         assert!(!holding.holds(&args(&["croissant"]), &w), "the sensor says nothing is held");
         w.held = Some("croissant".into());
         assert!(holding.holds(&args(&["croissant"]), &w));
+    }
+
+    #[test]
+    fn a_hand_closed_inside_a_container_holds_what_it_closed_on_not_the_container() {
+        let mut w = world();
+        let holding = build_one(&RuleConfig::Holding { max_distance: 0.025 });
+        let dish = w.objects["dish"].position;
+        let handle = Vector3::new(-0.1, 0.0, 0.02);
+        w.objects.get_mut("dish").expect("the dish").handle = Some(handle);
+        // Closed over the dish's centre, on the croissant lying there.
+        w.objects.get_mut("croissant").expect("the croissant").position = dish;
+        w.end_effector = dish + Vector3::new(0.0, 0.0, 0.015);
+        w.openness = 0.0;
+        assert!(holding.holds(&args(&["croissant"]), &w));
+        assert!(!holding.holds(&args(&["dish"]), &w), "no carrying from being near its centre");
+        // Closed on its handle.
+        w.end_effector = dish + handle;
+        assert!(holding.holds(&args(&["dish"]), &w));
     }
 
     #[test]
