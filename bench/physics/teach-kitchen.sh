@@ -6,12 +6,13 @@
 # teach.yaml presses with it open, as the kinematic point hand can; the physical pads, 11 cm
 # apart, straddle the 6 cm cap, so every open-handed press is discarded in MuJoCo).
 #
-#   eval "$(bash ci/install-mujoco.sh)" && cargo build --release --features mujoco
+#   eval "$(bash ci/install-mujoco.sh)" && cargo install --path . --features mujoco
 #   bash bench/physics/teach-kitchen.sh /tmp/kitchen-mujoco
 #   bash bench/physics/run-seeds.sh /tmp/kitchen-mujoco/heat_croissant.pddl 100
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-planner=${PLANNER:-target/release/planner}
+# The planner on PATH (`cargo install --path . --features mujoco`), else the release build.
+planner=${PLANNER:-$(command -v planner || echo target/release/planner)}
 out=${1:?usage: teach-kitchen.sh DIR}
 if [ -e "$out" ]; then
   echo "teach-kitchen.sh: $out exists; give a new folder" >&2

@@ -5,12 +5,13 @@
 # per step. Usage: bash bench/skills/eval_steps.sh [SEED...] (after `cargo build --release`);
 # EVAL_ARGS adds flags to every evaluation (EVAL_ARGS="--execution paper" for the ablation);
 # KITCHEN_ONLY=1 evaluates the heat-croissant steps alone, in KITCHEN (default
-# heat_croissant.pddl; domains/kitchen/mirrored.pddl for the other side).
+# heat_croissant.pddl; domains/kitchen/mirrored.pddl for the other side; its folder's
+# pan_knocked_off.pddl, or KNOCKED, for fetch and set-on).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 planner=${PLANNER:-target/release/planner}
 kitchen=${KITCHEN:-domains/kitchen/heat_croissant.pddl}
-knocked=domains/kitchen/pan_knocked_off.pddl
+knocked=${KNOCKED:-$(dirname "$kitchen")/pan_knocked_off.pddl}
 maze1=domains/maze/maze1.pddl
 maze2=domains/maze/maze2.pddl
 seeds=("$@")

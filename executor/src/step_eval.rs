@@ -108,6 +108,22 @@ impl Executor {
     /// `config.max_draws` draws in a row found no start where the preconditions hold (the error
     /// names the missing facts of the last draw); the simulated robot failed.
     pub fn evaluate_step(&self, step: &str, config: &StepEvalConfig) -> Result<StepEvalReport> {
+        self.evaluate_step_in(step, config, &mut |world, _| Ok(Box::new(world)))
+    }
+
+    /// [`Executor::evaluate_step`] whose attempts run in the world `attempt_world` makes of
+    /// each accepted start: the simulator as drawn (and set up), and the attempt's seed. The
+    /// draws, the preconditions and the setup steps stay the simulator's; a physics world
+    /// arranges itself like it (`physics::MujocoRobot::arrange_like`) and runs the step.
+    ///
+    /// # Errors
+    /// As [`Executor::evaluate_step`], and what `attempt_world` returns.
+    pub fn evaluate_step_in(
+        &self,
+        step: &str,
+        config: &StepEvalConfig,
+        attempt_world: &mut dyn FnMut(SimulatedRobot, u64) -> Result<Box<dyn Robot>>,
+    ) -> Result<StepEvalReport> {
         let parsed = Step::parse(step)
             .ok_or_else(|| Error::step(step, "not a plan step `(action arg …)`"))?;
         if !(1..=MAX_STEP_EVAL_STARTS).contains(&config.starts) {
@@ -242,7 +258,7 @@ impl Executor {
                     Err(why) => return Err(why.into()),
                 }
             }
-            let Some((mut world, effects, seed)) = accepted else {
+            let Some((world, effects, seed)) = accepted else {
                 return Err(match last_why {
                     Some(source) => Error::NoStart {
                         step: parsed.to_string(),
@@ -265,7 +281,8 @@ impl Executor {
                 });
             };
             let run = RunConfig { seed, ..config.run.clone() };
-            let attempt = self.run_one_action(&mut world, &run, &parsed, &effects, flag)?;
+            let mut world = attempt_world(world, seed)?;
+            let attempt = self.run_one_action(world.as_mut(), &run, &parsed, &effects, flag)?;
             // An attempt the stop cut short is no outcome.
             if config.stop.requested() {
                 return Err(stopped());

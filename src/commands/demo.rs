@@ -47,13 +47,13 @@ pub struct DemoArgs {
     /// performed by a gripper that holds by friction and a demonstration counts only if it did
     /// what it did in the simulator (the food really lifted, the button really pressed); those
     /// that did not are discarded and further ones drawn, up to 3K in all.
-    #[arg(long, value_enum, default_value_t = TeachIn::Sim)]
-    pub robot: TeachIn,
+    #[arg(long, value_enum, default_value_t = SimWorld::Sim)]
+    pub robot: SimWorld,
 }
 
-/// `planner demo --robot`.
+/// `--robot` of `planner demo` and `planner skill eval-step`: which simulated world.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
-pub enum TeachIn {
+pub enum SimWorld {
     /// The kinematic simulator, built from scene.yaml.
     #[default]
     Sim,
@@ -80,7 +80,7 @@ struct DemoConfig {
     first_index: usize,
     seed: u64,
     output: PathBuf,
-    robot: TeachIn,
+    robot: SimWorld,
 }
 
 impl DemoArgs {
@@ -132,7 +132,7 @@ impl DemoArgs {
 pub fn run(args: DemoArgs) -> CommandResult {
     let config = args.validate()?;
     #[cfg(not(feature = "mujoco"))]
-    if config.robot == TeachIn::Mujoco {
+    if config.robot == SimWorld::Mujoco {
         return Err(super::run::without_mujoco());
     }
     let inputs: Vec<&Path> = match &config.source {
@@ -197,12 +197,12 @@ pub fn run(args: DemoArgs) -> CommandResult {
             }
         };
     let demos: Vec<(usize, Demonstration)> = match config.robot {
-        TeachIn::Sim => record(config.first_index, config.count)?
+        SimWorld::Sim => record(config.first_index, config.count)?
             .into_iter()
             .enumerate()
             .map(|(k, r)| (config.first_index + k, r.demonstration))
             .collect(),
-        TeachIn::Mujoco => in_physics(&config, &scene, &record)?,
+        SimWorld::Mujoco => in_physics(&config, &scene, &record)?,
     };
     // An output that cannot be written exits 31, as in every command; none is made for nothing.
     if !demos.is_empty() {

@@ -120,6 +120,11 @@ pub struct EvalStepArgs {
     /// Print JSON instead of text.
     #[arg(long)]
     pub json: bool,
+    /// Where each attempt runs: the simulator, or the scene in MuJoCo (a build with the
+    /// `mujoco` feature), arranged like the simulator after the drawn start and the --after
+    /// steps (which run in the simulator; a held food is put between the closed pads).
+    #[arg(long, value_enum, default_value_t = crate::commands::demo::SimWorld::Sim)]
+    pub robot: crate::commands::demo::SimWorld,
 }
 
 #[derive(Debug, clap::Args)]
@@ -208,6 +213,37 @@ fn check_min_success(min_success: Option<f64>) -> Result<(), Failure> {
     }
 }
 
+/// `eval-step --robot mujoco`: each attempt in the scene's MuJoCo world arranged like the
+/// simulator's accepted start; a model MuJoCo refuses is a robot that cannot start (exit 40).
+#[cfg(feature = "mujoco")]
+#[allow(clippy::result_large_err)] // the executor's own error type, as evaluate_step returns
+fn eval_step_in_mujoco(
+    executor: &executor::Executor,
+    args: &EvalStepArgs,
+    config: &executor::step_eval::StepEvalConfig,
+) -> Result<executor::Result<executor::step_eval::StepEvalReport>, Failure> {
+    let scene = executor.scene();
+    Ok(executor.evaluate_step_in(&args.step, config, &mut |sim, seed| {
+        let mut robot = physics::MujocoRobot::new(scene, seed, None).map_err(|e| {
+            executor::Error::Robot(executor::robot::RobotError::Invalid {
+                source_name: "MuJoCo".to_owned(),
+                why: e.to_string(),
+            })
+        })?;
+        robot.arrange_like(sim.world());
+        Ok(Box::new(robot))
+    }))
+}
+
+#[cfg(not(feature = "mujoco"))]
+fn eval_step_in_mujoco(
+    _: &executor::Executor,
+    _: &EvalStepArgs,
+    _: &executor::step_eval::StepEvalConfig,
+) -> Result<executor::Result<executor::step_eval::StepEvalReport>, Failure> {
+    Err(super::run::without_mujoco())
+}
+
 fn eval_step(args: &EvalStepArgs) -> CommandResult {
     check_min_success(args.min_success)?;
     if !(1..=1_000_000).contains(&args.max_draws) {
@@ -261,7 +297,11 @@ fn eval_step(args: &EvalStepArgs) -> CommandResult {
     };
     // The steps come from the command line: one that cannot run as written is a flag's error
     // (36), as an unknown action or a step that does not apply is.
-    let report = executor.evaluate_step(&args.step, &config).map_err(|error| match error {
+    let report = match args.robot {
+        crate::commands::demo::SimWorld::Sim => executor.evaluate_step(&args.step, &config),
+        crate::commands::demo::SimWorld::Mujoco => eval_step_in_mujoco(&executor, args, &config)?,
+    };
+    let report = report.map_err(|error| match error {
         error @ executor::Error::Step { file: None, .. } => {
             Failure::new(Exit::Config, miette::Report::from_err(error))
         }

@@ -126,3 +126,19 @@ fn without_the_feature_demo_robot_mujoco_exits_36() {
     assert_eq!(out.status.code(), Some(36));
     assert!(String::from_utf8_lossy(&out.stderr).contains("`mujoco` feature"));
 }
+
+/// `planner skill eval-step --robot mujoco`: each attempt in MuJoCo, arranged like the
+/// simulator's drawn start; the shipped grasp holds the croissant from every start tried.
+#[cfg(feature = "mujoco")]
+#[test]
+fn eval_step_runs_its_attempts_in_mujoco() {
+    let out = planner()
+        .args(["skill", "eval-step", "domains/kitchen/grasp_croissant.pddl"])
+        .args(["(grasp croissant dish)", "--robot", "mujoco", "--starts", "3", "--json"])
+        .output()
+        .expect("eval-step");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{stdout}{}", String::from_utf8_lossy(&out.stderr));
+    let report: serde_json::Value = serde_json::from_str(&stdout).expect("a JSON report");
+    assert_eq!(report["successes"], 3, "{stdout}");
+}
