@@ -4,14 +4,17 @@
 # ones (stove lit in the setup) switch it off, each direction its own effect label, so that the
 # networks know whether the hand is on its way back up from switching on or on its way down to
 # switching off (with one label, `stove=on` covered both and press swung after the press).
-# Points are the end-effector's, from the button's
-# top; -0.001 = half the travel (0.005) plus 0.6 cm of push, less the gripper's 1.5 cm radius.
+# The hand presses with its fingers closed, as a real parallel gripper does: open, its pads
+# (11 cm apart in MuJoCo) straddle the 6 cm cap and nothing touches it.
+# Points are the end-effector's, from the button's top; -0.001 = half the travel (0.005) plus
+# 0.6 cm of push, less the 1.5 cm the closed hand reaches below it (the kinematic gripper's
+# radius; the physical pads' reach below the pinch point).
 reference: button
 effect: pressed
 aim: 0.004                  # where this person aims: ± 4 mm, the same for every point
 moves:
   - to: [0, 0, [0.07, 0.11]]
-    gripper: open
+    gripper: closed
   - to: [0, 0, -0.001]
   - dwell: [0.15, 0.3]
   - to: [0, 0, [0.08, 0.12]]
