@@ -78,8 +78,9 @@ fn an_experiment_refuses_a_ros2_robot_with_exit_36() {
 
 /// `planner demo --robot mujoco`: the teacher's grasp performed by the physical gripper is kept
 /// and recorded from MuJoCo (the croissant held at the end by the fingers' own signals); the
-/// shipped press, taught with the gripper open, never presses the button with the real pads,
-/// so every attempt is discarded and the command exits 1 with nothing written.
+/// press taught with the gripper open (as the kitchen's was before it was taught closed) never
+/// presses the button with the real pads, so every attempt is discarded and the command exits
+/// 1 with nothing written.
 #[cfg(feature = "mujoco")]
 #[test]
 fn demos_taught_in_mujoco_are_kept_only_when_they_did_what_they_did_in_the_simulator() {
@@ -99,9 +100,16 @@ fn demos_taught_in_mujoco_are_kept_only_when_they_did_what_they_did_in_the_simul
     assert!(food.z > 0.05, "lifted off the dish: {food:?}");
     assert!((food - last.end_effector).xy().norm() < 0.03, "between the pads: {food:?}");
 
+    let open_handed = dir.path().join("press.teach.yaml");
+    let taught = std::fs::read_to_string("domains/kitchen/demos/press/teach.yaml").expect("read");
+    assert!(taught.contains("gripper: closed"), "the shipped press is taught closed");
+    std::fs::write(&open_handed, taught.replace("gripper: closed", "gripper: open"))
+        .expect("write");
     let presses = dir.path().join("press");
     let out = planner()
-        .args(["demo", "press", "--domain", "domains/kitchen", "-n", "1", "--seed", "1"])
+        .args(["demo", "press", "--scene", "domains/kitchen/scene.yaml", "-n", "1", "--seed", "1"])
+        .arg("--teach")
+        .arg(&open_handed)
         .args(["--robot", "mujoco", "-o"])
         .arg(&presses)
         .output()
@@ -111,6 +119,17 @@ fn demos_taught_in_mujoco_are_kept_only_when_they_did_what_they_did_in_the_simul
     assert_eq!(stderr.matches("discarded the demonstration").count(), 3, "{stderr}");
     assert!(stderr.contains("stove4 ended off"), "{stderr}");
     assert!(std::fs::read_dir(&presses).map_or(true, |d| d.count() == 0), "nothing written");
+    // The kitchen's own press, taught with closed fingers, presses the physical button.
+    let out = planner()
+        .args(["demo", "press", "--domain", "domains/kitchen", "-n", "2", "--seed", "1"])
+        .args(["--robot", "mujoco", "-o"])
+        .arg(&presses)
+        .output()
+        .expect("demo");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    assert!(!stderr.contains("discarded"), "{stderr}");
+    assert!(presses.join("press-1.mcap").is_file());
 }
 
 #[cfg(not(feature = "mujoco"))]
