@@ -19,8 +19,15 @@ robot:                   # Baxter's right arm
   reach: 0.95
   speed_limit: 0.5       # m/s
   gripper_rate: 500      # openness per second: 0.2 s from open to closed
-  radius: 0.015
+  radius: 0.015          # the kinematic hand: the sphere it pushes and presses with
   grasp_tolerance: 0.025
+  fingers:               # the physical hand (MuJoCo): a parallel two-finger gripper
+    max_gap: 0.11        # between the open pads (openness 100)
+    pad_width: 0.024
+    pad_thickness: 0.008
+    pad_below: 0.015     # how far the pads reach below the end-effector point
+    pad_above: 0.025     # where the palm begins
+    force: 15            # newtons a finger
 sensing:
   position_noise: 0.001  # OptiTrack-like, 1 mm
 heat:                    # "after few seconds" (paper 4.2.3)

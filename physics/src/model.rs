@@ -171,12 +171,14 @@ impl Model {
                  forcerange=\"-{ARM_FORCE} {ARM_FORCE}\"/>"
             );
         }
+        let fingers = scene.robot().fingers;
         for joint in FINGER_JOINTS {
             let _ = writeln!(
                 xml,
                 "    <position name=\"{joint}\" joint=\"{joint}\" kp=\"{FINGER_STIFFNESS}\" \
-                 ctrlrange=\"0 {}\" forcerange=\"-{FINGER_FORCE} {FINGER_FORCE}\"/>",
-                MAX_GAP / 2.0
+                 ctrlrange=\"0 {}\" forcerange=\"-{force} {force}\"/>",
+                fingers.max_gap / 2.0,
+                force = fingers.force
             );
         }
         xml.push_str("  </actuator>\n</mujoco>\n");
@@ -266,19 +268,21 @@ fn free_geoms(xml: &mut String, name: &str, kind: Kind, shape: &Shape, mass: f64
 fn hand(xml: &mut String, scene: &Scene) {
     let robot = scene.robot();
     let [x, y, z] = robot.start;
-    let half_gap = gap_of_openness(robot.openness) / 2.0;
-    let palm_half_y = MAX_GAP / 2.0 + 2.0 * PAD_HALF_THICKNESS;
-    let pad_half_height = (PAD_BELOW + PAD_ABOVE) / 2.0;
-    let pad_z = (PAD_ABOVE - PAD_BELOW) / 2.0;
+    let f = robot.fingers;
+    let half_gap = f.gap_of_openness(robot.openness) / 2.0;
+    let (pad_half_width, pad_half_thickness) = (f.pad_width / 2.0, f.pad_thickness / 2.0);
+    let palm_half_y = f.max_gap / 2.0 + 2.0 * pad_half_thickness;
+    let pad_half_height = (f.pad_below + f.pad_above) / 2.0;
+    let pad_z = (f.pad_above - f.pad_below) / 2.0;
     let _ = write!(
         xml,
         "    <body name=\"{HAND_BODY}\" pos=\"{x} {y} {z}\" gravcomp=\"1\">\n      \
          <joint name=\"gripper/x\" type=\"slide\" axis=\"1 0 0\"/>\n      \
          <joint name=\"gripper/y\" type=\"slide\" axis=\"0 1 0\"/>\n      \
          <joint name=\"gripper/z\" type=\"slide\" axis=\"0 0 1\"/>\n      \
-         <geom name=\"gripper/palm\" type=\"box\" size=\"{PAD_HALF_WIDTH} {palm_half_y} \
+         <geom name=\"gripper/palm\" type=\"box\" size=\"{pad_half_width} {palm_half_y} \
          {PALM_HALF_THICKNESS}\" pos=\"0 0 {}\" mass=\"{HAND_MASS}\" rgba=\"0.3 0.3 0.35 1\"/>\n",
-        PAD_ABOVE + PALM_HALF_THICKNESS
+        f.pad_above + PALM_HALF_THICKNESS
     );
     for (joint, pad, sign) in
         [(FINGER_JOINTS[0], PAD_GEOMS[0], 1.0), (FINGER_JOINTS[1], PAD_GEOMS[1], -1.0)]
@@ -287,11 +291,11 @@ fn hand(xml: &mut String, scene: &Scene) {
             xml,
             "      <body name=\"{joint}\" gravcomp=\"1\">\n        <joint name=\"{joint}\" \
              type=\"slide\" axis=\"0 {sign} 0\" range=\"0 {}\" damping=\"{FINGER_DAMPING}\" \
-             ref=\"{half_gap}\"/>\n        <geom name=\"{pad}\" type=\"box\" size=\"{PAD_HALF_WIDTH} \
-             {PAD_HALF_THICKNESS} {pad_half_height}\" pos=\"0 {} {pad_z}\" mass=\"{FINGER_MASS}\" \
+             ref=\"{half_gap}\"/>\n        <geom name=\"{pad}\" type=\"box\" size=\"{pad_half_width} \
+             {pad_half_thickness} {pad_half_height}\" pos=\"0 {} {pad_z}\" mass=\"{FINGER_MASS}\" \
              friction=\"{PAD_FRICTION} 0.02 0.0001\" rgba=\"0.15 0.15 0.15 1\"/>\n      </body>\n",
-            MAX_GAP / 2.0,
-            sign * (PAD_HALF_THICKNESS + half_gap)
+            f.max_gap / 2.0,
+            sign * (pad_half_thickness + half_gap)
         );
     }
     xml.push_str("    </body>\n");
@@ -391,5 +395,25 @@ mod tests {
         let bad = yaml.replace("mass: 0.25", "mass: -1");
         let error = Scene::from_yaml_str(&bad, "inline").unwrap_err().to_string();
         assert!(error.contains("`mass` must be positive") && error.contains("cake"), "{error}");
+    }
+
+    #[test]
+    fn the_scene_fingers_shape_the_hand_and_a_bad_one_is_refused_at_its_line() {
+        let yaml = "name: t\ntable: { top: 0.0, min: [0.2, -0.5], max: [1.0, 0.5] }\nrobot:\n  \
+            fingers: { max_gap: 0.09, pad_width: 0.03, force: 20 }\nobjects: []\n";
+        let scene = Scene::from_yaml_str(yaml, "inline").unwrap();
+        let f = scene.robot().fingers;
+        assert_eq!(
+            (f.max_gap, f.pad_below),
+            (0.09, 0.015),
+            "the keys left out keep their defaults"
+        );
+        let xml = Model::of(&scene).xml().to_owned();
+        assert!(xml.contains("ctrlrange=\"0 0.045\" forcerange=\"-20 20\""), "{xml}");
+        assert!(xml.contains("name=\"gripper/left_pad\" type=\"box\" size=\"0.015 "), "{xml}");
+        let bad = yaml.replace("max_gap: 0.09", "max_gap: 0");
+        let error = Scene::from_yaml_str(&bad, "inline").unwrap_err().to_string();
+        assert!(error.contains("robot.fingers.max_gap must be positive"), "{error}");
+        assert!(error.contains("inline:4:"), "at the fingers' line: {error}");
     }
 }

@@ -37,7 +37,6 @@ use sim::{
     shape::Shape,
 };
 
-use crate::gripper::{gap_of_openness, openness_of_gap};
 use crate::heat::{Heating, resting_in};
 use crate::model::{ARM_JOINTS, FINGER_JOINTS, HAND_BODY, Model, Motion, PAD_GEOMS, PHYSICS_STEP};
 use crate::schedule::Armed;
@@ -98,6 +97,8 @@ pub struct MujocoRobot {
     openness_command: f64,
     openness_target: f64,
     gripper_rate: f64,
+    /// The hand's geometry (the scene's `robot.fingers`).
+    fingers: sim::scene::Fingers,
     period: f64,
     substeps: usize,
     steps: u64,
@@ -171,7 +172,7 @@ impl MujocoRobot {
         let openness = scene.robot().openness;
         let mut data = MjData::new(mj);
         for a in hand.finger_actuators {
-            data.ctrl_mut()[a] = gap_of_openness(openness) / 2.0;
+            data.ctrl_mut()[a] = scene.robot().fingers.gap_of_openness(openness) / 2.0;
         }
         data.forward();
         Ok(Self {
@@ -183,6 +184,7 @@ impl MujocoRobot {
             openness_command: openness,
             openness_target: openness,
             gripper_rate: scene.robot().gripper_rate,
+            fingers: scene.robot().fingers,
             period,
             substeps: ((period / PHYSICS_STEP).round() as usize).max(1),
             steps: 0,
@@ -224,7 +226,7 @@ impl MujocoRobot {
     /// pads that skid on it for a step (the food touching down, the hand pressing on) have not
     /// let it go.
     fn gripped(&self) -> Option<usize> {
-        let target = gap_of_openness(self.openness_target);
+        let target = self.fingers.gap_of_openness(self.openness_target);
         if target > self.gap() - 0.002 {
             return None;
         }
@@ -421,7 +423,7 @@ impl MujocoRobot {
             Some(Shape::Box { size }) => size[1],
             Some(Shape::Cylinder { radius, .. }) => 2.0 * radius,
             Some(Shape::Container { .. }) => 2.0 * crate::model::HANDLE_HALF_WIDTH,
-            _ => gap_of_openness(ee.openness()),
+            _ => self.fingers.gap_of_openness(ee.openness()),
         };
         let q = self.data.qpos_mut();
         for (k, adr) in self.hand.arm_qpos.iter().enumerate() {
@@ -434,7 +436,7 @@ impl MujocoRobot {
         let openness = if held.is_some() { 0.0 } else { ee.openness() };
         (self.openness_command, self.openness_target) = (openness, openness);
         for a in self.hand.finger_actuators {
-            self.data.ctrl_mut()[a] = gap_of_openness(openness) / 2.0;
+            self.data.ctrl_mut()[a] = self.fingers.gap_of_openness(openness) / 2.0;
         }
         self.velocity = Vector3::zeros();
         self.data.forward();
@@ -455,7 +457,7 @@ impl Robot for MujocoRobot {
         let hand = self.hand_position();
         snapshot.time = self.time();
         snapshot.end_effector = self.noise.perturb(hand);
-        snapshot.openness = openness_of_gap(self.gap());
+        snapshot.openness = self.fingers.openness_of_gap(self.gap());
         snapshot.held_known = true;
         let held = self.held.map(|i| &self.bodies[i].name);
         if snapshot.held.as_ref() != held {
@@ -493,7 +495,7 @@ impl Robot for MujocoRobot {
     fn arm(&self) -> ArmState {
         ArmState {
             position: self.hand_position(),
-            openness: openness_of_gap(self.gap()),
+            openness: self.fingers.openness_of_gap(self.gap()),
             held: self.time() < self.held_until,
         }
     }
@@ -560,7 +562,7 @@ impl Robot for MujocoRobot {
             let d = (self.openness_command - self.openness_target).clamp(-step, step);
             self.openness_target += d;
         }
-        let half_gap = gap_of_openness(self.openness_target) / 2.0;
+        let half_gap = self.fingers.gap_of_openness(self.openness_target) / 2.0;
         {
             let ctrl = self.data.ctrl_mut();
             for (k, a) in self.hand.arm_actuators.iter().enumerate() {

@@ -65,6 +65,60 @@ pub struct Arm {
     pub radius: f64,
     /// Closing within this distance of a food's centre grips it, metres.
     pub grasp_tolerance: f64,
+    /// The physical hand a physics world gives the arm (MuJoCo): a parallel two-finger
+    /// gripper. The kinematic world grips by `radius` and `grasp_tolerance` and ignores it.
+    pub fingers: Fingers,
+}
+
+/// A parallel two-finger gripper: the pads close along the base frame's y axis on the
+/// end-effector's point (the pinch point, midway between the pads), which is what every robot
+/// reports as the end-effector. Openness is the gap between the pads over `max_gap`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields, default)]
+pub struct Fingers {
+    /// The widest gap between the pads, metres (openness 100).
+    pub max_gap: f64,
+    /// Each pad's extent along x (the finger's width), metres.
+    pub pad_width: f64,
+    /// Each pad's thickness along y, metres.
+    pub pad_thickness: f64,
+    /// How far the pads reach below the pinch point, metres: where a closed hand touches down
+    /// (a press, a push from above). The kinematic `radius` plays this part there.
+    pub pad_below: f64,
+    /// How far the pads reach above the pinch point, where the palm begins, metres.
+    pub pad_above: f64,
+    /// The most each finger pushes with, newtons.
+    pub force: f64,
+}
+
+impl Default for Fingers {
+    /// A hand for the kitchen: 11 cm between open pads (around the 5 cm croissant with room for
+    /// a grasp 3 cm off its centre, inside the dish's rim), 2.4 cm wide pads reaching 1.5 cm
+    /// below the pinch point (the kinematic gripper's radius, so a closed hand touches down
+    /// where that sphere did), 15 N a finger (Baxter's electric gripper gives up to about 35 N;
+    /// half that holds a croissant by friction with force to spare).
+    fn default() -> Self {
+        Self {
+            max_gap: 0.11,
+            pad_width: 0.024,
+            pad_thickness: 0.008,
+            pad_below: 0.015,
+            pad_above: 0.025,
+            force: 15.0,
+        }
+    }
+}
+
+impl Fingers {
+    /// The openness (0 closed … 100 open) of a gap between the pads, metres.
+    pub fn openness_of_gap(&self, gap: f64) -> f64 {
+        (100.0 * gap / self.max_gap).clamp(0.0, 100.0)
+    }
+
+    /// The gap between the pads at an openness, metres.
+    pub fn gap_of_openness(&self, openness: f64) -> f64 {
+        openness.clamp(0.0, 100.0) / 100.0 * self.max_gap
+    }
 }
 
 impl Default for Arm {
@@ -78,6 +132,7 @@ impl Default for Arm {
             gripper_rate: 500.0,
             radius: 0.015,
             grasp_tolerance: 0.025,
+            fingers: Fingers::default(),
         }
     }
 }
@@ -575,6 +630,13 @@ fn check_scene_values(file: &SceneFile) -> Result<(), ValueError> {
     positive("robot.gripper_rate", r.gripper_rate)?;
     positive("robot.radius", r.radius)?;
     positive("robot.grasp_tolerance", r.grasp_tolerance)?;
+    let f = &r.fingers;
+    positive("robot.fingers.max_gap", f.max_gap)?;
+    positive("robot.fingers.pad_width", f.pad_width)?;
+    positive("robot.fingers.pad_thickness", f.pad_thickness)?;
+    positive("robot.fingers.pad_below", f.pad_below)?;
+    positive("robot.fingers.pad_above", f.pad_above)?;
+    positive("robot.fingers.force", f.force)?;
     if !(0.0..=100.0).contains(&r.openness) {
         return Err((
             "robot.openness",
