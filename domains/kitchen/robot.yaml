@@ -4,7 +4,7 @@
 # /tool0/pose}` keeps the PoseStamped type. `planner sim serve scene.yaml` serves the
 # simulated kitchen on these same topics. Schema: `planner schema robot` (docs/schema/).
 domain_id: 0                 # ROS_DOMAIN_ID
-base_frame: base_link        # every pose, transform and twist is in this frame (checked)
+base_frame: base_link        # poses are placed in this frame through /tf and /tf_static; twists are in it
 max_pose_age: 0.1            # s by the stamps: an older object pose stops the arm
 lost_timeout: 1.0            # s of wall time without an end-effector pose: the publisher is lost
 connect_timeout: 30.0        # s of wall time for every topic's first message
@@ -34,3 +34,9 @@ attributes: {}
   # button: {pressed: none}
 twist_topic: /servo_node/delta_twist_cmds   # geometry_msgs/msg/TwistStamped, MoveIt Servo's default
 # held: /gripper/held        # std_msgs/msg/String naming the object held (empty: none); unset: geometry decides
+# QoS per topic, each key the default when left out. Readers default to best_effort, volatile,
+# depth 10 (they match reliable and best-effort writers); /tf_static's reader to reliable,
+# transient_local, depth 100 (as tf2 listens to static broadcasters); writers to reliable,
+# volatile, depth 10. robot.tf.yaml is an arm publishing through TF and best-effort motion capture.
+qos: {}
+  # /croissant/pose: {reliability: best_effort, durability: volatile, depth: 5}

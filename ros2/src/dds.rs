@@ -1,6 +1,7 @@
 //! The DDS transport: ROS 2 topics over RTPS with rustdds, pure Rust, no ROS install. A [`Node`]
 //! is one DDS participant; its publications and subscriptions carry [`Message`]s in the CDR of
-//! [`crate::cdr::encode`], with ROS 2's default QoS (reliable, volatile, keep last 10) and ROS 2's
+//! [`crate::cdr::encode`], with ROS 2's default QoS (reliable, volatile, keep last 10) unless
+//! given one ([`crate::qos`]), and ROS 2's
 //! names on the wire (`rt/<topic>`, `pkg::msg::dds_::Type_`), so ROS 2 nodes see them as their
 //! own. Discovery multicasts: tests open participants only inside a private network namespace.
 
@@ -9,13 +10,14 @@ use std::marker::PhantomData;
 use byteorder::LittleEndian;
 
 use rustdds::no_key::{DataReader, DataWriter};
-use rustdds::policy::{History, Reliability};
+use rustdds::policy::{Durability, History, Reliability};
 use rustdds::{
     CDRDeserializerAdapter, CDRSerializerAdapter, DomainParticipant, QosPolicies, QosPolicyBuilder,
     TopicKind,
 };
 
 use crate::cdr::Message;
+use crate::qos::{self, Qos};
 use crate::topic::dds_topic_name;
 
 /// What went wrong on the DDS side.
@@ -61,6 +63,26 @@ fn ros_default_qos() -> QosPolicies {
         .build()
 }
 
+/// `qos` as rustdds's policies.
+fn policies(qos: &Qos) -> QosPolicies {
+    let reliability = match qos.reliability {
+        qos::Reliability::Reliable => {
+            Reliability::Reliable { max_blocking_time: rustdds::Duration::from_millis(100) }
+        }
+        qos::Reliability::BestEffort => Reliability::BestEffort,
+    };
+    let durability = match qos.durability {
+        qos::Durability::Volatile => Durability::Volatile,
+        qos::Durability::TransientLocal => Durability::TransientLocal,
+    };
+    let depth = i32::try_from(qos.depth).unwrap_or(i32::MAX);
+    QosPolicyBuilder::new()
+        .reliability(reliability)
+        .durability(durability)
+        .history(History::KeepLast { depth })
+        .build()
+}
+
 /// One DDS participant in domain `domain_id` (ROS_DOMAIN_ID), with one publisher and one
 /// subscriber for all its topics.
 pub struct Node {
@@ -102,25 +124,47 @@ impl Node {
             .map_err(|source| DdsError::Create { what: format!("the topic {name}"), source })
     }
 
-    /// A publication of `M` on ROS 2 topic `topic` (`/servo_node/delta_twist_cmds`).
+    /// A publication of `M` on ROS 2 topic `topic` (`/servo_node/delta_twist_cmds`), with ROS
+    /// 2's default QoS.
     pub fn publication<M: Message>(&self, topic: &str) -> Result<Publication<M>, DdsError> {
+        self.publication_with(topic, None)
+    }
+
+    /// A publication with `qos` (ROS 2's default QoS for `None`).
+    pub fn publication_with<M: Message>(
+        &self,
+        topic: &str,
+        qos: Option<&Qos>,
+    ) -> Result<Publication<M>, DdsError> {
         let (t, name) = self.topic::<M>(topic)?;
         let writer = self
             .publisher
-            .create_datawriter_no_key::<M, CDRSerializerAdapter<M, LittleEndian>>(&t, None)
+            .create_datawriter_no_key::<M, CDRSerializerAdapter<M, LittleEndian>>(
+                &t,
+                qos.map(policies),
+            )
             .map_err(|source| DdsError::Create { what: format!("a writer on {name}"), source })?;
         Ok(Publication { writer, topic: name })
     }
 
-    /// A subscription to `M` on ROS 2 topic `topic`.
+    /// A subscription to `M` on ROS 2 topic `topic`, with ROS 2's default QoS.
     pub fn subscription<M: Message + 'static>(
         &self,
         topic: &str,
     ) -> Result<Subscription<M>, DdsError> {
+        self.subscription_with(topic, None)
+    }
+
+    /// A subscription with `qos` (ROS 2's default QoS for `None`).
+    pub fn subscription_with<M: Message + 'static>(
+        &self,
+        topic: &str,
+        qos: Option<&Qos>,
+    ) -> Result<Subscription<M>, DdsError> {
         let (t, name) = self.topic::<M>(topic)?;
         let reader = self
             .subscriber
-            .create_datareader_no_key::<M, CDRDeserializerAdapter<M>>(&t, None)
+            .create_datareader_no_key::<M, CDRDeserializerAdapter<M>>(&t, qos.map(policies))
             .map_err(|source| DdsError::Create { what: format!("a reader on {name}"), source })?;
         Ok(Subscription { reader, topic: name, message: PhantomData })
     }

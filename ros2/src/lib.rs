@@ -4,7 +4,9 @@
 //! with their ROS 2 names and their CDR encoding as ROS 2 puts them on the wire (XCDR1,
 //! little-endian, after the 4-byte encapsulation header). `robot.yaml` ([`RobotConfig`], resolved
 //! against a scene into a [`TopicMap`]) says which topics carry the world; [`bag::read_bag`] reads a
-//! rosbag2 MCAP recording through it as a demonstration. With the `dds` feature, [`dds`] carries
+//! rosbag2 MCAP recording through it as a demonstration; [`tf_tree`] composes `/tf` and
+//! `/tf_static` so poses in any linked frame are placed in the base frame, and [`qos`] gives each
+//! topic's reliability, durability and depth. With the `dds` feature, [`dds`] carries
 //! the messages over RTPS (rustdds), [`Ros2Robot`] is an `executor::Robot` on those topics and
 //! [`SimServer`] serves the simulator on them.
 //!
@@ -33,11 +35,13 @@ pub mod cdr;
 pub mod dds;
 pub mod error;
 pub mod msg;
+pub mod qos;
 #[cfg(feature = "dds")]
 mod robot;
 pub mod robot_config;
 #[cfg(feature = "dds")]
 pub mod serve;
+pub mod tf_tree;
 pub mod topic;
 
 #[cfg(feature = "dds")]

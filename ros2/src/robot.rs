@@ -4,9 +4,12 @@
 //!
 //! Its clock is the end-effector pose's stamps, counted from the first one; one
 //! [`Robot::advance`] waits until a pose stamped a control period later arrives. What it checks,
-//! each with the arm told to stop (a zero twist) before the error returns: every pose in the base
-//! frame and finite ([`RobotError::Invalid`]), no object pose older than `max_pose_age` by the
-//! stamps ([`RobotError::Stale`]), an end-effector pose a period on within `lost_timeout` of wall
+//! each with the arm told to stop (a zero twist) before the error returns: every pose finite and
+//! placed in the base frame through the TF tree of `/tf` and `/tf_static` ([`crate::tf_tree`]:
+//! a `PoseStamped` at its stamp, a TF pose at its chain's latest common time; a frame no chain
+//! joins is [`RobotError::Invalid`], a transform too old at the pose's stamp
+//! [`RobotError::Stale`], each naming the frames), no object pose older than `max_pose_age` by the
+//! stamps ([`RobotError::Stale`], naming the link that holds a TF chain back), an end-effector pose a period on within `lost_timeout` of wall
 //! time of each command ([`RobotError::Lost`]) and every topic heard from within
 //! `connect_timeout` ([`RobotError::NeverHeard`]; a stop request meanwhile is
 //! [`RobotError::Interrupted`]). Dropping the robot sends a last zero twist too.
@@ -28,7 +31,7 @@ use executor::{
     robot::{ArmState, RobotError},
     snapshot::{AttrValue, ObjectView, Snapshot},
 };
-use nalgebra::Vector3;
+use nalgebra::{Point3, Vector3};
 
 use crate::dds::{DdsError, Node, Publication, Subscription};
 use crate::msg::builtin_interfaces::Time;
@@ -37,7 +40,8 @@ use crate::msg::geometry_msgs::{self, PoseStamped, Twist, TwistStamped};
 use crate::msg::sensor_msgs::JointState;
 use crate::msg::std_msgs::{self, Float64, Header};
 use crate::msg::tf2_msgs::TFMessage;
-use crate::robot_config::{AttributeKind, GripperCommandTopic, TfGroup, TopicMap};
+use crate::robot_config::{AttributeKind, GripperCommandTopic, PoseTopic, TopicMap};
+use crate::tf_tree::{At, TfError, TfTree};
 
 /// How long a wait sleeps between polls of the readers: short against the 20 ms period.
 const POLL: Duration = Duration::from_micros(200);
@@ -52,6 +56,15 @@ const WATCHDOG_PERIODS: f64 = 2.0;
 #[derive(Debug, Clone, Copy)]
 struct Stamped {
     stamp: f64,
+    position: Vector3<f64>,
+}
+
+/// A `PoseStamped` in a frame other than the base frame, waiting to be placed through the TF
+/// tree at its stamp.
+#[derive(Debug, Clone)]
+struct Unplaced {
+    stamp: f64,
+    frame: String,
     position: Vector3<f64>,
 }
 
@@ -72,7 +85,19 @@ pub struct Ros2Robot {
     /// Pose sources: 0 the end-effector, `1 + i` the scene's object `i`.
     poses: Vec<Option<Stamped>>,
     pose_subs: Vec<(Subscription<PoseStamped>, usize)>,
-    tf_subs: Vec<(Subscription<TFMessage>, TfGroup)>,
+    /// Every TF topic, whether static, and its name.
+    tf_subs: Vec<(Subscription<TFMessage>, bool, String)>,
+    /// `/tf` and `/tf_static` composed.
+    tree: TfTree,
+    /// The TF pose sources: child frame, source index.
+    tf_frames: Vec<(String, usize)>,
+    /// Per pose source, the newest `PoseStamped` not yet placed in the base frame.
+    unplaced: Vec<Option<Unplaced>>,
+    /// Per pose source, why it could not be placed yet (while connecting).
+    unplaced_why: Vec<Option<String>>,
+    /// Per TF pose source, the dynamic link whose newest sample is oldest: what a stale or
+    /// lost pose is waiting for.
+    held_back: Vec<Option<String>>,
     joint: Subscription<JointState>,
     openness: Option<Stamped>,
     bool_subs: Vec<(Subscription<std_msgs::Bool>, usize)>,
@@ -106,17 +131,17 @@ fn invalid(source: &str, why: String) -> RobotError {
     RobotError::Invalid { source_name: source.to_string(), why }
 }
 
-/// `position` if the pose is in `base_frame` and finite.
+/// A transform the TF tree refused.
+fn tf_invalid(topic: &str, error: &TfError) -> RobotError {
+    invalid(topic, error.to_string())
+}
+
+/// `position` if the pose is finite.
 fn checked(
     source: &str,
-    frame_id: &str,
-    base_frame: &str,
     p: &geometry_msgs::Vector3,
     q: &geometry_msgs::Quaternion,
 ) -> Result<Vector3<f64>, RobotError> {
-    if frame_id != base_frame {
-        return Err(invalid(source, format!("frame id `{frame_id}`, expected `{base_frame}`")));
-    }
     let values = [p.x, p.y, p.z, q.x, q.y, q.z, q.w];
     if !values.iter().all(|v| v.is_finite()) {
         return Err(invalid(source, format!("a pose that is not finite: {values:?}")));
@@ -131,35 +156,55 @@ impl Ros2Robot {
     /// message.
     pub fn connect(map: TopicMap, world: &world::WorldDescription) -> Result<Self, RobotError> {
         let node = Node::new(map.domain_id).map_err(transport)?;
+        // Every topic with its QoS from robot.yaml (crate::qos has the defaults).
+        fn reader<M: crate::cdr::Message>(
+            node: &Node,
+            map: &TopicMap,
+            topic: &str,
+        ) -> Result<Subscription<M>, RobotError> {
+            node.subscription_with(topic, Some(&map.reader_qos(topic))).map_err(transport)
+        }
+        fn writer<M: crate::cdr::Message>(
+            node: &Node,
+            map: &TopicMap,
+            topic: &str,
+        ) -> Result<Publication<M>, RobotError> {
+            node.publication_with(topic, Some(&map.writer_qos(topic))).map_err(transport)
+        }
         let mut pose_subs = Vec::new();
         for (topic, index) in map.pose_stamped_topics() {
-            pose_subs.push((node.subscription(topic).map_err(transport)?, index));
+            pose_subs.push((reader(&node, &map, topic)?, index));
         }
         let mut tf_subs = Vec::new();
-        for group in map.tf_groups() {
-            tf_subs.push((node.subscription(&group.topic).map_err(transport)?, group));
+        for (topic, is_static) in map.tf_topics() {
+            tf_subs.push((reader(&node, &map, &topic)?, is_static, topic));
         }
+        let tf_frames = map
+            .pose_sources()
+            .enumerate()
+            .filter_map(|(index, source)| match source {
+                PoseTopic::Tf { child_frame_id, .. } => Some((child_frame_id.clone(), index)),
+                PoseTopic::PoseStamped { .. } => None,
+            })
+            .collect();
         let mut bool_subs = Vec::new();
         let mut text_subs = Vec::new();
         for (index, a) in map.attributes.iter().enumerate() {
             match a.kind {
-                AttributeKind::Bool => {
-                    bool_subs.push((node.subscription(&a.topic).map_err(transport)?, index));
-                }
-                AttributeKind::Text => {
-                    text_subs.push((node.subscription(&a.topic).map_err(transport)?, index));
-                }
+                AttributeKind::Bool => bool_subs.push((reader(&node, &map, &a.topic)?, index)),
+                AttributeKind::Text => text_subs.push((reader(&node, &map, &a.topic)?, index)),
             }
         }
-        let held_sub = map.held.as_deref().map(|t| node.subscription(t)).transpose();
+        let held_sub = map.held.as_deref().map(|t| reader(&node, &map, t)).transpose()?;
         let gripper = match &map.gripper_command {
             GripperCommandTopic::Float64(topic) => {
-                GripperPublication::Float64(node.publication(topic).map_err(transport)?)
+                GripperPublication::Float64(writer(&node, &map, topic)?)
             }
             GripperCommandTopic::GripperCommand(topic, effort) => {
-                GripperPublication::Command(node.publication(topic).map_err(transport)?, *effort)
+                GripperPublication::Command(writer(&node, &map, topic)?, *effort)
             }
         };
+        let sources = 1 + map.objects.len();
         let views = world
             .objects
             .iter()
@@ -169,17 +214,22 @@ impl Ros2Robot {
             period: world.control_period,
             speed_limit: world.speed_limit,
             views,
-            poses: vec![None; 1 + map.objects.len()],
+            poses: vec![None; sources],
             pose_subs,
             tf_subs,
-            joint: node.subscription(&map.gripper_state_topic).map_err(transport)?,
+            tree: TfTree::default(),
+            tf_frames,
+            unplaced: vec![None; sources],
+            unplaced_why: vec![None; sources],
+            held_back: vec![None; sources],
+            joint: reader(&node, &map, &map.gripper_state_topic)?,
             openness: None,
             bool_subs,
             text_subs,
             attributes: vec![None; map.attributes.len()],
-            held_sub: held_sub.map_err(transport)?,
+            held_sub,
             held: None,
-            twist: node.publication(&map.twist_topic).map_err(transport)?,
+            twist: writer(&node, &map, &map.twist_topic)?,
             gripper,
             origin: None,
             commanded: (Vector3::zeros(), None),
@@ -225,32 +275,51 @@ impl Ros2Robot {
         }
     }
 
-    /// Takes every message waiting on every subscription, keeping the latest of each source.
+    /// The source's name, with the link that holds a TF pose's time back when there is one.
+    fn source_name_held_back(&self, index: usize) -> String {
+        let name = self.source_name(index);
+        match &self.held_back[index] {
+            Some(link) => format!("{name}, through {link}"),
+            None => name,
+        }
+    }
+
+    /// Whether the run is still waiting for the first messages (the clock has no origin).
+    fn connecting(&self) -> bool {
+        self.origin.is_none()
+    }
+
+    /// Takes every message waiting on every subscription, keeping the latest of each source;
+    /// poses in other frames than the base frame are placed through the TF tree.
     fn pump(&mut self) -> Result<(), RobotError> {
         let base = self.map.base_frame.clone();
+        let mut tf_heard = false;
+        for (sub, is_static, topic) in &mut self.tf_subs {
+            while let Some(m) = sub.take().map_err(transport)? {
+                for t in &m.transforms {
+                    self.tree.insert(t, *is_static, topic).map_err(|e| tf_invalid(topic, &e))?;
+                    tf_heard = true;
+                }
+            }
+        }
         for s in 0..self.pose_subs.len() {
             while let Some(m) = self.pose_subs[s].0.take().map_err(transport)? {
                 let index = self.pose_subs[s].1;
                 let p = &m.pose.position;
                 let point = geometry_msgs::Vector3 { x: p.x, y: p.y, z: p.z };
                 let name = self.source_name(index);
-                let at = checked(&name, &m.header.frame_id, &base, &point, &m.pose.orientation)?;
-                self.set_pose(index, m.header.stamp.seconds(), at);
-            }
-        }
-        for s in 0..self.tf_subs.len() {
-            while let Some(m) = self.tf_subs[s].0.take().map_err(transport)? {
-                for t in &m.transforms {
-                    let found =
-                        self.tf_subs[s].1.frames.iter().find(|(f, _)| *f == t.child_frame_id);
-                    let Some(&(_, index)) = found else { continue };
-                    let name = self.source_name(index);
-                    let tr = &t.transform;
-                    let at =
-                        checked(&name, &t.header.frame_id, &base, &tr.translation, &tr.rotation)?;
-                    self.set_pose(index, t.header.stamp.seconds(), at);
+                let at = checked(&name, &point, &m.pose.orientation)?;
+                let (stamp, frame) = (m.header.stamp.seconds(), m.header.frame_id);
+                if frame == base {
+                    self.set_pose(index, stamp, at);
+                } else if self.unplaced[index].as_ref().is_none_or(|u| u.stamp <= stamp) {
+                    self.unplaced[index] = Some(Unplaced { stamp, frame, position: at });
                 }
             }
+        }
+        self.place_unplaced()?;
+        if tf_heard {
+            self.place_tf_sources()?;
         }
         while let Some(m) = self.joint.take().map_err(transport)? {
             // Other publishers on /joint_states (the arm's joints) leave the gripper's out.
@@ -293,11 +362,75 @@ impl Ros2Robot {
         Ok(())
     }
 
+    /// Places the `PoseStamped`s in other frames at their stamps, through the TF tree; a
+    /// transform held at most `max_pose_age` past its newest sample. While connecting, one that
+    /// cannot be placed yet waits (saying why); later it ends the run.
+    fn place_unplaced(&mut self) -> Result<(), RobotError> {
+        let base = self.map.base_frame.clone();
+        let tolerance = self.map.max_pose_age;
+        for index in 0..self.unplaced.len() {
+            let Some(u) = self.unplaced[index].take() else { continue };
+            let at = At::Stamp { stamp: u.stamp, tolerance };
+            match self.tree.lookup(&base, &u.frame, at) {
+                Ok(found) => {
+                    let placed = found.transform * Point3::from(u.position);
+                    self.unplaced_why[index] = None;
+                    self.set_pose(index, u.stamp, placed.coords);
+                }
+                Err(e) if self.connecting() => {
+                    self.unplaced_why[index] = Some(e.to_string());
+                    self.unplaced[index] = Some(u);
+                }
+                Err(TfError::Stale { parent, child, topic, age, .. }) => {
+                    let source_name = format!(
+                        "{} in `{}`, through the transform `{parent}` -> `{child}` on {topic}",
+                        self.source_name(index),
+                        u.frame
+                    );
+                    return Err(RobotError::Stale { source_name, age, max_age: tolerance });
+                }
+                Err(e) => {
+                    let why = format!(
+                        "frame id `{}`, expected `{base}` or a frame TF links to it ({e})",
+                        u.frame
+                    );
+                    return Err(invalid(&self.source_name(index), why));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Looks the TF pose sources up in the tree at their latest common time.
+    fn place_tf_sources(&mut self) -> Result<(), RobotError> {
+        let base = self.map.base_frame.clone();
+        for f in 0..self.tf_frames.len() {
+            let index = self.tf_frames[f].1;
+            match self.tree.lookup(&base, &self.tf_frames[f].0, At::Latest) {
+                Ok(found) => {
+                    self.unplaced_why[index] = None;
+                    self.held_back[index] = found.oldest.map(|(parent, child, topic)| {
+                        format!("the transform `{parent}` -> `{child}` on {topic}")
+                    });
+                    // A chain of static links only has no time of its own: it is always now.
+                    let stamp = found.stamp.unwrap_or_else(|| self.stamp());
+                    self.set_pose(index, stamp, found.transform.translation.vector);
+                }
+                Err(e) if self.connecting() => self.unplaced_why[index] = Some(e.to_string()),
+                Err(e) => return Err(invalid(&self.source_name(index), e.to_string())),
+            }
+        }
+        Ok(())
+    }
+
     /// The topics nothing has been heard from yet.
     fn missing(&self) -> Vec<String> {
         let mut missing: Vec<String> = (0..self.poses.len())
             .filter(|&i| self.poses[i].is_none())
-            .map(|i| self.source_name(i))
+            .map(|i| match &self.unplaced_why[i] {
+                Some(why) => format!("{} ({why})", self.source_name(i)),
+                None => self.source_name(i),
+            })
             .collect();
         if self.openness.is_none() {
             missing.push(format!("the gripper joint on {}", self.map.gripper_state_topic));
@@ -395,7 +528,7 @@ impl Ros2Robot {
         let max_age = self.map.max_pose_age;
         for i in 1..self.poses.len() {
             if let Some(p) = self.poses[i].filter(|p| now - p.stamp > max_age) {
-                let source_name = self.source_name(i);
+                let source_name = self.source_name_held_back(i);
                 return Err(RobotError::Stale { source_name, age: now - p.stamp, max_age });
             }
         }
@@ -512,7 +645,7 @@ impl Robot for Ros2Robot {
                 let lost = RobotError::Lost {
                     source_name: format!(
                         "{} (none a period on for lost_timeout, {} s)",
-                        self.source_name(0),
+                        self.source_name_held_back(0),
                         self.map.lost_timeout
                     ),
                     after: self.time(),

@@ -12,7 +12,11 @@
 //! | end-effector command  | `geometry_msgs/msg/TwistStamped` on `/servo_node/delta_twist_cmds` (MoveIt Servo's default) |
 //! | gripper command       | `std_msgs/msg/Float64` on `/gripper/command` (the joint position), or `control_msgs/msg/GripperCommand` |
 //!
-//! Poses and transforms must be in `base_frame` (default `base_link`); a pose older than
+//! Poses are placed in `base_frame` (default `base_link`) through the TF tree of `/tf` and
+//! `/tf_static` ([`crate::tf_tree`]): a `PoseStamped` in another frame at its stamp, a
+//! `TFMessage` pose's child frame at its chain's latest common time. `qos:` sets reliability,
+//! durability and depth per topic over the defaults of [`crate::qos`] (readers best effort and
+//! volatile, which match every writer; `/tf_static` reliable and transient-local). A pose older than
 //! `max_pose_age` seconds (by the message stamps, default 0.1) stops the arm; no end-effector
 //! pose a period on within `lost_timeout` seconds of wall time (default 1) ends the run as a lost
 //! publisher; the first message of every topic read must arrive within `connect_timeout`
@@ -51,6 +55,13 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 use world::WorldDescription;
+
+use crate::qos::{MAX_DEPTH, Qos, QosConfig, Role};
+
+/// The dynamic TF topic: always read, into the TF tree every pose is placed through.
+pub const TF_TOPIC: &str = "/tf";
+/// The static TF topic (transient-local, as ROS 2's static broadcasters publish): always read.
+pub const TF_STATIC_TOPIC: &str = "/tf_static";
 
 /// A ROS 2 topic name as `robot.yaml` gives it: `/`-separated tokens of letters, digits and `_`,
 /// none starting with a digit (ROS 2's rules, without `~` and `{}` substitutions).
@@ -113,6 +124,11 @@ impl TryFrom<String> for Topic {
             ))
         }
     }
+}
+
+/// `topic` with its leading `/` (a relative name is in the root namespace here).
+pub fn absolute(topic: &str) -> String {
+    format!("/{}", topic.trim_start_matches('/'))
 }
 
 /// Whether `name` is a topic name ROS 2 accepts (absolute or relative, no substitutions).
@@ -272,6 +288,11 @@ pub struct RobotConfig {
     pub twist_topic: Topic,
     /// A `std_msgs/msg/String` topic naming the object held (empty: none); default: not read.
     pub held: Option<Topic>,
+    /// QoS per topic, by the topic's name, each key the default when left out: readers
+    /// `best_effort`, `volatile`, depth 10 (they match reliable and best-effort writers alike);
+    /// the `/tf_static` reader `reliable`, `transient_local`, depth 100 (as tf2 listens);
+    /// writers `reliable`, `volatile`, depth 10 (ROS 2's default).
+    pub qos: BTreeMap<String, QosConfig>,
 }
 
 impl Default for RobotConfig {
@@ -289,6 +310,7 @@ impl Default for RobotConfig {
             attributes: BTreeMap::new(),
             twist_topic: Topic("/servo_node/delta_twist_cmds".into()),
             held: None,
+            qos: BTreeMap::new(),
         }
     }
 }
@@ -346,7 +368,8 @@ pub enum PoseTopic {
         /// The topic.
         topic: String,
     },
-    /// `tf2_msgs/msg/TFMessage` on `topic`, the transform `base_frame` to `child_frame_id`.
+    /// `tf2_msgs/msg/TFMessage` on `topic`: frame `child_frame_id`, looked up from
+    /// `base_frame` through the TF tree (`/tf`, `/tf_static` and `topic`).
     Tf {
         /// The topic.
         topic: String,
@@ -442,6 +465,8 @@ pub struct TopicMap {
     pub twist_topic: String,
     /// The `std_msgs/msg/String` topic of what is held, if read.
     pub held: Option<String>,
+    /// robot.yaml's `qos:` entries, by absolute topic name.
+    pub qos: BTreeMap<String, QosConfig>,
 }
 
 /// The pose sources one TF topic carries: child frame and source index (0 the end-effector,
@@ -482,6 +507,51 @@ impl TopicMap {
             }
         }
         groups
+    }
+
+    /// Every TF topic read into the TF tree: `/tf`, `/tf_static`, then any other topic a
+    /// `TFMessage` pose names; whether each is static (only `/tf_static`).
+    pub fn tf_topics(&self) -> Vec<(String, bool)> {
+        let mut topics = vec![(TF_TOPIC.to_string(), false), (TF_STATIC_TOPIC.to_string(), true)];
+        for group in self.tf_groups() {
+            if !topics.iter().any(|(t, _)| absolute(t) == absolute(&group.topic)) {
+                topics.push((group.topic, false));
+            }
+        }
+        topics
+    }
+
+    /// The QoS of the reader of `topic`: robot.yaml's `qos:` over the defaults.
+    pub fn reader_qos(&self, topic: &str) -> Qos {
+        let role = if absolute(topic) == TF_STATIC_TOPIC { Role::StaticTf } else { Role::Reader };
+        self.qos_of(topic, role)
+    }
+
+    /// The QoS of the writer of `topic` (the twist, the gripper command).
+    pub fn writer_qos(&self, topic: &str) -> Qos {
+        self.qos_of(topic, Role::Writer)
+    }
+
+    fn qos_of(&self, topic: &str, role: Role) -> Qos {
+        let default = Qos::default_for(role);
+        self.qos.get(&absolute(topic)).map_or(default, |c| default.with(c))
+    }
+
+    /// Every topic the robot reads or writes, absolute.
+    pub fn topics(&self) -> Vec<String> {
+        let mut topics: Vec<String> = self.pose_sources().map(|s| s.topic().to_string()).collect();
+        topics.extend(self.tf_topics().into_iter().map(|(t, _)| t));
+        topics.extend(self.attributes.iter().map(|a| a.topic.clone()));
+        topics.push(self.gripper_state_topic.clone());
+        let (GripperCommandTopic::Float64(command)
+        | GripperCommandTopic::GripperCommand(command, _)) = &self.gripper_command;
+        topics.push(command.clone());
+        topics.push(self.twist_topic.clone());
+        topics.extend(self.held.clone());
+        let mut topics: Vec<String> = topics.iter().map(|t| absolute(t)).collect();
+        topics.sort();
+        topics.dedup();
+        topics
     }
 
     /// Openness 0 … 100 of a gripper joint position (clamped).
@@ -648,6 +718,17 @@ impl RobotFile {
                 ));
             }
         }
+        for (topic, qos) in &c.qos {
+            if let Err(why) = Topic::try_from(topic.clone()) {
+                return Err(self.invalid(&["qos", topic], format!("qos: {why}")));
+            }
+            if let Some(depth) = qos.depth.filter(|d| !(1..=MAX_DEPTH).contains(d)) {
+                return Err(self.invalid(
+                    &["qos", topic, "depth"],
+                    format!("qos: {topic}: depth {depth}, expected 1 … {MAX_DEPTH} samples"),
+                ));
+            }
+        }
         if !(g.max_effort().is_finite() && g.max_effort() >= 0.0) {
             return Err(self.invalid(
                 &["gripper", "command", "max_effort"],
@@ -758,8 +839,21 @@ impl RobotFile {
             gripper_command,
             twist_topic: c.twist_topic.0.clone(),
             held: c.held.as_ref().map(|t| t.0.clone()),
+            qos: c.qos.iter().map(|(t, q)| (absolute(t), *q)).collect(),
         };
         self.check_unique(&map)?;
+        let topics = map.topics();
+        for topic in c.qos.keys() {
+            if !topics.contains(&absolute(topic)) {
+                return Err(self.invalid(
+                    &["qos", topic],
+                    format!(
+                        "qos: {topic} is no topic of this robot (it reads and writes {})",
+                        topics.join(", ")
+                    ),
+                ));
+            }
+        }
         Ok(map)
     }
 
@@ -781,6 +875,9 @@ impl RobotFile {
                     }
                 }
             };
+        for topic in [TF_TOPIC, TF_STATIC_TOPIC] {
+            claim(topic, "the TF tree".into(), "tf")?;
+        }
         for (what, source) in poses {
             match source {
                 PoseTopic::PoseStamped { topic } => claim(topic, what, "pose")?,
@@ -889,5 +986,46 @@ mod tests {
         // A value left out is YAML's null: still refused, at its place.
         let e = refused("attributes:\n  button:\n    pressed:\n");
         assert!(e.contains("robot.yaml:3:") && e.contains("a ROS 2 topic name"), "{e}");
+    }
+
+    #[test]
+    fn qos_defaults_match_every_writer_and_an_entry_changes_only_what_it_gives() {
+        use crate::qos::{Durability, Qos, Reliability, Role};
+        let m = map("qos:\n  /croissant/pose: {reliability: reliable}\n  tf_static: {depth: 5}\n");
+        let reader = Qos::default_for(Role::Reader);
+        assert_eq!(m.reader_qos("/pan/pose"), reader);
+        assert_eq!(reader.reliability, Reliability::BestEffort);
+        let croissant = m.reader_qos("/croissant/pose");
+        assert_eq!(croissant, Qos { reliability: Reliability::Reliable, ..reader });
+        // A relative name is the same topic.
+        let tf_static = m.reader_qos("/tf_static");
+        assert_eq!(tf_static.durability, Durability::TransientLocal);
+        assert_eq!((tf_static.reliability, tf_static.depth), (Reliability::Reliable, 5));
+        assert_eq!(m.writer_qos(&m.twist_topic), Qos::default_for(Role::Writer));
+    }
+
+    #[test]
+    fn bad_qos_values_are_refused_at_their_place() {
+        let e = refused("qos:\n  /croissant/pose: {reliability: sometimes}\n");
+        assert!(e.starts_with("robot.yaml:2:34: not a valid robot.yaml"), "{e}");
+        assert!(e.contains("unknown variant `sometimes`"), "{e}");
+        let e = refused("qos:\n  /croissant/pose:\n    depth: 0\n");
+        assert!(e.starts_with("robot.yaml:3:5: qos: /croissant/pose: depth 0, expected 1"), "{e}");
+        let e = refused("qos:\n  /croissant/pose: {durability: transient_local, colour: red}\n");
+        assert!(e.contains("robot.yaml:2:") && e.contains("unknown field `colour`"), "{e}");
+        let e = refused("qos:\n  /bagel/pose: {depth: 3}\n");
+        assert!(e.starts_with("robot.yaml:2:3: qos: /bagel/pose is no topic of this robot"), "{e}");
+        let e = refused("qos:\n  /9lives: {depth: 3}\n");
+        assert!(e.starts_with("robot.yaml:2:3: qos: `/9lives` is not a ROS 2 topic name"), "{e}");
+    }
+
+    #[test]
+    fn the_tf_topics_are_always_read_and_no_pose_may_take_them() {
+        let m = map("objects:\n  croissant: {type: tf2_msgs/msg/TFMessage, topic: /mocap/tf}\n");
+        let topics = m.tf_topics();
+        assert_eq!(topics[..2], [("/tf".to_string(), false), ("/tf_static".to_string(), true)]);
+        assert_eq!(topics[2], ("/mocap/tf".to_string(), false));
+        let e = refused("objects:\n  croissant: {topic: /tf_static}\n");
+        assert!(e.contains("/tf_static is the topic of both the TF tree and `croissant`"), "{e}");
     }
 }

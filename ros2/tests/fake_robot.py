@@ -16,6 +16,18 @@ TwistStamped commands it receives. The kitchen's rules, as small as they go:
 No collisions, no reach limit, no cooling. It steps once per twist answering its latest state
 (lockstep), republishing that state every 20 ms until one comes.
 
+With `"interface": "tf"` in the scene it publishes as a real arm's drivers do instead
+(domains/kitchen/robot.tf.yaml reads it):
+
+- the end-effector only as TF: `base_link -> shoulder -> wrist` on /tf (dynamic, as
+  robot_state_publisher does; the shoulder turns towards the end-effector, the wrist points the
+  tool down) and `wrist -> tool0` on /tf_static, published once at start, reliable and
+  transient-local as ROS 2's static broadcaster does, together with `world -> base_link` (the
+  robot's base placed in the motion-capture frame);
+- every object's pose from "motion capture": a PoseStamped in frame `world` on
+  /<object>/pose, best effort and volatile (the sensor-data profile);
+- no /button/pressed (the robot has no button sensor).
+
 Usage: fake_robot.py SCENE.json   (the scene as the Rust test writes it; runs until killed)
 """
 
@@ -35,6 +47,10 @@ from cyclonedds.topic import Topic  # noqa: E402
 from cyclonedds.util import duration  # noqa: E402
 
 QOS = Qos(Policy.Reliability.Reliable(duration(milliseconds=100)), Policy.History.KeepLast(10))
+# The sensor-data profile (rmw_qos_profile_sensor_data) and tf2's static broadcaster's.
+SENSOR_QOS = Qos(Policy.Reliability.BestEffort, Policy.Durability.Volatile, Policy.History.KeepLast(5))
+STATIC_QOS = Qos(Policy.Reliability.Reliable(duration(milliseconds=100)),
+                 Policy.Durability.TransientLocal, Policy.History.KeepLast(1))
 PoseStamped = TYPES["geometry_msgs/msg/PoseStamped"]
 TwistStamped = TYPES["geometry_msgs/msg/TwistStamped"]
 JointState = TYPES["sensor_msgs/msg/JointState"]
@@ -46,6 +62,38 @@ Time = TYPES["builtin_interfaces/msg/Time"]
 Pose = TYPES["geometry_msgs/msg/Pose"]
 Point = TYPES["geometry_msgs/msg/Point"]
 Quaternion = TYPES["geometry_msgs/msg/Quaternion"]
+TFMessage = TYPES["tf2_msgs/msg/TFMessage"]
+TransformStamped = TYPES["geometry_msgs/msg/TransformStamped"]
+Transform = TYPES["geometry_msgs/msg/Transform"]
+Vector3 = TYPES["geometry_msgs/msg/Vector3"]
+# The TF interface's frames: the base in the motion-capture frame `world` (a quarter turn about
+# z), the shoulder above the base, the tool 0.1 m along the wrist's z.
+BASE_IN_WORLD = ([0.4, -0.1, 0.0], [0.0, 0.0, math.sqrt(0.5), math.sqrt(0.5)])
+SHOULDER = [0.0, 0.0, 0.2]
+TOOL = [0.0, 0.0, 0.1]
+TOOL_DOWN = [1.0, 0.0, 0.0, 0.0]  # a half turn about x: the tool's z points down
+
+
+def qmul(a, b):
+    """The quaternion product a b, each (x, y, z, w)."""
+    ax, ay, az, aw = a
+    bx, by, bz, bw = b
+    return [aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw,
+            aw * bw - ax * bx - ay * by - az * bz]
+
+
+def qinv(q):
+    return [-q[0], -q[1], -q[2], q[3]]
+
+
+def rotate(q, v):
+    return qmul(qmul(q, list(v) + [0.0]), qinv(q))[:3]
+
+
+def yaw(angle):
+    return [0.0, 0.0, math.sin(angle / 2), math.cos(angle / 2)]
 OPEN_JOINT = 0.04  # robot.yaml's default `open`; `closed` is 0
 LEVELS = ["cold", "warm", "hot"]
 
@@ -150,20 +198,30 @@ def main():
     with open(sys.argv[1]) as f:
         scene = json.load(f)
     kitchen = Kitchen(scene)
+    tf = scene.get("interface") == "tf"
     dp = DomainParticipant(0)
 
-    def writer(topic, cls):
-        return DataWriter(dp, Topic(dp, "rt" + topic, cls, qos=QOS), qos=QOS)
+    def writer(topic, cls, qos=QOS):
+        return DataWriter(dp, Topic(dp, "rt" + topic, cls, qos=qos), qos=qos)
 
     def reader(topic, cls):
         return DataReader(dp, Topic(dp, "rt" + topic, cls, qos=QOS), qos=QOS)
 
-    poses = {name: writer(f"/{name}/pose", PoseStamped) for name in kitchen.objects}
-    ee_pose = writer("/end_effector/pose", PoseStamped)
+    if tf:
+        poses = {name: writer(f"/{name}/pose", PoseStamped, SENSOR_QOS)
+                 for name in kitchen.objects}
+        tf_writer = writer("/tf", TFMessage)
+        statics = writer("/tf_static", TFMessage, STATIC_QOS)
+    else:
+        poses = {name: writer(f"/{name}/pose", PoseStamped) for name in kitchen.objects}
+        ee_pose = writer("/end_effector/pose", PoseStamped)
     joints = writer("/joint_states", JointState)
     attributes = []
+    published = ("temperature", String), ("lit", Bool)
+    if not tf:
+        published += (("pressed", Bool),)
     for o in kitchen.objects.values():
-        for key, cls in (("temperature", String), ("lit", Bool), ("pressed", Bool)):
+        for key, cls in published:
             if o.get(key) is not None:
                 attributes.append((o["name"], key, writer(f"/{o['name']}/{key}", cls), cls))
     twists = reader("/servo_node/delta_twist_cmds", TwistStamped)
@@ -174,10 +232,41 @@ def main():
         nanosec = min(int(round((kitchen.time - sec) * 1e9)), 999_999_999)
         return Header(stamp=Time(sec=sec, nanosec=max(nanosec, 0)), frame_id="base_link")
 
-    def pose(p):
-        return PoseStamped(header=header(), pose=Pose(
+    def pose(p, frame="base_link", q=(0.0, 0.0, 0.0, 1.0)):
+        h = header()
+        h.frame_id = frame
+        return PoseStamped(header=h, pose=Pose(
             position=Point(x=float(p[0]), y=float(p[1]), z=float(p[2])),
-            orientation=Quaternion(x=0.0, y=0.0, z=0.0, w=1.0)))
+            orientation=Quaternion(x=q[0], y=q[1], z=q[2], w=q[3])))
+
+    def transform(parent, child, t, q):
+        h = header()
+        h.frame_id = parent
+        return TransformStamped(header=h, child_frame_id=child, transform=Transform(
+            translation=Vector3(x=float(t[0]), y=float(t[1]), z=float(t[2])),
+            rotation=Quaternion(x=q[0], y=q[1], z=q[2], w=q[3])))
+
+    def arm_tf():
+        """base_link -> shoulder -> wrist, so that wrist -> tool0 ends at the end-effector."""
+        ee = kitchen.ee
+        turn = yaw(math.atan2(ee[1], ee[0]))
+        wrist = [e - d for e, d in zip(ee, rotate(TOOL_DOWN, TOOL))]
+        in_shoulder = rotate(qinv(turn), [w - s for w, s in zip(wrist, SHOULDER)])
+        return TFMessage(transforms=[
+            transform("base_link", "shoulder", SHOULDER, turn),
+            transform("shoulder", "wrist", in_shoulder, qmul(qinv(turn), TOOL_DOWN)),
+        ])
+
+    def in_world(p):
+        at, q = BASE_IN_WORLD
+        return [a + r for a, r in zip(at, rotate(q, p))]
+
+    if tf:
+        # Once, as a static broadcaster does: late joiners get it from the writer's history.
+        statics.write(TFMessage(transforms=[
+            transform("world", "base_link", *BASE_IN_WORLD),
+            transform("wrist", "tool0", TOOL, [0.0, 0.0, 0.0, 1.0]),
+        ]))
 
     def publish():
         for name, key, w, cls in attributes:
@@ -186,8 +275,12 @@ def main():
         joints.write(JointState(header=header(), name=["gripper_joint"],
                                 position=[kitchen.openness / 100 * OPEN_JOINT], velocity=[], effort=[]))
         for name, w in poses.items():
-            w.write(pose(kitchen.objects[name]["position"]))
-        ee_pose.write(pose(kitchen.ee))
+            p = kitchen.objects[name]["position"]
+            w.write(pose(in_world(p), "world", BASE_IN_WORLD[1]) if tf else pose(p))
+        if tf:
+            tf_writer.write(arm_tf())
+        else:
+            ee_pose.write(pose(kitchen.ee))
 
     velocity, target = [0.0, 0.0, 0.0], kitchen.openness
     answered = -1.0

@@ -1,9 +1,13 @@
 //! The kitchen task against an independent robot: `ros2/tests/fake_robot.py`, a fake arm written
 //! in Python on CycloneDDS (PyPI `cyclonedds`, the DDS of ROS 2's rmw_cyclonedds) that publishes
-//! the poses, the gripper's joint and the attributes on robot.yaml's default topics and integrates
-//! the twists it receives, with the kitchen's rules in a few lines each (its docstring). So
-//! `planner run --robot ros2` reaches the goal over a DDS stack and a world model that share no
-//! code with ours. Runs in a private network namespace (see `ros2_robot`); skips, saying why,
+//! the poses, the gripper's joint and the attributes and integrates the twists it receives, with
+//! the kitchen's rules in a few lines each (its docstring). So `planner run --robot ros2` reaches
+//! the goal over a DDS stack and a world model that share no code with ours. The arm publishes as
+//! real drivers do (its `tf` interface, read by exactly `domains/kitchen/robot.tf.yaml`, the file
+//! docs/ros2.md shows): the end-effector only through a TF chain of three links, one static on
+//! transient-local /tf_static; the objects from best-effort "motion capture" in frame `world`,
+//! placed through /tf_static; no `pressed` topic. The default topics are run against our own
+//! served simulator (`ros2_robot`). Runs in a private network namespace (see `ros2_robot`); skips, saying why,
 //! where namespaces or Python's venv and pip are missing. The venv is the CDR peer's, under
 //! `target/`.
 
@@ -37,6 +41,9 @@ fn peer_python() -> Result<PathBuf, String> {
     }
     Ok(python)
 }
+
+/// The robot.yaml of the run, which docs/ros2.md shows.
+const ROBOT_TF_YAML: &str = "domains/kitchen/robot.tf.yaml";
 
 /// The kitchen's initial state and rule parameters, for the fake robot.
 fn scene_json() -> serde_json::Value {
@@ -82,7 +89,15 @@ fn scene_json() -> serde_json::Value {
             "warm_after": scene.heat().warm_after, "hot_after": scene.heat().hot_after,
         },
         "objects": objects,
+        "interface": "tf",
     })
+}
+
+#[test]
+fn the_ros2_guide_shows_the_tf_robot_yaml_as_it_is() {
+    let file = std::fs::read_to_string(ROBOT_TF_YAML).unwrap();
+    let guide = std::fs::read_to_string("docs/ros2.md").unwrap();
+    assert!(guide.contains(&format!("```yaml\n{file}```")), "docs/ros2.md lacks {ROBOT_TF_YAML}");
 }
 
 #[test]
@@ -131,7 +146,7 @@ fn the_kitchen_reaches_its_goal_against_a_cyclonedds_fake_robot() {
         .arg(&problem)
         .args(["--robot", "ros2", "--json"])
         .arg("--robot-config")
-        .arg(super::ros2_robot::patient_robot_yaml(dir.path()))
+        .arg(Path::new(env!("CARGO_MANIFEST_DIR")).join(ROBOT_TF_YAML))
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
