@@ -288,17 +288,18 @@ def main():
         publish()
         published = time.monotonic()
         while answered < kitchen.time - kitchen.dt / 2:
-            for t in twists.take(N=100):
+            # A writer that leaves (a run's end) is an invalid sample: no data, skipped.
+            for t in filter(lambda t: isinstance(t, TwistStamped), twists.take(N=100)):
                 lin = t.twist.linear
                 velocity = [lin.x, lin.y, lin.z] if t.header.frame_id == "base_link" else [0.0] * 3
                 answered = t.header.stamp.sec + t.header.stamp.nanosec * 1e-9
-            for g in gripper.take(N=100):
+            for g in filter(lambda g: isinstance(g, Float64), gripper.take(N=100)):
                 target = g.data / OPEN_JOINT * 100
             if time.monotonic() - published >= kitchen.dt:
                 publish()
                 published = time.monotonic()
             time.sleep(0.0005)
-        for g in gripper.take(N=100):
+        for g in filter(lambda g: isinstance(g, Float64), gripper.take(N=100)):
             target = g.data / OPEN_JOINT * 100
         kitchen.step(velocity, target)
 

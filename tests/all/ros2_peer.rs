@@ -134,19 +134,79 @@ fn the_kitchen_reaches_its_goal_against_a_cyclonedds_fake_robot() {
     std::fs::write(&scene, scene_json().to_string()).unwrap();
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("ros2/tests/fake_robot.py");
     let peer_err = dir.path().join("peer.err");
-    let mut peer = Command::new(&python)
-        .arg(&script)
-        .arg(&scene)
-        .stdout(Stdio::null())
-        .stderr(std::fs::File::create(&peer_err).unwrap())
-        .spawn()
-        .unwrap();
+    let mut peer = Peer(
+        Command::new(&python)
+            .arg(&script)
+            .arg(&scene)
+            .stdout(Stdio::null())
+            .stderr(std::fs::File::create(&peer_err).unwrap())
+            .spawn()
+            .unwrap(),
+    );
+    let tf_yaml = Path::new(env!("CARGO_MANIFEST_DIR")).join(ROBOT_TF_YAML);
+    let (finished, out) = run_against(&mut peer.0, &problem, &tf_yaml);
+    let peer_said = || std::fs::read_to_string(&peer_err).unwrap();
+    // Everything either side said, so that a run that does not finish can be told apart.
+    assert!(
+        finished,
+        "the run did not finish; the peer says: {}; the run's stderr: {}; its stdout: {}",
+        peer_said(),
+        String::from_utf8_lossy(&out.stderr),
+        String::from_utf8_lossy(&out.stdout)
+    );
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout)
+        .unwrap_or_else(|e| panic!("no JSON report ({e}): {stderr}\npeer: {}", peer_said()));
+    assert_eq!(report["goal_reached"], true, "{}\npeer: {}", report["end_reason"], peer_said());
+
+    // The same arm read wrongly: a tool frame nothing publishes, and a reliable reader of the
+    // best-effort motion capture (which DDS does not match): both named, exit 40, in 2 s.
+    let text = std::fs::read_to_string(&tf_yaml).unwrap();
+    let wrong = text
+        .replace("child_frame_id: tool0", "child_frame_id: tool1")
+        .replace("reliability: best_effort", "reliability: reliable")
+        + "connect_timeout: 2\n";
+    let wrong_yaml = dir.path().join("robot.wrong.yaml");
+    std::fs::write(&wrong_yaml, wrong).unwrap();
+    let (finished, out) = run_against(&mut peer.0, &problem, &wrong_yaml);
+    drop(peer);
+    let stderr = super::ros2_robot::one_line(&String::from_utf8_lossy(&out.stderr));
+    assert!(finished, "{stderr}\npeer: {}", peer_said());
+    assert_eq!(out.status.code(), Some(40), "{stderr}");
+    assert!(
+        stderr.contains("the end-effector pose /tf (tool1) (no transform from `tool1`"),
+        "{stderr}"
+    );
+    assert!(
+        stderr.contains("no TF topic has `tool1`; `base_link`'s chain ends at `world`"),
+        "{stderr}"
+    );
+    assert!(stderr.contains("`croissant`'s pose /croissant/pose"), "{stderr}");
+    assert!(!stderr.contains("`pan`'s pose"), "best-effort readers hear the rest: {stderr}");
+}
+
+/// The fake arm, killed when dropped (a failed assertion too).
+struct Peer(std::process::Child);
+
+impl Drop for Peer {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+/// Runs `planner run PROBLEM --robot ros2 --json --robot-config CONFIG` against the running
+/// `peer`; whether it ended within 180 s (the peer still up), and its output.
+fn run_against(
+    peer: &mut std::process::Child,
+    problem: &Path,
+    config: &Path,
+) -> (bool, std::process::Output) {
     let mut run = Command::new(PLANNER)
         .arg("run")
-        .arg(&problem)
-        .args(["--robot", "ros2", "--json"])
-        .arg("--robot-config")
-        .arg(Path::new(env!("CARGO_MANIFEST_DIR")).join(ROBOT_TF_YAML))
+        .arg(problem)
+        .args(["--robot", "ros2", "--json", "--robot-config"])
+        .arg(config)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
@@ -162,19 +222,5 @@ fn the_kitchen_reaches_its_goal_against_a_cyclonedds_fake_robot() {
         std::thread::sleep(Duration::from_millis(20));
     };
     let _ = run.kill();
-    let _ = peer.kill();
-    let _ = peer.wait();
-    let out = run.wait_with_output().unwrap();
-    let peer_err = std::fs::read_to_string(&peer_err).unwrap();
-    // Everything either side said, so that a run that does not finish can be told apart.
-    assert!(
-        finished,
-        "the run did not finish; the peer says: {peer_err}; the run's stderr: {}; its stdout: {}",
-        String::from_utf8_lossy(&out.stderr),
-        String::from_utf8_lossy(&out.stdout)
-    );
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    let report: serde_json::Value = serde_json::from_slice(&out.stdout)
-        .unwrap_or_else(|e| panic!("no JSON report ({e}): {stderr}\npeer: {peer_err}"));
-    assert_eq!(report["goal_reached"], true, "{}\npeer: {peer_err}", report["end_reason"]);
+    (finished, run.wait_with_output().unwrap())
 }

@@ -127,7 +127,7 @@ impl ArmWatch {
 }
 
 /// miette's report as one line: its wrapping and box drawing taken out.
-fn one_line(report: &str) -> String {
+pub(crate) fn one_line(report: &str) -> String {
     let words = report.split_whitespace().filter(|w| !["│", "×", "╰─▶", "├─▶"].contains(w));
     words.collect::<Vec<_>>().join(" ")
 }
