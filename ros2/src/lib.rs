@@ -35,6 +35,7 @@ pub mod cdr;
 pub mod dds;
 pub mod error;
 pub mod msg;
+pub mod orientation_hold;
 pub mod qos;
 #[cfg(feature = "dds")]
 mod robot;

@@ -14,6 +14,9 @@
 //! `connect_timeout` ([`RobotError::NeverHeard`]; a stop request meanwhile is
 //! [`RobotError::Interrupted`]). Dropping the robot sends a last zero twist too.
 //!
+//! The twist's angular part holds the end-effector's orientation at the run's first pose
+//! ([`crate::orientation_hold`]); the skills steer the position only.
+//!
 //! While it waits, the commands go out again every period, as a servo client streams them: DDS
 //! delivers nothing to a reader it has not matched yet (volatile durability), so the first
 //! twist can be lost to discovery, and an arm that steps once per answered state (`planner sim
@@ -31,7 +34,7 @@ use executor::{
     robot::{ArmState, RobotError},
     snapshot::{AttrValue, ObjectView, Snapshot},
 };
-use nalgebra::{Point3, Vector3};
+use nalgebra::{Point3, UnitQuaternion, Vector3};
 
 use crate::dds::{DdsError, Node, Publication, Subscription};
 use crate::msg::builtin_interfaces::Time;
@@ -40,6 +43,7 @@ use crate::msg::geometry_msgs::{self, PoseStamped, Twist, TwistStamped};
 use crate::msg::sensor_msgs::JointState;
 use crate::msg::std_msgs::{self, Float64, Header};
 use crate::msg::tf2_msgs::TFMessage;
+use crate::orientation_hold::{angular_velocity, orientation};
 use crate::robot_config::{AttributeKind, GripperCommandTopic, PoseTopic, TopicMap};
 use crate::tf_tree::{At, TfError, TfTree};
 
@@ -66,6 +70,7 @@ struct Unplaced {
     stamp: f64,
     frame: String,
     position: Vector3<f64>,
+    rotation: Option<UnitQuaternion<f64>>,
 }
 
 /// The gripper command's publication.
@@ -109,9 +114,19 @@ pub struct Ros2Robot {
     gripper: GripperPublication,
     /// The first end-effector stamp: the clock's zero.
     origin: Option<f64>,
+    /// Whether every source has been heard from (a pose that cannot be placed is waited for
+    /// until then, and an error after).
+    connected: bool,
     /// The twist's velocity and the gripper's position last commanded, sent again while a
     /// cycle waits.
     commanded: (Vector3<f64>, Option<f64>),
+    /// The angular part of the twist last commanded: holding the orientation.
+    commanded_angular: Vector3<f64>,
+    /// The end-effector's latest orientation in the base frame (`None`: its pose carries none,
+    /// a quaternion that is not a unit one).
+    orientation: Option<UnitQuaternion<f64>>,
+    /// The orientation held: the end-effector's at the run's first pose.
+    held_orientation: Option<UnitQuaternion<f64>>,
     interrupt: Option<&'static AtomicBool>,
     // Last: dropped after every reader and writer made from it.
     node: Node,
@@ -232,7 +247,11 @@ impl Ros2Robot {
             twist: writer(&node, &map, &map.twist_topic)?,
             gripper,
             origin: None,
+            connected: false,
             commanded: (Vector3::zeros(), None),
+            commanded_angular: Vector3::zeros(),
+            orientation: None,
+            held_orientation: None,
             interrupt: None,
             map,
             node,
@@ -265,11 +284,23 @@ impl Ros2Robot {
         self.poses[0].map_or(0.0, |p| p.stamp)
     }
 
-    fn set_pose(&mut self, index: usize, stamp: f64, position: Vector3<f64>) {
-        if index == 0 {
-            self.origin.get_or_insert(stamp);
-        }
+    /// The pose of source `index` as of `stamp`, if not older than the one kept; `rotation`
+    /// (the end-effector's orientation) is kept for source 0 only.
+    fn set_pose(
+        &mut self,
+        index: usize,
+        stamp: f64,
+        position: Vector3<f64>,
+        rotation: Option<UnitQuaternion<f64>>,
+    ) {
         let newer = self.poses[index].is_none_or(|p| p.stamp <= stamp);
+        if index == 0 && newer {
+            if self.origin.is_none() {
+                self.origin = Some(stamp);
+                self.held_orientation = rotation;
+            }
+            self.orientation = rotation;
+        }
         if newer {
             self.poses[index] = Some(Stamped { stamp, position });
         }
@@ -284,9 +315,9 @@ impl Ros2Robot {
         }
     }
 
-    /// Whether the run is still waiting for the first messages (the clock has no origin).
+    /// Whether the run is still waiting for the first message of every source.
     fn connecting(&self) -> bool {
-        self.origin.is_none()
+        !self.connected
     }
 
     /// Takes every message waiting on every subscription, keeping the latest of each source;
@@ -308,12 +339,14 @@ impl Ros2Robot {
                 let p = &m.pose.position;
                 let point = geometry_msgs::Vector3 { x: p.x, y: p.y, z: p.z };
                 let name = self.source_name(index);
-                let at = checked(&name, &point, &m.pose.orientation)?;
+                let q = &m.pose.orientation;
+                let at = checked(&name, &point, q)?;
+                let rotation = orientation(q.x, q.y, q.z, q.w);
                 let (stamp, frame) = (m.header.stamp.seconds(), m.header.frame_id);
                 if frame == base {
-                    self.set_pose(index, stamp, at);
+                    self.set_pose(index, stamp, at, rotation);
                 } else if self.unplaced[index].as_ref().is_none_or(|u| u.stamp <= stamp) {
-                    self.unplaced[index] = Some(Unplaced { stamp, frame, position: at });
+                    self.unplaced[index] = Some(Unplaced { stamp, frame, position: at, rotation });
                 }
             }
         }
@@ -374,8 +407,9 @@ impl Ros2Robot {
             match self.tree.lookup(&base, &u.frame, at) {
                 Ok(found) => {
                     let placed = found.transform * Point3::from(u.position);
+                    let rotation = u.rotation.map(|r| found.transform.rotation * r);
                     self.unplaced_why[index] = None;
-                    self.set_pose(index, u.stamp, placed.coords);
+                    self.set_pose(index, u.stamp, placed.coords, rotation);
                 }
                 Err(e) if self.connecting() => {
                     self.unplaced_why[index] = Some(e.to_string());
@@ -414,7 +448,9 @@ impl Ros2Robot {
                     });
                     // A chain of static links only has no time of its own: it is always now.
                     let stamp = found.stamp.unwrap_or_else(|| self.stamp());
-                    self.set_pose(index, stamp, found.transform.translation.vector);
+                    let (at, rotation) =
+                        (found.transform.translation.vector, found.transform.rotation);
+                    self.set_pose(index, stamp, at, Some(rotation));
                 }
                 Err(e) if self.connecting() => self.unplaced_why[index] = Some(e.to_string()),
                 Err(e) => return Err(invalid(&self.source_name(index), e.to_string())),
@@ -453,6 +489,7 @@ impl Ros2Robot {
             self.pump()?;
             let missing = self.missing();
             if missing.is_empty() {
+                self.connected = true;
                 return Ok(());
             }
             if self.interrupted() {
@@ -477,8 +514,8 @@ impl Ros2Robot {
         error
     }
 
-    fn publish_twist(&self, velocity: Vector3<f64>) -> Result<(), RobotError> {
-        self.twist.publish(self.twist_of(velocity)).map_err(transport)
+    fn publish_twist(&self, linear: Vector3<f64>, angular: Vector3<f64>) -> Result<(), RobotError> {
+        self.twist.publish(self.twist_of(linear, angular)).map_err(transport)
     }
 
     fn publish_gripper(&self, position: f64) -> Result<(), RobotError> {
@@ -494,7 +531,11 @@ impl Ros2Robot {
     /// The last commands again, answering the same pose; the twist zero when `halted`.
     fn resend(&self, halted: bool) -> Result<(), RobotError> {
         let (velocity, gripper) = self.commanded;
-        self.publish_twist(if halted { Vector3::zeros() } else { velocity })?;
+        if halted {
+            self.publish_twist(Vector3::zeros(), Vector3::zeros())?;
+        } else {
+            self.publish_twist(velocity, self.commanded_angular)?;
+        }
         gripper.map_or(Ok(()), |position| self.publish_gripper(position))
     }
 
@@ -502,7 +543,7 @@ impl Ros2Robot {
     fn publish_stop(&self) -> Result<(), RobotError> {
         let acknowledged = self
             .twist
-            .publish_acknowledged(self.twist_of(Vector3::zeros()), STOP_WAIT)
+            .publish_acknowledged(self.twist_of(Vector3::zeros(), Vector3::zeros()), STOP_WAIT)
             .map_err(transport)?;
         if !acknowledged {
             tracing::warn!("the arm did not acknowledge the zero twist within {STOP_WAIT:?}");
@@ -510,7 +551,7 @@ impl Ros2Robot {
         Ok(())
     }
 
-    fn twist_of(&self, velocity: Vector3<f64>) -> TwistStamped {
+    fn twist_of(&self, velocity: Vector3<f64>, angular: Vector3<f64>) -> TwistStamped {
         TwistStamped {
             header: Header {
                 stamp: Time::from_seconds(self.stamp()),
@@ -518,7 +559,7 @@ impl Ros2Robot {
             },
             twist: Twist {
                 linear: geometry_msgs::Vector3 { x: velocity.x, y: velocity.y, z: velocity.z },
-                angular: geometry_msgs::Vector3::default(),
+                angular: geometry_msgs::Vector3 { x: angular.x, y: angular.y, z: angular.z },
             },
         }
     }
@@ -550,7 +591,7 @@ impl Robot for Ros2Robot {
     }
 
     fn observe(&mut self, snapshot: &mut Snapshot) -> Result<(), RobotError> {
-        let read = if self.origin.is_none() { self.connect_wait() } else { self.pump() };
+        let read = if self.connecting() { self.connect_wait() } else { self.pump() };
         if let Err(e) = read.and_then(|()| self.check_ages()) {
             return Err(self.halt(e));
         }
@@ -603,7 +644,12 @@ impl Robot for Ros2Robot {
             velocity *= self.speed_limit / speed;
         }
         self.commanded.0 = velocity;
-        self.publish_twist(velocity)
+        // The orientation is held, not steered (crate::orientation_hold).
+        self.commanded_angular = match (&self.held_orientation, &self.orientation) {
+            (Some(held), Some(now)) => angular_velocity(held, now),
+            _ => Vector3::zeros(),
+        };
+        self.publish_twist(velocity, self.commanded_angular)
     }
 
     fn drive_gripper(&mut self, openness: f64) -> Result<(), RobotError> {
@@ -659,6 +705,7 @@ impl Robot for Ros2Robot {
     /// A zero twist, waited on until acknowledged (at most `STOP_WAIT`).
     fn stop(&mut self) -> Result<(), RobotError> {
         self.commanded.0 = Vector3::zeros();
+        self.commanded_angular = Vector3::zeros();
         self.publish_stop()
     }
 }

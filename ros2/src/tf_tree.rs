@@ -46,7 +46,9 @@ use std::collections::{HashMap, VecDeque};
 
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 
-use crate::msg::geometry_msgs::TransformStamped;
+use crate::msg::builtin_interfaces::Time;
+use crate::msg::geometry_msgs::{self, Transform, TransformStamped};
+use crate::msg::std_msgs::Header;
 
 /// Seconds of history kept per dynamic link, behind its newest sample.
 pub const HISTORY: f64 = 2.0;
@@ -319,6 +321,25 @@ impl TfTree {
     }
 }
 
+/// The `TransformStamped` of link `parent -> child` at `stamp` (seconds): `parent_from_child`
+/// as `t`, for publishers.
+pub fn transform_stamped(
+    parent: &str,
+    child: &str,
+    stamp: f64,
+    t: &Isometry3<f64>,
+) -> TransformStamped {
+    let (p, q) = (&t.translation.vector, &t.rotation);
+    TransformStamped {
+        header: Header { stamp: Time::from_seconds(stamp), frame_id: parent.into() },
+        child_frame_id: child.into(),
+        transform: Transform {
+            translation: geometry_msgs::Vector3 { x: p.x, y: p.y, z: p.z },
+            rotation: geometry_msgs::Quaternion { x: q.i, y: q.j, z: q.k, w: q.w },
+        },
+    }
+}
+
 /// Inserts a sample in stamp order (the same stamp again replaces it), then drops what is past
 /// the history or the bound.
 fn add_sample(samples: &mut VecDeque<(f64, Isometry3<f64>)>, stamp: f64, t: Isometry3<f64>) {
@@ -370,20 +391,10 @@ mod tests {
     use nalgebra::{Point3, Vector3};
 
     use super::*;
-    use crate::msg::builtin_interfaces::Time;
-    use crate::msg::geometry_msgs::{self, Transform};
-    use crate::msg::std_msgs::Header;
 
     fn link(parent: &str, child: &str, stamp: f64, at: [f64; 3], yaw: f64) -> TransformStamped {
-        let q = UnitQuaternion::from_euler_angles(0.0, 0.0, yaw);
-        TransformStamped {
-            header: Header { stamp: Time::from_seconds(stamp), frame_id: parent.into() },
-            child_frame_id: child.into(),
-            transform: Transform {
-                translation: geometry_msgs::Vector3 { x: at[0], y: at[1], z: at[2] },
-                rotation: geometry_msgs::Quaternion { x: q.i, y: q.j, z: q.k, w: q.w },
-            },
-        }
+        let t = Isometry3::new(Vector3::from(at), Vector3::z() * yaw);
+        transform_stamped(parent, child, stamp, &t)
     }
 
     fn close(a: Vector3<f64>, b: [f64; 3]) -> bool {

@@ -10,5 +10,7 @@ mod connecting;
 #[cfg(feature = "dds")]
 mod dds_loopback;
 mod hostile;
+#[cfg(feature = "dds")]
+mod robot_through_tf;
 mod samples;
 mod world_description;
