@@ -292,7 +292,7 @@ pub fn seeds(target: &str) -> Vec<(String, Vec<u8>)> {
         "teach" => files(&["domains/kitchen"], &named("teach.yaml")),
         "skills_yaml" => files(&["domains/kitchen"], &named("skills.yaml")),
         "perception_yaml" => files(&roots, &named("perception.yaml")),
-        "robot_yaml" => files(&roots, &named("robot.yaml")),
+        "robot_yaml" => files(&roots, &is_robot_file),
         "demo" | "mcap_records" => files(&["domains/kitchen/demos/press"], &extension("mcap")),
         _ => Vec::new(),
     };
@@ -310,7 +310,14 @@ pub fn seeds(target: &str) -> Vec<(String, Vec<u8>)> {
 
 /// A domain folder's own YAML files, which are not domains or problems.
 fn is_folder_file(path: &Path) -> bool {
-    ["skills.yaml", "perception.yaml", "robot.yaml", "teach.yaml"].iter().any(|n| named(n)(path))
+    ["skills.yaml", "perception.yaml", "teach.yaml"].iter().any(|n| named(n)(path))
+        || is_robot_file(path)
+}
+
+/// `robot.yaml` and the variants shipped beside it (`robot.tf.yaml`).
+fn is_robot_file(path: &Path) -> bool {
+    let name = path.file_name().and_then(|n| n.to_str()).unwrap_or_default();
+    name.starts_with("robot.") && name.ends_with(".yaml")
 }
 
 /// The schedule of `sim::perturbation::Schedule`'s documentation (`sim/src/perturbation.rs`).

@@ -28,6 +28,9 @@ With `"interface": "tf"` in the scene it publishes as a real arm's drivers do in
   /<object>/pose, best effort and volatile (the sensor-data profile);
 - no /button/pressed (the robot has no button sensor).
 
+With `"latency_log": PATH` it appends, per step, the milliseconds from its end-effector pose
+written to the twist answering it taken (bench/ros2/peer.sh).
+
 Usage: fake_robot.py SCENE.json   (the scene as the Rust test writes it; runs until killed)
 """
 
@@ -282,17 +285,22 @@ def main():
         else:
             ee_pose.write(pose(kitchen.ee))
 
+    # With "latency_log": each step's time from its end-effector pose (the last message of the
+    # state) first written to the twist answering it taken, ms, one a line.
+    log = open(scene["latency_log"], "a", buffering=1) if scene.get("latency_log") else None
     velocity, target = [0.0, 0.0, 0.0], kitchen.openness
     answered = -1.0
     while True:
         publish()
-        published = time.monotonic()
+        published = first = time.monotonic()
         while answered < kitchen.time - kitchen.dt / 2:
             # A writer that leaves (a run's end) is an invalid sample: no data, skipped.
             for t in filter(lambda t: isinstance(t, TwistStamped), twists.take(N=100)):
                 lin = t.twist.linear
                 velocity = [lin.x, lin.y, lin.z] if t.header.frame_id == "base_link" else [0.0] * 3
                 answered = t.header.stamp.sec + t.header.stamp.nanosec * 1e-9
+                if log and answered >= kitchen.time - kitchen.dt / 2:
+                    log.write(f"{(time.monotonic() - first) * 1e3:.4f}\n")
             for g in filter(lambda g: isinstance(g, Float64), gripper.take(N=100)):
                 target = g.data / OPEN_JOINT * 100
             if time.monotonic() - published >= kitchen.dt:

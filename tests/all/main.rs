@@ -5,6 +5,10 @@
 
 #[path = "../support/environment.rs"]
 mod environment;
+/// The independent CycloneDDS arm's scene.
+#[cfg(feature = "ros2")]
+#[path = "../../ros2/tests/fake_robot_scene.rs"]
+mod fake_robot_scene;
 /// The fuzz targets' entry points, replayed on stable by `fuzz_regressions`.
 #[path = "../../fuzz/src/readers.rs"]
 #[allow(dead_code)] // `seed_corpus` is the fuzz targets' alone

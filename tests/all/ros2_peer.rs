@@ -45,54 +45,6 @@ fn peer_python() -> Result<PathBuf, String> {
 /// The robot.yaml of the run, which docs/ros2.md shows.
 const ROBOT_TF_YAML: &str = "domains/kitchen/robot.tf.yaml";
 
-/// The kitchen's initial state and rule parameters, for the fake robot.
-fn scene_json() -> serde_json::Value {
-    let scene = sim::Scene::from_yaml_file("domains/kitchen/scene.yaml").unwrap();
-    let world = sim::World::new(&scene, 0);
-    let name = |id: sim::object::ObjectId| world.object(id).name().to_string();
-    let objects: Vec<serde_json::Value> = world
-        .objects()
-        .iter()
-        .map(|o| {
-            let travel = match o.shape() {
-                sim::shape::Shape::Button { travel, .. } => *travel,
-                _ => 0.0,
-            };
-            let on = match o.support() {
-                sim::object::Support::Object(id) => Some(name(id)),
-                _ => None,
-            };
-            let kind = o.kind();
-            serde_json::json!({
-                "name": o.name(),
-                "kind": kind.as_str(),
-                "position": [o.position().x, o.position().y, o.position().z],
-                "height": o.shape().height(),
-                "radius": o.shape().bounding_radius(),
-                "support_height": o.shape().support_height(),
-                "travel": travel,
-                "on": on,
-                "temperature": o.temperature().map(|t| t.as_str()),
-                "lit": (kind == sim::object::Kind::Stove).then_some(o.is_lit()),
-                "pressed": (kind == sim::object::Kind::Button).then_some(o.is_pressed()),
-                "controls": o.controls().iter().map(|&id| name(id)).collect::<Vec<_>>(),
-            })
-        })
-        .collect();
-    let r = scene.robot();
-    serde_json::json!({
-        "time_step": scene.time_step(),
-        "robot": {
-            "start": r.start, "openness": r.openness, "speed_limit": r.speed_limit,
-            "gripper_rate": r.gripper_rate, "radius": r.radius,
-            "grasp_tolerance": r.grasp_tolerance,
-            "warm_after": scene.heat().warm_after, "hot_after": scene.heat().hot_after,
-        },
-        "objects": objects,
-        "interface": "tf",
-    })
-}
-
 #[test]
 fn the_ros2_guide_shows_the_tf_robot_yaml_as_it_is() {
     let file = std::fs::read_to_string(ROBOT_TF_YAML).unwrap();
@@ -131,7 +83,8 @@ fn the_kitchen_reaches_its_goal_against_a_cyclonedds_fake_robot() {
         Command::new(PLANNER).args(["learn", "--domain"]).arg(kitchen.path()).output().unwrap();
     assert!(learned.status.success(), "{}", String::from_utf8_lossy(&learned.stderr));
     let scene = dir.path().join("scene.json");
-    std::fs::write(&scene, scene_json().to_string()).unwrap();
+    let json = crate::fake_robot_scene::scene_json("domains/kitchen/scene.yaml".as_ref(), "tf");
+    std::fs::write(&scene, json.to_string()).unwrap();
     let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("ros2/tests/fake_robot.py");
     let peer_err = dir.path().join("peer.err");
     let mut peer = Peer(
