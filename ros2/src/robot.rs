@@ -8,8 +8,9 @@
 //! placed in the base frame through the TF tree of `/tf` and `/tf_static` ([`crate::tf_tree`]:
 //! a `PoseStamped` at its stamp, a TF pose at its chain's latest common time; a frame no chain
 //! joins is [`RobotError::Invalid`], a transform too old at the pose's stamp
-//! [`RobotError::Stale`], each naming the frames), no object pose older than `max_pose_age` by the
-//! stamps ([`RobotError::Stale`], naming the link that holds a TF chain back), an end-effector pose a period on within `lost_timeout` of wall
+//! [`RobotError::Stale`], each naming the frames), no object pose older than `max_pose_age` by
+//! the stamps ([`RobotError::Stale`], naming the link that holds a TF chain back), an
+//! end-effector pose a period on within `lost_timeout` of wall
 //! time of each command ([`RobotError::Lost`]) and every topic heard from within
 //! `connect_timeout` ([`RobotError::NeverHeard`]; a stop request meanwhile is
 //! [`RobotError::Interrupted`]). Dropping the robot sends a last zero twist too.

@@ -16,8 +16,8 @@
 //! `/tf_static` ([`crate::tf_tree`]): a `PoseStamped` in another frame at its stamp, a
 //! `TFMessage` pose's child frame at its chain's latest common time. `qos:` sets reliability,
 //! durability and depth per topic over the defaults of [`crate::qos`] (readers best effort and
-//! volatile, which match every writer; `/tf_static` reliable and transient-local). A pose older than
-//! `max_pose_age` seconds (by the message stamps, default 0.1) stops the arm; no end-effector
+//! volatile, which match every writer; `/tf_static` reliable and transient-local). A pose older
+//! than `max_pose_age` seconds (by the message stamps, default 0.1) stops the arm; no end-effector
 //! pose a period on within `lost_timeout` seconds of wall time (default 1) ends the run as a lost
 //! publisher; the first message of every topic read must arrive within `connect_timeout`
 //! seconds (default 30). An entry changes only what it gives: `end_effector: {topic:

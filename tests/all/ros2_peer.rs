@@ -7,8 +7,10 @@
 //! docs/ros2.md shows): the end-effector only through a TF chain of three links, one static on
 //! transient-local /tf_static; the objects from best-effort "motion capture" in frame `world`,
 //! placed through /tf_static; no `pressed` topic. The default topics are run against our own
-//! served simulator (`ros2_robot`). Runs in a private network namespace (see `ros2_robot`); skips, saying why,
-//! where namespaces or Python's venv and pip are missing. The venv is the CDR peer's, under
+//! served simulator (`ros2_robot`). Then the same arm is read wrongly (a tool frame nobody
+//! publishes, a reliable reader of best-effort motion capture): exit 40 naming both. Runs in a
+//! private network namespace (see `ros2_robot`); fails under `CI=true`, and elsewhere skips saying
+//! why, where namespaces or Python's venv and pip are missing. The venv is the CDR peer's, under
 //! `target/`.
 
 #![allow(clippy::unwrap_used)] // test helpers unwrap like the tests they serve
