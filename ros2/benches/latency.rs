@@ -9,6 +9,13 @@
 //!    the robot observing, commanding and advancing as fast as the server answers.
 //!
 //! DDS discovery multicasts: run it in a private network namespace, as `bench/ros2/run.sh` does.
+//! With the argument `peer` it runs the benchmark against the independent CycloneDDS arm instead
+//! (`support/peer_latency.rs`, `bench/ros2/peer.sh`).
+
+#[path = "../tests/fake_robot_scene.rs"]
+mod fake_robot_scene;
+#[path = "support/peer_latency.rs"]
+mod peer_latency;
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -114,6 +121,9 @@ fn cycles_per_second() -> Result<(f64, u64), Box<dyn std::error::Error>> {
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
+    if std::env::args().any(|a| a == "peer") {
+        return peer_latency::main();
+    }
     let mut times = round_trips()?;
     if times.is_empty() {
         return Err("no twist came back: is multicast on lo (bench/ros2/run.sh)?".into());

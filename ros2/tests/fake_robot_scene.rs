@@ -1,7 +1,7 @@
 //! The scene as `fake_robot.py` reads it (JSON): the kitchen's initial state and the rule
 //! parameters of the independent CycloneDDS arm, from the shipped scene. Shared by the CLI test
 //! against the arm (`tests/all/ros2_peer.rs`) and its latency benchmark
-//! (`ros2/benches/peer_latency.rs`).
+//! (`ros2/benches/support/peer_latency.rs`).
 
 #![allow(clippy::unwrap_used)] // test and bench helpers unwrap like their callers
 

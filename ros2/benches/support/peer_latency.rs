@@ -9,10 +9,11 @@
 //! sides (`bench/ros2/cyclone_echo.py`), so what the arm adds over it is our side.
 //!
 //! Needs the CDR peer's venv (`target/cdr-peer-venv`, made by the tests or `bench/ros2/peer.sh`)
-//! and a private network namespace for DDS discovery, as `bench/ros2/peer.sh` runs it.
+//! and a private network namespace for DDS discovery, as `bench/ros2/peer.sh` runs it
+//! (`cargo bench --bench latency -- peer`: a part of the latency benchmark's binary, so that
+//! building every target, as CI does, links no second benchmark).
 
-#[path = "../tests/fake_robot_scene.rs"]
-mod fake_robot_scene;
+use crate::fake_robot_scene;
 
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
@@ -117,7 +118,8 @@ fn load() -> String {
     std::fs::read_to_string("/proc/loadavg").unwrap_or_default().trim().to_string()
 }
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
+/// Runs the benchmark, printing its figures.
+pub fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("load average before: {}", load());
     let floor = echo_floor()?;
     println!("CycloneDDS echo floor (Python <-> Python): {}", summary(floor));
