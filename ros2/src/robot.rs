@@ -4,12 +4,19 @@
 //!
 //! Its clock is the end-effector pose's stamps, counted from the first one; one
 //! [`Robot::advance`] waits until a pose stamped a control period later arrives. What it checks,
-//! each with the arm told to stop (a zero twist) before the error returns: every pose in the base
-//! frame and finite ([`RobotError::Invalid`]), no object pose older than `max_pose_age` by the
-//! stamps ([`RobotError::Stale`]), an end-effector pose a period on within `lost_timeout` of wall
+//! each with the arm told to stop (a zero twist) before the error returns: every pose finite and
+//! placed in the base frame through the TF tree of `/tf` and `/tf_static` ([`crate::tf_tree`]:
+//! a `PoseStamped` at its stamp, a TF pose at its chain's latest common time; a frame no chain
+//! joins is [`RobotError::Invalid`], a transform too old at the pose's stamp
+//! [`RobotError::Stale`], each naming the frames), no object pose older than `max_pose_age` by
+//! the stamps ([`RobotError::Stale`], naming the link that holds a TF chain back), an
+//! end-effector pose a period on within `lost_timeout` of wall
 //! time of each command ([`RobotError::Lost`]) and every topic heard from within
 //! `connect_timeout` ([`RobotError::NeverHeard`]; a stop request meanwhile is
 //! [`RobotError::Interrupted`]). Dropping the robot sends a last zero twist too.
+//!
+//! The twist's angular part holds the end-effector's orientation at the run's first pose
+//! ([`crate::orientation_hold`]); the skills steer the position only.
 //!
 //! While it waits, the commands go out again every period, as a servo client streams them: DDS
 //! delivers nothing to a reader it has not matched yet (volatile durability), so the first
@@ -28,7 +35,7 @@ use executor::{
     robot::{ArmState, RobotError},
     snapshot::{AttrValue, ObjectView, Snapshot},
 };
-use nalgebra::Vector3;
+use nalgebra::{Point3, UnitQuaternion, Vector3};
 
 use crate::dds::{DdsError, Node, Publication, Subscription};
 use crate::msg::builtin_interfaces::Time;
@@ -37,7 +44,9 @@ use crate::msg::geometry_msgs::{self, PoseStamped, Twist, TwistStamped};
 use crate::msg::sensor_msgs::JointState;
 use crate::msg::std_msgs::{self, Float64, Header};
 use crate::msg::tf2_msgs::TFMessage;
-use crate::robot_config::{AttributeKind, GripperCommandTopic, TfGroup, TopicMap};
+use crate::orientation_hold::{angular_velocity, orientation};
+use crate::robot_config::{AttributeKind, GripperCommandTopic, PoseTopic, TopicMap};
+use crate::tf_tree::{At, TfError, TfTree};
 
 /// How long a wait sleeps between polls of the readers: short against the 20 ms period.
 const POLL: Duration = Duration::from_micros(200);
@@ -53,6 +62,16 @@ const WATCHDOG_PERIODS: f64 = 2.0;
 struct Stamped {
     stamp: f64,
     position: Vector3<f64>,
+}
+
+/// A `PoseStamped` in a frame other than the base frame, waiting to be placed through the TF
+/// tree at its stamp.
+#[derive(Debug, Clone)]
+struct Unplaced {
+    stamp: f64,
+    frame: String,
+    position: Vector3<f64>,
+    rotation: Option<UnitQuaternion<f64>>,
 }
 
 /// The gripper command's publication.
@@ -72,7 +91,19 @@ pub struct Ros2Robot {
     /// Pose sources: 0 the end-effector, `1 + i` the scene's object `i`.
     poses: Vec<Option<Stamped>>,
     pose_subs: Vec<(Subscription<PoseStamped>, usize)>,
-    tf_subs: Vec<(Subscription<TFMessage>, TfGroup)>,
+    /// Every TF topic, whether static, and its name.
+    tf_subs: Vec<(Subscription<TFMessage>, bool, String)>,
+    /// `/tf` and `/tf_static` composed.
+    tree: TfTree,
+    /// The TF pose sources: child frame, source index.
+    tf_frames: Vec<(String, usize)>,
+    /// Per pose source, the newest `PoseStamped` not yet placed in the base frame.
+    unplaced: Vec<Option<Unplaced>>,
+    /// Per pose source, why it could not be placed yet (while connecting).
+    unplaced_why: Vec<Option<String>>,
+    /// Per TF pose source, the dynamic link whose newest sample is oldest: what a stale or
+    /// lost pose is waiting for.
+    held_back: Vec<Option<String>>,
     joint: Subscription<JointState>,
     openness: Option<Stamped>,
     bool_subs: Vec<(Subscription<std_msgs::Bool>, usize)>,
@@ -84,9 +115,19 @@ pub struct Ros2Robot {
     gripper: GripperPublication,
     /// The first end-effector stamp: the clock's zero.
     origin: Option<f64>,
+    /// Whether every source has been heard from (a pose that cannot be placed is waited for
+    /// until then, and an error after).
+    connected: bool,
     /// The twist's velocity and the gripper's position last commanded, sent again while a
     /// cycle waits.
     commanded: (Vector3<f64>, Option<f64>),
+    /// The angular part of the twist last commanded: holding the orientation.
+    commanded_angular: Vector3<f64>,
+    /// The end-effector's latest orientation in the base frame (`None`: its pose carries none,
+    /// a quaternion that is not a unit one).
+    orientation: Option<UnitQuaternion<f64>>,
+    /// The orientation held: the end-effector's at the run's first pose.
+    held_orientation: Option<UnitQuaternion<f64>>,
     interrupt: Option<&'static AtomicBool>,
     // Last: dropped after every reader and writer made from it.
     node: Node,
@@ -106,17 +147,17 @@ fn invalid(source: &str, why: String) -> RobotError {
     RobotError::Invalid { source_name: source.to_string(), why }
 }
 
-/// `position` if the pose is in `base_frame` and finite.
+/// A transform the TF tree refused.
+fn tf_invalid(topic: &str, error: &TfError) -> RobotError {
+    invalid(topic, error.to_string())
+}
+
+/// `position` if the pose is finite.
 fn checked(
     source: &str,
-    frame_id: &str,
-    base_frame: &str,
     p: &geometry_msgs::Vector3,
     q: &geometry_msgs::Quaternion,
 ) -> Result<Vector3<f64>, RobotError> {
-    if frame_id != base_frame {
-        return Err(invalid(source, format!("frame id `{frame_id}`, expected `{base_frame}`")));
-    }
     let values = [p.x, p.y, p.z, q.x, q.y, q.z, q.w];
     if !values.iter().all(|v| v.is_finite()) {
         return Err(invalid(source, format!("a pose that is not finite: {values:?}")));
@@ -131,35 +172,55 @@ impl Ros2Robot {
     /// message.
     pub fn connect(map: TopicMap, world: &world::WorldDescription) -> Result<Self, RobotError> {
         let node = Node::new(map.domain_id).map_err(transport)?;
+        // Every topic with its QoS from robot.yaml (crate::qos has the defaults).
+        fn reader<M: crate::cdr::Message>(
+            node: &Node,
+            map: &TopicMap,
+            topic: &str,
+        ) -> Result<Subscription<M>, RobotError> {
+            node.subscription_with(topic, Some(&map.reader_qos(topic))).map_err(transport)
+        }
+        fn writer<M: crate::cdr::Message>(
+            node: &Node,
+            map: &TopicMap,
+            topic: &str,
+        ) -> Result<Publication<M>, RobotError> {
+            node.publication_with(topic, Some(&map.writer_qos(topic))).map_err(transport)
+        }
         let mut pose_subs = Vec::new();
         for (topic, index) in map.pose_stamped_topics() {
-            pose_subs.push((node.subscription(topic).map_err(transport)?, index));
+            pose_subs.push((reader(&node, &map, topic)?, index));
         }
         let mut tf_subs = Vec::new();
-        for group in map.tf_groups() {
-            tf_subs.push((node.subscription(&group.topic).map_err(transport)?, group));
+        for (topic, is_static) in map.tf_topics() {
+            tf_subs.push((reader(&node, &map, &topic)?, is_static, topic));
         }
+        let tf_frames = map
+            .pose_sources()
+            .enumerate()
+            .filter_map(|(index, source)| match source {
+                PoseTopic::Tf { child_frame_id, .. } => Some((child_frame_id.clone(), index)),
+                PoseTopic::PoseStamped { .. } => None,
+            })
+            .collect();
         let mut bool_subs = Vec::new();
         let mut text_subs = Vec::new();
         for (index, a) in map.attributes.iter().enumerate() {
             match a.kind {
-                AttributeKind::Bool => {
-                    bool_subs.push((node.subscription(&a.topic).map_err(transport)?, index));
-                }
-                AttributeKind::Text => {
-                    text_subs.push((node.subscription(&a.topic).map_err(transport)?, index));
-                }
+                AttributeKind::Bool => bool_subs.push((reader(&node, &map, &a.topic)?, index)),
+                AttributeKind::Text => text_subs.push((reader(&node, &map, &a.topic)?, index)),
             }
         }
-        let held_sub = map.held.as_deref().map(|t| node.subscription(t)).transpose();
+        let held_sub = map.held.as_deref().map(|t| reader(&node, &map, t)).transpose()?;
         let gripper = match &map.gripper_command {
             GripperCommandTopic::Float64(topic) => {
-                GripperPublication::Float64(node.publication(topic).map_err(transport)?)
+                GripperPublication::Float64(writer(&node, &map, topic)?)
             }
             GripperCommandTopic::GripperCommand(topic, effort) => {
-                GripperPublication::Command(node.publication(topic).map_err(transport)?, *effort)
+                GripperPublication::Command(writer(&node, &map, topic)?, *effort)
             }
         };
+        let sources = 1 + map.objects.len();
         let views = world
             .objects
             .iter()
@@ -169,20 +230,29 @@ impl Ros2Robot {
             period: world.control_period,
             speed_limit: world.speed_limit,
             views,
-            poses: vec![None; 1 + map.objects.len()],
+            poses: vec![None; sources],
             pose_subs,
             tf_subs,
-            joint: node.subscription(&map.gripper_state_topic).map_err(transport)?,
+            tree: TfTree::default(),
+            tf_frames,
+            unplaced: vec![None; sources],
+            unplaced_why: vec![None; sources],
+            held_back: vec![None; sources],
+            joint: reader(&node, &map, &map.gripper_state_topic)?,
             openness: None,
             bool_subs,
             text_subs,
             attributes: vec![None; map.attributes.len()],
-            held_sub: held_sub.map_err(transport)?,
+            held_sub,
             held: None,
-            twist: node.publication(&map.twist_topic).map_err(transport)?,
+            twist: writer(&node, &map, &map.twist_topic)?,
             gripper,
             origin: None,
+            connected: false,
             commanded: (Vector3::zeros(), None),
+            commanded_angular: Vector3::zeros(),
+            orientation: None,
+            held_orientation: None,
             interrupt: None,
             map,
             node,
@@ -215,42 +285,75 @@ impl Ros2Robot {
         self.poses[0].map_or(0.0, |p| p.stamp)
     }
 
-    fn set_pose(&mut self, index: usize, stamp: f64, position: Vector3<f64>) {
-        if index == 0 {
-            self.origin.get_or_insert(stamp);
-        }
+    /// The pose of source `index` as of `stamp`, if not older than the one kept; `rotation`
+    /// (the end-effector's orientation) is kept for source 0 only.
+    fn set_pose(
+        &mut self,
+        index: usize,
+        stamp: f64,
+        position: Vector3<f64>,
+        rotation: Option<UnitQuaternion<f64>>,
+    ) {
         let newer = self.poses[index].is_none_or(|p| p.stamp <= stamp);
+        if index == 0 && newer {
+            if self.origin.is_none() {
+                self.origin = Some(stamp);
+                self.held_orientation = rotation;
+            }
+            self.orientation = rotation;
+        }
         if newer {
             self.poses[index] = Some(Stamped { stamp, position });
         }
     }
 
-    /// Takes every message waiting on every subscription, keeping the latest of each source.
+    /// The source's name, with the link that holds a TF pose's time back when there is one.
+    fn source_name_held_back(&self, index: usize) -> String {
+        let name = self.source_name(index);
+        match &self.held_back[index] {
+            Some(link) => format!("{name}, through {link}"),
+            None => name,
+        }
+    }
+
+    /// Whether the run is still waiting for the first message of every source.
+    fn connecting(&self) -> bool {
+        !self.connected
+    }
+
+    /// Takes every message waiting on every subscription, keeping the latest of each source;
+    /// poses in other frames than the base frame are placed through the TF tree.
     fn pump(&mut self) -> Result<(), RobotError> {
         let base = self.map.base_frame.clone();
+        let mut tf_heard = false;
+        for (sub, is_static, topic) in &mut self.tf_subs {
+            while let Some(m) = sub.take().map_err(transport)? {
+                for t in &m.transforms {
+                    self.tree.insert(t, *is_static, topic).map_err(|e| tf_invalid(topic, &e))?;
+                    tf_heard = true;
+                }
+            }
+        }
         for s in 0..self.pose_subs.len() {
             while let Some(m) = self.pose_subs[s].0.take().map_err(transport)? {
                 let index = self.pose_subs[s].1;
                 let p = &m.pose.position;
                 let point = geometry_msgs::Vector3 { x: p.x, y: p.y, z: p.z };
                 let name = self.source_name(index);
-                let at = checked(&name, &m.header.frame_id, &base, &point, &m.pose.orientation)?;
-                self.set_pose(index, m.header.stamp.seconds(), at);
-            }
-        }
-        for s in 0..self.tf_subs.len() {
-            while let Some(m) = self.tf_subs[s].0.take().map_err(transport)? {
-                for t in &m.transforms {
-                    let found =
-                        self.tf_subs[s].1.frames.iter().find(|(f, _)| *f == t.child_frame_id);
-                    let Some(&(_, index)) = found else { continue };
-                    let name = self.source_name(index);
-                    let tr = &t.transform;
-                    let at =
-                        checked(&name, &t.header.frame_id, &base, &tr.translation, &tr.rotation)?;
-                    self.set_pose(index, t.header.stamp.seconds(), at);
+                let q = &m.pose.orientation;
+                let at = checked(&name, &point, q)?;
+                let rotation = orientation(q.x, q.y, q.z, q.w);
+                let (stamp, frame) = (m.header.stamp.seconds(), m.header.frame_id);
+                if frame == base {
+                    self.set_pose(index, stamp, at, rotation);
+                } else if self.unplaced[index].as_ref().is_none_or(|u| u.stamp <= stamp) {
+                    self.unplaced[index] = Some(Unplaced { stamp, frame, position: at, rotation });
                 }
             }
+        }
+        self.place_unplaced()?;
+        if tf_heard {
+            self.place_tf_sources()?;
         }
         while let Some(m) = self.joint.take().map_err(transport)? {
             // Other publishers on /joint_states (the arm's joints) leave the gripper's out.
@@ -293,11 +396,78 @@ impl Ros2Robot {
         Ok(())
     }
 
+    /// Places the `PoseStamped`s in other frames at their stamps, through the TF tree; a
+    /// transform held at most `max_pose_age` past its newest sample. While connecting, one that
+    /// cannot be placed yet waits (saying why); later it ends the run.
+    fn place_unplaced(&mut self) -> Result<(), RobotError> {
+        let base = self.map.base_frame.clone();
+        let tolerance = self.map.max_pose_age;
+        for index in 0..self.unplaced.len() {
+            let Some(u) = self.unplaced[index].take() else { continue };
+            let at = At::Stamp { stamp: u.stamp, tolerance };
+            match self.tree.lookup(&base, &u.frame, at) {
+                Ok(found) => {
+                    let placed = found.transform * Point3::from(u.position);
+                    let rotation = u.rotation.map(|r| found.transform.rotation * r);
+                    self.unplaced_why[index] = None;
+                    self.set_pose(index, u.stamp, placed.coords, rotation);
+                }
+                Err(e) if self.connecting() => {
+                    self.unplaced_why[index] = Some(e.to_string());
+                    self.unplaced[index] = Some(u);
+                }
+                Err(TfError::Stale { parent, child, topic, age, .. }) => {
+                    let source_name = format!(
+                        "{} in `{}`, through the transform `{parent}` -> `{child}` on {topic}",
+                        self.source_name(index),
+                        u.frame
+                    );
+                    return Err(RobotError::Stale { source_name, age, max_age: tolerance });
+                }
+                Err(e) => {
+                    let why = format!(
+                        "frame id `{}`, expected `{base}` or a frame TF links to it ({e})",
+                        u.frame
+                    );
+                    return Err(invalid(&self.source_name(index), why));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Looks the TF pose sources up in the tree at their latest common time.
+    fn place_tf_sources(&mut self) -> Result<(), RobotError> {
+        let base = self.map.base_frame.clone();
+        for f in 0..self.tf_frames.len() {
+            let index = self.tf_frames[f].1;
+            match self.tree.lookup(&base, &self.tf_frames[f].0, At::Latest) {
+                Ok(found) => {
+                    self.unplaced_why[index] = None;
+                    self.held_back[index] = found.oldest.map(|(parent, child, topic)| {
+                        format!("the transform `{parent}` -> `{child}` on {topic}")
+                    });
+                    // A chain of static links only has no time of its own: it is always now.
+                    let stamp = found.stamp.unwrap_or_else(|| self.stamp());
+                    let (at, rotation) =
+                        (found.transform.translation.vector, found.transform.rotation);
+                    self.set_pose(index, stamp, at, Some(rotation));
+                }
+                Err(e) if self.connecting() => self.unplaced_why[index] = Some(e.to_string()),
+                Err(e) => return Err(invalid(&self.source_name(index), e.to_string())),
+            }
+        }
+        Ok(())
+    }
+
     /// The topics nothing has been heard from yet.
     fn missing(&self) -> Vec<String> {
         let mut missing: Vec<String> = (0..self.poses.len())
             .filter(|&i| self.poses[i].is_none())
-            .map(|i| self.source_name(i))
+            .map(|i| match &self.unplaced_why[i] {
+                Some(why) => format!("{} ({why})", self.source_name(i)),
+                None => self.source_name(i),
+            })
             .collect();
         if self.openness.is_none() {
             missing.push(format!("the gripper joint on {}", self.map.gripper_state_topic));
@@ -320,6 +490,7 @@ impl Ros2Robot {
             self.pump()?;
             let missing = self.missing();
             if missing.is_empty() {
+                self.connected = true;
                 return Ok(());
             }
             if self.interrupted() {
@@ -344,8 +515,8 @@ impl Ros2Robot {
         error
     }
 
-    fn publish_twist(&self, velocity: Vector3<f64>) -> Result<(), RobotError> {
-        self.twist.publish(self.twist_of(velocity)).map_err(transport)
+    fn publish_twist(&self, linear: Vector3<f64>, angular: Vector3<f64>) -> Result<(), RobotError> {
+        self.twist.publish(self.twist_of(linear, angular)).map_err(transport)
     }
 
     fn publish_gripper(&self, position: f64) -> Result<(), RobotError> {
@@ -361,7 +532,11 @@ impl Ros2Robot {
     /// The last commands again, answering the same pose; the twist zero when `halted`.
     fn resend(&self, halted: bool) -> Result<(), RobotError> {
         let (velocity, gripper) = self.commanded;
-        self.publish_twist(if halted { Vector3::zeros() } else { velocity })?;
+        if halted {
+            self.publish_twist(Vector3::zeros(), Vector3::zeros())?;
+        } else {
+            self.publish_twist(velocity, self.commanded_angular)?;
+        }
         gripper.map_or(Ok(()), |position| self.publish_gripper(position))
     }
 
@@ -369,7 +544,7 @@ impl Ros2Robot {
     fn publish_stop(&self) -> Result<(), RobotError> {
         let acknowledged = self
             .twist
-            .publish_acknowledged(self.twist_of(Vector3::zeros()), STOP_WAIT)
+            .publish_acknowledged(self.twist_of(Vector3::zeros(), Vector3::zeros()), STOP_WAIT)
             .map_err(transport)?;
         if !acknowledged {
             tracing::warn!("the arm did not acknowledge the zero twist within {STOP_WAIT:?}");
@@ -377,7 +552,7 @@ impl Ros2Robot {
         Ok(())
     }
 
-    fn twist_of(&self, velocity: Vector3<f64>) -> TwistStamped {
+    fn twist_of(&self, velocity: Vector3<f64>, angular: Vector3<f64>) -> TwistStamped {
         TwistStamped {
             header: Header {
                 stamp: Time::from_seconds(self.stamp()),
@@ -385,7 +560,7 @@ impl Ros2Robot {
             },
             twist: Twist {
                 linear: geometry_msgs::Vector3 { x: velocity.x, y: velocity.y, z: velocity.z },
-                angular: geometry_msgs::Vector3::default(),
+                angular: geometry_msgs::Vector3 { x: angular.x, y: angular.y, z: angular.z },
             },
         }
     }
@@ -395,7 +570,7 @@ impl Ros2Robot {
         let max_age = self.map.max_pose_age;
         for i in 1..self.poses.len() {
             if let Some(p) = self.poses[i].filter(|p| now - p.stamp > max_age) {
-                let source_name = self.source_name(i);
+                let source_name = self.source_name_held_back(i);
                 return Err(RobotError::Stale { source_name, age: now - p.stamp, max_age });
             }
         }
@@ -417,7 +592,7 @@ impl Robot for Ros2Robot {
     }
 
     fn observe(&mut self, snapshot: &mut Snapshot) -> Result<(), RobotError> {
-        let read = if self.origin.is_none() { self.connect_wait() } else { self.pump() };
+        let read = if self.connecting() { self.connect_wait() } else { self.pump() };
         if let Err(e) = read.and_then(|()| self.check_ages()) {
             return Err(self.halt(e));
         }
@@ -470,7 +645,12 @@ impl Robot for Ros2Robot {
             velocity *= self.speed_limit / speed;
         }
         self.commanded.0 = velocity;
-        self.publish_twist(velocity)
+        // The orientation is held, not steered (crate::orientation_hold).
+        self.commanded_angular = match (&self.held_orientation, &self.orientation) {
+            (Some(held), Some(now)) => angular_velocity(held, now),
+            _ => Vector3::zeros(),
+        };
+        self.publish_twist(velocity, self.commanded_angular)
     }
 
     fn drive_gripper(&mut self, openness: f64) -> Result<(), RobotError> {
@@ -512,7 +692,7 @@ impl Robot for Ros2Robot {
                 let lost = RobotError::Lost {
                     source_name: format!(
                         "{} (none a period on for lost_timeout, {} s)",
-                        self.source_name(0),
+                        self.source_name_held_back(0),
                         self.map.lost_timeout
                     ),
                     after: self.time(),
@@ -526,6 +706,7 @@ impl Robot for Ros2Robot {
     /// A zero twist, waited on until acknowledged (at most `STOP_WAIT`).
     fn stop(&mut self) -> Result<(), RobotError> {
         self.commanded.0 = Vector3::zeros();
+        self.commanded_angular = Vector3::zeros();
         self.publish_stop()
     }
 }
