@@ -161,16 +161,17 @@ fn the_papers_neighbour_rule_carries_the_kitchen_on_both_sides() {
     }
 }
 
-/// The repellers (issue 11): in run 115 of the random perturbations (the grasp taught on both
-/// sides, issue 26; it was run 420 before), the hand is held still during the grasp; without the
-/// rim guard and the repellers the arm then drags the dish off its stove (the run's report lists
-/// it under `knocked`), with the repellers it does not.
+/// The repellers (issue 11): in run 3 of the random perturbations (the press taught with closed
+/// fingers, issue 33; it was run 115, and 420 before that), the hand is shoved down beside the
+/// dish's rim at the end of the grasp; without the rim guard and the repellers the arm then drags
+/// the dish off its stove (the run's report lists it under `knocked`), with the repellers it does
+/// not.
 #[test]
 fn the_repellers_keep_a_shoved_arm_from_knocking_the_dish_off_its_stove() {
     let knocked = |extra: &[&str]| {
         let out = planner()
             .args(["run", "domains/kitchen/heat_croissant.pddl", "--perturb", "random"])
-            .args(["--seed", "115", "--execution", "unguarded", "--json"])
+            .args(["--seed", "3", "--execution", "unguarded", "--json"])
             .args(extra)
             .output()
             .expect("run");

@@ -66,7 +66,8 @@ pub(crate) fn held(world: &Snapshot, name: &str, max_distance: f64) -> bool {
             // its centre, carries the food, not the container.
             let grasp_point = match (o.kind, o.handle) {
                 (ShapeKind::Container, Some(handle)) => o.position + handle,
-                (ShapeKind::Container, None) => return false,
+                // A button is pressed with the closed hand, never taken.
+                (ShapeKind::Container, None) | (ShapeKind::Button, _) => return false,
                 _ => o.position + nalgebra::Vector3::new(0.0, 0.0, o.height / 2.0),
             };
             (grasp_point - world.end_effector).norm() <= max_distance
@@ -439,7 +440,7 @@ pub(crate) mod tests {
     }
 
     #[test]
-    fn a_hand_closed_inside_a_container_holds_what_it_closed_on_not_the_container() {
+    fn a_closed_hand_holds_what_it_closed_on_not_the_container_around_it_nor_a_button() {
         let mut w = world();
         let holding = build_one(&RuleConfig::Holding { max_distance: 0.025 });
         let dish = w.objects["dish"].position;
@@ -454,6 +455,13 @@ pub(crate) mod tests {
         // Closed on its handle.
         w.end_effector = dish + handle;
         assert!(holding.holds(&args(&["dish"]), &w));
+        // Pressing a button with the closed hand holds nothing.
+        let button = object(ShapeKind::Button, [0.5, -0.1, 0.0], 0.03, 0.03);
+        w.end_effector = button.position + Vector3::new(0.0, 0.0, 0.02);
+        w.objects.insert("button".into(), button);
+        assert!(!holding.holds(&args(&["button"]), &w));
+        let empty = build_one(&RuleConfig::HandEmpty { max_distance: 0.025 });
+        assert!(empty.holds(&[], &w), "the hand on the button is empty");
     }
 
     #[test]
