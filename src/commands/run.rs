@@ -250,6 +250,11 @@ pub fn run(args: RunArgs) -> CommandResult {
             args.max_time
         )));
     }
+    // Before the skills are learned or loaded: a build without the physics world says so at once.
+    #[cfg(not(feature = "mujoco"))]
+    if args.robot == RobotFlag::Mujoco {
+        return Err(without_mujoco());
+    }
     if args.robot != RobotFlag::Ros2 {
         if args.robot_config.is_some() {
             return Err(Failure::config("--robot-config is for --robot ros2"));

@@ -245,6 +245,11 @@ fn eval_step_in_mujoco(
 }
 
 fn eval_step(args: &EvalStepArgs) -> CommandResult {
+    // Before the skills are learned or loaded: a build without the physics world says so at once.
+    #[cfg(not(feature = "mujoco"))]
+    if args.robot == crate::commands::demo::SimWorld::Mujoco {
+        return Err(super::run::without_mujoco());
+    }
     check_min_success(args.min_success)?;
     if !(1..=1_000_000).contains(&args.max_draws) {
         return Err(Failure::config(format!(

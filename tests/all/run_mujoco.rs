@@ -49,6 +49,7 @@ fn without_the_feature_robot_mujoco_exits_36_and_says_how_to_build_it() {
         stderr.contains("`mujoco` feature") && stderr.contains("install-mujoco.sh"),
         "{stderr}"
     );
+    assert!(!stderr.contains("relearning"), "said before any skill is learned: {stderr}");
 }
 
 /// `planner experiment --robot mujoco` runs its seeds in parallel, each in its own MuJoCo world.
@@ -130,6 +131,19 @@ fn demos_taught_in_mujoco_are_kept_only_when_they_did_what_they_did_in_the_simul
     assert_eq!(out.status.code(), Some(0), "{stderr}");
     assert!(!stderr.contains("discarded"), "{stderr}");
     assert!(presses.join("press-1.mcap").is_file());
+}
+
+#[cfg(not(feature = "mujoco"))]
+#[test]
+fn without_the_feature_eval_step_robot_mujoco_exits_36_before_learning() {
+    let out = planner()
+        .args(["skill", "eval-step", "domains/kitchen/grasp_croissant.pddl"])
+        .args(["(grasp croissant dish)", "--robot", "mujoco"])
+        .output()
+        .expect("eval-step");
+    assert_eq!(out.status.code(), Some(36));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("`mujoco` feature") && !stderr.contains("relearning"), "{stderr}");
 }
 
 #[cfg(not(feature = "mujoco"))]
