@@ -1,6 +1,8 @@
-//! The simulator as a ROS 2 robot: a [`sim::World`] published on the topics of a [`TopicMap`]
-//! and stepped under the commands received on them, so that `planner run --robot ros2` (or any
-//! ROS 2 controller) drives it as it would drive a real arm.
+//! A simulated world as a ROS 2 robot: any [`executor::Robot`] the process steps itself (the
+//! kinematic simulator by default, [`SimServer::with_robot`] for another, such as the MuJoCo
+//! physics world) published on the topics of a [`TopicMap`] and stepped under the commands
+//! received on them, so that `planner run --robot ros2` (or any ROS 2 controller) drives it as it
+//! would drive a real arm.
 //!
 //! Each control period the server publishes the attributes, the gripper's joint, what is held
 //! (when the map reads it), the objects' poses as motion capture sees them (with the scene's
@@ -14,8 +16,12 @@
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
+use executor::{
+    Robot,
+    robot::{RobotError, SimulatedRobot},
+    snapshot::{AttrValue, Snapshot},
+};
 use nalgebra::Vector3;
-use sim::{World, command::Command, observation::Observation};
 
 use crate::dds::{DdsError, Node, Publication, Subscription};
 use crate::msg::builtin_interfaces::Time;
@@ -44,6 +50,9 @@ pub enum ServeError {
     /// The DDS side failed.
     #[error(transparent)]
     Dds(#[from] DdsError),
+    /// The served world failed (a physics simulation that diverged).
+    #[error("the served world failed: {0}")]
+    World(#[from] RobotError),
 }
 
 /// The gripper command's subscription.
@@ -55,10 +64,15 @@ enum GripperSubscription {
 
 /// A simulated world served over ROS 2 (see the module).
 pub struct SimServer {
-    world: World,
+    world: Box<dyn Robot>,
+    /// The scene's objects in order: pose source `i` is object `i - 1`.
+    names: Vec<String>,
     map: TopicMap,
-    command: Command,
-    observation: Observation,
+    /// The latest commands: a displacement for the next period, the gripper's openness.
+    displacement: Vector3<f64>,
+    openness: f64,
+    snapshot: Snapshot,
+    steps: u64,
     /// The stamp of the last twist received, if any.
     twist_stamp: Option<f64>,
     poses: Vec<(Publication<PoseStamped>, usize)>,
@@ -78,7 +92,7 @@ impl std::fmt::Debug for SimServer {
         f.debug_struct("SimServer")
             .field("node", &self.node)
             .field("time", &self.world.time())
-            .finish()
+            .finish_non_exhaustive()
     }
 }
 
@@ -87,11 +101,20 @@ fn stamp(time: f64, frame: &str) -> Header {
 }
 
 impl SimServer {
-    /// The scene's world in its initial state (`seed` drives the motion-capture noise), with a
-    /// publication or subscription for every topic of `map`.
+    /// The scene's kinematic world in its initial state (`seed` drives the motion-capture
+    /// noise), with a publication or subscription for every topic of `map`.
     pub fn new(scene: &sim::Scene, map: TopicMap, seed: u64) -> Result<Self, ServeError> {
+        Self::with_robot(scene, map, Box::new(SimulatedRobot::new(scene, seed, None)))
+    }
+
+    /// `world` (a world of `scene` in its initial state that this process steps: the MuJoCo
+    /// one, say) served on the topics of `map`.
+    pub fn with_robot(
+        scene: &sim::Scene,
+        map: TopicMap,
+        world: Box<dyn Robot>,
+    ) -> Result<Self, ServeError> {
         let node = Node::new(map.domain_id)?;
-        let world = World::new(scene, seed);
         let mut poses = Vec::new();
         for (topic, index) in map.pose_stamped_topics() {
             poses.push((node.publication(topic)?, index));
@@ -118,9 +141,12 @@ impl SimServer {
         };
         let held = map.held.as_deref().map(|t| node.publication(t)).transpose()?;
         Ok(Self {
-            command: Command::hold(world.end_effector().openness()),
+            displacement: Vector3::zeros(),
+            openness: world.arm().openness,
             world,
-            observation: Observation::default(),
+            names: scene.objects().iter().map(|o| o.name().to_owned()).collect(),
+            snapshot: Snapshot::empty(),
+            steps: 0,
             twist_stamp: None,
             poses,
             tfs,
@@ -136,42 +162,44 @@ impl SimServer {
         })
     }
 
-    /// The served world.
-    pub fn world(&self) -> &World {
-        &self.world
+    /// The served world's time, seconds.
+    pub fn time(&self) -> f64 {
+        self.world.time()
     }
 
     /// Pose source `index`'s position: 0 the end-effector (as its encoders give it, exact),
     /// else the object's as motion capture observed it.
     fn position(&self, index: usize) -> Vector3<f64> {
         match index {
-            0 => self.world.end_effector().position(),
-            i => self.observation.objects.get(i - 1).map_or(Vector3::zeros(), |o| o.position),
+            0 => self.world.arm().position,
+            i => self
+                .names
+                .get(i - 1)
+                .and_then(|name| self.snapshot.objects.get(name))
+                .map_or(Vector3::zeros(), |o| o.position),
         }
     }
 
     /// Publishes the world's state at its current time.
     fn publish(&mut self) -> Result<(), ServeError> {
-        self.world.observe_into(&mut self.observation);
+        self.world.observe(&mut self.snapshot)?;
         let time = self.world.time();
         let frame = self.map.base_frame.as_str();
+        let attribute = |index: usize| {
+            let a = &self.map.attributes[index];
+            self.snapshot.objects.get(&a.object).and_then(|o| o.attributes.get(&a.attribute))
+        };
         for (publication, index) in &self.bools {
-            let a = &self.map.attributes[*index];
-            let value =
-                self.observation.object(&a.object).and_then(|o| o.attributes.get(&a.attribute));
-            if let Some(sim::observation::AttributeValue::Bool(data)) = value {
+            if let Some(&AttrValue::Bool(data)) = attribute(*index) {
                 publication.publish(std_msgs::Bool { data })?;
             }
         }
         for (publication, index) in &self.texts {
-            let a = &self.map.attributes[*index];
-            let value =
-                self.observation.object(&a.object).and_then(|o| o.attributes.get(&a.attribute));
-            if let Some(v) = value {
-                publication.publish(std_msgs::String { data: v.as_str().to_string() })?;
+            if let Some(v) = attribute(*index) {
+                publication.publish(std_msgs::String { data: v.to_string() })?;
             }
         }
-        let position = self.map.position_of(self.world.end_effector().openness());
+        let position = self.map.position_of(self.world.arm().openness);
         self.joint.publish(JointState {
             header: stamp(time, frame),
             name: vec![self.map.gripper_joint.clone()],
@@ -180,9 +208,7 @@ impl SimServer {
             effort: Vec::new(),
         })?;
         if let Some(held) = &self.held {
-            let attached = self.world.end_effector().attached();
-            let data =
-                attached.map_or(String::new(), |id| self.world.object(id).name().to_string());
+            let data = self.snapshot.held.clone().unwrap_or_default();
             held.publish(std_msgs::String { data })?;
         }
         for (publication, group) in &self.tfs {
@@ -218,7 +244,7 @@ impl SimServer {
 
     /// Takes the commands received, keeping the latest of each.
     fn receive(&mut self) -> Result<(), ServeError> {
-        let dt = self.world.time_step();
+        let dt = self.world.period();
         while let Some(t) = self.twist.take()? {
             let v = &t.twist.linear;
             let velocity = Vector3::new(v.x, v.y, v.z);
@@ -232,9 +258,9 @@ impl SimServer {
                     );
                     self.warned_frame = true;
                 }
-                self.command.displacement = Vector3::zeros();
+                self.displacement = Vector3::zeros();
             } else {
-                self.command.displacement = velocity * dt;
+                self.displacement = velocity * dt;
             }
         }
         let position = match &mut self.gripper {
@@ -254,7 +280,7 @@ impl SimServer {
             }
         };
         if let Some(p) = position.filter(|p| p.is_finite()) {
-            self.command.openness = self.map.openness_of(p);
+            self.openness = self.map.openness_of(p);
         }
         Ok(())
     }
@@ -266,8 +292,8 @@ impl SimServer {
         max_time: f64,
         stop: &AtomicBool,
     ) -> Result<u64, ServeError> {
-        let period = Duration::from_secs_f64(self.world.time_step());
-        let half = self.world.time_step() / 2.0;
+        let period = Duration::from_secs_f64(self.world.period());
+        let half = self.world.period() / 2.0;
         let mut next = Instant::now();
         while !stop.load(Ordering::Relaxed) && self.world.time() < max_time {
             self.publish()?;
@@ -277,7 +303,7 @@ impl SimServer {
             loop {
                 self.receive()?;
                 if stop.load(Ordering::Relaxed) {
-                    return Ok(self.world.steps());
+                    return Ok(self.steps);
                 }
                 match pacing {
                     Pacing::RealTime if Instant::now() >= next => break,
@@ -295,8 +321,11 @@ impl SimServer {
                 }
                 std::thread::sleep(Duration::from_micros(200));
             }
-            self.world.step(&self.command);
+            self.world.move_end_effector(self.displacement)?;
+            self.world.drive_gripper(self.openness)?;
+            self.world.advance(&mut Vec::new())?;
+            self.steps += 1;
         }
-        Ok(self.world.steps())
+        Ok(self.steps)
     }
 }

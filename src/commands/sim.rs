@@ -1,6 +1,7 @@
-//! `planner sim serve SCENE`: the simulated world as a ROS 2 robot, on the topics of
-//! `robot.yaml`, for `planner run PROBLEM --robot ros2` (or any ROS 2 controller) in another
-//! process. Also where both commands find and check `robot.yaml`.
+//! `planner sim serve SCENE [--robot sim|mujoco]`: the simulated world (kinematic, or MuJoCo's)
+//! as a ROS 2 robot, on the topics of `robot.yaml`, for `planner run PROBLEM --robot ros2` (or
+//! any ROS 2 controller) in another process. Also where both commands find and check
+//! `robot.yaml`.
 //!
 //! ```text
 //! planner sim serve domains/kitchen/scene.yaml --lockstep      # terminal 1
@@ -35,6 +36,11 @@ pub struct ServeArgs {
     /// Stop serving after this many simulated seconds.
     #[arg(long, default_value_t = 3600.0, value_name = "SECONDS")]
     pub max_time: f64,
+    /// The world served: the kinematic simulator, or the scene in MuJoCo (a build with the
+    /// `mujoco` feature), whose gripper holds by friction and reports what it holds from its
+    /// fingers' own signals on the `held` topic when robot.yaml names one.
+    #[arg(long, value_enum, default_value_t = crate::commands::demo::SimWorld::Sim)]
+    pub robot: crate::commands::demo::SimWorld,
 }
 
 /// The topic map of a robot of world `world`: `explicit` (`--robot-config`), else the domain
@@ -91,9 +97,23 @@ fn serve(args: ServeArgs) -> CommandResult {
     );
     let robot =
         |e: planner_ros2::serve::ServeError| Failure::new(Exit::Robot, miette::Report::from_err(e));
-    let mut server = planner_ros2::SimServer::new(&scene, map, args.seed).map_err(robot)?;
+    let mut server = match args.robot {
+        crate::commands::demo::SimWorld::Sim => {
+            planner_ros2::SimServer::new(&scene, map, args.seed)
+        }
+        #[cfg(feature = "mujoco")]
+        crate::commands::demo::SimWorld::Mujoco => {
+            // A model MuJoCo refuses is a robot that cannot start (40), as for `run`.
+            let world = physics::MujocoRobot::new(&scene, args.seed, None)
+                .map_err(|e| Failure::new(Exit::Robot, miette::Report::from_err(e)))?;
+            planner_ros2::SimServer::with_robot(&scene, map, Box::new(world))
+        }
+        #[cfg(not(feature = "mujoco"))]
+        crate::commands::demo::SimWorld::Mujoco => return Err(super::run::without_mujoco()),
+    }
+    .map_err(robot)?;
     let steps = server.run(pacing, args.max_time, crate::signals::stop_flag()).map_err(robot)?;
-    eprintln!("served {steps} steps ({:.2} s simulated)", server.world().time());
+    eprintln!("served {steps} steps ({:.2} s simulated)", server.time());
     Ok(if crate::signals::stopped() { crate::signals::exit_code() } else { Exit::Success })
 }
 

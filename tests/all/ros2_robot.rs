@@ -196,6 +196,38 @@ fn the_kitchen_reaches_its_goal_over_ros2_with_the_simulators_plan_and_channels(
     watch.assert_told_to_stop();
 }
 
+/// The physics world over ROS 2: `planner sim serve --robot mujoco` serves the kitchen in MuJoCo,
+/// with what the gripper holds on `/gripper/held` from its fingers' own signals (stalled on one
+/// body), and `planner run --robot ros2` heats the croissant through that interface alone.
+#[cfg(feature = "mujoco")]
+#[test]
+fn the_kitchen_reaches_its_goal_over_ros2_against_the_mujoco_world() {
+    if !in_private_network(
+        "ros2_robot",
+        "the_kitchen_reaches_its_goal_over_ros2_against_the_mujoco_world",
+    ) {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let started = Instant::now();
+    let config = dir.path().join("robot.yaml");
+    let yaml = "lost_timeout: 5\nmax_pose_age: 1\nheld: /gripper/held\nattributes:\n  button: {pressed: none}\n";
+    std::fs::write(&config, yaml).unwrap();
+    let config = config.to_str().unwrap();
+    let serve = ["sim", "serve", SCENE, "--lockstep", "--robot", "mujoco", "--seed", "2"];
+    let _server =
+        Process::start(dir.path(), "serve", &[&serve[..], &["--robot-config", config]].concat());
+    let mut run = Process::start(
+        dir.path(),
+        "run",
+        &["run", PROBLEM, "--robot", "ros2", "--json", "--seed", "2", "--robot-config", config],
+    );
+    let status = run.wait(started, || {});
+    assert!(status.success(), "{status}: {}", run.stderr());
+    let report = report(&run);
+    assert_eq!(report["goal_reached"], true, "{}", report["end_reason"]);
+}
+
 /// A second driver publishing `/croissant/pose` as `pose` gives, while the served kitchen runs.
 fn faulty_driver(name: &str, pose: PoseStamped, expected: &str) {
     if !in_private_network("ros2_robot", name) {
