@@ -91,8 +91,6 @@ pub struct MujocoRobot {
     hand: Hand,
     /// The twist the next period is driven with, m/s.
     velocity: Vector3<f64>,
-    /// The last commanded end-effector displacement.
-    displacement: Vector3<f64>,
     /// The commanded openness, and the finger servos' target moving towards it.
     openness_command: f64,
     openness_target: f64,
@@ -180,7 +178,6 @@ impl MujocoRobot {
             bodies,
             hand,
             velocity: Vector3::zeros(),
-            displacement: Vector3::zeros(),
             openness_command: openness,
             openness_target: openness,
             gripper_rate: scene.robot().gripper_rate,
@@ -374,11 +371,6 @@ impl MujocoRobot {
         })
     }
 
-    /// The end-effector displacement the robot was last told to make.
-    pub fn last_displacement(&self) -> Vector3<f64> {
-        self.displacement
-    }
-
     /// A food's temperature, a stove's state: what the world is, for tests.
     pub fn temperature(&self, index: usize) -> Option<Temperature> {
         self.bodies[index].heating.map(|h| h.temperature)
@@ -501,7 +493,6 @@ impl Robot for MujocoRobot {
     }
 
     fn move_end_effector(&mut self, displacement: Vector3<f64>) -> Result<(), RobotError> {
-        self.displacement = displacement;
         self.velocity = displacement / self.period;
         Ok(())
     }

@@ -11,6 +11,7 @@ use std::path::{Path, PathBuf};
 use sim::demonstrator::Recording;
 use skills::Demonstration;
 
+use super::run::SimWorld;
 use crate::exit::{CommandResult, Exit, Failure};
 
 #[derive(Debug, clap::Args)]
@@ -49,16 +50,6 @@ pub struct DemoArgs {
     /// that did not are discarded and further ones drawn, up to 3K in all.
     #[arg(long, value_enum, default_value_t = SimWorld::Sim)]
     pub robot: SimWorld,
-}
-
-/// `--robot` of `planner demo` and `planner skill eval-step`: which simulated world.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
-pub enum SimWorld {
-    /// The kinematic simulator, built from scene.yaml.
-    #[default]
-    Sim,
-    /// The scene in the MuJoCo physics engine.
-    Mujoco,
 }
 
 /// How the teacher knows the skill.
@@ -151,51 +142,48 @@ pub fn run(args: DemoArgs) -> CommandResult {
         sim::Error::Io { .. } => Failure::config_error("--scene cannot be read", e),
         other => Failure::from(other),
     })?;
-    let teaching = match &config.source {
-        Source::BuiltIn(_) => None,
-        Source::Taught(file) => {
-            Some(sim::demonstrator::Teaching::from_yaml_file(file, &config.skill, &scene).map_err(
+    /// The teacher, its teaching file read.
+    enum Teacher {
+        Script(sim::demonstrator::DemoSkill),
+        File(sim::demonstrator::Teaching, PathBuf),
+    }
+    let teacher = match &config.source {
+        Source::BuiltIn(skill) => Teacher::Script(*skill),
+        Source::Taught(file) => Teacher::File(
+            sim::demonstrator::Teaching::from_yaml_file(file, &config.skill, &scene).map_err(
                 |e| match e {
                     sim::Error::Io { .. } => Failure::config_error("--teach cannot be read", e),
                     other => Failure::from(other),
                 },
-            )?)
-        }
+            )?,
+            file.clone(),
+        ),
     };
     let stop = skills::stop::Stop::on(crate::signals::stop_flag());
-    let record =
-        |first: usize, count: usize| -> Result<Vec<Recording>, Failure> {
-            match (&config.source, &teaching) {
-                (_, Some(teaching)) => sim::demonstrator::demonstrate_taught_until(
-                    &scene,
-                    teaching,
-                    first,
-                    count,
-                    config.seed,
-                    stop,
+    let record = |first: usize, count: usize| -> Result<Vec<Recording>, Failure> {
+        let seed = config.seed;
+        match &teacher {
+            Teacher::File(teaching, file) => {
+                sim::demonstrator::demonstrate_taught_until(
+                    &scene, teaching, first, count, seed, stop,
                 )
-                .map_err(|e| match (e, &config.source) {
+                .map_err(|e| match e {
                     // The teaching file's moves do not do what it expects: the file is wrong.
-                    (e @ sim::Error::DemonstrationFailed { .. }, Source::Taught(file)) => {
+                    sim::Error::DemonstrationFailed { .. } => {
                         Failure::input(miette::Report::from_err(e).wrap_err(format!(
                             "{}: the moves do not achieve `expect`",
                             file.display()
                         )))
                     }
-                    (other, _) => demo_failure(other),
-                }),
-                (Source::BuiltIn(skill), None) => sim::demonstrator::demonstrate_from_until(
-                    &scene,
-                    *skill,
-                    first,
-                    count,
-                    config.seed,
-                    stop,
-                )
-                .map_err(demo_failure),
-                (Source::Taught(_), None) => unreachable!("a teaching file is read before"),
+                    other => demo_failure(other),
+                })
             }
-        };
+            Teacher::Script(skill) => {
+                sim::demonstrator::demonstrate_from_until(&scene, *skill, first, count, seed, stop)
+                    .map_err(demo_failure)
+            }
+        }
+    };
     let demos: Vec<(usize, Demonstration)> = match config.robot {
         SimWorld::Sim => record(config.first_index, config.count)?
             .into_iter()
@@ -234,12 +222,15 @@ pub fn run(args: DemoArgs) -> CommandResult {
                  attempts; the others were discarded (above)",
                 demos.len(),
                 config.count,
-                config.count * 3
+                config.count.saturating_mul(ATTEMPTS_PER_DEMONSTRATION)
             ),
         ));
     }
     Ok(Exit::Success)
 }
+
+/// How many demonstrations `demo --robot mujoco` draws at most for each one it must keep.
+const ATTEMPTS_PER_DEMONSTRATION: usize = 3;
 
 /// The teacher's demonstrations performed in MuJoCo, one index at a time from the first, until
 /// K did what they did in the simulator or 3K were tried; each discarded one is said on stderr.
@@ -252,7 +243,9 @@ fn in_physics(
 ) -> Result<Vec<(usize, Demonstration)>, Failure> {
     use physics::teach::{TeachError, perform_in_physics};
     let mut kept = Vec::with_capacity(config.count);
-    for index in (config.first_index..).take(config.count.saturating_mul(3)) {
+    for index in
+        (config.first_index..).take(config.count.saturating_mul(ATTEMPTS_PER_DEMONSTRATION))
+    {
         if kept.len() == config.count {
             break;
         }

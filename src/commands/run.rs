@@ -187,6 +187,17 @@ pub enum RobotFlag {
     Mujoco,
 }
 
+/// `--robot` of `planner demo`, `planner skill eval-step` and `planner sim serve`: which
+/// simulated world.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum SimWorld {
+    /// The kinematic simulator, built from scene.yaml.
+    #[default]
+    Sim,
+    /// The scene in the MuJoCo physics engine.
+    Mujoco,
+}
+
 /// `--execution`, shared by `planner run` and `planner experiment`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum ExecutionFlag {
@@ -416,7 +427,19 @@ pub fn mujoco_world(
     config: &RunConfig,
 ) -> executor::Result<physics::MujocoRobot> {
     let schedule = executor.schedule(config)?;
-    physics::MujocoRobot::new(executor.scene(), config.seed, schedule).map_err(|e| {
+    mujoco_robot(executor.scene(), config.seed, schedule)
+}
+
+/// `scene` in MuJoCo (`seed` drives the sensing noise): a model MuJoCo refuses is a robot that
+/// cannot start (exit 40), in every command that takes `--robot mujoco`.
+#[cfg(feature = "mujoco")]
+#[allow(clippy::result_large_err)] // the executor's own error type, as its run functions return
+pub fn mujoco_robot(
+    scene: &sim::Scene,
+    seed: u64,
+    schedule: Option<sim::perturbation::Schedule>,
+) -> executor::Result<physics::MujocoRobot> {
+    physics::MujocoRobot::new(scene, seed, schedule).map_err(|e| {
         executor::Error::Robot(executor::robot::RobotError::Invalid {
             source_name: "MuJoCo".to_owned(),
             why: e.to_string(),

@@ -39,8 +39,8 @@ pub struct ServeArgs {
     /// The world served: the kinematic simulator, or the scene in MuJoCo (a build with the
     /// `mujoco` feature), whose gripper holds by friction and reports what it holds from its
     /// fingers' own signals on the `held` topic when robot.yaml names one.
-    #[arg(long, value_enum, default_value_t = crate::commands::demo::SimWorld::Sim)]
-    pub robot: crate::commands::demo::SimWorld,
+    #[arg(long, value_enum, default_value_t = crate::commands::run::SimWorld::Sim)]
+    pub robot: crate::commands::run::SimWorld,
 }
 
 /// The topic map of a robot of world `world`: `explicit` (`--robot-config`), else the domain
@@ -88,8 +88,12 @@ fn serve(args: ServeArgs) -> CommandResult {
     } else {
         planner_ros2::serve::Pacing::RealTime
     };
+    let world = match args.robot {
+        crate::commands::run::SimWorld::Sim => "the kinematic simulator",
+        crate::commands::run::SimWorld::Mujoco => "MuJoCo",
+    };
     eprintln!(
-        "serving {} over ROS 2 (domain {}): end-effector {}, twists on {}",
+        "serving {} in {world} over ROS 2 (domain {}): end-effector {}, twists on {}",
         scene.name(),
         map.domain_id,
         map.end_effector.describe(),
@@ -98,18 +102,14 @@ fn serve(args: ServeArgs) -> CommandResult {
     let robot =
         |e: planner_ros2::serve::ServeError| Failure::new(Exit::Robot, miette::Report::from_err(e));
     let mut server = match args.robot {
-        crate::commands::demo::SimWorld::Sim => {
-            planner_ros2::SimServer::new(&scene, map, args.seed)
-        }
+        crate::commands::run::SimWorld::Sim => planner_ros2::SimServer::new(&scene, map, args.seed),
         #[cfg(feature = "mujoco")]
-        crate::commands::demo::SimWorld::Mujoco => {
-            // A model MuJoCo refuses is a robot that cannot start (40), as for `run`.
-            let world = physics::MujocoRobot::new(&scene, args.seed, None)
-                .map_err(|e| Failure::new(Exit::Robot, miette::Report::from_err(e)))?;
+        crate::commands::run::SimWorld::Mujoco => {
+            let world = super::run::mujoco_robot(&scene, args.seed, None)?;
             planner_ros2::SimServer::with_robot(&scene, map, Box::new(world))
         }
         #[cfg(not(feature = "mujoco"))]
-        crate::commands::demo::SimWorld::Mujoco => return Err(super::run::without_mujoco()),
+        crate::commands::run::SimWorld::Mujoco => return Err(super::run::without_mujoco()),
     }
     .map_err(robot)?;
     let steps = server.run(pacing, args.max_time, crate::signals::stop_flag()).map_err(robot)?;

@@ -123,8 +123,8 @@ pub struct EvalStepArgs {
     /// Where each attempt runs: the simulator, or the scene in MuJoCo (a build with the
     /// `mujoco` feature), arranged like the simulator after the drawn start and the --after
     /// steps (which run in the simulator; a held food is put between the closed pads).
-    #[arg(long, value_enum, default_value_t = crate::commands::demo::SimWorld::Sim)]
-    pub robot: crate::commands::demo::SimWorld,
+    #[arg(long, value_enum, default_value_t = crate::commands::run::SimWorld::Sim)]
+    pub robot: crate::commands::run::SimWorld,
 }
 
 #[derive(Debug, clap::Args)]
@@ -224,12 +224,7 @@ fn eval_step_in_mujoco(
 ) -> Result<executor::Result<executor::step_eval::StepEvalReport>, Failure> {
     let scene = executor.scene();
     Ok(executor.evaluate_step_in(&args.step, config, &mut |sim, seed| {
-        let mut robot = physics::MujocoRobot::new(scene, seed, None).map_err(|e| {
-            executor::Error::Robot(executor::robot::RobotError::Invalid {
-                source_name: "MuJoCo".to_owned(),
-                why: e.to_string(),
-            })
-        })?;
+        let mut robot = super::run::mujoco_robot(scene, seed, None)?;
         robot.arrange_like(sim.world());
         Ok(Box::new(robot))
     }))
@@ -247,7 +242,7 @@ fn eval_step_in_mujoco(
 fn eval_step(args: &EvalStepArgs) -> CommandResult {
     // Before the skills are learned or loaded: a build without the physics world says so at once.
     #[cfg(not(feature = "mujoco"))]
-    if args.robot == crate::commands::demo::SimWorld::Mujoco {
+    if args.robot == crate::commands::run::SimWorld::Mujoco {
         return Err(super::run::without_mujoco());
     }
     check_min_success(args.min_success)?;
@@ -303,8 +298,8 @@ fn eval_step(args: &EvalStepArgs) -> CommandResult {
     // The steps come from the command line: one that cannot run as written is a flag's error
     // (36), as an unknown action or a step that does not apply is.
     let report = match args.robot {
-        crate::commands::demo::SimWorld::Sim => executor.evaluate_step(&args.step, &config),
-        crate::commands::demo::SimWorld::Mujoco => eval_step_in_mujoco(&executor, args, &config)?,
+        crate::commands::run::SimWorld::Sim => executor.evaluate_step(&args.step, &config),
+        crate::commands::run::SimWorld::Mujoco => eval_step_in_mujoco(&executor, args, &config)?,
     };
     let report = report.map_err(|error| match error {
         error @ executor::Error::Step { file: None, .. } => {

@@ -215,7 +215,7 @@ fn the_kitchen_reaches_its_goal_over_ros2_against_the_mujoco_world() {
     std::fs::write(&config, yaml).unwrap();
     let config = config.to_str().unwrap();
     let serve = ["sim", "serve", SCENE, "--lockstep", "--robot", "mujoco", "--seed", "2"];
-    let _server =
+    let server =
         Process::start(dir.path(), "serve", &[&serve[..], &["--robot-config", config]].concat());
     let mut run = Process::start(
         dir.path(),
@@ -226,6 +226,7 @@ fn the_kitchen_reaches_its_goal_over_ros2_against_the_mujoco_world() {
     assert!(status.success(), "{status}: {}", run.stderr());
     let report = report(&run);
     assert_eq!(report["goal_reached"], true, "{}", report["end_reason"]);
+    assert!(server.stderr().contains("in MuJoCo over ROS 2"), "{}", server.stderr());
 }
 
 /// A second driver publishing `/croissant/pose` as `pose` gives, while the served kitchen runs.

@@ -161,17 +161,26 @@ fn without_the_feature_demo_robot_mujoco_exits_36() {
 }
 
 /// `planner skill eval-step --robot mujoco`: each attempt in MuJoCo, arranged like the
-/// simulator's drawn start; the shipped grasp holds the croissant from every start tried.
+/// simulator's drawn start. The shipped grasp holds the croissant from every start tried; maze
+/// 1's set-left, taught with the kinematic sphere, pushes the cylinder off its line with the
+/// physical fingers, so the same attempts that succeed in the simulator stall there.
 #[cfg(feature = "mujoco")]
 #[test]
 fn eval_step_runs_its_attempts_in_mujoco() {
-    let out = planner()
-        .args(["skill", "eval-step", "domains/kitchen/grasp_croissant.pddl"])
-        .args(["(grasp croissant dish)", "--robot", "mujoco", "--starts", "3", "--json"])
-        .output()
-        .expect("eval-step");
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    assert_eq!(out.status.code(), Some(0), "{stdout}{}", String::from_utf8_lossy(&out.stderr));
-    let report: serde_json::Value = serde_json::from_str(&stdout).expect("a JSON report");
-    assert_eq!(report["successes"], 3, "{stdout}");
+    let successes = |problem: &str, step: &str, robot: &str| {
+        let out = planner()
+            .args(["skill", "eval-step", problem, step, "--robot", robot])
+            .args(["--starts", "3", "--seed", "0", "--json"])
+            .output()
+            .expect("eval-step");
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        assert_eq!(out.status.code(), Some(0), "{stdout}{}", String::from_utf8_lossy(&out.stderr));
+        let report: serde_json::Value = serde_json::from_str(&stdout).expect("a JSON report");
+        report["successes"].as_u64().expect("a count")
+    };
+    let grasp = ("domains/kitchen/grasp_croissant.pddl", "(grasp croissant dish)");
+    assert_eq!(successes(grasp.0, grasp.1, "mujoco"), 3);
+    let set_left = ("domains/maze/maze1.pddl", "(set-left cylinder)");
+    assert_eq!(successes(set_left.0, set_left.1, "sim"), 3);
+    assert_eq!(successes(set_left.0, set_left.1, "mujoco"), 0, "the physical fingers' contact");
 }
