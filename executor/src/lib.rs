@@ -31,6 +31,7 @@ pub mod demo_reader;
 pub mod domain_folder;
 pub mod error;
 mod executor;
+pub mod exit;
 pub mod experiment;
 pub mod experiment_plot;
 pub mod facts;

@@ -45,6 +45,22 @@ pub enum PerturbationSource {
     Random(RandomPerturbations),
 }
 
+impl PerturbationSource {
+    /// The perturbations a user names: `random` (`random_count` drawn per run), a schedule
+    /// file when `spec` names one, else a built-in schedule's name (checked when the run
+    /// starts).
+    pub fn parse(spec: &str, random_count: usize) -> Self {
+        match spec {
+            "random" => Self::Random(sim::perturbation::RandomPerturbations {
+                count: random_count,
+                ..sim::perturbation::RandomPerturbations::default()
+            }),
+            v if std::path::Path::new(v).is_file() => Self::File(v.into()),
+            name => Self::Named(name.to_owned()),
+        }
+    }
+}
+
 /// How to run.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunConfig {

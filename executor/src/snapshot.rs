@@ -121,6 +121,23 @@ pub struct Snapshot {
 }
 
 impl Snapshot {
+    /// Sets object `name` to `view`'s position and attributes, adding it when first seen; the
+    /// steady state (same attributes) allocates nothing. Robots that keep their own views of the
+    /// objects (a ROS 2 robot, a Python one) observe through it.
+    pub fn refresh(&mut self, name: &str, view: &ObjectView) {
+        match self.objects.get_mut(name) {
+            Some(seen) => {
+                seen.position = view.position;
+                if seen.attributes != view.attributes {
+                    seen.attributes.clone_from(&view.attributes);
+                }
+            }
+            None => {
+                self.objects.insert(name.to_owned(), view.clone());
+            }
+        }
+    }
+
     /// A snapshot with nothing observed yet, for [`crate::Robot::observe`] to fill.
     pub fn empty() -> Self {
         Self {

@@ -168,6 +168,60 @@ pub fn load(problem_path: &Path, domain_path: Option<&Path>) -> Result<(Domain, 
     Ok((domain, problem))
 }
 
+/// [`load`] from texts instead of files (a notebook's string, a generated task): the problem's
+/// source, and the domain's when the problem's text holds none. Each source's name is the file
+/// name errors give; its format is told by the name's extension, else by the text.
+///
+/// ```
+/// use planner::{error::Source, load::load_sources};
+///
+/// let domain = Source::new("d.pddl", "(define (domain d) (:predicates (on))
+///     (:action switch :parameters () :precondition (and) :effect (on)))");
+/// let problem = Source::new("p.pddl", "(define (problem p) (:domain d) (:init) (:goal (on)))");
+/// let (domain, problem) = load_sources(&problem, Some(&domain))?;
+/// assert_eq!((domain.name.as_str(), problem.name.as_str()), ("d", "p"));
+/// # Ok::<(), planner::Error>(())
+/// ```
+pub fn load_sources(
+    problem_source: &Source,
+    domain_source: Option<&Source>,
+) -> Result<(Domain, Problem), Error> {
+    let parse = |source: &Source| {
+        parse_document(source, Format::detect(Path::new(source.name()), source.text()))
+    };
+    let document = parse(problem_source)?;
+    let Some(problem) = document.problem else {
+        return Err(Error::Definition {
+            file: problem_source.name().to_owned(),
+            message:
+                "the text holds no problem; expected `(define (problem ...))` or a YAML `problem:`"
+                    .to_owned(),
+        });
+    };
+    let (domain, source) = match (domain_source, document.domain) {
+        (Some(source), _) => match parse(source)?.domain {
+            Some(domain) => (domain, source),
+            None => {
+                return Err(Error::Definition {
+                    file: source.name().to_owned(),
+                    message: "the text holds no domain; expected `(define (domain ...))` or a YAML `domain:`"
+                        .to_owned(),
+                });
+            }
+        },
+        (None, Some(domain)) => (domain, problem_source),
+        (None, None) => {
+            return Err(Error::Definition {
+                file: problem_source.name().to_owned(),
+                message: "the text holds a problem but no domain, and none was given".to_owned(),
+            });
+        }
+    };
+    check_domain(&domain, source)?;
+    check_problem(&domain, &problem, problem_source)?;
+    Ok((domain, problem))
+}
+
 fn domain_from(path: &Path) -> Result<(Domain, Source), Error> {
     let (document, source) = load_document(path)?;
     match document.domain {

@@ -610,17 +610,7 @@ impl Robot for Ros2Robot {
                     view.attributes.insert(a.attribute.clone(), v.clone());
                 }
             }
-            match snapshot.objects.get_mut(name) {
-                Some(seen) => {
-                    seen.position = view.position;
-                    if seen.attributes != view.attributes {
-                        seen.attributes.clone_from(&view.attributes);
-                    }
-                }
-                None => {
-                    snapshot.objects.insert(name.clone(), view.clone());
-                }
-            }
+            snapshot.refresh(name, view);
         }
         Ok(())
     }

@@ -9,7 +9,7 @@ use planner::{
     heuristic::HeuristicKind,
     limits::Limits,
     plan::SearchOutcome,
-    search::{CostType, SearchAlgorithm, SearchConfig},
+    search::{CostType, SearchAlgorithm, SearchConfig, choice::SearchChoice},
 };
 
 use crate::exit::{CommandResult, Exit, Failure};
@@ -129,54 +129,33 @@ struct Config {
 
 impl Config {
     fn from_args(args: PlanArgs) -> Result<Self, Failure> {
-        let algorithm = match (args.optimal, args.search) {
-            (true, None | Some(SearchFlag::Astar)) => SearchAlgorithm::Astar,
-            (true, Some(other)) => {
-                return Err(Failure::config(format!(
-                    "--optimal needs A*, but --search {} was given; drop one of them",
-                    search_name(other)
-                )));
-            }
-            (false, None) if args.heuristic.is_some() => SearchAlgorithm::Gbfs,
-            (false, None | Some(SearchFlag::Lama)) => SearchAlgorithm::Lama,
-            (false, Some(SearchFlag::Gbfs)) => SearchAlgorithm::Gbfs,
-            (false, Some(SearchFlag::EagerGbfs)) => SearchAlgorithm::EagerGbfs,
-            (false, Some(SearchFlag::Astar)) => SearchAlgorithm::Astar,
-            (false, Some(SearchFlag::Bfs)) => SearchAlgorithm::Bfs,
-        };
-        let heuristic = match args.heuristic {
-            None => match algorithm {
-                SearchAlgorithm::Astar => HeuristicKind::LmCut,
-                SearchAlgorithm::Bfs => HeuristicKind::Blind,
-                SearchAlgorithm::Lama | SearchAlgorithm::Gbfs | SearchAlgorithm::EagerGbfs => {
-                    HeuristicKind::Ff
-                }
+        let choice = SearchChoice {
+            optimal: args.optimal,
+            algorithm: args.search.map(|s| match s {
+                SearchFlag::Lama => SearchAlgorithm::Lama,
+                SearchFlag::Gbfs => SearchAlgorithm::Gbfs,
+                SearchFlag::EagerGbfs => SearchAlgorithm::EagerGbfs,
+                SearchFlag::Astar => SearchAlgorithm::Astar,
+                SearchFlag::Bfs => SearchAlgorithm::Bfs,
+            }),
+            heuristic: args.heuristic.map(|h| match h {
+                HeuristicFlag::Ff => HeuristicKind::Ff,
+                HeuristicFlag::Add => HeuristicKind::Add,
+                HeuristicFlag::Hmax => HeuristicKind::Max,
+                HeuristicFlag::Lmcut => HeuristicKind::LmCut,
+                HeuristicFlag::Blind => HeuristicKind::Blind,
+            }),
+            anytime: args.anytime,
+            cost_type: match args.cost_type {
+                CostTypeFlag::One => CostType::One,
+                CostTypeFlag::Plusone => CostType::PlusOne,
+                CostTypeFlag::Normal => CostType::Normal,
             },
-            Some(h) => {
-                if algorithm == SearchAlgorithm::Lama {
-                    return Err(Failure::config(
-                        "--search lama uses h_FF and landmarks; drop --heuristic or choose --search gbfs",
-                    ));
-                }
-                if algorithm == SearchAlgorithm::Bfs {
-                    return Err(Failure::config(
-                        "breadth-first search uses no heuristic; drop --heuristic or choose another --search",
-                    ));
-                }
-                match h {
-                    HeuristicFlag::Ff => HeuristicKind::Ff,
-                    HeuristicFlag::Add => HeuristicKind::Add,
-                    HeuristicFlag::Hmax => HeuristicKind::Max,
-                    HeuristicFlag::Lmcut => HeuristicKind::LmCut,
-                    HeuristicFlag::Blind => HeuristicKind::Blind,
-                }
-            }
+            type_based: !args.no_type_based,
+            deferred_evaluation: !args.no_deferred_evaluation,
+            bound: args.bound,
         };
-        if args.optimal && !heuristic.is_admissible() {
-            return Err(Failure::config(format!(
-                "--optimal needs an admissible heuristic (lmcut, hmax or blind), not {heuristic}"
-            )));
-        }
+        let search = choice.config().map_err(Failure::config)?;
         let timeout = match args.timeout {
             None => None,
             Some(t) if t.is_finite() && t > 0.0 && t < 1e9 => Some(Duration::from_secs_f64(t)),
@@ -186,28 +165,9 @@ impl Config {
                 )));
             }
         };
-        if args.anytime && !matches!(algorithm, SearchAlgorithm::Lama | SearchAlgorithm::Gbfs) {
-            return Err(Failure::config(
-                "--anytime improves the plan of a satisficing search (lama or gbfs); drop --optimal or --search",
-            ));
-        }
         if args.memory_limit == 0 {
             return Err(Failure::config("--memory-limit 0: expected a positive number of MiB"));
         }
-        let search = SearchConfig {
-            algorithm,
-            heuristic,
-            preferred_operators: heuristic == HeuristicKind::Ff,
-            bound: args.bound,
-            anytime: args.anytime,
-            cost_type: match args.cost_type {
-                CostTypeFlag::One => CostType::One,
-                CostTypeFlag::Plusone => CostType::PlusOne,
-                CostTypeFlag::Normal => CostType::Normal,
-            },
-            type_based: !args.no_type_based,
-            deferred_evaluation: !args.no_deferred_evaluation,
-        };
         Ok(Self {
             problem: args.input,
             domain: args.domain,
@@ -222,16 +182,6 @@ impl Config {
             json: args.json,
             stats: args.stats,
         })
-    }
-}
-
-fn search_name(s: SearchFlag) -> &'static str {
-    match s {
-        SearchFlag::Lama => "lama",
-        SearchFlag::Gbfs => "gbfs",
-        SearchFlag::EagerGbfs => "eager-gbfs",
-        SearchFlag::Astar => "astar",
-        SearchFlag::Bfs => "bfs",
     }
 }
 

@@ -237,15 +237,9 @@ pub struct PerturbArgs {
 impl PerturbArgs {
     /// `--perturb` as given: a file when it names one, `random`, else a built-in schedule's name.
     pub fn source(&self) -> PerturbationSource {
-        match self.perturb.as_deref() {
-            None => PerturbationSource::None,
-            Some("random") => PerturbationSource::Random(sim::perturbation::RandomPerturbations {
-                count: self.random_count,
-                ..sim::perturbation::RandomPerturbations::default()
-            }),
-            Some(v) if std::path::Path::new(v).is_file() => PerturbationSource::File(v.into()),
-            Some(name) => PerturbationSource::Named(name.to_string()),
-        }
+        self.perturb.as_deref().map_or(PerturbationSource::None, |spec| {
+            PerturbationSource::parse(spec, self.random_count)
+        })
     }
 }
 

@@ -11,6 +11,7 @@
 mod anytime;
 mod batched;
 mod bfs;
+pub mod choice;
 mod eager;
 mod improve;
 mod lama;
