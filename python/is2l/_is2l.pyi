@@ -162,8 +162,10 @@ def experiment(
     execution: str = "per-cycle",
     fallback: str = "default",
     repellers: bool = True,
+    shard: Optional[tuple[int, int]] = None,
 ) -> list[dict[str, Any]]:
-    """Runs seeds ``seed .. seed + runs`` in parallel, as ``planner experiment PROBLEM``; one
+    """Runs seeds ``seed .. seed + runs`` in parallel, as ``planner experiment PROBLEM``
+    (``shard=(k, n)``: only the runs whose number is k - 1 modulo n, as ``--shard K/N``); one
     record per run (run, problem, seed, goal_reached, replans, actions, stalls, movements,
     fallback_share, perturbations, sim_time, steps, end_reason, report) that
     ``pandas.DataFrame`` takes as it is."""
