@@ -174,7 +174,11 @@ impl From<executor::Error> for Failure {
                 source: skills::Error::SkillVersion { .. } | skills::Error::McapUnsupported { .. },
                 ..
             } => Exit::Unsupported,
-            Error::UnknownAction { .. } | Error::UnknownExperiment(_) => Exit::Config,
+            Error::UnknownAction { .. } | Error::UnknownExperiment(_) | Error::Shard(_) => {
+                Exit::Config
+            }
+            // Shards' files that do not merge are bad inputs, as any other file.
+            Error::Merge(_) => Exit::Input,
             // `--live ADDR` names an address this machine cannot listen on (or one in use).
             Error::Live { .. } => Exit::Config,
             Error::Robot(_) => Exit::Robot,

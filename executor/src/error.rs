@@ -272,6 +272,21 @@ pub enum Error {
         "unknown experiment `{0}` (expected heat-croissant, maze1, maze2 or perturbation-tests)"
     )]
     UnknownExperiment(String),
+
+    /// A shard that cannot be (`--shard 0/3`, `3/2`).
+    #[error(transparent)]
+    Shard(#[from] crate::shard::ShardError),
+
+    /// Shards' results that do not merge (not a shard's JSON, shards of different experiments,
+    /// a run missing or twice).
+    #[error(transparent)]
+    Merge(Box<crate::shard_results::MergeError>),
+}
+
+impl From<crate::shard_results::MergeError> for Error {
+    fn from(error: crate::shard_results::MergeError) -> Self {
+        Self::Merge(Box::new(error))
+    }
 }
 
 /// `file:line:column`, `file:line` when the column is unknown (0), `file` when the line is too.

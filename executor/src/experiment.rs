@@ -81,18 +81,37 @@ pub fn run_seeds_on(
     watched: Option<(usize, &mut (dyn RunObserver + Send))>,
     open: &OpenRobot<'_>,
 ) -> Result<Vec<RunReport>> {
+    let all: Vec<usize> = (0..runs).collect();
+    run_indices_on(executor, config, seed, &all, done, stop, watched, open)
+}
+
+/// [`run_seeds_on`] for some of a problem's runs: run `i` of `indices` has seed `seed + i`, as
+/// in the whole experiment, so a shard's runs ([`crate::shard::Shard::problem_runs`]) report
+/// what the same runs of the unsharded experiment report. `watched.0` is one of `indices`.
+/// Reports come back in the order of `indices`.
+#[allow(clippy::too_many_arguments)]
+pub fn run_indices_on(
+    executor: &Executor,
+    config: &RunConfig,
+    seed: u64,
+    indices: &[usize],
+    done: &(dyn Fn() + Sync),
+    stop: &AtomicBool,
+    watched: Option<(usize, &mut (dyn RunObserver + Send))>,
+    open: &OpenRobot<'_>,
+) -> Result<Vec<RunReport>> {
     let (index, observer) = match watched {
-        Some((i, o)) => (Some(i as u64), Some(o)),
+        Some((i, o)) => (Some(i), Some(o)),
         None => (None, None),
     };
     let observer = std::sync::Mutex::new(observer);
-    let reports: Vec<Option<RunReport>> = (0..runs as u64)
-        .into_par_iter()
-        .map(|i| {
+    let reports: Vec<Option<RunReport>> = indices
+        .par_iter()
+        .map(|&i| {
             if stop.load(Ordering::Relaxed) {
                 return Ok(None);
             }
-            let config = RunConfig { seed: seed + i, ..config.clone() };
+            let config = RunConfig { seed: seed + i as u64, ..config.clone() };
             let watching = if Some(i) == index {
                 observer.lock().ok().and_then(|mut o| o.take())
             } else {

@@ -48,6 +48,8 @@ mod repeller;
 pub mod report;
 pub mod robot;
 pub mod run;
+pub mod shard;
+pub mod shard_results;
 pub mod skill_plot;
 pub mod skill_store;
 pub mod snapshot;

@@ -1,26 +1,40 @@
 //! `planner experiment`: one of the paper's experiments over many seeds, in parallel, with a
 //! progress bar, printing the paper's table (or `--json`). Exit 0 when every run of every
 //! problem reached its goal, 1 otherwise, 130 when SIGINT or SIGTERM stopped it (the runs under
-//! way stop at their next control cycle; the table covers the runs made).
+//! way stop at their next control cycle; the table covers the runs made). `--shard K/N` makes
+//! only shard K's runs (`executor::shard`) and `--json` then prints them as
+//! `executor::shard_results::ShardResults`; `planner experiment merge` prints the unsharded
+//! table (or JSON) from every shard's.
 
 use std::path::{Path, PathBuf};
 
 use executor::{
     Executor, RunConfig,
     experiment::{
-        Experiment, ExperimentProblem, ExperimentSummary, OpenRobot, maze_final_error, run_seeds_on,
+        Experiment, ExperimentProblem, ExperimentSummary, OpenRobot, maze_final_error,
+        run_indices_on,
     },
+    shard::Shard,
+    shard_results::ShardResults,
 };
 
 use crate::commands::run::{PerturbArgs, RobotFlag};
 use crate::exit::{CommandResult, Exit, Failure};
 
 #[derive(Debug, clap::Args)]
+#[command(
+    args_conflicts_with_subcommands = true,
+    subcommand_negates_reqs = true,
+    disable_help_subcommand = true
+)]
 pub struct ExperimentArgs {
+    #[command(subcommand)]
+    pub command: Option<ExperimentCommand>,
     /// heat-croissant (experiment 3), maze1 or maze2 (experiment 1), perturbation-tests
     /// (experiment 2), kitchen-layouts (experiment 3 in generated kitchens), or a problem file
     /// (PDDL or YAML) of any domain folder.
-    pub input: String,
+    #[arg(required = true)]
+    pub input: Option<String>,
     /// kitchen-layouts: how many layouts (seeds 1 to N of sim::kitchen_layout::KitchenLayout), 1 to 1000.
     #[arg(long, default_value_t = 20, value_name = "N")]
     pub layouts: u64,
@@ -53,14 +67,43 @@ pub struct ExperimentArgs {
     /// SVG.
     #[arg(long, value_name = "FILE.svg")]
     pub plot: Option<PathBuf>,
-    /// Print the summaries (with every run's report) as JSON.
+    /// Print the summaries (with every run's report) as JSON; with --shard, the shard's runs,
+    /// each with its run number, problem and seed, for `planner experiment merge`.
     #[arg(long)]
     pub json: bool,
+    /// Make only shard K of N of the runs (K from 1 to N, as `#SBATCH --array=1-N` numbers
+    /// them): the runs numbered K-1 modulo N, counting as --live-run does. Each run keeps its
+    /// seed, so the shards' --json merged by `planner experiment merge` equal the unsharded
+    /// experiment's.
+    #[arg(long, value_name = "K/N", value_parser = executor::shard::parse_numbers)]
+    pub shard: Option<(usize, usize)>,
     /// The world of every run: the simulator of the scene, or the scene in the MuJoCo physics
     /// engine (a build with the `mujoco` feature); a ROS 2 robot runs one run at a time, with
     /// `planner run --robot ros2`.
     #[arg(long, value_enum, default_value_t = RobotFlag::Sim)]
     pub robot: RobotFlag,
+}
+
+#[derive(Debug, clap::Subcommand)]
+pub enum ExperimentCommand {
+    /// Merge the --json of every shard of an experiment (`--shard K/N`) into the table (or
+    /// --json) the unsharded experiment prints.
+    Merge(MergeArgs),
+}
+
+#[derive(Debug, clap::Args)]
+pub struct MergeArgs {
+    /// The shards' --json files, in any order; together they hold every run once.
+    #[arg(required = true, value_name = "SHARD.json")]
+    pub files: Vec<PathBuf>,
+    /// Print the summaries (with every run's report) as JSON, as the unsharded experiment's
+    /// --json.
+    #[arg(long)]
+    pub json: bool,
+    /// Draw success, replans and the fallback share per problem as SVG, as the unsharded
+    /// experiment's --plot.
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
 }
 
 /// The world each run of `--robot` opens.
@@ -83,7 +126,12 @@ fn opener(robot: RobotFlag) -> Result<Box<OpenRobot<'static>>, Failure> {
 }
 
 pub fn run(args: ExperimentArgs) -> CommandResult {
-    let experiment = Experiment::parse(&args.input, args.layouts)?;
+    if let Some(ExperimentCommand::Merge(merge_args)) = args.command {
+        return merge(merge_args);
+    }
+    // clap requires INPUT without a subcommand.
+    let input = args.input.clone().unwrap_or_default();
+    let experiment = Experiment::parse(&input, args.layouts)?;
     let open = opener(args.robot)?;
     if args.runs == 0 {
         return Err(Failure::config("--runs must be at least 1"));
@@ -91,6 +139,10 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
     if !(1..=1000).contains(&args.layouts) {
         return Err(Failure::config(format!("--layouts {}: expected 1 to 1000", args.layouts)));
     }
+    let shard = match args.shard {
+        Some((k, n)) => Some(Shard::new(k, n).map_err(executor::Error::from)?),
+        None => None,
+    };
     // The generated layouts' problems and scenes live here until the runs are done.
     let scratch = tempfile::tempdir()
         .map_err(|source| executor::Error::Write { path: std::env::temp_dir(), source })?;
@@ -100,16 +152,19 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
         _ => domains_folder(args.domains.as_deref(), "kitchen")?,
     };
     let problems = experiment.problems(&domains, scratch.path())?;
-    if args.live.live.is_some() && args.live_run >= args.runs * problems.len() {
-        return Err(Failure::config(format!(
-            "--live-run {}: the experiment makes {} runs (0 to {})",
-            args.live_run,
-            args.runs * problems.len(),
-            args.runs * problems.len() - 1
-        )));
-    }
+    let total = args.runs * problems.len();
+    check_shard(shard, total, args.live.live.is_some().then_some(args.live_run))?;
+    let runs = shard.unwrap_or_default();
+    let mut results = ShardResults::new(
+        &input,
+        settings(&args, &experiment),
+        runs,
+        args.seed,
+        args.runs,
+        problems.iter().map(|p| p.name.clone()).collect(),
+    );
     let live = args.live.serve()?;
-    let bar = indicatif::ProgressBar::new((args.runs * problems.len()) as u64);
+    let bar = indicatif::ProgressBar::new(runs.len(total) as u64);
     bar.set_style(
         indicatif::ProgressStyle::with_template("{msg:24} [{bar:40}] {pos}/{len} runs ({elapsed})")
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
@@ -117,12 +172,16 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
     if args.json {
         bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
     }
-    let mut summaries = Vec::new();
     for (p, ExperimentProblem { name, problem, domain, perturbation }) in
         problems.into_iter().enumerate()
     {
         if crate::signals::stopped() {
             break;
+        }
+        let indices = runs.problem_runs(p, args.runs);
+        // A shard that holds none of this problem's runs does not load it.
+        if indices.is_empty() {
+            continue;
         }
         bar.set_message(name.clone());
         let stop = skills::stop::Stop::on(crate::signals::stop_flag());
@@ -150,11 +209,11 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
         let reports = match (live.as_ref(), watched) {
             (Some(server), Some(k)) => {
                 let mut view = server.observer();
-                let reports = run_seeds_on(
+                let reports = run_indices_on(
                     &executor,
                     &config,
                     args.seed,
-                    args.runs,
+                    &indices,
                     &done,
                     stop,
                     Some((k, &mut view)),
@@ -164,20 +223,25 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
                 drop(view.into_sink());
                 reports?
             }
-            _ => run_seeds_on(&executor, &config, args.seed, args.runs, &done, stop, None, &*open)?,
+            _ => {
+                run_indices_on(&executor, &config, args.seed, &indices, &done, stop, None, &*open)?
+            }
         };
-        let errors = if matches!(experiment, Experiment::Maze(_)) {
-            reports.iter().filter_map(|r| maze_final_error(&executor, r)).collect()
-        } else {
-            Vec::new()
-        };
-        summaries.push(ExperimentSummary::new(name, reports, errors));
+        for report in reports {
+            let error = if matches!(experiment, Experiment::Maze(_)) {
+                maze_final_error(&executor, &report)
+            } else {
+                None
+            };
+            results.push(p, report, error);
+        }
     }
     bar.finish_and_clear();
     crate::commands::run::finish_live(live, args.json);
+    let summaries = results.summaries();
     if let Some(plot) = &args.plot {
         executor::experiment_plot::plot_experiment(
-            &format!("planner experiment {}", args.input),
+            &format!("planner experiment {input}"),
             &summaries,
             plot,
         )?;
@@ -185,33 +249,163 @@ pub fn run(args: ExperimentArgs) -> CommandResult {
             eprintln!("plotted {}", plot.display());
         }
     }
-    if args.json {
-        let text = crate::output::json(&summaries)?;
-        crate::output::println(format_args!("{text}"))?;
-    } else {
-        for s in &summaries {
-            crate::output::print(format_args!("{s}"))?;
+    match shard {
+        Some(_) if args.json => {
+            let text = crate::output::json(&results)?;
+            crate::output::println(format_args!("{text}"))?;
         }
-        if summaries.len() > 1 {
-            let runs: usize = summaries.iter().map(|s| s.runs).sum();
-            let successes: usize = summaries.iter().map(|s| s.successes).sum();
-            let (low, high) = executor::experiment::wilson_interval(successes, runs);
+        Some(shard) => {
+            let made: Vec<usize> = results.runs.iter().map(|r| r.run).collect();
             crate::output::println(format_args!(
-                "all {} problems: {successes}/{runs} runs reached the goal (95% Wilson interval {:.1}%–{:.1}%)",
-                summaries.len(),
-                100.0 * low,
-                100.0 * high
+                "shard {shard} of {input}: {} of the experiment's {total} runs ({} {}); \
+                 `planner experiment merge` merges the shards' --json",
+                made.len(),
+                if made.len() == 1 { "run" } else { "runs" },
+                listed(&made)
             ))?;
+            print_summaries(&summaries, false)?;
+        }
+        None => print_summaries(&summaries, args.json)?,
+    }
+    Ok(outcome(&summaries))
+}
+
+/// Refuses a shard that holds none of the experiment's `total` runs, and a `--live-run` outside
+/// it (or outside the experiment).
+fn check_shard(shard: Option<Shard>, total: usize, live_run: Option<usize>) -> Result<(), Failure> {
+    if let Some(shard) = shard.filter(|s| s.is_empty(total)) {
+        return Err(Failure::config(format!(
+            "--shard {shard}: the experiment makes {total} runs, so the shards beyond {total} \
+             hold none (split it into at most {total} shards)"
+        )));
+    }
+    let Some(k) = live_run else { return Ok(()) };
+    if k >= total {
+        return Err(Failure::config(format!(
+            "--live-run {k}: the experiment makes {total} runs (0 to {})",
+            total - 1
+        )));
+    }
+    match shard {
+        Some(shard) if !shard.contains(k) => {
+            let runs: Vec<usize> = shard.runs(total).collect();
+            Err(Failure::config(format!(
+                "--live-run {k}: run {k} is in shard {}, not in --shard {shard} (its runs: {})",
+                shard.holding(k),
+                listed(&runs)
+            )))
+        }
+        _ => Ok(()),
+    }
+}
+
+/// The flags that decide an experiment's runs besides its name, `--runs` and `--seed`, as a
+/// shard's results name them: shards merge only when these are the same.
+fn settings(args: &ExperimentArgs, experiment: &Experiment) -> String {
+    use clap::ValueEnum;
+    let name = |value: &dyn Fn() -> Option<clap::builder::PossibleValue>| {
+        value().map(|v| v.get_name().to_string()).unwrap_or_default()
+    };
+    let mut flags = Vec::new();
+    if matches!(experiment, Experiment::KitchenLayouts { .. }) {
+        flags.push(format!("--layouts {}", args.layouts));
+    }
+    if let Some(perturb) = &args.perturb.perturb {
+        flags.push(format!("--perturb {perturb}"));
+        if perturb == "random" {
+            flags.push(format!("--random-count {}", args.perturb.random_count));
         }
     }
-    let all = summaries.iter().all(|s| s.successes == s.runs);
-    Ok(if crate::signals::stopped() {
+    if let Some(domains) = &args.domains {
+        flags.push(format!("--domains {}", domains.display()));
+    }
+    let skill_loop = &args.skill_loop;
+    let fallback = if skill_loop.no_fallback {
+        "none".to_string()
+    } else {
+        name(&|| skill_loop.fallback.to_possible_value())
+    };
+    flags.push(format!("--execution {}", name(&|| skill_loop.execution.to_possible_value())));
+    flags.push(format!("--fallback {fallback}"));
+    if skill_loop.no_repellers {
+        flags.push("--no-repellers".into());
+    }
+    flags.push(format!("--max-replans {}", args.max_replans));
+    flags.push(format!("--robot {}", name(&|| args.robot.to_possible_value())));
+    flags.join(" ")
+}
+
+/// `planner experiment merge`: the unsharded experiment's table or JSON from its shards'.
+fn merge(args: MergeArgs) -> CommandResult {
+    if let Some(plot) = &args.plot {
+        let inputs: Vec<&Path> = args.files.iter().map(PathBuf::as_path).collect();
+        crate::output::refuse_overwriting(plot, &inputs)?;
+    }
+    let mut files = Vec::new();
+    for path in &args.files {
+        files.push((path.clone(), ShardResults::read(path)?));
+    }
+    let merged = ShardResults::merge(files).map_err(executor::Error::from)?;
+    let summaries = merged.summaries();
+    if let Some(plot) = &args.plot {
+        executor::experiment_plot::plot_experiment(
+            &format!("planner experiment {}", merged.experiment),
+            &summaries,
+            plot,
+        )?;
+        if !args.json {
+            eprintln!("plotted {}", plot.display());
+        }
+    }
+    print_summaries(&summaries, args.json)?;
+    Ok(outcome(&summaries))
+}
+
+/// The experiment's table, or its JSON: each problem's summary, and the total over several.
+fn print_summaries(summaries: &[ExperimentSummary], json: bool) -> Result<(), Failure> {
+    if json {
+        let text = crate::output::json(&summaries)?;
+        return crate::output::println(format_args!("{text}"));
+    }
+    for s in summaries {
+        crate::output::print(format_args!("{s}"))?;
+    }
+    if summaries.len() > 1 {
+        let runs: usize = summaries.iter().map(|s| s.runs).sum();
+        let successes: usize = summaries.iter().map(|s| s.successes).sum();
+        let (low, high) = executor::experiment::wilson_interval(successes, runs);
+        crate::output::println(format_args!(
+            "all {} problems: {successes}/{runs} runs reached the goal (95% Wilson interval {:.1}%–{:.1}%)",
+            summaries.len(),
+            100.0 * low,
+            100.0 * high
+        ))?;
+    }
+    Ok(())
+}
+
+/// 0 when every run reached its goal, 1 otherwise, the signal's code when one stopped it.
+fn outcome(summaries: &[ExperimentSummary]) -> Exit {
+    if crate::signals::stopped() {
         crate::signals::exit_code()
-    } else if all {
+    } else if summaries.iter().all(|s| s.successes == s.runs) {
         Exit::Success
     } else {
         Exit::Negative
-    })
+    }
+}
+
+/// Run numbers, the first few then `…` and the last: `0, 3, 6, 9, …, 27`.
+fn listed(runs: &[usize]) -> String {
+    const MOST: usize = 8;
+    let mut text: Vec<String> = runs.iter().take(MOST).map(ToString::to_string).collect();
+    if runs.len() > MOST + 1 {
+        text.push("…".into());
+    }
+    if let Some(last) = runs.last().filter(|_| runs.len() > MOST) {
+        text.push(last.to_string());
+    }
+    text.join(", ")
 }
 
 /// Where the built-in experiments' domain folders are: `given` as it is (loading names any file

@@ -25,6 +25,7 @@ mod cli_validate;
 mod deadlines;
 mod domain_folder;
 mod exit_codes;
+mod experiment_shards;
 mod experiments;
 mod fuzz_inputs;
 mod fuzz_regressions;
