@@ -110,7 +110,9 @@ pub fn of_executor(error: &Error) -> Exit {
         Error::Monitor(MonitorError::NoPlan(outcome)) => of_outcome(outcome),
         // A step the caller asked for that does not apply in the observed world.
         Error::Monitor(_) | Error::NoStart { .. } => Exit::Config,
-        Error::UnknownAction { .. } | Error::UnknownExperiment(_) => Exit::Config,
+        Error::UnknownAction { .. } | Error::UnknownExperiment(_) | Error::Shard(_) => Exit::Config,
+        // Shards' files that do not merge are bad inputs, as any other file.
+        Error::Merge(_) => Exit::Input,
         // `--live ADDR` names an address this machine cannot listen on (or one in use).
         Error::Live { .. } => Exit::Config,
         Error::Robot(_) => Exit::Robot,

@@ -37,7 +37,9 @@ pub fn experiment(
     // Shard k of n: the runs whose number is k - 1 modulo n, as `planner experiment --shard`.
     let shard = match shard {
         None => Shard::WHOLE,
-        Some((k, n)) => Shard::new(k, n).map_err(|e| errors::config(format!("shard=({k}, {n}): {e}")))?,
+        Some((k, n)) => {
+            Shard::new(k, n).map_err(|e| errors::config(format!("shard=({k}, {n}): {e}")))?
+        }
     };
     let indices = shard.problem_runs(0, runs);
     let config = LoopOptions::parse(execution, fallback)?.config(
@@ -50,7 +52,16 @@ pub fn experiment(
     let reports = crate::interrupt::interruptible(py, move |stop| {
         let executor = crate::run::load(&problem, stop)?;
         let open = executor::experiment::open_simulated;
-        executor::experiment::run_indices_on(&executor, &config, seed, &indices, &|| {}, stop, None, &open)
+        executor::experiment::run_indices_on(
+            &executor,
+            &config,
+            seed,
+            &indices,
+            &|| {},
+            stop,
+            None,
+            &open,
+        )
     })?
     .map_err(|e| errors::from_executor(&e))?;
     let records = PyList::empty(py);
