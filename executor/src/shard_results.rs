@@ -342,3 +342,68 @@ fn listed<T: std::fmt::Display>(items: &[T], most: usize) -> String {
     }
     text.join(", ")
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A run report of `problem` with `seed`, its goal reached on even seeds.
+    fn report(problem: &str, seed: u64) -> RunReport {
+        serde_json::from_value(serde_json::json!({
+            "problem": problem, "seed": seed, "goal_reached": seed.is_multiple_of(2), "goal": "(done)",
+            "end_reason": "", "initial_plan": ["(a)"], "actions": [], "replans": [],
+            "perturbations": [], "final_facts": [], "final_positions": {}, "steps": seed,
+            "sim_time": 0.1 * seed as f64
+        }))
+        .expect("a report")
+    }
+
+    /// Shard `k` of `n` of two problems of three runs from seed 10, made as a caller would.
+    fn shard(k: usize, n: usize) -> ShardResults {
+        let shard = Shard::new(k, n).expect("a shard");
+        let problems = vec!["a".to_string(), "b".to_string()];
+        let mut results = ShardResults::new("exp", "--flags", shard, 10, 3, problems.clone());
+        for (p, name) in problems.iter().enumerate() {
+            for i in shard.problem_runs(p, 3) {
+                results.push(p, report(name, 10 + i as u64), None);
+            }
+        }
+        results
+    }
+
+    fn files(shards: &[(usize, usize)]) -> Vec<(PathBuf, ShardResults)> {
+        shards.iter().map(|&(k, n)| (PathBuf::from(format!("{k}.json")), shard(k, n))).collect()
+    }
+
+    #[test]
+    fn merged_shards_summarise_as_the_whole_experiment() {
+        let whole = shard(1, 1);
+        let merged = ShardResults::merge(files(&[(2, 2), (1, 2)])).expect("merges");
+        assert_eq!(merged, whole);
+        assert_eq!(merged.runs.iter().map(|r| r.run).collect::<Vec<_>>(), [0, 1, 2, 3, 4, 5]);
+        let summaries = merged.summaries();
+        assert_eq!(summaries.len(), 2);
+        let direct =
+            ExperimentSummary::new("b", (10..13).map(|s| report("b", s)).collect(), vec![]);
+        assert_eq!(
+            serde_json::to_value(&summaries[1]).expect("JSON"),
+            serde_json::to_value(&direct).expect("JSON")
+        );
+    }
+
+    #[test]
+    fn shards_that_do_not_make_the_experiment_do_not_merge() {
+        let error = ShardResults::merge(files(&[(1, 2)])).expect_err("run 1, 3, 5 missing");
+        assert!(matches!(&error, MergeError::Missing { missing: 3, .. }), "{error}");
+        assert!(error.to_string().contains("runs 1, 3, 5 (of shard 2/2)"), "{error}");
+        let error = ShardResults::merge(files(&[(1, 2), (2, 2), (1, 2)])).expect_err("twice");
+        assert!(matches!(error, MergeError::Duplicate { run: 0, .. }), "{error}");
+        let error = ShardResults::merge(files(&[(1, 2), (2, 3)])).expect_err("splits differ");
+        assert!(matches!(error, MergeError::Different { field: "shard count", .. }), "{error}");
+        let mut moved = files(&[(1, 2), (2, 2)]);
+        moved[1].1.runs[0].run = 3;
+        let error = ShardResults::merge(moved).expect_err("run 3 is shard 2's");
+        assert!(matches!(error, MergeError::Record { index: 0, run: 3, .. }), "{error}");
+        assert!(matches!(ShardResults::merge(Vec::new()), Err(MergeError::Nothing)));
+    }
+}
