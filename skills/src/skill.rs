@@ -412,7 +412,11 @@ impl Skill {
         let mut expected: Vec<&DemoSummary> = expected.iter().collect();
         cached.sort_by(|a, b| a.sha256.cmp(&b.sha256));
         expected.sort_by(|a, b| a.sha256.cmp(&b.sha256));
-        cached == expected
+        // Where a demonstration was read from is not what it holds: the same folder reached by
+        // another spelling of its path (a shard started elsewhere, a Ray node) uses the cache.
+        let content = |d: &DemoSummary| DemoSummary { origin: String::new(), ..d.clone() };
+        cached.len() == expected.len()
+            && cached.iter().zip(&expected).all(|(a, b)| content(a) == content(b))
     }
 
     /// Checks that the skill was learned from exactly these demonstrations (by SHA-256).

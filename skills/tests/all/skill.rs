@@ -297,3 +297,23 @@ fn the_three_neighbour_rules_answer_as_documented_and_visits_say_what_was_seen()
     // on some seen configurations the mean picks another move than the bin's own counts.
     assert!(seen > 50 && paper_only > 50 && differ > 0, "{seen} {paper_only} {differ}");
 }
+
+#[test]
+fn a_cache_follows_from_the_same_demos_read_from_another_path() {
+    let (skill, demos) = reach_skill();
+    let (loaded, _dir) = saved_and_loaded(&skill);
+    assert!(loaded.summaries_follow_from(&demos));
+    // The same files reached by another spelling of their folder's path.
+    let moved: Vec<_> = demos
+        .iter()
+        .map(|d| skills::Demonstration {
+            origin: format!("/elsewhere/{}", d.origin()),
+            ..d.clone()
+        })
+        .collect();
+    assert!(loaded.summaries_follow_from(&moved));
+    // What a demonstration holds still counts: one sample moved is another demonstration.
+    let mut edited = demos.clone();
+    edited[0].samples[1].end_effector.x += 1e-3;
+    assert!(!loaded.summaries_follow_from(&edited));
+}
