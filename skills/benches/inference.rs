@@ -63,9 +63,10 @@ static FIXTURE: LazyLock<Fixture> = LazyLock::new(|| {
     Fixture { skill, coarse, fine, fallback }
 });
 
-/// For `bench/skills/peer.sh`: with `IS2L_BENCH_SKILL` set, the benchmarked skill is saved
-/// there, and with `IS2L_BENCH_QUERIES` the parent configurations of the benchmarked
-/// observations, so that the peers answer the very same queries on the very same CPDs.
+/// For `bench/skills/peer.sh` and `bench/python/overhead.sh`: with `IS2L_BENCH_SKILL` set, the
+/// benchmarked skill is saved there, and with `IS2L_BENCH_QUERIES` the benchmarked observations
+/// and their parent configurations, so that the peers (and the Python package) answer the very
+/// same queries on the very same CPDs.
 fn export(skill: &Skill, coarse: &[SkillInput], fine: &[SkillInput], fallback: &[SkillInput]) {
     if let Ok(path) = std::env::var("IS2L_BENCH_SKILL") {
         skill.save(&path).expect("write the skill file for the peers");
@@ -89,6 +90,12 @@ fn export(skill: &Skill, coarse: &[SkillInput], fine: &[SkillInput], fallback: &
                 },
                 "rust_answer": [m.bins[0], m.bins[1], m.bins[2], u16::from(m.openness >= 50.0)],
                 "fallback": m.fallback.is_some() || m.switched,
+                // The observation itself, for callers that ask the skill as a user would
+                // (`bench/python/overhead.py`, through the Python package).
+                "end_effector": [o.end_effector.x, o.end_effector.y, o.end_effector.z],
+                "reference": [o.reference.x, o.reference.y, o.reference.z],
+                "openness": o.openness,
+                "states": o.states,
             }));
         }
     }
