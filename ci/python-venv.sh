@@ -22,9 +22,11 @@ fi
 stamp="$venv/.is2l-packages"
 if [ "$(cat "$stamp" 2>/dev/null || true)" != "${packages[*]}" ]; then
   echo "installing ${packages[*]} into $venv" >&2
-  "$venv/bin/python" -m pip install --quiet --disable-pip-version-check "${packages[@]}" >&2
+  # uv (from PyPI) installs them in a fifth of pip's time: CI makes this venv on every run.
+  "$venv/bin/python" -m pip install --quiet --disable-pip-version-check uv==0.9.18 >&2
+  "$venv/bin/uv" pip install --quiet --python "$venv/bin/python" "${packages[@]}" >&2
   echo "${packages[*]}" >"$stamp"
 fi
 echo "building is2l into $venv (maturin develop)" >&2
-(cd "$root/python" && VIRTUAL_ENV=$venv PATH="$venv/bin:$PATH" maturin develop --quiet >&2)
+(cd "$root/python" && VIRTUAL_ENV=$venv PATH="$venv/bin:$PATH" maturin develop --uv --quiet >&2)
 echo "$venv/bin/python"
