@@ -3,9 +3,15 @@
 //! any ROS 2 controller) in another process. Also where both commands find and check
 //! `robot.yaml`.
 //!
+//! `planner sim model PROBLEM_OR_SCENE [-o FILE]`: the MuJoCo model (MJCF) of the scene a run
+//! of that problem (or that scene file, or domain folder) uses, as `--robot mujoco` builds it
+//! ([`physics::Model::of`], no MuJoCo needed), for MuJoCo's viewer or a world of one's own
+//! (`python/examples/mujoco_kitchen.py` steps it with the `mujoco` Python package).
+//!
 //! ```text
 //! planner sim serve domains/kitchen/scene.yaml --lockstep      # terminal 1
 //! planner run domains/kitchen/heat_croissant.pddl --robot ros2  # terminal 2
+//! planner sim model domains/kitchen -o kitchen.xml
 //! ```
 
 use std::path::{Path, PathBuf};
@@ -17,6 +23,20 @@ pub enum SimCommand {
     /// Publish a simulated scene on the ROS 2 topics of robot.yaml and obey the commands sent
     /// on them, at the scene's control rate, until Ctrl-C.
     Serve(ServeArgs),
+    /// Write the MuJoCo model (MJCF) of a scene, as `--robot mujoco` builds it: the table,
+    /// stoves, containers, food, buttons and the two-finger hand.
+    Model(ModelArgs),
+}
+
+#[derive(Debug, clap::Args)]
+pub struct ModelArgs {
+    /// A problem (its scene: `<problem>.scene.yaml` beside it, else its domain folder's
+    /// scene.yaml, as `planner run` picks it), a scene file (`scene.yaml`,
+    /// `<name>.scene.yaml`), or a domain folder.
+    pub input: PathBuf,
+    /// Write the model to this file (atomically) instead of stdout.
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<PathBuf>,
 }
 
 #[derive(Debug, clap::Args)]
@@ -61,7 +81,43 @@ pub fn topic_map(
 pub fn run(command: SimCommand) -> CommandResult {
     match command {
         SimCommand::Serve(args) => serve(args),
+        SimCommand::Model(args) => model(args),
     }
+}
+
+/// Whether `path` is named as scene files are (`scene.yaml`, `<name>.scene.yaml`; `.yml`
+/// too): a YAML problem is not, and scenes are known by name, never guessed from their text.
+fn named_as_scene(path: &Path) -> bool {
+    let name = path.file_name().and_then(|n| n.to_str()).unwrap_or_default();
+    ["scene.yaml", "scene.yml"]
+        .iter()
+        .any(|s| name == *s || name.strip_suffix(s).is_some_and(|stem| stem.ends_with('.')))
+}
+
+/// The scene file `input` names: a domain folder's, a scene file itself, or a problem's.
+fn scene_of(input: &Path) -> Result<PathBuf, Failure> {
+    let scene = if input.is_dir() {
+        executor::DomainFolder::at(input).scene()
+    } else if named_as_scene(input) {
+        return Ok(input.to_path_buf());
+    } else {
+        executor::DomainFolder::of_problem(input, None).scene()
+    };
+    scene.map_err(|e| executor::Error::from(e).into())
+}
+
+fn model(args: ModelArgs) -> CommandResult {
+    let path = scene_of(&args.input)?;
+    if let Some(output) = &args.output {
+        crate::output::refuse_overwriting(output, &[args.input.as_path(), path.as_path()])?;
+    }
+    let scene = sim::Scene::from_yaml_file(&path)?;
+    let model = physics::Model::of(&scene);
+    match &args.output {
+        Some(output) => crate::output::write_atomically(output, model.xml())?,
+        None => crate::output::print(model.xml())?,
+    }
+    Ok(crate::exit::Exit::Success)
 }
 
 #[cfg(feature = "ros2")]

@@ -19,6 +19,7 @@ mod cli_demo;
 mod cli_general;
 mod cli_plan;
 mod cli_reference;
+mod cli_sim_model;
 mod cli_skill_plot;
 mod cli_skills;
 mod cli_validate;
