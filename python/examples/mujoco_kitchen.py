@@ -48,6 +48,7 @@ import math
 import os
 import subprocess
 import sys
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable, Optional
@@ -475,9 +476,11 @@ class MujocoKitchen:
 
 def drive_to(world: MujocoKitchen, target, openness: float, periods: int, speed: float = 0.2) -> None:
     """Drives the hand towards ``target`` at up to ``speed`` m/s for ``periods`` periods, the
-    gripper commanded to ``openness``, through the protocol's methods only."""
+    gripper commanded to ``openness``, through the protocol's methods only; it observes every
+    period, as the executor's loop does, and steers by the arm's own (exact) position."""
     target = np.asarray(target, dtype=float)
     for _ in range(periods):
+        world.observe()
         d = target - np.asarray(world.arm()["position"])
         limit = speed * world.period
         norm = float(np.linalg.norm(d))
@@ -516,11 +519,34 @@ def heat_croissant(world: MujocoKitchen, log=print) -> bool:
     drive_to(world, above + lift, 100.0, 60)
     report("released it in the pan")
     for _ in range(int(10.0 / world.period)):
+        world.observe()
         world.advance()
         if world.temperature("croissant") == "hot":
             break
     report("waited")
     return world.temperature("croissant") == "hot"
+
+
+class Timed:
+    """A world whose ``advance`` and ``observe`` calls are timed (wall clock, seconds)."""
+
+    def __init__(self, world: MujocoKitchen):
+        self.world, self.seconds, self.periods = world, {"advance": 0.0, "observe": 0.0}, 0
+
+    def __getattr__(self, name):
+        return getattr(self.world, name)
+
+    def advance(self) -> None:
+        start = time.perf_counter()
+        self.world.advance()
+        self.seconds["advance"] += time.perf_counter() - start
+        self.periods += 1
+
+    def observe(self) -> dict:
+        start = time.perf_counter()
+        seen = self.world.observe()
+        self.seconds["observe"] += time.perf_counter() - start
+        return seen
 
 
 def main(argv: list[str]) -> int:
@@ -530,13 +556,21 @@ def main(argv: list[str]) -> int:
     parser.add_argument("scene", help="scene.yaml, or a domain folder holding one")
     parser.add_argument("--xml", help="the scene's MJCF (default: from `planner sim model`)")
     parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument(
+        "--time", action="store_true", help="print the wall time of advance and observe per period"
+    )
     args = parser.parse_args(argv)
     if args.xml:
         world = MujocoKitchen(Path(args.xml).read_text(encoding="utf-8"), args.scene, args.seed)
     else:
         world = MujocoKitchen.from_scene(args.scene, args.seed)
-    hot = heat_croissant(world)
+    timed = Timed(world)
+    hot = heat_croissant(timed)
     print("the croissant is hot" if hot else "the croissant did not get hot")
+    if args.time:
+        n = timed.periods
+        a, o = (timed.seconds[k] / n * 1e6 for k in ("advance", "observe"))
+        print(f"{n} periods: advance {a:.0f} us, observe {o:.0f} us, together {a + o:.0f} us a period")
     return 0 if hot else 1
 
 
