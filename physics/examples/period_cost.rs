@@ -90,10 +90,22 @@ fn main() {
     }
     let hot = t.robot.temperature(food) == Some(sim::object::Temperature::Hot);
     let per = |d: Duration| d.as_secs_f64() / f64::from(t.periods) * 1e6;
+    // Where the script ended, to compare with the Python world's on the same model.
+    let (p, hand) = (t.robot.position(food), t.robot.arm().position);
     println!(
-        "the croissant is {}hot; {} periods: advance {:.0} us, observe {:.0} us, together {:.0} us \
-         a period",
+        "the croissant is {}hot at {:.2} s, at ({:.6}, {:.6}, {:.6}), the hand at ({:.6}, {:.6}, \
+         {:.6})",
         if hot { "" } else { "not " },
+        t.robot.time(),
+        p.x,
+        p.y,
+        p.z,
+        hand.x,
+        hand.y,
+        hand.z
+    );
+    println!(
+        "{} periods: advance {:.0} us, observe {:.0} us, together {:.0} us a period",
         t.periods,
         per(t.advance),
         per(t.observe),

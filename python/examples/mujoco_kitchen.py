@@ -566,7 +566,12 @@ def main(argv: list[str]) -> int:
         world = MujocoKitchen.from_scene(args.scene, args.seed)
     timed = Timed(world)
     hot = heat_croissant(timed)
-    print("the croissant is hot" if hot else "the croissant did not get hot")
+    # Where the script ended, to compare with the Rust world's (physics/examples/period_cost.rs).
+    p, hand = world.position("croissant"), world.hand_position()
+    print(
+        f"the croissant is {'' if hot else 'not '}hot at {world.time():.2f} s, at "
+        f"({p[0]:.6f}, {p[1]:.6f}, {p[2]:.6f}), the hand at ({hand[0]:.6f}, {hand[1]:.6f}, {hand[2]:.6f})"
+    )
     if args.time:
         n = timed.periods
         a, o = (timed.seconds[k] / n * 1e6 for k in ("advance", "observe"))
