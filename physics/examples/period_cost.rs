@@ -21,19 +21,27 @@ struct Timed {
     advance: Duration,
     observe: Duration,
     periods: u32,
+    /// Each period's advance and the observations before it, for the median.
+    per_period: Vec<Duration>,
+    observed: Duration,
 }
 
 impl Timed {
     fn observe(&mut self) {
         let start = Instant::now();
         self.robot.observe(&mut self.snapshot).expect("MuJoCo does not diverge");
-        self.observe += start.elapsed();
+        let took = start.elapsed();
+        self.observe += took;
+        self.observed += took;
     }
 
     fn advance(&mut self) {
         let start = Instant::now();
         self.robot.advance(&mut Vec::new()).expect("MuJoCo does not diverge");
-        self.advance += start.elapsed();
+        let took = start.elapsed();
+        self.advance += took;
+        self.per_period.push(took + self.observed);
+        self.observed = Duration::ZERO;
         self.periods += 1;
     }
 
@@ -64,6 +72,8 @@ fn main() {
         advance: Duration::ZERO,
         observe: Duration::ZERO,
         periods: 0,
+        per_period: Vec::new(),
+        observed: Duration::ZERO,
     };
     let (up, lift) = (Vector3::new(0.0, 0.0, 0.08), Vector3::new(0.0, 0.0, 0.1));
     let top = t.robot.position(index("button")) + Vector3::new(0.0, 0.0, 0.04);
@@ -104,11 +114,15 @@ fn main() {
         hand.y,
         hand.z
     );
+    t.per_period.sort();
+    let median = t.per_period[t.per_period.len() / 2].as_secs_f64() * 1e6;
     println!(
-        "{} periods: advance {:.0} us, observe {:.0} us, together {:.0} us a period",
+        "{} periods: advance {:.0} us, observe {:.0} us, together {:.0} us a period (median {:.0} \
+         us)",
         t.periods,
         per(t.advance),
         per(t.observe),
-        per(t.advance + t.observe)
+        per(t.advance + t.observe),
+        median
     );
 }

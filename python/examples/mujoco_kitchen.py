@@ -532,6 +532,8 @@ class Timed:
 
     def __init__(self, world: MujocoKitchen):
         self.world, self.seconds, self.periods = world, {"advance": 0.0, "observe": 0.0}, 0
+        # Each period's advance and the observations before it, for the median.
+        self.per_period, self._observed = [], 0.0
 
     def __getattr__(self, name):
         return getattr(self.world, name)
@@ -539,13 +541,18 @@ class Timed:
     def advance(self) -> None:
         start = time.perf_counter()
         self.world.advance()
-        self.seconds["advance"] += time.perf_counter() - start
+        took = time.perf_counter() - start
+        self.seconds["advance"] += took
+        self.per_period.append(took + self._observed)
+        self._observed = 0.0
         self.periods += 1
 
     def observe(self) -> dict:
         start = time.perf_counter()
         seen = self.world.observe()
-        self.seconds["observe"] += time.perf_counter() - start
+        took = time.perf_counter() - start
+        self.seconds["observe"] += took
+        self._observed += took
         return seen
 
 
@@ -575,7 +582,11 @@ def main(argv: list[str]) -> int:
     if args.time:
         n = timed.periods
         a, o = (timed.seconds[k] / n * 1e6 for k in ("advance", "observe"))
-        print(f"{n} periods: advance {a:.0f} us, observe {o:.0f} us, together {a + o:.0f} us a period")
+        median = float(np.median(timed.per_period)) * 1e6
+        print(
+            f"{n} periods: advance {a:.0f} us, observe {o:.0f} us, together {a + o:.0f} us a period"
+            f" (median {median:.0f} us)"
+        )
     return 0 if hot else 1
 
 
