@@ -296,8 +296,16 @@ class MujocoKitchen:
         hand = self.hand_position()
         if not np.all(np.isfinite(hand)):
             raise RuntimeError(f"MuJoCo: the simulation diverged at {self.time():.3f} s")
+        # The hand first, then each object, one noise draw for all.
+        positions = np.empty((len(self.bodies) + 1, 3))
+        positions[0] = hand
+        for i in range(len(self.bodies)):
+            positions[i + 1] = self._base_of(i)
+        if self._sigma > 0.0:
+            positions += self._rng.normal(0.0, self._sigma, positions.shape)
+        positions = positions.tolist()
         objects = {}
-        for i, b in enumerate(self.bodies):
+        for b, position in zip(self.bodies, positions[1:]):
             attributes = {}
             if b.heating is not None:
                 attributes["temperature"] = b.heating.level
@@ -305,9 +313,9 @@ class MujocoKitchen:
                 attributes["lit"] = b.lit
             if b.kind == "button":
                 attributes["pressed"] = b.pressed
-            objects[b.name] = {"position": self._noisy(self._base_of(i)), "attributes": attributes}
+            objects[b.name] = {"position": position, "attributes": attributes}
         return {
-            "end_effector": self._noisy(hand),
+            "end_effector": positions[0],
             "openness": self._openness_of(self._gap()),
             "held": None if self._held is None else self.bodies[self._held].name,
             "objects": objects,
@@ -389,11 +397,6 @@ class MujocoKitchen:
     def _gap(self) -> float:
         q = self.data.qpos
         return float(q[self._fingers[0]] + q[self._fingers[1]])
-
-    def _noisy(self, v: np.ndarray) -> list:
-        if self._sigma > 0.0:
-            v = v + self._rng.normal(0.0, self._sigma, 3)
-        return [float(x) for x in v]
 
     def _base_of(self, i: int) -> np.ndarray:
         """The true centre of object ``i``'s base: a static object's place, a button's frame, a
