@@ -49,9 +49,9 @@ import os
 import subprocess
 import sys
 import time
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Iterable, Optional
 
 import mujoco
 import numpy as np
@@ -97,7 +97,7 @@ class Shape:
     size: tuple = (0.0, 0.0, 0.0)
 
     @staticmethod
-    def of(entry, where: str) -> "Shape":
+    def of(entry, where: str) -> Shape:
         if not isinstance(entry, dict) or len(entry) != 1:
             raise ValueError(f"{where}: expected a one-key shape mapping, got {entry!r}")
         ((kind, values),) = entry.items()
@@ -107,8 +107,12 @@ class Shape:
         if kind in ("cylinder", "container", "button"):
             keys = {"cylinder": (), "container": ("wall",), "button": ("travel",)}[kind]
             extra = {k: float(values[k]) for k in keys}
-            return Shape(kind, radius=float(values["radius"]), height=float(values["height"]), **extra)
-        raise ValueError(f"{where}: unknown shape `{kind}`, expected cylinder, box, container or button")
+            return Shape(
+                kind, radius=float(values["radius"]), height=float(values["height"]), **extra
+            )
+        raise ValueError(
+            f"{where}: unknown shape `{kind}`, expected cylinder, box, container or button"
+        )
 
     def full_height(self) -> float:
         return self.size[2] if self.kind == "box" else self.height
@@ -134,7 +138,10 @@ def resting_in(base: np.ndarray, support: np.ndarray, shape: Shape) -> bool:
     else:
         return False
     dz = base[2] - (support[2] + surface)
-    return math.hypot(base[0] - support[0], base[1] - support[1]) <= reach and abs(dz) <= REST_TOLERANCE
+    return (
+        math.hypot(base[0] - support[0], base[1] - support[1]) <= reach
+        and abs(dz) <= REST_TOLERANCE
+    )
 
 
 @dataclass
@@ -175,7 +182,7 @@ class Body:
     fixed: np.ndarray = field(default_factory=lambda: np.zeros(3))  # a static object's base
     lit: bool = False
     pressed: bool = False
-    heating: Optional[Heating] = None
+    heating: Heating | None = None
     controls: list = field(default_factory=list)  # indices of the stoves a button switches
 
 
@@ -218,7 +225,9 @@ class MujocoKitchen:
         robot = {**DEFAULT_ROBOT, **(description.get("robot") or {})}
         self._max_gap = float({**DEFAULT_FINGERS, **(robot.get("fingers") or {})}["max_gap"])
         self._gripper_rate = float(robot["gripper_rate"])
-        self._heat = {k: float(v) for k, v in {**DEFAULT_HEAT, **(description.get("heat") or {})}.items()}
+        self._heat = {
+            k: float(v) for k, v in {**DEFAULT_HEAT, **(description.get("heat") or {})}.items()
+        }
         sigma = (description.get("sensing") or {}).get("position_noise", DEFAULT_POSITION_NOISE)
         self._sigma = float(sigma)
         self._rng = np.random.default_rng(seed)
@@ -233,7 +242,12 @@ class MujocoKitchen:
                 raise ValueError(f"{where}: kind `{kind}`, expected one of {', '.join(KINDS)}")
             shape = Shape.of(e.get("shape"), where)
             name = str(e["name"])
-            b = Body(name, kind, shape, {"stove": "static", "wall": "static", "button": "button"}.get(kind, "free"))
+            b = Body(
+                name,
+                kind,
+                shape,
+                {"stove": "static", "wall": "static", "button": "button"}.get(kind, "free"),
+            )
             if b.motion == "static":
                 geom = id_of(mujoco.mjtObj.mjOBJ_GEOM, name)
                 b.fixed = m.geom_pos[geom] - np.array([0.0, 0.0, shape.full_height() / 2.0])
@@ -267,8 +281,8 @@ class MujocoKitchen:
         self.data.ctrl[self._finger_actuators] = self._gap_of(openness) / 2.0
         mujoco.mj_forward(m, self.data)
         self._steps = 0
-        self._held: Optional[int] = None
-        self.phase: Optional[str] = None
+        self._held: int | None = None
+        self.phase: str | None = None
 
     @classmethod
     def from_scene(cls, scene: str | os.PathLike, seed: int = 0, planner: str | None = None):
@@ -338,7 +352,9 @@ class MujocoKitchen:
         commanded openness at the gripper rate, MuJoCo steps, then the gripper's held signal,
         the buttons and the heat follow."""
         step = self._gripper_rate * self.period
-        self._openness_target += min(step, max(-step, self._openness_command - self._openness_target))
+        self._openness_target += min(
+            step, max(-step, self._openness_command - self._openness_target)
+        )
         d = self.data
         d.ctrl[self._arm_actuators] = self._velocity
         d.ctrl[self._finger_actuators] = self._gap_of(self._openness_target) / 2.0
@@ -349,9 +365,13 @@ class MujocoKitchen:
 
     def arm(self) -> dict:
         """The arm's own sensors: the true hand position and openness; nothing holds it still."""
-        return {"position": self.hand_position().tolist(), "openness": self._openness_of(self._gap()), "held": False}
+        return {
+            "position": self.hand_position().tolist(),
+            "openness": self._openness_of(self._gap()),
+            "held": False,
+        }
 
-    def set_phase(self, label: Optional[str]) -> None:
+    def set_phase(self, label: str | None) -> None:
         """The running action's name (``grasp``), or None between actions."""
         self.phase = label
 
@@ -375,14 +395,14 @@ class MujocoKitchen:
         """The true centre of ``name``'s base."""
         return self._base_of(self.index(name))
 
-    def holding(self) -> Optional[str]:
+    def holding(self) -> str | None:
         """What the gripper holds, as of the last period."""
         return None if self._held is None else self.bodies[self._held].name
 
     def is_lit(self, name: str) -> bool:
         return self.bodies[self.index(name)].lit
 
-    def temperature(self, name: str) -> Optional[str]:
+    def temperature(self, name: str) -> str | None:
         h = self.bodies[self.index(name)].heating
         return None if h is None else h.level
 
@@ -412,7 +432,7 @@ class MujocoKitchen:
         centre[2] -= b.shape.half_extent_z(xmat)
         return centre
 
-    def _gripped(self) -> Optional[int]:
+    def _gripped(self) -> int | None:
         """The object both pads touch while the fingers are stalled on it (commanded closed
         further than they are); once held, it stays held while they stay stalled and no pad
         touches anything else (pads skidding on it for a step have not let it go)."""
@@ -465,11 +485,17 @@ class MujocoKitchen:
         """Whether food ``i`` rests in a container that rests on a lit stove."""
         food = self._base_of(i)
         for c, container in enumerate(self.bodies):
-            if container.kind != "container" or not resting_in(food, self._base_of(c), container.shape):
+            if container.kind != "container" or not resting_in(
+                food, self._base_of(c), container.shape
+            ):
                 continue
             pan = self._base_of(c)
             for stove in self.bodies:
-                if stove.kind == "stove" and stove.lit and resting_in(pan, stove.fixed, stove.shape):
+                if (
+                    stove.kind == "stove"
+                    and stove.lit
+                    and resting_in(pan, stove.fixed, stove.shape)
+                ):
                     return True
         return False
 
@@ -477,7 +503,9 @@ class MujocoKitchen:
 # A scripted controller: no learned skills, no bindings.
 
 
-def drive_to(world: MujocoKitchen, target, openness: float, periods: int, speed: float = 0.2) -> None:
+def drive_to(
+    world: MujocoKitchen, target, openness: float, periods: int, speed: float = 0.2
+) -> None:
     """Drives the hand towards ``target`` at up to ``speed`` m/s for ``periods`` periods, the
     gripper commanded to ``openness``, through the protocol's methods only; it observes every
     period, as the executor's loop does, and steers by the arm's own (exact) position."""
@@ -501,9 +529,13 @@ def heat_croissant(world: MujocoKitchen, log=print) -> bool:
     def report(what: str) -> None:
         o = world.observe()
         state = {n: v["attributes"] for n, v in o["objects"].items() if v["attributes"]}
-        log(f"{world.time():6.2f} s  {what:<28} held={o['held']!s:<10} openness={o['openness']:5.1f}  {state}")
+        log(
+            f"{world.time():6.2f} s  {what:<28} held={o['held']!s:<10} openness={o['openness']:5.1f}  {state}"
+        )
 
-    top = world.position("button") + np.array([0.0, 0.0, world.bodies[world.index("button")].shape.height])
+    top = world.position("button") + np.array(
+        [0.0, 0.0, world.bodies[world.index("button")].shape.height]
+    )
     drive_to(world, top + np.array([0.0, 0.0, 0.08]), 0.0, 100)
     drive_to(world, top - np.array([0.0, 0.0, 0.01]), 0.0, 60)
     drive_to(world, top + np.array([0.0, 0.0, 0.08]), 0.0, 40)

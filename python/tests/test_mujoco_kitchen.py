@@ -20,7 +20,7 @@ import yaml
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "python" / "examples"))
 
-from mujoco_kitchen import MujocoKitchen, drive_to, heat_croissant  # noqa: E402
+from mujoco_kitchen import MujocoKitchen, drive_to, heat_croissant
 
 KITCHEN = ROOT / "domains" / "kitchen" / "scene.yaml"
 
@@ -131,7 +131,7 @@ def test_a_closed_grasp_holds_the_croissant_and_it_lifts_with_the_hand(kitchen_x
 def test_pressing_the_button_lights_its_stove_once_per_press(kitchen_xml):
     world = kitchen(kitchen_xml)
     top = world.position("button") + [0.0, 0.0, 0.04]
-    lit = lambda: world.observe()["objects"]["stove4"]["attributes"]["lit"]  # noqa: E731
+    lit = lambda: world.observe()["objects"]["stove4"]["attributes"]["lit"]
     drive_to(world, top + [0.0, 0.0, 0.08], 0.0, 150)
     assert not lit()
     drive_to(world, top - [0.0, 0.0, 0.01], 0.0, 60)
