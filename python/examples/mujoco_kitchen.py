@@ -62,8 +62,6 @@ ARM_JOINTS = ("gripper/x", "gripper/y", "gripper/z")
 FINGER_JOINTS = ("gripper/left", "gripper/right")
 PAD_GEOMS = ("gripper/left_pad", "gripper/right_pad")
 HAND_BODY = "gripper/hand"
-# MuJoCo's time step in that model, seconds (physics::PHYSICS_STEP): a 20 ms period is 10 steps.
-PHYSICS_STEP = 0.002
 # How thick a container's floor is: contents rest this far above its base (world::shape).
 CONTAINER_FLOOR = 0.004
 # How far above its support an object's base may be and still rest on it, metres
@@ -101,18 +99,27 @@ class Shape:
         if not isinstance(entry, dict) or len(entry) != 1:
             raise ValueError(f"{where}: expected a one-key shape mapping, got {entry!r}")
         ((kind, values),) = entry.items()
-        values = values or {}
-        if kind == "box":
-            return Shape("box", size=tuple(float(v) for v in values["size"]))
-        if kind in ("cylinder", "container", "button"):
-            keys = {"cylinder": (), "container": ("wall",), "button": ("travel",)}[kind]
-            extra = {k: float(values[k]) for k in keys}
-            return Shape(
-                kind, radius=float(values["radius"]), height=float(values["height"]), **extra
+        keys = {
+            "box": ("size",),
+            "cylinder": ("radius", "height"),
+            "container": ("radius", "height", "wall"),
+            "button": ("radius", "height", "travel"),
+        }
+        if kind not in keys:
+            raise ValueError(
+                f"{where}: unknown shape `{kind}`, expected cylinder, box, container or button"
             )
-        raise ValueError(
-            f"{where}: unknown shape `{kind}`, expected cylinder, box, container or button"
-        )
+        try:
+            if kind == "box":
+                size = tuple(float(v) for v in values["size"])
+                if len(size) != 3:
+                    raise ValueError
+                return Shape("box", size=size)
+            return Shape(kind, **{k: float(values[k]) for k in keys[kind]})
+        except (KeyError, TypeError, ValueError):
+            raise ValueError(
+                f"{where}: shape `{kind}` needs {', '.join(keys[kind])} (metres), got {values!r}"
+            ) from None
 
     def full_height(self) -> float:
         return self.size[2] if self.kind == "box" else self.height
@@ -233,6 +240,9 @@ class MujocoKitchen:
         self._rng = np.random.default_rng(seed)
 
         entries = description["objects"]
+        for i, e in enumerate(entries):
+            if not isinstance(e, dict):
+                raise ValueError(f"{self.scene_path}: object {i + 1} is not a mapping: {e!r}")
         index = {e.get("name"): i for i, e in enumerate(entries)}
         self.bodies: list[Body] = []
         for i, e in enumerate(entries):
@@ -241,7 +251,9 @@ class MujocoKitchen:
             if kind not in KINDS:
                 raise ValueError(f"{where}: kind `{kind}`, expected one of {', '.join(KINDS)}")
             shape = Shape.of(e.get("shape"), where)
-            name = str(e["name"])
+            if not isinstance(e.get("name"), str):
+                raise ValueError(f"{where}: expected a `name`")
+            name = e["name"]
             b = Body(
                 name,
                 kind,

@@ -215,5 +215,8 @@ def test_a_model_of_another_scene_is_refused_naming_the_file_and_the_object(tmp_
     path = variant(tmp_path, lambda s: entry(s, "croissant").update(name="bagel"))
     with pytest.raises(ValueError, match=r"scene\.yaml.*`bagel`"):
         MujocoKitchen(kitchen_xml, path)
+    path = variant(tmp_path, lambda s: entry(s, "pan")["shape"]["container"].pop("wall"))
+    with pytest.raises(ValueError, match=r"object 6 \(`pan`\): shape `container` needs .*wall"):
+        MujocoKitchen(kitchen_xml, path)
     with pytest.raises(ValueError, match="displacement of 3 numbers"):
         kitchen(kitchen_xml).move_end_effector([0.0, 0.0])
