@@ -1,6 +1,6 @@
 """The MuJoCo kitchen of python/examples/mujoco_kitchen.py, driven by a scripted controller
 through the robot protocol's methods (no learned skills, no bindings): the model of
-`planner sim model` loads and rests, a closed grasp holds and lifts the croissant, the button
+`planner sim model` loads and rests (every shipped scene's), a closed grasp holds and lifts the croissant, the button
 lights its stove, food in the pan on a lit stove heats on the scene's clocks, a hand pressed
 among the food does not hold the dish, and the whole heat-croissant task ends hot.
 
@@ -50,13 +50,17 @@ def kitchen(xml: str, seed: int = 1) -> MujocoKitchen:
     return MujocoKitchen(xml, KITCHEN, seed)
 
 
-def variant(tmp_path: Path, change) -> Path:
-    """The kitchen's scene changed by `change` (a function of its mapping), as a file."""
-    scene = yaml.safe_load(KITCHEN.read_text(encoding="utf-8"))
+def fix_on(scene: dict) -> dict:
+    """`scene` with its objects' `on:` keys back: PyYAML reads YAML 1.1, where `on` is true."""
     for o in scene["objects"]:
-        # PyYAML reads YAML 1.1, where the key `on` is the boolean true.
         if True in o:
             o["on"] = o.pop(True)
+    return scene
+
+
+def variant(tmp_path: Path, change) -> Path:
+    """The kitchen's scene changed by `change` (a function of its mapping), as a file."""
+    scene = fix_on(yaml.safe_load(KITCHEN.read_text(encoding="utf-8")))
     change(scene)
     path = tmp_path / "scene.yaml"
     path.write_text(yaml.safe_dump(scene), encoding="utf-8")
@@ -95,6 +99,27 @@ def test_the_model_loads_and_every_object_rests_where_the_scene_puts_it(kitchen_
         moved = np.linalg.norm(world.position(n) - start[n])
         assert moved < 0.004, f"{n} moved {moved} m"
     assert world.time() == pytest.approx(1.0)
+
+
+@pytest.mark.parametrize(
+    "shipped", sorted(str(p.relative_to(ROOT)) for p in ROOT.glob("domains/*/*scene.yaml"))
+)
+def test_every_shipped_scene_loads_and_rests_in_the_python_world(tmp_path, shipped):
+    scene = yaml.safe_load((ROOT / shipped).read_text(encoding="utf-8"))
+    # The hand 30 cm up: maze 2 starts it 2 cm from the cake, where the open fingers straddle
+    # the cake's edge.
+    robot = scene.setdefault("robot", {})
+    robot["start"] = [*robot.get("start", [0.45, -0.10, 0.30])[:2], 0.3]
+    path = tmp_path / "scene.yaml"
+    path.write_text(yaml.safe_dump(fix_on(scene)), encoding="utf-8")
+    world = MujocoKitchen(model_of(path), path, seed=1)
+    names = [o["name"] for o in scene["objects"]]
+    assert list(world.observe()["objects"]) == names
+    start = {n: world.position(n) for n in names}
+    drive_to(world, robot["start"], 100.0, 50)
+    for n in names:
+        moved = np.linalg.norm(world.position(n) - start[n])
+        assert moved < 0.004, f"{shipped}: {n} moved {moved} m"
 
 
 def test_sensing_noise_is_the_scenes_and_seeded(kitchen_xml):
