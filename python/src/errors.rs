@@ -130,11 +130,14 @@ pub fn from_planner(error: &planner::Error) -> PyErr {
     if handler.render_report(&mut message, error).is_err() {
         message = error.to_string();
     }
-    let place = error.location().map(|l| Place {
-        file: l.file,
-        line: Some(l.line),
-        column: Some(l.column),
-    });
+    let place = match (error.location(), error) {
+        (Some(l), _) => Some(Place { file: l.file, line: Some(l.line), column: Some(l.column) }),
+        // A file that cannot be read is named, with no place in it.
+        (None, planner::Error::Io { path, .. }) => {
+            Some(Place { file: path.display().to_string(), line: None, column: None })
+        }
+        (None, _) => None,
+    };
     raise(executor::exit::of_planner(error), message.trim_end().to_owned(), place)
 }
 

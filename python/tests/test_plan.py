@@ -89,3 +89,10 @@ def test_unsupported_and_config_errors():
     assert caught.value.code == 36 and "admissible" in str(caught.value)
     with pytest.raises(is2l.ConfigError):
         is2l.plan(problem, search="nonsense")
+
+
+def test_a_missing_file_is_named(tmp_path):
+    with pytest.raises(is2l.InputError) as caught:
+        is2l.Problem.load(tmp_path / "nowhere.pddl")
+    assert caught.value.code == 31 and caught.value.file == str(tmp_path / "nowhere.pddl")
+    assert caught.value.line is None
