@@ -157,32 +157,24 @@ pub fn run(
     };
     let problem = problem.clone();
     let outcome = crate::interrupt::interruptible(py, move |stop| {
-        let mut outcome = Outcome {
-            report: Err(Failure::Python(errors::internal("the run did not start".into()))),
-            robot_error: None,
-            callback_error: None,
-        };
         let executor = match load(&problem, stop) {
             Ok(e) => e,
             Err(e) => {
-                outcome.report = Err(Failure::Executor(e));
-                return outcome;
+                return Outcome::failed(Failure::Executor(e));
             }
         };
         if let Some(path) = &record
             && executor.files().all().iter().any(|input| same_file(input, path))
         {
-            outcome.report = Err(Failure::Python(errors::config(format!(
+            return Outcome::failed(Failure::Python(errors::config(format!(
                 "record={}: that is an input of the run; it is not overwritten",
                 path.display()
             ))));
-            return outcome;
         }
         let mut recorder = match record.as_deref().map(RunRecorder::create).transpose() {
             Ok(r) => r,
             Err(e) => {
-                outcome.report = Err(Failure::Executor(e));
-                return outcome;
+                return Outcome::failed(Failure::Executor(e));
             }
         };
         let mut events = on_event.map(|callback| PythonEvents::new(callback, step_events, stop));
@@ -190,8 +182,7 @@ pub fn run(
             match robot.map(|r| PythonRobot::new(r, &executor.world())).transpose() {
                 Ok(r) => r,
                 Err(e) => {
-                    outcome.report = Err(Failure::Python(e));
-                    return outcome;
+                    return Outcome::failed(Failure::Python(e));
                 }
             };
         let report = {
@@ -213,10 +204,11 @@ pub fn run(
             (Err(e @ executor::Error::Robot(_)), Some(r)) => Err(r.finish().err().unwrap_or(e)),
             (report, _) => report,
         };
-        outcome.report = report.map_err(Failure::Executor);
-        outcome.robot_error = python_robot.and_then(|r| r.error);
-        outcome.callback_error = events.and_then(|e| e.error);
-        outcome
+        Outcome {
+            report: report.map_err(Failure::Executor),
+            robot_error: python_robot.and_then(|r| r.error),
+            callback_error: events.and_then(|e| e.error),
+        }
     })?;
     if let Some(e) = outcome.callback_error {
         return Err(e);
@@ -235,6 +227,13 @@ struct Outcome {
     robot_error: Option<PyErr>,
     /// The first exception of the `on_event` callback.
     callback_error: Option<PyErr>,
+}
+
+impl Outcome {
+    /// A run that failed before it started.
+    fn failed(why: Failure) -> Self {
+        Self { report: Err(why), robot_error: None, callback_error: None }
+    }
 }
 
 /// Why a run has no report.
