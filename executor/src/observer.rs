@@ -56,6 +56,10 @@ pub struct MovementRecord {
 pub trait RunObserver {
     /// The run starts, after its first plan.
     fn started(&mut self, start: &RunStart<'_>) {}
+    /// A world is watched without a run of its own (`planner sim serve --live`, a world that
+    /// another process's run drives): its name and first state. No plan, facts or actions
+    /// follow; [`RunObserver::step`] brings each later state, with action 0 and no movement.
+    fn watching(&mut self, name: &str, world: &Snapshot) {}
     /// After every world step: the world after it, the index of the action running (into
     /// the run's action list) and the movement commanded, if a skill inferred one.
     fn step(&mut self, world: &Snapshot, action: usize, movement: Option<&MovementRecord>) {}
@@ -92,6 +96,9 @@ impl std::fmt::Debug for Observers<'_> {
 impl RunObserver for Observers<'_> {
     fn started(&mut self, start: &RunStart<'_>) {
         self.list.iter_mut().for_each(|o| o.started(start));
+    }
+    fn watching(&mut self, name: &str, world: &Snapshot) {
+        self.list.iter_mut().for_each(|o| o.watching(name, world));
     }
     fn step(&mut self, world: &Snapshot, action: usize, movement: Option<&MovementRecord>) {
         self.list.iter_mut().for_each(|o| o.step(world, action, movement));

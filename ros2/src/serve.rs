@@ -12,12 +12,17 @@
 //! real arm moves on; [`Pacing::Lockstep`] steps once the twist answering the latest state has
 //! arrived (republishing that state every period until then), so a run takes as long as its
 //! computation.
+//!
+//! [`SimServer::run_watched`] also shows each state it publishes to an
+//! [`executor::observer::RunObserver`] (the live view of `planner sim serve --live`), in the
+//! serving thread: an observer must not block (the live view's never does).
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 use executor::{
     Robot,
+    observer::RunObserver,
     robot::{RobotError, SimulatedRobot},
     snapshot::{AttrValue, Snapshot},
 };
@@ -65,6 +70,8 @@ enum GripperSubscription {
 /// A simulated world served over ROS 2 (see the module).
 pub struct SimServer {
     world: Box<dyn Robot>,
+    /// The scene's name, for a watcher.
+    scene: String,
     /// The scene's objects in order: pose source `i` is object `i - 1`.
     names: Vec<String>,
     map: TopicMap,
@@ -144,6 +151,7 @@ impl SimServer {
             displacement: Vector3::zeros(),
             openness: world.arm().openness,
             world,
+            scene: scene.name().to_owned(),
             names: scene.objects().iter().map(|o| o.name().to_owned()).collect(),
             snapshot: Snapshot::empty(),
             steps: 0,
@@ -183,6 +191,8 @@ impl SimServer {
     /// Publishes the world's state at its current time.
     fn publish(&mut self) -> Result<(), ServeError> {
         self.world.observe(&mut self.snapshot)?;
+        // The hand as published (its encoders, exact), for a watcher to see the same.
+        self.snapshot.end_effector = self.world.arm().position;
         let time = self.world.time();
         let frame = self.map.base_frame.as_str();
         let attribute = |index: usize| {
@@ -292,11 +302,30 @@ impl SimServer {
         max_time: f64,
         stop: &AtomicBool,
     ) -> Result<u64, ServeError> {
+        self.run_watched(pacing, max_time, stop, &mut ())
+    }
+
+    /// [`SimServer::run`], showing `watcher` the world as it is served: `watching` with the
+    /// first state published, then `step` with each new one (the same state published again
+    /// while lockstep waits is not shown again).
+    pub fn run_watched(
+        &mut self,
+        pacing: Pacing,
+        max_time: f64,
+        stop: &AtomicBool,
+        watcher: &mut dyn RunObserver,
+    ) -> Result<u64, ServeError> {
         let period = Duration::from_secs_f64(self.world.period());
         let half = self.world.period() / 2.0;
         let mut next = Instant::now();
+        let mut first = true;
         while !stop.load(Ordering::Relaxed) && self.world.time() < max_time {
             self.publish()?;
+            if std::mem::take(&mut first) {
+                watcher.watching(&self.scene, &self.snapshot);
+            } else {
+                watcher.step(&self.snapshot, 0, None);
+            }
             let mut published = Instant::now();
             // A server that fell behind (a slow machine) does not step in a burst to catch up.
             next = (next + period).max(published);

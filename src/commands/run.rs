@@ -64,12 +64,14 @@ pub struct RunArgs {
     pub robot_config: Option<PathBuf>,
 }
 
-/// `--live [ADDR]` and `--live-wait`, shared by `planner run` and `planner experiment`.
+/// `--live [ADDR]` and `--live-wait`, shared by `planner run`, `planner experiment` and
+/// `planner sim serve`.
 #[derive(Debug, clap::Args)]
 pub struct LiveArgs {
-    /// Show the run live in Foxglove: serve the Foxglove WebSocket protocol on ADDR (default
-    /// 127.0.0.1:8765, loopback only) with the recording's channels (/tf, /scene, /log,
-    /// /is2l/*). A slow or absent viewer never slows the run: it misses messages instead.
+    /// Show the run (or the served world) live in Foxglove: serve the Foxglove WebSocket
+    /// protocol on ADDR (default 127.0.0.1:8765, loopback only) with the recording's channels
+    /// (/tf, /scene, /log, /is2l/*). A slow or absent viewer never slows the loop: it misses
+    /// messages instead.
     #[arg(long, value_name = "ADDR", num_args = 0..=1,
           default_missing_value = executor::live::DEFAULT_ADDR)]
     pub live: Option<String>,

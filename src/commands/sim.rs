@@ -7,6 +7,9 @@
 //! planner sim serve domains/kitchen/scene.yaml --lockstep      # terminal 1
 //! planner run domains/kitchen/heat_croissant.pddl --robot ros2  # terminal 2
 //! ```
+//!
+//! With `--live` the served world is also shown in Foxglove, on the channels of `planner run
+//! --live` (the world's: `/tf`, `/scene`, `/log`; the plan and the actions are the controller's).
 
 use std::path::{Path, PathBuf};
 
@@ -41,6 +44,8 @@ pub struct ServeArgs {
     /// fingers' own signals on the `held` topic when robot.yaml names one.
     #[arg(long, value_enum, default_value_t = crate::commands::run::SimWorld::Sim)]
     pub robot: crate::commands::run::SimWorld,
+    #[command(flatten)]
+    pub live: crate::commands::run::LiveArgs,
 }
 
 /// The topic map of a robot of world `world`: `explicit` (`--robot-config`), else the domain
@@ -112,7 +117,17 @@ fn serve(args: ServeArgs) -> CommandResult {
         crate::commands::run::SimWorld::Mujoco => return Err(super::run::without_mujoco()),
     }
     .map_err(robot)?;
-    let steps = server.run(pacing, args.max_time, crate::signals::stop_flag()).map_err(robot)?;
+    let live = args.live.serve()?;
+    let mut view = live.as_ref().map(executor::live::LiveServer::observer);
+    let stop = crate::signals::stop_flag();
+    let steps = match view.as_mut() {
+        Some(view) => server.run_watched(pacing, args.max_time, stop, view),
+        None => server.run(pacing, args.max_time, stop),
+    };
+    // The trail's last points, then the viewers get what is queued, whatever ended serving.
+    drop(view.map(executor::record::RunChannels::into_sink));
+    crate::commands::run::finish_live(live, false);
+    let steps = steps.map_err(robot)?;
     eprintln!("served {steps} steps ({:.2} s simulated)", server.time());
     Ok(if crate::signals::stopped() { crate::signals::exit_code() } else { Exit::Success })
 }

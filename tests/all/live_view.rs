@@ -264,3 +264,102 @@ fn an_experiment_shows_the_run_it_is_told_to_and_only_that_one() {
     let plans = seen["messages"].as_array().unwrap().iter().filter(|m| m[0] == "/is2l/plan");
     assert_eq!(plans.filter(|m| m[2]["cause"] == "initial").count(), 1);
 }
+
+/// `planner sim serve --live`: the served kitchen, driven over DDS by this test as a controller
+/// would drive it (a constant upward twist, stamped far ahead so lockstep steps on each), is seen
+/// by the independent viewer: the run's channels, the kitchen on `/scene`, and on `/tf` the hand
+/// exactly where the twist has taken it at every stamp. In a private network namespace, as every
+/// DDS test; the viewer's venv is made outside it first (pip needs the network).
+#[cfg(feature = "ros2")]
+#[test]
+fn a_served_kitchen_is_seen_live_as_the_twists_move_its_hand() {
+    use planner_ros2::dds::{Node, Publication};
+    use planner_ros2::msg::builtin_interfaces::Time;
+    use planner_ros2::msg::geometry_msgs::{Twist, TwistStamped, Vector3};
+    use planner_ros2::msg::std_msgs::Header;
+    use std::time::{Duration, Instant};
+
+    const NAME: &str = "a_served_kitchen_is_seen_live_as_the_twists_move_its_hand";
+    const TEST: &str = "live_view::a_served_kitchen_is_seen_live_as_the_twists_move_its_hand";
+    const UP: f64 = 0.05; // m/s, well under the kitchen's speed limit
+    let Some(python) = viewer_for(TEST) else { return };
+    if !crate::environment::in_private_network(TEST) {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let seen = dir.path().join("seen.json");
+    let node = Node::new(0).unwrap();
+    let twists: Publication<TwistStamped> =
+        node.publication("/servo_node/delta_twist_cmds").unwrap();
+    let twist = TwistStamped {
+        header: Header { stamp: Time::from_seconds(1e6), frame_id: "base_link".into() },
+        twist: Twist { linear: Vector3 { x: 0.0, y: 0.0, z: UP }, ..Twist::default() },
+    };
+    let serve = ["serve", "domains/kitchen/scene.yaml", "--lockstep", "--max-time", "2"];
+    let (mut server, addr, mut stderr) = start_live("sim", &serve);
+    let mut viewer =
+        Command::new(&python).arg(VIEWER).arg(format!("ws://{addr}")).arg(&seen).spawn().unwrap();
+    let started = Instant::now();
+    let status = loop {
+        if let Some(status) = server.try_wait().unwrap() {
+            break status;
+        }
+        if started.elapsed() > Duration::from_secs(120) {
+            server.kill().unwrap();
+            let _ = viewer.kill();
+            panic!("{NAME}: sim serve still serving after 120 s");
+        }
+        twists.publish(twist.clone()).unwrap();
+        std::thread::sleep(Duration::from_millis(10));
+    };
+    let viewed = viewer.wait().unwrap();
+    let mut rest = String::new();
+    std::io::Read::read_to_string(&mut stderr, &mut rest).unwrap();
+    assert!(viewed.success(), "the viewer failed");
+    assert_eq!(status.code(), Some(0), "planner sim serve: {rest}");
+    assert!(rest.contains("served 100 steps"), "{rest}");
+    assert!(!rest.contains("dropped"), "a viewer keeping up misses nothing: {rest}");
+
+    let seen: Value = serde_json::from_slice(&std::fs::read(&seen).unwrap()).unwrap();
+    let topics: Vec<&str> =
+        seen["channels"].as_array().unwrap().iter().map(|c| c["topic"].as_str().unwrap()).collect();
+    let run_topics: Vec<&str> = executor::record::run_channels().iter().map(|c| c.topic).collect();
+    assert_eq!(topics, run_topics, "the run's channels");
+    let messages = seen["messages"].as_array().unwrap();
+    let on = |topic: &'static str| messages.iter().filter(move |m| m[0] == topic).map(|m| &m[2]);
+    // On /tf, the hand rises from its start at the twist's speed, stamp by stamp.
+    let mut frames = BTreeMap::<String, usize>::new();
+    let mut hands = 0;
+    for tf in on("/tf") {
+        for t in tf["transforms"].as_array().unwrap() {
+            let child = t["child_frame_id"].as_str().unwrap();
+            *frames.entry(child.to_string()).or_default() += 1;
+            if child == "gripper" {
+                let time = t["timestamp"]["sec"].as_f64().unwrap()
+                    + t["timestamp"]["nsec"].as_f64().unwrap() * 1e-9;
+                let p = &t["translation"];
+                let at =
+                    [p["x"].as_f64().unwrap(), p["y"].as_f64().unwrap(), p["z"].as_f64().unwrap()];
+                let expected = [0.45, -0.15, 0.30 + UP * time];
+                let off = (0..3).map(|k| (at[k] - expected[k]).abs()).fold(0.0, f64::max);
+                assert!(off < 1e-6, "the hand at {at:?} at {time} s, not {expected:?}");
+                hands += 1;
+            }
+        }
+    }
+    // Poses at least 0.05 s apart: every third period of 0.02 s, from 0 to 1.98 s.
+    assert_eq!(hands, 34, "hand poses on /tf");
+    // On /scene, the table, the hand and every object /tf places, and the hand's trail.
+    let ids: Vec<&str> = on("/scene")
+        .flat_map(|s| s["entities"].as_array().unwrap().iter())
+        .map(|e| e["id"].as_str().unwrap())
+        .collect();
+    for frame in frames.keys().filter(|f| *f != "gripper") {
+        assert!(ids.contains(&format!("object/{frame}").as_str()), "object/{frame}: {ids:?}");
+    }
+    for id in ["table", "gripper", "object/croissant", "object/pan", "path/0"] {
+        assert!(ids.contains(&id), "{id}: {ids:?}");
+    }
+    assert!(on("/log").any(|l| l["message"] == "watching kitchen"), "the log says what it shows");
+    assert!(on("/is2l/plan").next().is_none(), "no plan: the controller has it");
+}

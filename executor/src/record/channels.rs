@@ -18,6 +18,9 @@ const BASE: &str = skills::demonstration_mcap::BASE_FRAME;
 /// How often poses and the growing paths are published, in simulated seconds.
 const POSE_PERIOD: f64 = 0.05;
 const PATH_PERIOD: f64 = 0.25;
+/// The points of a watched world's trail (`RunChannels::trail`): at least 3 m of the
+/// hand's path, at 3 mm between points.
+const TRAIL: usize = 1000;
 
 /// One channel of a run: its topic, the name of its schema and the schema (JSON Schema; every
 /// message is JSON).
@@ -88,6 +91,9 @@ pub struct RunChannels<S> {
     arrows: Vec<Value>,
     /// `/scene` went unpublished while the sink did not want it: what is out there is stale.
     scene_stale: bool,
+    /// The most points a path keeps, its oldest dropped first: set for a watched world, whose
+    /// one path would otherwise grow for as long as it is served, and be sent whole each time.
+    trail: Option<usize>,
 }
 
 impl<S: std::fmt::Debug> std::fmt::Debug for RunChannels<S> {
@@ -176,6 +182,7 @@ impl<S: ChannelSink> RunChannels<S> {
             fixed: Vec::new(),
             arrows: Vec::new(),
             scene_stale: false,
+            trail: None,
         }
     }
 
@@ -312,6 +319,56 @@ impl<S: ChannelSink> RunChannels<S> {
         self.scene_stale = false;
         self.publish_scene(t, entities);
     }
+
+    /// The world's first state: the table (a slab under everything, a little larger than the
+    /// objects' spread), the gripper locked to its frame, every object and the poses.
+    fn open_world(&mut self, world: &Snapshot) {
+        let t = world.time;
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for o in world.objects.values() {
+            for k in 0..2 {
+                lo[k] = lo[k].min(o.position[k] - o.radius);
+                hi[k] = hi[k].max(o.position[k] + o.radius);
+            }
+        }
+        self.fixed.clear();
+        if lo[0].is_finite() {
+            let table = json!({ "cubes": [{
+                "pose": pose_at([(lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0, -0.01]),
+                "size": v3([hi[0] - lo[0] + 0.3, hi[1] - lo[1] + 0.3, 0.02]),
+                "color": rgba([0.76, 0.6, 0.42, 1.0]) }] });
+            self.fixed.push(Self::entity(t, "table", table));
+        }
+        let gripper = Self::entity(
+            t,
+            "gripper",
+            json!({ "spheres": [{
+            "pose": pose_at([0.0, 0.0, 0.0]), "size": v3([0.03, 0.03, 0.03]),
+            "color": rgba([0.1, 0.8, 0.3, 1.0]) }] }),
+        );
+        let mut gripper = gripper;
+        if let Some(g) = gripper.as_object_mut() {
+            g.insert("frame_id".into(), json!("gripper"));
+            g.insert("frame_locked".into(), json!(true));
+        }
+        self.fixed.push(gripper);
+        if self.scene_wanted() {
+            // The table alone first, then the objects with the gripper, as recordings have it.
+            let table = self.fixed[..self.fixed.len() - 1].to_vec();
+            self.publish_scene(t, table);
+            let objects: Vec<Value> = world
+                .objects
+                .iter()
+                .map(|(n, o)| Self::object_entity(t, n, o))
+                .chain(self.fixed.last().cloned())
+                .collect();
+            self.emitted = world.objects.clone();
+            self.publish_scene(t, objects);
+        }
+        if self.sink.wants("/tf") {
+            self.publish_tf(world);
+        }
+    }
 }
 
 /// The attachment name (`problem.pddl`, `domain.yaml`, …) and media type of a domain or
@@ -349,52 +406,7 @@ impl<S: ChannelSink> RunObserver for RunChannels<S> {
             self.attach(t, &name, media_type, start.domain_text.as_bytes());
         }
         self.attach(t, "plan.txt", "text/plain", plan_text(start).as_bytes());
-        // The table: a slab under everything, a little larger than the objects' spread.
-        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-        for o in start.world.objects.values() {
-            for k in 0..2 {
-                lo[k] = lo[k].min(o.position[k] - o.radius);
-                hi[k] = hi[k].max(o.position[k] + o.radius);
-            }
-        }
-        self.fixed.clear();
-        if lo[0].is_finite() {
-            let table = json!({ "cubes": [{
-                "pose": pose_at([(lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0, -0.01]),
-                "size": v3([hi[0] - lo[0] + 0.3, hi[1] - lo[1] + 0.3, 0.02]),
-                "color": rgba([0.76, 0.6, 0.42, 1.0]) }] });
-            self.fixed.push(Self::entity(t, "table", table));
-        }
-        let gripper = Self::entity(
-            t,
-            "gripper",
-            json!({ "spheres": [{
-            "pose": pose_at([0.0, 0.0, 0.0]), "size": v3([0.03, 0.03, 0.03]),
-            "color": rgba([0.1, 0.8, 0.3, 1.0]) }] }),
-        );
-        let mut gripper = gripper;
-        if let Some(g) = gripper.as_object_mut() {
-            g.insert("frame_id".into(), json!("gripper"));
-            g.insert("frame_locked".into(), json!(true));
-        }
-        self.fixed.push(gripper);
-        if self.scene_wanted() {
-            // The table alone first, then the objects with the gripper, as recordings have it.
-            let table = self.fixed[..self.fixed.len() - 1].to_vec();
-            self.publish_scene(t, table);
-            let objects: Vec<Value> = start
-                .world
-                .objects
-                .iter()
-                .map(|(n, o)| Self::object_entity(t, n, o))
-                .chain(self.fixed.last().cloned())
-                .collect();
-            self.emitted = start.world.objects.clone();
-            self.publish_scene(t, objects);
-        }
-        if self.sink.wants("/tf") {
-            self.publish_tf(start.world);
-        }
+        self.open_world(start.world);
         self.publish(
             "/is2l/plan",
             t,
@@ -402,6 +414,13 @@ impl<S: ChannelSink> RunObserver for RunChannels<S> {
         );
         self.facts_changed(t, start.facts);
         self.log(t, 2, &format!("run {}: plan {}", start.problem_name, start.plan.join(" ")));
+    }
+
+    fn watching(&mut self, name: &str, world: &Snapshot) {
+        self.time = world.time;
+        self.trail = Some(TRAIL);
+        self.open_world(world);
+        self.log(world.time, 2, &format!("watching {name}"));
     }
 
     fn step(&mut self, world: &Snapshot, action: usize, movement: Option<&MovementRecord>) {
@@ -412,6 +431,9 @@ impl<S: ChannelSink> RunObserver for RunChannels<S> {
             ((q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2) + (q[2] - p[2]).powi(2)).sqrt() > 0.003
         }) {
             path.push(p);
+            if let Some(n) = self.trail.filter(|&n| path.len() > n) {
+                path.drain(..path.len() - n);
+            }
         }
         if let Some(m) = movement.filter(|_| self.sink.wants("/is2l/movement")) {
             let msg = json!({
