@@ -4,6 +4,7 @@
 //! cargo run --release -p skills --example lasa -- bench/diffeomorphism/lasa/*.csv
 //! cargo run --release -p skills --example lasa -- --waypoints 100 --iterations 150 FILE...
 //! cargo run --release -p skills --example lasa -- --skill-settings FILE...
+//! cargo run --release -p skills --example lasa -- --svg docs/img/lasa.svg bench/diffeomorphism/lasa/*.csv
 //! ```
 //!
 //! `--skill-settings` fits as a learned skill does (`SkillConfig::default()`: its waypoints per
@@ -39,6 +40,11 @@
 //! equal normalised time, which LASA's equal-length recordings make well defined), resampled to
 //! `--waypoints` points equidistant in arc length and timed by arc length (τ = remaining length),
 //! as IS²L places its waypoints. The metrics compare against each of the seven originals.
+//!
+//! `--svg FILE.svg` also draws every shape in one picture, a panel each: the fitted field's
+//! direction on a grid (grey arrows), the seven demonstrations (black), the reproduction from
+//! each demonstration's start (blue) and the rollout from each demonstration's first perturbed
+//! start (orange), all in millimetres, with the shape's mean RMSE in its title.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -77,10 +83,21 @@ struct Options {
     seed: u64,
     timed: bool,
     config: FitConfig,
+    svg: Option<PathBuf>,
     files: Vec<PathBuf>,
 }
 
-const USAGE: &str = "usage: lasa [--skill-settings] [--waypoints N] [--iterations K] [--repeats R] [--starts M] \
+/// What `--svg` draws of one shape.
+struct Picture {
+    name: String,
+    phi: Diffeomorphism<2>,
+    demos: Vec<Vec<Point>>,
+    reproductions: Vec<Vec<Point>>,
+    perturbed: Vec<Vec<Point>>,
+    rmse_mm: f64,
+}
+
+const USAGE: &str = "usage: lasa [--svg FILE.svg] [--skill-settings] [--waypoints N] [--iterations K] [--repeats R] [--starts M] \
 [--perturbation F] [--seed S] [--timed] [--beta B] [--beta-final B] [--mu M] [--rho-cap C] [--regulariser L] \
 FILE.csv...";
 
@@ -94,6 +111,7 @@ fn parse_options() -> Result<Options, String> {
         seed: 1,
         timed: false,
         config: FitConfig::default(),
+        svg: None,
         files: Vec::new(),
     };
     let mut args = std::env::args().skip(1);
@@ -128,6 +146,7 @@ fn parse_options() -> Result<Options, String> {
                 options.perturbation = f;
             }
             "--timed" => options.timed = true,
+            "--svg" => options.svg = Some(PathBuf::from(value("--svg")?)),
             "--skill-settings" => {
                 let skill = skills::SkillConfig::default();
                 options.waypoints = skill.waypoints;
@@ -324,8 +343,12 @@ fn mean(values: &[f64]) -> f64 {
     values.iter().sum::<f64>() / values.len().max(1) as f64
 }
 
-/// Runs the benchmark on one shape and returns its JSON line.
-fn benchmark(path: &Path, options: &Options, seed: u64) -> Result<serde_json::Value, String> {
+/// Runs the benchmark on one shape and returns its JSON line and what `--svg` draws of it.
+fn benchmark(
+    path: &Path,
+    options: &Options,
+    seed: u64,
+) -> Result<(serde_json::Value, Picture), String> {
     let demos = read_shape(path)?;
     let samples = demos.iter().map(|d| d.points.len()).max().unwrap_or(2);
     let mean = mean_demo(&demos, samples);
@@ -354,6 +377,7 @@ fn benchmark(path: &Path, options: &Options, seed: u64) -> Result<serde_json::Va
     // The same RMSE for the mean demonstration itself: the floor set by fitting one path.
     let mut mean_rmse_mm = Vec::with_capacity(demos.len());
     let mut reproductions_converged = 0;
+    let mut reproductions = Vec::with_capacity(demos.len());
     for demo in &demos {
         let rollout = phi
             .rollout(&demo.points[0], ROLLOUT_DT, ROLLOUT_STEPS, GOAL_TOLERANCE_MM * 0.1)
@@ -364,6 +388,7 @@ fn benchmark(path: &Path, options: &Options, seed: u64) -> Result<serde_json::Va
         rmse_mm.push(rmse(&reproduced, &demonstrated));
         mean_rmse_mm.push(rmse(&resample_by_arc_length(&mean, COMPARE_SAMPLES), &demonstrated));
         dtw_mm.push(dtw(&reproduced, &demonstrated));
+        reproductions.push(rollout.points);
     }
     let (direction_error, direction_samples) = direction_error(&phi, &demos);
 
@@ -380,8 +405,9 @@ fn benchmark(path: &Path, options: &Options, seed: u64) -> Result<serde_json::Va
     let mut converged = 0;
     let mut converged_rk4 = 0;
     let mut total = 0;
+    let mut perturbed = Vec::with_capacity(demos.len());
     for demo in &demos {
-        for _ in 0..options.starts {
+        for k in 0..options.starts {
             let radius = options.perturbation * span * rng.random::<f64>().sqrt();
             let angle = rng.random::<f64>() * std::f64::consts::TAU;
             let start = demo.points[0] + Point::new(angle.cos(), angle.sin()) * radius;
@@ -394,11 +420,14 @@ fn benchmark(path: &Path, options: &Options, seed: u64) -> Result<serde_json::Va
                 .map_err(|e| format!("{}: {e}", path.display()))?;
             converged_rk4 += usize::from(stepped.converged);
             total += 1;
+            if k == 0 {
+                perturbed.push(rollout.points);
+            }
         }
     }
 
     let round = |x: f64, digits: i32| (x * 10f64.powi(digits)).round() / 10f64.powi(digits);
-    Ok(serde_json::json!({
+    let line = serde_json::json!({
         "shape": name,
         "demos": demos.len(),
         "waypoints": options.waypoints,
@@ -416,7 +445,111 @@ fn benchmark(path: &Path, options: &Options, seed: u64) -> Result<serde_json::Va
         "perturbed_starts": total,
         "converged": if total == 0 { 1.0 } else { round(converged as f64 / total as f64, 4) },
         "converged_rk4": if total == 0 { 1.0 } else { round(converged_rk4 as f64 / total as f64, 4) },
-    }))
+    });
+    let picture = Picture {
+        name,
+        rmse_mm: self::mean(&rmse_mm),
+        phi,
+        demos: demos.into_iter().map(|d| d.points).collect(),
+        reproductions,
+        perturbed,
+    };
+    Ok((line, picture))
+}
+
+/// Draws `pictures` into one SVG file, a panel per shape, three to a row.
+fn draw(path: &Path, pictures: &[Picture]) -> Result<(), String> {
+    use plotters::prelude::*;
+    const PANEL: u32 = 420;
+    const GRID: usize = 14;
+    const DRAWN_SAMPLES: usize = 100;
+    let field = RGBColor(150, 150, 150);
+    let reproduction = RGBColor(31, 119, 180);
+    let perturbed = RGBColor(255, 127, 14);
+    let fail = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+    let columns = pictures.len().clamp(1, 3);
+    let rows = pictures.len().div_ceil(columns).max(1);
+    let size = (PANEL * columns as u32, PANEL * rows as u32 + 30);
+    let root = SVGBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| fail(&e))?;
+    let (legend, body) = root.split_vertically(30);
+    let entries = [
+        ("field direction", field),
+        ("demonstration", BLACK),
+        ("reproduction from the demo's start", reproduction),
+        ("rollout from a perturbed start", perturbed),
+    ];
+    for (k, (label, colour)) in entries.iter().enumerate() {
+        let x = 20 + 300 * k as i32;
+        legend
+            .draw(&Rectangle::new([(x, 10), (x + 14, 20)], colour.filled()))
+            .map_err(|e| fail(&e))?;
+        legend.draw(&Text::new(*label, (x + 20, 8), ("sans-serif", 14))).map_err(|e| fail(&e))?;
+    }
+    for (panel, picture) in body.split_evenly((rows, columns)).iter().zip(pictures) {
+        // A square view of the demonstrations, so the shape is not distorted.
+        let all = picture.demos.iter().chain(&picture.reproductions).flatten();
+        let (low, high) = all
+            .fold((Point::repeat(f64::INFINITY), Point::repeat(f64::NEG_INFINITY)), |(l, h), p| {
+                (l.inf(p), h.sup(p))
+            });
+        let centre = (low + high) / 2.0;
+        let half = 0.55 * (high - low).max().max(1.0);
+        let (x0, x1, y0, y1) = (centre.x - half, centre.x + half, centre.y - half, centre.y + half);
+        let mut chart = ChartBuilder::on(panel)
+            .caption(
+                format!("{}: RMSE {:.2} mm", picture.name, picture.rmse_mm),
+                ("sans-serif", 16),
+            )
+            .margin(10)
+            .x_label_area_size(38)
+            .y_label_area_size(40)
+            .build_cartesian_2d(x0..x1, y0..y1)
+            .map_err(|e| fail(&e))?;
+        chart
+            .configure_mesh()
+            .disable_mesh()
+            .x_desc("x (mm)")
+            .y_desc("y (mm)")
+            .draw()
+            .map_err(|e| fail(&e))?;
+        let cell = 2.0 * half / GRID as f64;
+        for i in 0..GRID {
+            for j in 0..GRID {
+                let p = Point::new(x0 + (i as f64 + 0.5) * cell, y0 + (j as f64 + 0.5) * cell);
+                let Some(d) = picture.phi.direction(&p) else { continue };
+                // One path per arrow, shaft and open head, to keep the file small.
+                let (tail, tip) = (p - d * 0.35 * cell, p + d * 0.35 * cell);
+                let side = Point::new(-d.y, d.x) * 0.12 * cell;
+                let (left, right) = (tip - d * 0.25 * cell + side, tip - d * 0.25 * cell - side);
+                let arrow = [tail, tip, left, tip, right].map(|q| (q.x, q.y));
+                chart
+                    .draw_series([PathElement::new(arrow.to_vec(), field.stroke_width(1))])
+                    .map_err(|e| fail(&e))?;
+            }
+        }
+        let curves = [
+            (&picture.demos, BLACK),
+            (&picture.reproductions, reproduction),
+            (&picture.perturbed, perturbed),
+        ];
+        for (lines, colour) in curves {
+            for line in lines {
+                // Resampled, as a pixel apart is all the eye can tell: a small file.
+                let points: Vec<(f64, f64)> = resample_by_arc_length(line, DRAWN_SAMPLES)
+                    .iter()
+                    .map(|p| (p.x, p.y))
+                    .collect();
+                chart
+                    .draw_series([PathElement::new(points, colour.stroke_width(2))])
+                    .map_err(|e| fail(&e))?;
+            }
+        }
+        chart
+            .draw_series([Cross::new((0.0, 0.0), 6, BLACK.stroke_width(2))])
+            .map_err(|e| fail(&e))?;
+    }
+    root.present().map_err(|e| fail(&e))
 }
 
 /// The normalised time (the mean demo's samples are equally spaced in it) at each of `samples`
@@ -445,14 +578,24 @@ fn main() -> ExitCode {
         }
     };
     let mut failed = false;
+    let mut pictures = Vec::new();
     for (index, file) in options.files.iter().enumerate() {
         match benchmark(file, &options, options.seed.wrapping_add(index as u64)) {
-            Ok(line) => println!("{line}"),
+            Ok((line, picture)) => {
+                println!("{line}");
+                pictures.push(picture);
+            }
             Err(message) => {
                 eprintln!("error: {message}");
                 failed = true;
             }
         }
+    }
+    if let Some(svg) = options.svg.as_deref().filter(|_| !failed)
+        && let Err(message) = draw(svg, &pictures)
+    {
+        eprintln!("error: {message}");
+        failed = true;
     }
     if failed { ExitCode::FAILURE } else { ExitCode::SUCCESS }
 }
