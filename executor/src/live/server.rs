@@ -319,7 +319,7 @@ fn serve(stream: TcpStream, shared: &Shared, queue: &Receiver<Arc<Frame>>) -> Re
     let mut ws = handshake(stream)?;
     let session =
         format!("{:x}", nanos(std::time::UNIX_EPOCH.elapsed().unwrap_or_default().as_secs_f64()));
-    ws.send(Message::text(protocol::server_info("planner run", &session)))
+    ws.send(Message::text(protocol::server_info("planner", &session)))
         .map_err(|e| e.to_string())?;
     ws.send(Message::text(protocol::advertise(&shared.channels))).map_err(|e| e.to_string())?;
     ws.get_mut().set_nonblocking(true).map_err(|e| e.to_string())?;

@@ -600,6 +600,46 @@ mod tests {
         }
     }
 
+    /// Every `/scene` message.
+    #[derive(Default)]
+    struct Scenes(Vec<Value>);
+
+    impl ChannelSink for Scenes {
+        fn publish(&mut self, topic: &'static str, _time: f64, message: &Value) {
+            if topic == "/scene" {
+                self.0.push(message.clone());
+            }
+        }
+    }
+
+    /// A served world (`watching`) has no actions: its hand's one path is a trail of its last
+    /// `TRAIL` points, not a path that grows (and is sent whole) for as long as it is served.
+    #[test]
+    fn a_watched_worlds_path_keeps_its_last_points() {
+        let mut world = Snapshot::empty();
+        let mut channels = RunChannels::new(Scenes::default());
+        channels.watching("kitchen", &world);
+        let steps = TRAIL + 500;
+        for k in 1..=steps {
+            world.time = k as f64 * 0.02;
+            world.end_effector.x = k as f64 * 0.005;
+            channels.step(&world, 0, None);
+        }
+        let scenes = channels.into_sink().0;
+        let trail = scenes
+            .iter()
+            .flat_map(|m| m["entities"].as_array().into_iter().flatten())
+            .rfind(|e| e["id"] == "path/0")
+            .expect("the trail is published");
+        let points = trail["lines"][0]["points"].as_array().expect("a line's points");
+        assert_eq!(points.len(), TRAIL);
+        let xs: Vec<f64> = points.iter().filter_map(|p| p["x"].as_f64()).collect();
+        let first = (steps + 1 - TRAIL) as f64 * 0.005;
+        assert!(
+            (xs[0] - first).abs() < 1e-9 && (xs[TRAIL - 1] - steps as f64 * 0.005).abs() < 1e-9
+        );
+    }
+
     #[test]
     fn a_sink_that_starts_wanting_the_scene_gets_all_of_it_once_then_only_changes() {
         let problem = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
