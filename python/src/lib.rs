@@ -7,6 +7,10 @@
 //! as the CLI's SIGINT stops it; every failure is an exception carrying the CLI's exit code
 //! ([`errors`]).
 
+// `cargo test --all-targets` builds a test harness of every library, `test = false` or not; the
+// module's tests are python/tests (pytest), so under cfg(test) the crate is empty rather than
+// compiled and linked a second time.
+#![cfg(not(test))]
 // The executor's own error type crosses threads as its functions return it.
 #![allow(clippy::result_large_err)]
 
