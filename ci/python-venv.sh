@@ -1,11 +1,9 @@
 #!/usr/bin/env bash
 # The venv of the Python package's tests (python/tests) and examples: maturin, numpy, pytest,
-# pandas, matplotlib, Ray, MuJoCo's Python package and the mcap reader from PyPI (pinned), then the package
-# itself built into it with `maturin develop` (the dev profile, so it reuses the workspace's
-# debug build: the same RUSTFLAGS and wrapper as .ci/run's build keep dependencies compiled once).
+# pandas, matplotlib, Ray, MuJoCo's Python package and the mcap reader from PyPI (pinned), then the
+# package itself built into it with `maturin develop` (the dev profile).
 #
 #   bash ci/python-venv.sh            # makes or refreshes target/python-venv, prints its python
-#   bash ci/python-venv.sh --module target/debug/lib_is2l.so   # installs that build instead
 #   target/python-venv/bin/python -m pytest python/tests
 #
 # A user installs the package with `pip install ./python` (a release build); see docs/python.md.
@@ -28,18 +26,6 @@ if [ "$(cat "$stamp" 2>/dev/null || true)" != "${packages[*]}" ]; then
   "$venv/bin/uv" pip install --quiet --python "$venv/bin/python" "${packages[@]}" >&2
   echo "${packages[*]}" >"$stamp"
 fi
-if [ "${1:-}" = "--module" ]; then
-  # CI: the module the workspace's test build made (`cargo test --workspace --all-targets`
-  # builds the cdylib with the features the tests unify), installed as maturin develop installs
-  # it: beside the sources, found through a .pth. A maturin build would compile executor,
-  # physics and the module again under the package's own feature set, minutes on 2 cores.
-  module=${2:?--module needs the path of lib_is2l.so}
-  echo "installing the built module $module into $venv" >&2
-  cp "$module" "$root/python/is2l/_is2l.abi3.so"
-  site=$("$venv/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')
-  echo "$root/python" >"$site/is2l-source.pth"
-else
-  echo "building is2l into $venv (maturin develop)" >&2
-  (cd "$root/python" && VIRTUAL_ENV=$venv PATH="$venv/bin:$PATH" maturin develop --uv --quiet >&2)
-fi
+echo "building is2l into $venv (maturin develop)" >&2
+(cd "$root/python" && VIRTUAL_ENV=$venv PATH="$venv/bin:$PATH" maturin develop --uv --quiet >&2)
 echo "$venv/bin/python"
