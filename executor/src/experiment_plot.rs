@@ -27,11 +27,10 @@ pub struct ExperimentBar {
 }
 
 fn fallback_share(reports: &[RunReport]) -> f64 {
-    let (mut all, mut pooled) = (0, 0);
-    for a in reports.iter().flat_map(|r| &r.actions) {
-        all += a.movements;
-        pooled += a.fallback_movements;
-    }
+    let (all, pooled) = reports
+        .iter()
+        .map(RunReport::movements)
+        .fold((0, 0), |(a, p), (all, pooled)| (a + all, p + pooled));
     if all == 0 { 0.0 } else { pooled as f64 / all as f64 }
 }
 

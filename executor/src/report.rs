@@ -140,6 +140,14 @@ pub struct RunReport {
 }
 
 impl RunReport {
+    /// The skills' inferred movements over the run, and how many of them pooled neighbouring
+    /// relation bins (the fallback).
+    pub fn movements(&self) -> (usize, usize) {
+        self.actions
+            .iter()
+            .fold((0, 0), |(all, pooled), a| (all + a.movements, pooled + a.fallback_movements))
+    }
+
     /// The number of actions whose effects were reproduced (paper Figure 11's y axis).
     pub fn effects_reproduced(&self) -> usize {
         self.actions.iter().filter(|a| a.outcome == ActionOutcome::Done).count()

@@ -80,8 +80,7 @@ pub fn experiment(
             .filter(|a| a.outcome == executor::report::ActionOutcome::Stalled)
             .count();
         record.set_item("stalls", stalls)?;
-        let movements: usize = report.actions.iter().map(|a| a.movements).sum();
-        let fallback: usize = report.actions.iter().map(|a| a.fallback_movements).sum();
+        let (movements, fallback) = report.movements();
         record.set_item("movements", movements)?;
         record.set_item(
             "fallback_share",
